@@ -9,6 +9,8 @@ quell_bench(bench_linalg SOURCES bench_linalg.cpp DEPENDS quell::linalg)
 quell_bench(bench_analysis SOURCES bench_analysis.cpp DEPENDS quell::analysis)
 quell_bench(bench_simulation SOURCES bench_simulation.cpp DEPENDS quell::simulation)
 quell_bench(bench_fem SOURCES bench_fem.cpp DEPENDS quell::modal)
+quell_bench(bench_reduction SOURCES bench_reduction.cpp DEPENDS quell::reduction)
+quell_bench(bench_newmark SOURCES bench_newmark.cpp DEPENDS quell::simulation)
 
 # The quell side of bench/compare_octave.sh.
 add_executable(compare_octave compare_octave.cpp)

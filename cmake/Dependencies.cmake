@@ -9,6 +9,14 @@ pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
 find_package(yaml-cpp REQUIRED)
 find_package(spectra REQUIRED CONFIG)
 
+# SuiteSparse CHOLMOD (supernodal sparse Cholesky, METIS nested dissection); Debian 12 ships no
+# CMake package for SuiteSparse 5, so the library is imported by hand.
+find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
+find_library(CHOLMOD_LIBRARY NAMES cholmod REQUIRED)
+add_library(SuiteSparse::CHOLMOD UNKNOWN IMPORTED)
+set_target_properties(SuiteSparse::CHOLMOD PROPERTIES IMPORTED_LOCATION "${CHOLMOD_LIBRARY}"
+                      INTERFACE_INCLUDE_DIRECTORIES "${CHOLMOD_INCLUDE_DIR}")
+
 find_library(SLICOT_LIBRARY NAMES slicot REQUIRED)
 add_library(slicot::slicot UNKNOWN IMPORTED)
 set_target_properties(slicot::slicot PROPERTIES IMPORTED_LOCATION "${SLICOT_LIBRARY}")

@@ -1,5 +1,5 @@
 # The modules and their layering: base -> linalg -> lti -> {analysis, simulation}; io -> lti;
-# fem -> modal -> lti.
+# fem -> modal -> lti; analysis -> reduction; signal -> base.
 add_library(quell_base INTERFACE)
 add_library(quell::base ALIAS quell_base)
 target_include_directories(quell_base INTERFACE ${PROJECT_SOURCE_DIR}/include)
@@ -12,3 +12,5 @@ add_subdirectory(simulation)
 add_subdirectory(io)
 add_subdirectory(fem)
 add_subdirectory(modal)
+add_subdirectory(reduction)
+add_subdirectory(signal)

@@ -8,6 +8,10 @@ add_executable(quell
   cmd_sim.cpp
   cmd_gram.cpp
   cmd_riccati.cpp
-  cmd_modal.cpp)
-target_link_libraries(quell PRIVATE quell::analysis quell::simulation quell::io quell::modal CLI11::CLI11
+  cmd_modal.cpp
+  cmd_ss.cpp
+  cmd_reduce.cpp
+  cmd_transient.cpp)
+target_link_libraries(quell PRIVATE quell::analysis quell::simulation quell::io quell::modal quell::reduction
+                                    quell::signal CLI11::CLI11
                                     quell_warnings)

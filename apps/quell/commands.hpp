@@ -17,6 +17,9 @@ void add_sim_commands(CLI::App& app);      // sim, impulse, step
 void add_gram_commands(CLI::App& app);     // gram, lyap
 void add_riccati_commands(CLI::App& app);  // care, dare
 void add_modal_commands(CLI::App& app);    // modal, fe export
+void add_ss_command(CLI::App& app);
+void add_reduction_commands(CLI::App& app);  // hsv, balreal, reduce
+void add_transient_commands(CLI::App& app);  // transient, compare
 
 // Prints one JSON object on stdout (the --json result of a subcommand).
 void print_json(const nlohmann::json& result);

@@ -35,6 +35,9 @@ int main(int argc, char** argv) {
   quell::cli::add_gram_commands(app);
   quell::cli::add_riccati_commands(app);
   quell::cli::add_modal_commands(app);
+  quell::cli::add_ss_command(app);
+  quell::cli::add_reduction_commands(app);
+  quell::cli::add_transient_commands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

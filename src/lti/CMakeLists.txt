@@ -9,4 +9,5 @@ quell_module(lti
     append.cpp
     subsystem.cpp
     c2d.cpp
+    second_order_system.cpp
   DEPENDS quell::linalg)

@@ -92,6 +92,47 @@ StateSpace StateSpace::with_state_names(std::vector<std::string> names) const {
   return copy;
 }
 
+StateSpace StateSpace::with_input_groups(Groups groups) const {
+  for (const auto& [name, positions] : groups) {
+    require(!name.empty(), "state-space model: input group names must not be empty");
+    std::set<Index> seen;
+    for (const Index k : positions) {
+      require(k >= 0 && k < nu(),
+              "state-space model: input group '{}' names input {}, expected 1..{}", name, k + 1,
+              nu());
+      require(seen.insert(k).second, "state-space model: input group '{}' repeats input {}", name,
+              k + 1);
+    }
+  }
+  StateSpace copy = *this;
+  copy.input_groups_ = std::move(groups);
+  return copy;
+}
+
+const std::vector<StateSpace::Index>& StateSpace::input_group(std::string_view name) const {
+  const auto it = input_groups_.find(std::string(name));
+  if (it == input_groups_.end()) {
+    std::vector<std::string> names;
+    for (const auto& group : input_groups_) names.push_back(group.first);
+    throw InvalidArgument(
+        fmt::format("state-space model: no input group '{}' (the groups are: {})", name,
+                    names.empty() ? "none" : fmt::format("{}", fmt::join(names, ", "))));
+  }
+  return it->second;
+}
+
+StateSpace StateSpace::with_signals_of(const StateSpace& other) const {
+  require(other.nu() == nu() && other.ny() == ny(),
+          "state-space model: cannot take the signals of a model with {} inputs and {} outputs for "
+          "one with {} and {}",
+          other.nu(), other.ny(), nu(), ny());
+  StateSpace copy = *this;
+  copy.input_names_ = other.input_names_;
+  copy.output_names_ = other.output_names_;
+  copy.input_groups_ = other.input_groups_;
+  return copy;
+}
+
 namespace {
 Eigen::Index find_name(const std::vector<std::string>& names, std::string_view name,
                        const char* what) {

@@ -1,5 +1,5 @@
-# The modal module (issue 3): generalized eigenproblem, mass normalization, rigid-body modes,
-# ModalModel.
+# The modal module (issues 3, 4): generalized eigenproblem, mass normalization, rigid-body modes,
+# ModalModel; plant specs, second-order and modal state-space models.
 quell_module(modal
   SOURCES
     modal_model.cpp
@@ -11,5 +11,10 @@ quell_module(modal
     convergence.cpp
     modal_table.cpp
     calculix_import.cpp
-  DEPENDS quell::fem
-  PRIVATE Spectra::Spectra)
+    cholmod_factor.cpp
+    modal_damping.cpp
+    plant_spec.cpp
+    second_order_model.cpp
+    modal_state_space.cpp
+  DEPENDS quell::fem quell::lti
+  PRIVATE Spectra::Spectra SuiteSparse::CHOLMOD)

@@ -5,4 +5,5 @@ quell_module(simulation
     step.cpp
     initial.cpp
     default_time_grid.cpp
+    newmark.cpp
   DEPENDS quell::lti)

@@ -17,6 +17,7 @@
 #include <sstream>
 #include <string>
 
+#include "cli_fixture.hpp"
 #include "quell/io/csv.hpp"
 #include "quell/io/model_file.hpp"
 
@@ -25,47 +26,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
-
-struct CliResult {
-  int status = -1;
-  std::string out;  // stdout
-  std::string err;  // stderr
-};
-
-class CliTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    std::random_device device;
-    dir_ = fs::temp_directory_path() / ("quell-cli-" + std::to_string(device()));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  fs::path file(const std::string& name, const std::string& content) const {
-    const fs::path path = dir_ / name;
-    std::ofstream(path) << content;
-    return path;
-  }
-
-  // Runs `quell ARGS` in the test directory; stdout and stderr are captured separately.
-  CliResult quell(const std::string& args) const {
-    const fs::path err = dir_ / "stderr.txt";
-    const std::string command =
-        "cd '" + dir_.string() + "' && " QUELL_EXE " " + args + " 2>'" + err.string() + "'";
-    CliResult run;
-    FILE* pipe = popen(command.c_str(), "r");
-    std::array<char, 4096> buffer{};
-    std::size_t n = 0;
-    while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) run.out.append(buffer.data(), n);
-    const int status = pclose(pipe);
-    run.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    std::ifstream in(err);
-    run.err.assign(std::istreambuf_iterator<char>(in), {});
-    return run;
-  }
-
-  fs::path dir_;
-};
 
 // One lightly damped mode, G(s) = 1 / (s² + 2ζω s + ω²), ω = 10, ζ = 0.02.
 constexpr const char* kMode = R"({"A": [[0, 1], [-100, -0.4]], "B": [0, 1], "C": [1, 0], "D": 0})";

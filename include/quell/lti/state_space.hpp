@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <map>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -46,6 +47,21 @@ class StateSpace {
   StateSpace with_output_names(std::vector<std::string> names) const;
   StateSpace with_state_names(std::vector<std::string> names) const;
 
+  // MATLAB's InputGroup: named sets of input positions (0-based), e.g. "control" and
+  // "disturbance" of a plant. Models built by quell's interconnections carry none.
+  using Groups = std::map<std::string, std::vector<Index>>;
+  const Groups& input_groups() const { return input_groups_; }
+  // Throws InvalidArgument for an empty group name, a position outside 0..nu−1 or one repeated
+  // within a group.
+  StateSpace with_input_groups(Groups groups) const;
+  // The positions of group `name`; throws InvalidArgument listing the groups.
+  const std::vector<Index>& input_group(std::string_view name) const;
+
+  // This model's matrices with the input and output names and the input groups of `other`
+  // (which must have as many inputs and outputs): for transformations that keep the signals
+  // and change the states (balreal, reduction, discretization).
+  StateSpace with_signals_of(const StateSpace& other) const;
+
   // Position of a named input/output; throws InvalidArgument listing the valid names.
   Index input_index(std::string_view name) const;
   Index output_index(std::string_view name) const;
@@ -54,6 +70,7 @@ class StateSpace {
   Matrix A_, B_, C_, D_;
   double Ts_ = 0.0;
   std::vector<std::string> input_names_, output_names_, state_names_;
+  Groups input_groups_;
 };
 
 // Default signal names: prefix1..prefixN.

@@ -1,0 +1,7 @@
+#include "commands.hpp"
+
+namespace quell::cli {
+
+void add_ss_command(CLI::App&) {}
+
+}  // namespace quell::cli
