@@ -10,6 +10,7 @@ quell_bench(bench_analysis SOURCES bench_analysis.cpp DEPENDS quell::analysis)
 quell_bench(bench_simulation SOURCES bench_simulation.cpp DEPENDS quell::simulation)
 quell_bench(bench_fem SOURCES bench_fem.cpp DEPENDS quell::modal)
 quell_bench(bench_reduction SOURCES bench_reduction.cpp DEPENDS quell::reduction)
+quell_bench(bench_control SOURCES bench_control.cpp DEPENDS quell::control)
 quell_bench(bench_newmark SOURCES bench_newmark.cpp DEPENDS quell::simulation)
 
 # The quell side of bench/compare_octave.sh.
@@ -17,6 +18,14 @@ add_executable(compare_octave compare_octave.cpp)
 target_link_libraries(compare_octave PRIVATE quell::analysis quell::simulation quell::io
                                              quell_warnings)
 
+# The quell side of bench/compare_octave_reduction.sh.
+add_executable(compare_octave_reduction compare_octave_reduction.cpp)
+target_link_libraries(compare_octave_reduction PRIVATE quell::reduction quell::io quell_warnings)
+
 # The quell side of bench/compare_scipy.sh.
 add_executable(compare_scipy compare_scipy.cpp)
 target_link_libraries(compare_scipy PRIVATE quell::modal quell_warnings)
+
+# The quell side of bench/compare_octave_lqr.sh.
+add_executable(compare_octave_lqr compare_octave_lqr.cpp)
+target_link_libraries(compare_octave_lqr PRIVATE quell::control quell::io quell_warnings)

@@ -9,27 +9,11 @@
 #include <functional>
 #include <vector>
 
+#include "median_time.hpp"
 #include "quell/analysis/freqresp.hpp"
 #include "quell/analysis/norms.hpp"
 #include "quell/io/model_file.hpp"
 #include "quell/simulation/time_response.hpp"
-
-namespace {
-
-// Median wall time of `repeats` runs of `work`, in seconds.
-double median_seconds(int repeats, const std::function<void()>& work) {
-  std::vector<double> times;
-  for (int r = 0; r < repeats; ++r) {
-    const auto start = std::chrono::steady_clock::now();
-    work();
-    times.push_back(
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-  }
-  std::sort(times.begin(), times.end());
-  return times[times.size() / 2];
-}
-
-}  // namespace
 
 int main(int argc, char** argv) {
   if (argc != 4) {
@@ -53,11 +37,12 @@ int main(int argc, char** argv) {
   // Octave's lsim always holds the input first-order (foh): compare like with like.
   quell::LsimOptions foh;
   foh.hold = quell::InputHold::foh;
-  const double lsim_s =
-      median_seconds(3, [&] { checksum += quell::lsim(lsim_model, u, t, foh).y.sum(); });
-  const double bode_s =
-      median_seconds(5, [&] { checksum += quell::bode(bode_model, w).magnitude_db.sum(); });
-  const double hinf_s = median_seconds(5, [&] { checksum += quell::norm_hinf(hinf_model).value; });
+  const double lsim_s = quell::bench::median_seconds(
+      3, [&] { checksum += quell::lsim(lsim_model, u, t, foh).y.sum(); });
+  const double bode_s = quell::bench::median_seconds(
+      5, [&] { checksum += quell::bode(bode_model, w).magnitude_db.sum(); });
+  const double hinf_s =
+      quell::bench::median_seconds(5, [&] { checksum += quell::norm_hinf(hinf_model).value; });
   fmt::print("{{\"lsim\": {:.6g}, \"bode\": {:.6g}, \"hinf\": {:.6g}, \"checksum\": {:.6g}}}\n",
              lsim_s, bode_s, hinf_s, checksum);
   return 0;

@@ -17,6 +17,7 @@ trap 'rm -rf "$work"' EXIT
 
 cat > "$work/compare.m" <<'OCTAVE'
 pkg load control
+source("octave_common.m");
 rand("seed", 1); randn("seed", 1);
 function sys = modal_model(modes, m, p)
   w = logspace(log10(50), log10(5e4), modes);
@@ -29,17 +30,6 @@ function sys = modal_model(modes, m, p)
     C(:, k) = randn(p, 1);
   end
   sys = ss(A, B, C, zeros(p, m));
-end
-function save_model(file, sys)
-  [A, B, C, D] = ssdata(sys);
-  save("-mat7-binary", file, "A", "B", "C", "D");
-end
-function s = median_time(f, repeats)
-  times = zeros(1, repeats);
-  for r = 1:repeats
-    tic; result = f(); times(r) = toc;  % one output: no plot
-  end
-  s = median(times);
 end
 lsim_sys = modal_model(30, 3, 2); bode_sys = modal_model(100, 1, 1); hinf_sys = modal_model(30, 3, 2);
 save_model("lsim.mat", lsim_sys); save_model("bode.mat", bode_sys); save_model("hinf.mat", hinf_sys);
@@ -56,6 +46,7 @@ t_hinf = median_time(@() norm(hinf_sys, inf, 1e-10), 3);
 printf("{\"lsim\": %.6g, \"bode\": %.6g, \"hinf\": %.6g}\n", t_lsim, t_bode, t_hinf);
 OCTAVE
 
+cp "$root/bench/octave_common.m" "$work/"
 cd "$work"
 echo "compare_octave: Octave (this takes a while: its lsim loops in m-code)" >&2
 octave_json="$(octave --no-gui --norc -q compare.m 2>/dev/null | tail -1)"

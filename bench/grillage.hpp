@@ -1,5 +1,8 @@
-// The benchmark frame of bench_fem and compare_scipy: a square grillage of m × m nodes 1 m apart
+// The benchmark frames of bench_fem and compare_scipy: a square grillage of m × m nodes 1 m apart
 // in the x–y plane, steel tube links meshed into e elements each, clamped at the four corners.
+// Two families of about 1e4, 1e5, 1e6 DOFs: the grillage (few nodes, long links: little fill in
+// the Cholesky factor) and the lattice (many nodes, 18 elements per link: a 2D mesh of junctions,
+// more fill, and a 71 × 71 kinematic problem at 1e6 DOFs).
 #pragma once
 
 #include <fmt/format.h>
@@ -37,6 +40,13 @@ inline std::pair<int, int> grillage_size(long dofs) {
   if (dofs <= 10000) return {6, 28};
   if (dofs <= 100000) return {11, 76};
   return {21, 198};
+}
+
+// (m, 18) for about `dofs` DOFs of the lattice.
+inline std::pair<int, int> lattice_size(long dofs) {
+  if (dofs <= 10000) return {8, 18};
+  if (dofs <= 100000) return {23, 18};
+  return {71, 18};
 }
 
 }  // namespace quell::bench

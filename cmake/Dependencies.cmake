@@ -16,6 +16,14 @@ find_library(CHOLMOD_LIBRARY NAMES cholmod REQUIRED)
 add_library(SuiteSparse::CHOLMOD UNKNOWN IMPORTED)
 set_target_properties(SuiteSparse::CHOLMOD PROPERTIES IMPORTED_LOCATION "${CHOLMOD_LIBRARY}"
                       INTERFACE_INCLUDE_DIRECTORIES "${CHOLMOD_INCLUDE_DIR}")
+# SuiteSparseQR (rank-revealing sparse QR: the kinematic rigid-body modes), imported the same way.
+find_library(SPQR_LIBRARY NAMES spqr REQUIRED)
+find_library(SUITESPARSECONFIG_LIBRARY NAMES suitesparseconfig REQUIRED)
+add_library(SuiteSparse::SPQR UNKNOWN IMPORTED)
+set_target_properties(SuiteSparse::SPQR PROPERTIES IMPORTED_LOCATION "${SPQR_LIBRARY}"
+                      INTERFACE_INCLUDE_DIRECTORIES "${CHOLMOD_INCLUDE_DIR}")
+target_link_libraries(SuiteSparse::SPQR INTERFACE SuiteSparse::CHOLMOD
+                      "${SUITESPARSECONFIG_LIBRARY}")
 
 find_library(SLICOT_LIBRARY NAMES slicot REQUIRED)
 add_library(slicot::slicot UNKNOWN IMPORTED)

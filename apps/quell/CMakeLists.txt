@@ -11,7 +11,9 @@ add_executable(quell
   cmd_modal.cpp
   cmd_ss.cpp
   cmd_reduce.cpp
-  cmd_transient.cpp)
-target_link_libraries(quell PRIVATE quell::analysis quell::simulation quell::io quell::modal quell::reduction
+  cmd_transient.cpp
+  plant_source.cpp
+  cmd_lqr.cpp)
+target_link_libraries(quell PRIVATE quell::analysis quell::simulation quell::io quell::modal quell::reduction quell::control
                                     quell::signal CLI11::CLI11
                                     quell_warnings)

@@ -20,6 +20,7 @@ void add_modal_commands(CLI::App& app);    // modal, fe export
 void add_ss_command(CLI::App& app);
 void add_reduction_commands(CLI::App& app);  // hsv, balreal, reduce
 void add_transient_commands(CLI::App& app);  // transient, compare
+void add_lqr_commands(CLI::App& app);        // lqr, lqe, lqg
 
 // Prints one JSON object on stdout (the --json result of a subcommand).
 void print_json(const nlohmann::json& result);

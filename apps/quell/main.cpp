@@ -38,6 +38,7 @@ int main(int argc, char** argv) {
   quell::cli::add_ss_command(app);
   quell::cli::add_reduction_commands(app);
   quell::cli::add_transient_commands(app);
+  quell::cli::add_lqr_commands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -6,6 +6,8 @@ quell_module(analysis
     bode.cpp
     sigma.cpp
     gram.cpp
+    modal_blocks.cpp
+    modal_lyapunov.cpp
     norm_h2.cpp
     norm_hinf.cpp
   DEPENDS quell::lti)

@@ -13,4 +13,4 @@ quell_module(fem
     matrix_market.cpp
     joint_coordinate_model.cpp
   DEPENDS quell::base
-  PRIVATE yaml-cpp)
+  PRIVATE yaml-cpp SuiteSparse::SPQR)

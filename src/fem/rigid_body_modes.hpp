@@ -11,8 +11,12 @@
 
 namespace quell::fem {
 
-// n_free × r basis of the rigid-body motions (columns not normalized). `held` lists raw
-// functionals that must vanish in a rigid motion (springs, hinges with stiffness).
+// n_free × r basis of the rigid-body motions (columns not normalized: at the structure's nodes
+// and hinges they are an orthonormal basis of the kinematic null space, rotations there divided
+// by the structure's size, so σ_min ≥ min(1, 1/size)). `held` lists raw functionals that must
+// vanish in a rigid motion (springs, hinges with stiffness). Sparse throughout: O(nnz) for the
+// constraints and the expansion to the free DOFs (times r), a sparse QR for the null space.
+// Throws NumericalError if the sparse QR fails or its rank decision leaves a residual.
 Eigen::MatrixXd rigid_body_modes(const Structure& s, const Mesh& mesh,
                                  const std::vector<DofMap::RawFunctional>& held);
 

@@ -15,9 +15,14 @@ namespace quell::io {
 // array of char rows (or a single char row). Signal names live here.
 using StringLists = std::map<std::string, std::vector<std::string>>;
 
+// Structs of numeric fields by variable name: a JSON object whose members are numbers or numeric
+// arrays, a .mat struct (1×1) whose fields are numeric arrays. MATLAB's InputGroup lives here.
+using StructSet = std::map<std::string, MatrixSet>;
+
 struct FileContent {
   MatrixSet matrices;
   StringLists strings;
+  StructSet structs;
 };
 
 // "FILE" as messages print it.
@@ -31,16 +36,20 @@ MatrixFormat matrix_format(const std::filesystem::path& path);
 // Reads by extension.
 FileContent read_file_content(const std::filesystem::path& path);
 
-// Writes atomically by the extension of `path`.
+// Writes atomically by the extension of `path`; a struct's fields are written as rows
+// (1×k double arrays in .mat, flat arrays in JSON).
 void write_file_content(const std::filesystem::path& path,
-                        const std::map<std::string, Matrix>& matrices, const StringLists& strings);
+                        const std::map<std::string, Matrix>& matrices, const StringLists& strings,
+                        const StructSet& structs = {});
 
 // The format writers: write to `path` directly (write_file_content wraps them atomically).
 FileContent read_json_file(const std::filesystem::path& path);
 void write_json_file(const std::filesystem::path& path,
-                     const std::map<std::string, Matrix>& matrices, const StringLists& strings);
+                     const std::map<std::string, Matrix>& matrices, const StringLists& strings,
+                     const StructSet& structs);
 FileContent read_mat_file(const std::filesystem::path& path);
 void write_mat_file(const std::filesystem::path& path,
-                    const std::map<std::string, Matrix>& matrices, const StringLists& strings);
+                    const std::map<std::string, Matrix>& matrices, const StringLists& strings,
+                    const StructSet& structs);
 
 }  // namespace quell::io

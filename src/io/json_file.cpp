@@ -119,6 +119,20 @@ bool is_string_list(const json& array) {
          std::all_of(array.begin(), array.end(), [](const json& e) { return e.is_string(); });
 }
 
+// An object: its numeric members (numbers, numeric arrays) as the fields of a struct.
+void add_struct(const fs::path& path, const std::string& name, const json& object,
+                FileContent& content) {
+  MatrixSet fields;
+  for (const auto& [field, value] : object.items()) {
+    const std::string qualified = name + "." + field;
+    if (is_numeric(value))
+      fields[field] = {Matrix::Constant(1, 1, number_of(value)), false};
+    else if (value.is_array() && (holds_number(value) || all_numeric(value)))
+      fields[field] = matrix_of_array({path, qualified}, value);
+  }
+  content.structs[name] = std::move(fields);
+}
+
 void add_member(const fs::path& path, const std::string& name, const json& value,
                 FileContent& content) {
   const Context where{path, name};
@@ -130,8 +144,10 @@ void add_member(const fs::path& path, const std::string& name, const json& value
     content.matrices[name] = matrix_of_array(where, value);
   } else if (value.is_array() && is_string_list(value)) {
     content.strings[name] = value.get<std::vector<std::string>>();
+  } else if (value.is_object()) {
+    add_struct(path, name, value, content);
   }
-  // Anything else (objects, booleans, null, arrays of them) is not ours to read.
+  // Anything else (booleans, null, arrays of them) is not ours to read.
 }
 
 // 1-based line and column of nlohmann's parse_error::byte (the 1-based position of the byte
@@ -192,10 +208,15 @@ FileContent read_json_file(const fs::path& path) {
 }
 
 void write_json_file(const fs::path& path, const std::map<std::string, Matrix>& matrices,
-                     const StringLists& strings) {
+                     const StringLists& strings, const StructSet& structs) {
   std::map<std::string, json> members;
   for (const auto& [name, M] : matrices) members[name] = json_of(M);
   for (const auto& [name, list] : strings) members[name] = list;
+  for (const auto& [name, fields] : structs) {
+    json object = json::object();
+    for (const auto& [field, entry] : fields) object[field] = json_vector(entry.value.reshaped());
+    members[name] = object;
+  }
   std::string text = "{\n";
   std::size_t written = 0;
   for (const auto& [name, value] : members)

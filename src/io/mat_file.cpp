@@ -219,6 +219,39 @@ MatVariable char_cell(const std::string& name, const std::vector<std::string>& l
   return cell;
 }
 
+// A 1×1 struct of the numeric fields of `fields` (each written as a 1×k double row).
+MatVariable numeric_struct(const std::string& name, const MatrixSet& fields) {
+  std::vector<const char*> names;
+  for (const auto& entry : fields) names.push_back(entry.first.c_str());
+  auto dims = dims_of(1, 1);
+  MatVariable variable(Mat_VarCreateStruct(name.c_str(), 2, dims.data(), names.data(),
+                                           static_cast<unsigned>(names.size())));
+  for (const auto& [field, entry] : fields) {
+    if (variable == nullptr) break;
+    auto row_dims = dims_of(1, entry.value.size());
+    matvar_t* value = Mat_VarCreate(nullptr, MAT_C_DOUBLE, MAT_T_DOUBLE, 2, row_dims.data(),
+                                    const_cast<double*>(entry.value.data()), 0);  // copied
+    if (value == nullptr) return nullptr;
+    Mat_VarSetStructFieldByName(variable.get(), field.c_str(), 0, value);  // the struct owns it
+  }
+  return variable;
+}
+
+// The numeric fields of a 1×1 struct; nullopt for anything else.
+std::optional<MatrixSet> struct_fields(matvar_t& v) {
+  if (v.class_type != MAT_C_STRUCT || v.rank != 2 || v.dims[0] * v.dims[1] != 1)
+    return std::nullopt;
+  MatrixSet fields;
+  const unsigned count = Mat_VarGetNumberOfFields(&v);
+  char* const* names = Mat_VarGetStructFieldnames(&v);
+  for (unsigned k = 0; k < count && names != nullptr; ++k) {
+    const matvar_t* field = Mat_VarGetStructFieldByIndex(&v, k, 0);
+    if (field == nullptr) continue;
+    if (auto M = real_matrix(*field)) fields[names[k]] = {std::move(*M), false};
+  }
+  return fields;
+}
+
 void write_variable(mat_t* file, const fs::path& path, const MatVariable& variable) {
   require<FileError>(
       variable != nullptr && Mat_VarWrite(file, variable.get(), MAT_COMPRESSION_ZLIB) == 0,
@@ -243,16 +276,20 @@ FileContent read_mat_file(const fs::path& path) {
       content.matrices[name] = {std::move(*M), false};
     else if (auto list = string_list(*variable))
       content.strings[name] = std::move(*list);
+    else if (auto fields = struct_fields(*variable))
+      content.structs[name] = std::move(*fields);
   }
   return content;
 }
 
 void write_mat_file(const fs::path& path, const std::map<std::string, Matrix>& matrices,
-                    const StringLists& strings) {
+                    const StringLists& strings, const StructSet& structs) {
   MatFile file(Mat_CreateVer(path.c_str(), nullptr, MAT_FT_MAT5));
   require<FileError>(file != nullptr, "{}: cannot create a MAT file", display(path));
   for (const auto& [name, M] : matrices) write_variable(file.get(), path, double_array(name, M));
   for (const auto& [name, list] : strings) write_variable(file.get(), path, char_cell(name, list));
+  for (const auto& [name, fields] : structs)
+    write_variable(file.get(), path, numeric_struct(name, fields));
   require<FileError>(Mat_Close(file.release()) == 0, "{}: write error on closing", display(path));
 }
 

@@ -26,13 +26,14 @@ FileContent read_file_content(const std::filesystem::path& path) {
 }
 
 void write_file_content(const std::filesystem::path& path,
-                        const std::map<std::string, Matrix>& matrices, const StringLists& strings) {
+                        const std::map<std::string, Matrix>& matrices, const StringLists& strings,
+                        const StructSet& structs) {
   const MatrixFormat format = matrix_format(path);
   write_atomically(path, [&](const std::filesystem::path& temporary) {
     if (format == MatrixFormat::mat)
-      write_mat_file(temporary, matrices, strings);
+      write_mat_file(temporary, matrices, strings, structs);
     else
-      write_json_file(temporary, matrices, strings);
+      write_json_file(temporary, matrices, strings, structs);
   });
 }
 

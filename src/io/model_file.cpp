@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
 #include <string_view>
 
 #include "file_content.hpp"
@@ -95,11 +96,45 @@ const std::vector<std::string>* names(const fs::path& path, const io::FileConten
   return found == content.strings.end() ? nullptr : &found->second;
 }
 
+// InputGroup: a struct of 1-based input numbers per group (MATLAB's InputGroup), 0-based here.
+StateSpace::Groups input_groups(const fs::path& path, const io::FileContent& content, Index nu) {
+  const auto found = content.structs.find("InputGroup");
+  require<FileError>(found != content.structs.end() || !content.matrices.contains("InputGroup"),
+                     "{}: InputGroup must be a struct of input numbers per group, got a matrix",
+                     io::display(path));
+  StateSpace::Groups groups;
+  if (found == content.structs.end()) return groups;
+  for (const auto& [name, entry] : found->second) {
+    auto& positions = groups[name];
+    for (Index k = 0; k < entry.value.size(); ++k) {
+      const double number = entry.value.reshaped()[k];
+      require<FileError>(number >= 1 && number <= double(nu) && number == std::floor(number),
+                         "{}: InputGroup.{}: entry {} is {}, expected an input number 1..{}",
+                         io::display(path), name, k + 1, number, nu);
+      positions.push_back(Index(number) - 1);
+    }
+  }
+  return groups;
+}
+
 StateSpace named(StateSpace sys, const fs::path& path, const io::FileContent& content) {
   if (const auto* list = names(path, content, "InputName")) sys = sys.with_input_names(*list);
   if (const auto* list = names(path, content, "OutputName")) sys = sys.with_output_names(*list);
   if (const auto* list = names(path, content, "StateName")) sys = sys.with_state_names(*list);
-  return sys;
+  return sys.with_input_groups(input_groups(path, content, sys.nu()));  // checks repeats
+}
+
+// The input groups as MATLAB stores them: a struct of 1-based input numbers (1×k doubles).
+io::StructSet group_struct(const StateSpace& sys) {
+  if (sys.input_groups().empty()) return {};
+  MatrixSet fields;
+  for (const auto& [name, positions] : sys.input_groups()) {
+    Matrix numbers(1, Index(positions.size()));
+    for (std::size_t k = 0; k < positions.size(); ++k)
+      numbers(0, Index(k)) = double(positions[k] + 1);
+    fields[name] = {std::move(numbers), false};
+  }
+  return {{"InputGroup", std::move(fields)}};
 }
 
 }  // namespace
@@ -129,7 +164,7 @@ void write_model(const StateSpace& sys, const fs::path& path) {
   if (sys.nu() > 0) strings["InputName"] = sys.input_names();
   if (sys.ny() > 0) strings["OutputName"] = sys.output_names();
   if (sys.nx() > 0) strings["StateName"] = sys.state_names();
-  io::write_file_content(path, matrices, strings);
+  io::write_file_content(path, matrices, strings, group_struct(sys));
 }
 
 }  // namespace quell

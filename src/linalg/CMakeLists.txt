@@ -8,5 +8,7 @@ quell_module(linalg
     expm.cpp
     linf_norm.cpp
     hessenberg_frequency_response.cpp
+    svd.cpp
+    spectral_separation.cpp
   DEPENDS quell::base
   PRIVATE slicot::slicot LAPACK::LAPACK)

@@ -37,6 +37,26 @@ void dgebal_(const char* job, const quell::fortran::fint* n, double* a,
              const quell::fortran::fint* lda, quell::fortran::fint* ilo, quell::fortran::fint* ihi,
              double* scale, quell::fortran::fint* info, quell::fortran::fchar_len);
 
+// TB01KD (SLICOT): additive spectral decomposition: U⁻¹AU = blkdiag(A11, A22) with the NDIM
+// eigenvalues of A11 in the domain (continuous, STDOM 'S': Re λ < ALPHA), B ← U⁻¹B, C ← CU.
+// JOBA 'G': general A; LDWORK ≥ 3N. INFO 1: QR failed, 2: reordering failed, 3: the blocks
+// could not be separated (eigenvalues too close).
+void tb01kd_(const char* dico, const char* stdom, const char* joba, const quell::fortran::fint* n,
+             const quell::fortran::fint* m, const quell::fortran::fint* p, const double* alpha,
+             double* a, const quell::fortran::fint* lda, double* b, const quell::fortran::fint* ldb,
+             double* c, const quell::fortran::fint* ldc, quell::fortran::fint* ndim, double* u,
+             const quell::fortran::fint* ldu, double* wr, double* wi, double* dwork,
+             const quell::fortran::fint* ldwork, quell::fortran::fint* info,
+             quell::fortran::fchar_len, quell::fortran::fchar_len, quell::fortran::fchar_len);
+
+// DGESDD (LAPACK): singular value decomposition by divide and conquer, A = U Σ Vᵀ; JOBZ 'S' thin
+// U and Vᵀ, 'N' values only. LWORK = −1 is a workspace query; IWORK has 8·min(M, N) entries.
+void dgesdd_(const char* jobz, const quell::fortran::fint* m, const quell::fortran::fint* n,
+             double* a, const quell::fortran::fint* lda, double* s, double* u,
+             const quell::fortran::fint* ldu, double* vt, const quell::fortran::fint* ldvt,
+             double* work, const quell::fortran::fint* lwork, quell::fortran::fint* iwork,
+             quell::fortran::fint* info, quell::fortran::fchar_len);
+
 // SB03MD: continuous or discrete Lyapunov equation, Bartels–Stewart via the real Schur form.
 void sb03md_(const char* dico, const char* job, const char* fact, const char* trana,
              const quell::fortran::fint* n, double* a, const quell::fortran::fint* lda, double* u,

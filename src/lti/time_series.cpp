@@ -1,5 +1,6 @@
 #include "quell/lti/time_series.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <utility>
 
@@ -45,6 +46,34 @@ bool TimeSeries::is_uniform(double rtol) const {
   for (Eigen::Index k = 1; k < samples(); ++k)
     if (std::abs((t_(k) - t_(k - 1)) - h) > rtol * h) return false;
   return true;
+}
+
+TimeSeries::Index TimeSeries::channel(std::string_view name) const {
+  const auto it = std::find(names_.begin(), names_.end(), name);
+  require(it != names_.end(), "time series: no channel named '{}' (the channels are: {})", name,
+          fmt::join(names_, ", "));
+  return it - names_.begin();
+}
+
+TimeSeries resample(const TimeSeries& series, const Vector& t) {
+  const Vector& ts = series.t();
+  const double first = ts(0), last = ts(ts.size() - 1);
+  const double slack = 1e-9 * std::max(last - first, std::abs(first) + std::abs(last));
+  Matrix values(t.size(), series.channels());
+  Eigen::Index j = 0;  // the sample interval [j, j + 1] that holds t(k)
+  for (Eigen::Index k = 0; k < t.size(); ++k) {
+    require(t(k) >= first - slack && t(k) <= last + slack,
+            "resample: t = {} (sample {}) is outside the series' span [{}, {}]", t(k), k + 1, first,
+            last);
+    while (j + 1 < ts.size() - 1 && ts(j + 1) <= t(k)) ++j;
+    if (ts.size() == 1) {
+      values.row(k) = series.values().row(0);
+      continue;
+    }
+    const double w = std::clamp((t(k) - ts(j)) / (ts(j + 1) - ts(j)), 0.0, 1.0);
+    values.row(k) = (1 - w) * series.values().row(j) + w * series.values().row(j + 1);
+  }
+  return TimeSeries(t, std::move(values), series.names());
 }
 
 }  // namespace quell

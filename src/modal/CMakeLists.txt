@@ -16,5 +16,7 @@ quell_module(modal
     plant_spec.cpp
     second_order_model.cpp
     modal_state_space.cpp
+    participation.cpp
+    plant_rows.cpp
   DEPENDS quell::fem quell::lti
   PRIVATE Spectra::Spectra SuiteSparse::CHOLMOD)

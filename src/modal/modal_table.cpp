@@ -111,11 +111,18 @@ void check_mode_numbers(const Table& table) {
                        i + 1, table.rows[i][*column]);
 }
 
-std::vector<DofSource> default_dofs(const Table& table, const std::vector<std::string>& ignore) {
+bool is_participation_column(const ModalTableOptions& options, const std::string& name) {
+  return std::any_of(options.participation.begin(), options.participation.end(),
+                     [&](const auto& entry) { return entry.second == name; });
+}
+
+std::vector<DofSource> default_dofs(const Table& table, const ModalTableOptions& options) {
+  const std::vector<std::string>& ignore = options.ignore;
   std::vector<DofSource> dofs;
   for (const auto& name : table.columns) {
     const bool reserved = name == "mode" || name == "omega_rad_s" || name == "f_hz" ||
-                          std::find(ignore.begin(), ignore.end(), name) != ignore.end();
+                          std::find(ignore.begin(), ignore.end(), name) != ignore.end() ||
+                          is_participation_column(options, name);
     if (!reserved) dofs.push_back({name, name});
   }
   require<FileError>(!dofs.empty(), "{}:1: expected at least one DOF column, got columns {}",
@@ -134,6 +141,22 @@ Eigen::MatrixXd dof_rows(const Table& table, const std::vector<DofSource>& dofs)
       rows(Eigen::Index(d), Eigen::Index(i)) = number(table, i, *column);
   }
   return rows;
+}
+
+// The model with the participation columns of `options` attached.
+ModalModel with_participation(ModalModel model, const Table& table,
+                              const ModalTableOptions& options) {
+  for (const auto& [direction, source] : options.participation) {
+    const auto column = find_column(table, source);
+    require<FileError>(column.has_value(),
+                       "{}:1: participation factors of {}: expected a column '{}', got columns {}",
+                       table.path.string(), direction, source, fmt::join(table.columns, ", "));
+    Eigen::RowVectorXd gamma(Eigen::Index(table.rows.size()));
+    for (std::size_t i = 0; i < table.rows.size(); ++i)
+      gamma(Eigen::Index(i)) = number(table, i, *column);
+    model = model.with_participation(direction, std::move(gamma));
+  }
+  return model;
 }
 
 std::vector<std::string> names_of(const std::vector<DofSource>& dofs) {
@@ -160,10 +183,11 @@ ModalModel read_modal_table(const fs::path& path, const ModalTableOptions& optio
   check_mode_numbers(table);
   Eigen::VectorXd omega = frequency_column(table);
   const std::vector<DofSource> dofs =
-      options.dofs.empty() ? default_dofs(table, options.ignore) : options.dofs;
+      options.dofs.empty() ? default_dofs(table, options) : options.dofs;
   Eigen::MatrixXd rows = dof_rows(table, dofs);
   try {
-    return ModalModel(std::move(omega), names_of(dofs), std::move(rows));
+    return with_participation(ModalModel(std::move(omega), names_of(dofs), std::move(rows)), table,
+                              options);
   } catch (const InvalidArgument& error) {  // e.g. two DOFs with the same name
     throw FileError(fmt::format("{}: {}", path.string(), error.what()));
   }
@@ -177,7 +201,10 @@ ModalModel modal_model(const ModalModel& imported, const std::vector<std::string
   Eigen::MatrixXd rows(Eigen::Index(dof_names.size()), count);
   for (std::size_t d = 0; d < dof_names.size(); ++d)
     rows.row(Eigen::Index(d)) = imported.row(dof_names[d]).head(count);
-  return ModalModel(imported.omega().head(count), dof_names, std::move(rows));
+  ModalModel model(imported.omega().head(count), dof_names, std::move(rows));
+  for (const auto& [direction, gamma] : imported.participations())
+    model = model.with_participation(direction, gamma.head(count));
+  return model;
 }
 
 }  // namespace quell

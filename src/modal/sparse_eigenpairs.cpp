@@ -3,19 +3,32 @@
 // matrix: with P(K − σM)Pᵀ = LLᵀ and w = LᵀP z, K z = λ M z becomes the standard symmetric
 // problem L⁻¹ P M Pᵀ L⁻ᵀ w = ν w, ν = 1/(λ − σ) (Grimes, Lewis and Simon 1994, SIAM J. Matrix
 // Anal. Appl. 15, §3), so Lanczos (Spectra's SymEigsSolver) needs no M-inner products. σ < 0
-// makes K − σM positive definite when there are rigid modes. Eigen's SimplicialLLT (AMD
-// ordering) provides L and P.
+// makes K − σM positive definite when there are rigid modes. CHOLMOD's sparse Cholesky
+// factorization (modal/cholmod_factor.hpp: AMD or METIS ordering, supernodal or simplicial)
+// provides L and P.
 #include <Spectra/SymEigsSolver.h>
 
-#include <Eigen/SparseCholesky>
 #include <algorithm>
-#include <numeric>
+#include <cmath>
 
+#include "modal/cholmod_factor.hpp"
 #include "modal/eigen_solvers.hpp"
 #include "quell/base/error.hpp"
 
 namespace quell {
 namespace {
+
+// The factor of K − σM; its failure names the shifted matrix.
+CholmodFactor shifted_factor(const Eigen::SparseMatrix<double>& K,
+                             const Eigen::SparseMatrix<double>& M, double sigma) {
+  try {
+    return CholmodFactor(K - sigma * M);
+  } catch (const NumericalError& e) {
+    throw NumericalError(
+        fmt::format("modal analysis: K - ({})*M is not factorizable (is M positive definite?): {}",
+                    sigma, e.what()));
+  }
+}
 
 // y = L⁻¹ P M Pᵀ L⁻ᵀ x, the operator of the symmetrized shift-invert problem.
 class ShiftInvertOperator {
@@ -24,34 +37,33 @@ class ShiftInvertOperator {
 
   ShiftInvertOperator(const Eigen::SparseMatrix<double>& K, const Eigen::SparseMatrix<double>& M,
                       double sigma)
-      : M_(M), u_(M.rows()), v_(M.rows()) {
-    llt_.compute(K - sigma * M);
-    require<NumericalError>(llt_.info() == Eigen::Success,
-                            "modal analysis: K - ({})*M is not positive definite (is M?)", sigma);
-  }
+      : M_(M), llt_(shifted_factor(K, M, sigma)), u_(M.rows()), v_(M.rows()) {}
 
   Eigen::Index rows() const { return M_.rows(); }
   Eigen::Index cols() const { return M_.cols(); }
 
   void perform_op(const double* x_in, double* y_out) const {
     Eigen::Map<Eigen::VectorXd> y(y_out, rows());
+    const Eigen::VectorXi& p = llt_.permutation();
     y = Eigen::Map<const Eigen::VectorXd>(x_in, rows());
-    llt_.matrixU().solveInPlace(y);
-    u_ = llt_.permutationPinv() * y;
+    llt_.solve_Lt(y);
+    u_(p) = y;  // u = Pᵀ L⁻ᵀ x
     v_.noalias() = M_ * u_;
-    y = llt_.permutationP() * v_;
-    llt_.matrixL().solveInPlace(y);
+    y = v_(p);  // y = P M u
+    llt_.solve_L(y);
   }
 
   // z = Pᵀ L⁻ᵀ w for each column w.
   Eigen::MatrixXd mode_shapes(Eigen::MatrixXd W) const {
-    llt_.matrixU().solveInPlace(W);
-    return llt_.permutationPinv() * W;
+    llt_.solve_Lt(W);
+    Eigen::MatrixXd Z(W.rows(), W.cols());
+    Z(llt_.permutation(), Eigen::all) = W;
+    return Z;
   }
 
  private:
   const Eigen::SparseMatrix<double>& M_;
-  Eigen::SimplicialLLT<Eigen::SparseMatrix<double>> llt_;
+  CholmodFactor llt_;
   mutable Eigen::VectorXd u_, v_;  // workspaces: perform_op does not allocate
 };
 

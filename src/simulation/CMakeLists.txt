@@ -6,4 +6,5 @@ quell_module(simulation
     initial.cpp
     default_time_grid.cpp
     newmark.cpp
-  DEPENDS quell::lti)
+    compare_models.cpp
+  DEPENDS quell::lti quell::signal)

@@ -3,6 +3,7 @@
 // each JSON text; the sizes each bad input must report.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <matio.h>
 
 #include <bit>
 #include <random>
@@ -147,6 +148,75 @@ void expect_model_error(const testing::TempDir& dir, const std::string& json,
   EXPECT_THAT([&] { read_model(file); },
               ThrowsMessage<FileError>(AllOf(HasSubstr(file.string() + ": "), HasSubstr(message))))
       << json;
+}
+
+// A 3-input model with MATLAB-style input groups.
+StateSpace grouped_model() {
+  return StateSpace(Matrix::Identity(2, 2), Matrix::Ones(2, 3), Matrix::Ones(1, 2))
+      .with_input_groups({{"control", {1, 2}}, {"disturbance", {0}}, {"none", {}}});
+}
+
+// Oracle: round trip (the groups written are the groups read, in both formats).
+TEST(ModelFile, InputGroupsRoundTrip) {
+  const testing::TempDir dir;
+  const StateSpace sys = grouped_model();
+  for (const char* name : {"g.json", "g.mat"}) {
+    write_model(sys, dir / name);
+    EXPECT_EQ(read_model(dir / name).input_groups(), sys.input_groups()) << name;
+  }
+  write_model(random_model(), dir / "plain.json");
+  EXPECT_TRUE(read_model(dir / "plain.json").input_groups().empty());
+}
+
+// Oracle: the JSON text typed here, with MATLAB's 1-based input numbers.
+TEST(ModelFile, InputGroupsFromJsonText) {
+  const testing::TempDir dir;
+  const StateSpace sys = read_model(dir.write("g.json", R"({"A":[[1]],"B":[[1,2,3]],"C":[[1]],
+                    "InputGroup":{"control":[2,3],"disturbance":1,"other":[]}})"));
+  EXPECT_EQ(sys.input_group("control"), (std::vector<Eigen::Index>{1, 2}));
+  EXPECT_EQ(sys.input_group("disturbance"), std::vector<Eigen::Index>{0});
+  EXPECT_TRUE(sys.input_group("other").empty());
+}
+
+// Oracle: the .mat layout MATLAB uses for ss.InputGroup (a 1×1 struct whose fields are 1×k
+// double rows of 1-based input numbers), read back with matio directly.
+TEST(ModelFile, InputGroupsInMatAreAStructOfDoubleRows) {
+  const testing::TempDir dir;
+  write_model(grouped_model(), dir / "g.mat");
+  mat_t* file = Mat_Open((dir / "g.mat").c_str(), MAT_ACC_RDONLY);
+  ASSERT_NE(file, nullptr);
+  matvar_t* group = Mat_VarRead(file, "InputGroup");
+  ASSERT_NE(group, nullptr);
+  EXPECT_EQ(group->class_type, MAT_C_STRUCT);
+  const matvar_t* control = Mat_VarGetStructFieldByName(group, "control", 0);
+  ASSERT_NE(control, nullptr);
+  EXPECT_EQ(control->class_type, MAT_C_DOUBLE);
+  ASSERT_EQ(control->dims[0], 1u);
+  ASSERT_EQ(control->dims[1], 2u);
+  EXPECT_EQ(static_cast<const double*>(control->data)[0], 2.0);
+  EXPECT_EQ(static_cast<const double*>(control->data)[1], 3.0);
+  Mat_VarFree(group);
+  Mat_Close(file);
+}
+
+TEST(ModelFileErrors, BadInputGroups) {
+  const testing::TempDir dir;
+  const auto error = [&](const char* groups) {
+    try {
+      read_model(dir.write(
+          "g.json",
+          std::string(R"({"A":[[1]],"B":[[1,2]],"C":[[1]],"InputGroup":)") + groups + "}"));
+    } catch (const FileError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no FileError");
+  };
+  EXPECT_THAT(error(R"({"control":[3]})"),
+              AllOf(HasSubstr("g.json"), HasSubstr("InputGroup.control: entry 1 is 3, expected an "
+                                                   "input number 1..2")));
+  EXPECT_THAT(error(R"({"control":[1.5]})"), HasSubstr("entry 1 is 1.5"));
+  EXPECT_THAT(error(R"({"control":[1,1]})"), HasSubstr("repeats input 1"));
+  EXPECT_THAT(error("[1,2]"), HasSubstr("InputGroup must be a struct"));
 }
 
 TEST(ModelFileErrors, MissingMatrices) {

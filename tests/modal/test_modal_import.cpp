@@ -12,6 +12,7 @@
 #include <random>
 #include <string>
 
+#include "example_paths.hpp"
 #include "quell/base/error.hpp"
 #include "quell/fem/fe_model.hpp"
 #include "quell/fem/structure.hpp"
@@ -26,10 +27,7 @@ namespace fs = std::filesystem;
 using ::testing::AllOf;
 using ::testing::HasSubstr;
 
-fs::path source_dir() {
-  const char* root = std::getenv("QUELL_SOURCE_DIR");  // set by ctest (tests/CMakeLists.txt)
-  return root ? fs::path(root) : fs::current_path();
-}
+using testing::source_dir;
 fs::path data(const std::string& name) { return source_dir() / "tests/modal/data" / name; }
 
 // A scratch directory, removed with its content at the end of the test.
@@ -97,21 +95,44 @@ TEST(ModalTable, SelectsAndRenamesColumns) {
   EXPECT_EQ(m.rows()(1, 1), 2.26);
 }
 
-// Oracle: the shared transcriptions of thesis Tables J.2 (2L2JM, two rigid modes in Appendix L's
-// basis: ω₁ = 0, ω₂ = 1 rad/s as Appendix L's A prints it) and J.3 (5-DOF arm, 30 modes).
+// Oracle: the example transcriptions of thesis Tables J.2 (2L2JM; ω₁ = 0, ω₂ = 1 rad/s as
+// Appendix L's A prints it) and J.3 (5-DOF arm, 30 modes), examples/two_link and five_dof.
 TEST(ModalTable, ThesisTwoLinkAndFiveDofTables) {
-  const ModalModel two_link = read_modal_table(data("twolink_modes.csv"));
+  const ModalModel two_link =
+      read_modal_table(source_dir() / "examples/two_link/twolink_modes.csv");
   EXPECT_EQ(two_link.modes(), 20);
   EXPECT_EQ(two_link.dofs(),
             (std::vector<std::string>{"tip_disp", "hinge_rot", "L6_disp", "middle_rot"}));
   EXPECT_EQ(two_link.rigid_modes(), 1);
   EXPECT_EQ(two_link.omega()[1], 1.0);
   EXPECT_EQ(two_link.row("middle_rot")[19], 56.23);
-  const ModalModel five_dof = read_modal_table(data("fivedof_modes.csv"));
+  const ModalModel five_dof =
+      read_modal_table(source_dir() / "examples/five_dof/fivedof_modes.csv");
   EXPECT_EQ(five_dof.modes(), 30);
   EXPECT_EQ(five_dof.dofs().size(), 8u);
   EXPECT_EQ(five_dof.rigid_modes(), 1);
   EXPECT_EQ(five_dof.row("dof8")[29], 0.58);
+}
+
+// Oracle: the file's values; a participation column is attached per direction, not a DOF,
+// and kept by modal_model(imported, ...) for the selected modes.
+TEST(ModalTable, ParticipationColumns) {
+  const ScratchDir dir;
+  const fs::path file =
+      dir.write("gamma.csv", "omega_rad_s,tip:uy,gamma_uy\n0,1.5,0.25\n10,-1,0.5\n20,2,-0.75\n");
+  const ModalModel m = read_modal_table(file, {.participation = {{"uy", "gamma_uy"}}});
+  EXPECT_EQ(m.dofs(), std::vector<std::string>{"tip:uy"});
+  EXPECT_EQ(m.participation("uy"), Eigen::RowVector3d(0.25, 0.5, -0.75));
+  EXPECT_EQ(modal_model(m, {"tip:uy"}, 2).participation("uy"), Eigen::RowVector2d(0.25, 0.5));
+  EXPECT_THAT(file_error([&] {
+                read_modal_table(file, {.participation = {{"uy", "g"}}});
+              }),
+              AllOf(HasSubstr("gamma.csv:1"), HasSubstr("participation factors of uy"),
+                    HasSubstr("column 'g'")));
+  EXPECT_THAT(file_error([&] {
+                read_modal_table(file, {.participation = {{"rz", "gamma_uy"}}});
+              }),
+              AllOf(HasSubstr("gamma.csv"), HasSubstr("expected ux, uy or uz, got 'rz'")));
 }
 
 // Oracle: closed form ω = 2πf; ω = 0 rows are rigid; CRLF and spaces are accepted.

@@ -1,5 +1,8 @@
 // ModalModel validation.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "quell/base/error.hpp"
 #include "quell/modal/modal_model.hpp"
@@ -19,6 +22,30 @@ TEST(ModalModel, ValidatesItsData) {
   EXPECT_THROW(ModalModel(Eigen::Vector3d(-1.0, 2.0, 3.0), {"a", "b"}, rows), InvalidArgument);
   EXPECT_THROW(ModalModel(omega, {"a", "a"}, rows), InvalidArgument);
   EXPECT_THROW(ModalModel(omega, {"a"}, rows), InvalidArgument);
+}
+
+// Oracle: the contract of with_participation / participation / base_motion.
+TEST(ModalModel, ParticipationFactorsAndBaseMotion) {
+  const ModalModel plain(Eigen::Vector2d(0.0, 10.0), {"tip:uy", "hinge:rz", "tip_disp"},
+                         Eigen::MatrixXd::Ones(3, 2));
+  const ModalModel m = plain.with_participation("uy", Eigen::RowVector2d(0.5, -0.25));
+  EXPECT_FALSE(plain.has_participation("uy"));
+  EXPECT_TRUE(m.has_participation("uy"));
+  EXPECT_EQ(m.participation("uy"), Eigen::RowVector2d(0.5, -0.25));
+  EXPECT_EQ(m.with_participation("uy", Eigen::RowVector2d(1, 2)).participation("uy"),
+            Eigen::RowVector2d(1, 2));  // replaced
+  EXPECT_THAT([&] { (void)m.participation("ux"); },
+              ::testing::ThrowsMessage<InvalidArgument>(
+                  ::testing::HasSubstr("no participation factors for base direction 'ux' (the "
+                                       "model carries: uy)")));
+  EXPECT_THROW((void)m.with_participation("rz", Eigen::RowVector2d(1, 2)), InvalidArgument);
+  EXPECT_THROW((void)m.with_participation("ux", Eigen::RowVector3d(1, 2, 3)), InvalidArgument);
+  EXPECT_THROW((void)m.with_participation("ux", Eigen::RowVector2d(1, NAN)), InvalidArgument);
+  EXPECT_EQ(m.base_motion("uy", "tip:uy"), 1.0);
+  EXPECT_EQ(m.base_motion("ux", "tip:uy"), 0.0);
+  EXPECT_EQ(m.base_motion("uy", "hinge:rz"), 0.0);
+  EXPECT_THAT([&] { (void)m.base_motion("uy", "tip_disp"); },
+              ::testing::ThrowsMessage<InvalidArgument>(::testing::HasSubstr("'tip_disp'")));
 }
 
 }  // namespace

@@ -1,1 +1,9 @@
-quell_test(test_reduction SOURCES test_placeholder.cpp DEPENDS quell::reduction)
+quell_test(test_reduction
+  SOURCES
+    ../analysis/modal_models.cpp
+    thesis_models.cpp
+    test_balreal.cpp
+    test_modred.cpp
+    test_rigid_split.cpp
+    test_reduce.cpp
+  DEPENDS quell::reduction quell::modal quell::io)

@@ -1,6 +1,9 @@
 // Controllability and observability Gramians of a stable model (MATLAB gram), from the Lyapunov
-// solvers of the linalg module.
+// solvers of the linalg module, or, for a modal (block-diagonal) A, block by block in O(n²).
 #pragma once
+
+#include <optional>
+#include <vector>
 
 #include "quell/lti/state_space.hpp"
 
@@ -8,9 +11,22 @@ namespace quell {
 
 enum class GramianType { controllability, observability };
 
+// dense: quell::lyap / dlyap (SLICOT SB03MD, O(n³)). modal: A must be block diagonal in place
+// (modal_blocks below); the equation splits into one small Sylvester equation per pair of
+// blocks, O(n²·max(1, m or p)). automatic: modal when modal_blocks(A) finds blocks, else dense.
+enum class GramMethod { automatic, dense, modal };
+
 // Wc solves A Wc + Wc Aᵀ + B Bᵀ = 0, Wo solves Aᵀ Wo + Wo A + Cᵀ C = 0 (discrete: the Stein
 // equations). Throws InvalidArgument naming the least stable pole when sys is not stable by the
-// tolerance of quell::stability (marginal models too: rigid modes have no finite Gramian).
-Matrix gram(const StateSpace& sys, GramianType type);
+// tolerance of quell::stability (marginal models too: rigid modes have no finite Gramian), and
+// for method = modal when A is not block diagonal.
+Matrix gram(const StateSpace& sys, GramianType type, GramMethod method = GramMethod::automatic);
+
+// The diagonal blocks of A when A is block diagonal with 1×1 and 2×2 blocks along the diagonal
+// without any permutation (modal form [0 1; −ω² −2ζω], rigid [0 1; 0 0], real poles): states k
+// and k+1 share a block when A(k, k+1) ≠ 0 or A(k+1, k) ≠ 0, and every entry outside the blocks
+// must be exactly 0 (no tolerance: modal models are built with exact zeros). Returns the block
+// sizes in order (summing to n), or nothing when A has another structure. O(n²).
+std::optional<std::vector<Eigen::Index>> modal_blocks(const Matrix& A);
 
 }  // namespace quell

@@ -30,11 +30,18 @@ class TimeSeries {
   bool is_uniform(double rtol = 1e-6) const;
   // Mean step (t_end − t_0)/(N − 1); throws InvalidArgument for a single sample.
   double sample_time() const;
+  // Position of channel `name`; throws InvalidArgument listing the channels.
+  Index channel(std::string_view name) const;
 
  private:
   Vector t_;
   Matrix values_;
   std::vector<std::string> names_;
 };
+
+// The series at times `t` (ascending, within [t_0, t_end] of `series` up to 1e-9 of its span),
+// linearly interpolated between samples; exact at coinciding samples. Throws InvalidArgument
+// naming the first time outside the span.
+TimeSeries resample(const TimeSeries& series, const Vector& t);
 
 }  // namespace quell

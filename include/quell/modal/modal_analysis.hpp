@@ -22,7 +22,8 @@ enum class EigenMethod {
   automatic,  // dense up to dense_limit DOFs, sparse beyond
   dense,      // Eigen's GeneralizedSelfAdjointEigenSolver (LAPACK-style QR), all modes
   sparse,     // Lanczos (Spectra) on the shift-invert operator about `shift`, symmetrized with the
-              // sparse Cholesky factor of K − σM (Eigen SimplicialLLT, AMD ordering)
+              // sparse Cholesky factor of K − σM (SuiteSparse CHOLMOD: AMD or METIS ordering,
+              // supernodal for dense factors, simplicial LLᵀ for frames)
 };
 
 struct ModalOptions {

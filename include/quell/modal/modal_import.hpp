@@ -12,6 +12,7 @@
 
 #include <Eigen/Core>
 #include <filesystem>
+#include <map>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -37,6 +38,9 @@ struct ModalTableOptions {
   // Columns that are neither DOFs nor used (default: the thesis transcription's printed A-matrix
   // entries, which may be empty); only consulted when `dofs` is empty.
   std::vector<std::string> ignore = {"w2_printed", "damp_printed"};
+  // Participation factors for base excitation: base direction (ux, uy, uz) → the column that
+  // holds Γ_d of each mode, e.g. {{"uy", "gamma_uy"}}. These columns are never DOFs.
+  std::map<std::string, std::string> participation;
 };
 
 // Reads a modal table: a header row, then one row per mode. Columns (any order, names trimmed):
@@ -48,7 +52,7 @@ struct ModalTableOptions {
 // ends, trailing blank lines ignored, no quoting. Throws FileError "FILE:LINE: ..." naming the
 // column and the expected and found values: cannot open, no data rows, no or two frequency
 // columns, unknown or duplicate column, ragged row, non-numeric or non-finite field, mode
-// numbers out of sequence, negative or descending frequencies.
+// numbers out of sequence, negative or descending frequencies, a bad participation direction.
 ModalModel read_modal_table(const std::filesystem::path& path,
                             const ModalTableOptions& options = {});
 
@@ -72,8 +76,9 @@ struct CalculixOptions {
 ModalModel read_calculix_dat(const std::filesystem::path& path, const CalculixOptions& options);
 
 // The rows of `imported` at `dof_names` (in that order; each must be one of imported.dofs()) for
-// its lowest `modes` modes (0: all; at most imported.modes()): the same names and ordering as
-// modal_model(solution, fe.dofs, dof_names) of quell's own FE. Throws InvalidArgument for an
+// its lowest `modes` modes (0: all; at most imported.modes()), with the participation factors of
+// those modes: the same names and ordering as modal_model(solution, fe.dofs, dof_names) of
+// quell's own FE. Throws InvalidArgument for an
 // unknown DOF (naming the valid ones) or too many modes.
 ModalModel modal_model(const ModalModel& imported, const std::vector<std::string>& dof_names,
                        Eigen::Index modes = 0);

@@ -29,7 +29,15 @@ struct ModalPlant {
   Eigen::Index base_states = 0;  // the trailing base-motion states (poles at 0)
 };
 
-// Throws InvalidArgument naming the spec (unknown DOF, with the valid ones; check_plant_specs).
+// Inputs: a force/moment at a DOF gives b = the DOF's mode row, a torque pair the difference of
+// the two rows, a base acceleration b = −modal.participation(direction). Outputs: absolute ones
+// add the base motion modal.base_motion(direction, dof) (1 for a translation in the base
+// direction by the DOF's address, 0 for a rotation or another direction): + a_b in D for
+// accelerations, the base states x_b or v_b for displacements and velocities.
+// Throws InvalidArgument naming the spec ("input 'TEXT': ..."): unknown DOF (with the valid
+// ones), missing participation factors (with the directions the model carries), an absolute
+// output under base excitation at a DOF whose name has no component, check_plant_specs, a
+// per-mode damping of the wrong length.
 ModalPlant modal_state_space(const ModalModel& modal, const std::vector<InputSpec>& inputs,
                              const std::vector<OutputSpec>& outputs, const ModalDamping& damping);
 

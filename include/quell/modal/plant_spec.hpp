@@ -51,7 +51,8 @@ struct OutputSpec {
 InputSpec parse_input_spec(std::string_view text);
 
 // OUTPUT := [NAME "="] DOF [":" QUANTITY] [":" FRAME]
-// QUANTITY := "disp" (default) | "vel" | "acc";  FRAME := "abs" (default) | "relative" | "rel".
+// QUANTITY := "disp" (default) | "vel" | "acc";  FRAME := "abs" (default) | "absolute" | "rel" |
+// "relative". DOF addresses may contain ":"; the keywords are taken from the right.
 // NAME defaults to the DOF. Throws InvalidArgument as parse_input_spec.
 OutputSpec parse_output_spec(std::string_view text);
 

@@ -14,9 +14,13 @@
 namespace quell {
 
 // Over the free DOFs of `fe`: K and M of the structure, C = fe.C (joint dampers) + α M + β K
-// (Rayleigh). Throws InvalidArgument for an unknown DOF (the DofMap's message), a torque pair
-// whose DOFs coincide, or a base input in a direction no support fixes (the base is free: apply a
-// force at the base DOF instead, as the thesis's 5-DOF model does).
+// (Rayleigh). F: a force/moment is the DOF's functional, a torque pair functional(d1) −
+// functional(d2), a base acceleration −base_inertia_load(fe, d) (−M r_d with the support
+// coupling, participation.hpp). Absolute outputs see the base motion at translations in the
+// base direction (by the address's component; a fixed DOF included). Throws InvalidArgument
+// naming the spec for an unknown DOF (the DofMap's message), a torque pair whose DOFs coincide,
+// or a base input in a direction no support fixes (the base is free: apply a force at the base
+// DOF instead, as the thesis's 5-DOF model does).
 SecondOrderSystem second_order_model(const fem::FeModel& fe, const std::vector<InputSpec>& inputs,
                                      const std::vector<OutputSpec>& outputs,
                                      const RayleighDamping& damping);

@@ -1,0 +1,78 @@
+// Balanced reduction from the leading balanced states only (square_root.cpp: the truncated
+// square-root method of Tombs & Laub 1987). Balanced truncation: (T₁ᵀ⁻ A T₁, ...). Singular
+// perturbation (matched DC) by reciprocity (Liu & Anderson, "Singular perturbation approximation
+// of balanced systems", Int. J. Control 50, 1989): the reciprocal system G(1/s), realized by
+// (A⁻¹, A⁻¹B, −CA⁻¹, D − CA⁻¹B), has the same Gramians, and ((A⁻¹)₁₁)⁻¹ = A₁₁ − A₁₂A₂₂⁻¹A₂₁ (the
+// Schur complement), so the singular perturbation of the balanced model is the reciprocal of the
+// balanced truncation of the reciprocal system. Cost O(n²r) after the SVD and one LU of A,
+// instead of the full n×n balanced model and A₂₂⁻¹.
+#include "quell/reduction/balred.hpp"
+
+#include <Eigen/LU>
+#include <algorithm>
+
+#include "quell/base/error.hpp"
+#include "square_root.hpp"
+
+namespace quell {
+namespace {
+
+using Index = Eigen::Index;
+
+// Reciprocal condition number below which a matrix to invert counts as singular.
+constexpr double kSingularRcond = 1e-14;
+
+StateSpace truncated(const StateSpace& sys, const Matrix& T, const Matrix& Tinv) {
+  return StateSpace(Tinv * sys.A() * T, Tinv * sys.B(), sys.C() * T, sys.D(), sys.Ts());
+}
+
+StateSpace singular_perturbation(const StateSpace& sys, const Matrix& T, const Matrix& Tinv) {
+  require(!sys.is_discrete(), "balred: match_dc needs a continuous model (Ts = {} given)",
+          sys.Ts());
+  const Eigen::PartialPivLU<Matrix> A(sys.A());
+  require<NumericalError>(A.rcond() > kSingularRcond,
+                          "balred: match_dc needs a nonsingular A (rcond {:.3g})", A.rcond());
+  const Matrix X = A.solve(T);              // A⁻¹T₁
+  const Matrix Y = A.solve(sys.B());        // A⁻¹B
+  const Matrix D0 = sys.D() - sys.C() * Y;  // G(0)
+  if (T.cols() == 0) return StateSpace::gain(D0);
+  // The reciprocal system's truncation: (A⁻¹)₁₁ = Tinv A⁻¹ T, Tinv A⁻¹ B, −C A⁻¹ T, G(0).
+  const Eigen::PartialPivLU<Matrix> R(Matrix(Tinv * X));
+  require<NumericalError>(R.rcond() > kSingularRcond,
+                          "balred: match_dc needs a nonsingular A22 of the balanced model, but "
+                          "the reciprocal condition number of its Schur complement is {:.3g}",
+                          R.rcond());
+  const Matrix Rinv_B = R.solve(Matrix(Tinv * Y));
+  const Matrix C_rec = -sys.C() * X;
+  const Matrix Ar = R.inverse();
+  return StateSpace(Ar, Rinv_B, -C_rec * Ar, D0 - C_rec * Rinv_B);
+}
+
+}  // namespace
+
+BalancedReduction balred(const StateSpace& sys, const BalredOptions& options) {
+  require(options.order.has_value() != options.tol.has_value(),
+          "balred: give exactly one of an order and a tolerance");
+  const Index n = sys.nx();
+  const detail::SquareRootFactors f = detail::square_root_factors(sys, options.gram_method, true);
+  const Vector hsv = f.svd.sigma;
+  const Index asked = options.order ? *options.order : order_for_tolerance(hsv, *options.tol);
+  require(asked >= 0 && asked <= n, "balred: order {} is outside 0..{} (the model has {} states)",
+          asked, n, n);
+  const Index rank = detail::numerical_rank(hsv);
+  const Index wanted = std::min(asked, rank);
+  // Two states beyond the order decide whether it splits a pair.
+  const Index probe = std::min(wanted + 2, rank);
+  const detail::BalancingProjection p = detail::balancing_projection(f, sys.B(), probe);
+  const ReductionOrder order = keep_complex_pairs(Matrix(p.Tinv * sys.A() * p.T), wanted);
+  const Index r = order.order;
+  const Matrix T = p.T.leftCols(r);
+  const Matrix Tinv = p.Tinv.topRows(r);
+  const StateSpace reduced = options.method == ModredMethod::match_dc
+                                 ? singular_perturbation(sys, T, Tinv)
+                                 : truncated(sys, T, Tinv);
+  return {reduced.with_state_names(numbered_names("b", r)).with_signals_of(sys), hsv, order, rank,
+          2.0 * hsv.tail(n - r).sum()};
+}
+
+}  // namespace quell

@@ -1,0 +1,132 @@
+// The BMDC procedure of the thesis (sections 3.4, 3.8, 3.10): G = G_rigid + G_osc (rigid_split),
+// G_osc balanced (balreal, square-root method) and reduced by state elimination (modred:
+// truncation, or singular perturbation = matched DC gain, eq. 3-46), G_rigid re-attached; and the
+// thesis's modal truncation. The errors are computed on the error system G_osc − G_osc,red.
+#include "quell/reduction/reduce.hpp"
+
+#include <Eigen/LU>
+#include <algorithm>
+#include <numeric>
+
+#include "quell/analysis/norms.hpp"
+#include "quell/base/error.hpp"
+#include "quell/lti/interconnect.hpp"
+#include "quell/reduction/balred.hpp"
+#include "quell/reduction/modal_truncation.hpp"
+
+namespace quell {
+namespace {
+
+using Index = Eigen::Index;
+
+StateSpace negated(const StateSpace& sys) {
+  return StateSpace(sys.A(), sys.B(), -sys.C(), -sys.D(), sys.Ts());
+}
+
+// G(0) = D − C A⁻¹ B of a stable model (quell::dcgain also looks for poles at 0, an O(n³)
+// eigenvalue problem that the stable parts here do not need).
+Matrix static_gain(const StateSpace& stable) {
+  if (stable.nx() == 0) return stable.D();
+  return stable.D() - stable.C() * Eigen::PartialPivLU<Matrix>(stable.A()).solve(stable.B());
+}
+
+// Fills the error entries of `result` from the error system G_osc − G_osc,red.
+void measure_errors(const StateSpace& error, const StateSpace& oscillatory,
+                    const ReductionOptions& options, ReductionResult& result) {
+  const double reference = static_gain(oscillatory).cwiseAbs().maxCoeff();
+  const double difference = static_gain(error).cwiseAbs().maxCoeff();
+  result.dc_gain_error = reference > 0.0 ? difference / reference : difference;
+  if (options.compute_hinf_error) result.hinf_error = norm_hinf(error).value;
+}
+
+void check_options(const StateSpace& sys, const ReductionOptions& options, Index rigid_states) {
+  require(options.order.has_value() != options.tol.has_value(),
+          "reduce: give exactly one of an order and a tolerance");
+  require(!options.tol || options.method != ReductionMethod::modal,
+          "reduce: modal truncation takes an order, not a tolerance");
+  if (!options.order) return;
+  require(*options.order <= sys.nx(), "reduce: order {} is larger than the model ({} states)",
+          *options.order, sys.nx());
+  require(*options.order >= rigid_states,
+          "reduce: order {} is smaller than the rigid part ({} states); ask for at least {}",
+          *options.order, rigid_states, rigid_states);
+}
+
+void note_rounding(ReductionResult& result) {
+  if (result.rounded_from)
+    result.warnings.push_back(fmt::format(
+        "order {} would split a complex pair of poles (one lightly damped mode); rounded up to {}",
+        *result.rounded_from, result.order));
+}
+
+ReductionResult balanced_reduction(const StateSpace& sys, const ReductionOptions& options,
+                                   RigidSplit split) {
+  const StateSpace oscillatory = split.oscillatory;  // a copy: split moves into the result
+  const Index rigid_states = split.rigid.nx();
+  const BalancedReduction b = balred(
+      oscillatory,
+      {.method = options.method == ReductionMethod::match_dc ? ModredMethod::match_dc
+                                                             : ModredMethod::truncate,
+       .order = options.order ? std::optional<Index>(*options.order - rigid_states) : std::nullopt,
+       .tol = options.tol,
+       .gram_method = options.gram_method});
+  std::vector<std::string> warnings = split.warnings;
+  const Index asked = b.order.rounded_from.value_or(b.order.order);
+  if (options.order && *options.order - rigid_states > b.minimal_order)
+    warnings.push_back(fmt::format(
+        "the oscillatory part has only {} states with a nonzero Hankel "
+        "singular value (of {}); order {} is reduced to {}",
+        b.minimal_order, oscillatory.nx(), *options.order, b.minimal_order + rigid_states));
+  StateSpace reattached = reattach(split, b.sys).with_signals_of(sys);
+  ReductionResult result{.sys = std::move(reattached),
+                         .order = rigid_states + b.order.order,
+                         .split = std::move(split),
+                         .warnings = std::move(warnings)};
+  if (b.order.rounded_from) result.rounded_from = asked + rigid_states;
+  result.hsv = b.hsv;
+  result.error_bound = b.error_bound;
+  measure_errors(parallel(oscillatory, negated(b.sys)), oscillatory, options, result);
+  note_rounding(result);
+  return result;
+}
+
+ReductionResult modal_reduction(const StateSpace& sys, const ReductionOptions& options,
+                                RigidSplit split) {
+  const auto blocks = modal_blocks(sys.A());
+  Index modes = 0, kept = 0;
+  while (kept < *options.order) kept += (*blocks)[static_cast<std::size_t>(modes++)];
+  for (const Index mode : split.rigid_modes)
+    require(mode <= modes,
+            "reduce: order {} drops rigid mode {} (modal truncation keeps the first "
+            "modes; the rigid part has no finite error)",
+            *options.order, mode);
+  std::vector<std::string> warnings = split.warnings;
+  const StateSpace oscillatory = split.oscillatory;
+  ReductionResult result{.sys = modal_truncation(sys, modes),
+                         .order = kept,
+                         .split = std::move(split),
+                         .warnings = std::move(warnings)};
+  if (kept != *options.order) result.rounded_from = *options.order;
+  std::vector<Index> dropped(static_cast<std::size_t>(sys.nx() - kept));
+  std::iota(dropped.begin(), dropped.end(), kept);
+  const StateSpace error(sys.A()(dropped, dropped), sys.B()(dropped, Eigen::all),
+                         sys.C()(Eigen::all, dropped), Matrix::Zero(sys.ny(), sys.nu()));
+  measure_errors(error, oscillatory, options, result);
+  note_rounding(result);
+  return result;
+}
+
+}  // namespace
+
+ReductionResult reduce(const StateSpace& sys, const ReductionOptions& options) {
+  RigidSplit split = rigid_split(sys, options.rigid);
+  require(split.oscillatory.nx() > 0,
+          "reduce: the model has no stable part: all its {} modes are rigid",
+          split.rigid_modes.size());
+  check_options(sys, options, split.rigid.nx());
+  if (options.method == ReductionMethod::modal)
+    return modal_reduction(sys, options, std::move(split));
+  return balanced_reduction(sys, options, std::move(split));
+}
+
+}  // namespace quell

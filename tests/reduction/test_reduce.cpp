@@ -1,0 +1,205 @@
+// Model reduction of the thesis models against the printed matrices of Appendices K, L, M (up to
+// the signs of the balanced states), the error bounds of balanced reduction (Glover 1984: σᵣ₊₁ ≤
+// ‖G − G_r‖∞ ≤ 2·Σ discarded σ) and the exact DC gain of matched DC.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "matrix_compare.hpp"
+#include "quell/analysis/dcgain.hpp"
+#include "quell/base/error.hpp"
+#include "quell/reduction/modal_truncation.hpp"
+#include "quell/reduction/reduce.hpp"
+#include "thesis_models.hpp"
+
+namespace quell {
+namespace {
+
+using Index = Eigen::Index;
+
+// The thesis prints two decimals: half a unit of the last digit, plus 0.005 for the rounding of
+// the printed mode rows (two decimals too) that the models are built from.
+constexpr double kPrinted = 0.01;
+// Rounding level of the DC gain kept by matched DC (relative).
+constexpr double kDcExact = 1e-10;
+// Relative slack on the bounds: norm_hinf is accurate to 1e-10 relative.
+constexpr double kBoundSlack = 1e-8;
+
+// min over the signs s of the states from `first` on of max |(SAS, SB, CS) − printed|.
+double printed_distance(const StateSpace& sys, const Matrix& A, const Matrix& B, const Matrix& C,
+                        Index first) {
+  const Index free = sys.nx() - first;
+  double best = INFINITY;
+  for (unsigned mask = 0; mask < (1u << free); ++mask) {
+    Vector s = Vector::Ones(sys.nx());
+    for (Index k = 0; k < free; ++k)
+      if (mask & (1u << k)) s(first + k) = -1.0;
+    const double distance =
+        std::max({(s.asDiagonal() * sys.A() * s.asDiagonal() - A).cwiseAbs().maxCoeff(),
+                  (s.asDiagonal() * sys.B() - B).cwiseAbs().maxCoeff(),
+                  (sys.C() * s.asDiagonal() - C).cwiseAbs().maxCoeff()});
+    best = std::min(best, distance);
+  }
+  return best;
+}
+
+ReductionOptions match_dc(Index order) {
+  return {.method = ReductionMethod::match_dc, .order = order};
+}
+
+// Oracle: thesis Appendix K, A/B/C of the 4-state BMDC model as printed.
+TEST(Reduce, CantileverAppendixK) {
+  const ReductionResult r = reduce(testing::cantilever(), match_dc(4));
+  ASSERT_EQ(r.sys.nx(), 4);
+  Matrix A(4, 4), B(4, 1), C(1, 4);
+  A << 0, 51.23, 0, 0, -51.23, 0, 0, 0, 0, 0, -0.02, -320.89, 0, 0, 320.89, -0.02;
+  B << -0.16, -0.16, 0.13, -0.13;
+  C << -0.16, 0.16, -0.13, -0.13;
+  const double distance = printed_distance(r.sys, A, B, C, 0);
+  std::printf("Appendix K BMDC: max deviation from the printed entries %.3g\n", distance);
+  EXPECT_LE(distance, kPrinted);
+  EXPECT_TRUE(r.split.rigid_modes.empty());
+  EXPECT_LE(r.dc_gain_error, kDcExact);
+  EXPECT_LE(r.hinf_error.value(), r.error_bound.value() * (1 + kBoundSlack));
+}
+
+// Oracle: thesis Appendix L, the 8-state BMDC model as printed (rigid states unchanged).
+TEST(Reduce, TwoLinkAppendixL) {
+  const ReductionResult r = reduce(testing::two_link(), match_dc(8));
+  ASSERT_EQ(r.sys.nx(), 8);
+  EXPECT_EQ(r.split.rigid_modes, (std::vector<Index>{1, 2}));
+  Matrix A = Matrix::Zero(8, 8), B(8, 3), C(1, 8);
+  A(0, 1) = 1;
+  A(2, 3) = 1;
+  A(3, 2) = -1;
+  A.bottomRightCorner(4, 4) << -0.01, -290.2, -0.07, -0.05, 290.2, -0.01, -0.05, -0.07, 0.06, 0.04,
+      -0.01, -167.74, 0.04, 0.06, 167.74, -0.01;
+  B << 0, 0, 0, 0.69, 0.22, 0.69, 0, 0, 0, -1.31, -0.42, 2.87, -0.06, -0.01, -0.17, 0.06, 0.01,
+      0.17, 0.12, 0.03, -0.02, -0.12, -0.03, 0.02;
+  C << 1.38, 0, 1.57, 0, 0.18, 0.18, 0.12, 0.12;
+  const double distance = printed_distance(r.sys, A, B, C, 4);
+  std::printf("Appendix L BMDC: max deviation from the printed entries %.3g\n", distance);
+  EXPECT_LE(distance, kPrinted);
+  EXPECT_LE(r.dc_gain_error, kDcExact);
+}
+
+// Oracle: thesis Appendix M, the 10-state BMDC model as printed, with the thesis's rigid modes
+// 1, 2, 4. The automatic split makes only modes 1 and 2 rigid (mode 4 is at 59.3 rad/s): then 6
+// balanced states (three modes) and mode 4 is balanced with the others.
+TEST(Reduce, FiveDofAppendixM) {
+  ReductionOptions options = match_dc(10);
+  options.rigid = RigidSelection::parse("1,2,4");
+  const ReductionResult r = reduce(testing::five_dof(), options);
+  ASSERT_EQ(r.sys.nx(), 10);
+  Matrix A = Matrix::Zero(10, 10), B = Matrix::Zero(10, 3), C(1, 10);
+  A(0, 1) = 1;
+  A(2, 3) = 1;
+  A(3, 2) = -0.63;
+  A(4, 5) = 1;
+  A(5, 4) = -3521;
+  A(5, 5) = -0.01;
+  A.bottomRightCorner(4, 4) << -0.01, 155, 0.01, 0.05, -155, -0.01, -0.05, -0.01, 0.01, 0.05, -0.01,
+      -225, -0.05, -0.01, 225, -0.01;
+  B << 0, 0, 0, 0.11, 0, 0, 0, 0, 0, -0.06, 0, 0.31, 0, 0, 0, -0.01, -0.37, 0.15, 0, 0.03, 0, 0,
+      0.03, 0, 0, -0.03, 0, 0, 0.03, 0;
+  C << 0.11, 0, 0.24, 0, -0.52, 0, -0.03, 0.03, 0.03, 0.03;
+  // Entries the thesis prints to integers: ω² = 3521.79 as 3521, the balanced ω as 155 and 225.
+  // They are checked to ±0.5 here and taken from the model (with the printed sign) below.
+  Matrix printed_A = A;
+  printed_A(5, 4) = r.sys.A()(5, 4);
+  for (const auto& [i, j] : {std::pair{6, 7}, {7, 6}, {8, 9}, {9, 8}}) {
+    EXPECT_NEAR(std::abs(r.sys.A()(i, j)), std::abs(A(i, j)), 0.5) << i << "," << j;
+    printed_A(i, j) = std::copysign(std::abs(r.sys.A()(i, j)), A(i, j));
+  }
+  const double distance = printed_distance(r.sys, printed_A, B, C, 6);
+  std::printf("Appendix M BMDC: max deviation from the printed entries %.3g\n", distance);
+  EXPECT_LE(distance, kPrinted);
+  EXPECT_NEAR(r.sys.A()(5, 4), -3521.79, 0.01);
+
+  const ReductionResult automatic = reduce(testing::five_dof(), match_dc(10));
+  EXPECT_EQ(automatic.split.rigid_modes, (std::vector<Index>{1, 2}));
+  EXPECT_EQ(automatic.sys.nx(), 10);
+  EXPECT_LE(automatic.dc_gain_error, kDcExact);
+  // Mode 4 has the largest HSVs of the automatic oscillatory part, so both 10-state models drop
+  // the same HSVs: the same a-priori bound.
+  EXPECT_NEAR(automatic.error_bound.value() / r.error_bound.value(), 1.0, 1e-6);
+}
+
+// Oracle: Glover's bounds σᵣ₊₁ ≤ ‖G − G_r‖∞ ≤ 2·Σᵢ₌ᵣ₊₁ σᵢ, for balanced truncation and singular
+// perturbation alike, and the exact DC gain of matched DC.
+TEST(Reduce, ErrorWithinBounds) {
+  const StateSpace sys = testing::cantilever();
+  for (const ReductionMethod method : {ReductionMethod::truncate, ReductionMethod::match_dc})
+    for (const Index order : {2, 6, 10}) {
+      const ReductionResult r = reduce(sys, {.method = method, .order = order});
+      ASSERT_EQ(r.order, order);
+      const double bound = r.error_bound.value();
+      EXPECT_NEAR(bound, 2.0 * r.hsv.tail(40 - order).sum(), 1e-15);
+      EXPECT_LE(r.hinf_error.value(), bound * (1 + kBoundSlack)) << order;
+      EXPECT_GE(r.hinf_error.value(), r.hsv(order) * (1 - kBoundSlack)) << order;
+      if (method == ReductionMethod::match_dc) {
+        // Independent of dc_gain_error: dcgain of the full and the reduced model.
+        const double full = dcgain(sys)(0, 0);
+        EXPECT_NEAR(dcgain(r.sys)(0, 0) / full, 1.0, kDcExact);
+      }
+    }
+}
+
+// Oracle: the smallest order whose bound is within tol, from the HSVs.
+TEST(Reduce, OrderFromTolerance) {
+  const ReductionResult r =
+      reduce(testing::cantilever(), {.method = ReductionMethod::truncate, .tol = 0.1});
+  EXPECT_LE(r.error_bound.value(), 0.1);
+  EXPECT_GT(2.0 * r.hsv.tail(40 - r.order + 2).sum(), 0.1);  // one mode fewer would not do
+  EXPECT_EQ(r.order % 2, 0);
+}
+
+// Oracle: the balanced cantilever pairs its states (HSVs 5.1249, 5.1244, ...): order 3 splits
+// the second mode and becomes 4.
+TEST(Reduce, OrderSplittingAPairIsRoundedUp) {
+  const ReductionResult r = reduce(testing::cantilever(), match_dc(3));
+  EXPECT_EQ(r.order, 4);
+  EXPECT_EQ(r.rounded_from, 3);
+  ASSERT_FALSE(r.warnings.empty());
+  EXPECT_NE(r.warnings.back().find("rounded up to 4"), std::string::npos);
+}
+
+// Oracle: Appendix K, the printed Truncated model: the first 4 rows/columns of the full model.
+TEST(Reduce, ModalTruncationAppendixK) {
+  const StateSpace sys = testing::cantilever();
+  const ReductionResult r = reduce(sys, {.method = ReductionMethod::modal, .order = 4});
+  EXPECT_EQ(r.sys.A(), sys.A().topLeftCorner(4, 4));
+  EXPECT_EQ(r.sys.B(), sys.B().topRows(4));
+  EXPECT_EQ(r.sys.C(), sys.C().leftCols(4));
+  EXPECT_FALSE(r.error_bound.has_value());
+  EXPECT_GT(r.hinf_error.value(), 0.0);
+  // The 2L2JM Truncated model keeps the rigid modes 1, 2 and modes 3, 4.
+  const ReductionResult two =
+      reduce(testing::two_link(), {.method = ReductionMethod::modal, .order = 8});
+  EXPECT_EQ(two.sys.A(), testing::two_link().A().topLeftCorner(8, 8));
+  EXPECT_EQ(modal_truncation(sys, 2).A(), r.sys.A());
+}
+
+TEST(Reduce, BadInput) {
+  const StateSpace sys = testing::cantilever();
+  EXPECT_THROW(reduce(sys, match_dc(41)), InvalidArgument);
+  EXPECT_THROW(reduce(sys, {}), InvalidArgument);  // neither order nor tol
+  EXPECT_THROW(reduce(sys, {.method = ReductionMethod::modal, .tol = 0.1}), InvalidArgument);
+  EXPECT_THROW(reduce(testing::two_link(), match_dc(2)), InvalidArgument);  // < rigid part
+  ReductionOptions all_rigid = match_dc(4);
+  all_rigid.rigid.tol = 1e6;  // every mode "rigid": no stable part
+  try {
+    reduce(sys, all_rigid);
+    FAIL() << "expected InvalidArgument";
+  } catch (const InvalidArgument& e) {
+    EXPECT_NE(std::string(e.what()).find("no stable part"), std::string::npos) << e.what();
+  }
+  // Modal truncation that drops a rigid mode (the thesis's mode 4 of the 5-DOF arm).
+  ReductionOptions drops = {.method = ReductionMethod::modal, .order = 6};
+  drops.rigid = RigidSelection::parse("1,2,4");
+  EXPECT_THROW(reduce(testing::five_dof(), drops), InvalidArgument);
+}
+
+}  // namespace
+}  // namespace quell

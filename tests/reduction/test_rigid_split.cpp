@@ -1,0 +1,104 @@
+// Rigid/oscillatory split: G_rigid + G_osc = G (frequency response by a direct solve) and the
+// selection rules on the thesis models.
+#include <gtest/gtest.h>
+
+#include <Eigen/LU>
+#include <complex>
+#include <random>
+
+#include "quell/base/error.hpp"
+#include "quell/reduction/balreal.hpp"
+#include "quell/reduction/rigid_split.hpp"
+#include "thesis_models.hpp"
+
+namespace quell {
+namespace {
+
+using Index = Eigen::Index;
+
+ComplexMatrix response(const StateSpace& sys, double omega) {
+  const ComplexMatrix sI =
+      Complex(0.0, omega) * ComplexMatrix::Identity(sys.nx(), sys.nx()) - sys.A().cast<Complex>();
+  return sys.C().cast<Complex>() * sI.partialPivLu().solve(sys.B().cast<Complex>()) +
+         sys.D().cast<Complex>();
+}
+
+// Oracle: G(jω) = C (jωI − A)⁻¹ B + D computed on the full model, against the sum of the parts
+// and against the re-attached model.
+TEST(RigidSplit, PartsAddUpTwoLink) {
+  const StateSpace sys = testing::two_link();
+  const RigidSplit split = rigid_split(sys, {});
+  EXPECT_EQ(split.rigid_modes, (std::vector<Index>{1, 2}));
+  EXPECT_EQ(split.rigid.nx(), 4);
+  EXPECT_EQ(split.oscillatory.nx(), 36);
+  const StateSpace joined = reattach(split, split.oscillatory);
+  for (const double omega : {0.5, 170.0, 3000.0}) {
+    const ComplexMatrix G = response(sys, omega);
+    const ComplexMatrix parts = response(split.rigid, omega) + response(split.oscillatory, omega);
+    EXPECT_LE((parts - G).norm(), 1e-12 * G.norm()) << omega;
+    EXPECT_LE((response(joined, omega) - G).norm(), 1e-12 * G.norm()) << omega;
+  }
+  // Rigid states first, as Appendix L prints the BMDC model.
+  EXPECT_EQ(joined.A().topLeftCorner(4, 4), sys.A().topLeftCorner(4, 4));
+}
+
+// Oracle: the printed ω of Appendix M (modes 1, 2: ω² = 0, 0.63; mode 4: ω² = 3521.79).
+TEST(RigidSplit, FiveDofAutomaticAndThesisList) {
+  const StateSpace sys = testing::five_dof();
+  const RigidSplit automatic = rigid_split(sys, {});
+  EXPECT_EQ(automatic.rigid_modes, (std::vector<Index>{1, 2}));
+  const RigidSplit thesis = rigid_split(sys, RigidSelection::parse("1,2,4"));
+  EXPECT_EQ(thesis.rigid_modes, (std::vector<Index>{1, 2, 4}));
+  EXPECT_EQ(thesis.rigid_states, (std::vector<Index>{0, 1, 2, 3, 6, 7}));
+  bool warned_mode4 = false;
+  for (const auto& warning : thesis.warnings)
+    warned_mode4 = warned_mode4 || warning.rfind("mode 4 ", 0) == 0;
+  EXPECT_TRUE(warned_mode4);
+  const RigidSplit counted = rigid_split(sys, RigidSelection::parse("3"));
+  EXPECT_EQ(counted.rigid_modes, (std::vector<Index>{1, 2, 3}));  // ω = 0, 0.79, 52.2 rad/s
+}
+
+// Oracle: G(jω) by a direct solve, and the HSVs of the oscillatory part, which do not depend on
+// the coordinates: the 2L2JM in seeded random coordinates (A no longer modal) goes through the
+// Schur decoupling (TB01KD) and must give the modal split's parts.
+TEST(RigidSplit, GeneralAThroughSchurDecoupling) {
+  // The random coordinates mix the rigid states with ones scaled by ω² up to 1.6e8: the direct
+  // solve and the decoupling both lose about 1e8·eps (measured 1e-7 relative).
+  constexpr double kGeneralCoordinates = 1e-6;
+  const StateSpace modal = testing::two_link();
+  std::mt19937 generator(17);
+  std::normal_distribution<double> normal;
+  Matrix T = Matrix::Identity(40, 40);
+  for (auto& x : T.reshaped()) x += 0.1 * normal(generator);
+  const Matrix Tinv = T.inverse();
+  const StateSpace sys(Tinv * modal.A() * T, Tinv * modal.B(), modal.C() * T, modal.D());
+  const RigidSplit split = rigid_split(sys, {});
+  EXPECT_EQ(split.rigid.nx(), 4);
+  EXPECT_EQ(split.oscillatory.nx(), 36);
+  EXPECT_TRUE(split.rigid_modes.empty());
+  for (const double omega : {0.5, 170.0, 3000.0}) {
+    const ComplexMatrix G = response(sys, omega);
+    const ComplexMatrix parts = response(split.rigid, omega) + response(split.oscillatory, omega);
+    EXPECT_LE((parts - G).norm(), kGeneralCoordinates * G.norm()) << omega;
+  }
+  const Vector expected = hsvd(rigid_split(modal, {}).oscillatory);
+  const Vector hsv = hsvd(split.oscillatory);
+  for (Eigen::Index k = 0; k < 8; ++k) EXPECT_NEAR(hsv(k) / expected(k), 1.0, 1e-6) << k;
+}
+
+TEST(RigidSplit, BadInput) {
+  EXPECT_THROW(RigidSelection::parse("two"), InvalidArgument);
+  EXPECT_THROW(RigidSelection::parse("1,,2"), InvalidArgument);
+  const StateSpace sys = testing::cantilever();
+  EXPECT_TRUE(rigid_split(sys, {}).rigid_modes.empty());
+  EXPECT_THROW(rigid_split(sys, RigidSelection::parse("21")), InvalidArgument);
+  EXPECT_THROW(rigid_split(sys, RigidSelection::parse("1,21")), InvalidArgument);
+  EXPECT_THROW(rigid_split(sys, RigidSelection::parse("2,2")), InvalidArgument);
+  Matrix A = sys.A();
+  A(0, 5) = 1.0;  // not modal: counts and lists need modes
+  EXPECT_THROW(rigid_split(StateSpace(A, sys.B(), sys.C()), RigidSelection::parse("1")),
+               InvalidArgument);
+}
+
+}  // namespace
+}  // namespace quell
