@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # The demo of the foundation: the thesis's cantilever (Appendix K, 20 modes, 40 states, input
 # moment at L/6, output tip displacement) through quell's CLI: model summary, poles, H-infinity
-# and H2 norms, Bode data, impulse response, a zoh discretization, and a short report.
+# and H2 norms, Bode data, impulse response, a zoh discretization, and a short report; then the
+# model comparisons of thesis Tables 3.4-3.6 on all three thesis data sets
+# (examples/thesis_comparison.sh: BMDC and Truncated models against the Newmark reference).
 # Usage: QUELL=path/to/quell examples/cantilever/demo.sh OUTDIR
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
@@ -41,5 +43,12 @@ step "zoh discretization at 10 kHz"
   echo "- impulse response: impulse.csv ($(($(wc -l < "$out/impulse.csv") - 1)) samples)"
   echo "- discrete model: cantilever_d.mat (load in MATLAB/Octave with \`load cantilever_d.mat\`)"
 } > "$out/report.md"
+step "model comparisons of thesis Tables 3.4-3.6"
+QUELL="$quell" "$here/../thesis_comparison.sh" "$out/comparison" > "$out/comparison.md"
+{
+  echo
+  echo "## Model comparisons (thesis Tables 3.4-3.6)"
+  cat "$out/comparison.md"
+} >> "$out/report.md"
 step "report written to $out/report.md"
 cat "$out/report.md"
