@@ -103,12 +103,15 @@ ModalDamping modal_damping(const PlantSource& plant) {
   if (!plant.zeta_per_mode.empty())
     return ModalDamping::per_mode(Eigen::Map<const Eigen::VectorXd>(
         plant.zeta_per_mode.data(), Eigen::Index(plant.zeta_per_mode.size())));
-  if (!plant.rayleigh.empty()) {
-    require(plant.rayleigh.size() == 2, "--rayleigh: expected ALPHA,BETA, got {} numbers",
-            plant.rayleigh.size());
-    return ModalDamping::rayleigh({.alpha = plant.rayleigh[0], .beta = plant.rayleigh[1]});
-  }
+  if (!plant.rayleigh.empty()) return ModalDamping::rayleigh(rayleigh_damping(plant));
   return ModalDamping::uniform(plant.zeta);
+}
+
+RayleighDamping rayleigh_damping(const PlantSource& plant) {
+  if (plant.rayleigh.empty()) return {};
+  require(plant.rayleigh.size() == 2, "--rayleigh: expected ALPHA,BETA, got {} numbers",
+          plant.rayleigh.size());
+  return {.alpha = plant.rayleigh[0], .beta = plant.rayleigh[1]};
 }
 
 }  // namespace quell::cli

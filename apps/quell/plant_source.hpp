@@ -49,5 +49,7 @@ ModalModel structure_modes(const fem::FeModel& fe, const PlantSource& plant,
 ModalModel imported_modes(const PlantSource& plant);
 // --zeta, --zeta-per-mode or --rayleigh as modal damping.
 ModalDamping modal_damping(const PlantSource& plant);
+// --rayleigh ALPHA,BETA (zero when not given).
+RayleighDamping rayleigh_damping(const PlantSource& plant);
 
 }  // namespace quell::cli
