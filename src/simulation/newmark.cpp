@@ -58,15 +58,19 @@ class Integrator {
     a_ = mass.solve(f0 - s_.C * v_ - s_.K * q_);
   }
 
+  // One step to the load f1; the work vectors are members so a step does not allocate.
   void step(const Vector& f1) {
     const double b = beta_, d = delta_, h = h_;
-    const Vector mq = q_ / (b * h * h) + v_ / (b * h) + (0.5 / b - 1) * a_;
-    const Vector cq = (d / (b * h)) * q_ + (d / b - 1) * v_ + (h / 2 * (d / b - 2)) * a_;
-    const Vector q1 = effective_.solve(f1 + s_.M * mq + s_.C * cq);
-    const Vector a1 = (q1 - q_) / (b * h * h) - v_ / (b * h) - (0.5 / b - 1) * a_;
-    v_ += h * ((1 - d) * a_ + d * a1);
-    q_ = q1;
-    a_ = a1;
+    mq_.noalias() = q_ / (b * h * h) + v_ / (b * h) + (0.5 / b - 1) * a_;
+    cq_.noalias() = (d / (b * h)) * q_ + (d / b - 1) * v_ + (h / 2 * (d / b - 2)) * a_;
+    rhs_ = f1;
+    rhs_.noalias() += s_.M * mq_;
+    rhs_.noalias() += s_.C * cq_;
+    q1_ = effective_.solve(rhs_);
+    a1_.noalias() = (q1_ - q_) / (b * h * h) - v_ / (b * h) - (0.5 / b - 1) * a_;
+    v_ += h * ((1 - d) * a_ + d * a1_);
+    q_.swap(q1_);
+    a_.swap(a1_);
   }
 
   Vector output() const { return s_.Cd * q_ + s_.Cv * v_ + s_.Ca * a_; }
@@ -76,6 +80,7 @@ class Integrator {
   double beta_, delta_, h_;
   SparseLdlt effective_;
   Vector q_, v_, a_;
+  Vector mq_, cq_, rhs_, q1_, a1_;  // work vectors of step()
 };
 
 // Base displacement and velocity: the exact double and single integrals of the piecewise-linear

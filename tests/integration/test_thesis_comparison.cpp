@@ -103,7 +103,7 @@ double five_dof_force(double t) {
   return 1500.0 * std::sin(2 * kPi * 25 * t) + 500.0 * std::sin(2 * kPi * 60 * t + 1.0);
 }
 
-TEST(ThesisComparison, CantileverTable34AllModelsAlike) {
+TEST(ThesisComparison, CantileverTable34BmdcHalvesTruncatedError) {
   // Thesis Table 3.4: 1, 0.9960, 0.9966 — no model stands out on the simple beam, against an
   // ANSYS reference at 5e-3 s. Against a converged reference the full model is exact up to
   // Newmark's error, and BMDC (the same two modes plus the matched static contribution of the
@@ -123,7 +123,7 @@ TEST(ThesisComparison, CantileverTable34AllModelsAlike) {
   EXPECT_DOUBLE_EQ(t.truncated, 1.0);
 }
 
-TEST(ThesisComparison, TwoLinkTable35BmdcFarBelowTruncated) {
+TEST(ThesisComparison, TwoLinkTable35BmdcBelowTruncated) {
   // Thesis Table 3.5: full 0.0471, BMDC 0.2612, Truncated 1 (4 modes each for BMDC and
   // Truncated: 2 rigid + 2 balanced vs the first 4). Measured 0.067, 0.729, 1: BMDC keeps the
   // same two flexible modes as Truncated (167.7 and 290.2 rad/s) plus the static contribution of
