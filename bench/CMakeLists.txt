@@ -12,6 +12,8 @@ quell_bench(bench_fem SOURCES bench_fem.cpp DEPENDS quell::modal)
 quell_bench(bench_reduction SOURCES bench_reduction.cpp DEPENDS quell::reduction)
 quell_bench(bench_control SOURCES bench_control.cpp DEPENDS quell::control)
 quell_bench(bench_newmark SOURCES bench_newmark.cpp DEPENDS quell::simulation)
+quell_bench(bench_signal SOURCES bench_signal.cpp DEPENDS quell::signal)
+quell_bench(bench_vibration SOURCES bench_vibration.cpp DEPENDS quell::vibration)
 
 # The quell side of bench/compare_octave.sh.
 add_executable(compare_octave compare_octave.cpp)
@@ -29,3 +31,11 @@ target_link_libraries(compare_scipy PRIVATE quell::modal quell_warnings)
 # The quell side of bench/compare_octave_lqr.sh.
 add_executable(compare_octave_lqr compare_octave_lqr.cpp)
 target_link_libraries(compare_octave_lqr PRIVATE quell::control quell::io quell_warnings)
+
+# The quell side of bench/compare_octave_hinfsyn.sh.
+add_executable(compare_octave_hinfsyn compare_octave_hinfsyn.cpp)
+target_link_libraries(compare_octave_hinfsyn PRIVATE quell::control quell::io quell_warnings)
+
+# The quell side of bench/compare_scipy_welch.sh.
+add_executable(compare_scipy_welch compare_scipy_welch.cpp)
+target_link_libraries(compare_scipy_welch PRIVATE quell::signal quell::io quell_warnings)

@@ -25,6 +25,9 @@ set_target_properties(SuiteSparse::SPQR PROPERTIES IMPORTED_LOCATION "${SPQR_LIB
 target_link_libraries(SuiteSparse::SPQR INTERFACE SuiteSparse::CHOLMOD
                       "${SUITESPARSECONFIG_LIBRARY}")
 
+# FFTW 3 (double precision): the FFTs of the signal module.
+pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
+
 find_library(SLICOT_LIBRARY NAMES slicot REQUIRED)
 add_library(slicot::slicot UNKNOWN IMPORTED)
 set_target_properties(slicot::slicot PROPERTIES IMPORTED_LOCATION "${SLICOT_LIBRARY}")

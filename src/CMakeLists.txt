@@ -1,5 +1,6 @@
 # The modules and their layering: base -> linalg -> lti -> {analysis, simulation}; io -> lti;
-# fem -> modal -> lti; analysis -> reduction; signal -> base.
+# fem -> modal -> lti; analysis -> reduction; analysis -> control; signal -> base;
+# {signal, analysis, simulation} -> vibration.
 add_library(quell_base INTERFACE)
 add_library(quell::base ALIAS quell_base)
 target_include_directories(quell_base INTERFACE ${PROJECT_SOURCE_DIR}/include)
@@ -15,3 +16,4 @@ add_subdirectory(modal)
 add_subdirectory(reduction)
 add_subdirectory(control)
 add_subdirectory(signal)
+add_subdirectory(vibration)

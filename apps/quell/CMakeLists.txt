@@ -13,7 +13,11 @@ add_executable(quell
   cmd_reduce.cpp
   cmd_transient.cpp
   plant_source.cpp
-  cmd_lqr.cpp)
-target_link_libraries(quell PRIVATE quell::analysis quell::simulation quell::io quell::modal quell::reduction quell::control
+  cmd_lqr.cpp
+  cmd_hinf.cpp
+  cmd_signal.cpp
+  cmd_vibration.cpp
+  cmd_loop.cpp)
+target_link_libraries(quell PRIVATE quell::analysis quell::simulation quell::io quell::modal quell::reduction quell::control quell::vibration
                                     quell::signal CLI11::CLI11
                                     quell_warnings)

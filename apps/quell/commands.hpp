@@ -21,6 +21,10 @@ void add_ss_command(CLI::App& app);
 void add_reduction_commands(CLI::App& app);  // hsv, balreal, reduce
 void add_transient_commands(CLI::App& app);  // transient, compare
 void add_lqr_commands(CLI::App& app);        // lqr, lqe, lqg
+void add_hinf_commands(CLI::App& app);       // augw, hinfsyn, mixsyn
+void add_signal_commands(CLI::App& app);     // welch, tfestimate, fft, fir, filter, filtfilt
+void add_vibration_commands(CLI::App& app);  // excite, transmissibility
+void add_loop_command(CLI::App& app);
 
 // Prints one JSON object on stdout (the --json result of a subcommand).
 void print_json(const nlohmann::json& result);

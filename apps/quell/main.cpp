@@ -39,6 +39,10 @@ int main(int argc, char** argv) {
   quell::cli::add_reduction_commands(app);
   quell::cli::add_transient_commands(app);
   quell::cli::add_lqr_commands(app);
+  quell::cli::add_hinf_commands(app);
+  quell::cli::add_signal_commands(app);
+  quell::cli::add_vibration_commands(app);
+  quell::cli::add_loop_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -1,8 +1,14 @@
-# The control module (issue 5): LQR, Kalman filter / LQE, LQG; H-infinity synthesis later.
+# The control module (issue 5): LQR, Kalman filter / LQE, LQG, mixed-sensitivity weights and
+# generalized plants, H-infinity synthesis, controller reduction and discretization.
 quell_module(control
   SOURCES
     quadratic_checks.cpp
     lqr.cpp
     lqe.cpp
     lqg.cpp
+    makeweight.cpp
+    augw.cpp
+    hinf_assumptions.cpp
+    hinfsyn.cpp
+    controller_reduction.cpp
   DEPENDS quell::analysis)

@@ -5,4 +5,10 @@ quell_test(test_control
     test_lqe.cpp
     test_lqg.cpp
     test_cantilever_lqr.cpp
+    test_makeweight.cpp
+    test_augw.cpp
+    test_hinfsyn.cpp
+    test_controller_reduction.cpp
+    test_two_link_hinf.cpp
+    test_five_dof_hinf.cpp
   DEPENDS quell::control quell::modal quell::reduction quell::simulation)

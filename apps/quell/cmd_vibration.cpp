@@ -1,0 +1,8 @@
+// Placeholder: the excite, transmissibility subcommands.
+#include "commands.hpp"
+
+namespace quell::cli {
+
+void add_vibration_commands(CLI::App& /*app*/) {}
+
+}  // namespace quell::cli

@@ -1,0 +1,2 @@
+// Placeholder: the CLI tests of augw, hinfsyn, mixsyn.
+#include "cli_fixture.hpp"

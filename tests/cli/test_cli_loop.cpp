@@ -1,0 +1,2 @@
+// Placeholder: the CLI tests of loop.
+#include "cli_fixture.hpp"

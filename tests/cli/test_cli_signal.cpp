@@ -1,0 +1,2 @@
+// Placeholder: the CLI tests of welch, tfestimate, fft, fir, filter, filtfilt.
+#include "cli_fixture.hpp"

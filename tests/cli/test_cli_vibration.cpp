@@ -1,0 +1,2 @@
+// Placeholder: the CLI tests of excite, transmissibility.
+#include "cli_fixture.hpp"

@@ -1,0 +1,2 @@
+// Placeholder: the tests of augw.
+#include <gtest/gtest.h>

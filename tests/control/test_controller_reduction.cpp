@@ -1,0 +1,2 @@
+// Placeholder: the tests of controller_reduction.
+#include <gtest/gtest.h>

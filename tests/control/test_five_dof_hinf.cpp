@@ -1,0 +1,2 @@
+// Placeholder: the tests of five_dof_hinf.
+#include <gtest/gtest.h>

@@ -1,0 +1,2 @@
+// Placeholder: the tests of hinfsyn.
+#include <gtest/gtest.h>

@@ -1,0 +1,2 @@
+// Placeholder: the tests of makeweight.
+#include <gtest/gtest.h>

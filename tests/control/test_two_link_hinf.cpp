@@ -1,0 +1,2 @@
+// Placeholder: the tests of two_link_hinf.
+#include <gtest/gtest.h>

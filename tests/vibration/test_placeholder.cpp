@@ -1,0 +1,2 @@
+// Placeholder: replaced by the vibration tests.
+#include <gtest/gtest.h>
