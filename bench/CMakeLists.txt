@@ -14,6 +14,7 @@ quell_bench(bench_control SOURCES bench_control.cpp DEPENDS quell::control)
 quell_bench(bench_newmark SOURCES bench_newmark.cpp DEPENDS quell::simulation)
 quell_bench(bench_signal SOURCES bench_signal.cpp DEPENDS quell::signal)
 quell_bench(bench_vibration SOURCES bench_vibration.cpp DEPENDS quell::vibration)
+quell_bench(bench_hardware SOURCES bench_hardware.cpp DEPENDS quell::hardware)
 
 # The quell side of bench/compare_octave.sh.
 add_executable(compare_octave compare_octave.cpp)

@@ -17,7 +17,8 @@ add_executable(quell
   cmd_hinf.cpp
   cmd_signal.cpp
   cmd_vibration.cpp
-  cmd_loop.cpp)
-target_link_libraries(quell PRIVATE quell::analysis quell::simulation quell::io quell::modal quell::reduction quell::control quell::vibration
+  cmd_loop.cpp
+  cmd_hardware.cpp)
+target_link_libraries(quell PRIVATE quell::analysis quell::simulation quell::io quell::modal quell::reduction quell::control quell::vibration quell::hardware
                                     quell::signal CLI11::CLI11
                                     quell_warnings)

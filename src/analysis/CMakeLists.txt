@@ -10,4 +10,5 @@ quell_module(analysis
     modal_lyapunov.cpp
     norm_h2.cpp
     norm_hinf.cpp
+    delay_margin.cpp
   DEPENDS quell::lti)

@@ -10,4 +10,5 @@ quell_module(lti
     subsystem.cpp
     c2d.cpp
     second_order_system.cpp
+    delay.cpp
   DEPENDS quell::linalg)

@@ -5,4 +5,5 @@ quell_test(test_analysis
     test_norms.cpp
     test_poles.cpp
     test_gram.cpp
+    test_delay_margin.cpp
   DEPENDS quell::analysis)

@@ -1,0 +1,2 @@
+// Placeholder: Google Benchmarks.
+#include <benchmark/benchmark.h>

@@ -1,0 +1,1 @@
+// Placeholder: the delay margin of a loop.

@@ -1,0 +1,1 @@
+// Placeholder: loop delays (Pade approximation, exact discrete delay).

@@ -1,0 +1,2 @@
+// Placeholder: the tests of the delay margin.
+#include <gtest/gtest.h>

@@ -1,0 +1,2 @@
+// Placeholder: the CLI tests of actuator and sensor.
+#include "cli_fixture.hpp"

@@ -1,0 +1,2 @@
+// Placeholder: replaced by the hardware tests.
+#include <gtest/gtest.h>

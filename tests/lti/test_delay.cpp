@@ -1,0 +1,2 @@
+// Placeholder: the tests of delays.
+#include <gtest/gtest.h>
