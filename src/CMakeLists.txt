@@ -1,11 +1,12 @@
 # The modules and their layering: base -> linalg -> lti -> {analysis, simulation}; io -> lti;
-# fem -> modal -> lti; analysis -> reduction; analysis -> control; signal -> base;
+# yaml -> fem -> modal -> lti; analysis -> reduction; analysis -> control; signal -> base;
 # {signal, analysis, simulation} -> vibration; simulation -> hardware.
 add_library(quell_base INTERFACE)
 add_library(quell::base ALIAS quell_base)
 target_include_directories(quell_base INTERFACE ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(quell_base INTERFACE fmt::fmt Eigen3::Eigen)
 
+add_subdirectory(yaml)
 add_subdirectory(linalg)
 add_subdirectory(lti)
 add_subdirectory(analysis)

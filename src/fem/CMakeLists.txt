@@ -3,7 +3,6 @@ quell_module(fem
   SOURCES
     section.cpp
     frame_element.cpp
-    nearest_name.cpp
     point_reference.cpp
     structure_file.cpp
     mesh.cpp
@@ -13,4 +12,4 @@ quell_module(fem
     matrix_market.cpp
     joint_coordinate_model.cpp
   DEPENDS quell::base
-  PRIVATE yaml-cpp SuiteSparse::SPQR)
+  PRIVATE quell::yaml SuiteSparse::SPQR)

@@ -6,7 +6,7 @@
 #include <charconv>
 #include <cmath>
 
-#include "fem/nearest_name.hpp"
+#include "quell/yaml/nearest_name.hpp"
 #include "quell/base/error.hpp"
 #include "quell/fem/structure.hpp"
 

@@ -5,105 +5,19 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
-#include <charconv>
 #include <cmath>
-#include <fstream>
 #include <map>
-#include <sstream>
 
-#include "fem/nearest_name.hpp"
 #include "quell/base/error.hpp"
 #include "quell/fem/structure.hpp"
+#include "quell/yaml/nearest_name.hpp"
+#include "quell/yaml/yaml_reader.hpp"
 
 namespace quell::fem {
 namespace {
 
 // Two nodes closer than this (relative to the structure's size) make a zero-length link.
 constexpr double kZeroLength = 1e-12;
-
-SourceLocation location(const YAML::Node& n) {
-  const YAML::Mark m = n.Mark();
-  if (m.line < 0) return {};
-  return {m.line + 1, m.column + 1};
-}
-
-// The reading context: the file name, for messages.
-class Reader {
- public:
-  explicit Reader(std::string file) : file_(std::move(file)) {}
-
-  [[noreturn]] void fail(SourceLocation where, std::string_view field,
-                         std::string_view message) const {
-    throw FileError(
-        fmt::format("{}:{}:{}: {}: {}", file_, where.line, where.column, field, message));
-  }
-  [[noreturn]] void fail(const YAML::Node& n, std::string_view field,
-                         std::string_view message) const {
-    fail(location(n), field, message);
-  }
-
-  std::string scalar(const YAML::Node& n, std::string_view field) const {
-    if (!n.IsScalar()) fail(n, field, "expected a single value");
-    return n.Scalar();
-  }
-
-  double number(const YAML::Node& n, std::string_view field) const {
-    const std::string text = scalar(n, field);
-    double value = 0.0;
-    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-    if (ec != std::errc() || end != text.data() + text.size() || !std::isfinite(value))
-      fail(n, field, fmt::format("expected a finite number, found '{}'", text));
-    return value;
-  }
-
-  double positive(const YAML::Node& n, std::string_view field) const {
-    const double value = number(n, field);
-    if (!(value > 0.0)) fail(n, field, fmt::format("must be > 0, found {}", value));
-    return value;
-  }
-
-  double non_negative(const YAML::Node& n, std::string_view field) const {
-    const double value = number(n, field);
-    if (!(value >= 0.0)) fail(n, field, fmt::format("must be >= 0, found {}", value));
-    return value;
-  }
-
-  int count(const YAML::Node& n, std::string_view field) const {
-    const double value = number(n, field);
-    if (value != std::floor(value) || value < 1.0 || value > 1e7)
-      fail(n, field, fmt::format("expected a whole number >= 1, found {}", scalar(n, field)));
-    return int(value);
-  }
-
-  Eigen::Vector3d vector(const YAML::Node& n, std::string_view field, std::size_t size) const {
-    if (!n.IsSequence() || n.size() != size)
-      fail(n, field, fmt::format("expected a list of {} numbers", size));
-    Eigen::Vector3d v = Eigen::Vector3d::Zero();
-    for (std::size_t i = 0; i < size; ++i) v[Eigen::Index(i)] = number(n[i], field);
-    return v;
-  }
-
-  // Checks that every key of map `n` is one of `keys`.
-  void only_keys(const YAML::Node& n, std::string_view field,
-                 const std::vector<std::string>& keys) const {
-    if (!n.IsMap()) fail(n, field, "expected a map of key: value");
-    for (const auto& kv : n) {
-      const std::string key = kv.first.Scalar();
-      if (std::find(keys.begin(), keys.end(), key) == keys.end())
-        fail(kv.first, fmt::format("{}.{}", field, key),
-             fmt::format("unknown key{}", suggestion(key, keys)));
-    }
-  }
-
-  YAML::Node required(const YAML::Node& n, const char* key, std::string_view field) const {
-    const YAML::Node value = n[key];
-    if (!value) fail(n, field, fmt::format("missing key '{}'", key));
-    return value;
-  }
-
- private:
-  std::string file_;
-};
 
 template <class Items>
 int index_of(const Items& items, std::string_view name) {
@@ -121,7 +35,7 @@ std::vector<std::string> names_of(const Items& items) {
 
 // Looks `n`'s value up by name in `items`; fails with the nearest valid name.
 template <class Items>
-int lookup(const Reader& r, const Items& items, const YAML::Node& n, std::string_view field,
+int lookup(const YamlReader& r, const Items& items, const YAML::Node& n, std::string_view field,
            std::string_view kind) {
   const std::string name = r.scalar(n, field);
   const int i = index_of(items, name);
@@ -134,7 +48,7 @@ int lookup(const Reader& r, const Items& items, const YAML::Node& n, std::string
 // Iterates a map section `key` of the root: f(name, value node, field path).
 // Names of supports may be link stations (`link1@L/2`); other names are plain.
 template <class F>
-void for_each_entry(const Reader& r, const YAML::Node& root, const char* key, F&& f,
+void for_each_entry(const YamlReader& r, const YAML::Node& root, const char* key, F&& f,
                     bool stations = false) {
   const YAML::Node section = root[key];
   if (!section) return;
@@ -148,11 +62,11 @@ void for_each_entry(const Reader& r, const YAML::Node& root, const char* key, F&
     if (std::find(seen.begin(), seen.end(), name) != seen.end())
       r.fail(kv.first, field, fmt::format("duplicate name '{}'", name));
     seen.push_back(name);
-    f(name, kv.second, field, location(kv.first));
+    f(name, kv.second, field, source_location(kv.first));
   }
 }
 
-Material read_material(const Reader& r, const std::string& name, const YAML::Node& n,
+Material read_material(const YamlReader& r, const std::string& name, const YAML::Node& n,
                        const std::string& field, SourceLocation where) {
   r.only_keys(n, field, {"E", "rho", "nu", "G", "damping"});
   Material m;
@@ -170,7 +84,7 @@ Material read_material(const Reader& r, const std::string& name, const YAML::Nod
   return m;
 }
 
-SectionProperties direct_section(const Reader& r, const YAML::Node& n, const std::string& field,
+SectionProperties direct_section(const YamlReader& r, const YAML::Node& n, const std::string& field,
                                  Dimension d) {
   SectionProperties s;
   s.A = r.positive(r.required(n, "A", field), field + ".A");
@@ -190,7 +104,7 @@ SectionProperties direct_section(const Reader& r, const YAML::Node& n, const std
   return s;
 }
 
-Section read_section(const Reader& r, const std::string& name, const YAML::Node& n,
+Section read_section(const YamlReader& r, const std::string& name, const YAML::Node& n,
                      const std::string& field, SourceLocation where, Dimension d) {
   if (!n.IsMap()) r.fail(n, field, "expected a map with 'shape' or A/I/J");
   const std::string shape = n["shape"] ? r.scalar(n["shape"], field + ".shape") : "direct";
@@ -230,8 +144,8 @@ Section read_section(const Reader& r, const std::string& name, const YAML::Node&
   return s;
 }
 
-Link read_link(const Reader& r, const Structure& s, const std::string& name, const YAML::Node& n,
-               const std::string& field, SourceLocation where) {
+Link read_link(const YamlReader& r, const Structure& s, const std::string& name,
+               const YAML::Node& n, const std::string& field, SourceLocation where) {
   r.only_keys(n, field, {"from", "to", "material", "section", "elements", "up", "theory", "mass"});
   Link l;
   l.name = name;
@@ -278,8 +192,8 @@ Link read_link(const Reader& r, const Structure& s, const std::string& name, con
 }
 
 // A point reference; a station along a link becomes one of the link's mesh stations.
-PointRef read_point(const Reader& r, Structure& s, const std::string& text, SourceLocation where,
-                    const std::string& field) {
+PointRef read_point(const YamlReader& r, Structure& s, const std::string& text,
+                    SourceLocation where, const std::string& field) {
   PointRef p;
   try {
     p = parse_point(s, text);
@@ -293,11 +207,12 @@ PointRef read_point(const Reader& r, Structure& s, const std::string& text, Sour
   return p;
 }
 
-PointRef read_point(const Reader& r, Structure& s, const YAML::Node& n, const std::string& field) {
-  return read_point(r, s, r.scalar(n, field), location(n), field);
+PointRef read_point(const YamlReader& r, Structure& s, const YAML::Node& n,
+                    const std::string& field) {
+  return read_point(r, s, r.scalar(n, field), source_location(n), field);
 }
 
-DofAddress read_address(const Reader& r, Structure& s, const YAML::Node& n,
+DofAddress read_address(const YamlReader& r, Structure& s, const YAML::Node& n,
                         const std::string& field) {
   const std::string text = r.scalar(n, field);
   DofAddress a;
@@ -306,11 +221,11 @@ DofAddress read_address(const Reader& r, Structure& s, const YAML::Node& n,
   } catch (const InvalidArgument& e) {
     r.fail(n, field, e.what());
   }
-  a.at = read_point(r, s, text.substr(0, text.rfind(':')), location(n), field);
+  a.at = read_point(r, s, text.substr(0, text.rfind(':')), source_location(n), field);
   return a;
 }
 
-Component read_component(const Reader& r, const Structure& s, const YAML::Node& n,
+Component read_component(const YamlReader& r, const Structure& s, const YAML::Node& n,
                          const std::string& field) {
   const std::string name = r.scalar(n, field);
   std::vector<std::string> valid;
@@ -321,7 +236,7 @@ Component read_component(const Reader& r, const Structure& s, const YAML::Node& 
   r.fail(n, field, fmt::format("unknown component '{}'{}", name, suggestion(name, valid)));
 }
 
-Joint read_joint(const Reader& r, Structure& s, const std::string& name, const YAML::Node& n,
+Joint read_joint(const YamlReader& r, Structure& s, const std::string& name, const YAML::Node& n,
                  const std::string& field, SourceLocation where) {
   r.only_keys(n, field, {"type", "node", "release", "axis", "stiffness", "damping"});
   Joint j;
@@ -373,7 +288,7 @@ Joint read_joint(const Reader& r, Structure& s, const std::string& name, const Y
   return j;
 }
 
-std::array<bool, 6> support_fixity(const Reader& r, const Structure& s, const YAML::Node& n,
+std::array<bool, 6> support_fixity(const YamlReader& r, const Structure& s, const YAML::Node& n,
                                    const std::string& field) {
   std::array<bool, 6> fixed{};
   const std::vector<Component> comps = node_components(s.dimension);
@@ -409,10 +324,11 @@ std::array<bool, 6> support_fixity(const Reader& r, const Structure& s, const YA
   return fixed;
 }
 
-LumpedMass read_mass(const Reader& r, Structure& s, const YAML::Node& n, const std::string& field) {
+LumpedMass read_mass(const YamlReader& r, Structure& s, const YAML::Node& n,
+                     const std::string& field) {
   r.only_keys(n, field, {"at", "mass", "inertia"});
   LumpedMass m;
-  m.where = location(n);
+  m.where = source_location(n);
   m.at = read_point(r, s, r.required(n, "at", field), field + ".at");
   if (n["mass"]) m.mass = r.non_negative(n["mass"], field + ".mass");
   if (n["inertia"]) {
@@ -426,10 +342,11 @@ LumpedMass read_mass(const Reader& r, Structure& s, const YAML::Node& n, const s
   return m;
 }
 
-Spring read_spring(const Reader& r, Structure& s, const YAML::Node& n, const std::string& field) {
+Spring read_spring(const YamlReader& r, Structure& s, const YAML::Node& n,
+                   const std::string& field) {
   r.only_keys(n, field, {"dof", "dofs", "stiffness"});
   Spring sp;
-  sp.where = location(n);
+  sp.where = source_location(n);
   sp.stiffness = r.positive(r.required(n, "stiffness", field), field + ".stiffness");
   if (n["dof"].IsDefined() == n["dofs"].IsDefined())
     r.fail(n, field, "a spring has either 'dof' (to ground) or 'dofs' (a pair)");
@@ -446,14 +363,14 @@ Spring read_spring(const Reader& r, Structure& s, const YAML::Node& n, const std
 }
 
 template <class F>
-void for_each_item(const Reader& r, const YAML::Node& root, const char* key, F&& f) {
+void for_each_item(const YamlReader& r, const YAML::Node& root, const char* key, F&& f) {
   const YAML::Node list = root[key];
   if (!list) return;
   if (!list.IsSequence()) r.fail(list, key, "expected a list");
   for (std::size_t i = 0; i < list.size(); ++i) f(list[i], fmt::format("{}[{}]", key, i));
 }
 
-void check_point_names_unique(const Reader& r, const Structure& s) {
+void check_point_names_unique(const YamlReader& r, const Structure& s) {
   for (const Joint& j : s.joints) {
     const int node = index_of(s.nodes, j.name);
     if (node >= 0 && node != j.node)
@@ -466,7 +383,7 @@ void check_point_names_unique(const Reader& r, const Structure& s) {
              fmt::format("duplicate name: '{}' is also a node or joint", p.name));
 }
 
-Structure read_root(const Reader& r, const YAML::Node& root, std::string file) {
+Structure read_root(const YamlReader& r, const YAML::Node& root, std::string file) {
   Structure s;
   s.file = std::move(file);
   r.only_keys(root, "structure",
@@ -480,9 +397,9 @@ Structure read_root(const Reader& r, const YAML::Node& root, std::string file) {
       r.fail(root["dimension"], "dimension", fmt::format("expected 2d or 3d, found '{}'", d));
   }
   // Without a `mechanisms` key, a mechanism count error points at the supports (or line 1).
-  s.mechanisms_where = root["supports"] ? location(root["supports"]) : SourceLocation{1, 1};
+  s.mechanisms_where = root["supports"] ? source_location(root["supports"]) : SourceLocation{1, 1};
   if (root["mechanisms"]) {
-    s.mechanisms_where = location(root["mechanisms"]);
+    s.mechanisms_where = source_location(root["mechanisms"]);
     const double m = r.number(root["mechanisms"], "mechanisms");
     if (m < 0 || m != std::floor(m))
       r.fail(root["mechanisms"], "mechanisms",
@@ -527,23 +444,14 @@ Structure read_root(const Reader& r, const YAML::Node& root, std::string file) {
 }  // namespace
 
 Structure parse_structure(std::string_view text, std::string_view file) {
-  const Reader reader{std::string(file)};
-  YAML::Node root;
-  try {
-    root = YAML::Load(std::string(text));
-  } catch (const YAML::Exception& e) {
-    reader.fail(SourceLocation{e.mark.line + 1, e.mark.column + 1}, "yaml", e.msg);
-  }
+  const YamlReader reader{std::string(file)};
+  const YAML::Node root = parse_yaml(text, reader);
   if (!root.IsMap()) reader.fail(root, "structure", "expected a map at the top level");
   return read_root(reader, root, std::string(file));
 }
 
 Structure read_structure(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  require<FileError>(bool(in), "{}: cannot open the structure file", file.string());
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_structure(text.str(), file.string());
+  return parse_structure(read_text_file(file.string(), "structure file"), file.string());
 }
 
 }  // namespace quell::fem

@@ -15,16 +15,14 @@
 #include <string_view>
 #include <vector>
 
+#include "quell/base/source_location.hpp"
 #include "quell/fem/frame_element.hpp"
 #include "quell/fem/section.hpp"
 
 namespace quell::fem {
 
-// Where an item was written: 1-based line and column in Structure::file (0 = unknown).
-struct SourceLocation {
-  int line = 0;
-  int column = 0;
-};
+// Where an item was written in Structure::file.
+using quell::SourceLocation;
 
 // plane: a 2D frame in the global x–y plane, DOFs ux, uy, rz per node;
 // space: a 3D frame, DOFs ux, uy, uz, rx, ry, rz per node.

@@ -1,6 +1,6 @@
 // Nearest-name suggestions by Levenshtein distance (Wagner and Fischer 1974, dynamic programming
 // over one row).
-#include "fem/nearest_name.hpp"
+#include "quell/yaml/nearest_name.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -8,7 +8,7 @@
 #include <algorithm>
 #include <numeric>
 
-namespace quell::fem {
+namespace quell {
 
 int edit_distance(std::string_view a, std::string_view b) {
   std::vector<int> row(b.size() + 1);
@@ -36,4 +36,4 @@ std::string suggestion(std::string_view name, const std::vector<std::string>& va
   return fmt::format(" (valid: {})", fmt::join(valid, ", "));
 }
 
-}  // namespace quell::fem
+}  // namespace quell

@@ -6,7 +6,7 @@
 #include <string_view>
 #include <vector>
 
-namespace quell::fem {
+namespace quell {
 
 // Edit distance between a and b (insertions, deletions, substitutions, each cost 1).
 int edit_distance(std::string_view a, std::string_view b);
@@ -15,4 +15,4 @@ int edit_distance(std::string_view a, std::string_view b);
 // close; "" when `valid` is empty.
 std::string suggestion(std::string_view name, const std::vector<std::string>& valid);
 
-}  // namespace quell::fem
+}  // namespace quell

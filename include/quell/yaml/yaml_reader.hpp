@@ -1,0 +1,62 @@
+// Reading YAML input files (yaml-cpp) with messages that name the place: every error is a
+// quell::FileError "FILE:LINE:COLUMN: FIELD: message", and unknown keys get the nearest valid one.
+//
+//   const YamlReader r("motor.yaml");
+//   r.only_keys(root, "motor", {"name", "gear_ratio", "torque_table"});
+//   const double N = r.positive(r.required(root, "gear_ratio", "motor"), "motor.gear_ratio");
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <Eigen/Core>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "quell/base/source_location.hpp"
+
+namespace quell {
+
+// 1-based line and column of a node (0 when yaml-cpp does not know it).
+SourceLocation source_location(const YAML::Node& n);
+
+// The reading context: the file name, for messages.
+class YamlReader {
+ public:
+  explicit YamlReader(std::string file) : file_(std::move(file)) {}
+
+  const std::string& file() const { return file_; }
+
+  [[noreturn]] void fail(SourceLocation where, std::string_view field,
+                         std::string_view message) const;
+  [[noreturn]] void fail(const YAML::Node& n, std::string_view field,
+                         std::string_view message) const;
+
+  std::string scalar(const YAML::Node& n, std::string_view field) const;
+  double number(const YAML::Node& n, std::string_view field) const;    // finite
+  double positive(const YAML::Node& n, std::string_view field) const;  // > 0
+  double non_negative(const YAML::Node& n, std::string_view field) const;
+  int count(const YAML::Node& n, std::string_view field) const;     // whole number >= 1
+  bool boolean(const YAML::Node& n, std::string_view field) const;  // true / false
+  // A list of exactly `size` numbers (size ≤ 3).
+  Eigen::Vector3d vector(const YAML::Node& n, std::string_view field, std::size_t size) const;
+  // A list of finite numbers (any length ≥ 1).
+  std::vector<double> numbers(const YAML::Node& n, std::string_view field) const;
+
+  // Checks that n is a map and every key is one of `keys` (else the nearest valid name).
+  void only_keys(const YAML::Node& n, std::string_view field,
+                 const std::vector<std::string>& keys) const;
+  // n[key], or a failure naming the missing key.
+  YAML::Node required(const YAML::Node& n, const char* key, std::string_view field) const;
+
+ private:
+  std::string file_;
+};
+
+// Parses YAML text (a failure at yaml-cpp's line and column when it is not valid YAML).
+YAML::Node parse_yaml(std::string_view text, const YamlReader& reader);
+
+// The text of `path`; FileError "PATH: cannot open the WHAT" (e.g. "motor file").
+std::string read_text_file(const std::string& path, std::string_view what);
+
+}  // namespace quell

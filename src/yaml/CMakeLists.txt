@@ -1,0 +1,7 @@
+# The yaml module: reading YAML input files (structures, motors, sensors, case files) with
+# messages that name file, line, column and field, and nearest-name suggestions.
+quell_module(yaml
+  SOURCES
+    nearest_name.cpp
+    yaml_reader.cpp
+  DEPENDS quell::base yaml-cpp)

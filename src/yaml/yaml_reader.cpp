@@ -1,0 +1,123 @@
+// Reading YAML input files with yaml-cpp, failures as "FILE:LINE:COLUMN: FIELD: message"
+// (yaml-cpp's Mark gives line and column).
+#include "quell/yaml/yaml_reader.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "quell/base/error.hpp"
+#include "quell/yaml/nearest_name.hpp"
+
+namespace quell {
+
+SourceLocation source_location(const YAML::Node& n) {
+  const YAML::Mark m = n.Mark();
+  if (m.line < 0) return {};
+  return {m.line + 1, m.column + 1};
+}
+
+void YamlReader::fail(SourceLocation where, std::string_view field,
+                      std::string_view message) const {
+  throw FileError(fmt::format("{}:{}:{}: {}: {}", file_, where.line, where.column, field, message));
+}
+
+void YamlReader::fail(const YAML::Node& n, std::string_view field, std::string_view message) const {
+  fail(source_location(n), field, message);
+}
+
+std::string YamlReader::scalar(const YAML::Node& n, std::string_view field) const {
+  if (!n.IsScalar()) fail(n, field, "expected a single value");
+  return n.Scalar();
+}
+
+double YamlReader::number(const YAML::Node& n, std::string_view field) const {
+  const std::string text = scalar(n, field);
+  double value = 0.0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (ec != std::errc() || end != text.data() + text.size() || !std::isfinite(value))
+    fail(n, field, fmt::format("expected a finite number, found '{}'", text));
+  return value;
+}
+
+double YamlReader::positive(const YAML::Node& n, std::string_view field) const {
+  const double value = number(n, field);
+  if (!(value > 0.0)) fail(n, field, fmt::format("must be > 0, found {}", value));
+  return value;
+}
+
+double YamlReader::non_negative(const YAML::Node& n, std::string_view field) const {
+  const double value = number(n, field);
+  if (!(value >= 0.0)) fail(n, field, fmt::format("must be >= 0, found {}", value));
+  return value;
+}
+
+int YamlReader::count(const YAML::Node& n, std::string_view field) const {
+  const double value = number(n, field);
+  if (value != std::floor(value) || value < 1.0 || value > 1e7)
+    fail(n, field, fmt::format("expected a whole number >= 1, found {}", scalar(n, field)));
+  return int(value);
+}
+
+bool YamlReader::boolean(const YAML::Node& n, std::string_view field) const {
+  const std::string text = scalar(n, field);
+  if (text == "true") return true;
+  if (text == "false") return false;
+  fail(n, field, fmt::format("expected true or false, found '{}'", text));
+}
+
+Eigen::Vector3d YamlReader::vector(const YAML::Node& n, std::string_view field,
+                                   std::size_t size) const {
+  if (!n.IsSequence() || n.size() != size)
+    fail(n, field, fmt::format("expected a list of {} numbers", size));
+  Eigen::Vector3d v = Eigen::Vector3d::Zero();
+  for (std::size_t i = 0; i < size; ++i) v[Eigen::Index(i)] = number(n[i], field);
+  return v;
+}
+
+std::vector<double> YamlReader::numbers(const YAML::Node& n, std::string_view field) const {
+  if (!n.IsSequence() || n.size() == 0) fail(n, field, "expected a list of numbers");
+  std::vector<double> values;
+  for (std::size_t i = 0; i < n.size(); ++i) values.push_back(number(n[i], field));
+  return values;
+}
+
+void YamlReader::only_keys(const YAML::Node& n, std::string_view field,
+                           const std::vector<std::string>& keys) const {
+  if (!n.IsMap()) fail(n, field, "expected a map of key: value");
+  for (const auto& kv : n) {
+    const std::string key = kv.first.Scalar();
+    if (std::find(keys.begin(), keys.end(), key) == keys.end())
+      fail(kv.first, fmt::format("{}.{}", field, key),
+           fmt::format("unknown key{}", suggestion(key, keys)));
+  }
+}
+
+YAML::Node YamlReader::required(const YAML::Node& n, const char* key,
+                                std::string_view field) const {
+  const YAML::Node value = n[key];
+  if (!value) fail(n, field, fmt::format("missing key '{}'", key));
+  return value;
+}
+
+YAML::Node parse_yaml(std::string_view text, const YamlReader& reader) {
+  try {
+    return YAML::Load(std::string(text));
+  } catch (const YAML::Exception& e) {
+    reader.fail(SourceLocation{e.mark.line + 1, e.mark.column + 1}, "yaml", e.msg);
+  }
+}
+
+std::string read_text_file(const std::string& path, std::string_view what) {
+  std::ifstream in(path);
+  require<FileError>(bool(in), "{}: cannot open the {}", path, what);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+}  // namespace quell
