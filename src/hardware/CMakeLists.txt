@@ -2,6 +2,13 @@
 # gear, the accelerometer / charge amplifier / resistor network / ADC sensor chain.
 quell_module(hardware
   SOURCES
-    placeholder.cpp
-  DEPENDS quell::simulation
-  PRIVATE yaml-cpp)
+    stepper_motor.cpp
+    motor_file.cpp
+    actuator_command.cpp
+    torque_envelope.cpp
+    resistor_network.cpp
+    sensor_chain.cpp
+    sensor_file.cpp
+    shaker_verification.cpp
+  DEPENDS quell::simulation quell::vibration  # vibration: seeded noise, signal (5.1 check)
+  PRIVATE quell::yaml)

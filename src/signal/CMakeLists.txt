@@ -1,5 +1,16 @@
-# The signal module (issues 4, 6): RMS and the normalized RMS difference of thesis eq. 3-47.
+# The signal module (issues 4, 6): RMS, the normalized RMS difference of thesis eq. 3-47, FFT
+# (FFTW, private), windows, Welch spectra, spectrum peaks, FIR design and filtering.
 quell_module(signal
   SOURCES
     rms.cpp
-  DEPENDS quell::base)
+    fft_plan.cpp
+    fft.cpp
+    window.cpp
+    welch.cpp
+    spectrum_peaks.cpp
+    fir1.cpp
+    fir_frequency_sampling.cpp
+    filter.cpp
+    filtfilt.cpp
+  DEPENDS quell::base
+  PRIVATE PkgConfig::FFTW3)

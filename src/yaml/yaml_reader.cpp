@@ -31,6 +31,7 @@ void YamlReader::fail(const YAML::Node& n, std::string_view field, std::string_v
 }
 
 std::string YamlReader::scalar(const YAML::Node& n, std::string_view field) const {
+  if (!n.IsDefined() || n.IsNull()) fail(n, field, "missing value");
   if (!n.IsScalar()) fail(n, field, "expected a single value");
   return n.Scalar();
 }
@@ -63,6 +64,13 @@ int YamlReader::count(const YAML::Node& n, std::string_view field) const {
   return int(value);
 }
 
+int YamlReader::integer(const YAML::Node& n, std::string_view field, int low, int high) const {
+  const double value = number(n, field);
+  if (value != std::floor(value) || value < low || value > high)
+    fail(n, field, fmt::format("expected a whole number in {}..{}, found {}", low, high, value));
+  return int(value);
+}
+
 bool YamlReader::boolean(const YAML::Node& n, std::string_view field) const {
   const std::string text = scalar(n, field);
   if (text == "true") return true;
@@ -86,13 +94,28 @@ std::vector<double> YamlReader::numbers(const YAML::Node& n, std::string_view fi
   return values;
 }
 
+Eigen::VectorXd YamlReader::axis(const YAML::Node& n, std::string_view field) const {
+  const std::vector<double> values = numbers(n, field);
+  if (values.size() < 2)
+    fail(n, field, fmt::format("expected at least 2 values, found {}", values.size()));
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    const std::string entry = fmt::format("{}[{}]", field, i);
+    if (!(values[i] > 0.0)) fail(n[i], entry, fmt::format("must be > 0, found {}", values[i]));
+    if (i > 0 && !(values[i] > values[i - 1]))
+      fail(
+          n[i], entry,
+          fmt::format("the axis must increase: expected > {}, found {}", values[i - 1], values[i]));
+  }
+  return Eigen::Map<const Eigen::VectorXd>(values.data(), Eigen::Index(values.size()));
+}
+
 void YamlReader::only_keys(const YAML::Node& n, std::string_view field,
                            const std::vector<std::string>& keys) const {
   if (!n.IsMap()) fail(n, field, "expected a map of key: value");
   for (const auto& kv : n) {
     const std::string key = kv.first.Scalar();
     if (std::find(keys.begin(), keys.end(), key) == keys.end())
-      fail(kv.first, fmt::format("{}.{}", field, key),
+      fail(kv.first, field.empty() ? key : fmt::format("{}.{}", field, key),
            fmt::format("unknown key{}", suggestion(key, keys)));
   }
 }

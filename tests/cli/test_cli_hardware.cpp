@@ -1,2 +1,94 @@
-// Placeholder: the CLI tests of actuator and sensor.
+// End-to-end tests of `quell actuator` and `quell sensor` on the thesis's example files: the
+// Table 5.1 look-up (hand-computed bilinear value), the inverse command and its feasibility,
+// the sensor chain both ways (hand calculation of the Fig. 5.2 network), and bad input
+// (exit 2, one line naming file, line and field).
+#include <fmt/format.h>
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <numbers>
+#include <string>
+
 #include "cli_fixture.hpp"
+
+namespace quell {
+namespace {
+
+using ::testing::HasSubstr;
+
+const std::string kSource = QUELL_SOURCE_DIR;
+const std::string kMotor = "'" + kSource + "/examples/motors/mst342c02.yaml'";
+const std::string kSensor = "'" + kSource + "/examples/sensors/bk4370_arduino.yaml'";
+// Sums of two-decimal table cells, printed to round-trip: a few ulps.
+constexpr double kHandTol = 1e-12;
+
+// Oracle: bilinear by hand in Table 5.1: (5.98 + 5.81 + 5.69 + 5.52)/4 = 5.75 Nm, ×100 at the
+// joint.
+TEST_F(CliTest, ActuatorLookUpIsTheBilinearTableValue) {
+  const CliResult run = quell("actuator " + kMotor + " --speed 2.25 --accel 12.5 --json");
+  ASSERT_EQ(run.status, 0) << run.err;
+  const auto r = nlohmann::json::parse(run.out);
+  EXPECT_NEAR(r["motor_torque_nm"].get<double>(), 5.75, kHandTol);
+  EXPECT_NEAR(r["joint_torque_nm"].get<double>(), 575.0, 100 * kHandTol);
+  EXPECT_TRUE(r["in_table"].get<bool>());
+  const auto out =
+      nlohmann::json::parse(quell("actuator " + kMotor + " --speed 12 --accel 5 --json").out);
+  EXPECT_EQ(out["joint_torque_nm"].get<double>(), 0.0);
+  EXPECT_FALSE(out["in_table"].get<bool>());
+}
+
+// Oracle: the inverse of the same point: 575 Nm at 2π·2.25/100 rad/s needs 5.75 Nm at
+// 2.25 rev/s, available up to 12.5 rev/s²; 800 Nm exceeds the 7 Nm × 100 of Table 5.1.
+TEST_F(CliTest, ActuatorCommandAndFeasibility) {
+  const double rate = 2 * std::numbers::pi * 2.25 / 100;
+  const CliResult run = quell("actuator " + kMotor + " --torque 575 --rate " +
+                              fmt::format("{:.17g}", rate) + " --json");
+  ASSERT_EQ(run.status, 0) << run.err;
+  const auto r = nlohmann::json::parse(run.out);
+  EXPECT_TRUE(r["feasible"].get<bool>());
+  EXPECT_NEAR(r["motor_speed_rev_s"].get<double>(), 2.25, kHandTol);
+  EXPECT_NEAR(r["max_accel_rev_s2"].get<double>(), 12.5, 1e-10);
+  const auto no = nlohmann::json::parse(quell("actuator " + kMotor + " --torque 800 --json").out);
+  EXPECT_FALSE(no["feasible"].get<bool>());
+  EXPECT_THAT(no["reason"].get<std::string>(), HasSubstr("exceeds"));
+}
+
+// Oracle: 2 mm → 2 V → 60/121·2 + 300/121 = 420/121 V at the ADC → ⌊420/121·1024/5⌋ = 710
+// counts; 710 counts → the middle of its bin, within half a step (9.847 µm) of 2 mm.
+TEST_F(CliTest, SensorChainBothWays) {
+  const CliResult run = quell("sensor " + kSensor + " --displacement 0.002 --json");
+  ASSERT_EQ(run.status, 0) << run.err;
+  const auto r = nlohmann::json::parse(run.out);
+  EXPECT_NEAR(r["amplifier_v"].get<double>(), 2.0, kHandTol);
+  EXPECT_NEAR(r["adc_v"].get<double>(), 420.0 / 121.0, kHandTol);
+  EXPECT_EQ(r["counts"].get<int>(), 710);
+  const auto back = nlohmann::json::parse(quell("sensor " + kSensor + " --counts 710 --json").out);
+  const double step = back["quantization_step_m"].get<double>();
+  EXPECT_NEAR(step, 5.0 / 1024 / (60.0 / 121) / 1000, 1e-18);
+  EXPECT_LE(std::abs(back["displacement_m"].get<double>() - 0.002), step / 2);
+}
+
+// Oracle: the contract: exit 2 and one line naming file, line and field.
+TEST_F(CliTest, HardwareBadInputExitsTwoNamingFileLineAndField) {
+  file("motor.yaml", "name: m\ngear_ratio: -100\nholding_torque_nm: 1\n");
+  const CliResult bad_gear = quell("actuator motor.yaml --speed 1 --accel 5");
+  EXPECT_EQ(bad_gear.status, 2);
+  EXPECT_THAT(bad_gear.err, HasSubstr("motor.yaml:2:13: gear_ratio: must be > 0, found -100"));
+  EXPECT_EQ(std::count(bad_gear.err.begin(), bad_gear.err.end(), '\n'), 1);
+  file("axis.yaml",
+       "name: m\ngear_ratio: 1\nholding_torque_nm: 1\ndynamic_torque:\n"
+       "  speed_rev_s: [1, 3, 2]\n  accel_rev_s2: [1, 2]\n  torque_nm: [[1, 1], [1, 1], [1, 1]]\n");
+  const CliResult bad_axis = quell("actuator axis.yaml --speed 1 --accel 1");
+  EXPECT_EQ(bad_axis.status, 2);
+  EXPECT_THAT(bad_axis.err, HasSubstr("axis.yaml:5:"));
+  EXPECT_THAT(bad_axis.err, HasSubstr("dynamic_torque.speed_rev_s[2]: the axis must increase"));
+  EXPECT_EQ(quell("sensor " + kSensor + " --counts 1024").status, 2);
+  EXPECT_EQ(quell("sensor " + kSensor + " --counts 1 --displacement 0").status, 2);
+  EXPECT_EQ(quell("actuator " + kMotor + " --speed 1").status, 2);
+}
+
+}  // namespace
+}  // namespace quell

@@ -1,1 +1,8 @@
-quell_test(test_hardware SOURCES test_placeholder.cpp DEPENDS quell::hardware)
+quell_test(test_hardware
+  SOURCES
+    test_stepper_motor.cpp
+    test_motor_file.cpp
+    test_sensor_chain.cpp
+    test_shaker_verification.cpp
+  DEPENDS quell::hardware)
+target_compile_definitions(test_hardware PRIVATE QUELL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

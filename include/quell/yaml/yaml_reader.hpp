@@ -36,14 +36,20 @@ class YamlReader {
   double number(const YAML::Node& n, std::string_view field) const;    // finite
   double positive(const YAML::Node& n, std::string_view field) const;  // > 0
   double non_negative(const YAML::Node& n, std::string_view field) const;
-  int count(const YAML::Node& n, std::string_view field) const;     // whole number >= 1
+  int count(const YAML::Node& n, std::string_view field) const;  // whole number >= 1
+  int integer(const YAML::Node& n, std::string_view field, int low,
+              int high) const;                                      // whole number in low..high
   bool boolean(const YAML::Node& n, std::string_view field) const;  // true / false
   // A list of exactly `size` numbers (size ≤ 3).
   Eigen::Vector3d vector(const YAML::Node& n, std::string_view field, std::size_t size) const;
   // A list of finite numbers (any length ≥ 1).
   std::vector<double> numbers(const YAML::Node& n, std::string_view field) const;
+  // The axis of a table: ≥ 2 numbers, each > 0 and greater than the one before (each failure
+  // names the entry, FIELD[i]).
+  Eigen::VectorXd axis(const YAML::Node& n, std::string_view field) const;
 
-  // Checks that n is a map and every key is one of `keys` (else the nearest valid name).
+  // Checks that n is a map and every key is one of `keys` (else the nearest valid name); the
+  // failure names FIELD.KEY (KEY alone for an empty FIELD: the top level).
   void only_keys(const YAML::Node& n, std::string_view field,
                  const std::vector<std::string>& keys) const;
   // n[key], or a failure naming the missing key.

@@ -1,1 +1,0 @@
-// Placeholder: replaced by the hardware module sources.

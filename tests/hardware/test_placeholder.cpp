@@ -1,2 +1,0 @@
-// Placeholder: replaced by the hardware tests.
-#include <gtest/gtest.h>

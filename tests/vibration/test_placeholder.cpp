@@ -1,2 +1,0 @@
-// Placeholder: replaced by the vibration tests.
-#include <gtest/gtest.h>
