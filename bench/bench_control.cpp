@@ -6,7 +6,10 @@
 
 #include <cmath>
 
+#include "quell/control/augw.hpp"
+#include "quell/control/hinfsyn.hpp"
 #include "quell/control/lqr.hpp"
+#include "quell/control/makeweight.hpp"
 #include "quell/linalg/riccati.hpp"
 #include "thesis_like_models.hpp"
 
@@ -34,5 +37,22 @@ void BM_Care(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(quell::care(sys.A(), sys.B(), Q, R));
 }
 BENCHMARK(BM_Care)->Arg(40)->Arg(200)->Arg(800)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+}  // namespace
+
+namespace {
+
+// hinfsyn on the mixed-sensitivity plant of a thesis-like model with inputs [d, u1, u2] and one
+// output (disturbance form, Ws = makeweight(1e3, 10, 0.1), Wu = 0.01, sensor noise 1e-3): the
+// assumption checks, ~20 SB10FD solves of the γ bisection (gamma_tol = 1e-3) and the verification
+// (lft, poles, norm_hinf) included. 20 and 60 states (the 5-DOF arm's size).
+void BM_Hinfsyn(benchmark::State& state) {
+  const StateSpace G = quell::bench::thesis_like_model(state.range(0), 3, 1)
+                           .with_input_groups({{"disturbance", {0}}});
+  const StateSpace P = quell::augw(G, quell::makeweight(1e3, 10.0, 0.1), quell::weight_gain(1e-2),
+                                   std::nullopt, {.sensor_noise = 1e-3});
+  for (auto _ : state) benchmark::DoNotOptimize(quell::hinfsyn(P, 1, 2, {.gamma_tol = 1e-3}));
+}
+BENCHMARK(BM_Hinfsyn)->Arg(20)->Arg(60)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace

@@ -1,8 +1,171 @@
-// Placeholder: the augw, hinfsyn, mixsyn subcommands.
+// quell augw G --ws ... --wu ... [--wt ...] -o P: the mixed-sensitivity generalized plant (MATLAB
+// augw; the disturbance form when G has an input group "disturbance" or --disturbance names
+// inputs). quell hinfsyn P --nmeas m --ncon c: the H∞ controller (MATLAB conventions) with γ,
+// the closed-loop norm and poles on the unshifted plant. quell mixsyn G ...: both in one.
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <memory>
+#include <sstream>
+
 #include "commands.hpp"
+#include "quell/base/error.hpp"
+#include "quell/control/hinfsyn.hpp"
+#include "quell/control/makeweight.hpp"
+#include "quell/io/json_value.hpp"
+#include "quell/io/model_file.hpp"
 
 namespace quell::cli {
+namespace {
 
-void add_hinf_commands(CLI::App& /*app*/) {}
+struct WeightOptions {
+  std::string ws, wu, wt;
+  std::vector<std::string> disturbances;
+  double noise = 0.0;
+};
+
+struct SynthesisOptions {
+  Eigen::Index nmeas = 0, ncon = 0;
+  HinfOptions hinf;
+  std::string output;
+  bool json = false;
+};
+
+// "g" (a static gain), "dc,wc,hf" (makeweight) or a model file.
+std::optional<StateSpace> parse_weight(const char* option, const std::string& text) {
+  if (text.empty()) return std::nullopt;
+  if (std::filesystem::exists(text)) return read_model(text);
+  std::vector<double> values;
+  std::stringstream stream(text);
+  std::string item;
+  while (std::getline(stream, item, ',')) {
+    std::size_t used = 0;
+    double value = 0.0;
+    try {
+      value = std::stod(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    require(used == item.size() && !item.empty(),
+            "{}: expected a gain, \"dc,wc,hf\" (makeweight) or a model file, got '{}'", option,
+            text);
+    values.push_back(value);
+  }
+  require(values.size() == 1 || values.size() == 3,
+          "{}: expected 1 value (a gain) or 3 (dc,wc,hf), got {} in '{}'", option, values.size(),
+          text);
+  if (values.size() == 1) return weight_gain(values[0]);
+  return makeweight(values[0], values[1], values[2]);
+}
+
+AugwOptions augw_options(const WeightOptions& w, const StateSpace& G) {
+  AugwOptions options{.sensor_noise = w.noise};
+  for (const std::string& name : w.disturbances)
+    options.disturbance_inputs.push_back(G.input_index(name));
+  return options;
+}
+
+StateSpace generalized_plant(const StateSpace& G, const WeightOptions& w) {
+  return augw(G, parse_weight("--ws", w.ws), parse_weight("--wu", w.wu), parse_weight("--wt", w.wt),
+              augw_options(w, G));
+}
+
+void report(const HinfResult& r, const SynthesisOptions& s, const char* command) {
+  if (!s.output.empty()) write_model(r.K, s.output);
+  if (s.json) {
+    nlohmann::json warnings = nlohmann::json::array();
+    for (const std::string& w : r.warnings) warnings.push_back(w);
+    return print_json({{"gamma", json_number(r.gamma)},
+                       {"closed_loop_hinf", json_number(r.closed_loop_hinf)},
+                       {"closed_loop_poles", json_complex(r.closed_loop_poles)},
+                       {"shift_used", json_number(r.shift_used)},
+                       {"iterations", r.iterations},
+                       {"controller_states", r.K.nx()},
+                       {"warnings", warnings}});
+  }
+  fmt::print(stderr, "{}: gamma {:.6g}, closed-loop H-infinity norm {:.6g}, shift {:.3g}\n",
+             command, r.gamma, r.closed_loop_hinf, r.shift_used);
+}
+
+void add_weight_options(CLI::App& command, WeightOptions& w) {
+  command.add_option("--ws", w.ws,
+                     "performance weight on e (tracking) or y: gain, dc,wc,hf or file");
+  command.add_option("--wu", w.wu, "control-effort weight (per actuator): gain, dc,wc,hf or file");
+  command.add_option("--wt", w.wt, "complementary weight on y: gain, dc,wc,hf or file");
+  command.add_option("--disturbance", w.disturbances,
+                     "disturbance inputs by name (default: the input group 'disturbance')");
+  command.add_option("--noise", w.noise, "sensor-noise gain added to the measurement (default 0)");
+}
+
+void add_synthesis_options(CLI::App& command, SynthesisOptions& s) {
+  command.add_option("--gamma-tol", s.hinf.gamma_tol, "relative width of the final γ bracket");
+  command.add_option("--gamma-min", s.hinf.gamma_min, "lower end of the γ bracket (0: automatic)");
+  command.add_option("--gamma-max", s.hinf.gamma_max, "upper end of the γ bracket (0: automatic)");
+  command.add_option("--shift", s.hinf.shift,
+                     "design on A + shift·I (-1: automatic for poles on the axis, 0: none)");
+  command.add_option("-o,--output", s.output, "write the controller model K (.mat or .json)");
+  command.add_flag("--json", s.json,
+                   "print {\"gamma\", \"closed_loop_hinf\", \"closed_loop_poles\", "
+                   "\"shift_used\", ...}");
+}
+
+void add_augw_command(CLI::App& app) {
+  auto model = std::make_shared<std::string>();
+  auto weights = std::make_shared<WeightOptions>();
+  auto output = std::make_shared<std::string>();
+  CLI::App* command = app.add_subcommand(
+      "augw", "mixed-sensitivity generalized plant P = [Ws e; Wu u; Wt y; measured] (MATLAB augw)");
+  add_model_argument(*command, *model);
+  add_weight_options(*command, *weights);
+  command->add_option("-o,--output", *output, "write P (.mat or .json)")->required();
+  command->callback([model, weights, output] {
+    const StateSpace P = generalized_plant(read_model(*model), *weights);
+    write_model(P, *output);
+    fmt::print(stderr, "augw: P has {} states, {} inputs ({} controls), {} outputs\n", P.nx(),
+               P.nu(), P.input_group("control").size(), P.ny());
+  });
+}
+
+void add_hinfsyn_command(CLI::App& app) {
+  auto model = std::make_shared<std::string>();
+  auto s = std::make_shared<SynthesisOptions>();
+  CLI::App* command = app.add_subcommand(
+      "hinfsyn",
+      "H-infinity controller u = K y for P: the last ncon inputs are u, the last "
+      "nmeas outputs y (MATLAB hinfsyn)");
+  add_model_argument(*command, *model);
+  command->add_option("--nmeas", s->nmeas, "number of measurements (last outputs of P)")
+      ->required();
+  command->add_option("--ncon", s->ncon, "number of controls (last inputs of P)")->required();
+  add_synthesis_options(*command, *s);
+  command->callback([model, s] {
+    report(hinfsyn(read_model(*model), s->nmeas, s->ncon, s->hinf), *s, "hinfsyn");
+  });
+}
+
+void add_mixsyn_command(CLI::App& app) {
+  auto model = std::make_shared<std::string>();
+  auto weights = std::make_shared<WeightOptions>();
+  auto s = std::make_shared<SynthesisOptions>();
+  CLI::App* command = app.add_subcommand(
+      "mixsyn", "mixed-sensitivity H-infinity controller: augw + hinfsyn (MATLAB mixsyn)");
+  add_model_argument(*command, *model);
+  add_weight_options(*command, *weights);
+  add_synthesis_options(*command, *s);
+  command->callback([model, weights, s] {
+    const StateSpace G = read_model(*model);
+    report(mixsyn(G, parse_weight("--ws", weights->ws), parse_weight("--wu", weights->wu),
+                  parse_weight("--wt", weights->wt), augw_options(*weights, G), s->hinf),
+           *s, "mixsyn");
+  });
+}
+
+}  // namespace
+
+void add_hinf_commands(CLI::App& app) {
+  add_augw_command(app);
+  add_hinfsyn_command(app);
+  add_mixsyn_command(app);
+}
 
 }  // namespace quell::cli

@@ -1,8 +1,161 @@
-// Placeholder: the loop subcommand.
+// quell loop PLANT K --disturbance d.csv: a controller closed around a plant (u = K y at the
+// control inputs), analysed (stability, worst pole, H∞ norm in dB per output) and simulated
+// under a disturbance time series; the responses (performance outputs and control efforts)
+// are written as CSV.
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <memory>
+
 #include "commands.hpp"
+#include "quell/base/error.hpp"
+#include "quell/control/loop_analysis.hpp"
+#include "quell/io/csv.hpp"
+#include "quell/io/json_value.hpp"
+#include "quell/io/model_file.hpp"
 
 namespace quell::cli {
+namespace {
 
-void add_loop_command(CLI::App& /*app*/) {}
+using Names = std::vector<std::string>;
+
+struct LoopOptions {
+  std::string plant, controller, disturbance, output;
+  Names disturbances, controls, measured, performance;
+  bool json = false;
+};
+
+bool all_in(const Names& names, const Names& among) {
+  return std::all_of(names.begin(), names.end(), [&](const std::string& name) {
+    return std::find(among.begin(), among.end(), name) != among.end();
+  });
+}
+
+Names names_at(const StateSpace& sys, const std::vector<Eigen::Index>& positions) {
+  Names names;
+  for (const Eigen::Index i : positions)
+    names.push_back(sys.input_names()[static_cast<std::size_t>(i)]);
+  return names;
+}
+
+// --control-inputs, else the controller's output names when the plant has such inputs, else
+// the plant's input group "control".
+Names control_names(const LoopOptions& o, const StateSpace& plant, const StateSpace& K) {
+  if (!o.controls.empty()) return o.controls;
+  if (all_in(K.output_names(), plant.input_names())) return K.output_names();
+  require(plant.input_groups().contains("control"),
+          "loop: {} has no input group 'control' and the controller's outputs ({}) are not "
+          "plant inputs: give --control-inputs",
+          o.plant, fmt::join(K.output_names(), ", "));
+  return names_at(plant, plant.input_group("control"));
+}
+
+// --measured, else the controller's input names when the plant has such outputs, else all
+// plant outputs (when as many as the controller's inputs).
+Names measured_names(const LoopOptions& o, const StateSpace& plant, const StateSpace& K) {
+  if (!o.measured.empty()) return o.measured;
+  if (all_in(K.input_names(), plant.output_names())) return K.input_names();
+  require(plant.ny() == K.nu(),
+          "loop: the controller has {} inputs ({}), not plant outputs of {}, which has {}: give "
+          "--measured",
+          K.nu(), fmt::join(K.input_names(), ", "), o.plant, plant.ny());
+  return plant.output_names();
+}
+
+// --disturbances, else the input group "disturbance", else every input that is not a control.
+Names disturbance_names(const LoopOptions& o, const StateSpace& plant, const Names& controls) {
+  if (!o.disturbances.empty()) return o.disturbances;
+  if (plant.input_groups().contains("disturbance"))
+    return names_at(plant, plant.input_group("disturbance"));
+  Names rest;
+  for (const auto& name : plant.input_names())
+    if (std::find(controls.begin(), controls.end(), name) == controls.end()) rest.push_back(name);
+  require(!rest.empty(),
+          "loop: {} has no input group 'disturbance' and every input is a control: give "
+          "--disturbances",
+          o.plant);
+  return rest;
+}
+
+nlohmann::json by_name(const std::vector<std::string>& names, std::size_t first, std::size_t count,
+                       const auto& value) {
+  nlohmann::json result = nlohmann::json::object();
+  for (std::size_t k = first; k < first + count; ++k) result[names[k]] = json_number(value(k));
+  return result;
+}
+
+nlohmann::json report(const LoopAnalysis& a, const LoopResponse& r, std::size_t performance) {
+  const Names& names = a.disturbance_loop.output_names();
+  const std::size_t efforts = names.size() - performance;
+  const auto hinf = [&](std::size_t k) { return a.hinf_db[k]; };
+  const auto peak = [&](std::size_t k) { return r.peak(static_cast<Eigen::Index>(k)); };
+  return {{"stable", a.stable},
+          {"worst_pole", {json_number(a.worst_pole.real()), json_number(a.worst_pole.imag())}},
+          {"worst_pole_margin", json_number(a.worst_pole_margin)},
+          {"poles", json_complex(a.poles)},
+          {"hinf_db", by_name(names, 0, names.size(), hinf)},
+          {"hinf_db_total", json_number(a.hinf_db_total)},
+          {"peak_output", by_name(names, 0, performance, peak)},
+          {"peak_effort", by_name(names, performance, efforts, peak)}};
+}
+
+void run_loop(const LoopOptions& o) {
+  const StateSpace plant = read_model(o.plant);
+  const StateSpace K = read_model(o.controller);
+  const Names controls = control_names(o, plant, K);
+  const Names performance = o.performance.empty() ? plant.output_names() : o.performance;
+  const LoopSignals signals = loop_signals(plant, disturbance_names(o, plant, controls), controls,
+                                           measured_names(o, plant, K), performance);
+  const TimeSeries d = read_csv(o.disturbance);
+  require(d.channels() == static_cast<Eigen::Index>(signals.disturbances.size()),
+          "{}: expected {} disturbance columns (one per disturbance input), got {}", o.disturbance,
+          signals.disturbances.size(), d.channels());
+  const LoopAnalysis a = analyze_loop(plant, K, signals);
+  const LoopResponse r = simulate_loop(a.disturbance_loop, d.values(), d.t());
+  if (!o.output.empty()) {
+    std::filesystem::create_directories(o.output);
+    write_csv(std::filesystem::path(o.output) / "response.csv",
+              TimeSeries(r.response.t, r.response.y, a.disturbance_loop.output_names()));
+  }
+  if (o.json) return print_json(report(a, r, performance.size()));
+  fmt::print(stderr, "loop: {}, worst pole {:.6g}{:+.6g}i, H-infinity {:.4g} dB\n",
+             a.stable ? "stable" : "NOT stable", a.worst_pole.real(), a.worst_pole.imag(),
+             a.hinf_db_total);
+}
+
+}  // namespace
+
+void add_loop_command(CLI::App& app) {
+  auto o = std::make_shared<LoopOptions>();
+  CLI::App* command = app.add_subcommand(
+      "loop",
+      "close a controller around a plant (u = K y, MATLAB hinfsyn's sign): stability, "
+      "H-infinity norms from the disturbances to the outputs and efforts, and the response to "
+      "a disturbance time series");
+  command->add_option("PLANT", o->plant, "plant model file (.mat or .json)")->required();
+  command->add_option("K", o->controller, "controller model file (measurements -> controls)")
+      ->required();
+  command
+      ->add_option("--disturbance", o->disturbance,
+                   "CSV time series (t, one column per disturbance input)")
+      ->required();
+  command->add_option("--disturbances", o->disturbances,
+                      "disturbance inputs (default: the input group 'disturbance', else the "
+                      "inputs that are not controls)");
+  command->add_option("--control-inputs", o->controls,
+                      "inputs driven by the controller (default: the controller's output names, "
+                      "else the input group 'control')");
+  command->add_option("--measured", o->measured,
+                      "outputs fed to the controller (default: the controller's input names)");
+  command->add_option("--performance", o->performance,
+                      "outputs to report (default: all plant outputs)");
+  command->add_option("-o,--output", o->output, "directory for response.csv");
+  command->add_flag("--json", o->json,
+                    "print {\"stable\", \"worst_pole\", \"poles\", \"hinf_db\", \"peak_output\", "
+                    "\"peak_effort\"}");
+  command->callback([o] { run_loop(*o); });
+}
 
 }  // namespace quell::cli

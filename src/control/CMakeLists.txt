@@ -11,4 +11,5 @@ quell_module(control
     hinf_assumptions.cpp
     hinfsyn.cpp
     controller_reduction.cpp
-  DEPENDS quell::analysis)
+    loop_analysis.cpp
+  DEPENDS quell::analysis quell::reduction quell::simulation)

@@ -1,1 +1,258 @@
-// Placeholder: hinfsyn.
+// H∞ output-feedback synthesis: the optimal γ by bisection (Doyle, Glover, Khargonekar & Francis,
+// IEEE TAC 34(8), 1989, §IV: γ is achievable iff the two Riccati solutions exist, are ≥ 0 and
+// ρ(X∞Y∞) < γ²) with, at each γ, the suboptimal central controller of SLICOT SB10FD (Glover &
+// Doyle, Syst. Control Lett. 11, 1988, as modified by Petkov, Gu & Konstantinov, 1998) — the
+// routine behind Octave's hinfsyn — on the balanced and, for poles on the imaginary axis,
+// ε-shifted plant, a γ counting as achieved only when the controller stabilizes and its
+// closed-loop norm (quell::norm_hinf) is within γ; the result is verified on the unshifted plant.
+#include "quell/control/hinfsyn.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
+
+#include "hinf_assumptions.hpp"
+#include "quell/analysis/norms.hpp"
+#include "quell/analysis/poles.hpp"
+#include "quell/base/error.hpp"
+#include "quell/linalg/balance.hpp"
+#include "quell/linalg/hinf_central_controller.hpp"
+#include "quell/lti/interconnect.hpp"
+
+namespace quell {
+namespace {
+
+using Index = Eigen::Index;
+
+// A pole is on the imaginary axis when |Re λ| ≤ 1e-9·max(1, |λ|): rigid-body modes computed from
+// a mass and stiffness matrix land within ~1e-12 of 0; ζ = 5e-5 modes are far outside.
+constexpr double kAxisTolerance = 1e-9;
+// A suboptimal controller counts only if its closed-loop norm is ≤ γ(1 + 1e-6) (norm_hinf is
+// accurate to 1e-10; the central controller's norm is below γ in exact arithmetic).
+constexpr double kNormAcceptance = 1e-6;
+// The automatic shift is at most 1e-3·max(1, ρ(A)) so that it stays small against the dynamics.
+constexpr double kShiftCap = 1e-3;
+// The bracket search steps γ by decades, over at most 40 of them each way.
+constexpr double kBracketStep = 10.0;
+constexpr int kMaxDecades = 40;
+// The shifted loop of each suboptimal controller must be stable to this relative margin
+// (quell::stability's default).
+constexpr double kStabilityTolerance = 1e-10;
+
+using Controller = HinfControllerMatrices;
+
+// The plant in the coordinates the solver sees: the ε-shifted A, balanced (x = D x̃). The
+// controller's input/output map does not depend on P's state coordinates.
+struct SolverPlant {
+  Matrix A, B, C, D;
+  Index nmeas, ncon;
+};
+
+void require_fits(const StateSpace& P, Index nmeas, Index ncon) {
+  require(!P.is_discrete(), "hinfsyn: P must be continuous, got Ts = {}", P.Ts());
+  require(P.nx() >= 1, "hinfsyn: P has no states (a static problem is not supported)");
+  require(ncon >= 1 && ncon < P.nu(),
+          "hinfsyn: ncon = {} does not fit P with {} inputs (need 1 <= ncon < {}: at least one w)",
+          ncon, P.nu(), P.nu());
+  require(nmeas >= 1 && nmeas < P.ny(),
+          "hinfsyn: nmeas = {} does not fit P with {} outputs (need 1 <= nmeas < {}: at least one "
+          "z)",
+          nmeas, P.ny(), P.ny());
+}
+
+void require_options(const HinfOptions& o) {
+  require(o.gamma_tol > 0.0 && o.gamma_tol < 1.0, "hinfsyn: gamma_tol must be in (0, 1), got {}",
+          o.gamma_tol);
+  require(std::isfinite(o.gamma_min) && o.gamma_min >= 0.0,
+          "hinfsyn: gamma_min must be finite and >= 0, got {}", o.gamma_min);
+  require(std::isfinite(o.gamma_max) && o.gamma_max >= 0.0,
+          "hinfsyn: gamma_max must be finite and >= 0 (0: automatic), got {}", o.gamma_max);
+  require(o.gamma_max == 0.0 || o.gamma_max > o.gamma_min,
+          "hinfsyn: the gamma bounds are inverted: gamma_min = {} >= gamma_max = {}", o.gamma_min,
+          o.gamma_max);
+  require(o.shift == -1.0 || (std::isfinite(o.shift) && o.shift >= 0.0),
+          "hinfsyn: shift must be -1 (automatic), 0 (none) or positive, got {}", o.shift);
+}
+
+// Half the decay rate of the least damped pole off the axis, when some pole is on the axis.
+double automatic_shift(const Matrix& A) {
+  const ComplexVector lambda = poles(StateSpace(A, Matrix(A.rows(), 0), Matrix(0, A.rows())));
+  bool on_axis = false;
+  double decay = std::numeric_limits<double>::infinity(), radius = 0.0;
+  for (const Complex& l : lambda) {
+    radius = std::max(radius, std::abs(l));
+    const bool axis = std::abs(l.real()) <= kAxisTolerance * std::max(1.0, std::abs(l));
+    on_axis = on_axis || axis;
+    if (!axis && l.real() < 0.0) decay = std::min(decay, -l.real());
+  }
+  if (!on_axis) return 0.0;
+  return std::min(0.5 * decay, kShiftCap * std::max(1.0, radius));
+}
+
+// Throws InvalidArgument unless P_ε = (A + εI, B, C, D) satisfies the assumptions.
+void require_assumptions(const StateSpace& P, Index nmeas, Index ncon, double shift) {
+  const StateSpace shifted =
+      StateSpace(P.A() + shift * Matrix::Identity(P.nx(), P.nx()), P.B(), P.C(), P.D())
+          .with_state_names(P.state_names());
+  try {
+    control_detail::require_hinf_assumptions(control_detail::partition(shifted, nmeas, ncon));
+  } catch (const InvalidArgument& e) {
+    if (shift == 0.0) throw;
+    throw InvalidArgument(
+        fmt::format("{} (on the plant shifted by eps = {:.3g}: A + eps I)", e.what(), shift));
+  }
+}
+
+// The shift to design with (the user's, or automatic_shift), its plant checked.
+double checked_shift(const StateSpace& P, Index nmeas, Index ncon, double requested) {
+  const double shift = requested >= 0.0 ? requested : automatic_shift(P.A());
+  require_assumptions(P, nmeas, ncon, shift);
+  return shift;
+}
+
+SolverPlant solver_plant(const StateSpace& P, double shift, Index nmeas, Index ncon) {
+  const Matrix A = P.A() + shift * Matrix::Identity(P.nx(), P.nx());
+  const Vector d = balancing_scales(A);
+  const auto Dinv = d.cwiseInverse().asDiagonal();
+  return {Dinv * A * d.asDiagonal(), Dinv * P.B(), P.C() * d.asDiagonal(), P.D(), nmeas, ncon};
+}
+
+// The outcome of one suboptimal solve: a controller, or why γ is not achievable.
+struct Attempt {
+  std::optional<Controller> K;
+  std::string reason;
+};
+
+Attempt sb10fd(const SolverPlant& p, double gamma) {
+  HinfCentralResult r = hinf_central_controller(p.A, p.B, p.C, p.D, p.nmeas, p.ncon, gamma);
+  if (r.info >= 1 && r.info <= 5)
+    throw InvalidArgument(fmt::format("hinfsyn: {} at gamma = {:.6g}", r.reason, gamma));
+  return {std::move(r.K), r.reason};
+}
+
+StateSpace as_model(const Controller& K, double shift) {
+  return StateSpace(K.Ak - shift * Matrix::Identity(K.Ak.rows(), K.Ak.cols()), K.Bk, K.Ck, K.Dk);
+}
+
+// γ is achieved when SB10FD returns a controller that stabilizes the shifted plant.
+Attempt achievable(const SolverPlant& p, double gamma) {
+  Attempt a = sb10fd(p, gamma);
+  if (!a.K) return a;
+  std::optional<StateSpace> loop;
+  try {
+    loop = lft(StateSpace(p.A, p.B, p.C, p.D), as_model(*a.K, 0.0));
+  } catch (const NumericalError& e) {
+    return {std::nullopt, fmt::format("the loop is algebraically singular ({})", e.what())};
+  }
+  if (stability(*loop, kStabilityTolerance) != Stability::stable)
+    return {std::nullopt, "the central controller does not stabilize the (shifted) plant"};
+  // SB10FD can return INFO = 0 below the optimum on lightly damped plants (on the 5-DOF arm:
+  // γ = 0.93 accepted, closed-loop norm 0.999): the norm decides.
+  const double norm = norm_hinf(*loop).value;
+  if (!(norm <= gamma * (1.0 + kNormAcceptance)))
+    return {std::nullopt, fmt::format("the central controller reaches only {:.6g}", norm)};
+  return a;
+}
+
+// The bisection state: the smallest achieved γ with its controller and the largest failed γ.
+struct Search {
+  const SolverPlant& plant;
+  double lo = 0.0, hi = std::numeric_limits<double>::infinity();
+  std::optional<Controller> best;
+  std::string last_reason;
+  int iterations = 0;
+
+  bool attempt(double gamma) {
+    ++iterations;
+    Attempt a = achievable(plant, gamma);
+    if (a.K) {
+      best = std::move(a.K);
+      hi = gamma;
+      return true;
+    }
+    last_reason = a.reason;
+    lo = std::max(lo, gamma);
+    return false;
+  }
+};
+
+void bracket(Search& s, const HinfOptions& o) {
+  if (o.gamma_max > 0.0) {
+    require<NumericalError>(s.attempt(o.gamma_max),
+                            "hinfsyn: gamma_max = {:.6g} is not achievable ({}); no gamma in "
+                            "[{:.6g}, {:.6g}] is",
+                            o.gamma_max, s.last_reason, o.gamma_min, o.gamma_max);
+  } else {
+    double gamma = o.gamma_min > 0.0 ? kBracketStep * o.gamma_min : 1.0;
+    for (int k = 0; !s.attempt(gamma); ++k, gamma *= kBracketStep)
+      require<NumericalError>(k < kMaxDecades, "hinfsyn: no gamma up to {:.3g} is achievable ({})",
+                              gamma, s.last_reason);
+  }
+  s.lo = std::max(s.lo, o.gamma_min);
+  if (o.gamma_min > 0.0) {
+    if (s.lo < o.gamma_min * (1.0 + o.gamma_tol) && s.attempt(o.gamma_min)) s.lo = o.gamma_min;
+    return;
+  }
+  for (int k = 0; s.lo == 0.0 && k < kMaxDecades; ++k) s.attempt(s.hi / kBracketStep);
+}
+
+void bisect(Search& s, double gamma_tol) {
+  while (s.lo > 0.0 && s.hi - s.lo > gamma_tol * s.hi) s.attempt(std::sqrt(s.lo * s.hi));
+}
+
+std::string pole_list(const ComplexVector& poles) {
+  std::string text;
+  for (const Complex& l : poles)
+    if (l.real() >= 0.0)
+      text += fmt::format("{}{:.6g}{:+.6g}i", text.empty() ? "" : ", ", l.real(), l.imag());
+  return text;
+}
+
+}  // namespace
+
+HinfResult hinfsyn(const StateSpace& P, Index nmeas, Index ncon, const HinfOptions& options) {
+  require_fits(P, nmeas, ncon);
+  require_options(options);
+  const double shift = checked_shift(P, nmeas, ncon, options.shift);
+  const SolverPlant plant = solver_plant(P, shift, nmeas, ncon);
+  Search search{plant};
+  bracket(search, options);
+  bisect(search, options.gamma_tol);
+
+  HinfResult r{.K = as_model(*search.best, shift)
+                        .with_input_names({P.output_names().end() - nmeas, P.output_names().end()})
+                        .with_output_names({P.input_names().end() - ncon, P.input_names().end()})
+                        .with_state_names(numbered_names("xK", P.nx()))};
+  r.gamma = search.hi;
+  r.shift_used = shift;
+  r.iterations = search.iterations;
+  const StateSpace loop = lft(P, r.K);
+  r.closed_loop_poles = poles(loop);
+  require<NumericalError>(stability(loop) == Stability::stable,
+                          "hinfsyn: the controller at gamma = {:.6g} does not stabilize the "
+                          "unshifted plant (closed-loop poles {}); not returned",
+                          r.gamma, pole_list(r.closed_loop_poles));
+  r.closed_loop_hinf = norm_hinf(loop).value;
+  if (shift > 0.0)
+    r.warnings.push_back(fmt::format(
+        "designed on A + {:.3g} I (poles on the imaginary axis): every closed-loop pole has "
+        "Re <= -{:.3g}",
+        shift, shift));
+  if (r.closed_loop_hinf > r.gamma * (1.0 + 1e-6))
+    r.warnings.push_back(fmt::format("the closed-loop H-infinity norm {:.6g} exceeds gamma {:.6g}",
+                                     r.closed_loop_hinf, r.gamma));
+  return r;
+}
+
+HinfResult mixsyn(const StateSpace& G, const std::optional<StateSpace>& Ws,
+                  const std::optional<StateSpace>& Wu, const std::optional<StateSpace>& Wt,
+                  const AugwOptions& augw_options, const HinfOptions& options) {
+  const StateSpace P = augw(G, Ws, Wu, Wt, augw_options);
+  const Index ncon = static_cast<Index>(P.input_group("control").size());
+  return hinfsyn(P, G.ny(), ncon, options);
+}
+
+}  // namespace quell

@@ -10,5 +10,6 @@ quell_module(linalg
     hessenberg_frequency_response.cpp
     svd.cpp
     spectral_separation.cpp
+    hinf_central_controller.cpp
   DEPENDS quell::base
   PRIVATE slicot::slicot LAPACK::LAPACK)

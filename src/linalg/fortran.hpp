@@ -119,4 +119,19 @@ void tb05ad_(const char* baleig, const char* inita, const quell::fortran::fint* 
              const quell::fortran::fint* lzwork, quell::fortran::fint* info,
              quell::fortran::fchar_len, quell::fortran::fchar_len);
 
+// SB10FD: H-infinity (sub)optimal controller for a given gamma (Glover & Doyle 1988 formulas,
+// after the D12/D21 normalization of SB10PD). A, B, C, D are inputs only (copied internally).
+// Called from the control module (src/control/hinfsyn.cpp).
+void sb10fd_(const quell::fortran::fint* n, const quell::fortran::fint* m,
+             const quell::fortran::fint* np, const quell::fortran::fint* ncon,
+             const quell::fortran::fint* nmeas, const double* gamma, const double* a,
+             const quell::fortran::fint* lda, const double* b, const quell::fortran::fint* ldb,
+             const double* c, const quell::fortran::fint* ldc, const double* d,
+             const quell::fortran::fint* ldd, double* ak, const quell::fortran::fint* ldak,
+             double* bk, const quell::fortran::fint* ldbk, double* ck,
+             const quell::fortran::fint* ldck, double* dk, const quell::fortran::fint* lddk,
+             double* rcond, const double* tol, quell::fortran::fint* iwork, double* dwork,
+             const quell::fortran::fint* ldwork, quell::fortran::flogical* bwork,
+             quell::fortran::fint* info);
+
 }  // extern "C"

@@ -1,2 +1,198 @@
-// Placeholder: the tests of two_link_hinf.
+// The thesis 2L2JM under H∞ mixed-sensitivity control (thesis section 4.4, Figs. 4.7–4.11):
+// inputs [τ1 (joint-1 torque), d (force on link 1 at L/6), τ2 (joint-2 torque)], the tip
+// displacement measured; the controller designed on the 8-state BMDC model (thesis: "BMDC with
+// 4 modes") and closed around the full 40-state plant (docs/hinf-designs.md).
+//
+// Generalized plant (quell::augw, disturbance form) on G = BMDC with the disturbance scaled by
+// 10 N (w = 1 is the thesis's largest force) and a sensor-noise input n through Wn:
+//   y = G [τ1; 10·d̃; τ2] + Wn n,   z = [Ws y; Wu τ1; Wu τ2],   u = K y.
+// Ws (performance) and Wu (effort) as below; Wn·Wu is the robustness weight for the neglected
+// modes: the map n → Wu u is Wn·Wu·K·S, so γ bounds ‖K S‖ by γ/|Wn Wu|, and by the small-gain
+// theorem the full plant G + Δ stays stable where |Wn Wu| > γ|Δ| (Δ = the BMDC error, 0.23 m/N·m
+// at mode 5, 624 rad/s, 0.43 at mode 6, 839 rad/s).
+//
+// Oracles: closed-loop poles of the FULL plant (stability, a second model), lsim under the
+// thesis's kind of disturbance (seeded uniform [−10, 10] N held at 100 Hz, Appendix F), the
+// thesis's targets and numbers (tip within ±4 mm, torques within ±2 Nm, −58.2 dB), the spillover
+// the issue reports for a naive design (unstable full-order loop).
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+#include <random>
+
+#include "modal/example_paths.hpp"
+#include "modal/spec_lists.hpp"
+#include "quell/control/augw.hpp"
+#include "quell/control/controller_reduction.hpp"
+#include "quell/control/hinfsyn.hpp"
+#include "quell/control/loop_analysis.hpp"
+#include "quell/control/makeweight.hpp"
+#include "quell/lti/interconnect.hpp"
+#include "quell/modal/modal_import.hpp"
+#include "quell/modal/modal_state_space.hpp"
+#include "quell/reduction/reduce.hpp"
+#include "thesis_disturbance.hpp"
+
+namespace quell {
+namespace {
+
+constexpr double kZeta = 5e-5;          // thesis section 3.8
+constexpr double kForce = 10.0;         // N, the disturbance range [−10, 10] (Fig. 4.7c)
+constexpr double kHold = 0.01;          // s, 100 Hz as Appendix F
+constexpr double kStep = 5e-4;          // s, the thesis's time step (section 4.4)
+constexpr double kDuration = 2.0;       // s
+constexpr Eigen::Index kBmdcOrder = 8;  // thesis: BMDC with 4 modes
+
+const LoopSignals kSignals{
+    .disturbances = {1}, .controls = {0, 2}, .measured = {0}, .performance = {0}};
+
+StateSpace full_plant() {
+  const ModalModel modes = read_modal_table(testing::example("two_link/twolink_modes.csv"));
+  return modal_state_space(
+             modes, testing::inputs({"tau1=hinge_rot", "d=L6_disp:disturbance", "tau2=middle_rot"}),
+             testing::outputs({"tip=tip_disp"}), ModalDamping::uniform(kZeta))
+      .sys;
+}
+
+StateSpace bmdc(const StateSpace& full) {
+  ReductionOptions options{.method = ReductionMethod::match_dc, .order = kBmdcOrder};
+  options.compute_hinf_error = false;
+  return reduce(full, options).sys;
+}
+
+// A weight through |W(0)| = dc, |W(j∞)| = hf and the geometric mean √(dc·hf) at `frequency`.
+StateSpace weight(double dc, double frequency, double hf, int order = 1) {
+  return makeweight(dc, {.frequency = frequency, .magnitude = std::sqrt(dc * hf)}, hf, order);
+}
+
+// G with d scaled by force_scale and the sensor noise n through Wn at the measurement:
+// inputs [τ1, d̃, τ2, n], groups control {τ1, τ2}, disturbance {d̃, n}.
+StateSpace design_plant(const StateSpace& G, double force_scale, const StateSpace& Wn) {
+  Matrix scale = Matrix::Identity(3, 3);
+  scale(1, 1) = force_scale;
+  const StateSpace scaled = series(StateSpace::gain(scale), G);
+  const StateSpace summed = series(append(scaled, Wn), StateSpace::gain(Matrix::Ones(1, 2)));
+  return summed.with_input_names({"tau1", "d", "tau2", "n"})
+      .with_output_names({"tip"})
+      .with_input_groups({{"control", {0, 2}}, {"disturbance", {1, 3}}});
+}
+
+struct Weights {
+  double force_scale;  // N per unit of w
+  StateSpace Ws, Wu, Wn;
+};
+
+// The design of docs/hinf-designs.md: Ws = 250/m (4 mm of tip per 10 N, flat: a low-pass Ws
+// lets the barely detectable rigid combination at 1.24 rad/s set γ and leaves modes 3–4
+// undamped), Wu high-pass of order 2 (0.05/N·m at DC, 500/N·m above ~300 rad/s: the roll-off),
+// Wn high-pass (10 µm of sensor noise at DC rising to 1 m above ~400 rad/s): |Wn Wu| ≈ 500
+// above mode 5 covers γ|Δ|.
+Weights roll_off_weights() {
+  return {.force_scale = kForce,
+          .Ws = weight_gain(250.0),
+          .Wu = weight(0.05, 300.0, 500.0, 2),
+          .Wn = weight(1e-5, 400.0, 1.0)};
+}
+
+// A naive design: constant performance weight, first-order effort weight (MATLAB makeweight(0.5,
+// 100, 100)), constant 10 µm sensor noise, unscaled disturbance: nothing covers the modes the
+// 8-state model neglects.
+Weights naive_weights() {
+  return {.force_scale = 1.0,
+          .Ws = weight_gain(250.0),
+          .Wu = makeweight(0.5, 100.0, 100.0),
+          .Wn = weight_gain(1e-5)};
+}
+
+HinfResult design(const StateSpace& G, const Weights& w) {
+  const StateSpace P =
+      augw(design_plant(G, w.force_scale, w.Wn), w.Ws, diagonal_weight({w.Wu, w.Wu}), std::nullopt);
+  return hinfsyn(P, /*nmeas=*/1, /*ncon=*/2);
+}
+
+using testing::Disturbance;
+
+Disturbance disturbance() {
+  return testing::held_uniform_disturbance(kForce, kHold, kStep, kDuration);
+}
+
+void print(const char* name, const LoopCase& c) { testing::print_loop(name, c, "torques"); }
+
+// The spillover of the issue (Octave baseline: full-order poles with Re +28 and +3.8): a design
+// on the 8-state model without a margin for the neglected modes is stable on that model and
+// unstable on the full one. Measured: reduced loop stable; full loop pole 17.3 ± 645 j (mode 5,
+// 624 rad/s, pushed unstable).
+TEST(TwoLinkHinf, NaiveReducedDesignDestabilizesTheFullPlant) {
+  const StateSpace full = full_plant();
+  const StateSpace reduced = bmdc(full);
+  const HinfResult h = design(reduced, naive_weights());
+  EXPECT_TRUE(analyze_loop(reduced, h.K, kSignals).stable);
+  const LoopAnalysis on_full = analyze_loop(full, h.K, kSignals);
+  EXPECT_FALSE(on_full.stable);
+  EXPECT_GT(on_full.worst_pole_margin, 1.0);
+  std::cout << "naive: full-order worst pole " << on_full.worst_pole << "\n";
+}
+
+// The roll-off design: the controller from the 8-state model stabilizes the FULL 40-state plant
+// (oracle: its closed-loop poles), and the full loop's response under the thesis's disturbance
+// is bounded (oracle: lsim of the same loop, finite and the same as the reduced loop's to a few
+// percent since the neglected modes are barely excited). Measured (2 s, seed 2026): γ 250, a
+// 13-state controller; tip within ±9.34 mm (open loop 130 mm, drifting on the rigid modes),
+// torques within 1.64 and 1.59 N·m (the thesis's ±2 N·m); tip H∞ −54.7 dB on the BMDC model
+// (thesis −58.2 dB) but −29.8 dB on the full plant, at mode 5 (624 rad/s), which the controller
+// rolls off and leaves at its open-loop ζ = 5e-5. The thesis's ±4 mm is not reached.
+TEST(TwoLinkHinf, RollOffDesignOnBmdcStabilizesTheFullPlant) {
+  const StateSpace full = full_plant();
+  const StateSpace reduced = bmdc(full);
+  const HinfResult h = design(reduced, roll_off_weights());
+  ASSERT_EQ(reduced.nx(), kBmdcOrder);
+  const auto [t, d] = disturbance();
+  const LoopComparison c = compare_loops(full, reduced, h.K, kSignals, d, t);
+  std::cout << "roll-off design: gamma " << h.gamma << ", controller " << h.K.nx()
+            << " states, shift " << h.shift_used << "\n";
+  print("FOL", c.full_open);
+  print("FCL", c.full_closed);
+  print("ROL", c.reduced_open);
+  print("RCL", c.reduced_closed);
+  EXPECT_TRUE(c.reduced_closed.analysis.stable);
+  EXPECT_TRUE(c.full_closed.analysis.stable);
+  EXPECT_LT(c.full_closed.response.peak(0), c.full_open.response.peak(0));
+  EXPECT_NEAR(c.full_closed.response.peak(0), c.reduced_closed.response.peak(0),
+              0.05 * c.reduced_closed.response.peak(0));
+  EXPECT_LT(c.full_closed.response.peak(0), 0.025);                // m
+  EXPECT_LT(c.full_closed.response.peak.tail(2).maxCoeff(), 2.0);  // N·m, the thesis's range
+  EXPECT_LT(c.full_closed.analysis.hinf_db[0], -14.0);
+}
+
+// Controller reduction and discretization for the real-time loop, each closed around the FULL
+// plant (oracle: closed-loop poles). The 13-state controller (8 plant + 5 weight states) is
+// hardly reducible: balanced truncation to 12 states (the next pair boundary below 13) has the
+// bound 2.69 and the full loop is then unstable, which the check reports. Sampled at 20 kHz
+// (tustin, plant zoh) the loop is stable with the tip's H∞ within 0.01 dB of the continuous loop
+// (measured −29.8405 vs −29.8415 dB). At 5–10 kHz the closed-loop pole −8e-5 ± 1.24j (the rigid
+// combination the tip hardly sees) maps to |z| = 1 − 1e-8, at the rounding level of the discrete
+// eigenvalues (docs/hinf-designs.md).
+TEST(TwoLinkHinf, ReducedControllerIsCheckedAndSampledLoopMatches) {
+  const StateSpace full = full_plant();
+  const HinfResult h = design(bmdc(full), roll_off_weights());
+  ASSERT_EQ(h.K.nx(), 13);
+  const double continuous = analyze_loop(full, h.K, kSignals).hinf_db[0];
+  const ControllerReduction r =
+      reduce_controller(h.K, {.method = ModredMethod::truncate, .order = 11});
+  const LoopAnalysis reduced = analyze_loop(full, r.controller, kSignals);
+  const DiscreteLoop sampled = discretize_loop(full, h.K, kSignals, 5e-5);
+  std::cout << "controller " << h.K.nx() << " -> " << r.controller.nx() << " states (bound "
+            << r.error_bound << "): full loop " << (reduced.stable ? "stable" : "UNSTABLE")
+            << "; sampled at 20 kHz: " << (sampled.analysis.stable ? "stable" : "UNSTABLE")
+            << ", tip " << sampled.analysis.hinf_db[0] << " dB (continuous " << continuous
+            << " dB)\n";
+  EXPECT_EQ(r.controller.nx(), 12);  // rounded up to a pair boundary
+  EXPECT_GT(r.error_bound, 1.0);
+  EXPECT_FALSE(reduced.stable);
+  EXPECT_TRUE(sampled.analysis.stable);
+  EXPECT_NEAR(sampled.analysis.hinf_db[0], continuous, 0.01);
+}
+
+}  // namespace
+}  // namespace quell

@@ -7,9 +7,11 @@
 //   r.closed_loop_hinf  // ‖Fl(P, K)‖∞, computed independently of the synthesis (≤ γ)
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "quell/control/augw.hpp"
 #include "quell/linalg/types.hpp"
 #include "quell/lti/state_space.hpp"
 
@@ -19,19 +21,26 @@ struct HinfOptions {
   double gamma_min = 0.0;   // bisection bracket; 0 and +inf: found automatically
   double gamma_max = 0.0;   // 0: automatic upper bound
   double gamma_tol = 1e-3;  // relative width of the final bracket
-  // Plants with poles on or near the imaginary axis (rigid-body modes, ζ = 5e-5): the synthesis
-  // runs on P with A shifted by −shift·I... the exact rule and its default are documented in
-  // docs/control.md; the controller is always verified on the unshifted P.
+  // Plants with poles on the imaginary axis (rigid-body modes): the synthesis runs on P_ε with
+  // A + εI (every pole moved right by ε = shift), and the controller returned is
+  // K(s) = K_ε(s + ε) (its A − εI). Then Fl(P, K)(s) = Fl(P_ε, K_ε)(s + ε): every closed-loop
+  // pole has Re ≤ −ε (a stability margin ε) and ‖Fl(P, K)‖∞ ≤ ‖Fl(P_ε, K_ε)‖∞ < γ.
+  // Automatic (−1): ε = 0 when no pole of P has |Re λ| ≤ 1e-9·max(1, |λ|); otherwise ε is half
+  // the decay rate of the least damped other pole, min{−Re λ : Re λ < 0 off the axis}, capped
+  // at 1e-3·max(1, ρ(A)), so the on-axis poles move to +ε and the least damped ones keep −ε
+  // (docs/control.md). The controller is always verified on the unshifted P.
   double shift = -1.0;  // −1: automatic; 0: none; > 0: this shift
 };
 
 struct HinfResult {
   StateSpace K;                     // the controller, u = K y (MATLAB sign convention)
-  double gamma = 0.0;               // the achieved (suboptimal) γ of the final solve
+  double gamma = 0.0;               // the achieved (suboptimal) γ of the final solve (upper end
+                                    // of the final bracket; the optimum of P_ε lies within
+                                    // gamma_tol below it)
   double closed_loop_hinf = 0.0;    // ‖Fl(P, K)‖∞ on the unshifted P, by quell::norm_hinf
   ComplexVector closed_loop_poles;  // of Fl(P, K) on the unshifted P, all stable
   double shift_used = 0.0;
-  int iterations = 0;
+  int iterations = 0;                 // suboptimal solves (bracket search and bisection)
   std::vector<std::string> warnings;  // e.g. the shift and its effect on γ
 };
 
@@ -41,7 +50,23 @@ struct HinfResult {
 // (state q1) cannot be reached from the control inputs"), NumericalError when no γ in the
 // bracket is achievable or when the controller does not stabilize the unshifted P (never returned
 // as a success).
+// Also InvalidArgument when nmeas/ncon do not fit P (1 ≤ ncon < nu, 1 ≤ nmeas < ny, as MATLAB
+// needs a w and a z), P is discrete, the options are out of range (gamma_tol not in (0, 1),
+// gamma_min < 0, gamma_max ≤ gamma_min when both are given, shift < 0 other than −1).
+// The assumptions (on P_ε): (A, B2) stabilizable and (C2, A) detectable (PBH at each eigenvalue
+// with Re ≥ 0), D12 full column rank, D21 full row rank, [A − jωI, B2; C1, D12] full column rank
+// and [A − jωI, B1; C2, D21] full row rank for all ω (tested as the modes on the axis of
+// A − B2 D12⁺ C1 unobservable from (I − D12 D12⁺) C1, and dually). Internally the plant is balanced
+// (diagonal state scaling) and time-scaled before the SLICOT SB10FD solve at each γ
+// (docs/control.md); the results are in the original units.
 HinfResult hinfsyn(const StateSpace& P, Eigen::Index nmeas, Eigen::Index ncon,
                    const HinfOptions& options = {});
+
+// Mixed-sensitivity synthesis (MATLAB mixsyn): hinfsyn(augw(G, Ws, Wu, Wt, augw_options),
+// nmeas = ny(G), ncon = the control inputs of G, options). The controller maps the measured
+// signal of augw's form (e in the tracking form, y in the disturbance form) to the controls.
+HinfResult mixsyn(const StateSpace& G, const std::optional<StateSpace>& Ws,
+                  const std::optional<StateSpace>& Wu, const std::optional<StateSpace>& Wt,
+                  const AugwOptions& augw_options = {}, const HinfOptions& options = {});
 
 }  // namespace quell
