@@ -1,13 +1,16 @@
 // Google Benchmarks of the linalg module: Lyapunov and Riccati solvers and expm on seeded
-// lightly damped modal systems (the thesis structure: 2×2 blocks [0 1; −ω² −2ζω], ζ = 5e-5).
+// lightly damped modal systems (the thesis structure: 2×2 blocks [0 1; −ω² −2ζω], ζ = 5e-5); the
+// SVD (all vectors, values only, 12 leading pairs) and the Cholesky factor of random matrices.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
 #include <random>
 
+#include "quell/linalg/cholesky.hpp"
 #include "quell/linalg/expm.hpp"
 #include "quell/linalg/lyap.hpp"
 #include "quell/linalg/riccati.hpp"
+#include "quell/linalg/svd.hpp"
 
 namespace {
 
@@ -73,5 +76,37 @@ void BM_expm(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(quell::expm(M));
 }
 BENCHMARK(BM_expm)->Arg(60)->Unit(benchmark::kMillisecond);
+
+// The square-root balancing's dense steps at n = 200 and 800: full SVD, values only, values and 12
+// leading pairs (reduction to 10 states), Cholesky.
+Matrix seeded_square(Eigen::Index n) {
+  std::srand(2026);
+  return Matrix::Random(n, n);
+}
+
+void BM_svd_full(benchmark::State& state) {
+  const Matrix A = seeded_square(state.range(0));
+  for (auto _ : state) benchmark::DoNotOptimize(quell::svd(A, true));
+}
+BENCHMARK(BM_svd_full)->Arg(200)->Arg(800)->Unit(benchmark::kMillisecond);
+
+void BM_svd_values(benchmark::State& state) {
+  const Matrix A = seeded_square(state.range(0));
+  for (auto _ : state) benchmark::DoNotOptimize(quell::svd(A, false));
+}
+BENCHMARK(BM_svd_values)->Arg(200)->Arg(800)->Unit(benchmark::kMillisecond);
+
+void BM_svd_leading12(benchmark::State& state) {
+  const Matrix A = seeded_square(state.range(0));
+  for (auto _ : state) benchmark::DoNotOptimize(quell::svd_leading(A, 12));
+}
+BENCHMARK(BM_svd_leading12)->Arg(200)->Arg(800)->Unit(benchmark::kMillisecond);
+
+void BM_cholesky(benchmark::State& state) {
+  const Matrix R = seeded_square(state.range(0));
+  const Matrix W = R * R.transpose() + Matrix::Identity(R.rows(), R.rows());
+  for (auto _ : state) benchmark::DoNotOptimize(quell::cholesky_lower(W));
+}
+BENCHMARK(BM_cholesky)->Arg(200)->Arg(800)->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -8,6 +8,7 @@ quell_module(analysis
     gram.cpp
     modal_blocks.cpp
     modal_lyapunov.cpp
+    modal_solve.cpp
     norm_h2.cpp
     norm_hinf.cpp
     delay_margin.cpp

@@ -65,8 +65,7 @@ Matrix gram(const StateSpace& sys, GramianType type, GramMethod method) {
   if (blocks) {
     require_stable_blocks(sys, *blocks);
     const Matrix F = controllability ? sys.B() : Matrix(sys.C().transpose());
-    const Matrix A = controllability ? sys.A() : Matrix(sys.A().transpose());
-    return detail::modal_lyapunov(A, *blocks, F, sys.is_discrete());
+    return detail::modal_lyapunov(sys.A(), *blocks, F, sys.is_discrete(), !controllability);
   }
   require_stable(sys);
   const Matrix A = controllability ? sys.A() : Matrix(sys.A().transpose());

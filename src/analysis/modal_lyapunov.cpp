@@ -9,8 +9,8 @@
 // general D = diag(1, s), s = √|a₂₁/a₁₂|, equalizes the off-diagonal magnitudes); X̃ = D⁻¹XD⁻¹
 // solves the equation with F̃ = D⁻¹F. Unscaled, the 4×4 system of a block with itself has
 // condition ≈ ω/ζ (2e10 at ω = 1e6, ζ = 5e-5); scaled its eigenvalues are 2λ, 2λ̄ and −2ζω
-// (twice), condition ≈ 1/ζ (2e4), so the solution is accurate to ~1e-12. Full-pivoting LU and one
-// step of iterative refinement.
+// (twice), condition ≈ 1/ζ (2e4), so the solution is accurate to ~1e-12. LU with partial pivoting
+// (fixed-size storage, no allocation per pair) and one step of iterative refinement.
 #include "modal_lyapunov.hpp"
 
 #include <Eigen/LU>
@@ -23,78 +23,106 @@ namespace {
 
 using Index = Eigen::Index;
 using Small = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 4, 4>;
-using SmallVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 4, 1>;
 
-// One diagonal block in scaled coordinates: Ã = D⁻¹AᵢD and F̃ = D⁻¹Fᵢ, D = diag(1, scale).
+// Smallest pivot, relative to the largest, of a pair's Kronecker matrix below which the pair's
+// equation counts as singular (λᵢ + λⱼ = 0, e.g. two rigid modes).
+constexpr double kSingularPivot = 1e-14;
+
+// One diagonal block in scaled coordinates: Ã = D⁻¹AᵢD, D = diag(1, scale).
 struct ScaledBlock {
   Index start = 0;
   Index size = 1;
   double scale = 1.0;
   Small A;
-  Matrix F;
 };
 
-ScaledBlock scaled_block(const Matrix& A, const Matrix& F, Index start, Index size) {
-  ScaledBlock block{start, size, 1.0, A.block(start, start, size, size), F.middleRows(start, size)};
-  if (size == 2 && A(start, start + 1) != 0.0 && A(start + 1, start) != 0.0) {
-    block.scale = std::sqrt(std::abs(A(start + 1, start) / A(start, start + 1)));
+ScaledBlock scaled_block(const Matrix& A, Index start, Index size, bool transpose) {
+  ScaledBlock block{start, size, 1.0, A.block(start, start, size, size)};
+  if (transpose) block.A.transposeInPlace();
+  if (size == 2 && block.A(0, 1) != 0.0 && block.A(1, 0) != 0.0) {
+    block.scale = std::sqrt(std::abs(block.A(1, 0) / block.A(0, 1)));
     block.A(0, 1) *= block.scale;
     block.A(1, 0) /= block.scale;
-    block.F.row(1) /= block.scale;
   }
   return block;
 }
 
-// The Kronecker matrix of X ↦ Aᵢ X + X Aⱼᵀ (discrete X ↦ Aᵢ X Aⱼᵀ − X) on vec(X), column-major.
-Small kronecker_operator(const Small& Ai, const Small& Aj, bool discrete) {
-  const Index p = Ai.rows(), q = Aj.rows();
-  Small M = Small::Zero(p * q, p * q);
-  for (Index l = 0; l < q; ++l)
-    for (Index k = 0; k < q; ++k) {
+// The Kronecker matrix of X ↦ Aᵢ X + X Aⱼᵀ (discrete X ↦ Aᵢ X Aⱼᵀ − X) on vec(X), column-major,
+// for p×p Aᵢ and q×q Aⱼ (fixed sizes: this runs for every pair of blocks).
+template <int p, int q>
+Eigen::Matrix<double, p * q, p * q> kronecker_operator(const Small& Ai, const Small& Aj,
+                                                       bool discrete) {
+  using Operator = Eigen::Matrix<double, p * q, p * q>;
+  const Eigen::Matrix<double, p, p> ai = Ai;
+  Operator M = Operator::Zero();
+  for (int l = 0; l < q; ++l)
+    for (int k = 0; k < q; ++k) {
       if (discrete)
-        M.block(l * p, k * p, p, p) = Aj(l, k) * Ai;
+        M.template block<p, p>(l * p, k * p) = Aj(l, k) * ai;
       else
-        M.block(l * p, k * p, p, p).diagonal().setConstant(Aj(l, k));
+        M.template block<p, p>(l * p, k * p).diagonal().setConstant(Aj(l, k));
     }
   if (discrete)
-    M -= Small::Identity(p * q, p * q);
+    M -= Operator::Identity();
   else
-    for (Index l = 0; l < q; ++l) M.block(l * p, l * p, p, p) += Ai;
+    for (int l = 0; l < q; ++l) M.template block<p, p>(l * p, l * p) += ai;
   return M;
 }
 
-// X̃ᵢⱼ of the scaled equation, p×q.
-Small solve_pair(const ScaledBlock& bi, const ScaledBlock& bj, bool discrete) {
-  const Small M = kronecker_operator(bi.A, bj.A, discrete);
-  const Small Q = bi.F * bj.F.transpose();
-  const SmallVector rhs = -Q.reshaped();
-  const Eigen::FullPivLU<Small> lu(M);
-  require<NumericalError>(lu.isInvertible(),
+// Whether the LU factors' pivots are all above kSingularPivot relative to the largest one (the
+// cheap singularity test: a rigid mode paired with itself gives a zero pivot).
+template <class Factors>
+bool pivots_regular(const Factors& lu) {
+  const auto pivots = lu.diagonal().cwiseAbs();
+  return pivots.minCoeff() > kSingularPivot * pivots.maxCoeff();
+}
+
+// X̃ᵢⱼ (p×q) of the scaled equation with right-hand side Q̃ᵢⱼ.
+template <int p, int q>
+Small solve_pair(const ScaledBlock& bi, const ScaledBlock& bj, const Small& Q, bool discrete) {
+  using Rhs = Eigen::Matrix<double, p * q, 1>;
+  const auto M = kronecker_operator<p, q>(bi.A, bj.A, discrete);
+  const Rhs rhs = -Q.reshaped();
+  const Eigen::PartialPivLU<Eigen::Matrix<double, p * q, p * q>> lu(M);
+  require<NumericalError>(pivots_regular(lu.matrixLU()),
                           "modal Lyapunov equation: blocks at states {} and {} of A have "
                           "eigenvalues that make the equation singular",
                           bi.start + 1, bj.start + 1);
-  SmallVector x = lu.solve(rhs);
-  x += lu.solve(SmallVector(rhs - M * x));
-  return x.reshaped(bi.size, bj.size);
+  Rhs x = lu.solve(rhs);
+  x += lu.solve(Rhs(rhs - M * x));
+  return x.reshaped(p, q);
+}
+
+Small solve_pair(const ScaledBlock& bi, const ScaledBlock& bj, const Small& Q, bool discrete) {
+  if (bi.size == 2 && bj.size == 2) return solve_pair<2, 2>(bi, bj, Q, discrete);
+  if (bi.size == 2) return solve_pair<2, 1>(bi, bj, Q, discrete);
+  if (bj.size == 2) return solve_pair<1, 2>(bi, bj, Q, discrete);
+  return solve_pair<1, 1>(bi, bj, Q, discrete);
 }
 
 }  // namespace
 
 Matrix modal_lyapunov(const Matrix& A, const std::vector<Index>& blocks, const Matrix& F,
-                      bool discrete) {
+                      bool discrete, bool transpose) {
   std::vector<ScaledBlock> scaled;
   scaled.reserve(blocks.size());
   Index start = 0;
   for (const Index size : blocks) {
-    scaled.push_back(scaled_block(A, F, start, size));
+    scaled.push_back(scaled_block(A, start, size, transpose));
     start += size;
   }
+  // F̃ = D⁻¹F, row-major: Q̃ᵢⱼ = F̃ᵢ F̃ⱼᵀ is formed per pair from contiguous rows (no n×n Q).
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> F_scaled = F;
+  for (const ScaledBlock& b : scaled)
+    if (b.size == 2) F_scaled.row(b.start + 1) /= b.scale;
   Matrix X(A.rows(), A.rows());
   for (std::size_t i = 0; i < scaled.size(); ++i)
     for (std::size_t j = i; j < scaled.size(); ++j) {
       const ScaledBlock& bi = scaled[i];
       const ScaledBlock& bj = scaled[j];
-      Small Xij = solve_pair(bi, bj, discrete);
+      const Small Qij = F_scaled.middleRows(bi.start, bi.size)
+                            .lazyProduct(F_scaled.middleRows(bj.start, bj.size).transpose());
+      Small Xij = solve_pair(bi, bj, Qij, discrete);
       if (i == j) Xij = (0.5 * (Xij + Xij.transpose())).eval();
       if (bi.size == 2) Xij.row(1) *= bi.scale;
       if (bj.size == 2) Xij.col(1) *= bj.scale;

@@ -9,6 +9,7 @@ quell_module(linalg
     linf_norm.cpp
     hessenberg_frequency_response.cpp
     svd.cpp
+    cholesky.cpp
     spectral_separation.cpp
     hinf_central_controller.cpp
   DEPENDS quell::base

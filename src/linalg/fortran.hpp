@@ -57,6 +57,52 @@ void dgesdd_(const char* jobz, const quell::fortran::fint* m, const quell::fortr
              double* work, const quell::fortran::fint* lwork, quell::fortran::fint* iwork,
              quell::fortran::fint* info, quell::fortran::fchar_len);
 
+// DPOTRF (LAPACK): Cholesky factorization, blocked; UPLO 'L' gives A = L Lᵀ in the lower triangle.
+// INFO > 0: the leading minor of that order is not positive definite.
+void dpotrf_(const char* uplo, const quell::fortran::fint* n, double* a,
+             const quell::fortran::fint* lda, quell::fortran::fint* info,
+             quell::fortran::fchar_len);
+
+// DTRMM (BLAS 3): B := alpha op(A) B (SIDE 'L') with A triangular.
+void dtrmm_(const char* side, const char* uplo, const char* transa, const char* diag,
+            const quell::fortran::fint* m, const quell::fortran::fint* n, const double* alpha,
+            const double* a, const quell::fortran::fint* lda, double* b,
+            const quell::fortran::fint* ldb, quell::fortran::fchar_len, quell::fortran::fchar_len,
+            quell::fortran::fchar_len, quell::fortran::fchar_len);
+
+// DGEBRD (LAPACK): bidiagonal reduction A = Q B Pᵀ (B upper bidiagonal for M ≥ N), Q and P as
+// Householder reflectors in A, TAUQ, TAUP. LWORK = −1 is a workspace query.
+void dgebrd_(const quell::fortran::fint* m, const quell::fortran::fint* n, double* a,
+             const quell::fortran::fint* lda, double* d, double* e, double* tauq, double* taup,
+             double* work, const quell::fortran::fint* lwork, quell::fortran::fint* info);
+
+// DBDSQR (LAPACK): singular values (and optionally vectors) of a bidiagonal matrix by implicit
+// zero-shift QR, to high relative accuracy; NCVT = NRU = NCC = 0 for values only, WORK 4·N.
+void dbdsqr_(const char* uplo, const quell::fortran::fint* n, const quell::fortran::fint* ncvt,
+             const quell::fortran::fint* nru, const quell::fortran::fint* ncc, double* d, double* e,
+             double* vt, const quell::fortran::fint* ldvt, double* u,
+             const quell::fortran::fint* ldu, double* c, const quell::fortran::fint* ldc,
+             double* work, quell::fortran::fint* info, quell::fortran::fchar_len);
+
+// DBDSVDX (LAPACK): selected singular triplets of an N×N bidiagonal matrix (RANGE 'I': the IL-th
+// to IU-th largest); Z (LDZ ≥ 2N) holds U in rows 1..N and V in rows N+1..2N; WORK 14·N,
+// IWORK 12·N.
+void dbdsvdx_(const char* uplo, const char* jobz, const char* range, const quell::fortran::fint* n,
+              const double* d, const double* e, const double* vl, const double* vu,
+              const quell::fortran::fint* il, const quell::fortran::fint* iu,
+              quell::fortran::fint* ns, double* s, double* z, const quell::fortran::fint* ldz,
+              double* work, quell::fortran::fint* iwork, quell::fortran::fint* info,
+              quell::fortran::fchar_len, quell::fortran::fchar_len, quell::fortran::fchar_len);
+
+// DORMBR (LAPACK): C := Q C or P C (SIDE 'L', TRANS 'N') with the reflectors of DGEBRD (VECT 'Q'
+// or 'P'); K is the number of columns (Q) or rows (P) of the reduced matrix. LWORK = −1 queries.
+void dormbr_(const char* vect, const char* side, const char* trans, const quell::fortran::fint* m,
+             const quell::fortran::fint* n, const quell::fortran::fint* k, const double* a,
+             const quell::fortran::fint* lda, const double* tau, double* c,
+             const quell::fortran::fint* ldc, double* work, const quell::fortran::fint* lwork,
+             quell::fortran::fint* info, quell::fortran::fchar_len, quell::fortran::fchar_len,
+             quell::fortran::fchar_len);
+
 // SB03MD: continuous or discrete Lyapunov equation, Bartels–Stewart via the real Schur form.
 void sb03md_(const char* dico, const char* job, const char* fact, const char* trana,
              const quell::fortran::fint* n, double* a, const quell::fortran::fint* lda, double* u,

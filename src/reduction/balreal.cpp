@@ -45,13 +45,13 @@ BalancedRealization balance(const StateSpace& sys, const detail::SquareRootFacto
 
 Vector hsvd(const StateSpace& sys, GramMethod method) {
   if (sys.nx() == 0) return Vector(0);
-  return detail::square_root_factors(sys, method, false).svd.sigma;
+  return detail::square_root_factors(sys, method, 0).svd.sigma;
 }
 
 BalancedRealization balreal(const StateSpace& sys, GramMethod method) {
   const Index n = sys.nx();
   require(n > 0, "balreal: the model has no states");
-  const detail::SquareRootFactors f = detail::square_root_factors(sys, method, true);
+  const detail::SquareRootFactors f = detail::square_root_factors(sys, method, sys.nx());
   const Vector& hsv = f.svd.sigma;
   const Index rank = detail::numerical_rank(hsv);
   require<NumericalError>(rank == n,
@@ -63,7 +63,7 @@ BalancedRealization balreal(const StateSpace& sys, GramMethod method) {
 
 BalancedRealization minimal_balreal(const StateSpace& sys, GramMethod method) {
   require(sys.nx() > 0, "balreal: the model has no states");
-  const detail::SquareRootFactors f = detail::square_root_factors(sys, method, true);
+  const detail::SquareRootFactors f = detail::square_root_factors(sys, method, sys.nx());
   return balance(sys, f, detail::numerical_rank(f.svd.sigma));
 }
 

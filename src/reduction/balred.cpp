@@ -4,13 +4,14 @@
 // of balanced systems", Int. J. Control 50, 1989): the reciprocal system G(1/s), realized by
 // (A⁻¹, A⁻¹B, −CA⁻¹, D − CA⁻¹B), has the same Gramians, and ((A⁻¹)₁₁)⁻¹ = A₁₁ − A₁₂A₂₂⁻¹A₂₁ (the
 // Schur complement), so the singular perturbation of the balanced model is the reciprocal of the
-// balanced truncation of the reciprocal system. Cost O(n²r) after the SVD and one LU of A,
-// instead of the full n×n balanced model and A₂₂⁻¹.
+// balanced truncation of the reciprocal system. Cost O(n²r) after the SVD and one solve with A
+// (block by block for a modal A), instead of the full n×n balanced model and A₂₂⁻¹.
 #include "quell/reduction/balred.hpp"
 
 #include <Eigen/LU>
 #include <algorithm>
 
+#include "quell/analysis/modal_solve.hpp"
 #include "quell/base/error.hpp"
 #include "square_root.hpp"
 
@@ -29,12 +30,14 @@ StateSpace truncated(const StateSpace& sys, const Matrix& T, const Matrix& Tinv)
 StateSpace singular_perturbation(const StateSpace& sys, const Matrix& T, const Matrix& Tinv) {
   require(!sys.is_discrete(), "balred: match_dc needs a continuous model (Ts = {} given)",
           sys.Ts());
-  const Eigen::PartialPivLU<Matrix> A(sys.A());
-  require<NumericalError>(A.rcond() > kSingularRcond,
-                          "balred: match_dc needs a nonsingular A (rcond {:.3g})", A.rcond());
-  const Matrix X = A.solve(T);              // A⁻¹T₁
-  const Matrix Y = A.solve(sys.B());        // A⁻¹B
-  const Matrix D0 = sys.D() - sys.C() * Y;  // G(0)
+  Matrix TB(T.rows(), T.cols() + sys.nu());
+  TB << T, sys.B();
+  const StateMatrixSolve solve = solve_state_matrix(sys.A(), TB);
+  require<NumericalError>(solve.rcond > kSingularRcond,
+                          "balred: match_dc needs a nonsingular A (rcond {:.3g})", solve.rcond);
+  const Matrix X = solve.X.leftCols(T.cols());   // A⁻¹T₁
+  const Matrix Y = solve.X.rightCols(sys.nu());  // A⁻¹B
+  const Matrix D0 = sys.D() - sys.C() * Y;       // G(0)
   if (T.cols() == 0) return StateSpace::gain(D0);
   // The reciprocal system's truncation: (A⁻¹)₁₁ = Tinv A⁻¹ T, Tinv A⁻¹ B, −C A⁻¹ T, G(0).
   const Eigen::PartialPivLU<Matrix> R(Matrix(Tinv * X));
@@ -54,14 +57,22 @@ BalancedReduction balred(const StateSpace& sys, const BalredOptions& options) {
   require(options.order.has_value() != options.tol.has_value(),
           "balred: give exactly one of an order and a tolerance");
   const Index n = sys.nx();
-  const detail::SquareRootFactors f = detail::square_root_factors(sys, options.gram_method, true);
+  const auto require_order = [n](Index order) {
+    require(order >= 0 && order <= n, "balred: order {} is outside 0..{} (the model has {} states)",
+            order, n, n);
+  };
+  if (options.order) require_order(*options.order);
+  // Two singular vector pairs beyond the order decide whether it splits a pair; by a tolerance,
+  // the order comes from the values first.
+  detail::SquareRootFactors f = detail::square_root_factors(
+      sys, options.gram_method, options.order ? std::min(*options.order + 2, n) : 0);
+  const Index asked =
+      options.order ? *options.order : order_for_tolerance(f.svd.sigma, *options.tol);
+  require_order(asked);
+  if (!options.order) f.svd = svd_leading(f.product, std::min(asked + 2, n));
   const Vector hsv = f.svd.sigma;
-  const Index asked = options.order ? *options.order : order_for_tolerance(hsv, *options.tol);
-  require(asked >= 0 && asked <= n, "balred: order {} is outside 0..{} (the model has {} states)",
-          asked, n, n);
   const Index rank = detail::numerical_rank(hsv);
   const Index wanted = std::min(asked, rank);
-  // Two states beyond the order decide whether it splits a pair.
   const Index probe = std::min(wanted + 2, rank);
   const detail::BalancingProjection p = detail::balancing_projection(f, sys.B(), probe);
   const ReductionOrder order = keep_complex_pairs(Matrix(p.Tinv * sys.A() * p.T), wanted);

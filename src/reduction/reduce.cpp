@@ -4,10 +4,10 @@
 // thesis's modal truncation. The errors are computed on the error system G_osc − G_osc,red.
 #include "quell/reduction/reduce.hpp"
 
-#include <Eigen/LU>
 #include <algorithm>
 #include <numeric>
 
+#include "quell/analysis/modal_solve.hpp"
 #include "quell/analysis/norms.hpp"
 #include "quell/base/error.hpp"
 #include "quell/lti/interconnect.hpp"
@@ -25,17 +25,19 @@ StateSpace negated(const StateSpace& sys) {
 
 // G(0) = D − C A⁻¹ B of a stable model (quell::dcgain also looks for poles at 0, an O(n³)
 // eigenvalue problem that the stable parts here do not need).
+// G(0) of a stable model (A nonsingular), block by block for a modal A.
 Matrix static_gain(const StateSpace& stable) {
   if (stable.nx() == 0) return stable.D();
-  return stable.D() - stable.C() * Eigen::PartialPivLU<Matrix>(stable.A()).solve(stable.B());
+  return stable.D() - stable.C() * solve_state_matrix(stable.A(), stable.B()).X;
 }
 
-// Fills the error entries of `result` from the error system G_osc − G_osc,red.
-void measure_errors(const StateSpace& error, const StateSpace& oscillatory,
+// The DC-gain error `error_dc` relative to the oscillatory part's largest DC gain, and the H∞ norm
+// of the error system when asked for.
+void measure_errors(const StateSpace& oscillatory, const Matrix& error_dc, const StateSpace& error,
                     const ReductionOptions& options, ReductionResult& result) {
-  const double reference = static_gain(oscillatory).cwiseAbs().maxCoeff();
-  const double difference = static_gain(error).cwiseAbs().maxCoeff();
-  result.dc_gain_error = reference > 0.0 ? difference / reference : difference;
+  const double scale = static_gain(oscillatory).cwiseAbs().maxCoeff();
+  const double difference = error_dc.cwiseAbs().maxCoeff();
+  result.dc_gain_error = scale > 0.0 ? difference / scale : difference;
   if (options.compute_hinf_error) result.hinf_error = norm_hinf(error).value;
 }
 
@@ -85,7 +87,8 @@ ReductionResult balanced_reduction(const StateSpace& sys, const ReductionOptions
   if (b.order.rounded_from) result.rounded_from = asked + rigid_states;
   result.hsv = b.hsv;
   result.error_bound = b.error_bound;
-  measure_errors(parallel(oscillatory, negated(b.sys)), oscillatory, options, result);
+  measure_errors(oscillatory, static_gain(oscillatory) - static_gain(b.sys),
+                 parallel(oscillatory, negated(b.sys)), options, result);
   note_rounding(result);
   return result;
 }
@@ -111,7 +114,7 @@ ReductionResult modal_reduction(const StateSpace& sys, const ReductionOptions& o
   std::iota(dropped.begin(), dropped.end(), kept);
   const StateSpace error(sys.A()(dropped, dropped), sys.B()(dropped, Eigen::all),
                          sys.C()(Eigen::all, dropped), Matrix::Zero(sys.ny(), sys.nu()));
-  measure_errors(error, oscillatory, options, result);
+  measure_errors(oscillatory, static_gain(error), error, options, result);
   note_rounding(result);
   return result;
 }

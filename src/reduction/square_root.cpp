@@ -4,7 +4,7 @@
 // with Wc = Lc Lcᵀ, Wo = Lo Loᵀ and Loᵀ Lc = U Σ Vᵀ, T = Lc V Σ^{-1/2} and T⁻¹ = Σ^{-1/2} Uᵀ Loᵀ
 // give T⁻¹ Wc T⁻ᵀ = Tᵀ Wo T = Σ; the first k columns alone balance and truncate (Tombs & Laub).
 //
-// The factors come from a Jacobi-scaled Cholesky (pivoted LDLᵀ if Ŵ is only semidefinite):
+// The factors come from a Jacobi-scaled Cholesky (LAPACK; pivoted LDLᵀ if Ŵ is only semidefinite):
 // W = S Ŵ S with S = diag(√Wᵢᵢ), so that
 // Ŵ has a unit diagonal and the span of the Gramian diagonals (1e-15..1e0 on the thesis models:
 // Wc of a mode's position is b²/(4ζω³)) does not decide the pivots; pivots below zero by rounding
@@ -14,36 +14,47 @@
 
 #include <Eigen/Cholesky>
 #include <limits>
+#include <optional>
+#include <utility>
+
+#include "quell/linalg/cholesky.hpp"
 
 namespace quell::detail {
 namespace {
 
 using Index = Eigen::Index;
 
-// L with W = L Lᵀ, W symmetric positive semidefinite: blocked Cholesky of Ŵ when it is
+struct GramianFactor {
+  Matrix L;                 // W = L Lᵀ
+  bool triangular = false;  // L lower triangular (Cholesky), or a permuted one (LDLᵀ)
+};
+
+// L with W = L Lᵀ, W symmetric positive semidefinite: the Cholesky factor of Ŵ (LAPACK) when it is
 // numerically positive definite (the usual case), else the pivoted LDLᵀ.
-Matrix gramian_factor(const Matrix& W) {
+GramianFactor gramian_factor(const Matrix& W) {
   const Vector s = W.diagonal().cwiseMax(0.0).cwiseSqrt();
   const Vector s_inv = (s.array() > 0.0).select(s.cwiseInverse(), 0.0);
   const Matrix W_hat = s_inv.asDiagonal() * W * s_inv.asDiagonal();
-  const Eigen::LLT<Matrix> llt(W_hat);
-  if (llt.info() == Eigen::Success) return s.asDiagonal() * Matrix(llt.matrixL());
+  if (const std::optional<Matrix> L = cholesky_lower(W_hat)) return {s.asDiagonal() * *L, true};
   const Eigen::LDLT<Matrix> ldlt(W_hat);
   const Vector d = ldlt.vectorD().cwiseMax(0.0).cwiseSqrt();
   const Matrix L = ldlt.matrixL();
   const Matrix factor = ldlt.transpositionsP().transpose() * Matrix(L * d.asDiagonal());
-  return s.asDiagonal() * factor;
+  return {s.asDiagonal() * factor, false};
 }
 
 }  // namespace
 
-SquareRootFactors square_root_factors(const StateSpace& sys, GramMethod method, bool vectors) {
+SquareRootFactors square_root_factors(const StateSpace& sys, GramMethod method, Index vectors) {
   SquareRootFactors f;
   f.Wc = gram(sys, GramianType::controllability, method);
   f.Wo = gram(sys, GramianType::observability, method);
-  f.Lc = gramian_factor(f.Wc);
-  f.Lo = gramian_factor(f.Wo);
-  f.svd = svd(f.Lo.transpose() * f.Lc, vectors);
+  GramianFactor c = gramian_factor(f.Wc), o = gramian_factor(f.Wo);
+  f.product = o.triangular ? lower_transpose_times(o.L, c.L) : Matrix(o.L.transpose() * c.L);
+  f.Lc = std::move(c.L);
+  f.Lo = std::move(o.L);
+  f.svd = vectors == 0 || vectors == sys.nx() ? svd(f.product, vectors > 0)
+                                              : svd_leading(f.product, vectors);
   return f;
 }
 

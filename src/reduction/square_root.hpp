@@ -11,12 +11,15 @@ namespace quell::detail {
 struct SquareRootFactors {
   Matrix Wc, Wo;                   // the Gramians
   Matrix Lc, Lo;                   // Wc = Lc Lcᵀ, Wo = Lo Loᵀ
-  SingularValueDecomposition svd;  // of Loᵀ Lc = U Σ Vᵀ (U, V only when asked for)
+  Matrix product;                  // Loᵀ Lc
+  SingularValueDecomposition svd;  // of Loᵀ Lc = U Σ Vᵀ (leading U, V only as asked for)
 };
 
-// Gramians by quell::gram, their Jacobi-scaled pivoted-LDLᵀ factors and the SVD (with the
-// singular vectors when `vectors`).
-SquareRootFactors square_root_factors(const StateSpace& sys, GramMethod method, bool vectors);
+// Gramians by quell::gram, their Jacobi-scaled pivoted-LDLᵀ factors and the SVD with all singular
+// values and the `vectors` leading singular vector pairs (0 ≤ vectors ≤ n; all of them via DGESDD,
+// fewer via quell::svd_leading, whose cost does not grow with the full U and V).
+SquareRootFactors square_root_factors(const StateSpace& sys, GramMethod method,
+                                      Eigen::Index vectors);
 
 // The number of σ above n·eps·σ₁ (the numerically minimal order).
 Eigen::Index numerical_rank(const Vector& hsv);

@@ -5,4 +5,5 @@ quell_test(test_linalg
     test_dare.cpp
     test_xerbla.cpp
     test_expm.cpp
+    test_svd.cpp
   DEPENDS quell::linalg)
