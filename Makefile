@@ -23,6 +23,7 @@ test: build
 
 demo: build
 	@QUELL=$(BUILD)/apps/quell/quell examples/cantilever/demo.sh $(DEMO_OUT)
+	@$(BUILD)/apps/quell/quell run examples/five_dof/case.yaml -o $(DEMO_OUT)/five_dof
 
 bench: build
 	@for b in $(BUILD)/bench/bench_*; do $$b; done

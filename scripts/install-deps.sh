@@ -9,7 +9,7 @@ packages=(
   libeigen3-dev liblapack-dev libopenblas-dev libslicot-dev
   libmatio-dev nlohmann-json3-dev libcli11-dev libfmt-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  libyaml-cpp-dev libspectra-dev libsuitesparse-dev libfftw3-dev calculix-ccx
+  libyaml-cpp-dev libspectra-dev libsuitesparse-dev libfftw3-dev calculix-ccx gnuplot-nox
   "$@"
 )
 

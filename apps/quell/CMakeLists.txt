@@ -18,7 +18,11 @@ add_executable(quell
   cmd_signal.cpp
   cmd_vibration.cpp
   cmd_loop.cpp
-  cmd_hardware.cpp)
-target_link_libraries(quell PRIVATE quell::analysis quell::simulation quell::io quell::modal quell::reduction quell::control quell::vibration quell::hardware
+  cmd_hardware.cpp
+  cmd_run.cpp
+  case_file.cpp
+  report.cpp
+  gnuplot.cpp)
+target_link_libraries(quell PRIVATE quell::analysis quell::simulation quell::io quell::modal quell::reduction quell::control quell::vibration quell::hardware quell::yaml
                                     quell::signal CLI11::CLI11
                                     quell_warnings)

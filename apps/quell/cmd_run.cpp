@@ -1,0 +1,285 @@
+// quell run: one case file (docs/case-file.md) from the model to a report. Stages: model and modal
+// state space → reduction (balanced / modal, rigid modes split off) → comparison with the full
+// model and the Newmark reference (thesis eq. 3-47) → LQG controller on the reduced model,
+// verified on the full one → report.html, results.json, models (.mat), time series (.csv) and
+// figures (.svg, gnuplot). Everything is written into a temporary directory next to OUT and
+// moved into place at the end, so OUT never holds a half-written run.
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <random>
+
+#include "case_file.hpp"
+#include "commands.hpp"
+#include "gnuplot.hpp"
+#include "quell/analysis/norms.hpp"
+#include "quell/analysis/poles.hpp"
+#include "quell/base/error.hpp"
+#include "quell/control/lqg.hpp"
+#include "quell/fem/structure.hpp"
+#include "quell/io/csv.hpp"
+#include "quell/io/json_value.hpp"
+#include "quell/io/model_file.hpp"
+#include "quell/lti/interconnect.hpp"
+#include "quell/modal/modal_state_space.hpp"
+#include "quell/modal/second_order_model.hpp"
+#include "quell/simulation/compare_models.hpp"
+#include "quell/simulation/newmark.hpp"
+#include "quell/simulation/time_response.hpp"
+#include "report.hpp"
+
+namespace quell::cli {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using Index = Eigen::Index;
+
+struct RunOptions {
+  std::string case_file;
+  std::string output;
+};
+
+// Progress on stderr: one line per stage.
+class Progress {
+ public:
+  explicit Progress(int stages) : stages_(stages) {}
+  void stage(std::string_view what) {
+    fmt::print(stderr, "run: [{}/{}] {}\n", ++done_, stages_, what);
+  }
+
+ private:
+  int stages_;
+  int done_ = 0;
+};
+
+Index index_of(const std::vector<std::string>& names, const std::string& name,
+               std::string_view what) {
+  const auto it = std::find(names.begin(), names.end(), name);
+  require(it != names.end(), "{} '{}' is not a plant input (inputs: {})", what, name,
+          fmt::join(names, ", "));
+  return Index(it - names.begin());
+}
+
+struct Plant {
+  ModalModel modes;
+  ModalPlant full;
+};
+
+Plant build_plant(const Case& c) {
+  const PlantSpecs specs = plant_specs(c.model);
+  ModalModel modes =
+      is_structure(c.model)
+          ? structure_modes(fem::assemble(fem::read_structure(c.model.source)), c.model, specs)
+          : imported_modes(c.model);
+  ModalPlant full = modal_state_space(modes, specs.inputs, specs.outputs, modal_damping(c.model));
+  return {std::move(modes), std::move(full)};
+}
+
+// The excitation as a TimeSeries over the plant's inputs (zero except at the excited one).
+TimeSeries excitation_series(const Excitation& e, const StateSpace& sys) {
+  const Index excited = index_of(sys.input_names(), e.input, "excitation.input");
+  const Index samples = Index(std::floor(e.duration / e.dt + 1e-9)) + 1;
+  const Vector t = Vector::LinSpaced(samples, 0.0, e.dt * double(samples - 1));
+  Matrix u = Matrix::Zero(samples, sys.nu());
+  for (const SineComponent& s : e.sines)
+    u.col(excited).array() +=
+        s.amplitude * (2.0 * M_PI * s.frequency_hz * t.array() + s.phase).sin();
+  return TimeSeries(t, u, sys.input_names());
+}
+
+json reduction_stage(const Case& c, const StateSpace& full, const fs::path& dir,
+                     std::vector<std::pair<std::string, StateSpace>>& models) {
+  const ReductionCase& r = *c.reduction;
+  const ReductionResult red =
+      reduce(full, {.method = r.method, .order = r.order, .tol = r.tol, .rigid = r.rigid});
+  write_model(red.sys, dir / "reduced.mat");
+  models.emplace_back("reduced", red.sys);
+  json result{{"order", red.order},
+              {"rigid_states", red.split.rigid.nx()},
+              {"hsv", json_vector(red.hsv)},
+              {"warnings", red.warnings}};
+  if (red.error_bound) result["error_bound"] = json_number(*red.error_bound);
+  if (red.hinf_error) result["hinf_error"] = json_number(*red.hinf_error);
+  result["dc_gain_error"] = json_number(red.dc_gain_error);
+  if (red.hsv.size() > 0) hsv_figure(red.hsv, red.order - red.split.rigid.nx(), dir / "hsv.svg");
+  if (r.truncated_order) {
+    const ReductionResult truncated =
+        reduce(full, {.method = ReductionMethod::modal, .order = *r.truncated_order});
+    write_model(truncated.sys, dir / "truncated.mat");
+    models.emplace_back("truncated", truncated.sys);
+    result["truncated_order"] = truncated.order;
+  }
+  return result;
+}
+
+SecondOrderSystem reference_model(const Case& c, const Plant& plant) {
+  const PlantSpecs specs = plant_specs(c.model);
+  if (is_structure(c.model))
+    return second_order_model(fem::assemble(fem::read_structure(c.model.source)), specs.inputs,
+                              specs.outputs, rayleigh_damping(c.model));
+  return second_order_model(plant.modes, specs.inputs, specs.outputs, modal_damping(c.model));
+}
+
+json comparison_stage(const Case& c, const Plant& plant, const TimeSeries& u,
+                      const std::vector<std::pair<std::string, StateSpace>>& models,
+                      const fs::path& dir) {
+  const std::string output = plant.full.sys.output_names().front();
+  std::vector<StateSpace> systems;
+  for (const auto& [name, sys] : models) systems.push_back(sys);
+  std::vector<TimeSeries> responses;
+  for (const StateSpace& sys : systems) responses.push_back(lsim(sys, u, {.hold = InputHold::foh}));
+  json result{{"output", output}};
+  std::vector<std::string> names;
+  for (const auto& [name, sys] : models) names.push_back(name);
+  if (c.reference) {
+    const TimeSeries reference = newmark(reference_model(c, plant), u, {.gamma = c.newmark_gamma});
+    write_csv(dir / "reference.csv", reference);
+    const ModelComparison cmp = compare_models(reference, systems, u, output, InputHold::foh);
+    json table = json::array();
+    for (std::size_t k = 0; k < names.size(); ++k)
+      table.push_back({{"model", names[k]},
+                       {"rms", json_number(cmp.rms(Index(k)))},
+                       {"normalized_rms", json_number(cmp.normalized_rms(Index(k)))}});
+    result["normalized_rms"] = table;
+    responses.insert(responses.begin(), reference);
+    names.insert(names.begin(), "reference");
+  }
+  response_figure(u.t(), responses, names, output, dir / "responses.csv", dir / "tip.svg");
+  return result;
+}
+
+json controller_stage(const ControllerCase& k, const StateSpace& full, const StateSpace& design,
+                      const TimeSeries& u, const fs::path& dir) {
+  const Index control = index_of(design.input_names(), k.control_input, "controller.control_input");
+  std::vector<Index> measured(std::size_t(design.ny()));
+  std::iota(measured.begin(), measured.end(), Index(0));
+  const StateSpace plant = subsystem(design, measured, {control});
+  const Matrix Qy = k.q_output * Matrix::Identity(plant.ny(), plant.ny());
+  const QuadraticWeights w = output_weights(plant, Qy, Matrix::Constant(1, 1, k.r));
+  const LqgDesign d = lqg(plant, {.Q = w.Q,
+                                  .R = w.R,
+                                  .N = w.N,
+                                  .Qn = Matrix::Constant(1, 1, k.qn),
+                                  .Rn = k.rn * Matrix::Identity(plant.ny(), plant.ny())});
+  write_model(d.controller, dir / "controller.mat");
+  const ClosedLoop loop = close_loop(full, d.controller, {control}, measured);
+  json result{{"type", "lqg"},
+              {"controller_states", d.controller.nx()},
+              {"designed_on_states", design.nx()},
+              {"stable_on_full", loop.stable},
+              {"worst_pole_real_part", json_number(loop.worst_pole_margin)}};
+  if (!loop.stable) return result;
+  write_model(loop.sys, dir / "closed_loop.mat");
+  const double open = norm_hinf(full).value, closed = norm_hinf(loop.sys).value;
+  result["hinf_open"] = json_number(open);
+  result["hinf_closed"] = json_number(closed);
+  result["reduction_db"] = json_number(20.0 * std::log10(open / closed));
+  const TimeSeries y_open = lsim(full, u, {.hold = InputHold::foh});
+  const TimeSeries y_closed = lsim(loop.sys, u, {.hold = InputHold::foh});
+  result["peak_open"] = json_number(y_open.values().col(0).cwiseAbs().maxCoeff());
+  result["peak_closed"] = json_number(y_closed.values().col(0).cwiseAbs().maxCoeff());
+  response_figure(u.t(), {y_open, y_closed}, {"open loop (full)", "closed loop (full)"},
+                  full.output_names().front(), dir / "closed_loop.csv", dir / "closed_loop.svg");
+  return result;
+}
+
+// A fresh sibling directory of `out` for the run.
+fs::path work_directory(const fs::path& out) {
+  const fs::path parent = fs::absolute(out).parent_path();
+  require<FileError>(fs::is_directory(parent), "{}: the parent directory {} does not exist",
+                     out.string(), parent.string());
+  std::random_device device;
+  const fs::path dir = parent / fmt::format(".{}.tmp-{:08x}", out.filename().string(), device());
+  std::error_code ec;
+  fs::create_directory(dir, ec);
+  require<FileError>(!ec, "{}: cannot write into {}: {}", out.string(), parent.string(),
+                     ec.message());
+  return dir;
+}
+
+// Moves the finished run into place (replacing an earlier run in `out`).
+void commit_directory(const fs::path& dir, const fs::path& out) {
+  if (fs::exists(out)) {
+    require<FileError>(fs::is_directory(out), "{}: exists and is not a directory", out.string());
+    fs::remove_all(out);
+  }
+  fs::rename(dir, out);
+}
+
+json run_stages(const Case& c, const fs::path& dir) {
+  const int stages = 2 + int(c.reduction.has_value()) + int(c.excitation.has_value()) +
+                     int(c.controller.has_value());
+  Progress progress(stages);
+  progress.stage("model and modal state space");
+  const Plant plant = build_plant(c);
+  const StateSpace& full = plant.full.sys;
+  write_model(full, dir / "full.mat");
+  json results{{"title", c.title},
+               {"case_file", c.file},
+               {"model",
+                {{"source", c.model.source},
+                 {"modes", plant.modes.modes()},
+                 {"states", full.nx()},
+                 {"rigid_modes", plant.full.rigid_modes},
+                 {"frequencies_hz", json_vector(plant.modes.frequencies_hz())},
+                 {"inputs", full.input_names()},
+                 {"outputs", full.output_names()}}}};
+  std::vector<std::pair<std::string, StateSpace>> models{{"full", full}};
+  if (c.reduction) {
+    progress.stage("model reduction");
+    results["reduction"] = reduction_stage(c, full, dir, models);
+  }
+  std::optional<TimeSeries> u;
+  if (c.excitation) {
+    progress.stage(c.reference ? "comparison with the Newmark reference" : "simulation");
+    u = excitation_series(*c.excitation, full);
+    write_csv(dir / "excitation.csv", *u);
+    results["comparison"] = comparison_stage(c, plant, *u, models, dir);
+  }
+  if (c.controller) {
+    progress.stage("controller design and verification on the full model");
+    const StateSpace& design = models.size() > 1 ? models[1].second : full;
+    require(u.has_value(),
+            "{}: controller: needs an excitation (the disturbance of the closed-loop run)", c.file);
+    results["controller"] = controller_stage(*c.controller, full, design, *u, dir);
+  }
+  progress.stage("report");
+  write_report(results, dir);
+  return results;
+}
+
+void run(const RunOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  const Case c = read_case(options.case_file);
+  const fs::path out = options.output;
+  const fs::path dir = work_directory(out);
+  try {
+    json results = run_stages(c, dir);
+    commit_directory(dir, out);
+  } catch (...) {
+    fs::remove_all(dir);
+    throw;
+  }
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  fmt::print(stderr, "run: done in {:.1f} s\n", seconds);
+  fmt::print("{}\n", (out / "report.html").string());
+}
+
+}  // namespace
+
+void add_run_command(CLI::App& app) {
+  auto options = std::make_shared<RunOptions>();
+  CLI::App* command = app.add_subcommand(
+      "run", "run a case file end to end and write the report (docs/case-file.md)");
+  command->add_option("CASE", options->case_file, "case file (.yaml)")->required();
+  command->add_option("-o,--output", options->output, "output directory (replaced)")->required();
+  command->callback([options] { run(*options); });
+}
+
+}  // namespace quell::cli
