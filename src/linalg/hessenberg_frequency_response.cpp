@@ -1,8 +1,13 @@
 // Frequency response through SLICOT TB05AD (Laub, "Efficient calculation of frequency response
-// matrices from state-space models", ACM TOMS 12, 1986): the first call (INITA = 'G',
-// BALEIG = 'A') balances A and reduces it to Hessenberg form, later calls (INITA = 'H',
-// BALEIG = 'N') factor the complex Hessenberg matrix sI − H in O(n²). (BALEIG = 'C' would add a
-// condition estimate that doubles the cost; a singular or overflowing solve is caught instead.)
+// matrices from state-space models", ACM TOMS 12, 1986): A is first scaled by quell's diagonal
+// balancing (D⁻¹AD, D⁻¹B, CD: powers of two, exact), then the first call (INITA = 'G',
+// BALEIG = 'N') reduces it to Hessenberg form, later calls (INITA = 'H') factor the complex
+// Hessenberg matrix sI − H in O(n²). TB05AD's own balancing (BALEIG = 'A') is not used: SLICOT
+// 5.0 applies DGEBAL's permutations to B and C in the reverse order (the order of DGEBAK, i.e. P
+// instead of Pᵀ), which is wrong whenever two of them do not commute — block-triangular models
+// such as mixed-sensitivity generalized plants; balancing without permutations is all the
+// frequency response needs. (BALEIG = 'C' would add a condition estimate that doubles the cost;
+// a singular or overflowing solve is caught instead.)
 #include "quell/linalg/hessenberg_frequency_response.hpp"
 
 #include <algorithm>
@@ -10,6 +15,7 @@
 
 #include "fortran.hpp"
 #include "quell/base/error.hpp"
+#include "quell/linalg/balance.hpp"
 
 namespace quell {
 namespace {
@@ -41,6 +47,10 @@ HessenbergFrequencyResponse::HessenbergFrequencyResponse(const Matrix& A, const 
   hinvb_.resize(n, m);
   g_.resize(p, m);
   if (n == 0 || m == 0 || p == 0) return;
+  const Vector d = balancing_scales(A);
+  H_ = d.cwiseInverse().asDiagonal() * A * d.asDiagonal();
+  B_ = d.cwiseInverse().asDiagonal() * B;
+  C_ = C * d.asDiagonal();
 
   // One-time reduction. The evaluation at freq = 0 that TB05AD does with it is discarded, and so
   // is its INFO: 1 (eigenvalues not converged) and 2 (A singular) concern only that evaluation.
@@ -52,7 +62,7 @@ HessenbergFrequencyResponse::HessenbergFrequencyResponse(const Matrix& A, const 
   fint info = 0;
   const fint lzwork = fint(zwork_.size());
   fortran::clear_argument_error();
-  tb05ad_("A", "G", &fn, &fm, &fp, &zero, H_.data(), &ldh, B_.data(), &ldh, C_.data(), &fp, &rcond,
+  tb05ad_("N", "G", &fn, &fm, &fp, &zero, H_.data(), &ldh, B_.data(), &ldh, C_.data(), &fp, &rcond,
           g_.data(), &fp, evre.data(), evim.data(), hinvb_.data(), &ldh, iwork_.data(),
           dwork.data(), &ldwork, zwork_.data(), &lzwork, &info, 1, 1);
   fortran::check_argument_error("TB05AD", info);

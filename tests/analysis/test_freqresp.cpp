@@ -111,6 +111,38 @@ TEST(Freqresp, RandomModelMatchesDenseSolves) {
   }
 }
 
+// Oracle: dense LU solves, on the block-triangular A of a mixed-sensitivity generalized plant
+// (three plant states driving four first-order weights, as augw builds it), whose balancing
+// isolates eigenvalues by non-commuting permutations. SLICOT 5.0's TB05AD, balancing with
+// permutations, got this one wrong by a factor 65 at ω = 0 (27264.8 for 0.578868 in an augw
+// plant); quell balances without permutations.
+TEST(Freqresp, GeneralizedPlantStructureMatchesDenseSolves) {
+  constexpr Eigen::Index n = 7, m = 4, p = 8;
+  constexpr double kSecondMethodTol = 1e-10;
+  std::mt19937 generator(11);
+  std::normal_distribution<double> normal;
+  const auto random = [&](Eigen::Index rows, Eigen::Index cols) {
+    return Matrix(Matrix::NullaryExpr(rows, cols, [&] { return normal(generator); }));
+  };
+  Matrix A = Matrix::Zero(n, n);
+  A.topLeftCorner(3, 3) = random(3, 3) - 4.0 * Matrix::Identity(3, 3);
+  A.bottomLeftCorner(4, 3) = 100.0 * random(4, 3);
+  A.bottomRightCorner(4, 4).diagonal() << -0.0433, -0.0433, -229.8, -229.8;
+  Matrix B = random(n, m), C = random(p, n);
+  B.block(3, 0, 4, 2).setZero();
+  C.block(2, 0, 2, n).setZero();
+  const Vector w = logspace_frequencies(1e-2, 1e2, 5);
+  const FrequencyResponse response = freqresp(StateSpace(A, B, C, Matrix::Zero(p, m)), w);
+  for (Eigen::Index k = 0; k < w.size(); ++k) {
+    const ComplexMatrix sI_A =
+        Complex(0.0, w(k)) * ComplexMatrix::Identity(n, n) - A.cast<Complex>();
+    const ComplexMatrix expected = C * sI_A.partialPivLu().solve(B.cast<Complex>());
+    EXPECT_LE((response.response[std::size_t(k)] - expected).norm(),
+              kSecondMethodTol * expected.norm())
+        << "w = " << w(k);
+  }
+}
+
 // Oracle: closed form b / (z − a) + d at z = e^{jωTs}.
 TEST(Freqresp, DiscreteFirstOrderMatchesFormula) {
   const double a = 0.7, b = 2.0, d = 0.25, Ts = 0.01;
