@@ -7,6 +7,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
+#include <algorithm>
 #include <cmath>
 
 #include "quell/base/error.hpp"
@@ -63,7 +64,9 @@ RankDefect rank_defect(const ComplexMatrix& M, bool left) {
   const Eigen::BDCSVD<ComplexMatrix> svd(M, left ? Eigen::ComputeThinU : Eigen::ComputeThinV);
   const Vector& sigma = svd.singularValues();
   const Eigen::Index last = sigma.size() - 1;
-  const double ratio = sigma(0) > 0.0 ? sigma(last) / sigma(0) : 0.0;
+  // Relative to max(σ₁, 1): the blocks of M are scaled to the size of the problem (norm ≤ 1), so a
+  // block that is small against it counts as rank-deficient even when it is the only one (n = 1).
+  const double ratio = sigma(last) / std::max(sigma(0), 1.0);
   return {ratio,
           left ? ComplexVector(svd.matrixU().col(last)) : ComplexVector(svd.matrixV().col(last))};
 }
@@ -121,7 +124,10 @@ void require_semidefinite_cost(const ProblemWords& words, const Matrix& Q, const
   const Vector eigenvalues =
       Eigen::SelfAdjointEigenSolver<Matrix>(0.5 * (cost + cost.transpose()), Eigen::EigenvaluesOnly)
           .eigenvalues();
-  const double largest = eigenvalues.cwiseAbs().maxCoeff();
+  // Relative to the terms of the difference as well: a Q that N R⁻¹ Nᵀ cancels leaves rounding
+  // of either sign, which is not indefiniteness.
+  const double largest =
+      std::max(eigenvalues.cwiseAbs().maxCoeff(), N.size() == 0 ? 0.0 : Q.norm());
   const std::string name =
       N.size() == 0 ? std::string(words.Q)
                     : fmt::format("{} - {} {}^-1 ({})^T", words.Q, words.N, words.R, words.N);
@@ -167,7 +173,11 @@ void require_no_unweighted_boundary_mode(const ProblemWords& words, Time time, c
   const Matrix Q_tilde = cross ? Matrix(Q - N * R_cholesky.solve(N.transpose())) : Q;
   const Balanced bal = balanced(A_tilde);
   const Matrix Qb = bal.d.asDiagonal() * Q_tilde * bal.d.asDiagonal();
-  const double a_scale = frobenius_or_one(bal.A), q_scale = frobenius_or_one(Qb);
+  // Q̃ is scaled by the size of the terms it is made of, so that a Q that N R⁻¹ Nᵀ cancels to
+  // rounding level counts as zero (not as a unit weight).
+  const double a_scale = frobenius_or_one(bal.A),
+               q_scale = std::max(frobenius_or_one(Qb),
+                                  frobenius_or_one(bal.d.asDiagonal() * Q * bal.d.asDiagonal()));
   for (const Complex& lambda : eigenvalues(bal.A, words.routine)) {
     if (std::abs(boundary_margin(lambda, time)) > kBoundaryTolerance) continue;
     ComplexMatrix pbh(2 * n, n);

@@ -166,6 +166,19 @@ TEST(Lqr, UnweightedModeOnTheImaginaryAxisIsNamed) {
                   HasSubstr("(1 rad/s) on the imaginary axis"), HasSubstr("not weighted by Q"))));
 }
 
+// Oracle: with A = B R⁻¹ Nᵀ and Q = N R⁻¹ Nᵀ the transformed problem has Ã = A − B R⁻¹ Nᵀ = 0 and
+// Q̃ = Q − N R⁻¹ Nᵀ = 0 in exact arithmetic: the mode at 0 is on the axis and unweighted, so no
+// stabilizing solution exists (X = 0 gives A − BK = 0). In floating point Q̃ is rounding of either
+// sign, which must count as neither indefinite nor a weight; n = 1, a PBH matrix with a single
+// singular value.
+TEST(Lqr, WeightCancelledByTheCrossTermIsNotAWeight) {
+  const double n = 0.7, r = 0.3;
+  const Matrix A = scalar(n / r), B = Matrix::Ones(1, 1);
+  EXPECT_THAT([&] { (void)lqr(A, B, scalar(n * n / r), scalar(r), scalar(n)); },
+              ::testing::ThrowsMessage<InvalidArgument>(
+                  AllOf(HasSubstr("on the imaginary axis"), HasSubstr("not weighted by Q"))));
+}
+
 // Oracle: a discrete mode at z = 1 without input.
 TEST(Lqr, DiscreteModeOnTheUnitCircleWithoutInputIsNamed) {
   const Matrix A = (Matrix(2, 2) << 1.0, 0.0, 0.0, 0.5).finished();
