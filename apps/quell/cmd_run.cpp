@@ -9,8 +9,9 @@
 
 #include <chrono>
 #include <filesystem>
-#include <fstream>
 #include <memory>
+#include <numbers>
+#include <numeric>
 #include <random>
 
 #include "case_file.hpp"
@@ -88,7 +89,7 @@ TimeSeries excitation_series(const Excitation& e, const StateSpace& sys) {
   Matrix u = Matrix::Zero(samples, sys.nu());
   for (const SineComponent& s : e.sines)
     u.col(excited).array() +=
-        s.amplitude * (2.0 * M_PI * s.frequency_hz * t.array() + s.phase).sin();
+        s.amplitude * (2.0 * std::numbers::pi * s.frequency_hz * t.array() + s.phase).sin();
   return TimeSeries(t, u, sys.input_names());
 }
 
@@ -211,7 +212,7 @@ void commit_directory(const fs::path& dir, const fs::path& out) {
   fs::rename(dir, out);
 }
 
-json run_stages(const Case& c, const fs::path& dir) {
+void run_stages(const Case& c, const fs::path& dir) {
   const int stages = 2 + int(c.reduction.has_value()) + int(c.excitation.has_value()) +
                      int(c.controller.has_value());
   Progress progress(stages);
@@ -250,7 +251,6 @@ json run_stages(const Case& c, const fs::path& dir) {
   }
   progress.stage("report");
   write_report(results, dir);
-  return results;
 }
 
 void run(const RunOptions& options) {
@@ -259,7 +259,7 @@ void run(const RunOptions& options) {
   const fs::path out = options.output;
   const fs::path dir = work_directory(out);
   try {
-    json results = run_stages(c, dir);
+    run_stages(c, dir);
     commit_directory(dir, out);
   } catch (...) {
     fs::remove_all(dir);

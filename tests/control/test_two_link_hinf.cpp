@@ -19,7 +19,6 @@
 
 #include <cmath>
 #include <iostream>
-#include <random>
 
 #include "modal/example_paths.hpp"
 #include "modal/spec_lists.hpp"
