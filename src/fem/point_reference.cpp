@@ -6,9 +6,9 @@
 #include <charconv>
 #include <cmath>
 
-#include "quell/yaml/nearest_name.hpp"
 #include "quell/base/error.hpp"
 #include "quell/fem/structure.hpp"
+#include "quell/yaml/nearest_name.hpp"
 
 namespace quell::fem {
 namespace {
