@@ -30,9 +30,10 @@ void check_cutoffs(const Eigen::VectorXd& cutoff, FirType type) {
     require(std::isfinite(cutoff(j)) && cutoff(j) > 0.0 && cutoff(j) < 1.0,
             "fir1: cutoff {}: expected in (0, 1) (normalized to the Nyquist frequency), got {}",
             j + 1, cutoff(j));
-    require(j == 0 || cutoff(j) > cutoff(j - 1),
-            "fir1: cutoff: expected strictly increasing, got {} after {}", cutoff(j),
-            cutoff(j - 1));
+    if (j > 0)  // (the message's arguments are evaluated before require tests: no cutoff(−1))
+      require(cutoff(j) > cutoff(j - 1),
+              "fir1: cutoff: expected strictly increasing, got {} after {}", cutoff(j),
+              cutoff(j - 1));
   }
 }
 

@@ -107,7 +107,8 @@ TEST_F(CliTest, FilterIsAMovingAverageAndFiltfiltKeepsAConstant) {
   file("c.csv", "t,c\n0,2\n1,2\n2,2\n3,2\n4,2\n5,2\n6,2\n7,2\n");
   const CliResult zero_phase = quell("filtfilt c.csv --b 0.2 --a 1,-0.8 -o y.csv --json");
   ASSERT_EQ(zero_phase.status, 0) << zero_phase.err;
-  for (const auto& v : nlohmann::json::parse(zero_phase.out)["c"])
+  const nlohmann::json filtered = nlohmann::json::parse(zero_phase.out);
+  for (const auto& v : filtered["c"])
     EXPECT_NEAR(v.get<double>(), 2.0, 1e-14);  // DC gain 0.2/(1 − 0.8) = 1 from steady state
   EXPECT_TRUE(fs::exists(dir_ / "y.csv"));
 }
