@@ -12,6 +12,7 @@
 #include <memory>
 #include <numbers>
 #include <numeric>
+#include <optional>
 #include <random>
 
 #include "case_file.hpp"
@@ -66,19 +67,22 @@ Index index_of(const std::vector<std::string>& names, const std::string& name,
   return Index(it - names.begin());
 }
 
+// The plant, read once: the specs, the FE model of a structure (for the Newmark reference), its
+// modes and the modal state space.
 struct Plant {
+  PlantSpecs specs;
+  std::optional<fem::FeModel> fe;
   ModalModel modes;
   ModalPlant full;
 };
 
 Plant build_plant(const Case& c) {
-  const PlantSpecs specs = plant_specs(c.model);
-  ModalModel modes =
-      is_structure(c.model)
-          ? structure_modes(fem::assemble(fem::read_structure(c.model.source)), c.model, specs)
-          : imported_modes(c.model);
+  PlantSpecs specs = plant_specs(c.model);
+  std::optional<fem::FeModel> fe;
+  if (is_structure(c.model)) fe = fem::assemble(fem::read_structure(c.model.source));
+  ModalModel modes = fe ? structure_modes(*fe, c.model, specs) : imported_modes(c.model);
   ModalPlant full = modal_state_space(modes, specs.inputs, specs.outputs, modal_damping(c.model));
-  return {std::move(modes), std::move(full)};
+  return {std::move(specs), std::move(fe), std::move(modes), std::move(full)};
 }
 
 // The excitation as a TimeSeries over the plant's inputs (zero except at the excited one).
@@ -119,10 +123,9 @@ json reduction_stage(const Case& c, const StateSpace& full, const fs::path& dir,
 }
 
 SecondOrderSystem reference_model(const Case& c, const Plant& plant) {
-  const PlantSpecs specs = plant_specs(c.model);
-  if (is_structure(c.model))
-    return second_order_model(fem::assemble(fem::read_structure(c.model.source)), specs.inputs,
-                              specs.outputs, rayleigh_damping(c.model));
+  const PlantSpecs& specs = plant.specs;
+  if (plant.fe)
+    return second_order_model(*plant.fe, specs.inputs, specs.outputs, rayleigh_damping(c.model));
   return second_order_model(plant.modes, specs.inputs, specs.outputs, modal_damping(c.model));
 }
 
