@@ -1,6 +1,6 @@
 # The modules and their layering: base -> linalg -> lti -> {analysis, simulation}; io -> lti;
 # yaml -> fem -> modal -> lti; analysis -> reduction; analysis -> control; signal -> base;
-# {signal, analysis, simulation} -> vibration; simulation -> hardware.
+# {signal, analysis, simulation} -> vibration; {simulation, control} -> hardware -> codegen.
 add_library(quell_base INTERFACE)
 add_library(quell::base ALIAS quell_base)
 target_include_directories(quell_base INTERFACE ${PROJECT_SOURCE_DIR}/include)
@@ -19,3 +19,4 @@ add_subdirectory(control)
 add_subdirectory(signal)
 add_subdirectory(vibration)
 add_subdirectory(hardware)
+add_subdirectory(codegen)

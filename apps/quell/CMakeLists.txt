@@ -22,7 +22,8 @@ add_executable(quell
   cmd_run.cpp
   case_file.cpp
   report.cpp
-  gnuplot.cpp)
-target_link_libraries(quell PRIVATE quell::analysis quell::simulation quell::io quell::modal quell::reduction quell::control quell::vibration quell::hardware quell::yaml
+  gnuplot.cpp
+  cmd_codegen.cpp)
+target_link_libraries(quell PRIVATE quell::analysis quell::simulation quell::io quell::modal quell::reduction quell::control quell::vibration quell::hardware quell::codegen quell::yaml
                                     quell::signal CLI11::CLI11
                                     quell_warnings)

@@ -27,6 +27,7 @@ void add_vibration_commands(CLI::App& app);  // excite, transmissibility
 void add_loop_command(CLI::App& app);
 void add_hardware_commands(CLI::App& app);  // actuator, sensor
 void add_run_command(CLI::App& app);
+void add_codegen_commands(CLI::App& app);  // codegen, hil
 
 // Prints one JSON object on stdout (the --json result of a subcommand).
 void print_json(const nlohmann::json& result);

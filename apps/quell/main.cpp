@@ -45,6 +45,7 @@ int main(int argc, char** argv) {
   quell::cli::add_loop_command(app);
   quell::cli::add_hardware_commands(app);
   quell::cli::add_run_command(app);
+  quell::cli::add_codegen_commands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

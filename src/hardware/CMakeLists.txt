@@ -10,5 +10,7 @@ quell_module(hardware
     sensor_chain.cpp
     sensor_file.cpp
     shaker_verification.cpp
-  DEPENDS quell::simulation quell::vibration  # vibration: seeded noise, signal (5.1 check)
+    hardware_loop.cpp
+    feasible_design.cpp
+  DEPENDS quell::simulation quell::vibration quell::control  # vibration: noise, terrain, signal
   PRIVATE quell::yaml)

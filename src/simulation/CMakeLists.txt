@@ -7,4 +7,5 @@ quell_module(simulation
     default_time_grid.cpp
     newmark.cpp
     compare_models.cpp
+    sampled_controller.cpp
   DEPENDS quell::lti quell::signal)

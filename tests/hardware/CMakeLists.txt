@@ -4,5 +4,7 @@ quell_test(test_hardware
     test_motor_file.cpp
     test_sensor_chain.cpp
     test_shaker_verification.cpp
+    test_hardware_loop.cpp
+    test_feasible_design.cpp
   DEPENDS quell::hardware)
 target_compile_definitions(test_hardware PRIVATE QUELL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,1 @@
+// Placeholder: filled by the codegen work (issue 8).

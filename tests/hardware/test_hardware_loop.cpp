@@ -1,0 +1,1 @@
+// Placeholder: filled by the hardware-loop work (issue 7).
