@@ -1,13 +1,19 @@
 // Benchmarks of quell's hardware module: the joint torque envelope (bilinear look-up in a
 // 20 × 7 table of the MST342C02's shape, thesis Table 5.1, through a 100:1 gear) on 10⁶ seeded
 // queries, and the sensor chain (Fig. 5.2 network, 10-bit ADC) on 10⁶ samples, with the
-// inverse counts → displacement.
+// inverse counts → displacement; and the sampled-data loop (hardware_loop.hpp) of a seeded modal
+// plant with two geared motors, the sensor chain and a one-sample delay, next to lsim of the
+// same loop without hardware (the reference: the discrete closed loop of discretize_loop).
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <random>
 
+#include "quell/hardware/hardware_loop.hpp"
 #include "quell/hardware/sensor_chain.hpp"
 #include "quell/hardware/torque_envelope.hpp"
+#include "quell/lti/c2d.hpp"
+#include "quell/simulation/time_response.hpp"
 
 namespace {
 
@@ -85,5 +91,76 @@ void BM_SensorChain(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * kQueries);
 }
 BENCHMARK(BM_SensorChain)->Unit(benchmark::kMillisecond);
+
+// A modal plant of `modes` modes (ω = 0 and 5..2000 rad/s, ζ = 5e-5, seeded mode rows) with
+// inputs [d, m2, m3] and outputs [tip, m2_rate, m3_rate].
+quell::StateSpace loop_plant(Index modes) {
+  const Index n = 2 * modes;
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(n, n), B = Eigen::MatrixXd::Zero(n, 3);
+  Eigen::MatrixXd C = Eigen::MatrixXd::Zero(3, n);
+  std::mt19937_64 generator(11);
+  std::uniform_real_distribution<double> entry(-1.0, 1.0);
+  for (Index i = 0; i < modes; ++i) {
+    const double w = i == 0 ? 0.0 : 5.0 * std::pow(400.0, double(i - 1) / double(modes - 1));
+    A(2 * i, 2 * i + 1) = 1.0;
+    A(2 * i + 1, 2 * i) = -w * w;
+    A(2 * i + 1, 2 * i + 1) = -2.0 * 5e-5 * w;
+    for (Index j = 0; j < 3; ++j) B(2 * i + 1, j) = entry(generator);
+    C(0, 2 * i) = 1e-3 * entry(generator);
+    C(1, 2 * i + 1) = 1e-3 * entry(generator);
+    C(2, 2 * i + 1) = 1e-3 * entry(generator);
+  }
+  return quell::StateSpace(A, B, C, Eigen::MatrixXd::Zero(3, 3))
+      .with_input_names({"d", "m2", "m3"})
+      .with_output_names({"tip", "m2_rate", "m3_rate"});
+}
+
+// A 15-state discrete controller tip → [m2, m3]: seeded, stable (poles within |z| ≤ 0.9).
+quell::StateSpace loop_controller(double Ts) {
+  std::mt19937_64 generator(12);
+  std::uniform_real_distribution<double> entry(-1.0, 1.0);
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(15, 15), B(15, 1), C(2, 15), D(2, 1);
+  for (Index i = 0; i < 15; ++i) A(i, i) = 0.9 * entry(generator);
+  for (Index i = 0; i + 1 < 15; ++i) A(i, i + 1) = 0.1 * entry(generator);
+  for (Index i = 0; i < 15; ++i) B(i, 0) = entry(generator);
+  for (Index i = 0; i < 30; ++i) C(i % 2, i / 2) = 10.0 * entry(generator);
+  D << -1.0, 1.0;
+  return quell::StateSpace(A, B, C, D, Ts);
+}
+
+constexpr Index kLoopSamples = 10000;  // 10 s at 1 kHz
+const quell::LoopSignals kBenchSignals{
+    .disturbances = {0}, .controls = {1, 2}, .measured = {0}, .performance = {0}};
+
+// The loop with both motors (envelope by rate and backward-difference acceleration), the sensor
+// chain and a one-sample delay, 10⁴ samples; Arg: modes (30: the 5-DOF arm's size).
+void BM_HardwareLoop(benchmark::State& state) {
+  const double Ts = 1e-3;
+  const TorqueEnvelope motor(table_motor());
+  const HardwareLoop loop(
+      loop_plant(state.range(0)), kBenchSignals, Ts,
+      {.actuators = {{.control = "m2", .motor = motor, .rate_output = "m2_rate"},
+                     {.control = "m3", .motor = motor, .rate_output = "m3_rate"}},
+       .sensor = arduino_chain(),
+       .delay_samples = 1});
+  quell::StateSpaceController k(loop_controller(Ts));
+  const Eigen::MatrixXd d = 100.0 * uniform(-1.0, 1.0, 6).head(kLoopSamples);
+  for (auto _ : state) benchmark::DoNotOptimize(loop.run(k, d).rms);
+  state.SetItemsProcessed(state.iterations() * kLoopSamples);
+}
+BENCHMARK(BM_HardwareLoop)->Arg(30)->Arg(300)->Unit(benchmark::kMillisecond);
+
+// The reference: lsim of the same (linear) loop, plant zoh and controller closed, no hardware.
+void BM_HardwareLoopReferenceLsim(benchmark::State& state) {
+  const double Ts = 1e-3;
+  const quell::StateSpace plant = quell::c2d(loop_plant(state.range(0)), Ts);
+  const quell::StateSpace closed =
+      quell::disturbance_loop(plant, loop_controller(Ts), kBenchSignals);
+  const Eigen::MatrixXd d = 100.0 * uniform(-1.0, 1.0, 6).head(kLoopSamples);
+  const Eigen::VectorXd t = Eigen::VectorXd::LinSpaced(kLoopSamples, 0.0, Ts * (kLoopSamples - 1));
+  for (auto _ : state) benchmark::DoNotOptimize(quell::lsim(closed, d, t).y);
+  state.SetItemsProcessed(state.iterations() * kLoopSamples);
+}
+BENCHMARK(BM_HardwareLoopReferenceLsim)->Arg(30)->Arg(300)->Unit(benchmark::kMillisecond);
 
 }  // namespace

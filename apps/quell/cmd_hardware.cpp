@@ -3,17 +3,28 @@
 // quell actuator MOTOR.yaml --torque T [--rate r]: the motor command for a joint torque (Nm)
 // and rate (rad/s) and whether it is feasible. quell sensor SENSOR.yaml --displacement d |
 // --counts c: the sensor chain displacement (m) → volts → ADC counts, or counts → displacement.
+// quell design-feasible PLANT --actuators A.yaml --disturbance d.csv --ts Ts ...: the H∞ design
+// whose effort weights come from the actuators' limits, bisected on their scale ρ until the
+// sampled loop with saturation, sensor and delay on PLANT keeps every actuator inside its
+// envelope (quell/hardware/feasible_design.hpp).
 #include <fmt/format.h>
 
 #include <memory>
 #include <optional>
 
 #include "commands.hpp"
+#include "hardware_loop_cli.hpp"
 #include "quell/base/error.hpp"
+#include "quell/control/makeweight.hpp"
 #include "quell/hardware/actuator_command.hpp"
+#include "quell/hardware/actuator_file.hpp"
+#include "quell/hardware/feasible_design.hpp"
 #include "quell/hardware/motor_file.hpp"
 #include "quell/hardware/sensor_file.hpp"
 #include "quell/io/json_value.hpp"
+#include "quell/io/model_file.hpp"
+#include "quell/lti/interconnect.hpp"
+#include "quell/reduction/reduce.hpp"
 
 namespace quell::cli {
 namespace {
@@ -24,6 +35,19 @@ struct ActuatorOptions {
   std::string file;
   std::optional<double> speed, accel, torque;
   double rate = 0.0;
+  bool json = false;
+};
+
+struct DesignOptions {
+  std::string plant, design_model, actuators, sensor, disturbance, output, report;
+  std::optional<Eigen::Index> reduce;
+  std::vector<std::string> disturbances, controls, measured, performance;
+  double disturbance_scale = 1.0, Ws = 1.0, Ts = 0.0;
+  std::vector<double> Wn = {1e-5, 100.0, 1.0}, effort = {100.0, 1e4, 2.0};
+  std::optional<double> delay;
+  std::string delay_rounding = "exact";
+  std::uint64_t sensor_seed = 1;
+  FeasibleDesignOptions bisection;
   bool json = false;
 };
 
@@ -108,6 +132,149 @@ void run_sensor(const SensorOptions& o) {
              adc_v, amplifier_v, d, step / 2);
 }
 
+// --design-model, or PLANT's measured outputs from the design inputs reduced by BMDC (--reduce),
+// or PLANT itself.
+StateSpace design_model(const DesignOptions& o, const StateSpace& plant,
+                        const std::vector<std::string>& inputs) {
+  if (!o.design_model.empty()) return read_model(o.design_model);
+  if (!o.reduce) return plant;
+  ReductionOptions reduction{.method = ReductionMethod::match_dc, .order = *o.reduce};
+  reduction.compute_hinf_error = false;
+  return reduce(subsystem(plant, o.measured, inputs), reduction).sys;
+}
+
+std::vector<std::string> group_names(const StateSpace& plant, const std::string& group) {
+  require(plant.input_groups().contains(group),
+          "design-feasible: the plant has no input group '{}': give --{}s", group, group);
+  std::vector<std::string> names;
+  for (const Eigen::Index i : plant.input_group(group))
+    names.push_back(plant.input_names()[std::size_t(i)]);
+  return names;
+}
+
+FeasibleDesignProblem design_problem(const DesignOptions& o, const StateSpace& plant) {
+  FeasibleDesignProblem p{
+      .design_plant = plant,
+      .verification_plant = plant,
+      .Ws = weight_gain(o.Ws),
+      .Wn = makeweight(o.Wn[0], {.frequency = o.Wn[1], .magnitude = std::sqrt(o.Wn[0] * o.Wn[2])},
+                       o.Wn[2])};
+  p.hardware.actuators = read_actuators(o.actuators);
+  p.disturbances = o.disturbances.empty() ? group_names(plant, "disturbance") : o.disturbances;
+  for (const ActuatorSpec& a : p.hardware.actuators) p.controls.push_back(a.control);
+  if (!o.controls.empty()) p.controls = o.controls;
+  check_actuator_names(o.actuators, p.hardware.actuators, plant, p.controls);
+  p.measured = o.measured;
+  p.performance = o.performance.empty() ? o.measured : o.performance;
+  std::vector<std::string> inputs = p.disturbances;
+  inputs.insert(inputs.end(), p.controls.begin(), p.controls.end());
+  p.design_plant = design_model(o, plant, inputs);
+  p.disturbance_scale = o.disturbance_scale;
+  p.effort = {.frequency = o.effort[0], .hf = o.effort[1], .order = int(std::lround(o.effort[2]))};
+  p.Ts = o.Ts;
+  if (!o.sensor.empty()) p.hardware.sensor = read_sensor_chain(o.sensor);
+  p.hardware.sensor_seed = o.sensor_seed;
+  if (o.delay) p.hardware.delay_samples = loop_delay_samples(*o.delay, o.Ts, o.delay_rounding);
+  const TimeSeries d = read_csv(o.disturbance);
+  require(d.channels() == Eigen::Index(p.disturbances.size()),
+          "{}: expected {} disturbance columns (one per disturbance input), got {}", o.disturbance,
+          p.disturbances.size(), d.channels());
+  require(d.samples() < 2 || (d.is_uniform() && std::abs(d.sample_time() - o.Ts) <= 1e-6 * o.Ts),
+          "{}: the disturbance must be sampled every --ts {} s", o.disturbance, o.Ts);
+  p.disturbance = d.values();
+  return p;
+}
+
+nlohmann::json design_json(const FeasibleDesign& f, const FeasibleDesignProblem& p) {
+  nlohmann::json steps = nlohmann::json::array(), limits = nlohmann::json::object();
+  for (const DesignStep& s : f.steps)
+    steps.push_back({{"rho", json_number(s.rho)},
+                     {"feasible", s.feasible},
+                     {"worst_ratio", json_number(s.worst_ratio)},
+                     {"gamma", json_number(s.gamma)},
+                     {"reason", s.reason}});
+  for (std::size_t j = 0; j < p.controls.size(); ++j)
+    limits[p.controls[j]] = json_number(f.torque_limits[j]);
+  nlohmann::json result = {{"found", f.found},
+                           {"rho", json_number(f.rho)},
+                           {"torque_limits", limits},
+                           {"Ts", json_number(p.Ts)},
+                           {"delay_samples", p.hardware.delay_samples},
+                           {"steps", steps}};
+  if (!f.found) return result;
+  result["gamma"] = json_number(f.hinf->gamma);
+  result["controller_states"] = f.controller->nx();
+  result["verification"] = hardware_loop_json(f.verification);
+  return result;
+}
+
+void run_design(const DesignOptions& o) {
+  require(o.Ts > 0.0, "design-feasible: --ts must be > 0, found {}", o.Ts);
+  const FeasibleDesignProblem p = design_problem(o, read_model(o.plant));
+  const FeasibleDesign f = design_feasible(p, o.bisection);
+  const nlohmann::json result = design_json(f, p);
+  if (f.found && !o.output.empty())
+    write_model(f.controller->with_input_names(p.measured).with_output_names(p.controls), o.output);
+  if (f.found && !o.report.empty()) write_hardware_loop(o.report, f.verification, result);
+  if (o.json) return print_json(result);
+  if (!f.found)
+    return fmt::print(stderr, "design-feasible: no rho in [{}, {}] keeps the actuators inside\n",
+                      o.bisection.rho_min, o.bisection.rho_max);
+  fmt::print(stderr, "design-feasible: rho {:.4g} after {} solves, gamma {:.4g}\n", f.rho,
+             f.steps.size(), f.hinf->gamma);
+}
+
+void add_design_command(CLI::App& app) {
+  auto o = std::make_shared<DesignOptions>();
+  CLI::App* command = app.add_subcommand(
+      "design-feasible",
+      "H-infinity design with effort weights Wu_j = (rho/tau_j) S(s) from the actuator limits, "
+      "bisected on rho until the sampled loop with saturation, sensor and delay on PLANT keeps "
+      "every actuator inside its envelope");
+  command->add_option("PLANT", o->plant, "verification plant (.mat or .json), continuous")
+      ->required();
+  command->add_option("--actuators", o->actuators, "actuator file (.yaml)")->required();
+  command->add_option("--disturbance", o->disturbance, "CSV disturbance on the grid k*Ts")
+      ->required();
+  command->add_option("--ts", o->Ts, "controller sample time, s")->required();
+  command->add_option("--measured", o->measured, "measured outputs")->required();
+  command->add_option("--performance", o->performance, "outputs to report (default: measured)");
+  command->add_option("--disturbances", o->disturbances,
+                      "disturbance inputs (default: the input group 'disturbance')");
+  command->add_option("--controls", o->controls,
+                      "control inputs (default: the actuators' controls, in file order)");
+  auto* model = command->add_option("--design-model", o->design_model,
+                                    "reduced design model (default: PLANT, or --reduce)");
+  command->add_option("--reduce", o->reduce, "design on PLANT's BMDC model of this order")
+      ->excludes(model);
+  command->add_option("--disturbance-scale", o->disturbance_scale,
+                      "units of each disturbance per unit of w (default 1)");
+  command->add_option("--ws", o->Ws, "flat performance weight on the measured outputs");
+  command->add_option("--wn", o->Wn, "sensor-noise weight DC,FREQ,HF (makeweight, order 1)")
+      ->delimiter(',')
+      ->expected(3);
+  command->add_option("--effort", o->effort, "effort shape S: FREQ,HF,ORDER (1 at DC to HF)")
+      ->delimiter(',')
+      ->expected(3);
+  command->add_option("--sensor", o->sensor, "sensor-chain file (.yaml)");
+  command->add_option("--sensor-seed", o->sensor_seed, "seed of the sensor noise (default 1)");
+  command->add_option("--delay", o->delay, "loop delay, s: a whole number of samples");
+  command->add_option("--delay-rounding", o->delay_rounding, "exact (default) or up");
+  command->add_option("--rho-min", o->bisection.rho_min, "bracket of rho (default 0.01)");
+  command->add_option("--rho-max", o->bisection.rho_max, "bracket of rho (default 1e4)");
+  command->add_option("--rho-tol", o->bisection.rho_tol,
+                      "stop when rho_high/rho_low <= 1 + this (default 0.1)");
+  command->add_option("--max-ratio", o->bisection.max_ratio,
+                      "largest |request|/limit accepted (default 1)");
+  command->add_option("-o,--output", o->output, "write the discrete controller (.mat or .json)");
+  command->add_option("--report", o->report,
+                      "directory for the verification run: response.csv, saturation.csv, "
+                      "report.json");
+  command->add_flag("--json", o->json,
+                    "print {\"found\", \"rho\", \"gamma\", \"steps\", \"verification\", ...}");
+  command->callback([o] { run_design(*o); });
+}
+
 void add_actuator_command(CLI::App& app) {
   auto o = std::make_shared<ActuatorOptions>();
   CLI::App* command = app.add_subcommand("actuator", "stepper-motor torque envelope and command");
@@ -138,6 +305,7 @@ void add_sensor_command(CLI::App& app) {
 void add_hardware_commands(CLI::App& app) {
   add_actuator_command(app);
   add_sensor_command(app);
+  add_design_command(app);
 }
 
 }  // namespace quell::cli

@@ -1,20 +1,28 @@
 // quell loop PLANT K --disturbance d.csv: a controller closed around a plant (u = K y at the
 // control inputs), analysed (stability, worst pole, H∞ norm in dB per output) and simulated
 // under a disturbance time series; the responses (performance outputs and control efforts)
-// are written as CSV.
+// are written as CSV. With --actuators, --sensor, --delay or --ts (or a discrete K on a
+// continuous plant) the loop is the sampled-data loop with the hardware
+// (quell/hardware/hardware_loop.hpp): saturation intervals, feasibility per actuator, RMS and
+// peak of the outputs.
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
 #include <algorithm>
 #include <filesystem>
 #include <memory>
+#include <optional>
 
 #include "commands.hpp"
+#include "hardware_loop_cli.hpp"
 #include "quell/base/error.hpp"
 #include "quell/control/loop_analysis.hpp"
+#include "quell/hardware/actuator_file.hpp"
+#include "quell/hardware/sensor_file.hpp"
 #include "quell/io/csv.hpp"
 #include "quell/io/json_value.hpp"
 #include "quell/io/model_file.hpp"
+#include "quell/lti/delay.hpp"
 
 namespace quell::cli {
 namespace {
@@ -25,6 +33,17 @@ struct LoopOptions {
   std::string plant, controller, disturbance, output;
   Names disturbances, controls, measured, performance;
   bool json = false;
+  // The sampled-data loop with hardware.
+  std::string actuators, sensor;
+  std::optional<double> delay, Ts;
+  std::string delay_rounding = "exact";
+  std::uint64_t sensor_seed = 1;
+
+  // The sampled-data loop: hardware options, or a discrete K on a continuous plant.
+  bool sampled(const StateSpace& plant_model, const StateSpace& K) const {
+    return (K.is_discrete() && !plant_model.is_discrete()) || !actuators.empty() ||
+           !sensor.empty() || delay || Ts;
+  }
 };
 
 bool all_in(const Names& names, const Names& among) {
@@ -101,6 +120,55 @@ nlohmann::json report(const LoopAnalysis& a, const LoopResponse& r, std::size_t 
           {"peak_effort", by_name(names, performance, efforts, peak)}};
 }
 
+// K discrete: its own Ts (--ts, when given, must agree); continuous: tustin at --ts.
+StateSpace sampled_controller(const LoopOptions& o, const StateSpace& K) {
+  if (!K.is_discrete()) {
+    require(o.Ts.has_value(), "loop: {} is continuous: give --ts to sample it (tustin)",
+            o.controller);
+    return c2d(K, *o.Ts, {.method = Discretization::tustin});
+  }
+  require(!o.Ts || std::abs(*o.Ts - K.Ts()) <= 1e-9 * K.Ts(),
+          "loop: --ts {} s differs from the sample time of {}, {} s", o.Ts.value_or(0.0),
+          o.controller, K.Ts());
+  return K;
+}
+
+hardware::HardwareSetup hardware_setup(const LoopOptions& o, const StateSpace& plant,
+                                       const Names& controls, double Ts) {
+  hardware::HardwareSetup setup{.sensor_seed = o.sensor_seed};
+  if (!o.actuators.empty()) {
+    setup.actuators = hardware::read_actuators(o.actuators);
+    check_actuator_names(o.actuators, setup.actuators, plant, controls);
+  }
+  if (!o.sensor.empty()) setup.sensor = hardware::read_sensor_chain(o.sensor);
+  if (o.delay) setup.delay_samples = loop_delay_samples(*o.delay, Ts, o.delay_rounding);
+  return setup;
+}
+
+void run_sampled_loop(const LoopOptions& o, const StateSpace& plant, const StateSpace& K,
+                      const Names& controls, const LoopSignals& signals, const TimeSeries& d) {
+  const StateSpace Kd = sampled_controller(o, K);
+  const double Ts = Kd.Ts();
+  require(d.samples() < 2 || (d.is_uniform() && std::abs(d.sample_time() - Ts) <= 1e-6 * Ts),
+          "{}: the disturbance must be sampled every Ts = {} s of the controller, found {} s{}",
+          o.disturbance, Ts, d.samples() > 1 ? d.t()(1) - d.t()(0) : 0.0,
+          d.is_uniform() ? "" : " (not uniform)");
+  const hardware::HardwareLoop loop(plant, signals, Ts, hardware_setup(o, plant, controls, Ts));
+  StateSpaceController k(Kd);
+  const hardware::HardwareLoopResult r = loop.run(k, d.values());
+  nlohmann::json report = hardware_loop_json(r);
+  report["Ts"] = json_number(Ts);
+  report["delay_samples"] = loop.setup().delay_samples;
+  if (!o.output.empty()) write_hardware_loop(o.output, r, report);
+  if (o.json) return print_json(report);
+  fmt::print(stderr, "loop: sampled at {} s{}, {} actuator(s) {}\n", Ts,
+             r.diverged ? fmt::format(", DIVERGED at {} s", r.diverged_at) : "", r.actuators.size(),
+             std::all_of(r.actuators.begin(), r.actuators.end(),
+                         [](const hardware::ActuatorReport& a) { return a.feasible; })
+                 ? "feasible"
+                 : "NOT all feasible");
+}
+
 void run_loop(const LoopOptions& o) {
   const StateSpace plant = read_model(o.plant);
   const StateSpace K = read_model(o.controller);
@@ -112,6 +180,7 @@ void run_loop(const LoopOptions& o) {
   require(d.channels() == static_cast<Eigen::Index>(signals.disturbances.size()),
           "{}: expected {} disturbance columns (one per disturbance input), got {}", o.disturbance,
           signals.disturbances.size(), d.channels());
+  if (o.sampled(plant, K)) return run_sampled_loop(o, plant, K, controls, signals, d);
   const LoopAnalysis a = analyze_loop(plant, K, signals);
   const LoopResponse r = simulate_loop(a.disturbance_loop, d.values(), d.t());
   if (!o.output.empty()) {
@@ -151,10 +220,25 @@ void add_loop_command(CLI::App& app) {
                       "outputs fed to the controller (default: the controller's input names)");
   command->add_option("--performance", o->performance,
                       "outputs to report (default: all plant outputs)");
-  command->add_option("-o,--output", o->output, "directory for response.csv");
+  command->add_option("-o,--output", o->output,
+                      "directory for response.csv (sampled loop: also saturation.csv, "
+                      "report.json)");
+  command->add_option("--actuators", o->actuators,
+                      "actuator file (.yaml): a saturation, motor envelope or slew limit per "
+                      "control (the sampled-data loop)");
+  command->add_option("--sensor", o->sensor,
+                      "sensor-chain file (.yaml) on every measured output (the sampled loop)");
+  command->add_option("--delay", o->delay, "loop delay, s: a whole number of samples Ts");
+  command->add_option("--delay-rounding", o->delay_rounding,
+                      "exact (default: a delay that is not a multiple of Ts is an error naming "
+                      "the nearest multiples) or up (the next whole sample)");
+  command->add_option("--ts", o->Ts,
+                      "sample time, s: a continuous K is sampled by tustin (the sampled loop)");
+  command->add_option("--sensor-seed", o->sensor_seed, "seed of the sensor noise (default 1)");
   command->add_flag("--json", o->json,
                     "print {\"stable\", \"worst_pole\", \"poles\", \"hinf_db\", \"peak_output\", "
-                    "\"peak_effort\"}");
+                    "\"peak_effort\"}; the sampled loop: {\"rms\", \"peak\", \"actuators\", "
+                    "\"diverged\", ...}");
   command->callback([o] { run_loop(*o); });
 }
 

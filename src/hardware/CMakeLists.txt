@@ -1,5 +1,6 @@
 # The hardware module (issue 7): stepper-motor actuators with their measured torque envelope and
-# gear, the accelerometer / charge amplifier / resistor network / ADC sensor chain.
+# gear, the accelerometer / charge amplifier / resistor network / ADC sensor chain; the
+# sampled-data loop with them, the actuator files and the actuator-aware H∞ design.
 quell_module(hardware
   SOURCES
     stepper_motor.cpp
@@ -12,5 +13,6 @@ quell_module(hardware
     shaker_verification.cpp
     hardware_loop.cpp
     feasible_design.cpp
+    actuator_file.cpp
   DEPENDS quell::simulation quell::vibration quell::control  # vibration: noise, terrain, signal
   PRIVATE quell::yaml)

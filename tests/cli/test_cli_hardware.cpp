@@ -1,7 +1,8 @@
 // End-to-end tests of `quell actuator` and `quell sensor` on the thesis's example files: the
 // Table 5.1 look-up (hand-computed bilinear value), the inverse command and its feasibility,
 // the sensor chain both ways (hand calculation of the Fig. 5.2 network), and bad input
-// (exit 2, one line naming file, line and field).
+// (exit 2, one line naming file, line and field); `quell design-feasible` on the 2L2JM with its
+// ±2 N·m actuator file, its controller checked by `quell loop` (a second run).
 #include <fmt/format.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -13,6 +14,7 @@
 #include <string>
 
 #include "cli_fixture.hpp"
+#include "quell/io/csv.hpp"
 
 namespace quell {
 namespace {
@@ -88,6 +90,60 @@ TEST_F(CliTest, HardwareBadInputExitsTwoNamingFileLineAndField) {
   EXPECT_EQ(quell("sensor " + kSensor + " --counts 1024").status, 2);
   EXPECT_EQ(quell("sensor " + kSensor + " --counts 1 --displacement 0").status, 2);
   EXPECT_EQ(quell("actuator " + kMotor + " --speed 1").status, 2);
+}
+
+const std::string kTwoLinkModes = "'" + kSource + "/examples/two_link/twolink_modes.csv'";
+const std::string kTwoLinkActuators = "'" + kSource + "/examples/two_link/actuators.yaml'";
+
+// Oracle: the actuator-aware design's own verification (every actuator inside ±2 N·m) and the
+// same controller file run again by `quell loop` with the same hardware: the same tip RMS.
+TEST_F(CliTest, DesignFeasibleKeepsTheTwoLinkInsideTwoNewtonMetres) {
+  // The 2L2JM plant by `quell ss` and class-D terrain at 20 km/h (`quell excite`) as the force
+  // on link 1 at L/6, m₁·a_b with m₁ = 0.785 kg (docs/hardware.md), 2 s at Ts = 0.5 ms.
+  ASSERT_EQ(quell("ss " + kTwoLinkModes +
+                  " --inputs tau1=hinge_rot d=L6_disp:disturbance tau2=middle_rot --outputs "
+                  "tip=tip_disp -o plant.json")
+                .status,
+            0);
+  ASSERT_EQ(quell("excite iso8608 --class D --speed 5.5556 --nmin 0.3 --fs 2000 --duration 2 "
+                  "--derivatives --seed 2026 --name zb -o terrain.csv")
+                .status,
+            0);
+  const TimeSeries terrain = read_csv(dir_ / "terrain.csv");
+  write_csv(dir_ / "force.csv",
+            TimeSeries(terrain.t(), 0.785 * terrain.values().col(terrain.channel("zb_acc")),
+                       std::vector<std::string>{"d"}));
+  const std::string hardware = " --actuators " + kTwoLinkActuators + " --sensor " + kSensor +
+                               " --delay 5e-4 --disturbance force.csv";
+  const CliResult run = quell(
+      "design-feasible plant.json --ts 5e-4 --measured tip --reduce 8 "
+      "--disturbance-scale 10 --ws 250 --wn 1e-5,400,1 --effort 300,1e4,2 "
+      "--rho-max 10 -o K.json --report verification --json" +
+      hardware);
+  ASSERT_EQ(run.status, 0) << run.err;
+  const auto r = nlohmann::json::parse(run.out);
+  ASSERT_EQ(r["found"], true);
+  EXPECT_EQ(r["torque_limits"]["tau1"], 2.0);
+  EXPECT_EQ(r["delay_samples"], 1);
+  for (const auto& a : r["verification"]["actuators"]) {
+    EXPECT_EQ(a["feasible"], true);
+    EXPECT_LE(a["peak_applied"].get<double>(), 2.0);
+  }
+  EXPECT_TRUE(fs::exists(dir_ / "verification" / "saturation.csv"));
+  const CliResult again = quell("loop plant.json K.json --performance tip --json" + hardware);
+  ASSERT_EQ(again.status, 0) << again.err;
+  const auto loop = nlohmann::json::parse(again.out);
+  EXPECT_DOUBLE_EQ(loop["rms"]["tip"].get<double>(), r["verification"]["rms"]["tip"].get<double>());
+  // A control without an actuator has no torque limit to weigh.
+  const CliResult unactuated = quell(
+      "design-feasible plant.json --ts 5e-4 --measured tip --reduce 8 --controls tau1 tau2 "
+      "--actuators one.yaml --disturbance force.csv");
+  EXPECT_EQ(unactuated.status, 2);
+  file("one.yaml", "actuators:\n  - {control: tau1, limit: 2}\n");
+  EXPECT_THAT(quell("design-feasible plant.json --ts 5e-4 --measured tip --reduce 8 --controls "
+                    "tau1 tau2 --actuators one.yaml --disturbance force.csv")
+                  .err,
+              HasSubstr("control 'tau2' has no actuator"));
 }
 
 }  // namespace

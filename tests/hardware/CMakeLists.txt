@@ -6,5 +6,6 @@ quell_test(test_hardware
     test_shaker_verification.cpp
     test_hardware_loop.cpp
     test_feasible_design.cpp
-  DEPENDS quell::hardware)
+    test_actuator_file.cpp
+  DEPENDS quell::hardware quell::modal quell::reduction)  # modal, reduction: the thesis plants
 target_compile_definitions(test_hardware PRIVATE QUELL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
