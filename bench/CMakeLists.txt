@@ -15,6 +15,7 @@ quell_bench(bench_newmark SOURCES bench_newmark.cpp DEPENDS quell::simulation)
 quell_bench(bench_signal SOURCES bench_signal.cpp DEPENDS quell::signal)
 quell_bench(bench_vibration SOURCES bench_vibration.cpp DEPENDS quell::vibration)
 quell_bench(bench_hardware SOURCES bench_hardware.cpp DEPENDS quell::hardware)
+quell_bench(bench_codegen SOURCES bench_codegen.cpp DEPENDS quell::codegen)
 
 # The quell side of bench/compare_octave.sh.
 add_executable(compare_octave compare_octave.cpp)

@@ -23,6 +23,9 @@ add_executable(quell
   case_file.cpp
   report.cpp
   gnuplot.cpp
+  run_control.cpp
+  run_vibration.cpp
+  run_hardware.cpp
   cmd_codegen.cpp)
 target_link_libraries(quell PRIVATE quell::analysis quell::simulation quell::io quell::modal quell::reduction quell::control quell::vibration quell::hardware quell::codegen quell::yaml
                                     quell::signal CLI11::CLI11

@@ -1,9 +1,13 @@
 // Reader of the case file of `quell run` (docs/case-file.md), on quell's YAML reader.
 #include "case_file.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 
 #include "quell/base/error.hpp"
+#include "quell/control/makeweight.hpp"
+#include "quell/modal/plant_spec.hpp"
 #include "quell/yaml/nearest_name.hpp"
 #include "quell/yaml/yaml_reader.hpp"
 
@@ -27,6 +31,21 @@ std::vector<std::string> strings(const YamlReader& r, const YAML::Node& n, std::
   return values;
 }
 
+// A list of plant specs, each checked by `parse` (its failure placed at the entry).
+template <class Parse>
+std::vector<std::string> specs(const YamlReader& r, const YAML::Node& n, std::string_view field,
+                               Parse parse) {
+  std::vector<std::string> texts = strings(r, n, field);
+  for (std::size_t k = 0; k < texts.size(); ++k) {
+    try {
+      (void)parse(texts[k]);
+    } catch (const InvalidArgument& e) {
+      r.fail(n[k], field, e.what());
+    }
+  }
+  return texts;
+}
+
 Eigen::Index whole(const YamlReader& r, const YAML::Node& n, std::string_view field) {
   return Eigen::Index(r.count(n, field));
 }
@@ -48,8 +67,8 @@ void read_model(const YamlReader& r, const YAML::Node& n, const fs::path& base, 
     if (c.model.rayleigh.size() != 2)
       r.fail(n["rayleigh"], "model.rayleigh", "expected [alpha, beta]");
   }
-  c.model.inputs = strings(r, r.required(n, "inputs", "model"), "model.inputs");
-  c.model.outputs = strings(r, r.required(n, "outputs", "model"), "model.outputs");
+  c.model.inputs = specs(r, r.required(n, "inputs", "model"), "model.inputs", parse_input_spec);
+  c.model.outputs = specs(r, r.required(n, "outputs", "model"), "model.outputs", parse_output_spec);
   if (n["dofs"]) c.model.dofs = strings(r, n["dofs"], "model.dofs");
   if (n["participation"])
     c.model.participation = strings(r, n["participation"], "model.participation");
@@ -111,28 +130,290 @@ Excitation read_excitation(const YamlReader& r, const YAML::Node& n) {
   return e;
 }
 
-ControllerCase read_controller(const YamlReader& r, const YAML::Node& n) {
-  r.only_keys(n, "controller", {"type", "control_input", "q_output", "r", "qn", "rn"});
-  const std::string type = r.scalar(r.required(n, "type", "controller"), "controller.type");
-  if (type != "lqg")
-    r.fail(n["type"], "controller.type",
-           fmt::format("unknown type '{}'{}", type, suggestion(type, {"lqg"})));
-  ControllerCase c{.control_input = r.scalar(r.required(n, "control_input", "controller"),
-                                             "controller.control_input")};
-  if (n["q_output"]) c.q_output = r.positive(n["q_output"], "controller.q_output");
-  if (n["r"]) c.r = r.positive(n["r"], "controller.r");
-  if (n["qn"]) c.qn = r.positive(n["qn"], "controller.qn");
-  if (n["rn"]) c.rn = r.positive(n["rn"], "controller.rn");
-  return c;
+// The signal names of the model's input or output specs (already checked by read_model).
+std::vector<std::string> input_names(const Case& c) {
+  std::vector<std::string> names;
+  for (const std::string& text : c.model.inputs) names.push_back(parse_input_spec(text).name);
+  return names;
+}
+
+std::vector<std::string> output_names(const Case& c) {
+  std::vector<std::string> names;
+  for (const std::string& text : c.model.outputs) names.push_back(parse_output_spec(text).name);
+  return names;
+}
+
+// A scalar that must be one of `names` (the nearest one suggested otherwise).
+std::string one_of(const YamlReader& r, const YAML::Node& n, std::string_view field,
+                   const std::vector<std::string>& names, std::string_view what) {
+  const std::string text = r.scalar(n, field);
+  if (std::find(names.begin(), names.end(), text) == names.end())
+    r.fail(n, field, fmt::format("'{}' is not {}{}", text, what, suggestion(text, names)));
+  return text;
+}
+
+WeightCase read_weight_fields(const YamlReader& r, const YAML::Node& n, const std::string& field) {
+  if (n.IsScalar()) return {.kind = WeightCase::Kind::gain, .gain = r.positive(n, field)};
+  if (!n.IsMap())
+    r.fail(n, field, "expected a gain, {dc, crossover, hf[, magnitude, order]} or {num, den}");
+  r.only_keys(n, field, {"dc", "crossover", "hf", "magnitude", "order", "num", "den"});
+  if (n["num"] || n["den"]) {
+    if (n["dc"] || n["crossover"] || n["hf"])
+      r.fail(n, field, "give either num and den or dc, crossover and hf");
+    return {.kind = WeightCase::Kind::transfer_function,
+            .num = r.numbers(r.required(n, "num", field), field + ".num"),
+            .den = r.numbers(r.required(n, "den", field), field + ".den")};
+  }
+  WeightCase w{.kind = WeightCase::Kind::makeweight,
+               .dc = r.positive(r.required(n, "dc", field), field + ".dc"),
+               .crossover = r.positive(r.required(n, "crossover", field), field + ".crossover"),
+               .hf = r.positive(r.required(n, "hf", field), field + ".hf"),
+               .magnitude = 1.0};
+  if (n["magnitude"]) {
+    const YAML::Node m = n["magnitude"];
+    if (m.IsScalar() && m.Scalar() == "geometric")
+      w.magnitude.reset();
+    else
+      w.magnitude = r.positive(m, field + ".magnitude");
+  }
+  if (n["order"]) w.order = r.integer(n["order"], field + ".order", 1, 8);
+  return w;
+}
+
+// A weight, checked by building it (makeweight's conditions, a proper transfer function).
+WeightCase read_weight(const YamlReader& r, const YAML::Node& n, const std::string& field) {
+  const WeightCase w = read_weight_fields(r, n, field);
+  try {
+    (void)weight_model(w);
+  } catch (const InvalidArgument& e) {
+    r.fail(n, field, e.what());
+  }
+  return w;
+}
+
+HinfCase read_hinf(const YamlReader& r, const YAML::Node& n, const Case& c) {
+  HinfCase h;
+  const YAML::Node controls = r.required(n, "controls", "controller");
+  if (!controls.IsSequence() || controls.size() == 0)
+    r.fail(controls, "controller.controls", "expected a list of plant inputs");
+  for (const auto& item : controls)
+    h.controls.push_back(
+        one_of(r, item, "controller.controls", input_names(c), "an input of the model"));
+  if (n["disturbance_scale"])
+    h.disturbance_scale = r.positive(n["disturbance_scale"], "controller.disturbance_scale");
+  const YAML::Node weights = r.required(n, "weights", "controller");
+  r.only_keys(weights, "controller.weights", {"performance", "effort", "noise"});
+  h.performance = read_weight(r, r.required(weights, "performance", "controller.weights"),
+                              "controller.weights.performance");
+  const YAML::Node effort = r.required(weights, "effort", "controller.weights");
+  if (effort.IsSequence()) {
+    if (effort.size() != h.controls.size())
+      r.fail(effort, "controller.weights.effort",
+             fmt::format("expected one weight for every control or a list of {}, got {}",
+                         h.controls.size(), effort.size()));
+    for (const auto& item : effort)
+      h.effort.push_back(read_weight(r, item, "controller.weights.effort"));
+  } else {
+    h.effort.push_back(read_weight(r, effort, "controller.weights.effort"));
+  }
+  if (weights["noise"]) h.noise = read_weight(r, weights["noise"], "controller.weights.noise");
+  return h;
+}
+
+ControllerReductionCase read_controller_reduction(const YamlReader& r, const YAML::Node& n) {
+  r.only_keys(n, "controller.reduce", {"order", "method"});
+  ControllerReductionCase red{
+      .order = whole(r, r.required(n, "order", "controller.reduce"), "controller.reduce.order")};
+  if (n["method"]) {
+    const std::string m = one_of(r, n["method"], "controller.reduce.method",
+                                 {"matchdc", "truncate"}, "a reduction method");
+    red.method = m == "matchdc" ? ModredMethod::match_dc : ModredMethod::truncate;
+  }
+  return red;
+}
+
+DiscretizationCase read_discretization(const YamlReader& r, const YAML::Node& n) {
+  r.only_keys(n, "controller.discretize", {"sample_time", "method"});
+  DiscretizationCase d{.sample_time =
+                           r.positive(r.required(n, "sample_time", "controller.discretize"),
+                                      "controller.discretize.sample_time")};
+  if (n["method"])
+    d.method = one_of(r, n["method"], "controller.discretize.method", {"tustin", "zoh"},
+                      "a discretization method") == "zoh"
+                   ? Discretization::zoh
+                   : Discretization::tustin;
+  return d;
+}
+
+void read_lqg(const YamlReader& r, const YAML::Node& n, const Case& c, ControllerCase& k) {
+  k.control_input = one_of(r, r.required(n, "control_input", "controller"),
+                           "controller.control_input", input_names(c), "an input of the model");
+  if (n["q_output"]) k.q_output = r.positive(n["q_output"], "controller.q_output");
+  if (n["r"]) k.r = r.positive(n["r"], "controller.r");
+  if (n["qn"]) k.qn = r.positive(n["qn"], "controller.qn");
+  if (n["rn"]) k.rn = r.positive(n["rn"], "controller.rn");
+}
+
+ControllerCase read_controller(const YamlReader& r, const YAML::Node& n, const Case& c) {
+  const std::string type = one_of(r, r.required(n, "type", "controller"), "controller.type",
+                                  {"lqg", "hinf"}, "a controller type");
+  const std::vector<std::string> common{"type",         "output", "relative_to",
+                                        "design_order", "reduce", "discretize"};
+  std::vector<std::string> keys = common;
+  const std::vector<std::string> lqg_keys{"control_input", "q_output", "r", "qn", "rn"};
+  const std::vector<std::string> hinf_keys{"controls", "disturbance_scale", "weights"};
+  const auto& own = type == "lqg" ? lqg_keys : hinf_keys;
+  keys.insert(keys.end(), own.begin(), own.end());
+  r.only_keys(n, "controller", keys);
+  ControllerCase k{.type = type == "lqg" ? ControllerCase::Type::lqg : ControllerCase::Type::hinf,
+                   .output = output_names(c).front()};
+  if (k.type == ControllerCase::Type::lqg)
+    read_lqg(r, n, c, k);
+  else
+    k.hinf = read_hinf(r, n, c);
+  if (n["output"])
+    k.output =
+        one_of(r, n["output"], "controller.output", output_names(c), "an output of the model");
+  if (n["relative_to"]) k.relative_to = r.scalar(n["relative_to"], "controller.relative_to");
+  if (n["design_order"]) k.design_order = whole(r, n["design_order"], "controller.design_order");
+  if (n["reduce"]) k.reduce = read_controller_reduction(r, n["reduce"]);
+  if (n["discretize"]) k.discretize = read_discretization(r, n["discretize"]);
+  return k;
+}
+
+DisturbanceCase::Signal signal_kind(const YamlReader& r, const YAML::Node& n) {
+  const std::vector<std::string> names{"uniform", "gaussian", "sine", "stepped",
+                                       "swept",   "iso8608",  "csv"};
+  const std::string text = one_of(r, n, "disturbance.signal", names, "a signal");
+  return DisturbanceCase::Signal(std::find(names.begin(), names.end(), text) - names.begin());
+}
+
+// The fields of each signal beyond input, signal, dt, duration, hold and seed.
+std::vector<std::string> signal_keys(DisturbanceCase::Signal s) {
+  using Signal = DisturbanceCase::Signal;
+  switch (s) {
+    case Signal::uniform:
+    case Signal::gaussian:
+      return {"amplitude"};
+    case Signal::sine:
+      return {"amplitude", "frequency"};
+    case Signal::stepped:
+      return {"amplitude", "frequencies", "dwell"};
+    case Signal::swept:
+      return {"amplitude", "f0", "f1", "law"};
+    case Signal::iso8608:
+      return {"road_class", "speed"};
+    case Signal::csv:
+      return {"file", "column"};
+  }
+  return {};
+}
+
+void read_signal_fields(const YamlReader& r, const YAML::Node& n, const fs::path& base,
+                        DisturbanceCase& d) {
+  using Signal = DisturbanceCase::Signal;
+  if (n["amplitude"]) d.amplitude = r.non_negative(n["amplitude"], "disturbance.amplitude");
+  if (d.signal == Signal::sine)
+    d.frequency = r.positive(r.required(n, "frequency", "disturbance"), "disturbance.frequency");
+  if (d.signal == Signal::stepped) {
+    d.frequencies =
+        r.numbers(r.required(n, "frequencies", "disturbance"), "disturbance.frequencies");
+    d.dwell = r.positive(r.required(n, "dwell", "disturbance"), "disturbance.dwell");
+  }
+  if (d.signal == Signal::swept) {
+    d.f0 = r.non_negative(r.required(n, "f0", "disturbance"), "disturbance.f0");
+    d.f1 = r.non_negative(r.required(n, "f1", "disturbance"), "disturbance.f1");
+    if (n["law"]) {
+      const std::string law =
+          one_of(r, n["law"], "disturbance.law", {"linear", "logarithmic"}, "a sweep law");
+      d.law = parse_sweep_law(law);
+    }
+  }
+  if (d.signal == Signal::iso8608) {
+    if (n["road_class"]) {
+      try {
+        d.road_class = parse_road_class(r.scalar(n["road_class"], "disturbance.road_class"));
+      } catch (const InvalidArgument& e) {
+        r.fail(n["road_class"], "disturbance.road_class", e.what());
+      }
+    }
+    if (n["speed"]) d.speed = r.positive(n["speed"], "disturbance.speed");
+  }
+  if (d.signal == Signal::csv) {
+    d.file = resolved(r, r.required(n, "file", "disturbance"), "disturbance.file", base);
+    if (n["column"]) d.column = r.scalar(n["column"], "disturbance.column");
+  }
+}
+
+DisturbanceCase read_disturbance(const YamlReader& r, const YAML::Node& n, const fs::path& base,
+                                 const Case& c) {
+  std::vector<std::string> keys{"input", "signal", "dt", "duration", "hold", "seed"};
+  const DisturbanceCase::Signal signal =
+      n.IsMap() && n["signal"] ? signal_kind(r, n["signal"]) : DisturbanceCase::Signal::uniform;
+  const std::vector<std::string> own = signal_keys(signal);
+  keys.insert(keys.end(), own.begin(), own.end());
+  r.only_keys(n, "disturbance", keys);
+  DisturbanceCase d{
+      .input = one_of(r, r.required(n, "input", "disturbance"), "disturbance.input", input_names(c),
+                      "an input of the model"),
+      .signal = signal,
+      .dt = r.positive(r.required(n, "dt", "disturbance"), "disturbance.dt"),
+      .duration = r.positive(r.required(n, "duration", "disturbance"), "disturbance.duration")};
+  if (n["hold"]) d.hold = r.positive(n["hold"], "disturbance.hold");
+  if (n["seed"]) d.seed = std::uint64_t(r.integer(n["seed"], "disturbance.seed", 0, 2147483647));
+  read_signal_fields(r, n, base, d);
+  if (d.dt >= d.duration) r.fail(n["dt"], "disturbance.dt", "must be smaller than the duration");
+  return d;
+}
+
+VibrationCase read_vibration(const YamlReader& r, const YAML::Node& n) {
+  r.only_keys(n, "vibration", {"fmin", "fmax", "points", "min_prominence_db", "max_peaks"});
+  VibrationCase v;
+  if (n["fmin"]) v.fmin = r.positive(n["fmin"], "vibration.fmin");
+  if (n["fmax"]) v.fmax = r.positive(n["fmax"], "vibration.fmax");
+  if (v.fmax && *v.fmax <= v.fmin)
+    r.fail(n["fmax"], "vibration.fmax", "must be larger than vibration.fmin");
+  if (n["points"]) v.points = r.integer(n["points"], "vibration.points", 10, 100000);
+  if (n["min_prominence_db"])
+    v.min_prominence_db = r.non_negative(n["min_prominence_db"], "vibration.min_prominence_db");
+  if (n["max_peaks"])
+    v.max_peaks = std::size_t(r.integer(n["max_peaks"], "vibration.max_peaks", 0, 100));
+  return v;
+}
+
+HardwareCase read_hardware(const YamlReader& r, const YAML::Node& n, const fs::path& base) {
+  r.only_keys(n, "hardware", {"actuators", "sensor", "delay", "outputs"});
+  HardwareCase h;
+  if (n["actuators"]) h.actuators = resolved(r, n["actuators"], "hardware.actuators", base);
+  if (n["sensor"]) h.sensor = resolved(r, n["sensor"], "hardware.sensor", base);
+  if (n["delay"]) h.delay = r.non_negative(n["delay"], "hardware.delay");
+  if (n["outputs"]) h.outputs = specs(r, n["outputs"], "hardware.outputs", parse_output_spec);
+  return h;
 }
 
 }  // namespace
+
+StateSpace weight_model(const WeightCase& w) {
+  switch (w.kind) {
+    case WeightCase::Kind::gain:
+      return weight_gain(w.gain);
+    case WeightCase::Kind::makeweight:
+      return makeweight(
+          w.dc,
+          {.frequency = w.crossover, .magnitude = w.magnitude.value_or(std::sqrt(w.dc * w.hf))},
+          w.hf, w.order);
+    case WeightCase::Kind::transfer_function:
+      return weight_tf(w.num, w.den);
+  }
+  return weight_gain(w.gain);
+}
 
 Case read_case(const std::string& path) {
   const YamlReader r(path);
   const YAML::Node root = parse_yaml(read_text_file(path, "case file"), r);
   r.only_keys(root, "case",
-              {"title", "model", "reduction", "excitation", "reference", "controller"});
+              {"title", "model", "reduction", "excitation", "reference", "controller",
+               "disturbance", "vibration", "hardware"});
   const fs::path base = fs::path(path).parent_path();
   Case c{.file = path, .title = fs::path(path).stem().string()};
   if (root["title"]) c.title = r.scalar(root["title"], "title");
@@ -145,7 +426,26 @@ Case read_case(const std::string& path) {
     if (ref["newmark"]) c.reference = r.boolean(ref["newmark"], "reference.newmark");
     if (ref["gamma"]) c.newmark_gamma = r.non_negative(ref["gamma"], "reference.gamma");
   }
-  if (root["controller"]) c.controller = read_controller(r, root["controller"]);
+  if (root["controller"]) c.controller = read_controller(r, root["controller"], c);
+  if (root["disturbance"]) c.disturbance = read_disturbance(r, root["disturbance"], base, c);
+  if (root["vibration"]) c.vibration = read_vibration(r, root["vibration"]);
+  if (c.controller && c.disturbance && c.controller->type == ControllerCase::Type::hinf) {
+    const auto& controls = c.controller->hinf.controls;
+    if (std::find(controls.begin(), controls.end(), c.disturbance->input) != controls.end())
+      r.fail(root["controller"]["controls"], "controller.controls",
+             fmt::format("'{}' is the disturbance input (disturbance.input): an H-infinity "
+                         "controller drives other inputs",
+                         c.disturbance->input));
+  }
+  if (root["hardware"]) {
+    c.hardware = read_hardware(r, root["hardware"], base);
+    if (!c.controller || !c.disturbance)
+      r.fail(root["hardware"], "hardware",
+             "needs a controller and a disturbance (the loop runs at disturbance.dt)");
+  }
+  if (c.controller && !c.disturbance && !c.excitation)
+    r.fail(root["controller"], "controller",
+           "needs a disturbance (or an excitation) for the closed-loop runs");
   return c;
 }
 

@@ -4,12 +4,17 @@
 // valid name.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "plant_source.hpp"
+#include "quell/lti/c2d.hpp"
+#include "quell/reduction/modred.hpp"
 #include "quell/reduction/reduce.hpp"
+#include "quell/vibration/excitation.hpp"
+#include "quell/vibration/iso8608.hpp"
 
 namespace quell::cli {
 
@@ -35,14 +40,101 @@ struct ReductionCase {
   std::optional<Eigen::Index> truncated_order;  // also the modal "Truncated" model (thesis 3.9)
 };
 
-// LQG output feedback (only the plant outputs are measured), designed on the reduced model when
-// there is one, always verified on the full model.
+// A weight of the mixed-sensitivity design (quell/control/makeweight.hpp): a static gain, the
+// engineering form (|W(0)| = dc, |W(j·crossover)| = magnitude, |W(j∞)| = hf, order n; magnitude
+// 1 as MATLAB makeweight, or the geometric mean √(dc·hf) when the case says `geometric`), or a
+// transfer function num/den.
+struct WeightCase {
+  enum class Kind { gain, makeweight, transfer_function };
+  Kind kind = Kind::gain;
+  double gain = 1.0;
+  double dc = 0.0, crossover = 0.0, hf = 0.0;  // crossover in rad/s
+  std::optional<double> magnitude;             // none: √(dc·hf) (`geometric`)
+  int order = 1;
+  std::vector<double> num, den;
+};
+
+// H∞ mixed sensitivity in augw's disturbance form (docs/hinf-designs.md):
+//   y = G [controls; scale·d̃] + Wn n,   z = [Ws y; Wu u₁; …; Wu u_k],   u = K y.
+// The weight as a model (makeweight, weight_tf or weight_gain); throws as those.
+StateSpace weight_model(const WeightCase& w);
+
+struct HinfCase {
+  std::vector<std::string> controls;  // the plant inputs the controller drives
+  double disturbance_scale = 1.0;     // disturbance units per unit of w
+  WeightCase performance;             // Ws on the measured output
+  std::vector<WeightCase> effort;     // Wu: one for every control, or one per control
+  std::optional<WeightCase> noise;    // Wn: the sensor noise (needed when D21 = 0)
+};
+
+struct ControllerReductionCase {
+  ModredMethod method = ModredMethod::match_dc;
+  Eigen::Index order = 0;
+};
+
+struct DiscretizationCase {
+  double sample_time = 0.0;  // s
+  Discretization method = Discretization::tustin;
+};
+
+// The controller: LQG (only the measured output fed back) or H∞ mixed sensitivity, designed on
+// the reduced model of the control plant and always verified on the full one (FOL/FCL/ROL/RCL).
 struct ControllerCase {
-  std::string control_input;  // the plant input the controller drives
-  double q_output = 1.0;      // output weight Qy (every output)
-  double r = 1.0;             // control weight R
-  double qn = 1.0;            // process noise on the control input
-  double rn = 1e-10;          // measurement noise
+  enum class Type { lqg, hinf };
+  Type type = Type::lqg;
+  std::string control_input;  // lqg: the plant input the controller drives
+  double q_output = 1.0;      // lqg: output weight Qy (every output)
+  double r = 1.0;             // lqg: control weight R
+  double qn = 1.0;            // lqg: process noise on the control input
+  double rn = 1e-10;          // lqg: measurement noise
+  HinfCase hinf;
+  std::string output;       // the measured and performance output (default: the first output)
+  std::string relative_to;  // a DOF: measure output − (that DOF's same quantity); "" for none
+  std::optional<Eigen::Index> design_order;  // the reduced design model (default reduction.order)
+  std::optional<ControllerReductionCase> reduce;
+  std::optional<DiscretizationCase> discretize;
+};
+
+// The disturbance of the closed-loop runs and of the vibration evaluation: a generator of
+// quell/vibration (seeded) or a CSV column, held between its samples on the grid of dt.
+struct DisturbanceCase {
+  enum class Signal { uniform, gaussian, sine, stepped, swept, iso8608, csv };
+  std::string input;  // the plant input it drives
+  Signal signal = Signal::uniform;
+  double amplitude = 1.0;      // uniform: ±amplitude; gaussian: σ; sines: amplitude
+  double dt = 0.0;             // s, the simulation grid
+  double duration = 0.0;       // s
+  std::optional<double> hold;  // s, the generator's sample step (default dt)
+  std::uint64_t seed = default_excitation_seed;
+  double frequency = 0.0;               // sine, Hz
+  std::vector<double> frequencies;      // stepped, Hz
+  double dwell = 0.0;                   // stepped, s
+  double f0 = 0.0, f1 = 0.0;            // swept, Hz
+  SweepLaw law = SweepLaw::linear;      // swept
+  RoadClass road_class = RoadClass::C;  // iso8608
+  double speed = 10.0;                  // iso8608, m/s
+  std::string file, column;             // csv (column: default the second)
+};
+
+// The vibration evaluation of the closed loop: the frequency response (transmissibility for a
+// base input) open vs closed on a log grid plus the loop's resonances, its peaks, the random
+// estimate and the PSD of the output (Welch, MATLAB pwelch defaults).
+struct VibrationCase {
+  double fmin = 0.1;               // Hz
+  std::optional<double> fmax;      // Hz; default 1.5 × the highest modal frequency
+  Eigen::Index points = 600;       // log grid
+  double min_prominence_db = 6.0;  // peaks table
+  std::size_t max_peaks = 6;
+};
+
+// The sampled-data loop with the hardware (quell/hardware/hardware_loop.hpp, docs/hardware.md):
+// the controller sampled at the disturbance's dt, the plant held by a zoh, the actuators, the
+// sensor chain and the loop delay; run under the case's disturbance.
+struct HardwareCase {
+  std::string actuators;             // actuator-set file ("" for none)
+  std::string sensor;                // sensor-chain file ("" for none)
+  double delay = 0.0;                // s, a whole number of samples
+  std::vector<std::string> outputs;  // more plant outputs (the motors' rate, acceleration)
 };
 
 struct Case {
@@ -54,6 +146,9 @@ struct Case {
   double newmark_gamma = 0.005;  // the reference transient (ANSYS TINTP)
   bool reference = true;         // run the Newmark reference when there is an excitation
   std::optional<ControllerCase> controller;
+  std::optional<DisturbanceCase> disturbance;
+  VibrationCase vibration;
+  std::optional<HardwareCase> hardware;
 };
 
 // Reads and checks a case file; FileError "FILE:LINE:COLUMN: FIELD: message" on any problem

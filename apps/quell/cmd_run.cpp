@@ -1,9 +1,11 @@
 // quell run: one case file (docs/case-file.md) from the model to a report. Stages: model and modal
-// state space → reduction (balanced / modal, rigid modes split off) → comparison with the full
-// model and the Newmark reference (thesis eq. 3-47) → LQG controller on the reduced model,
-// verified on the full one → report.html, results.json, models (.mat), time series (.csv) and
-// figures (.svg, gnuplot). Everything is written into a temporary directory next to OUT and
-// moved into place at the end, so OUT never holds a half-written run.
+// state space (mode shapes) → reduction (balanced / modal, rigid modes split off; HSV and
+// Gramians, thesis Figs. 3.9–3.16) → comparison with the full model and the Newmark reference
+// (thesis eq. 3-47) → LQG or H∞ controller on the reduced model, verified on the full one
+// (FOL/FCL/ROL/RCL, run_control.cpp) → vibration evaluation (run_vibration.cpp) → the sampled
+// loop with actuators, sensor and delay (run_hardware.cpp) → report.html, results.json, models
+// (.mat), time series (.csv) and figures (.svg, gnuplot). Everything is written into a temporary
+// directory next to OUT and moved into place at the end, so OUT never holds a half-written run.
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
@@ -11,28 +13,27 @@
 #include <filesystem>
 #include <memory>
 #include <numbers>
-#include <numeric>
 #include <optional>
 #include <random>
 
 #include "case_file.hpp"
 #include "commands.hpp"
 #include "gnuplot.hpp"
-#include "quell/analysis/norms.hpp"
-#include "quell/analysis/poles.hpp"
 #include "quell/base/error.hpp"
-#include "quell/control/lqg.hpp"
 #include "quell/fem/structure.hpp"
 #include "quell/io/csv.hpp"
 #include "quell/io/json_value.hpp"
 #include "quell/io/model_file.hpp"
-#include "quell/lti/interconnect.hpp"
 #include "quell/modal/modal_state_space.hpp"
 #include "quell/modal/second_order_model.hpp"
+#include "quell/reduction/balreal.hpp"
 #include "quell/simulation/compare_models.hpp"
 #include "quell/simulation/newmark.hpp"
 #include "quell/simulation/time_response.hpp"
 #include "report.hpp"
+#include "run_control.hpp"
+#include "run_hardware.hpp"
+#include "run_vibration.hpp"
 
 namespace quell::cli {
 namespace {
@@ -40,6 +41,8 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 using Index = Eigen::Index;
+
+constexpr Eigen::Index kModeShapes = 6;  // mode shapes drawn in the report
 
 struct RunOptions {
   std::string case_file;
@@ -51,12 +54,15 @@ class Progress {
  public:
   explicit Progress(int stages) : stages_(stages) {}
   void stage(std::string_view what) {
+    current_ = what;
     fmt::print(stderr, "run: [{}/{}] {}\n", ++done_, stages_, what);
   }
+  const std::string& current() const { return current_; }
 
  private:
   int stages_;
   int done_ = 0;
+  std::string current_;
 };
 
 Index index_of(const std::vector<std::string>& names, const std::string& name,
@@ -97,8 +103,20 @@ TimeSeries excitation_series(const Excitation& e, const StateSpace& sys) {
   return TimeSeries(t, u, sys.input_names());
 }
 
+// Thesis Figs. 3.9–3.16: the Gramian diagonals of the oscillatory part, unbalanced and balanced.
+void gramians(const StateSpace& oscillatory, const fs::path& dir, Figures& figures) {
+  const BalancedRealization bal = minimal_balreal(oscillatory);
+  gramian_figure(bal.wo_diagonal, bal.wc_diagonal, bal.balanced_wo_diagonal,
+                 bal.balanced_wc_diagonal, dir / "gramians.svg");
+  figures.push_back({"gramians.svg",
+                     fmt::format("Gramian diagonals of the {} oscillatory states: unbalanced "
+                                 "(modal) and balanced (thesis Figs. 3.9-3.16)",
+                                 oscillatory.nx()),
+                     "reduction"});
+}
+
 json reduction_stage(const Case& c, const StateSpace& full, const fs::path& dir,
-                     std::vector<std::pair<std::string, StateSpace>>& models) {
+                     std::vector<std::pair<std::string, StateSpace>>& models, Figures& figures) {
   const ReductionCase& r = *c.reduction;
   const ReductionResult red =
       reduce(full, {.method = r.method, .order = r.order, .tol = r.tol, .rigid = r.rigid});
@@ -111,7 +129,12 @@ json reduction_stage(const Case& c, const StateSpace& full, const fs::path& dir,
   if (red.error_bound) result["error_bound"] = json_number(*red.error_bound);
   if (red.hinf_error) result["hinf_error"] = json_number(*red.hinf_error);
   result["dc_gain_error"] = json_number(red.dc_gain_error);
-  if (red.hsv.size() > 0) hsv_figure(red.hsv, red.order - red.split.rigid.nx(), dir / "hsv.svg");
+  if (red.hsv.size() > 0) {
+    hsv_figure(red.hsv, red.order - red.split.rigid.nx(), dir / "hsv.svg");
+    figures.push_back(
+        {"hsv.svg", "Hankel singular values of the oscillatory part (kept in blue)", "reduction"});
+    gramians(red.split.oscillatory, dir, figures);
+  }
   if (r.truncated_order) {
     const ReductionResult truncated =
         reduce(full, {.method = ReductionMethod::modal, .order = *r.truncated_order});
@@ -131,7 +154,7 @@ SecondOrderSystem reference_model(const Case& c, const Plant& plant) {
 
 json comparison_stage(const Case& c, const Plant& plant, const TimeSeries& u,
                       const std::vector<std::pair<std::string, StateSpace>>& models,
-                      const fs::path& dir) {
+                      const fs::path& dir, Figures& figures) {
   const std::string output = plant.full.sys.output_names().front();
   std::vector<StateSpace> systems;
   for (const auto& [name, sys] : models) systems.push_back(sys);
@@ -154,46 +177,46 @@ json comparison_stage(const Case& c, const Plant& plant, const TimeSeries& u,
     names.insert(names.begin(), "reference");
   }
   response_figure(u.t(), responses, names, output, dir / "responses.csv", dir / "tip.svg");
+  figures.push_back({"tip.svg",
+                     fmt::format("{} under the excitation: the models against the reference "
+                                 "(thesis Figs. 3.8, 3.11, 3.14)",
+                                 output),
+                     "comparison"});
   return result;
 }
 
-json controller_stage(const ControllerCase& k, const StateSpace& full, const StateSpace& design,
-                      const TimeSeries& u, const fs::path& dir) {
-  const Index control = index_of(design.input_names(), k.control_input, "controller.control_input");
-  std::vector<Index> measured(std::size_t(design.ny()));
-  std::iota(measured.begin(), measured.end(), Index(0));
-  const StateSpace plant = subsystem(design, measured, {control});
-  const Matrix Qy = k.q_output * Matrix::Identity(plant.ny(), plant.ny());
-  const QuadraticWeights w = output_weights(plant, Qy, Matrix::Constant(1, 1, k.r));
-  const LqgDesign d = lqg(plant, {.Q = w.Q,
-                                  .R = w.R,
-                                  .N = w.N,
-                                  .Qn = Matrix::Constant(1, 1, k.qn),
-                                  .Rn = k.rn * Matrix::Identity(plant.ny(), plant.ny())});
-  write_model(d.controller, dir / "controller.mat");
-  const ClosedLoop loop = close_loop(full, d.controller, {control}, measured);
-  json result{{"type", "lqg"},
-              {"controller_states", d.controller.nx()},
-              {"designed_on_states", design.nx()},
-              {"stable_on_full", loop.stable},
-              {"worst_pole_real_part", json_number(loop.worst_pole_margin)}};
-  if (!loop.stable) return result;
-  write_model(loop.sys, dir / "closed_loop.mat");
-  const double open = norm_hinf(full).value, closed = norm_hinf(loop.sys).value;
-  result["hinf_open"] = json_number(open);
-  result["hinf_closed"] = json_number(closed);
-  result["reduction_db"] = json_number(20.0 * std::log10(open / closed));
-  const TimeSeries y_open = lsim(full, u, {.hold = InputHold::foh});
-  const TimeSeries y_closed = lsim(loop.sys, u, {.hold = InputHold::foh});
-  result["peak_open"] = json_number(y_open.values().col(0).cwiseAbs().maxCoeff());
-  result["peak_closed"] = json_number(y_closed.values().col(0).cwiseAbs().maxCoeff());
-  response_figure(u.t(), {y_open, y_closed}, {"open loop (full)", "closed loop (full)"},
-                  full.output_names().front(), dir / "closed_loop.csv", dir / "closed_loop.svg");
-  return result;
+// The disturbance of the closed-loop runs: the case's, or else the excitation at its input.
+TimeSeries loop_disturbance(const Case& c, const std::optional<TimeSeries>& u) {
+  if (c.disturbance) return disturbance_series(*c.disturbance);
+  const Index column = u->channel(c.excitation->input);
+  return TimeSeries(u->t(), u->values().col(column), std::vector<std::string>{c.excitation->input});
+}
+
+void control_stages(const Case& c, const Plant& plant, const std::optional<TimeSeries>& u,
+                    const fs::path& dir, Progress& progress, json& results, Figures& figures) {
+  progress.stage("controller design and verification on the full model");
+  const TimeSeries d = loop_disturbance(c, u);
+  write_csv(dir / "disturbance.csv", d);
+  const Vector f = evaluation_frequencies(c.vibration, plant.modes);
+  ControlStage control =
+      controller_stage(c, plant.modes, plant.specs, plant.full.sys, d, f, dir, figures);
+  results["controller"] = std::move(control.results);
+  progress.stage("vibration evaluation (transmissibility, PSD)");
+  results["vibration"] = vibration_stage(
+      control.loops, d,
+      disturbance_info(c.disturbance, plant.specs, d.names().front(), c.controller->output),
+      c.vibration, f, dir, figures);
+  if (c.hardware) {
+    progress.stage("sampled loop with the actuators, sensor and delay");
+    results["hardware"] =
+        hardware_stage(c, plant.modes, plant.specs, plant.full.sys, control.loops, d, dir, figures);
+  }
 }
 
 // A fresh sibling directory of `out` for the run.
 fs::path work_directory(const fs::path& out) {
+  require<FileError>(!fs::exists(out) || fs::is_directory(out),
+                     "{}: exists and is not a directory (the output directory)", out.string());
   const fs::path parent = fs::absolute(out).parent_path();
   require<FileError>(fs::is_directory(parent), "{}: the parent directory {} does not exist",
                      out.string(), parent.string());
@@ -208,21 +231,27 @@ fs::path work_directory(const fs::path& out) {
 
 // Moves the finished run into place (replacing an earlier run in `out`).
 void commit_directory(const fs::path& dir, const fs::path& out) {
-  if (fs::exists(out)) {
-    require<FileError>(fs::is_directory(out), "{}: exists and is not a directory", out.string());
-    fs::remove_all(out);
-  }
+  if (fs::exists(out)) fs::remove_all(out);
   fs::rename(dir, out);
 }
 
-void run_stages(const Case& c, const fs::path& dir) {
-  const int stages = 2 + int(c.reduction.has_value()) + int(c.excitation.has_value()) +
-                     int(c.controller.has_value());
-  Progress progress(stages);
+int stage_count(const Case& c) {
+  return 2 + int(c.reduction.has_value()) + int(c.excitation.has_value()) +
+         2 * int(c.controller.has_value()) + int(c.hardware.has_value());
+}
+
+void run_stages(const Case& c, const fs::path& dir, Progress& progress) {
   progress.stage("model and modal state space");
   const Plant plant = build_plant(c);
   const StateSpace& full = plant.full.sys;
   write_model(full, dir / "full.mat");
+  Figures figures;
+  mode_shape_figure(plant.modes, kModeShapes, dir / "mode_shapes.csv", dir / "mode_shapes.svg");
+  figures.push_back({"mode_shapes.svg",
+                     fmt::format("the first {} mode shapes at the master DOFs (rows of the modal "
+                                 "matrix)",
+                                 std::min(kModeShapes, plant.modes.modes())),
+                     "model"});
   json results{{"title", c.title},
                {"case_file", c.file},
                {"model",
@@ -236,24 +265,18 @@ void run_stages(const Case& c, const fs::path& dir) {
   std::vector<std::pair<std::string, StateSpace>> models{{"full", full}};
   if (c.reduction) {
     progress.stage("model reduction");
-    results["reduction"] = reduction_stage(c, full, dir, models);
+    results["reduction"] = reduction_stage(c, full, dir, models, figures);
   }
   std::optional<TimeSeries> u;
   if (c.excitation) {
     progress.stage(c.reference ? "comparison with the Newmark reference" : "simulation");
     u = excitation_series(*c.excitation, full);
     write_csv(dir / "excitation.csv", *u);
-    results["comparison"] = comparison_stage(c, plant, *u, models, dir);
+    results["comparison"] = comparison_stage(c, plant, *u, models, dir, figures);
   }
-  if (c.controller) {
-    progress.stage("controller design and verification on the full model");
-    const StateSpace& design = models.size() > 1 ? models[1].second : full;
-    require(u.has_value(),
-            "{}: controller: needs an excitation (the disturbance of the closed-loop run)", c.file);
-    results["controller"] = controller_stage(*c.controller, full, design, *u, dir);
-  }
+  if (c.controller) control_stages(c, plant, u, dir, progress, results, figures);
   progress.stage("report");
-  write_report(results, dir);
+  write_report(std::move(results), figures, dir);
 }
 
 void run(const RunOptions& options) {
@@ -261,9 +284,13 @@ void run(const RunOptions& options) {
   const Case c = read_case(options.case_file);
   const fs::path out = options.output;
   const fs::path dir = work_directory(out);
+  Progress progress(stage_count(c));
   try {
-    run_stages(c, dir);
+    run_stages(c, dir, progress);
     commit_directory(dir, out);
+  } catch (const Error& e) {
+    fs::remove_all(dir);
+    throw FileError(fmt::format("{}: {}: {}", c.file, progress.current(), e.what()));
   } catch (...) {
     fs::remove_all(dir);
     throw;

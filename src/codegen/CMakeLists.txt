@@ -2,5 +2,13 @@
 # host-in-the-loop check of the generated code.
 quell_module(codegen
   SOURCES
+    controller_realization.cpp
+    float32_error_bound.cpp
+    c_text.cpp
     c99_emitter.cpp
+    teensy_sketch.cpp
+    c_compiler.cpp
+    compiled_controller.cpp
+    host_in_the_loop.cpp
   DEPENDS quell::hardware quell::control)
+target_link_libraries(quell_codegen PRIVATE ${CMAKE_DL_LIBS})

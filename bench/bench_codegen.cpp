@@ -1,0 +1,85 @@
+// Benchmarks of the generated controller code (issue 8): one step of the float32 C99 code,
+// compiled with the system compiler (cc -O2) and loaded with dlopen, for seeded lightly damped
+// modal controllers of n = 4, 12 and 24 states (1 measurement, 2 commands) in the modal and the
+// balanced realization, next to the reference: the same realization stepped in double by
+// quell::StateSpaceController (Eigen, dense). Instruction counts per step: bench/callgrind_step.sh.
+#include <benchmark/benchmark.h>
+#include <stdlib.h>
+
+#include <filesystem>
+#include <fstream>
+#include <random>
+
+#include "quell/codegen/c99_emitter.hpp"
+#include "quell/codegen/compiled_controller.hpp"
+
+namespace {
+
+using quell::Matrix;
+using quell::StateSpace;
+using quell::Vector;
+using quell::codegen::RealizationForm;
+
+constexpr double kBenchTs = 1e-3;  // s
+
+// n/2 modes, ω log-spaced over 5..300 rad/s, ζ = 0.05, B and C standard normal (seed 2026).
+StateSpace seeded_controller(Eigen::Index n) {
+  std::mt19937 generator(2026);
+  std::normal_distribution<double> normal;
+  Matrix A = Matrix::Zero(n, n), B(n, 1), C(2, n);
+  for (Eigen::Index k = 0; k < n / 2; ++k) {
+    const double w = 5.0 * std::pow(60.0, double(k) / double(std::max<Eigen::Index>(n / 2 - 1, 1)));
+    A(2 * k, 2 * k + 1) = 1.0;
+    A(2 * k + 1, 2 * k) = -w * w;
+    A(2 * k + 1, 2 * k + 1) = -2.0 * 0.05 * w;
+  }
+  for (double& b : B.reshaped()) b = normal(generator);
+  for (double& c : C.reshaped()) c = normal(generator);
+  return StateSpace(A, B, C, Matrix::Zero(2, 1));
+}
+
+// The generated code in a temporary directory, built and loaded.
+struct Generated {
+  std::filesystem::path dir;
+  quell::codegen::ControllerRealization realization;
+  std::unique_ptr<quell::codegen::CompiledController> controller;
+  Generated(Eigen::Index n, RealizationForm form)
+      : realization(quell::codegen::realize_controller(seeded_controller(n),
+                                                       {.Ts = kBenchTs, .form = form})) {
+    std::string pattern = (std::filesystem::temp_directory_path() / "quell-bench-XXXXXX").string();
+    dir = mkdtemp(pattern.data());
+    const auto code = quell::codegen::emit_c99(realization, {.prefix = "bench"});
+    std::ofstream(dir / code.header_name) << code.header;
+    std::ofstream(dir / code.source_name) << code.source;
+    controller = std::make_unique<quell::codegen::CompiledController>(dir, "bench", kBenchTs, 1, 2);
+  }
+  ~Generated() { std::filesystem::remove_all(dir); }
+};
+
+void run(benchmark::State& state, quell::SampledController& k) {
+  Vector y(1), u;
+  double phase = 0.0;
+  for (auto _ : state) {
+    y[0] = std::sin(phase += 0.01);
+    k.step(y, u);
+    benchmark::DoNotOptimize(u.data());
+  }
+}
+
+void BM_GeneratedStep(benchmark::State& state) {
+  Generated g(state.range(0), RealizationForm(state.range(1)));
+  run(state, *g.controller);
+}
+
+void BM_DoubleStateSpaceStep(benchmark::State& state) {
+  Generated g(state.range(0), RealizationForm(state.range(1)));
+  quell::StateSpaceController k(g.realization.controller);
+  run(state, k);
+}
+
+const auto kForms = {int64_t(RealizationForm::modal), int64_t(RealizationForm::balanced)};
+
+}  // namespace
+
+BENCHMARK(BM_GeneratedStep)->ArgsProduct({{4, 12, 24}, kForms});
+BENCHMARK(BM_DoubleStateSpaceStep)->ArgsProduct({{4, 12, 24}, kForms});

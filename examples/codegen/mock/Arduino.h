@@ -1,0 +1,42 @@
+// Host mock of the Arduino/Teensyduino core, only what the quell sketch uses (analogRead,
+// analogReadResolution, A0..A17, noInterrupts/interrupts), so the generated .ino compiles and
+// runs on the host (g++ -x c++). The ADC reads from quell_mock::adc_source.
+#pragma once
+
+#include <stdint.h>
+
+enum : uint8_t {
+  A0 = 14,
+  A1,
+  A2,
+  A3,
+  A4,
+  A5,
+  A6,
+  A7,
+  A8,
+  A9,
+  A10,
+  A11,
+  A12,
+  A13,
+  A14,
+  A15,
+  A16,
+  A17
+};
+
+namespace quell_mock {
+inline int (*adc_source)(uint8_t pin) = nullptr;  // set by the test; 0 counts when null
+inline unsigned adc_bits = 10;
+inline unsigned long adc_reads = 0;
+inline int interrupt_depth = 0;  // > 0 between noInterrupts() and interrupts()
+}  // namespace quell_mock
+
+inline int analogRead(uint8_t pin) {
+  ++quell_mock::adc_reads;
+  return quell_mock::adc_source ? quell_mock::adc_source(pin) : 0;
+}
+inline void analogReadResolution(unsigned bits) { quell_mock::adc_bits = bits; }
+inline void noInterrupts() { ++quell_mock::interrupt_depth; }
+inline void interrupts() { --quell_mock::interrupt_depth; }

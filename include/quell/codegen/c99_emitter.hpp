@@ -1,0 +1,58 @@
+// Portable C99 for a discrete controller realization: a header and a source with fixed
+// dimensions (#define), `static const float` coefficients printed exactly ("%.9g" round-trips a
+// float), a state struct, PREFIX_init / PREFIX_reset / PREFIX_step, no dynamic memory and no
+// header beyond <stdint.h> and <math.h>. One step, in float32:
+//   u = C x + D y                  (clamped to ±u_max per command when saturation is given)
+//   d = Ã x + B y,  Ã = A − I      (the increment form: Ã keeps the digits A ≈ I would lose;
+//                                   Middleton & Goodwin, Digital Control and Estimation: A
+//                                   Unified Approach, 1990, ch. 2, the δ-operator form)
+//   x ← x + d
+// Ã is emitted block by block, straight-line for 1×1 and 2×2 blocks without their zero entries
+// (the modal form: O(n) per step), as loops over a packed array for larger blocks (balanced).
+// Anti-windup by conditional integration (Åström & Hägglund, Advanced PID Control, 2006, §3.5):
+// in a step where any command saturates, the states of the marginal/unstable modes (the
+// realization's `integrating` states, the controller's integrators) are held; the stable modes
+// run on. A measurement that is not finite resets the state, sets u = 0 and counts a fault.
+//
+//   const GeneratedCode code = emit_c99(realize_controller(K, {.Ts = 1e-3}), {.prefix = "lqg"});
+//   code.header, code.source       // lqg.h, lqg.c
+//   code.multiply_adds             // per step, vs code.multiply_adds_needed (dense)
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "quell/codegen/controller_realization.hpp"
+
+namespace quell::codegen {
+
+struct C99Options {
+  // A C identifier (letters, digits, '_', not starting with a digit): the file names PREFIX.h,
+  // PREFIX.c and every public name start with it.
+  std::string prefix = "quell_controller";
+  // |u_i| ≤ saturation[i] (> 0), one per command; nullopt: no clamp and no anti-windup.
+  std::optional<Vector> saturation;
+  std::string description;  // one line for the file comments (e.g. the source model)
+};
+
+struct GeneratedCode {
+  std::string prefix;
+  Eigen::Index states = 0, measurements = 0, commands = 0;  // n, p (y), m (u)
+  double Ts = 0.0;                                          // s
+  std::string header_name, header;                          // PREFIX.h
+  std::string source_name, source;                          // PREFIX.c
+  Eigen::Index multiply_adds = 0;         // emitted per step: m(n+p) + nnz(Ã blocks) + n·p
+  Eigen::Index additions = 0;             // the x ← x + d updates (n)
+  Eigen::Index flops = 0;                 // 2·multiply_adds + additions
+  Eigen::Index multiply_adds_needed = 0;  // n² + n(p+m) + pm (a dense step)
+  Eigen::Index coefficients = 0;          // floats in the const arrays
+  std::vector<std::string> warnings;      // e.g. an unstable controller without anti-windup
+};
+
+// Throws InvalidArgument for a continuous realization, a prefix that is not a C identifier, a
+// saturation of the wrong length or with an entry not finite and > 0, a coefficient that
+// overflows float32 (|c| > 3.4e38).
+GeneratedCode emit_c99(const ControllerRealization& realization, const C99Options& options);
+
+}  // namespace quell::codegen

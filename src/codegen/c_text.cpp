@@ -1,0 +1,50 @@
+// C source text for the emitters: "%.9g" float literals (9 significant digits identify a
+// binary32 uniquely, IEEE 754-2008 §5.12.2), identifiers, initializers.
+#include "codegen/c_text.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <limits>
+
+#include "quell/base/error.hpp"
+
+namespace quell::codegen::detail {
+
+std::string float_literal(double value, std::string_view what) {
+  require(std::abs(value) <= double(std::numeric_limits<float>::max()),
+          "C code: coefficient {} = {} overflows float32", what, value);
+  std::string text = fmt::format("{:.9g}", double(float(value)));
+  if (text.find_first_of(".e") == std::string::npos) text += ".0";
+  return text + "f";
+}
+
+std::string upper(std::string_view text) {
+  std::string result(text);
+  for (char& c : result) c = char(std::toupper(static_cast<unsigned char>(c)));
+  return result;
+}
+
+bool is_identifier(std::string_view name) {
+  if (name.empty() || std::isdigit(static_cast<unsigned char>(name[0]))) return false;
+  return std::all_of(name.begin(), name.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
+  });
+}
+
+std::string initializer(const Matrix& M, std::string_view what, bool as_rows) {
+  std::string text = "{";
+  for (Eigen::Index i = 0; i < M.rows(); ++i) {
+    if (as_rows) text += i ? ",\n  {" : "\n  {";
+    for (Eigen::Index j = 0; j < M.cols(); ++j) {
+      if (j) text += ", ";
+      text += float_literal(M(i, j), fmt::format("{}({},{})", what, i, j));
+    }
+    if (as_rows) text += "}";
+  }
+  return text + (as_rows ? "\n}" : "}");
+}
+
+}  // namespace quell::codegen::detail

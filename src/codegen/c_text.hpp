@@ -1,0 +1,24 @@
+// C source text shared by the emitters (c99_emitter.cpp, teensy_sketch.cpp): exact float
+// literals, identifiers, initializers.
+#pragma once
+
+#include <string>
+#include <string_view>
+
+#include "quell/linalg/types.hpp"
+
+namespace quell::codegen::detail {
+
+// A float literal that reads back as the float nearest to `value` ("%.9g" is exact for float,
+// IEEE 754-2008 §5.12.2). Throws InvalidArgument naming `what` when |value| overflows float.
+std::string float_literal(double value, std::string_view what);
+
+// "{a, b, ...}" (as_rows = false, M's entries row by row) or "{\n  {...},\n  {...}\n}".
+std::string initializer(const Matrix& M, std::string_view what, bool as_rows);
+
+// Letters, digits and '_', not starting with a digit.
+bool is_identifier(std::string_view name);
+
+std::string upper(std::string_view text);
+
+}  // namespace quell::codegen::detail

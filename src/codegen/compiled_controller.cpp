@@ -1,0 +1,143 @@
+// The generated controller built as a shared object and loaded with dlopen/dlsym (POSIX.1-2008,
+// <dlfcn.h>), with a compiled probe that exports the header's dimensions and the state struct's
+// size and counters, so the host never guesses the layout.
+#include "quell/codegen/compiled_controller.hpp"
+
+#include <dlfcn.h>
+#include <fmt/format.h>
+#include <stdlib.h>
+
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <vector>
+
+#include "quell/base/error.hpp"
+#include "quell/codegen/c_compiler.hpp"
+
+namespace quell::codegen {
+namespace {
+
+std::string probe_source(const std::string& p) {
+  std::string P = p;
+  for (char& c : P) c = char(std::toupper(static_cast<unsigned char>(c)));
+  return fmt::format(
+      "#include \"{p}.h\"\n"
+      "unsigned quell_probe_nx(void) {{ return {P}_NX; }}\n"
+      "unsigned quell_probe_ny(void) {{ return {P}_NY; }}\n"
+      "unsigned quell_probe_nu(void) {{ return {P}_NU; }}\n"
+      "unsigned quell_probe_size(void) {{ return (unsigned)sizeof({p}_state); }}\n"
+      "uint32_t quell_probe_faults(const void* s) {{ return ((const {p}_state*)s)->faults; }}\n"
+      "uint32_t quell_probe_saturated(const void* s) {{\n"
+      "  return ((const {p}_state*)s)->saturated_steps;\n}}\n",
+      fmt::arg("p", p), fmt::arg("P", P));
+}
+
+// A fresh directory under $TMPDIR (or /tmp), removed with its content on destruction.
+struct TemporaryDirectory {
+  std::filesystem::path path;
+  TemporaryDirectory() {
+    std::string pattern = (std::filesystem::temp_directory_path() / "quell-hil-XXXXXX").string();
+    require<FileError>(mkdtemp(pattern.data()) != nullptr, "cannot create a temporary directory {}",
+                       pattern);
+    path = pattern;
+  }
+  ~TemporaryDirectory() {
+    std::error_code ignored;
+    std::filesystem::remove_all(path, ignored);
+  }
+  TemporaryDirectory(const TemporaryDirectory&) = delete;
+  TemporaryDirectory& operator=(const TemporaryDirectory&) = delete;
+};
+
+template <class Function>
+Function symbol(void* handle, const std::string& name, const std::filesystem::path& library) {
+  void* address = dlsym(handle, name.c_str());
+  require<FileError>(address != nullptr, "{}: symbol '{}' not found", library.string(), name);
+  return reinterpret_cast<Function>(address);
+}
+
+}  // namespace
+
+struct CompiledController::Library {
+  void* handle = nullptr;
+  void (*init)(void*) = nullptr;
+  void (*reset)(void*) = nullptr;
+  void (*step)(void*, const float*, float*) = nullptr;
+  std::uint32_t (*faults)(const void*) = nullptr;
+  std::uint32_t (*saturated)(const void*) = nullptr;
+  std::vector<std::max_align_t> state;
+  std::vector<float> y, u;
+  ~Library() {
+    if (handle) dlclose(handle);
+  }
+};
+
+CompiledController::CompiledController(const std::filesystem::path& directory,
+                                       const std::string& prefix, double Ts,
+                                       Eigen::Index measurements, Eigen::Index commands,
+                                       const HostBuildOptions& options)
+    : library_(std::make_unique<Library>()), Ts_(Ts), p_(measurements), m_(commands) {
+  require(std::isfinite(Ts) && Ts > 0.0, "CompiledController: Ts must be > 0, found {}", Ts);
+  require(measurements >= 1 && commands >= 1,
+          "CompiledController: expected >= 1 measurement and command, found {} and {}",
+          measurements, commands);
+  const std::filesystem::path source = directory / (prefix + ".c");
+  require<FileError>(std::filesystem::exists(source), "{}: generated source not found",
+                     source.string());
+  const TemporaryDirectory build;
+  const std::filesystem::path probe = build.path / "quell_probe.c", library = build.path / "k.so";
+  std::ofstream(probe) << probe_source(prefix);
+  CompilerCommand cc{
+      .compiler = options.compiler,
+      .flags = {"-std=c99", options.optimization, "-shared", "-fPIC", "-I" + directory.string()}};
+  const CompileResult built = compile_c(cc, {source, probe}, library);
+  require<FileError>(built.ok, "host build of {} failed ({}):\n{}", source.string(), built.command,
+                     built.output);
+  library_->handle = dlopen(library.c_str(), RTLD_NOW | RTLD_LOCAL);
+  require<FileError>(library_->handle != nullptr, "dlopen {}: {}", library.string(), dlerror());
+  void* h = library_->handle;
+  library_->init = symbol<void (*)(void*)>(h, prefix + "_init", source);
+  library_->reset = symbol<void (*)(void*)>(h, prefix + "_reset", source);
+  library_->step = symbol<void (*)(void*, const float*, float*)>(h, prefix + "_step", source);
+  library_->faults = symbol<std::uint32_t (*)(const void*)>(h, "quell_probe_faults", source);
+  library_->saturated = symbol<std::uint32_t (*)(const void*)>(h, "quell_probe_saturated", source);
+  const auto dimension = [&](const char* name) {
+    return Eigen::Index(symbol<unsigned (*)()>(h, name, source)());
+  };
+  require<FileError>(dimension("quell_probe_ny") == p_ && dimension("quell_probe_nu") == m_,
+                     "{}: the code has {} measurements and {} commands, expected {} and {}",
+                     source.string(), dimension("quell_probe_ny"), dimension("quell_probe_nu"), p_,
+                     m_);
+  const auto bytes = std::size_t(dimension("quell_probe_size"));
+  library_->state.resize(bytes / sizeof(std::max_align_t) + 1);
+  library_->y.resize(std::size_t(p_));
+  library_->u.resize(std::size_t(m_));
+  library_->init(library_->state.data());
+}
+
+CompiledController::~CompiledController() = default;
+
+void CompiledController::reset() { library_->reset(library_->state.data()); }
+
+void CompiledController::step(const Vector& y, Vector& u) {
+  require(y.size() == p_, "CompiledController::step: y has {} entries, expected {}", y.size(), p_);
+  for (Eigen::Index i = 0; i < p_; ++i) {
+    require(!(std::abs(y[i]) > double(std::numeric_limits<float>::max())),
+            "CompiledController::step: y[{}] = {} overflows float32", i, y[i]);
+    library_->y[std::size_t(i)] = float(y[i]);
+  }
+  library_->step(library_->state.data(), library_->y.data(), library_->u.data());
+  u.resize(m_);
+  for (Eigen::Index i = 0; i < m_; ++i) u[i] = double(library_->u[std::size_t(i)]);
+}
+
+std::uint32_t CompiledController::faults() const {
+  return library_->faults(library_->state.data());
+}
+
+std::uint32_t CompiledController::saturated_steps() const {
+  return library_->saturated(library_->state.data());
+}
+
+}  // namespace quell::codegen

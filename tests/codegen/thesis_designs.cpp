@@ -1,0 +1,142 @@
+// The Must-show designs of issue 8 (see thesis_designs.hpp): the weights and plants of
+// docs/hinf-designs.md and tests/control, repeated here because those builders live in the
+// control tests' anonymous namespaces.
+#include "codegen/thesis_designs.hpp"
+
+#include <cmath>
+#include <random>
+
+#include "modal/example_paths.hpp"
+#include "modal/spec_lists.hpp"
+#include "quell/control/augw.hpp"
+#include "quell/control/controller_reduction.hpp"
+#include "quell/control/hinfsyn.hpp"
+#include "quell/control/lqg.hpp"
+#include "quell/control/makeweight.hpp"
+#include "quell/lti/interconnect.hpp"
+#include "quell/modal/modal_import.hpp"
+#include "quell/modal/modal_state_space.hpp"
+#include "quell/reduction/modred.hpp"
+#include "quell/reduction/reduce.hpp"
+
+namespace quell::testing {
+namespace {
+
+constexpr double kDuration = 1.0;  // s of each HIL run
+// The 5-DOF controller's reduced order: measured on the 58-state plant sampled at 1 ms, orders
+// 12–14 keep the loop stable, 11 rounds up to 12, 10 and below leave it unstable.
+constexpr Eigen::Index kFiveDofOrder = 12;
+
+// Uniform in [−amplitude, amplitude], each value held `hold` s, on t_k = k·Ts; seed 2026.
+Matrix held_uniform(double amplitude, double hold, double Ts) {
+  std::mt19937 generator(2026);
+  std::uniform_real_distribution<double> value(-amplitude, amplitude);
+  const auto samples = Eigen::Index(std::lround(kDuration / Ts)) + 1;
+  const auto held = std::max<Eigen::Index>(1, Eigen::Index(std::lround(hold / Ts)));
+  Matrix d(samples, 1);
+  double current = 0.0;
+  for (Eigen::Index k = 0; k < samples; ++k) {
+    if (k % held == 0) current = value(generator);
+    d(k, 0) = current;
+  }
+  return d;
+}
+
+StateSpace bmdc(const StateSpace& full, Eigen::Index order) {
+  ReductionOptions options{.method = ReductionMethod::match_dc, .order = order};
+  options.compute_hinf_error = false;
+  return reduce(full, options).sys;
+}
+
+StateSpace weight(double dc, double frequency, double hf, int order = 1) {
+  return makeweight(dc, {.frequency = frequency, .magnitude = std::sqrt(dc * hf)}, hf, order);
+}
+
+// G with input `scaled` multiplied by force_scale and sensor noise n through Wn at the one
+// measurement; inputs [G's inputs, n].
+StateSpace design_plant(const StateSpace& G, Eigen::Index scaled, double force_scale,
+                        const StateSpace& Wn, std::vector<std::string> names,
+                        StateSpace::Groups groups) {
+  Matrix scale = Matrix::Identity(3, 3);
+  scale(scaled, scaled) = force_scale;
+  const StateSpace summed =
+      series(append(series(StateSpace::gain(scale), G), Wn), StateSpace::gain(Matrix::Ones(1, 2)));
+  return summed.with_input_names(std::move(names)).with_input_groups(std::move(groups));
+}
+
+HinfResult mixed_sensitivity(const StateSpace& P, const StateSpace& Ws, const StateSpace& Wu) {
+  return hinfsyn(augw(P, Ws, diagonal_weight({Wu, Wu}), std::nullopt), 1, 2);
+}
+
+}  // namespace
+
+ThesisDesign cantilever_lqg() {
+  const ModalModel modes = read_modal_table(example("cantilever/cantilever_modes.csv"));
+  const StateSpace plant = modal_state_space(modes, inputs({"d=rot_L6:disturbance", "u=rot_L6"}),
+                                             outputs({"tip=tip_disp"}), ModalDamping::uniform(0.02))
+                               .sys;
+  const StateSpace control_plant(plant.A(), plant.B().rightCols(1), plant.C(), Matrix::Zero(1, 1));
+  const StateSpace reduced = bmdc(control_plant, 4);
+  const QuadraticWeights w =
+      output_weights(reduced, Matrix::Constant(1, 1, 1e7), Matrix::Constant(1, 1, 1.0));
+  const LqgDesign design = lqg(reduced, {.Q = w.Q,
+                                         .R = w.R,
+                                         .N = w.N,
+                                         .Qn = Matrix::Constant(1, 1, 1.0),
+                                         .Rn = Matrix::Constant(1, 1, 1e-10)});
+  const double Ts = 1e-4;
+  return {.name = "cantilever_lqg",
+          .plant = plant,
+          .signals = {.disturbances = {0}, .controls = {1}, .measured = {0}, .performance = {0}},
+          .controller = design.controller,
+          .Ts = Ts,
+          .d = held_uniform(10.0, 5e-4, Ts)};
+}
+
+ThesisDesign two_link_hinf() {
+  const ModalModel modes = read_modal_table(example("two_link/twolink_modes.csv"));
+  const StateSpace plant =
+      modal_state_space(modes,
+                        inputs({"tau1=hinge_rot", "d=L6_disp:disturbance", "tau2=middle_rot"}),
+                        outputs({"tip=tip_disp"}), ModalDamping::uniform(5e-5))
+          .sys;
+  const StateSpace P =
+      design_plant(bmdc(plant, 8), 1, 10.0, weight(1e-5, 400.0, 1.0), {"tau1", "d", "tau2", "n"},
+                   {{"control", {0, 2}}, {"disturbance", {1, 3}}});
+  const HinfResult h = mixed_sensitivity(P, weight_gain(250.0), weight(0.05, 300.0, 500.0, 2));
+  const double Ts = 5e-5;
+  return {.name = "two_link_hinf",
+          .plant = plant,
+          .signals = {.disturbances = {1}, .controls = {0, 2}, .measured = {0}, .performance = {0}},
+          .controller = h.K,
+          .Ts = Ts,
+          .d = held_uniform(10.0, 0.01, Ts)};
+}
+
+ThesisDesign five_dof_hinf() {
+  const ModalModel modes = read_modal_table(example("five_dof/fivedof_modes.csv"));
+  const StateSpace absolute =
+      modal_state_space(modes, inputs({"d=dof1:disturbance", "m2=dof6", "m3=dof7"}),
+                        outputs({"tip=dof3", "base=dof1"}), ModalDamping::uniform(5e-5))
+          .sys;
+  Matrix difference(1, 2);
+  difference << 1.0, -1.0;
+  const StateSpace plant =
+      modred(series(absolute, StateSpace::gain(difference)), {0, 1}, ModredMethod::truncate)
+          .with_output_names({"tip_rel"})
+          .with_input_groups(absolute.input_groups());
+  const StateSpace P =
+      design_plant(bmdc(plant, 10), 0, 2000.0, weight(1e-5, 150.0, 1.0), {"d", "m2", "m3", "n"},
+                   {{"control", {1, 2}}, {"disturbance", {0, 3}}});
+  const HinfResult h = mixed_sensitivity(P, weight_gain(2e4), weight(0.01, 70.0, 1000.0, 2));
+  const StateSpace K = reduce_controller(h.K, {.order = kFiveDofOrder}).controller;
+  const double Ts = 1e-3;
+  return {.name = "five_dof_hinf",
+          .plant = plant,
+          .signals = {.disturbances = {0}, .controls = {1, 2}, .measured = {0}, .performance = {0}},
+          .controller = K,
+          .Ts = Ts,
+          .d = held_uniform(2000.0, 0.01, Ts)};
+}
+
+}  // namespace quell::testing

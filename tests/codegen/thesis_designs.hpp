@@ -1,0 +1,32 @@
+// The three Must-show controllers of issue 8, built as the control tests build them
+// (tests/control/test_cantilever_lqr.cpp, test_two_link_hinf.cpp, test_five_dof_hinf.cpp and
+// docs/hinf-designs.md): each with its full-order plant, the loop's signals, the sample time of
+// its real-time loop and the thesis's kind of disturbance on that grid.
+#pragma once
+
+#include <string>
+
+#include "quell/control/loop_analysis.hpp"
+
+namespace quell::testing {
+
+struct ThesisDesign {
+  std::string name;
+  StateSpace plant;       // continuous, full order
+  LoopSignals signals;    // disturbance → tip; controls; measured tip
+  StateSpace controller;  // continuous (reduced where the full loop stays stable)
+  double Ts = 0.0;        // s
+  Matrix d;               // samples × 1 on t_k = k·Ts, seed 2026
+};
+
+// The cantilever (ζ = 0.02, 40 states) with the LQG controller on its 4-state BMDC model; the
+// disturbance moment at the control point (rot_L6), uniform ±10 N·m held 0.5 ms.
+ThesisDesign cantilever_lqg();
+// The 2L2JM (40 states) with the roll-off H∞ controller of the 8-state BMDC model (13 states:
+// not reducible without losing the full loop, test_two_link_hinf.cpp), ±10 N held 10 ms.
+ThesisDesign two_link_hinf();
+// The 5-DOF arm, relative tip (58 states), the roll-off H∞ controller of the 10-state BMDC
+// model reduced by reduce_controller; ±2 kN on the base held 10 ms.
+ThesisDesign five_dof_hinf();
+
+}  // namespace quell::testing
