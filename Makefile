@@ -26,6 +26,7 @@ demo: build
 	@$(BUILD)/apps/quell/quell run examples/five_dof/case.yaml -o $(DEMO_OUT)/five_dof
 
 bench: build
+	@cmake --build $(BUILD) -j $(JOBS) --target benchmarks
 	@for b in $(BUILD)/bench/bench_*; do $$b; done
 
 sanitize:

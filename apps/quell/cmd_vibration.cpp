@@ -139,7 +139,7 @@ struct TransmissibilityOptions {
   std::string hold = "foh";
   bool measured = false;
   std::string response;
-  PeakOptions peaks;
+  TransmissibilityPeakOptions peaks;
   std::string output;
   bool json = false;
 };

@@ -12,12 +12,12 @@
 #include "quell/analysis/freqresp.hpp"
 #include "quell/analysis/poles.hpp"
 #include "quell/base/error.hpp"
+#include "quell/base/numbers.hpp"
 #include "quell/lti/interconnect.hpp"
 
 namespace quell {
 namespace {
 
-constexpr double kTwoPi = 2.0 * std::numbers::pi;
 // Bisection on log ω stops at this relative width: far below any use of a margin.
 constexpr double kCrossoverRtol = 1e-12;
 // Widening of the default grid: three decades each way, then at most this many more.
@@ -90,7 +90,7 @@ double refine(const StateSpace& L, double a, double b) {
 
 GainCrossover crossover_at(const StateSpace& L, double w) {
   const Complex value = freqresp(L, Vector::Constant(1, w)).response[0](0, 0);
-  const double pm = std::fmod(std::arg(value) + std::numbers::pi, kTwoPi);
+  const double pm = std::fmod(std::arg(value) + std::numbers::pi, two_pi);
   return {.frequency = w, .phase_margin = pm, .delay = pm / w};
 }
 

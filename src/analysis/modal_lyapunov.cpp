@@ -79,7 +79,8 @@ bool pivots_regular(const Factors& lu) {
 
 // X̃ᵢⱼ (p×q) of the scaled equation with right-hand side Q̃ᵢⱼ.
 template <int p, int q>
-Small solve_pair(const ScaledBlock& bi, const ScaledBlock& bj, const Small& Q, bool discrete) {
+Eigen::Matrix<double, p, q> solve_pair(const ScaledBlock& bi, const ScaledBlock& bj,
+                                       const Eigen::Matrix<double, p, q>& Q, bool discrete) {
   using Rhs = Eigen::Matrix<double, p * q, 1>;
   const auto M = kronecker_operator<p, q>(bi.A, bj.A, discrete);
   const Rhs rhs = -Q.reshaped();
@@ -93,11 +94,36 @@ Small solve_pair(const ScaledBlock& bi, const ScaledBlock& bj, const Small& Q, b
   return x.reshaped(p, q);
 }
 
-Small solve_pair(const ScaledBlock& bi, const ScaledBlock& bj, const Small& Q, bool discrete) {
-  if (bi.size == 2 && bj.size == 2) return solve_pair<2, 2>(bi, bj, Q, discrete);
-  if (bi.size == 2) return solve_pair<2, 1>(bi, bj, Q, discrete);
-  if (bj.size == 2) return solve_pair<1, 2>(bi, bj, Q, discrete);
-  return solve_pair<1, 1>(bi, bj, Q, discrete);
+// Block (i, j) of X from the scaled rows F̃ᵢ, F̃ⱼ, back in the original coordinates, in fixed-size
+// storage (this runs for every pair of blocks: n²/4 times for a modal model).
+template <int p, int q, class Rows>
+Eigen::Matrix<double, p, q> pair_block(const ScaledBlock& bi, const ScaledBlock& bj, const Rows& F,
+                                       bool discrete, bool diagonal) {
+  const Eigen::Matrix<double, p, q> Q =
+      F.middleRows(bi.start, p).lazyProduct(F.middleRows(bj.start, q).transpose());
+  Eigen::Matrix<double, p, q> X = solve_pair<p, q>(bi, bj, Q, discrete);
+  if constexpr (p == q)
+    if (diagonal) X = (0.5 * (X + X.transpose())).eval();
+  if constexpr (p == 2) X.row(1) *= bi.scale;
+  if constexpr (q == 2) X.col(1) *= bj.scale;
+  return X;
+}
+
+template <int p, int q, class Rows>
+void store_pair(const ScaledBlock& bi, const ScaledBlock& bj, const Rows& F, bool discrete,
+                bool diagonal, Matrix& X) {
+  const Eigen::Matrix<double, p, q> Xij = pair_block<p, q>(bi, bj, F, discrete, diagonal);
+  X.block<p, q>(bi.start, bj.start) = Xij;
+  X.block<q, p>(bj.start, bi.start) = Xij.transpose();
+}
+
+template <class Rows>
+void store_pair(const ScaledBlock& bi, const ScaledBlock& bj, const Rows& F, bool discrete,
+                bool diagonal, Matrix& X) {
+  if (bi.size == 2 && bj.size == 2) return store_pair<2, 2>(bi, bj, F, discrete, diagonal, X);
+  if (bi.size == 2) return store_pair<2, 1>(bi, bj, F, discrete, diagonal, X);
+  if (bj.size == 2) return store_pair<1, 2>(bi, bj, F, discrete, diagonal, X);
+  store_pair<1, 1>(bi, bj, F, discrete, diagonal, X);
 }
 
 }  // namespace
@@ -117,18 +143,8 @@ Matrix modal_lyapunov(const Matrix& A, const std::vector<Index>& blocks, const M
     if (b.size == 2) F_scaled.row(b.start + 1) /= b.scale;
   Matrix X(A.rows(), A.rows());
   for (std::size_t i = 0; i < scaled.size(); ++i)
-    for (std::size_t j = i; j < scaled.size(); ++j) {
-      const ScaledBlock& bi = scaled[i];
-      const ScaledBlock& bj = scaled[j];
-      const Small Qij = F_scaled.middleRows(bi.start, bi.size)
-                            .lazyProduct(F_scaled.middleRows(bj.start, bj.size).transpose());
-      Small Xij = solve_pair(bi, bj, Qij, discrete);
-      if (i == j) Xij = (0.5 * (Xij + Xij.transpose())).eval();
-      if (bi.size == 2) Xij.row(1) *= bi.scale;
-      if (bj.size == 2) Xij.col(1) *= bj.scale;
-      X.block(bi.start, bj.start, bi.size, bj.size) = Xij;
-      X.block(bj.start, bi.start, bj.size, bi.size) = Xij.transpose();
-    }
+    for (std::size_t j = i; j < scaled.size(); ++j)
+      store_pair(scaled[i], scaled[j], F_scaled, discrete, i == j, X);
   return X;
 }
 

@@ -25,9 +25,9 @@ using Index = Eigen::Index;
 // D12 / D21 are rank deficient when σ_min/σ_max ≤ 1e-10, the tolerance of the PBH tests in
 // quadratic_checks.cpp: an exact deficiency gives ~1e-16; control weights differing by 1e10 in
 // one D12 make the problem singular in any useful sense.
-constexpr double kRankTolerance = 1e-10;
+constexpr double kAssumptionRankTolerance = 1e-10;
 // An eigenvalue is on the imaginary axis when |Re λ| ≤ 1e-10·max(1, |λ|) (quell::stability).
-constexpr double kAxisTolerance = 1e-10;
+constexpr double kAssumptionAxisTolerance = 1e-10;
 
 constexpr ProblemWords kControlWords{.routine = "hinfsyn",
                                      .Q = "",
@@ -84,7 +84,8 @@ std::string unobservable_axis_mode(const Matrix& At, const Matrix& Ct, const Mat
   require<NumericalError>(solver.info() == Eigen::Success,
                           "hinfsyn: the QR algorithm did not converge on a {}x{} matrix", n, n);
   for (const Complex& lambda : solver.eigenvalues()) {
-    if (std::abs(lambda.real()) > kAxisTolerance * std::max(1.0, std::abs(lambda))) continue;
+    if (std::abs(lambda.real()) > kAssumptionAxisTolerance * std::max(1.0, std::abs(lambda)))
+      continue;
     ComplexMatrix pbh(n + Cb.rows(), n);
     pbh.topRows(n) = (Ab.cast<Complex>() - lambda * ComplexMatrix::Identity(n, n)) / a_scale;
     pbh.bottomRows(Cb.rows()) = Cb.cast<Complex>() / c_scale;
@@ -92,7 +93,7 @@ std::string unobservable_axis_mode(const Matrix& At, const Matrix& Ct, const Mat
     const Vector& sigma = svd.singularValues();
     // The blocks are normalized by A's and the reference's norms, so σ_max is O(1) for a full
     // rank matrix and σ_min itself measures the defect (a ratio would be 1 for n = 1).
-    if (sigma(n - 1) > kRankTolerance) continue;
+    if (sigma(n - 1) > kAssumptionRankTolerance) continue;
     const ComplexVector v = d.cast<Complex>().asDiagonal() * svd.matrixV().col(n - 1);
     Index k = 0;
     v.cwiseAbs().maxCoeff(&k);
@@ -100,7 +101,7 @@ std::string unobservable_axis_mode(const Matrix& At, const Matrix& Ct, const Mat
         "w = {:.6g} rad/s (eigenvalue {:.6g}{:+.6g}i of the reduced pencil; null vector largest at "
         "state {}; normalized sigma_min = {:.3g} <= {:.0e})",
         std::abs(lambda.imag()), lambda.real(), lambda.imag(),
-        names.at(static_cast<std::size_t>(k)), sigma(n - 1), kRankTolerance);
+        names.at(static_cast<std::size_t>(k)), sigma(n - 1), kAssumptionRankTolerance);
   }
   return {};
 }
@@ -113,7 +114,7 @@ Matrix pseudo_inverse(const Matrix& M) {
 void require_full_rank(const Matrix& M, bool columns_wanted, const char* name, const char* what,
                        const char* hint) {
   const Defect d = defect(M, columns_wanted);
-  require(d.ratio > kRankTolerance,
+  require(d.ratio > kAssumptionRankTolerance,
           "hinfsyn: {} ({}, {}x{}) does not have full {} rank (singular values [{:.3g}]): {}", name,
           what, M.rows(), M.cols(), columns_wanted ? "column" : "row",
           fmt::join(d.singular_values, ", "), hint);

@@ -9,14 +9,9 @@
 #include "fem/mesh.hpp"
 #include "quell/base/error.hpp"
 #include "quell/fem/fe_model.hpp"
+#include "quell/fem/structure.hpp"
 
 namespace quell::fem {
-namespace {
-
-constexpr double kStationTolerance = 1e-9;  // as in link_mesh
-
-}  // namespace
-
 int DofMap::mesh_node(const PointRef& p, std::string_view address) const {
   if (p.node >= 0) return p.node;
   const std::vector<double>& f = link_fractions_[std::size_t(p.link)];

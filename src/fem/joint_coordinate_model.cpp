@@ -234,7 +234,7 @@ void place(const Structure& s, const Eigen::VectorXd& angles, std::vector<ChainL
   }
 }
 
-void check_mechanisms(const Structure& s, Eigen::Index rigid) {
+void check_free_joints(const Structure& s, Eigen::Index rigid) {
   const SourceLocation w = s.mechanisms_where;
   require<FileError>(rigid == s.mechanisms,
                      "{}:{}:{}: mechanisms: the chain has {} free joint(s) without a spring but "
@@ -275,7 +275,7 @@ JointCoordinateModel joint_coordinate_model(const Structure& structure,
     C(link.angle, link.angle) += link.joint_damping;
     if (link.joint_stiffness == 0.0) mechanisms.push_back(link.angle);
   }
-  check_mechanisms(structure, Eigen::Index(mechanisms.size()));
+  check_free_joints(structure, Eigen::Index(mechanisms.size()));
   jc.rigid_modes = Eigen::MatrixXd::Zero(n, Eigen::Index(mechanisms.size()));
   for (std::size_t k = 0; k < mechanisms.size(); ++k)
     jc.rigid_modes(mechanisms[k], Eigen::Index(k)) = 1.0;

@@ -13,9 +13,6 @@
 namespace quell::fem {
 namespace {
 
-// Two stations closer than this fraction of a link's length are the same point.
-constexpr double kStationTolerance = 1e-9;
-
 double parse_number(std::string_view text, std::string_view what) {
   double value = 0.0;
   const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);

@@ -4,25 +4,19 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
 #include "quell/base/error.hpp"
+#include "quell/base/numbers.hpp"
 
 namespace quell::hardware {
-namespace {
-
-constexpr double kTwoPi = 2.0 * std::numbers::pi;
-
-}  // namespace
-
 TorqueEnvelope::TorqueEnvelope(StepperMotor motor) : motor_(std::move(motor)) {
   validate(motor_);
-  max_rate_ = kTwoPi * motor_.dynamic.speed_rev_s.maxCoeff() / motor_.gear_ratio;
+  max_rate_ = two_pi * motor_.dynamic.speed_rev_s.maxCoeff() / motor_.gear_ratio;
 }
 
 double TorqueEnvelope::max_joint_torque(double joint_rate_rad_s, double joint_accel_rad_s2) const {
   const double N = motor_.gear_ratio;
-  return max_torque(motor_, N * joint_rate_rad_s / kTwoPi, N * joint_accel_rad_s2 / kTwoPi)
+  return max_torque(motor_, N * joint_rate_rad_s / two_pi, N * joint_accel_rad_s2 / two_pi)
       .joint_torque_nm;
 }
 

@@ -186,7 +186,7 @@ std::size_t count_v5_elements(const fs::path& path) {
   return count;
 }
 
-MatFile open_for_reading(const fs::path& path) {
+MatFile open_mat_for_reading(const fs::path& path) {
   require_readable(path);
   MatFile file(Mat_Open(path.c_str(), MAT_ACC_RDONLY));
   require<FileError>(file != nullptr, "{}: not a MAT file (matio cannot read its header)",
@@ -261,7 +261,7 @@ void write_variable(mat_t* file, const fs::path& path, const MatVariable& variab
 }  // namespace
 
 FileContent read_mat_file(const fs::path& path) {
-  const MatFile file = open_for_reading(path);
+  const MatFile file = open_mat_for_reading(path);
   const bool v5 = Mat_GetVersion(file.get()) == MAT_FT_MAT5;
   const std::size_t elements = v5 ? count_v5_elements(path) : 0;
   FileContent content;

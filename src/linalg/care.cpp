@@ -16,7 +16,7 @@ using linalg_detail::RiccatiProblem;
 
 // K = R⁻¹(BᵀX + Sᵀ) and the residual AᵀX + XA − (XB + S)K + Q, relative to
 // 2‖AᵀX‖_F + ‖(XB + S)K‖_F + ‖Q‖_F; computed independently of SB02OD.
-RiccatiIterate evaluate(const RiccatiProblem& problem, Matrix X) {
+RiccatiIterate evaluate_care(const RiccatiProblem& problem, Matrix X) {
   Matrix K = problem.R_cholesky.solve(problem.B.transpose() * X + problem.S.transpose());
   const Matrix AtX = problem.A.transpose() * X;
   const Matrix coupling = (X * problem.B + problem.S) * K;
@@ -27,7 +27,7 @@ RiccatiIterate evaluate(const RiccatiProblem& problem, Matrix X) {
 }
 
 // The Newton correction Δ: (A − BK)ᵀΔ + Δ(A − BK) + residual = 0.
-Matrix newton_correction(const RiccatiProblem& problem, const RiccatiIterate& iterate) {
+Matrix care_newton_correction(const RiccatiProblem& problem, const RiccatiIterate& iterate) {
   const Matrix closed_loop = problem.A - problem.B * iterate.K;
   return lyap(closed_loop.transpose(), iterate.residual_matrix).X;
 }
@@ -39,9 +39,9 @@ RiccatiSolution care(const Matrix& A, const Matrix& B, const Matrix& Q, const Ma
   using linalg_detail::RiccatiTime;
   const RiccatiProblem problem = linalg_detail::validated_riccati_problem("care", A, B, Q, R, S);
   RiccatiIterate solution = linalg_detail::newton_refined(
-      evaluate(problem, linalg_detail::solve_sb02od("care", RiccatiTime::continuous, problem)),
-      [&](Matrix X) { return evaluate(problem, std::move(X)); },
-      [&](const RiccatiIterate& iterate) { return newton_correction(problem, iterate); });
+      evaluate_care(problem, linalg_detail::solve_sb02od("care", RiccatiTime::continuous, problem)),
+      [&](Matrix X) { return evaluate_care(problem, std::move(X)); },
+      [&](const RiccatiIterate& iterate) { return care_newton_correction(problem, iterate); });
   ComplexVector poles =
       Eigen::EigenSolver<Matrix>(problem.A - problem.B * solution.K, false).eigenvalues();
   linalg_detail::require_stabilizing("care", RiccatiTime::continuous, poles);

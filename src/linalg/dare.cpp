@@ -17,7 +17,7 @@ using linalg_detail::RiccatiProblem;
 
 // K = (BᵀXB + R)⁻¹(BᵀXA + Sᵀ) and the residual AᵀXA − X − (AᵀXB + S)K + Q, relative to
 // ‖AᵀXA‖_F + ‖X‖_F + ‖(AᵀXB + S)K‖_F + ‖Q‖_F; computed independently of SB02OD.
-RiccatiIterate evaluate(const RiccatiProblem& problem, Matrix X) {
+RiccatiIterate evaluate_dare(const RiccatiProblem& problem, Matrix X) {
   const Matrix XB = X * problem.B;
   // BᵀXB + R is symmetric, positive definite when X ≥ 0.
   const Eigen::LDLT<Matrix> gram(
@@ -34,7 +34,7 @@ RiccatiIterate evaluate(const RiccatiProblem& problem, Matrix X) {
 }
 
 // The Newton correction Δ: (A − BK)ᵀΔ(A − BK) − Δ + residual = 0.
-Matrix newton_correction(const RiccatiProblem& problem, const RiccatiIterate& iterate) {
+Matrix dare_newton_correction(const RiccatiProblem& problem, const RiccatiIterate& iterate) {
   const Matrix closed_loop = problem.A - problem.B * iterate.K;
   return dlyap(closed_loop.transpose(), iterate.residual_matrix).X;
 }
@@ -46,9 +46,9 @@ RiccatiSolution dare(const Matrix& A, const Matrix& B, const Matrix& Q, const Ma
   using linalg_detail::RiccatiTime;
   const RiccatiProblem problem = linalg_detail::validated_riccati_problem("dare", A, B, Q, R, S);
   RiccatiIterate solution = linalg_detail::newton_refined(
-      evaluate(problem, linalg_detail::solve_sb02od("dare", RiccatiTime::discrete, problem)),
-      [&](Matrix X) { return evaluate(problem, std::move(X)); },
-      [&](const RiccatiIterate& iterate) { return newton_correction(problem, iterate); });
+      evaluate_dare(problem, linalg_detail::solve_sb02od("dare", RiccatiTime::discrete, problem)),
+      [&](Matrix X) { return evaluate_dare(problem, std::move(X)); },
+      [&](const RiccatiIterate& iterate) { return dare_newton_correction(problem, iterate); });
   ComplexVector poles =
       Eigen::EigenSolver<Matrix>(problem.A - problem.B * solution.K, false).eigenvalues();
   linalg_detail::require_stabilizing("dare", RiccatiTime::discrete, poles);

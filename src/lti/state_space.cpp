@@ -71,28 +71,41 @@ StateSpace StateSpace::gain(Matrix D, double Ts) {
   return StateSpace(Matrix(0, 0), Matrix(0, m), Matrix(p, 0), std::move(D), Ts);
 }
 
-StateSpace StateSpace::with_input_names(std::vector<std::string> names) const {
+StateSpace StateSpace::with_input_names(std::vector<std::string> names) const& {
+  return StateSpace(*this).with_input_names(std::move(names));
+}
+
+StateSpace StateSpace::with_input_names(std::vector<std::string> names) && {
   require_names(names, "input", nu());
-  StateSpace copy = *this;
-  copy.input_names_ = std::move(names);
-  return copy;
+  input_names_ = std::move(names);
+  return std::move(*this);
 }
 
-StateSpace StateSpace::with_output_names(std::vector<std::string> names) const {
+StateSpace StateSpace::with_output_names(std::vector<std::string> names) const& {
+  return StateSpace(*this).with_output_names(std::move(names));
+}
+
+StateSpace StateSpace::with_output_names(std::vector<std::string> names) && {
   require_names(names, "output", ny());
-  StateSpace copy = *this;
-  copy.output_names_ = std::move(names);
-  return copy;
+  output_names_ = std::move(names);
+  return std::move(*this);
 }
 
-StateSpace StateSpace::with_state_names(std::vector<std::string> names) const {
+StateSpace StateSpace::with_state_names(std::vector<std::string> names) const& {
+  return StateSpace(*this).with_state_names(std::move(names));
+}
+
+StateSpace StateSpace::with_state_names(std::vector<std::string> names) && {
   require_names(names, "state", nx());
-  StateSpace copy = *this;
-  copy.state_names_ = std::move(names);
-  return copy;
+  state_names_ = std::move(names);
+  return std::move(*this);
 }
 
-StateSpace StateSpace::with_input_groups(Groups groups) const {
+StateSpace StateSpace::with_input_groups(Groups groups) const& {
+  return StateSpace(*this).with_input_groups(std::move(groups));
+}
+
+StateSpace StateSpace::with_input_groups(Groups groups) && {
   for (const auto& [name, positions] : groups) {
     require(!name.empty(), "state-space model: input group names must not be empty");
     std::set<Index> seen;
@@ -104,9 +117,8 @@ StateSpace StateSpace::with_input_groups(Groups groups) const {
               k + 1);
     }
   }
-  StateSpace copy = *this;
-  copy.input_groups_ = std::move(groups);
-  return copy;
+  input_groups_ = std::move(groups);
+  return std::move(*this);
 }
 
 const std::vector<StateSpace::Index>& StateSpace::input_group(std::string_view name) const {
@@ -121,16 +133,19 @@ const std::vector<StateSpace::Index>& StateSpace::input_group(std::string_view n
   return it->second;
 }
 
-StateSpace StateSpace::with_signals_of(const StateSpace& other) const {
+StateSpace StateSpace::with_signals_of(const StateSpace& other) const& {
+  return StateSpace(*this).with_signals_of(other);
+}
+
+StateSpace StateSpace::with_signals_of(const StateSpace& other) && {
   require(other.nu() == nu() && other.ny() == ny(),
           "state-space model: cannot take the signals of a model with {} inputs and {} outputs for "
           "one with {} and {}",
           other.nu(), other.ny(), nu(), ny());
-  StateSpace copy = *this;
-  copy.input_names_ = other.input_names_;
-  copy.output_names_ = other.output_names_;
-  copy.input_groups_ = other.input_groups_;
-  return copy;
+  input_names_ = other.input_names_;
+  output_names_ = other.output_names_;
+  input_groups_ = other.input_groups_;
+  return std::move(*this);
 }
 
 namespace {

@@ -17,7 +17,7 @@ namespace {
 
 using text::trimmed;
 
-constexpr std::array<std::string_view, 3> kDirections = {"ux", "uy", "uz"};
+constexpr std::array<std::string_view, 3> kBaseDirections = {"ux", "uy", "uz"};
 constexpr std::array<std::string_view, 2> kRoles = {"control", "disturbance"};
 constexpr std::array<std::string_view, 3> kQuantities = {"disp", "vel", "acc"};
 constexpr std::array<std::string_view, 4> kFrames = {"abs", "absolute", "rel", "relative"};
@@ -91,7 +91,7 @@ void parse_target(InputSpec& spec, std::string_view target, std::string_view tex
     spec.dofs = {checked_dof(trimmed(pair->substr(0, comma)), "input", text, kExpected),
                  checked_dof(trimmed(pair->substr(comma + 1)), "input", text, kExpected)};
   } else if (const auto direction = call_argument(target, "base", text)) {
-    require(is_one_of(*direction, kDirections),
+    require(is_one_of(*direction, kBaseDirections),
             "input '{}': expected base(ux), base(uy) or base(uz), got 'base({})'", text,
             *direction);
     spec.kind = InputKind::base_acceleration;
@@ -115,7 +115,7 @@ void check_target(const InputSpec& spec) {
   require(spec.kind != InputKind::torque_pair || spec.dofs[0] != spec.dofs[1],
           "input '{}': expected a torque pair between two different DOFs, got {} twice",
           to_string(spec), spec.dofs[0]);
-  require(spec.kind != InputKind::base_acceleration || is_one_of(spec.dofs[0], kDirections),
+  require(spec.kind != InputKind::base_acceleration || is_one_of(spec.dofs[0], kBaseDirections),
           "input '{}': expected a base direction ux, uy or uz, got '{}'", to_string(spec),
           spec.dofs[0]);
 }

@@ -3,6 +3,7 @@
 quell_module(reduction
   SOURCES
     square_root.cpp
+    leading_balancing.cpp
     balreal.cpp
     balred.cpp
     modred.cpp
@@ -11,3 +12,8 @@ quell_module(reduction
     modal_truncation.cpp
     reduce.cpp
   DEPENDS quell::analysis)
+# GCC 12 reports a use after free in Spectra's UpperHessenbergEigen (an Eigen temporary's inlined
+# destructor): a false positive of -Wuse-after-free on Eigen's aligned_free, located in Eigen's
+# header, so no pragma in the source can reach it; the file is compiled alone to keep the flag local.
+set_source_files_properties(leading_balancing.cpp PROPERTIES
+  COMPILE_OPTIONS -Wno-use-after-free SKIP_UNITY_BUILD_INCLUSION ON)

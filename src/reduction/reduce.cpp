@@ -32,13 +32,14 @@ Matrix static_gain(const StateSpace& stable) {
 }
 
 // The DC-gain error `error_dc` relative to the oscillatory part's largest DC gain, and the H∞ norm
-// of the error system when asked for.
-void measure_errors(const StateSpace& oscillatory, const Matrix& error_dc, const StateSpace& error,
+// of the error system error() when asked for (built only then: it has n + r states).
+template <class ErrorModel>
+void measure_errors(const StateSpace& oscillatory, const Matrix& error_dc, ErrorModel error,
                     const ReductionOptions& options, ReductionResult& result) {
   const double scale = static_gain(oscillatory).cwiseAbs().maxCoeff();
   const double difference = error_dc.cwiseAbs().maxCoeff();
   result.dc_gain_error = scale > 0.0 ? difference / scale : difference;
-  if (options.compute_hinf_error) result.hinf_error = norm_hinf(error).value;
+  if (options.compute_hinf_error) result.hinf_error = norm_hinf(error()).value;
 }
 
 void check_options(const StateSpace& sys, const ReductionOptions& options, Index rigid_states) {
@@ -87,8 +88,9 @@ ReductionResult balanced_reduction(const StateSpace& sys, const ReductionOptions
   if (b.order.rounded_from) result.rounded_from = asked + rigid_states;
   result.hsv = b.hsv;
   result.error_bound = b.error_bound;
-  measure_errors(oscillatory, static_gain(oscillatory) - static_gain(b.sys),
-                 parallel(oscillatory, negated(b.sys)), options, result);
+  measure_errors(
+      oscillatory, static_gain(oscillatory) - static_gain(b.sys),
+      [&] { return parallel(oscillatory, negated(b.sys)); }, options, result);
   note_rounding(result);
   return result;
 }
@@ -114,7 +116,8 @@ ReductionResult modal_reduction(const StateSpace& sys, const ReductionOptions& o
   std::iota(dropped.begin(), dropped.end(), kept);
   const StateSpace error(sys.A()(dropped, dropped), sys.B()(dropped, Eigen::all),
                          sys.C()(Eigen::all, dropped), Matrix::Zero(sys.ny(), sys.nu()));
-  measure_errors(oscillatory, static_gain(error), error, options, result);
+  measure_errors(
+      oscillatory, static_gain(error), [&] { return error; }, options, result);
   note_rounding(result);
   return result;
 }

@@ -46,21 +46,28 @@ GramianFactor gramian_factor(const Matrix& W) {
 }  // namespace
 
 SquareRootFactors square_root_factors(const StateSpace& sys, GramMethod method, Index vectors) {
+  return square_root_factors(gram(sys, GramianType::controllability, method),
+                             gram(sys, GramianType::observability, method), vectors);
+}
+
+SquareRootFactors square_root_factors(Matrix Wc, Matrix Wo, Index vectors) {
   SquareRootFactors f;
-  f.Wc = gram(sys, GramianType::controllability, method);
-  f.Wo = gram(sys, GramianType::observability, method);
+  f.Wc = std::move(Wc);
+  f.Wo = std::move(Wo);
   GramianFactor c = gramian_factor(f.Wc), o = gramian_factor(f.Wo);
   f.product = o.triangular ? lower_transpose_times(o.L, c.L) : Matrix(o.L.transpose() * c.L);
   f.Lc = std::move(c.L);
   f.Lo = std::move(o.L);
-  f.svd = vectors == 0 || vectors == sys.nx() ? svd(f.product, vectors > 0)
-                                              : svd_leading(f.product, vectors);
+  f.svd = vectors == 0 || vectors == f.Wc.rows() ? svd(f.product, vectors > 0)
+                                                 : svd_leading(f.product, vectors);
   return f;
 }
 
-Index numerical_rank(const Vector& hsv) {
+Index numerical_rank(const Vector& hsv) { return numerical_rank(hsv, hsv.size()); }
+
+Index numerical_rank(const Vector& hsv, Index n) {
   if (hsv.size() == 0) return 0;
-  const double floor = double(hsv.size()) * std::numeric_limits<double>::epsilon() * hsv(0);
+  const double floor = double(n) * std::numeric_limits<double>::epsilon() * hsv(0);
   Index rank = 0;
   while (rank < hsv.size() && hsv(rank) > floor) ++rank;
   return rank;
@@ -70,8 +77,13 @@ BalancingProjection balancing_projection(const SquareRootFactors& f, const Matri
   const Vector root_inv = f.svd.sigma.head(k).cwiseSqrt().cwiseInverse();
   BalancingProjection p{f.Lc * f.svd.V.leftCols(k) * root_inv.asDiagonal(),
                         root_inv.asDiagonal() * f.svd.U.leftCols(k).transpose() * f.Lo.transpose()};
+  orient_balanced_states(p, B);
+  return p;
+}
+
+void orient_balanced_states(BalancingProjection& p, const Matrix& B) {
   const Matrix Bb = p.Tinv * B;
-  for (Index i = 0; i < k; ++i) {
+  for (Index i = 0; i < Bb.rows(); ++i) {
     Index at = 0;
     Bb.row(i).cwiseAbs().maxCoeff(&at);
     if (Bb(i, at) < 0.0) {
@@ -79,7 +91,6 @@ BalancingProjection balancing_projection(const SquareRootFactors& f, const Matri
       p.Tinv.row(i) *= -1.0;
     }
   }
-  return p;
 }
 
 }  // namespace quell::detail

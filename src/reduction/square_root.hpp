@@ -20,8 +20,12 @@ struct SquareRootFactors {
 // fewer via quell::svd_leading, whose cost does not grow with the full U and V).
 SquareRootFactors square_root_factors(const StateSpace& sys, GramMethod method,
                                       Eigen::Index vectors);
+// The same from Gramians already computed.
+SquareRootFactors square_root_factors(Matrix Wc, Matrix Wo, Eigen::Index vectors);
 
-// The number of σ above n·eps·σ₁ (the numerically minimal order).
+// The number of σ above n·eps·σ₁ (the numerically minimal order), for the leading σ of a model
+// with n states, or for all of them (n = hsv.size()).
+Eigen::Index numerical_rank(const Vector& hsv, Eigen::Index n);
 Eigen::Index numerical_rank(const Vector& hsv);
 
 struct BalancingProjection {
@@ -34,5 +38,9 @@ struct BalancingProjection {
 // realizations are unique up to such signs for distinct σ).
 BalancingProjection balancing_projection(const SquareRootFactors& f, const Matrix& B,
                                          Eigen::Index k);
+
+// The sign convention above applied to a projection in place: balanced state i is negated when
+// the largest entry of row i of Tinv B is negative.
+void orient_balanced_states(BalancingProjection& p, const Matrix& B);
 
 }  // namespace quell::detail

@@ -14,17 +14,17 @@ namespace {
 using Index = Eigen::Index;
 using SparseLdlt = Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>;
 
-constexpr double kGridRtol = 1e-6;  // as lsim: the grid must be uniform to this
+constexpr double kNewmarkGridRtol = 1e-6;  // as lsim: the grid must be uniform to this
 
 double uniform_step(const TimeSeries& u) {
   require(u.samples() >= 2, "newmark: the input has {} sample, expected at least 2", u.samples());
   const double h = u.sample_time();
   for (Index k = 1; k < u.samples(); ++k) {
     const double dt = u.t()(k) - u.t()(k - 1);
-    require(std::abs(dt - h) <= kGridRtol * h,
+    require(std::abs(dt - h) <= kNewmarkGridRtol * h,
             "newmark: the input's time grid must be uniform with step {} (to {} relative), but "
             "t({}) − t({}) = {}",
-            h, kGridRtol, k + 1, k, dt);
+            h, kNewmarkGridRtol, k + 1, k, dt);
   }
   return h;
 }

@@ -8,18 +8,16 @@
 #include <cctype>
 #include <cmath>
 #include <complex>
-#include <numbers>
 #include <random>
 #include <vector>
 
 #include "quell/base/error.hpp"
+#include "quell/base/numbers.hpp"
 #include "quell/signal/fft.hpp"
 
 namespace quell {
 
 namespace {
-
-constexpr double two_pi = 2.0 * std::numbers::pi;
 
 // Geometric means of ISO 8608 Table 1, 10⁻⁶ m³: 16·4^k for class k.
 constexpr std::array<double, 8> gd0_micro{16, 64, 256, 1024, 4096, 16384, 65536, 262144};

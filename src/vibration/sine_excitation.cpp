@@ -2,16 +2,14 @@
 // logarithmic chirps of scipy.signal.chirp (phase θ(t) = 2π ∫₀ᵗ f(τ) dτ, with sin for cos).
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
 #include "quell/base/error.hpp"
+#include "quell/base/numbers.hpp"
 #include "quell/vibration/excitation.hpp"
 
 namespace quell {
 
 namespace {
-
-constexpr double two_pi = 2.0 * std::numbers::pi;
 
 void require_frequency(double f, const char* what) {
   require(std::isfinite(f) && f >= 0.0, "excitation: {} must be finite and ≥ 0 Hz, got {}", what,

@@ -6,18 +6,17 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numbers>
 
 #include "base_channel.hpp"
 #include "quell/analysis/freqresp.hpp"
 #include "quell/analysis/poles.hpp"
 #include "quell/base/error.hpp"
+#include "quell/base/numbers.hpp"
 
 namespace quell {
 
 namespace {
 
-constexpr double two_pi = 2.0 * std::numbers::pi;
 constexpr Eigen::Index zoom_points = 21;    // per pass; the best point ± 1 step is kept: ×10
 constexpr int zoom_passes = 12;             // 10⁻¹² of the bracket, below rounding of ω
 constexpr Eigen::Index saddle_points = 64;  // between neighbouring peaks
@@ -81,7 +80,7 @@ double saddle(const StateSpace& g, double w0, double w1) {
 }  // namespace
 
 std::vector<TransmissibilityPeak> curve_peaks(const Vector& f_hz, const Vector& magnitude,
-                                              const PeakOptions& options) {
+                                              const TransmissibilityPeakOptions& options) {
   const Eigen::Index n = f_hz.size();
   require(magnitude.size() == n, "peaks: {} frequencies but {} magnitudes", n, magnitude.size());
   require(n >= 3, "peaks: expected at least 3 points, got {}", n);
@@ -108,7 +107,7 @@ std::vector<TransmissibilityPeak> curve_peaks(const Vector& f_hz, const Vector& 
 
 std::vector<TransmissibilityPeak> harmonic_peaks(const StateSpace& sys, std::string_view base_input,
                                                  std::string_view output, double fmin, double fmax,
-                                                 const PeakOptions& options) {
+                                                 const TransmissibilityPeakOptions& options) {
   require(std::isfinite(fmin) && std::isfinite(fmax) && fmin > 0.0 && fmin < fmax,
           "harmonic peaks: expected 0 < fmin < fmax Hz, got fmin = {}, fmax = {}", fmin, fmax);
   const StateSpace g = detail::base_channel(sys, base_input, output).acceleration;

@@ -11,6 +11,7 @@
 #include "quell/analysis/norms.hpp"
 
 namespace quell {
+namespace norms_test {
 namespace {
 
 constexpr double inf = std::numeric_limits<double>::infinity();
@@ -149,4 +150,5 @@ TEST(Norms, LightlyDampedMimoMatchesSweep) {
 }
 
 }  // namespace
+}  // namespace norms_test
 }  // namespace quell

@@ -17,6 +17,10 @@ namespace quell {
 
 namespace fs = std::filesystem;
 
+// The source tree (examples, data) and the cantilever model several CLI tests use.
+inline const std::string kSource = QUELL_SOURCE_DIR;
+inline const std::string kCantilever = "'" + kSource + "/examples/cantilever/cantilever.json'";
+
 struct CliResult {
   int status = -1;
   std::string out;  // stdout

@@ -18,9 +18,6 @@ namespace {
 
 using ::testing::HasSubstr;
 
-const std::string kSource = QUELL_SOURCE_DIR;
-const std::string kCantilever = "'" + kSource + "/examples/cantilever/cantilever.json'";
-
 // Oracle: the double integrator with Q = I, R = 1: K = [1, √3] (closed form).
 TEST_F(CliTest, LqrOfTheDoubleIntegratorFromAMatrixFile) {
   file("di.json", R"({"A": [[0, 1], [0, 0]], "B": [[0], [1]], "Q": [[1, 0], [0, 1]], "R": 1})");

@@ -17,9 +17,6 @@ namespace {
 
 using ::testing::HasSubstr;
 
-const std::string kSource = QUELL_SOURCE_DIR;
-const std::string kCantilever = "'" + kSource + "/examples/cantilever/cantilever.json'";
-
 // Oracle: GNU Octave 7.3 hsvd of the same file (tests/reduction/test_balreal.cpp lists all 40).
 TEST_F(CliTest, HsvOfTheCantileverMatchesOctave) {
   const CliResult run = quell("hsv " + kCantilever + " --json");

@@ -19,8 +19,6 @@ namespace {
 
 using ::testing::HasSubstr;
 
-const std::string kSource = QUELL_SOURCE_DIR;
-
 // Oracle: examples/cantilever/cantilever.json, the Appendix K model generated from the same CSV
 // by the rule of thesis eqs. 3-32 to 3-35 (same arithmetic: equal to the last bit but one).
 TEST_F(CliTest, SsOfTheCantileverTableIsTheAppendixKModel) {

@@ -12,6 +12,7 @@
 #include "quell/io/csv.hpp"
 
 namespace quell {
+namespace cli_transient_test {
 namespace {
 
 using ::testing::HasSubstr;
@@ -119,4 +120,5 @@ TEST_F(CliTest, TransientRefusesModalDampingForAStructure) {
 }
 
 }  // namespace
+}  // namespace cli_transient_test
 }  // namespace quell

@@ -20,7 +20,6 @@ namespace {
 
 using ::testing::HasSubstr;
 
-const std::string kSource = QUELL_SOURCE_DIR;
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
 // The base-excited SDOF oscillator in quell's form (z = e − b: z̈ + 2ζωₙż + ωₙ²z = −a_b, base

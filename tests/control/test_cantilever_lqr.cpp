@@ -25,6 +25,7 @@
 #include "quell/simulation/time_response.hpp"
 
 namespace quell {
+namespace cantilever_lqr_test {
 namespace {
 
 constexpr double kZeta = 0.02;             // thesis section 4.2
@@ -153,4 +154,5 @@ TEST(CantileverLqr, LightlyDampedThesisModelForEveryWeight) {
 }
 
 }  // namespace
+}  // namespace cantilever_lqr_test
 }  // namespace quell

@@ -35,6 +35,7 @@
 #include "thesis_disturbance.hpp"
 
 namespace quell {
+namespace five_dof_hinf_test {
 namespace {
 
 constexpr double kZeta = 5e-5;           // thesis section 3.8
@@ -194,4 +195,5 @@ TEST(FiveDofHinf, RollOffDesignOnBmdcStabilizesTheFullPlant) {
 }
 
 }  // namespace
+}  // namespace five_dof_hinf_test
 }  // namespace quell

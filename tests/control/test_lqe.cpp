@@ -14,6 +14,7 @@
 #include "quell/control/lqr.hpp"
 
 namespace quell {
+namespace lqe_test {
 namespace {
 
 using ::testing::AllOf;
@@ -99,4 +100,5 @@ TEST(Lqe, CovariancesThatAreNotDefiniteAreRejected) {
 }
 
 }  // namespace
+}  // namespace lqe_test
 }  // namespace quell

@@ -34,6 +34,7 @@
 #include "thesis_disturbance.hpp"
 
 namespace quell {
+namespace two_link_hinf_test {
 namespace {
 
 constexpr double kZeta = 5e-5;          // thesis section 3.8
@@ -194,4 +195,5 @@ TEST(TwoLinkHinf, ReducedControllerIsCheckedAndSampledLoopMatches) {
 }
 
 }  // namespace
+}  // namespace two_link_hinf_test
 }  // namespace quell

@@ -9,7 +9,7 @@
 namespace quell::fem {
 namespace {
 
-const char* kTwoLink = R"(
+const char* kTwoLinkStructure = R"(
 mechanisms: 2
 materials: {steel: {E: 2.0e11, rho: 7850}}
 sections: {bar: {shape: rectangle, width: 0.01, height: 0.01}}
@@ -27,7 +27,7 @@ masses: [{at: tip, mass: 0.1, inertia: 1e-4}]
 // link1's 4 elements into shares 1 and 3), 3 DOFs each, one extra rotation for link2 at the
 // hinge, 2 fixed at the pin.
 TEST(DofMap, CountsAndNamesTheDoubleNode) {
-  const FeModel fe = assemble(parse_structure(kTwoLink));
+  const FeModel fe = assemble(parse_structure(kTwoLinkStructure));
   const int mesh_nodes = 3 + 3 + 3;
   EXPECT_EQ(fe.dofs.size(), 3 * mesh_nodes + 1 - 2);
   EXPECT_EQ(fe.elements.size(), 8u);
@@ -45,7 +45,7 @@ TEST(DofMap, CountsAndNamesTheDoubleNode) {
 }
 
 TEST(DofMap, BadAddressesNameTheProblem) {
-  const FeModel fe = assemble(parse_structure(kTwoLink));
+  const FeModel fe = assemble(parse_structure(kTwoLinkStructure));
   EXPECT_THAT(
       [&] { (void)fe.dofs.functional("tipp:uy"); },
       ::testing::ThrowsMessage<InvalidArgument>(::testing::HasSubstr("did you mean 'tip'")));
@@ -58,7 +58,7 @@ TEST(DofMap, BadAddressesNameTheProblem) {
 // Oracle: the rigid-body kinematics by hand — the two mechanisms are a rotation of both links
 // about joint 1 and a rotation of link2 about the hinge; both leave joint 1 fixed.
 TEST(DofMap, RigidModesOfTheMechanism) {
-  const FeModel fe = assemble(parse_structure(kTwoLink));
+  const FeModel fe = assemble(parse_structure(kTwoLinkStructure));
   ASSERT_EQ(fe.rigid_modes.cols(), 2);
   EXPECT_LE((fe.K * fe.rigid_modes).norm(), 1e-9 * fe.K.norm() * fe.rigid_modes.norm());
   // The tip moves in y only (small rotations of a straight arm along x).

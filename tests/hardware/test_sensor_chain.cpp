@@ -13,6 +13,7 @@
 #include "quell/hardware/sensor_file.hpp"
 
 namespace quell::hardware {
+namespace sensor_chain_test {
 namespace {
 
 using ::testing::HasSubstr;
@@ -167,4 +168,5 @@ adc: {bits: 10, reference_v: 5, sample_rate_hz: 148}
 }
 
 }  // namespace
+}  // namespace sensor_chain_test
 }  // namespace quell::hardware

@@ -14,6 +14,7 @@
 #include "temp_dir.hpp"
 
 namespace quell {
+namespace model_file_test {
 namespace {
 
 using ::testing::AllOf;
@@ -278,4 +279,5 @@ TEST(ModelFileErrors, NonModelFiles) {
 }
 
 }  // namespace
+}  // namespace model_file_test
 }  // namespace quell

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "linalg/tolerances.hpp"
 #include "matrix_compare.hpp"
 #include "quell/base/error.hpp"
 #include "quell/linalg/riccati.hpp"
@@ -12,15 +13,12 @@
 namespace quell {
 namespace {
 
+using testing::kClosedFormTolerance;
+using testing::kResidualTolerance;
+using testing::kSecondMethodTolerance;
+
 using ::testing::HasSubstr;
 using testing::matrices_near;
-
-// Closed forms evaluated in double precision: a few rounding errors.
-constexpr double kClosedFormTolerance = 1e-12;
-// The relative residual of a backward-stable solve after Newton refinement: ~n·eps.
-constexpr double kResidualTolerance = 1e-12;
-// Two formulations of the same problem (with S, and transformed without S): conditioning ~1e2.
-constexpr double kSecondMethodTolerance = 1e-10;
 
 // Oracle: closed form X = (a + √(a² + b²q/r))·r/b², K = bX/r, pole −√(a² + b²q/r).
 TEST(Care, ScalarClosedForm) {

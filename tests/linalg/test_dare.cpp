@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "linalg/tolerances.hpp"
 #include "matrix_compare.hpp"
 #include "quell/base/error.hpp"
 #include "quell/linalg/riccati.hpp"
@@ -12,14 +13,11 @@
 namespace quell {
 namespace {
 
-using testing::matrices_near;
+using testing::kClosedFormTolerance;
+using testing::kResidualTolerance;
+using testing::kSecondMethodTolerance;
 
-// Closed forms evaluated in double precision: a few rounding errors.
-constexpr double kClosedFormTolerance = 1e-12;
-// The relative residual of a backward-stable solve after Newton refinement: ~n·eps.
-constexpr double kResidualTolerance = 1e-12;
-// Two formulations of the same problem (with S, and transformed without S).
-constexpr double kSecondMethodTolerance = 1e-10;
+using testing::matrices_near;
 
 // Oracle: closed form, the positive root of b²x² − (a²r − r + qb²)x − qr = 0.
 TEST(Dare, ScalarClosedForm) {

@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "linalg/tolerances.hpp"
 #include "matrix_compare.hpp"
 #include "quell/base/error.hpp"
 #include "quell/linalg/expm.hpp"
@@ -10,8 +11,7 @@
 namespace quell {
 namespace {
 
-// Closed forms evaluated in double precision: a few rounding errors.
-constexpr double kClosedFormTolerance = 1e-13;
+using testing::kClosedFormTolerance;
 
 // Oracle: e^{θJ} of the rotation generator J = [0 −1; 1 0] is [cos θ −sin θ; sin θ cos θ].
 TEST(Expm, RotationGeneratorClosedForm) {

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "linalg/tolerances.hpp"
 #include "matrix_compare.hpp"
 #include "quell/base/error.hpp"
 #include "quell/linalg/lyap.hpp"
@@ -12,18 +13,16 @@
 namespace quell {
 namespace {
 
+using testing::kClosedFormTolerance;
+using testing::kResidualTolerance;
+using testing::kSecondMethodTolerance;
+
 using ::testing::HasSubstr;
 using testing::matrices_near;
 
-// Closed forms evaluated in double precision: a few rounding errors.
-constexpr double kClosedFormTolerance = 1e-13;
 // Relative accuracy required of a single lightly damped mode's Gramian: its condition number is
 // ~1/ζ = 2e4, so ~1e-12 is attainable; 1e-10 leaves a margin.
 constexpr double kGramianTolerance = 1e-10;
-// Backward-stable solvers: relative residual ~ n·eps; 1e-12 allows n = 60 with margin.
-constexpr double kResidualTolerance = 1e-12;
-// Two different algorithms (SB03OD vs SB03MD) on well-conditioned random problems.
-constexpr double kSecondMethodTolerance = 1e-10;
 
 // Oracle: closed form X = −q / (2a) of a x + x a + q = 0.
 TEST(Lyap, ScalarClosedForm) {

@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <numbers>
 
+#include "quell/base/numbers.hpp"
 #include "quell/fem/fe_model.hpp"
 #include "quell/fem/structure.hpp"
 #include "quell/modal/convergence.hpp"
@@ -15,11 +16,10 @@ namespace quell {
 namespace {
 
 using testing::cantilever_yaml;
-constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
 Eigen::VectorXd frequencies_hz(const std::string& yaml, ModalOptions options = {}) {
   const fem::FeModel fe = fem::assemble(fem::parse_structure(yaml));
-  return modal_analysis(fe, options).omega / kTwoPi;
+  return modal_analysis(fe, options).omega / two_pi;
 }
 
 // The first `count` roots of cos x·cosh x = −1 (clamped–free Euler–Bernoulli beam), by
@@ -43,7 +43,7 @@ std::vector<double> exact_hz(int count) {
   using namespace testing;
   std::vector<double> f;
   for (double x : clamped_free_roots(count))
-    f.push_back(x * x / (kLength * kLength) * std::sqrt(kE * kInertia / (kRho * kArea)) / kTwoPi);
+    f.push_back(x * x / (kLength * kLength) * std::sqrt(kE * kInertia / (kRho * kArea)) / two_pi);
   return f;
 }
 
@@ -123,7 +123,7 @@ TEST(Cantilever, ShippedExampleIsConverged) {
   const ModalSolution s = modal_analysis(fe, {});
   const std::vector<double> exact = exact_hz(6);
   for (std::size_t k = 0; k < exact.size(); ++k)
-    EXPECT_NEAR(s.omega[Eigen::Index(k)] / kTwoPi / exact[k], 1.0, 1e-4) << "mode " << k + 1;
+    EXPECT_NEAR(s.omega[Eigen::Index(k)] / two_pi / exact[k], 1.0, 1e-4) << "mode " << k + 1;
   const ModalModel m = modal_model(s, fe.dofs, {"tip:uy", "actuator:rz"});
   EXPECT_EQ(m.rigid_modes(), 0);
 }

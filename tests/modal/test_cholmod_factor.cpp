@@ -14,6 +14,7 @@
 #include "quell/base/error.hpp"
 
 namespace quell {
+namespace cholmod_factor_test {
 namespace {
 
 using quell::testing::matrices_near;
@@ -144,4 +145,5 @@ TEST(CholmodFactor, RejectsBadInput) {
 }
 
 }  // namespace
+}  // namespace cholmod_factor_test
 }  // namespace quell

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "quell/base/numbers.hpp"
 #include "quell/fem/fe_model.hpp"
 #include "quell/fem/structure.hpp"
 #include "quell/modal/modal_analysis.hpp"
@@ -12,14 +13,14 @@
 #include "structures.hpp"
 
 namespace quell {
+namespace frame3d_test {
 namespace {
 
-constexpr double kTwoPi = 2.0 * std::numbers::pi;
 constexpr double kE = 2.0e11, kRho = 7850.0, kNu = 0.3, kG = kE / (2.0 * (1.0 + kNu));
 
 Eigen::VectorXd frequencies_hz(const std::string& yaml, Eigen::Index modes) {
   const fem::FeModel fe = fem::assemble(fem::parse_structure(yaml));
-  return modal_analysis(fe, {.modes = modes}).omega / kTwoPi;
+  return modal_analysis(fe, {.modes = modes}).omega / two_pi;
 }
 
 // The FE frequency nearest to f.
@@ -51,8 +52,8 @@ supports: {base: fixed}
   constexpr double kBending = 1e-6;  // Hermite bending, h⁴ convergence at 100 elements
   constexpr double kTorsion = 1e-4;  // linear torsion element, h² convergence
   for (double x : kClampedFree) {
-    const double fy = x * x / (L * L) * std::sqrt(kE * Iz / (kRho * A)) / kTwoPi;
-    const double fz = x * x / (L * L) * std::sqrt(kE * Iy / (kRho * A)) / kTwoPi;
+    const double fy = x * x / (L * L) * std::sqrt(kE * Iz / (kRho * A)) / two_pi;
+    const double fz = x * x / (L * L) * std::sqrt(kE * Iy / (kRho * A)) / two_pi;
     EXPECT_NEAR(nearest(f, fy) / fy, 1.0, kBending) << "y bending " << fy << " Hz";
     EXPECT_NEAR(nearest(f, fz) / fz, 1.0, kBending) << "z bending " << fz << " Hz";
   }
@@ -83,9 +84,9 @@ supports: {a: pinned, b: {free: [ux, rz]}}
     const double a2 = kRho * A + kRho * I * k * k * (1.0 + kE / (kappa * kG));
     const double a0 = kE * I * k * k * k * k;
     const double w2 = (a2 - std::sqrt(a2 * a2 - 4.0 * a4 * a0)) / (2.0 * a4);
-    const double exact = std::sqrt(w2) / kTwoPi;
+    const double exact = std::sqrt(w2) / two_pi;
     EXPECT_NEAR(nearest(f, exact) / exact, 1.0, kTolerance) << "mode " << n;
-    const double euler_bernoulli = k * k * std::sqrt(kE * I / (kRho * A)) / kTwoPi;
+    const double euler_bernoulli = k * k * std::sqrt(kE * I / (kRho * A)) / two_pi;
     EXPECT_GT(euler_bernoulli, 1.01 * exact);
   }
 }
@@ -108,7 +109,7 @@ supports: {joint1: {free: [rz]}}
   const fem::FeModel fe = fem::assemble(fem::parse_structure(space));
   const ModalSolution s = modal_analysis(fe, {.modes = 30});
   EXPECT_EQ(s.rigid_modes, 2);
-  const Eigen::VectorXd f3 = s.omega / kTwoPi;
+  const Eigen::VectorXd f3 = s.omega / two_pi;
   const Eigen::VectorXd f2 = frequencies_hz(testing::two_link_yaml(20), 8);
   for (Eigen::Index k = 2; k < 8; ++k)
     EXPECT_NEAR(nearest(f3, f2[k]) / f2[k], 1.0, 1e-10) << "mode " << k + 1;
@@ -147,4 +148,5 @@ supports: {base: fixed}
 }
 
 }  // namespace
+}  // namespace frame3d_test
 }  // namespace quell

@@ -3,8 +3,8 @@
 
 #include <cmath>
 #include <functional>
-#include <numbers>
 
+#include "quell/base/numbers.hpp"
 #include "quell/fem/fe_model.hpp"
 #include "quell/fem/structure.hpp"
 #include "quell/modal/modal_analysis.hpp"
@@ -12,8 +12,6 @@
 
 namespace quell {
 namespace {
-
-constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
 // The first `count` positive roots of g, by a scan in steps of 0.01 and bisection.
 std::vector<double> roots(const std::function<double(double)>& g, int count) {
@@ -33,7 +31,7 @@ std::vector<double> roots(const std::function<double(double)>& g, int count) {
 // Frequency [Hz] of a Table 3.1 beam of length `length` for the root x = βL.
 double beam_hz(double x, double length) {
   using namespace testing;
-  return x * x / (length * length) * std::sqrt(kE * kInertia / (kRho * kArea)) / kTwoPi;
+  return x * x / (length * length) * std::sqrt(kE * kInertia / (kRho * kArea)) / two_pi;
 }
 
 // Oracle: a hinge with a very stiff spring (k = 1e9 N·m/rad, 6e6 × EI/L) makes the 2L2JM a
@@ -54,7 +52,7 @@ TEST(Joints, StiffHingeSpringGivesPinnedFreeBeam) {
   ASSERT_GE(zeros.size(), 5u);
   for (Eigen::Index k = 1; k < 6; ++k) {
     const double exact = beam_hz(zeros[std::size_t(k - 1)], 2.0);
-    EXPECT_NEAR(s.omega[k] / kTwoPi / exact, 1.0, 1e-5) << "mode " << k + 1;
+    EXPECT_NEAR(s.omega[k] / two_pi / exact, 1.0, 1e-5) << "mode " << k + 1;
   }
 }
 
@@ -74,7 +72,7 @@ TEST(LumpedMass, CantileverWithTipMass) {
       },
       4);
   for (Eigen::Index k = 0; k < 4; ++k)
-    EXPECT_NEAR(s.omega[k] / kTwoPi / beam_hz(x[std::size_t(k)], kLength), 1.0, 1e-6)
+    EXPECT_NEAR(s.omega[k] / two_pi / beam_hz(x[std::size_t(k)], kLength), 1.0, 1e-6)
         << "mode " << k + 1;
 }
 
@@ -87,8 +85,8 @@ TEST(LumpedMass, LumpedElementsConverge) {
   const std::vector<double> x = roots([](double v) { return std::cos(v) + 1.0 / std::cosh(v); }, 4);
   for (Eigen::Index k = 0; k < 4; ++k) {
     const double exact = beam_hz(x[std::size_t(k)], testing::kLength);
-    EXPECT_NEAR(s.omega[k] / kTwoPi / exact, 1.0, 2e-4) << "mode " << k + 1;
-    EXPECT_LT(s.omega[k] / kTwoPi, exact) << "mode " << k + 1;
+    EXPECT_NEAR(s.omega[k] / two_pi / exact, 1.0, 2e-4) << "mode " << k + 1;
+    EXPECT_LT(s.omega[k] / two_pi, exact) << "mode " << k + 1;
   }
 }
 

@@ -11,6 +11,7 @@
 #include "quell/modal/plant_spec.hpp"
 
 namespace quell {
+namespace plant_spec_test {
 namespace {
 
 using ::testing::AllOf;
@@ -155,4 +156,5 @@ TEST(ModalDamping, TwoZetaOmega) {
 }
 
 }  // namespace
+}  // namespace plant_spec_test
 }  // namespace quell

@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "quell/base/error.hpp"
+#include "quell/base/numbers.hpp"
 #include "quell/fem/fe_model.hpp"
 #include "quell/fem/structure.hpp"
 #include "quell/modal/modal_analysis.hpp"
@@ -17,7 +18,6 @@ namespace quell {
 namespace {
 
 using testing::two_link_yaml;
-constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
 // Frequency-equation determinant of the pinned–hinge–free Euler–Bernoulli beam pair, each link
 // w = a₁cosh βx + a₂sinh βx + a₃cos βx + a₄sin βx, at x = βL: pin (w = w'' = 0), hinge (w
@@ -41,7 +41,7 @@ double hinge_determinant(double x) {
 std::vector<double> exact_flexible_hz(int count) {
   using namespace testing;
   std::vector<double> f;
-  const double scale = std::sqrt(kE * kInertia / (kRho * kArea)) / (kLength * kLength) / kTwoPi;
+  const double scale = std::sqrt(kE * kInertia / (kRho * kArea)) / (kLength * kLength) / two_pi;
   for (double x = 0.3; int(f.size()) < count; x += 0.01) {
     double a = x, b = x + 0.01;
     if (hinge_determinant(a) * hinge_determinant(b) > 0.0) continue;
@@ -80,7 +80,7 @@ TEST(TwoLink, ConvergesToExactEulerBernoulli) {
   const ModalSolution s = solve(two_link_yaml(100));
   const std::vector<double> exact = exact_flexible_hz(6);
   for (std::size_t k = 0; k < exact.size(); ++k)
-    EXPECT_NEAR(s.omega[Eigen::Index(k) + 2] / kTwoPi / exact[k], 1.0, kTolerance)
+    EXPECT_NEAR(s.omega[Eigen::Index(k) + 2] / two_pi / exact[k], 1.0, kTolerance)
         << "flexible mode " << k + 1;
 }
 
@@ -96,8 +96,8 @@ TEST(TwoLink, AgreesWithThesisAnsysColumn) {
     timoshenko.insert(at, "theory: timoshenko, ");
   const ModalSolution ti = solve(timoshenko);
   for (std::size_t k = 0; k < ansys.size(); ++k) {
-    const double f_eb = eb.omega[Eigen::Index(k) + 2] / kTwoPi;
-    const double f_ti = ti.omega[Eigen::Index(k) + 2] / kTwoPi;
+    const double f_eb = eb.omega[Eigen::Index(k) + 2] / two_pi;
+    const double f_ti = ti.omega[Eigen::Index(k) + 2] / two_pi;
     EXPECT_NEAR(f_eb / ansys[k], 1.0, 3e-3) << "mode " << k + 3;
     EXPECT_LT(std::abs(f_ti - ansys[k]), std::abs(f_eb - ansys[k])) << "mode " << k + 3;
   }
@@ -137,7 +137,7 @@ TEST(TwoLink, ShippedExampleIsConverged) {
   ASSERT_EQ(s.rigid_modes, 2);
   const std::vector<double> exact = exact_flexible_hz(6);
   for (std::size_t k = 0; k < exact.size(); ++k)
-    EXPECT_NEAR(s.omega[Eigen::Index(k) + 2] / kTwoPi / exact[k], 1.0, 1e-4) << "mode " << k + 3;
+    EXPECT_NEAR(s.omega[Eigen::Index(k) + 2] / two_pi / exact[k], 1.0, 1e-4) << "mode " << k + 3;
   const ModalModel m =
       modal_model(s, fe.dofs, {"tip:uy", "joint1:rz", "disturbance:uy", "link2@0:rz"});
   EXPECT_EQ(m.rigid_modes(), 2);

@@ -6,4 +6,5 @@ quell_test(test_reduction
     test_modred.cpp
     test_rigid_split.cpp
     test_reduce.cpp
+    test_balred_leading.cpp
   DEPENDS quell::reduction quell::modal quell::io)

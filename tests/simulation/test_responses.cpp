@@ -9,6 +9,7 @@
 #include "quell/simulation/time_response.hpp"
 
 namespace quell {
+namespace responses_test {
 namespace {
 
 constexpr double kRoundingTol = 1e-13;  // a few dozen steps of a scalar recurrence
@@ -112,4 +113,5 @@ TEST(DefaultTimeGrid, FollowsTheDocumentedRule) {
 }
 
 }  // namespace
+}  // namespace responses_test
 }  // namespace quell

@@ -14,6 +14,7 @@
 #include "thrown_message.hpp"
 
 namespace quell {
+namespace iso8608_test {
 namespace {
 
 using ::testing::HasSubstr;
@@ -150,4 +151,5 @@ TEST(Iso8608, BadInputsNameTheOption) {
 }
 
 }  // namespace
+}  // namespace iso8608_test
 }  // namespace quell

@@ -20,6 +20,7 @@
 #include "thrown_message.hpp"
 
 namespace quell {
+namespace transmissibility_test {
 namespace {
 
 using ::testing::AllOf;
@@ -248,4 +249,5 @@ TEST(Transmissibility, BadModelsAndSignalsAreNamed) {
 }
 
 }  // namespace
+}  // namespace transmissibility_test
 }  // namespace quell

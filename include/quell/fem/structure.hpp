@@ -21,6 +21,9 @@
 
 namespace quell::fem {
 
+// Two stations of a link closer than this fraction of its length are the same point.
+inline constexpr double kStationTolerance = 1e-9;
+
 // Where an item was written in Structure::file.
 using quell::SourceLocation;
 

@@ -42,10 +42,14 @@ class StateSpace {
   const std::vector<std::string>& state_names() const { return state_names_; }
 
   // Return a copy with new names; throws InvalidArgument if the count is wrong or a name is
-  // empty or repeated.
-  StateSpace with_input_names(std::vector<std::string> names) const;
-  StateSpace with_output_names(std::vector<std::string> names) const;
-  StateSpace with_state_names(std::vector<std::string> names) const;
+  // empty or repeated. The with_* of a temporary (&&) move its matrices instead of copying
+  // them, so that chains on a model just built cost nothing.
+  StateSpace with_input_names(std::vector<std::string> names) const&;
+  StateSpace with_input_names(std::vector<std::string> names) &&;
+  StateSpace with_output_names(std::vector<std::string> names) const&;
+  StateSpace with_output_names(std::vector<std::string> names) &&;
+  StateSpace with_state_names(std::vector<std::string> names) const&;
+  StateSpace with_state_names(std::vector<std::string> names) &&;
 
   // MATLAB's InputGroup: named sets of input positions (0-based), e.g. "control" and
   // "disturbance" of a plant. Models built by quell's interconnections carry none.
@@ -53,14 +57,16 @@ class StateSpace {
   const Groups& input_groups() const { return input_groups_; }
   // Throws InvalidArgument for an empty group name, a position outside 0..nu−1 or one repeated
   // within a group.
-  StateSpace with_input_groups(Groups groups) const;
+  StateSpace with_input_groups(Groups groups) const&;
+  StateSpace with_input_groups(Groups groups) &&;
   // The positions of group `name`; throws InvalidArgument listing the groups.
   const std::vector<Index>& input_group(std::string_view name) const;
 
   // This model's matrices with the input and output names and the input groups of `other`
   // (which must have as many inputs and outputs): for transformations that keep the signals
   // and change the states (balreal, reduction, discretization).
-  StateSpace with_signals_of(const StateSpace& other) const;
+  StateSpace with_signals_of(const StateSpace& other) const&;
+  StateSpace with_signals_of(const StateSpace& other) &&;
 
   // Position of a named input/output; throws InvalidArgument listing the valid names.
   Index input_index(std::string_view name) const;

@@ -16,7 +16,7 @@ struct TransmissibilityPeak {
   double db = 0.0;         // 20 log10(magnitude)
 };
 
-struct PeakOptions {
+struct TransmissibilityPeakOptions {
   // A peak must rise this much above the higher of the two minima that separate it from its
   // neighbouring peaks (or the band ends): its topographic prominence, dB.
   double min_prominence_db = 3.0;
@@ -27,7 +27,7 @@ struct PeakOptions {
 // finite, equally long, ≥ 3 points), ascending in frequency; the end points are never peaks.
 // Throws InvalidArgument naming the offending argument.
 std::vector<TransmissibilityPeak> curve_peaks(const Vector& f_hz, const Vector& magnitude,
-                                              const PeakOptions& options = {});
+                                              const TransmissibilityPeakOptions& options = {});
 
 // The peaks of harmonic_transmissibility(sys, base_input, output, ·) in [fmin, fmax] Hz, found
 // without a user grid: for each pole pair λ (Im λ > 0) of the model with |λ|/2π in the band, T(ω)
@@ -39,6 +39,6 @@ std::vector<TransmissibilityPeak> curve_peaks(const Vector& f_hz, const Vector& 
 // ends). Throws as harmonic_transmissibility, and InvalidArgument unless 0 < fmin < fmax.
 std::vector<TransmissibilityPeak> harmonic_peaks(const StateSpace& sys, std::string_view base_input,
                                                  std::string_view output, double fmin, double fmax,
-                                                 const PeakOptions& options = {});
+                                                 const TransmissibilityPeakOptions& options = {});
 
 }  // namespace quell
