@@ -60,14 +60,6 @@ struct HilOptions {
   bool json = false;
 };
 
-void write_text(const fs::path& path, const std::string& text) {
-  write_atomically(path, [&](const fs::path& temporary) {
-    std::ofstream out(temporary);
-    out << text;
-    require<FileError>(bool(out), "{}: cannot write", path.string());
-  });
-}
-
 codegen::RealizationOptions realization_options(const CodegenOptions& o, const StateSpace& K) {
   codegen::RealizationOptions r{.Ts = o.Ts.value_or(0.0),
                                 .form = codegen::parse_realization_form(o.realization)};
@@ -136,10 +128,10 @@ void run_codegen(const CodegenOptions& o) {
   fs::create_directories(o.output);
   Names written;
   for (const auto& [name, text] : files) {
-    write_text(fs::path(o.output) / name, text);
+    write_text_atomically(fs::path(o.output) / name, text);
     written.push_back((fs::path(o.output) / name).string());
   }
-  write_text(fs::path(o.output) / kManifest, manifest.dump(2) + "\n");
+  write_text_atomically(fs::path(o.output) / kManifest, manifest.dump(2) + "\n");
   for (const std::string& w : code.warnings) fmt::print(stderr, "codegen: warning: {}\n", w);
   nlohmann::json report = {{"files", written},
                            {"realization", to_string(r.form)},

@@ -104,12 +104,6 @@ inline void write_saturation_csv(const std::filesystem::path& path,
   });
 }
 
-inline void write_text(const std::filesystem::path& path, const std::string& text) {
-  write_atomically(path, [&](const std::filesystem::path& temporary) {
-    std::ofstream(temporary) << text << "\n";
-  });
-}
-
 // response.csv, saturation.csv and report.json (`report`) in `directory`, created if missing.
 inline void write_hardware_loop(const std::filesystem::path& directory,
                                 const hardware::HardwareLoopResult& r,
@@ -122,7 +116,7 @@ inline void write_hardware_loop(const std::filesystem::path& directory,
   values << r.performance, r.requested, r.applied;
   write_csv(directory / "response.csv", TimeSeries(r.t, values, names));
   write_saturation_csv(directory / "saturation.csv", r);
-  write_text(directory / "report.json", report.dump(2));
+  write_text_atomically(directory / "report.json", report.dump(2) + "\n");
 }
 
 }  // namespace quell::cli

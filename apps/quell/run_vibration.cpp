@@ -165,8 +165,8 @@ json random_estimate(const ControlLoops& l, const TimeSeries& d, const Disturban
       info.base_input ? Vector((kTwoPi * f).array().square()) : Vector::Ones(f.size());
   const Vector h_open = picked(open.h1, keep).cwiseProduct(w2);
   const Vector h_closed = picked(closed.h1, keep).cwiseProduct(w2);
-  const PeakOptions peak_options{.min_prominence_db = v.min_prominence_db,
-                                 .max_peaks = v.max_peaks};
+  const TransmissibilityPeakOptions peak_options{.min_prominence_db = v.min_prominence_db,
+                                                 .max_peaks = v.max_peaks};
   line_figure(f, {{"open loop (FOL)", decibels(h_open)}, {"closed loop (FCL)", decibels(h_closed)}},
               {.x = "f [Hz]", .y = quantity + " (H1 estimate) [dB]", .log_x = true},
               dir / "random.csv", dir / "random.svg");
@@ -207,8 +207,8 @@ json vibration_stage(const ControlLoops& l, const TimeSeries& d, const Disturban
   const std::string quantity = !info.base_input       ? "disturbance-to-output gain"
                                : info.relative_output ? "relative displacement transmissibility"
                                                       : "displacement transmissibility";
-  const PeakOptions peak_options{.min_prominence_db = v.min_prominence_db,
-                                 .max_peaks = v.max_peaks};
+  const TransmissibilityPeakOptions peak_options{.min_prominence_db = v.min_prominence_db,
+                                                 .max_peaks = v.max_peaks};
   const Vector f = resonance_grid(
       f_hz, {&l.loops.full_open.analysis.poles, &l.loops.full_closed.analysis.poles});
   const Vector h_open = harmonic_curve(open, f, info.base_input);

@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <cstdint>
+#include <fstream>
 #include <random>
 #include <system_error>
 
@@ -56,6 +57,15 @@ void write_atomically(const fs::path& target, const std::function<void(const fs:
     fs::remove(temporary, ignored);
     throw FileError(fmt::format("{}: cannot replace ({})", target.string(), ec.message()));
   }
+}
+
+void write_text_atomically(const fs::path& target, std::string_view text) {
+  write_atomically(target, [&](const fs::path& temporary) {
+    std::ofstream out(temporary);
+    out << text;
+    out.close();
+    require<FileError>(bool(out), "{}: cannot write", target.string());
+  });
 }
 
 }  // namespace quell

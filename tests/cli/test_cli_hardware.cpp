@@ -21,7 +21,6 @@ namespace {
 
 using ::testing::HasSubstr;
 
-const std::string kSource = QUELL_SOURCE_DIR;
 const std::string kMotor = "'" + kSource + "/examples/motors/mst342c02.yaml'";
 const std::string kSensor = "'" + kSource + "/examples/sensors/bk4370_arduino.yaml'";
 // Sums of two-decimal table cells, printed to round-trip: a few ulps.

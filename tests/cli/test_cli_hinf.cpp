@@ -18,8 +18,7 @@ namespace {
 
 using ::testing::HasSubstr;
 
-const std::string kTable =
-    "'" + std::string(QUELL_SOURCE_DIR) + "/examples/two_link/twolink_modes.csv'";
+const std::string kTable = "'" + kSource + "/examples/two_link/twolink_modes.csv'";
 const std::string kWeights = " --ws 1000,10,0.1 --wu 0.01 --noise 1e-3";
 
 class HinfCli : public CliTest {

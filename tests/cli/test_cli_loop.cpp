@@ -21,8 +21,6 @@ namespace {
 
 using ::testing::HasSubstr;
 
-const std::string kSource = QUELL_SOURCE_DIR;
-const std::string kCantilever = "'" + kSource + "/examples/cantilever/cantilever.json'";
 constexpr double kClosedForm = 1e-9;  // AB13DD tolerance 1e-10 on a 1-state loop
 
 // x' = −x + d + u, y = x, and the controller u = −3 y.

@@ -75,8 +75,7 @@ TEST_F(CliTest, ReportRendersInChromium) {
   if (!chromium_installed())
     GTEST_SKIP() << "chromium is not installed (Debian package chromium; "
                     "scripts/install-deps.sh installs it)";
-  const CliResult run =
-      quell("run '" + std::string(QUELL_SOURCE_DIR) + "/examples/five_dof/case.yaml' -o out");
+  const CliResult run = quell("run '" + kSource + "/examples/five_dof/case.yaml' -o out");
   ASSERT_EQ(run.status, 0) << run.err;
   std::ifstream results_file(dir_ / "out" / "results.json");
   const std::size_t figures = nlohmann::json::parse(results_file)["figures"].size();

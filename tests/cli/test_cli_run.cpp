@@ -21,8 +21,6 @@ namespace {
 
 using ::testing::HasSubstr;
 
-const std::string kRunSourceDir = QUELL_SOURCE_DIR;
-
 // The thesis prints frequencies to 4 significant digits (Tables 3.2, 3.3): a printed value f
 // stands for f ± half a unit of its 4th digit (0.6 units allow for the rounding of the printed
 // ω² entries from which the example data recover ω). The data come from the appendices' A
@@ -38,7 +36,7 @@ double printed_frequency_tol(double f) {
 }
 
 std::string example_case(const std::string& name) {
-  return "'" + kRunSourceDir + "/examples/" + name + "/case.yaml'";
+  return "'" + kSource + "/examples/" + name + "/case.yaml'";
 }
 
 nlohmann::json run_results(const fs::path& out) {
@@ -229,7 +227,7 @@ TEST_F(CliTest, RunIsDeterministic) {
 
 // A case on the cantilever's modal table with an LQG controller and the disturbance `signal`.
 std::string cantilever_case(const std::string& signal) {
-  return "model:\n  source: '" + kRunSourceDir +
+  return "model:\n  source: '" + kSource +
          "/examples/cantilever/cantilever_modes.csv'\n  zeta: 0.02\n  inputs: [u=rot_L6]\n"
          "  outputs: [y=tip_disp]\ncontroller: {type: lqg, control_input: u, q_output: 1.0e7}\n"
          "disturbance:\n  input: u\n  dt: 0.001\n  duration: 0.2\n" +
@@ -290,7 +288,7 @@ TEST_F(CliTest, RunDisturbanceGenerators) {
 // other modes' share at ω₁ and the 4 digits of 1.566. The LQG loop lowers that peak by ≥ 15 dB.
 TEST_F(CliTest, RunBaseExcitationTransmissibility) {
   constexpr double kZeta = 0.02, kTipParticipation = 1.566;
-  file("base.yaml", "model:\n  source: '" + kRunSourceDir +
+  file("base.yaml", "model:\n  source: '" + kSource +
                         "/examples/cantilever/structure.yaml'\n  zeta: 0.02\n"
                         "  inputs: [u=actuator:rz, \"ab=base(uy):disturbance\"]\n"
                         "  outputs: [tip=tip:uy:rel]\n"
@@ -331,7 +329,7 @@ class RunBadInput : public CliTest {
  protected:
   void SetUp() override {
     CliTest::SetUp();
-    fs::copy_file(kRunSourceDir + "/examples/two_link/twolink_modes.csv", dir_ / "modes.csv");
+    fs::copy_file(kSource + "/examples/two_link/twolink_modes.csv", dir_ / "modes.csv");
   }
   // Runs the case, expects exit 2 and `message` on stderr, and that nothing but the case, the
   // modal table and the fixture's stderr.txt is left (no OUT, no temporary directory).

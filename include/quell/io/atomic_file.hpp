@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <string_view>
 
 namespace quell {
 
@@ -15,5 +16,8 @@ namespace quell {
 // write), or when write created no file or the rename fails (the temporary is removed).
 void write_atomically(const std::filesystem::path& target,
                       const std::function<void(const std::filesystem::path&)>& write);
+
+// `text` written to `target` that way; FileError "TARGET: cannot write" when the stream fails.
+void write_text_atomically(const std::filesystem::path& target, std::string_view text);
 
 }  // namespace quell
