@@ -12,7 +12,8 @@
 // "BMDC with 5 modes") and verified on the 58 states.
 //
 // Generalized plant as test_two_link_hinf.cpp: d scaled by 2 kN, sensor noise through Wn,
-// z = [Ws y; Wu m2; Wu m3].
+// z = [Ws y; Wu m2; Wu m3]. A second design on the full 58-state plant (every mode in the model)
+// reaches the thesis's ±0.4 mm and −128 dB with ~7·10⁴ N·m.
 // Oracles: the exact zeros of the data (mode 1), closed-loop poles of the full-order relative
 // plant, lsim under the thesis's kind of disturbance (seeded uniform [−2, 2] kN held at 100 Hz),
 // the thesis's claims and the Octave baseline of the issue (−89 dB, 192 → 24.5 mm, ~230 N·m).
@@ -77,12 +78,16 @@ StateSpace weight(double dc, double frequency, double hf, int order = 1) {
   return makeweight(dc, {.frequency = frequency, .magnitude = std::sqrt(dc * hf)}, hf, order);
 }
 
-// G with d scaled by kForce and the sensor noise n through Wn: inputs [d̃, m2, m3, n].
-StateSpace design_plant(const StateSpace& G, const StateSpace& Wn) {
+// G with d scaled by kForce (w = 1 is the thesis's largest force): inputs [d̃, m2, m3].
+StateSpace scaled_plant(const StateSpace& G) {
   Matrix scale = Matrix::Identity(3, 3);
   scale(0, 0) = kForce;
-  const StateSpace scaled = series(StateSpace::gain(scale), G);
-  return series(append(scaled, Wn), StateSpace::gain(Matrix::Ones(1, 2)))
+  return series(StateSpace::gain(scale), G);
+}
+
+// The scaled G with the sensor noise n through Wn: inputs [d̃, m2, m3, n].
+StateSpace design_plant(const StateSpace& G, const StateSpace& Wn) {
+  return series(append(scaled_plant(G), Wn), StateSpace::gain(Matrix::Ones(1, 2)))
       .with_input_names({"d", "m2", "m3", "n"})
       .with_output_names({"tip_rel"})
       .with_input_groups({{"control", {1, 2}}, {"disturbance", {0, 3}}});
@@ -92,7 +97,7 @@ struct Weights {
   StateSpace Ws, Wu, Wn;
 };
 
-// docs/hinf-designs.md: Ws = 2·10⁴/m flat (0.1 mm of relative tip per 2 kN); Wu high-pass of
+// docs/hinf-designs.md: Ws = 2·10⁴/m flat (0.05 mm of relative tip per 2 kN); Wu high-pass of
 // order 2, 0.01/N·m at DC (100 N·m per unit) to 1000/N·m above ~70 rad/s (the roll-off); Wn
 // 10 µm of sensor noise rising to 1 m above ~150 rad/s. (Crossovers at 100 and 200 rad/s give
 // −89 dB but leave the full loop unstable at 299 rad/s, Re +0.005.)
@@ -192,6 +197,48 @@ TEST(FiveDofHinf, RollOffDesignOnBmdcStabilizesTheFullPlant) {
   EXPECT_LT(c.full_closed.response.peak(0), 0.06);                    // m
   EXPECT_LT(c.full_closed.response.peak.tail(2).maxCoeff(), 2400.0);  // N·m
   EXPECT_LT(c.full_closed.analysis.hinf_db[0], -86.0);
+}
+
+// ---- Design on the full 58-state relative plant ----------------------------------------------
+// Every mode is in the design model, so there is no spillover to avoid and the controller may
+// act across the arm's modes. Tip measured only, as in the thesis.
+
+constexpr double kThesisTipHinfDb = -128.0;  // thesis Fig. 4.15
+constexpr double kTipTarget = 1e-3;          // m, the issue's target (thesis: ±0.4 mm)
+
+// Generalized plant (augw, disturbance form, its sensor-noise option):
+// y = G [2 kN·d̃; m2; m3] + 10⁻⁵ n, z = [Ws y_noise-free; Wu m2; Wu m3]. Ws = 2·10⁶/m flat
+// (0.5 µm of relative tip per 2 kN); Wu order 2 from 10⁻⁴/N·m at DC (10⁴ N·m per unit) to
+// 1000/N·m above ~400 rad/s. z weighs the noise-free tip, so the noise sets no floor on γ.
+HinfResult full_plant_design(const StateSpace& full) {
+  const StateSpace G =
+      scaled_plant(full).with_input_groups({{"control", {1, 2}}, {"disturbance", {0}}});
+  const StateSpace Wu = weight(1e-4, 400.0, 1000.0, 2);
+  const StateSpace P =
+      augw(G, weight_gain(2e6), diagonal_weight({Wu, Wu}), std::nullopt, {.sensor_noise = 1e-5});
+  return hinfsyn(P, /*nmeas=*/1, /*ncon=*/2);
+}
+
+// The thesis's claims on the meaningful output, reached by a design on the full relative plant
+// (oracles: the full loop's poles; lsim under the thesis's disturbance against the issue's
+// < 1 mm; the thesis's −128 dB). Measured (2 s, seed 2026): γ 752, a 62-state controller (58
+// plant + 4 weight states); full loop stable (worst pole −0.0026 ± 52.2j: mode 3, whose joint and
+// tip rows are 0.01, keeps about its open-loop damping); relative tip 716 mm open loop →
+// ±0.415 mm (thesis ±0.4 mm), H∞ −134.6 dB (thesis −128 dB), joint moments within 6.94·10⁴
+// (joint 2) and 2.01·10⁴ N·m (joint 3) (thesis ~5·10⁵ N·m).
+TEST(FiveDofHinf, FullPlantDesignReachesTheThesisTarget) {
+  const StateSpace full = relative_plant(absolute_plant());
+  const HinfResult h = full_plant_design(full);
+  const auto [t, d] = disturbance();
+  const LoopAnalysis a = analyze_loop(full, h.K, kSignals);
+  ASSERT_TRUE(a.stable);
+  const LoopCase fc{a, simulate_loop(a.disturbance_loop, d, t)};
+  std::cout << "full-plant design: gamma " << h.gamma << ", controller " << h.K.nx()
+            << " states; tip H-inf " << a.hinf_db[0] << " dB (thesis " << kThesisTipHinfDb
+            << " dB)\n";
+  print("FCL", fc);
+  EXPECT_LT(fc.response.peak(0), kTipTarget);
+  EXPECT_LT(a.hinf_db[0], kThesisTipHinfDb);
 }
 
 }  // namespace

@@ -11,6 +11,10 @@
 // theorem the full plant G + Δ stays stable where |Wn Wu| > γ|Δ| (Δ = the BMDC error, 0.23 m/N·m
 // at mode 5, 624 rad/s, 0.43 at mode 6, 839 rad/s).
 //
+// The design that meets the thesis's target (tip within ±4 mm, torques within ±2 N·m) also
+// measures the two joint angles (the steppers' step counts) and is designed on a 16-state BMDC
+// model that keeps modes 1–8 (up to 1676 rad/s): see "Joint angles measured" below.
+//
 // Oracles: closed-loop poles of the FULL plant (stability, a second model), lsim under the
 // thesis's kind of disturbance (seeded uniform [−10, 10] N held at 100 Hz, Appendix F), the
 // thesis's targets and numbers (tip within ±4 mm, torques within ±2 Nm, −58.2 dB), the spillover
@@ -19,6 +23,8 @@
 
 #include <cmath>
 #include <iostream>
+#include <string>
+#include <vector>
 
 #include "modal/example_paths.hpp"
 #include "modal/spec_lists.hpp"
@@ -47,16 +53,19 @@ constexpr Eigen::Index kBmdcOrder = 8;  // thesis: BMDC with 4 modes
 const LoopSignals kSignals{
     .disturbances = {1}, .controls = {0, 2}, .measured = {0}, .performance = {0}};
 
-StateSpace full_plant() {
+// [τ1, d, τ2] → the given outputs of the 40-state modal model.
+StateSpace plant(const std::vector<std::string>& outputs) {
   const ModalModel modes = read_modal_table(testing::example("two_link/twolink_modes.csv"));
   return modal_state_space(
              modes, testing::inputs({"tau1=hinge_rot", "d=L6_disp:disturbance", "tau2=middle_rot"}),
-             testing::outputs({"tip=tip_disp"}), ModalDamping::uniform(kZeta))
+             testing::outputs(outputs), ModalDamping::uniform(kZeta))
       .sys;
 }
 
-StateSpace bmdc(const StateSpace& full) {
-  ReductionOptions options{.method = ReductionMethod::match_dc, .order = kBmdcOrder};
+StateSpace full_plant() { return plant({"tip=tip_disp"}); }
+
+StateSpace bmdc(const StateSpace& full, Eigen::Index order = kBmdcOrder) {
+  ReductionOptions options{.method = ReductionMethod::match_dc, .order = order};
   options.compute_hinf_error = false;
   return reduce(full, options).sys;
 }
@@ -138,8 +147,8 @@ TEST(TwoLinkHinf, NaiveReducedDesignDestabilizesTheFullPlant) {
 // (oracle: its closed-loop poles), and the full loop's response under the thesis's disturbance
 // is bounded (oracle: lsim of the same loop, finite and the same as the reduced loop's to a few
 // percent since the neglected modes are barely excited). Measured (2 s, seed 2026): γ 250, a
-// 13-state controller; tip within ±9.34 mm (open loop 130 mm, drifting on the rigid modes),
-// torques within 1.64 and 1.59 N·m (the thesis's ±2 N·m); tip H∞ −54.7 dB on the BMDC model
+// 13-state controller; tip within ±9.57 mm (open loop 130 mm, drifting on the rigid modes),
+// torques within 1.62 and 1.51 N·m (the thesis's ±2 N·m); tip H∞ −54.7 dB on the BMDC model
 // (thesis −58.2 dB) but −29.8 dB on the full plant, at mode 5 (624 rad/s), which the controller
 // rolls off and leaves at its open-loop ζ = 5e-5. The thesis's ±4 mm is not reached.
 TEST(TwoLinkHinf, RollOffDesignOnBmdcStabilizesTheFullPlant) {
@@ -168,9 +177,9 @@ TEST(TwoLinkHinf, RollOffDesignOnBmdcStabilizesTheFullPlant) {
 // Controller reduction and discretization for the real-time loop, each closed around the FULL
 // plant (oracle: closed-loop poles). The 13-state controller (8 plant + 5 weight states) is
 // hardly reducible: balanced truncation to 12 states (the next pair boundary below 13) has the
-// bound 2.69 and the full loop is then unstable, which the check reports. Sampled at 20 kHz
+// bound 2.48 and the full loop is then unstable, which the check reports. Sampled at 20 kHz
 // (tustin, plant zoh) the loop is stable with the tip's H∞ within 0.01 dB of the continuous loop
-// (measured −29.8405 vs −29.8415 dB). At 5–10 kHz the closed-loop pole −8e-5 ± 1.24j (the rigid
+// (measured −29.8175 vs −29.8182 dB). At 5–10 kHz the closed-loop pole −8e-5 ± 1.24j (the rigid
 // combination the tip hardly sees) maps to |z| = 1 − 1e-8, at the rounding level of the discrete
 // eigenvalues (docs/hinf-designs.md).
 TEST(TwoLinkHinf, ReducedControllerIsCheckedAndSampledLoopMatches) {
@@ -192,6 +201,153 @@ TEST(TwoLinkHinf, ReducedControllerIsCheckedAndSampledLoopMatches) {
   EXPECT_FALSE(reduced.stable);
   EXPECT_TRUE(sampled.analysis.stable);
   EXPECT_NEAR(sampled.analysis.hinf_db[0], continuous, 0.01);
+}
+
+// ---- Joint angles measured -------------------------------------------------------------------
+// With the tip alone one combination of the two rigid modes is barely detectable (a closed-loop
+// pole stays at −8e-5 ± 1.24j) and the controller must roll off before mode 5. The steppers'
+// step counts give the joint angles θ1 (hinge_rot) and θ2 (middle_rot, the DOF τ2 acts on):
+// collocated with the torques, they make the rigid modes observable and modes 5–8 dampable.
+
+constexpr double kThesisTipHinfDb = -58.2;  // thesis Fig. 4.10, full closed loop
+constexpr double kTipTarget = 4e-3;         // m, the thesis's ±4 mm (the issue's target: 5 mm)
+constexpr double kTorqueLimit = 2.0;        // N·m, the thesis's ±2 N·m
+constexpr double kTipNoise = 1e-5;          // m, tip sensor noise weight (as the tip-only design)
+constexpr double kJointNoise = 1e-4;        // rad, joint-angle noise weight
+constexpr Eigen::Index kJointDesignOrder = 16;  // BMDC keeping modes 1–8 (≤ 1676 rad/s)
+
+const LoopSignals kJointSignals{
+    .disturbances = {1}, .controls = {0, 2}, .measured = {0, 1, 2}, .performance = {0}};
+
+StateSpace full_plant_with_joints() {
+  return plant({"tip=tip_disp", "theta1=hinge_rot", "theta2=middle_rot"});
+}
+
+// augw's sensor noise is one level for every measurement; the angles are scaled by
+// kTipNoise / kJointNoise so that the common level kTipNoise is kJointNoise rad on them. The
+// scaling is folded into the controller returned, so it takes [tip (m); θ1; θ2 (rad)].
+Matrix measurement_scale() {
+  Matrix scale = Matrix::Identity(3, 3);
+  scale(1, 1) = scale(2, 2) = kTipNoise / kJointNoise;
+  return scale;
+}
+
+struct JointDesign {
+  HinfResult h;
+  StateSpace K;  // [tip; θ1; θ2] → [τ1; τ2]
+};
+
+// Generalized plant (augw, disturbance form): y = S G [τ1; 10·d̃; τ2] + kTipNoise·n,
+// z = [Ws tip; Wu τ1; Wu τ2]. Ws = 600/m, flat, on the noise-free tip only (1.7 mm of tip per
+// 10 N; a MIMO 1×3 weight picks the tip); Wu as the tip-only design (0.05/N·m at DC rising to
+// 500/N·m above ~300 rad/s, order 2: the roll-off for the modes above the design model).
+JointDesign design_with_joints(const StateSpace& model) {
+  Matrix force = Matrix::Identity(3, 3);
+  force(1, 1) = kForce;
+  const Matrix scale = measurement_scale();
+  const StateSpace G = series(series(StateSpace::gain(force), model), StateSpace::gain(scale))
+                           .with_input_groups({{"control", {0, 2}}, {"disturbance", {1}}});
+  Matrix tip_weight = Matrix::Zero(1, 3);
+  tip_weight(0, 0) = 600.0;
+  const StateSpace Wu = weight(0.05, 300.0, 500.0, 2);
+  const StateSpace P = augw(G, StateSpace::gain(tip_weight), diagonal_weight({Wu, Wu}),
+                            std::nullopt, {.sensor_noise = kTipNoise});
+  HinfResult h = hinfsyn(P, /*nmeas=*/3, /*ncon=*/2);
+  StateSpace K = series(StateSpace::gain(scale), h.K);
+  return {std::move(h), std::move(K)};
+}
+
+void expect_meets_target(const LoopCase& c) {
+  EXPECT_TRUE(c.analysis.stable);
+  EXPECT_LT(c.response.peak(0), kTipTarget);
+  EXPECT_LT(c.response.peak.tail(2).maxCoeff(), kTorqueLimit);
+}
+
+// The design that meets the thesis's target, closed around the FULL 40-state plant (oracles: the
+// full loop's poles; lsim under the thesis's disturbance against the thesis's ±4 mm and ±2 N·m;
+// the reduced loop as a second model, whose time response must agree). Measured (2 s, seed
+// 2026): γ 26.40, a 20-state controller (16 plant + 4 weight states); full loop stable (worst
+// pole −0.108 ± 1676j, mode 8), tip within ±3.53 mm (open loop 130 mm), torques within 1.86 and
+// 1.13 N·m; tip H∞ −54.8 dB on the full plant (thesis −58.2 dB). Reduced by matched-DC balanced
+// truncation to 18 states the controller still stabilizes the full plant (3.53 mm, −52.6 dB);
+// 16 states do not (a pole 0.55 ± 2.6j), which the check reports. Sampled at 5 kHz the loop is
+// stable with a margin the tip-only design lacks.
+TEST(TwoLinkHinf, JointAnglesMeasuredMeetTheThesisTarget) {
+  const StateSpace full = full_plant_with_joints();
+  const StateSpace reduced = bmdc(full, kJointDesignOrder);
+  const JointDesign j = design_with_joints(reduced);
+  const auto [t, d] = disturbance();
+  const LoopComparison c = compare_loops(full, reduced, j.K, kJointSignals, d, t);
+  std::cout << "joint-angle design on BMDC-" << reduced.nx() << ": gamma " << j.h.gamma
+            << ", controller " << j.K.nx() << " states; FCL tip H-inf "
+            << c.full_closed.analysis.hinf_db[0] << " dB (thesis " << kThesisTipHinfDb << " dB)\n";
+  print("FOL", c.full_open);
+  print("FCL", c.full_closed);
+  print("RCL", c.reduced_closed);
+  expect_meets_target(c.full_closed);
+  EXPECT_NEAR(c.full_closed.response.peak(0), c.reduced_closed.response.peak(0),
+              0.05 * c.reduced_closed.response.peak(0));
+  EXPECT_LT(c.full_closed.analysis.hinf_db[0], -50.0);
+
+  const ControllerReduction r =
+      reduce_controller(j.K, {.method = ModredMethod::match_dc, .order = 18});
+  const LoopAnalysis a = analyze_loop(full, r.controller, kJointSignals);
+  ASSERT_TRUE(a.stable);
+  const LoopCase rc{a, simulate_loop(a.disturbance_loop, d, t)};
+  print("FCL, controller reduced to 18 states", rc);
+  expect_meets_target(rc);
+  const StateSpace K16 =
+      reduce_controller(j.K, {.method = ModredMethod::match_dc, .order = 16}).controller;
+  EXPECT_FALSE(analyze_loop(full, K16, kJointSignals).stable);
+
+  // Sampled at 5 kHz (tustin, plant zoh), where the tip-only loop sits at the rounding level
+  // (|z| − 1 ≈ 1e-12): the slowest pole is now well inside (measured |z| − 1 = −1.9e-5, i.e.
+  // Re s ≈ −0.1 rad/s), and the tip's H∞ within 1 dB of the continuous loop (measured −54.31
+  // vs −54.83 dB: tustin's frequency warping at the modes near 1676 rad/s).
+  constexpr double kClearlyInside = -1e-6;  // |z| − 1, far above the ~1e-12 rounding level
+  const DiscreteLoop sampled = discretize_loop(full, j.K, kJointSignals, 2e-4);
+  EXPECT_TRUE(sampled.analysis.stable);
+  EXPECT_LT(sampled.analysis.worst_pole_margin, kClearlyInside);
+  EXPECT_NEAR(sampled.analysis.hinf_db[0], c.full_closed.analysis.hinf_db[0], 1.0);
+}
+
+// Why modes 5–8 must be in the design model once the angles are measured: the same weights on
+// the thesis's 8-state BMDC model give a loop that is stable on that model and unstable on the
+// full plant at mode 5 (624 rad/s): the angle channels carry no roll-off, and mode 5 moves the
+// hinge (its θ1 row is 9.27, the tip's 1.04). Oracle: the closed-loop poles of both models.
+// Measured: worst full-order pole 1.06 ± 638j.
+TEST(TwoLinkHinf, JointAnglesMeasuredOnBmdc8SpillOverAtModeFive) {
+  const StateSpace full = full_plant_with_joints();
+  const StateSpace reduced = bmdc(full);
+  const JointDesign j = design_with_joints(reduced);
+  EXPECT_TRUE(analyze_loop(reduced, j.K, kJointSignals).stable);
+  const LoopAnalysis on_full = analyze_loop(full, j.K, kJointSignals);
+  std::cout << "joint-angle design on BMDC-8: full-order worst pole " << on_full.worst_pole << "\n";
+  EXPECT_FALSE(on_full.stable);
+  EXPECT_NEAR(std::abs(on_full.worst_pole.imag()), 624.0, 30.0);  // rad/s, mode 5
+}
+
+// Idea 1 of the issue, a design on the full 40-state plant (every mode in the model): it meets
+// the target too (oracle: as above, on the plant it was designed for), but is worse than the
+// BMDC-16 design. Measured: a 44-state controller, tip ±3.54 mm, torques 1.95 and 1.15 N·m, tip
+// H∞ −47.1 dB; the bisection ends at γ ≈ 1e5 although the closed loop it returns has
+// ‖Fl(P, K)‖∞ = 35.0 (BMDC-16 to -24 models give γ 26.40; from about 30 states on, the modes up
+// to 12600 rad/s with ζ = 5e-5 make the suboptimal solves fail below γ). Balanced truncation to
+// 40 states keeps the full loop stable; 36 do not.
+TEST(TwoLinkHinf, JointAnglesMeasuredDesignOnTheFullPlant) {
+  const StateSpace full = full_plant_with_joints();
+  const JointDesign j = design_with_joints(full);
+  const auto [t, d] = disturbance();
+  const LoopAnalysis a = analyze_loop(full, j.K, kJointSignals);
+  const LoopCase fc{a, simulate_loop(a.disturbance_loop, d, t)};
+  std::cout << "joint-angle design on the full plant: gamma " << j.h.gamma << ", closed-loop norm "
+            << j.h.closed_loop_hinf << ", controller " << j.K.nx() << " states\n";
+  print("FCL", fc);
+  expect_meets_target(fc);
+  EXPECT_EQ(j.K.nx(), 44);
+  const ControllerReduction r =
+      reduce_controller(j.K, {.method = ModredMethod::truncate, .order = 40});
+  EXPECT_TRUE(analyze_loop(full, r.controller, kJointSignals).stable);
 }
 
 }  // namespace
