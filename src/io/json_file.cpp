@@ -162,11 +162,17 @@ std::pair<std::size_t, std::size_t> line_and_column(std::string_view text, std::
   return {line, column};
 }
 
-// nlohmann's message without its "[json.exception...] parse error at ...: " prefix.
-std::string parse_reason(const nlohmann::json::parse_error& error) {
-  const std::string message = error.what();
+// nlohmann's message without its "[json.exception...] ...: " prefix (up to the first ": ", or
+// the closing "] " when there is none).
+std::string parse_reason_of(const std::string& message) {
   const std::size_t colon = message.find(": ");
-  return colon == std::string::npos ? message : message.substr(colon + 2);
+  if (colon != std::string::npos) return message.substr(colon + 2);
+  const std::size_t bracket = message.find("] ");
+  return bracket == std::string::npos ? message : message.substr(bracket + 2);
+}
+
+std::string parse_reason(const nlohmann::json::parse_error& error) {
+  return parse_reason_of(error.what());
 }
 
 json parse(const fs::path& path) {
@@ -177,6 +183,10 @@ json parse(const fs::path& path) {
     const auto [line, column] = line_and_column(text, error.byte);
     throw FileError(fmt::format("{}:{}:{}: JSON syntax error: {}", display(path), line, column,
                                 parse_reason(error)));
+  } catch (const json::out_of_range& error) {
+    // A number beyond double's range (e.g. 1e999): nlohmann reports it without a position.
+    throw FileError(fmt::format("{}: {}: expected finite numbers", display(path),
+                                parse_reason_of(error.what())));
   }
 }
 

@@ -106,6 +106,17 @@ TEST(JsonMatrices, SyntaxErrorGivesLineAndColumn) {
               ThrowsMessage<FileError>(HasSubstr(file.string() + ":4:14: JSON syntax error")));
 }
 
+// A number beyond double's range is a bad file, not an internal error (nlohmann throws
+// out_of_range, not parse_error, for it).
+TEST(JsonMatrices, NumberOverflowNamesTheFile) {
+  const testing::TempDir dir;
+  const auto file = dir.write("big.json", R"({"A": [[1e999]]})");
+  EXPECT_THAT([&] { read_matrices(file); },
+              ThrowsMessage<FileError>(AllOf(HasSubstr(file.string()),
+                                             HasSubstr("number overflow parsing '1e999'"),
+                                             HasSubstr("expected finite numbers"))));
+}
+
 TEST(JsonMatrices, TopLevelMustBeAnObject) {
   const testing::TempDir dir;
   const auto file = dir.write("m.json", "[[1, 2]]");
