@@ -38,6 +38,9 @@ constexpr double kShiftCap = 1e-3;
 // The bracket search steps γ by decades, over at most 40 of them each way.
 constexpr double kBracketStep = 10.0;
 constexpr int kMaxDecades = 40;
+// Suboptimal solves in all: the bisection halves log γ each time, so this is never reached by a
+// regular search; it bounds one whose failures keep being forgotten.
+constexpr int kMaxSolves = 200;
 // The shifted loop of each suboptimal controller must be stable to this relative margin
 // (quell::stability's default).
 constexpr double kStabilityTolerance = 1e-10;
@@ -120,10 +123,12 @@ SolverPlant solver_plant(const StateSpace& P, double shift, Index nmeas, Index n
   return {Dinv * A * d.asDiagonal(), Dinv * P.B(), P.C() * d.asDiagonal(), P.D(), nmeas, ncon};
 }
 
-// The outcome of one suboptimal solve: a controller, or why γ is not achievable.
+// The outcome of one suboptimal solve: a controller and the closed-loop norm it reaches on the
+// shifted plant, or why γ is not achievable.
 struct Attempt {
   std::optional<Controller> K;
   std::string reason;
+  double norm = 0.0;
 };
 
 Attempt sb10fd(const SolverPlant& p, double gamma) {
@@ -154,10 +159,18 @@ Attempt achievable(const SolverPlant& p, double gamma) {
   const double norm = norm_hinf(*loop).value;
   if (!(norm <= gamma * (1.0 + kNormAcceptance)))
     return {std::nullopt, fmt::format("the central controller reaches only {:.6g}", norm)};
+  a.norm = norm;
   return a;
 }
 
-// The bisection state: the smallest achieved γ with its controller and the largest failed γ.
+// The bisection state: the best controller with the norm it achieves (an upper bound of the
+// optimal γ), and the largest failed γ below it.
+//
+// The achieved norm, not the γ asked for, is the upper end: the central controller at γ often
+// reaches far less than γ. On wide-band lightly damped plants SB10FD can also fail numerically
+// at a γ that is achievable ("no stabilizing solution" for a 40-state 2L2JM plant at γ = 100
+// while a controller reaching 35 exists); failures above an achieved norm are such failures and
+// are forgotten, so the search goes on below it.
 struct Search {
   const SolverPlant& plant;
   double lo = 0.0, hi = std::numeric_limits<double>::infinity();
@@ -169,15 +182,23 @@ struct Search {
     ++iterations;
     Attempt a = achievable(plant, gamma);
     if (a.K) {
-      best = std::move(a.K);
-      hi = gamma;
+      if (a.norm < hi) {
+        best = std::move(a.K);
+        hi = std::max(a.norm, std::numeric_limits<double>::min());
+      }
+      if (lo >= hi) lo = 0.0;
       return true;
     }
     last_reason = a.reason;
-    lo = std::max(lo, gamma);
+    if (gamma < hi) lo = std::max(lo, gamma);
     return false;
   }
 };
+
+// A failure below the best achieved norm, stepping down a decade at a time (lo = 0: none yet).
+void find_lower_end(Search& s) {
+  for (int k = 0; s.lo == 0.0 && k < kMaxDecades; ++k) s.attempt(s.hi / kBracketStep);
+}
 
 void bracket(Search& s, const HinfOptions& o) {
   if (o.gamma_max > 0.0) {
@@ -196,11 +217,18 @@ void bracket(Search& s, const HinfOptions& o) {
     if (s.lo < o.gamma_min * (1.0 + o.gamma_tol) && s.attempt(o.gamma_min)) s.lo = o.gamma_min;
     return;
   }
-  for (int k = 0; s.lo == 0.0 && k < kMaxDecades; ++k) s.attempt(s.hi / kBracketStep);
+  find_lower_end(s);
 }
 
-void bisect(Search& s, double gamma_tol) {
-  while (s.lo > 0.0 && s.hi - s.lo > gamma_tol * s.hi) s.attempt(std::sqrt(s.lo * s.hi));
+void bisect(Search& s, const HinfOptions& o) {
+  while (s.lo > 0.0 && s.hi - s.lo > o.gamma_tol * s.hi && s.iterations < kMaxSolves) {
+    s.attempt(std::sqrt(s.lo * s.hi));
+    if (s.lo > 0.0) continue;
+    if (o.gamma_min > 0.0)
+      s.lo = o.gamma_min;
+    else
+      find_lower_end(s);
+  }
 }
 
 std::string pole_list(const ComplexVector& poles) {
@@ -220,7 +248,7 @@ HinfResult hinfsyn(const StateSpace& P, Index nmeas, Index ncon, const HinfOptio
   const SolverPlant plant = solver_plant(P, shift, nmeas, ncon);
   Search search{plant};
   bracket(search, options);
-  bisect(search, options.gamma_tol);
+  bisect(search, options);
 
   HinfResult r{.K = as_model(*search.best, shift)
                         .with_input_names({P.output_names().end() - nmeas, P.output_names().end()})

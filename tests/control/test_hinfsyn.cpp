@@ -95,8 +95,13 @@ TEST(Hinfsyn, AutomaticShiftOnAnAxisPole) {
 
 TEST(Hinfsyn, BracketFromTheUser) {
   const StateSpace P = first_order_problem(1.0);
+  // γ_min = 3 lies above the optimum (closed form): the central controller at γ = 3 is returned,
+  // and γ is the norm it achieves — at most 3, at least the optimum, and the closed-loop norm
+  // computed independently (no shift on this stable plant).
   const HinfResult r = hinfsyn(P, 1, 1, {.gamma_min = 3.0, .gamma_max = 10.0});
-  EXPECT_DOUBLE_EQ(r.gamma, 3.0);
+  EXPECT_LE(r.gamma, 3.0 * (1.0 + kRounding));
+  EXPECT_GE(r.gamma, optimal_gamma(1.0) * (1.0 - kRounding));
+  EXPECT_NEAR(r.gamma, r.closed_loop_hinf, kNormSlack * r.gamma);
   try {
     hinfsyn(P, 1, 1, {.gamma_min = 1.0, .gamma_max = 2.0});
     FAIL() << "expected NumericalError";

@@ -328,12 +328,11 @@ TEST(TwoLinkHinf, JointAnglesMeasuredOnBmdc8SpillOverAtModeFive) {
 }
 
 // Idea 1 of the issue, a design on the full 40-state plant (every mode in the model): it meets
-// the target too (oracle: as above, on the plant it was designed for), but is worse than the
-// BMDC-16 design. Measured: a 44-state controller, tip ±3.54 mm, torques 1.95 and 1.15 N·m, tip
-// H∞ −47.1 dB; the bisection ends at γ ≈ 1e5 although the closed loop it returns has
-// ‖Fl(P, K)‖∞ = 35.0 (BMDC-16 to -24 models give γ 26.40; from about 30 states on, the modes up
-// to 12600 rad/s with ζ = 5e-5 make the suboptimal solves fail below γ). Balanced truncation to
-// 40 states keeps the full loop stable; 36 do not.
+// the target too (oracle: as above, on the plant it was designed for). Measured: γ 26.42, a
+// 44-state controller, tip ±3.56 mm, torques 1.77 and 1.13 N·m, tip H∞ −53.2 dB (before hinfsyn
+// took the achieved norm as its upper bound, SB10FD's numerical failures at achievable γ on this
+// wide-band plant ended the bisection at γ ≈ 1e5 with a controller reaching 35.0). Balanced
+// truncation to 40 states keeps the full loop stable; 36 do not.
 TEST(TwoLinkHinf, JointAnglesMeasuredDesignOnTheFullPlant) {
   const StateSpace full = full_plant_with_joints();
   const JointDesign j = design_with_joints(full);

@@ -34,9 +34,9 @@ struct HinfOptions {
 
 struct HinfResult {
   StateSpace K;                     // the controller, u = K y (MATLAB sign convention)
-  double gamma = 0.0;               // the achieved (suboptimal) γ of the final solve (upper end
-                                    // of the final bracket; the optimum of P_ε lies within
-                                    // gamma_tol below it)
+  double gamma = 0.0;               // the closed-loop norm the returned controller achieves on
+                                    // the shifted plant P_ε (the upper end of the final bracket;
+                                    // the optimum of P_ε lies within gamma_tol below it)
   double closed_loop_hinf = 0.0;    // ‖Fl(P, K)‖∞ on the unshifted P, by quell::norm_hinf
   ComplexVector closed_loop_poles;  // of Fl(P, K) on the unshifted P, all stable
   double shift_used = 0.0;
