@@ -5,11 +5,11 @@
 
 #include <stdint.h>
 
-#define FIVE_DOF_NX 12       /* states */
-#define FIVE_DOF_NY 1       /* measurements y */
-#define FIVE_DOF_NU 2       /* commands u */
-#define FIVE_DOF_TS 0.001  /* sample time [s] */
-#define FIVE_DOF_MULTIPLY_ADDS 62  /* per step; a dense step needs 182 */
+#define FIVE_DOF_NX 12            /* states */
+#define FIVE_DOF_NY 1             /* measurements y */
+#define FIVE_DOF_NU 2             /* commands u */
+#define FIVE_DOF_TS 0.001         /* sample time [s] */
+#define FIVE_DOF_MULTIPLY_ADDS 62 /* per step; a dense step needs 182 */
 #define FIVE_DOF_FLOPS_PER_STEP 136
 #define FIVE_DOF_SATURATION 0
 
