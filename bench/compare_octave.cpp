@@ -12,10 +12,12 @@
 #include "median_time.hpp"
 #include "quell/analysis/freqresp.hpp"
 #include "quell/analysis/norms.hpp"
+#include "quell/base/heap.hpp"
 #include "quell/io/model_file.hpp"
 #include "quell/simulation/time_response.hpp"
 
 int main(int argc, char** argv) {
+  quell::keep_freed_memory();
   if (argc != 4) {
     fmt::print(stderr, "usage: compare_octave LSIM_MODEL BODE_MODEL HINF_MODEL\n");
     return 2;

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "quell/base/error.hpp"
+#include "quell/base/heap.hpp"
 #include "quell/control/hinfsyn.hpp"
 #include "quell/io/model_file.hpp"
 
@@ -39,6 +40,7 @@ void run_hinfsyn(const std::string& spec) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  quell::keep_freed_memory();
   if (argc < 2) {
     fmt::print(stderr, "usage: compare_octave_hinfsyn P.mat:NMEAS:NCON...\n");
     return 2;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "quell/base/error.hpp"
+#include "quell/base/heap.hpp"
 #include "quell/control/lqr.hpp"
 #include "quell/io/model_file.hpp"
 
@@ -34,6 +35,7 @@ void run_lqr(const std::string& name, const quell::StateSpace& sys, double q) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  quell::keep_freed_memory();
   if (argc < 2) {
     fmt::print(stderr, "usage: compare_octave_lqr MODEL.mat... cantilever.json\n");
     return 2;

@@ -1,4 +1,5 @@
-// The quell side of bench/compare_octave_reduction.sh: times hsvd and the reduction to 10 states
+// The quell side of bench/compare_octave_reduction.sh: times hsvd (all values, and the 10 leading
+// ones) and the reduction to 10 states
 // (matched DC and balanced truncation, without the H∞ error) on the model files the script wrote
 // with Octave, and prints the seconds as one JSON object per model.
 // Usage: compare_octave_reduction MODEL.mat...
@@ -10,11 +11,13 @@
 #include <vector>
 
 #include "median_time.hpp"
+#include "quell/base/heap.hpp"
 #include "quell/io/model_file.hpp"
 #include "quell/reduction/balreal.hpp"
 #include "quell/reduction/reduce.hpp"
 
 int main(int argc, char** argv) {
+  quell::keep_freed_memory();
   if (argc < 2) {
     fmt::print(stderr, "usage: compare_octave_reduction MODEL.mat...\n");
     return 2;
@@ -31,12 +34,14 @@ int main(int argc, char** argv) {
     };
     const double hsvd_s =
         quell::bench::median_seconds(3, [&] { checksum += quell::hsvd(sys).sum(); });
+    const double hsv10_s =
+        quell::bench::median_seconds(3, [&] { checksum += quell::hsvd(sys, 10).sum(); });
     const double spa_s = reduce_with(quell::ReductionMethod::match_dc);
     const double bta_s = reduce_with(quell::ReductionMethod::truncate);
     fmt::print(
-        "{{\"states\": {}, \"hsvd\": {:.6g}, \"spa\": {:.6g}, \"bta\": {:.6g}, "
-        "\"checksum\": {:.3g}}}\n",
-        sys.nx(), hsvd_s, spa_s, bta_s, checksum);
+        "{{\"states\": {}, \"hsvd\": {:.6g}, \"hsv10\": {:.6g}, \"spa\": {:.6g}, "
+        "\"bta\": {:.6g}, \"checksum\": {:.3g}}}\n",
+        sys.nx(), hsvd_s, hsv10_s, spa_s, bta_s, checksum);
   }
   return 0;
 }

@@ -3,6 +3,8 @@
 # control package (hsvd; spamodred = singular perturbation / matched DC, btamodred = balanced
 # truncation; Octave has no balred), on the same model files, in one run: the time ratios
 # (Octave / quell; > 1 means quell is faster) and the log-log slope 40 → 800 states of both.
+# hsv10 is quell's `hsvd(sys, 10)` (the 10 leading values, O(n²) on a modal model of ≥ 128
+# states) against Octave's hsvd, which has no such option and computes all of them.
 # Timing models: 20, 100, 400 modes, ζ = 5e-5, ω log-spaced 50 .. 5e4 rad/s (the thesis range),
 # 2 inputs on the velocity states, 2 outputs on the positions, seeded, made by Octave.
 # Then the hard models on which Octave fails: ω up to 1e6 rad/s, and a rigid mode.
@@ -79,15 +81,16 @@ printf "%-7s %-6s %12s %12s %10s\n" states op octave_s quell_s ratio
 for n in 40 200 800; do
   o="$(grep "\"states\": $n," <<<"$octave_out")"
   q="$(grep "\"states\": $n," <<<"$quell_out")"
-  for op in hsvd spa bta; do
-    awk -v n="$n" -v op="$op" -v o="$(field "$o" "$op")" -v q="$(field "$q" "$op")" \
+  for op in hsvd hsv10 spa bta; do
+    oop="${op/hsv10/hsvd}"
+    awk -v n="$n" -v op="$op" -v o="$(field "$o" "$oop")" -v q="$(field "$q" "$op")" \
       'BEGIN { printf "%-7s %-6s %12.4g %12.4g %10.1f\n", n, op, o, q, o / q }'
   done
 done
 echo "scaling exponent (log-log slope 40 -> 800 states):"
-for op in hsvd spa bta; do
-  o40="$(field "$(grep '"states": 40,' <<<"$octave_out")" "$op")"
-  o800="$(field "$(grep '"states": 800,' <<<"$octave_out")" "$op")"
+for op in hsvd hsv10 spa bta; do
+  o40="$(field "$(grep '"states": 40,' <<<"$octave_out")" "${op/hsv10/hsvd}")"
+  o800="$(field "$(grep '"states": 800,' <<<"$octave_out")" "${op/hsv10/hsvd}")"
   q40="$(field "$(grep '"states": 40,' <<<"$quell_out")" "$op")"
   q800="$(field "$(grep '"states": 800,' <<<"$quell_out")" "$op")"
   awk -v op="$op" -v o40="$o40" -v o800="$o800" -v q40="$q40" -v q800="$q800" \

@@ -10,12 +10,14 @@
 #include <string>
 
 #include "grillage.hpp"
+#include "quell/base/heap.hpp"
 #include "quell/fem/fe_model.hpp"
 #include "quell/fem/matrix_market.hpp"
 #include "quell/fem/structure.hpp"
 #include "quell/modal/modal_analysis.hpp"
 
 int main(int argc, char** argv) {
+  quell::keep_freed_memory();
   const bool lattice = argc == 4 && std::string(argv[3]) == "--lattice";
   if (argc != 3 && !lattice) {
     fmt::print(stderr, "usage: compare_scipy N OUTDIR [--lattice]\n");

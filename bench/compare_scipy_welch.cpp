@@ -12,6 +12,7 @@
 #include <random>
 #include <string>
 
+#include "quell/base/heap.hpp"
 #include "quell/signal/welch.hpp"
 
 namespace {
@@ -25,6 +26,7 @@ void write_doubles(const std::string& path, const Eigen::VectorXd& v) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  quell::keep_freed_memory();
   if (argc != 3) {
     fmt::print(stderr, "usage: compare_scipy_welch N OUTDIR\n");
     return 2;

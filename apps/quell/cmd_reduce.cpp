@@ -30,6 +30,10 @@ struct SplitOptions {
   }
 };
 
+struct HsvOptions : SplitOptions {
+  std::optional<Eigen::Index> count;
+};
+
 struct ReduceOptions : SplitOptions {
   std::optional<Eigen::Index> order;
   std::optional<double> tol;
@@ -56,12 +60,16 @@ nlohmann::json json_optional(const std::optional<double>& value) {
   return value ? json_number(*value) : nlohmann::json();
 }
 
-void run_hsv(const SplitOptions& options) {
+void run_hsv(const HsvOptions& options) {
   const StateSpace sys = read_model(options.model);
   const RigidSplit split = rigid_split(sys, options.selection());
   print_warnings(split.warnings);
   require(split.oscillatory.nx() > 0, "hsv: the model has no stable part: all its modes are rigid");
-  const Vector hsv = hsvd(split.oscillatory);
+  const Eigen::Index n = split.oscillatory.nx();
+  require(options.count.value_or(0) <= n,
+          "hsv: --count {} is more than the {} states of the oscillatory part", *options.count, n);
+  const Vector hsv =
+      options.count ? hsvd(split.oscillatory, *options.count) : hsvd(split.oscillatory);
   if (options.json)
     return print_json({{"hsv", json_vector(hsv)},
                        {"rigid", rigid_count(split)},
@@ -133,10 +141,14 @@ void add_split_options(CLI::App& command, SplitOptions& options) {
 }  // namespace
 
 void add_reduction_commands(CLI::App& app) {
-  auto hsv = std::make_shared<SplitOptions>();
+  auto hsv = std::make_shared<HsvOptions>();
   CLI::App* hsv_command =
       app.add_subcommand("hsv", "Hankel singular values of the oscillatory part");
   add_split_options(*hsv_command, *hsv);
+  hsv_command
+      ->add_option("--count", hsv->count,
+                   "only the N largest (O(n^2) for a modal model of 128 states or more)")
+      ->check(CLI::NonNegativeNumber);
   hsv_command->add_flag("--json", hsv->json, "print {\"hsv\": [...], \"rigid\": k, ...}");
   hsv_command->callback([hsv] { run_hsv(*hsv); });
 

@@ -9,6 +9,7 @@
 
 #include "commands.hpp"
 #include "quell/base/error.hpp"
+#include "quell/base/heap.hpp"
 
 namespace quell::cli {
 
@@ -21,6 +22,7 @@ CLI::Option* add_model_argument(CLI::App& command, std::string& path) {
 }  // namespace quell::cli
 
 int main(int argc, char** argv) {
+  quell::keep_freed_memory();
   constexpr int kBadInput = 2;
   constexpr int kInternalError = 3;
   CLI::App app{"quell: active vibration control of flexible structures and manipulators"};

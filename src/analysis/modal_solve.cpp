@@ -1,6 +1,9 @@
 // A⁻¹F block by block for a block-diagonal A (the inverse of a block-diagonal matrix is the
 // block-diagonal matrix of the blocks' inverses; Golub & Van Loan, Matrix Computations, 4th ed.,
-// §1.3.6), else by LU with partial pivoting (Eigen::PartialPivLU, LAPACK DGETRF's algorithm).
+// §1.3.6), else by LU with partial pivoting (Eigen::PartialPivLU, LAPACK DGETRF's algorithm) of
+// the balanced Ã = D⁻¹AD (Golub & Van Loan §3.5.2 on row and column scaling): a controller's
+// Schur-decoupled A with poles from 7 to 1.4e5 rad/s has rcond 4e-15 as it stands although it is
+// far from singular; balanced, rcond measures the solve's actual accuracy.
 #include "quell/analysis/modal_solve.hpp"
 
 #include <Eigen/LU>
@@ -8,6 +11,7 @@
 
 #include "quell/analysis/gram.hpp"
 #include "quell/base/error.hpp"
+#include "quell/linalg/balance.hpp"
 
 namespace quell {
 namespace {
@@ -44,8 +48,9 @@ StateMatrixSolve solve_state_matrix(const Matrix& A, const Matrix& F) {
           A.rows(), A.cols(), F.rows(), F.cols());
   if (A.rows() == 0) return {Matrix(0, F.cols()), 1.0};
   if (const auto blocks = modal_blocks(A)) return solve_blocks(A, *blocks, F);
-  const Eigen::PartialPivLU<Matrix> lu(A);
-  return {lu.solve(F), lu.rcond()};
+  const Vector d = balancing_scales(A);
+  const Eigen::PartialPivLU<Matrix> lu(d.cwiseInverse().asDiagonal() * A * d.asDiagonal());
+  return {d.asDiagonal() * lu.solve(d.cwiseInverse().asDiagonal() * F), lu.rcond()};
 }
 
 }  // namespace quell

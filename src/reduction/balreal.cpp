@@ -4,7 +4,9 @@
 
 #include <algorithm>
 
+#include "leading_balancing.hpp"
 #include "quell/base/error.hpp"
+#include "quell/reduction/balred.hpp"
 #include "square_root.hpp"
 
 namespace quell {
@@ -46,6 +48,19 @@ BalancedRealization balance(const StateSpace& sys, const detail::SquareRootFacto
 Vector hsvd(const StateSpace& sys, GramMethod method) {
   if (sys.nx() == 0) return Vector(0);
   return detail::square_root_factors(sys, method, 0).svd.sigma;
+}
+
+Vector hsvd(const StateSpace& sys, Index count, GramMethod method) {
+  const Index n = sys.nx();
+  require(count >= 0 && count <= n, "hsvd: count {} is outside 0..{} (the model has {} states)",
+          count, n, n);
+  const bool leading = method != GramMethod::dense && n >= kLeadingHsvMinStates && count > 0 &&
+                       count < n - 1 && modal_blocks(sys.A()).has_value();
+  if (!leading) return hsvd(sys, method).head(count);
+  const Matrix Wc = gram(sys, GramianType::controllability, GramMethod::modal);
+  const Matrix Wo = gram(sys, GramianType::observability, GramMethod::modal);
+  if (const auto b = detail::leading_balancing(Wc, Wo, count)) return b->sigma;
+  return detail::square_root_factors(Wc, Wo, 0).svd.sigma.head(count);
 }
 
 BalancedRealization balreal(const StateSpace& sys, GramMethod method) {

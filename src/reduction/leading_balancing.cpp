@@ -23,31 +23,52 @@ constexpr Index kArnoldiMaxRestarts = 1000;
 // Above this relative residual of Wc Wo T = T Σ² the dense path is taken instead.
 constexpr double kResidualLimit = 1e-9;
 
-// y = P̂ Q̂ x for Spectra, P̂ = D Wc D and Q̂ = D⁻¹ Wo D⁻¹ (the same product, similar to Wc Wo).
+// The Gramians and the diagonal scaling D of the scaled product P̂ Q̂ = D Wc Wo D⁻¹ (P̂ = D Wc D,
+// Q̂ = D⁻¹ Wo D⁻¹), applied without forming P̂ or Q̂: two n×n copies cost more than the O(n) scalings
+// of the vectors they multiply.
+struct ScaledGramians {
+  const Matrix& Wc;
+  const Matrix& Wo;
+  Vector d;
+
+  // Q̂ X and P̂ X (X n×k).
+  Matrix Q_times(const Matrix& X) const {
+    return d.cwiseInverse().asDiagonal() *
+           Matrix(Wo.selfadjointView<Eigen::Lower>() * (d.cwiseInverse().asDiagonal() * X));
+  }
+  Matrix P_times(const Matrix& X) const {
+    return d.asDiagonal() * Matrix(Wc.selfadjointView<Eigen::Lower>() * (d.asDiagonal() * X));
+  }
+};
+
+// y = P̂ Q̂ x = D Wc Wo D⁻¹ x for Spectra (similar to Wc Wo).
 class ScaledGramianProduct {
  public:
   using Scalar = double;
-  ScaledGramianProduct(const Matrix& P, const Matrix& Q) : P_(P), Q_(Q), work_(P.rows()) {}
-  Index rows() const { return P_.rows(); }
-  Index cols() const { return P_.rows(); }
+  explicit ScaledGramianProduct(const ScaledGramians& g)
+      : g_(g), d_inv_(g.d.cwiseInverse()), work_(g.d.size()), work2_(g.d.size()) {}
+  Index rows() const { return g_.d.size(); }
+  Index cols() const { return g_.d.size(); }
   void perform_op(const double* x_in, double* y_out) const {
     const Eigen::Map<const Vector> x(x_in, rows());
     Eigen::Map<Vector> y(y_out, rows());
-    work_.noalias() = Q_.selfadjointView<Eigen::Lower>() * x;
-    y.noalias() = P_.selfadjointView<Eigen::Lower>() * work_;
+    work_ = d_inv_.cwiseProduct(x);
+    work2_.noalias() = g_.Wo.selfadjointView<Eigen::Lower>() * work_;
+    y.noalias() = g_.Wc.selfadjointView<Eigen::Lower>() * work2_;
+    y.array() *= g_.d.array();
   }
 
  private:
-  const Matrix& P_;
-  const Matrix& Q_;
-  mutable Vector work_;
+  const ScaledGramians& g_;
+  Vector d_inv_;
+  mutable Vector work_, work2_;
 };
 
 // An orthonormal basis of the span of the k dominant Ritz vectors of P̂ Q̂ (real: the eigenvalues
 // of a product of two symmetric semidefinite matrices are real and ≥ 0).
-std::optional<Matrix> dominant_subspace(const Matrix& P, const Matrix& Q, Index k) {
-  const Index n = P.rows();
-  ScaledGramianProduct op(P, Q);
+std::optional<Matrix> dominant_subspace(const ScaledGramians& g, Index k) {
+  const Index n = g.d.size();
+  ScaledGramianProduct op(g);
   const Index ncv = std::min(n, std::max<Index>(2 * k + 1, k + 20));
   Spectra::GenEigsSolver<ScaledGramianProduct> arnoldi(op, k, ncv);
   arnoldi.init();
@@ -67,15 +88,13 @@ std::optional<LeadingBalancing> leading_balancing(const Matrix& Wc, const Matrix
   if ((p.array() <= 0.0).any() || (q.array() <= 0.0).any()) return std::nullopt;
   // D = (q/p)^{1/4} equalizes the diagonals, D Wc D and D⁻¹ Wo D⁻¹ both √(pᵢqᵢ): for a lightly
   // damped modal model this is nearly balanced already, so the scaled product is close to normal.
-  const Vector d = (q.array() / p.array()).pow(0.25);
-  const Matrix P = d.asDiagonal() * Wc * d.asDiagonal();
-  const Matrix Q = d.cwiseInverse().asDiagonal() * Wo * d.cwiseInverse().asDiagonal();
-  const std::optional<Matrix> X = dominant_subspace(P, Q, k);
+  const ScaledGramians g{Wc, Wo, (q.array() / p.array()).pow(0.25)};
+  const std::optional<Matrix> X = dominant_subspace(g, k);
   if (!X) return std::nullopt;
 
   // Rayleigh–Ritz in the Q̂ inner product: (Xᵀ Q̂ P̂ Q̂ X) z = σ² (Xᵀ Q̂ X) z.
-  const Matrix QX = Q.selfadjointView<Eigen::Lower>() * *X;
-  const Matrix PQX = P.selfadjointView<Eigen::Lower>() * QX;
+  const Matrix QX = g.Q_times(*X);
+  const Matrix PQX = g.P_times(QX);
   const Matrix M = X->transpose() * QX;
   const Matrix K = QX.transpose() * PQX;
   const Eigen::GeneralizedSelfAdjointEigenSolver<Matrix> rr(0.5 * (K + K.transpose()),
@@ -88,16 +107,22 @@ std::optional<LeadingBalancing> leading_balancing(const Matrix& Wc, const Matrix
   LeadingBalancing b;
   b.sigma = lambda.cwiseSqrt();
   const Matrix That = *X * Z * b.sigma.cwiseSqrt().asDiagonal();
-  const Matrix residual =
-      P.selfadjointView<Eigen::Lower>() * (Q.selfadjointView<Eigen::Lower>() * That) -
-      That * lambda.asDiagonal();
-  const double scale = P.norm() * Q.norm() * That.norm();  // ‖P̂Q̂‖_F ≤ ‖P̂‖_F‖Q̂‖_F
+  const Matrix QT = g.Q_times(That);
+  const Matrix residual = g.P_times(QT) - That * lambda.asDiagonal();
+  // ‖P̂Q̂‖_F ≤ ‖P̂‖_F‖Q̂‖_F, with ‖S W S‖_F² = Σᵢⱼ Wᵢⱼ² sᵢ² sⱼ² (S = diag(s)).
+  const auto scaled_norm = [](const Matrix& W, const Vector& s) {
+    const Vector s2 = s.cwiseAbs2();
+    double sum = 0.0;
+    for (Index j = 0; j < W.cols(); ++j) sum += s2(j) * W.col(j).cwiseAbs2().dot(s2);
+    return std::sqrt(sum);
+  };
+  const double scale = scaled_norm(Wc, g.d) * scaled_norm(Wo, g.d.cwiseInverse()) * That.norm();
   b.residual = scale > 0.0 ? residual.norm() / scale : 0.0;
   if (!(b.residual <= kResidualLimit)) return std::nullopt;
-  // Back to the original coordinates: x̂ = D x, so T = D⁻¹ T̂ and Tinv = Σ⁻¹ T̂ᵀ Q̂ D.
-  b.T = d.cwiseInverse().asDiagonal() * That;
-  b.Tinv = b.sigma.cwiseInverse().asDiagonal() * (That.transpose() * Q) * d.asDiagonal();
-  b.trace = (P.array() * Q.array()).sum();  // trace(P̂Q̂) = Σᵢⱼ P̂ᵢⱼ Q̂ⱼᵢ, Q̂ symmetric
+  // Back to the original coordinates: x̂ = D x, so T = D⁻¹ T̂ and Tinv = Σ⁻¹ T̂ᵀ Q̂ D = Σ⁻¹ (Q̂T̂)ᵀ D.
+  b.T = g.d.cwiseInverse().asDiagonal() * That;
+  b.Tinv = b.sigma.cwiseInverse().asDiagonal() * QT.transpose() * g.d.asDiagonal();
+  b.trace = (Wc.array() * Wo.array()).sum();  // trace(Wc Wo) = Σᵢⱼ Wcᵢⱼ Woⱼᵢ, Wo symmetric
   return b;
 }
 

@@ -6,4 +6,5 @@ quell_test(test_analysis
     test_poles.cpp
     test_gram.cpp
     test_delay_margin.cpp
+    test_modal_solve.cpp
   DEPENDS quell::analysis)

@@ -28,6 +28,19 @@ TEST_F(CliTest, HsvOfTheCantileverMatchesOctave) {
   EXPECT_EQ(result["rigid"], 0);
 }
 
+// --count: the leading values only, the same as the head of all of them (the cantilever's 40
+// states take the dense path; tests/reduction/test_balred_leading.cpp covers the Krylov one).
+TEST_F(CliTest, HsvCountGivesTheLeadingValues) {
+  const CliResult run = quell("hsv " + kCantilever + " --count 3 --json");
+  ASSERT_EQ(run.status, 0) << run.err;
+  const auto result = nlohmann::json::parse(run.out);
+  ASSERT_EQ(result["hsv"].size(), 3u);
+  EXPECT_NEAR(result["hsv"][0].get<double>() / 5.1248751404796415, 1.0, 1e-8);
+  const CliResult too_many = quell("hsv " + kCantilever + " --count 41");
+  EXPECT_EQ(too_many.status, 2);
+  EXPECT_THAT(too_many.err, HasSubstr("--count 41 is more than the 40 states"));
+}
+
 // Oracle: the invariants of matched DC (DC gain kept) and Glover's bound; the written model keeps
 // the signal names.
 TEST_F(CliTest, ReduceWritesTheBmdcModelAndReports) {

@@ -25,6 +25,7 @@
 #include "modal/example_paths.hpp"
 #include "modal/spec_lists.hpp"
 #include "quell/control/augw.hpp"
+#include "quell/control/controller_reduction.hpp"
 #include "quell/control/hinfsyn.hpp"
 #include "quell/control/loop_analysis.hpp"
 #include "quell/control/makeweight.hpp"
@@ -225,7 +226,10 @@ HinfResult full_plant_design(const StateSpace& full) {
 // plant + 4 weight states); full loop stable (worst pole −0.0026 ± 52.2j: mode 3, whose joint and
 // tip rows are 0.01, keeps about its open-loop damping); relative tip 716 mm open loop →
 // ±0.415 mm (thesis ±0.4 mm), H∞ −134.6 dB (thesis −128 dB), joint moments within 6.94·10⁴
-// (joint 2) and 2.01·10⁴ N·m (joint 3) (thesis ~5·10⁵ N·m).
+// (joint 2) and 2.01·10⁴ N·m (joint 3) (thesis ~5·10⁵ N·m). The controller hardly reduces: 10 of
+// its states are unstable (kept), and matched DC to 60 states keeps the loop stable at −134.4 dB
+// (bound 66) while 50 do not (bound 2·10⁶; matched DC used to throw here, rcond 4e-15 of the
+// unbalanced Schur-decoupled A).
 TEST(FiveDofHinf, FullPlantDesignReachesTheThesisTarget) {
   const StateSpace full = relative_plant(absolute_plant());
   const HinfResult h = full_plant_design(full);
@@ -239,6 +243,15 @@ TEST(FiveDofHinf, FullPlantDesignReachesTheThesisTarget) {
   print("FCL", fc);
   EXPECT_LT(fc.response.peak(0), kTipTarget);
   EXPECT_LT(a.hinf_db[0], kThesisTipHinfDb);
+  const auto reduced = [&](Eigen::Index order) {
+    return analyze_loop(
+        full, reduce_controller(h.K, {.method = ModredMethod::match_dc, .order = order}).controller,
+        kSignals);
+  };
+  const LoopAnalysis sixty = reduced(60);
+  EXPECT_TRUE(sixty.stable);
+  EXPECT_LT(sixty.hinf_db[0], kThesisTipHinfDb);
+  EXPECT_FALSE(reduced(50).stable);
 }
 
 }  // namespace

@@ -332,7 +332,10 @@ TEST(TwoLinkHinf, JointAnglesMeasuredOnBmdc8SpillOverAtModeFive) {
 // 44-state controller, tip ±3.56 mm, torques 1.77 and 1.13 N·m, tip H∞ −53.2 dB (before hinfsyn
 // took the achieved norm as its upper bound, SB10FD's numerical failures at achievable γ on this
 // wide-band plant ended the bisection at γ ≈ 1e5 with a controller reaching 35.0). Balanced
-// truncation to 40 states keeps the full loop stable; 36 do not.
+// truncation to 41 states keeps the full loop stable, 39 do not (a real pole at +0.92); matched
+// DC keeps it stable down to 21 states (order 20 rounded up: a pair), tip H∞ −53.6 dB. Matched DC
+// used to throw here ("nonsingular A, rcond 1.8e-16"): the Schur-decoupled controller is badly
+// scaled, not singular, and solve_state_matrix now balances it first.
 TEST(TwoLinkHinf, JointAnglesMeasuredDesignOnTheFullPlant) {
   const StateSpace full = full_plant_with_joints();
   const JointDesign j = design_with_joints(full);
@@ -344,9 +347,21 @@ TEST(TwoLinkHinf, JointAnglesMeasuredDesignOnTheFullPlant) {
   print("FCL", fc);
   expect_meets_target(fc);
   EXPECT_EQ(j.K.nx(), 44);
-  const ControllerReduction r =
+  const ControllerReduction truncated =
       reduce_controller(j.K, {.method = ModredMethod::truncate, .order = 40});
-  EXPECT_TRUE(analyze_loop(full, r.controller, kJointSignals).stable);
+  EXPECT_EQ(truncated.controller.nx(), 41);
+  EXPECT_TRUE(analyze_loop(full, truncated.controller, kJointSignals).stable);
+  EXPECT_FALSE(
+      analyze_loop(
+          full, reduce_controller(j.K, {.method = ModredMethod::truncate, .order = 38}).controller,
+          kJointSignals)
+          .stable);
+  const ControllerReduction matched =
+      reduce_controller(j.K, {.method = ModredMethod::match_dc, .order = 20});
+  EXPECT_EQ(matched.controller.nx(), 21);
+  const LoopAnalysis reduced = analyze_loop(full, matched.controller, kJointSignals);
+  EXPECT_TRUE(reduced.stable);
+  EXPECT_LT(reduced.hinf_db[0], a.hinf_db[0] + 1.0);  // within 1 dB of the 44-state controller
 }
 
 }  // namespace

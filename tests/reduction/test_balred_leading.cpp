@@ -8,6 +8,7 @@
 #include "quell/analysis/freqresp.hpp"
 #include "quell/analysis/gram.hpp"
 #include "quell/base/error.hpp"
+#include "quell/reduction/balreal.hpp"
 #include "quell/reduction/balred.hpp"
 
 namespace quell {
@@ -63,6 +64,20 @@ TEST(BalredLeading, TruncationIsBalanced) {
   const Matrix Wo = gram(r.sys, GramianType::observability, GramMethod::dense);
   EXPECT_LE((Wc - S).norm(), kSameHsv * S.norm());
   EXPECT_LE((Wo - S).norm(), kSameHsv * S.norm());
+}
+
+// hsvd with a count: the Krylov path's leading σ against the dense path's (a second method).
+TEST(BalredLeading, LeadingHsvdAgreesWithAllOfThem) {
+  const StateSpace sys = large_modal_model();
+  const Vector all = hsvd(sys);
+  const Vector leading = hsvd(sys, 8);
+  ASSERT_EQ(leading.size(), 8);
+  for (Eigen::Index i = 0; i < 8; ++i)
+    EXPECT_NEAR(leading(i) / all(i), 1.0, kSameHsv) << "sigma " << i + 1;
+  EXPECT_EQ(hsvd(sys, 300), all);  // all of them: the dense path itself
+  EXPECT_EQ(hsvd(sys, 0).size(), 0);
+  EXPECT_THAT([&] { hsvd(sys, 301); },
+              ThrowsMessage<InvalidArgument>(HasSubstr("count 301 is outside 0..300")));
 }
 
 TEST(BalredLeading, NeedsAnOrderAndAModalA) {

@@ -32,6 +32,12 @@ struct BalancedRealization {
 // the Gramians of the Stein equations.
 Vector hsvd(const StateSpace& sys, GramMethod method = GramMethod::automatic);
 
+// The `count` leading Hankel singular values (0 ≤ count ≤ nx), descending: on a modal A of at
+// least kLeadingHsvMinStates states (balred.hpp) by the Krylov method of balred's leading path,
+// O(n²) instead of the O(n³) of all n values, else (or when the Krylov method misses its
+// tolerance) the head of hsvd. Throws as hsvd, and InvalidArgument for a count outside 0..nx.
+Vector hsvd(const StateSpace& sys, Eigen::Index count, GramMethod method = GramMethod::automatic);
+
 // Hankel singular values at or below n·eps·σ₁ count as 0: their states are uncontrollable or
 // unobservable to rounding.
 //
