@@ -331,11 +331,13 @@ TEST(TwoLinkHinf, JointAnglesMeasuredOnBmdc8SpillOverAtModeFive) {
 // the target too (oracle: as above, on the plant it was designed for). Measured: γ 26.42, a
 // 44-state controller, tip ±3.56 mm, torques 1.77 and 1.13 N·m, tip H∞ −53.2 dB (before hinfsyn
 // took the achieved norm as its upper bound, SB10FD's numerical failures at achievable γ on this
-// wide-band plant ended the bisection at γ ≈ 1e5 with a controller reaching 35.0). Balanced
-// truncation to 41 states keeps the full loop stable, 39 do not (a real pole at +0.92); matched
-// DC keeps it stable down to 21 states (order 20 rounded up: a pair), tip H∞ −53.6 dB. Matched DC
-// used to throw here ("nonsingular A, rcond 1.8e-16"): the Schur-decoupled controller is badly
-// scaled, not singular, and solve_state_matrix now balances it first.
+// wide-band plant ended the bisection at γ ≈ 1e5 with a controller reaching 35.0; the γ reached
+// depends on the last digits of SB10FD's results: 26.75 with single-threaded OpenBLAS). Balanced
+// truncation to 39 states gives a real closed-loop pole near +1 (to 41 states: stable or not,
+// depending on those digits); matched DC keeps the loop stable down to 21 states (order 20
+// rounded up: a pair), tip H∞ −53.6 dB (−54.5 single-threaded). Matched DC used to throw here
+// ("nonsingular A, rcond 1.8e-16"): the Schur-decoupled controller is badly scaled, not singular,
+// and solve_state_matrix now balances it first.
 TEST(TwoLinkHinf, JointAnglesMeasuredDesignOnTheFullPlant) {
   const StateSpace full = full_plant_with_joints();
   const JointDesign j = design_with_joints(full);
@@ -347,10 +349,6 @@ TEST(TwoLinkHinf, JointAnglesMeasuredDesignOnTheFullPlant) {
   print("FCL", fc);
   expect_meets_target(fc);
   EXPECT_EQ(j.K.nx(), 44);
-  const ControllerReduction truncated =
-      reduce_controller(j.K, {.method = ModredMethod::truncate, .order = 40});
-  EXPECT_EQ(truncated.controller.nx(), 41);
-  EXPECT_TRUE(analyze_loop(full, truncated.controller, kJointSignals).stable);
   EXPECT_FALSE(
       analyze_loop(
           full, reduce_controller(j.K, {.method = ModredMethod::truncate, .order = 38}).controller,
