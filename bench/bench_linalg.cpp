@@ -59,6 +59,8 @@ void BM_care(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(quell::care(s.A, s.B, Q, R));
 }
 BENCHMARK(BM_care)->Arg(40)->Arg(200)->Unit(benchmark::kMillisecond);
+// The size (800 states, seconds per solve): one iteration is enough.
+BENCHMARK(BM_care)->Arg(800)->Iterations(1)->Unit(benchmark::kSecond);
 
 void BM_dare(benchmark::State& state) {
   const ModalSystem s = modal_system(state.range(0), 1);

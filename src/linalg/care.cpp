@@ -1,21 +1,39 @@
-// Continuous-time algebraic Riccati equation with cross term, through SLICOT SB02OD (van Dooren,
-// "A generalized eigenvalue approach for solving Riccati equations", SIAM J. Sci. Stat. Comput.
-// 2(2), 1981): the stable deflating subspace of the extended Hamiltonian pencil of order 2n + m,
-// on the balanced problem, then Newton refinement (Kleinman 1968).
-#include <Eigen/Eigenvalues>
+// Continuous-time algebraic Riccati equation with cross term, on the balanced problem, by two
+// methods, each followed by Newton refinement (Kleinman 1968):
+// - first Laub's Schur method (SLICOT SB02MD: "A Schur method for solving algebraic Riccati
+//   equations", IEEE TAC 24(6), 1979) on the 2n×2n Hamiltonian, for speed: DGEES on 2n is
+//   cheaper than QZ on the pencil of order 2n + m (on the modal benchmark models 0.11 s against
+//   0.36 s at 200 states, 3.8 s against 50 s at 800);
+// - then, when SB02MD fails or its refined solution is not good (relative residual above
+//   kSchurResidualTolerance, or not stabilizing), SLICOT SB02OD (van Dooren, "A generalized
+//   eigenvalue approach for solving Riccati equations", SIAM J. Sci. Stat. Comput. 2(2), 1981):
+//   the stable deflating subspace of the extended Hamiltonian pencil of order 2n + m, for
+//   robustness: it never forms G = BR⁻¹Bᵀ, so it keeps its accuracy when R is ill-conditioned
+//   and G's formation loses digits.
+// The closed-loop poles are the eigenvalues of A − BK with the final K (LAPACK DGEEV).
+#include <optional>
 
+#include "general_eigenvalues.hpp"
 #include "quell/linalg/lyap.hpp"
 #include "quell/linalg/riccati.hpp"
 #include "riccati_sb02od.hpp"
+#include "riccati_schur.hpp"
 
 namespace quell {
 namespace {
 
 using linalg_detail::RiccatiIterate;
 using linalg_detail::RiccatiProblem;
+using linalg_detail::RiccatiTime;
+
+// The Schur solution is kept when, after refinement, its relative residual is at most 1e-10
+// (ten correct digits in the equation): either method + Newton reaches ~1e-16 on the thesis
+// models (bench/compare_octave_lqr.sh) and below 1e-12 on the random tests, so a residual above
+// this means the Schur method lost accuracy (e.g. R with cond ~1e14: G = BR⁻¹Bᵀ loses digits).
+constexpr double kSchurResidualTolerance = 1e-10;
 
 // K = R⁻¹(BᵀX + Sᵀ) and the residual AᵀX + XA − (XB + S)K + Q, relative to
-// 2‖AᵀX‖_F + ‖(XB + S)K‖_F + ‖Q‖_F; computed independently of SB02OD.
+// 2‖AᵀX‖_F + ‖(XB + S)K‖_F + ‖Q‖_F; computed independently of SB02MD and SB02OD.
 RiccatiIterate evaluate_care(const RiccatiProblem& problem, Matrix X) {
   Matrix K = problem.R_cholesky.solve(problem.B.transpose() * X + problem.S.transpose());
   const Matrix AtX = problem.A.transpose() * X;
@@ -32,20 +50,64 @@ Matrix care_newton_correction(const RiccatiProblem& problem, const RiccatiIterat
   return lyap(closed_loop.transpose(), iterate.residual_matrix).X;
 }
 
+// A refined solution with the eigenvalues of its closed loop A − BK.
+struct CareCandidate {
+  RiccatiIterate iterate;
+  ComplexVector poles;
+  bool stabilizing;
+};
+
+CareCandidate refined_candidate(const RiccatiProblem& problem, Matrix X) {
+  RiccatiIterate iterate = linalg_detail::newton_refined(
+      evaluate_care(problem, std::move(X)),
+      [&](Matrix next) { return evaluate_care(problem, std::move(next)); },
+      [&](const RiccatiIterate& current) { return care_newton_correction(problem, current); });
+  ComplexVector poles =
+      linalg_detail::general_eigenvalues("care", "A - B K", problem.A - problem.B * iterate.K);
+  const bool stabilizing = linalg_detail::stabilizing(RiccatiTime::continuous, poles);
+  return {std::move(iterate), std::move(poles), stabilizing};
+}
+
+// The Schur method's refined solution, or nothing when SB02MD (or the refinement) fails.
+std::optional<CareCandidate> schur_candidate(const RiccatiProblem& problem) {
+  try {
+    return refined_candidate(problem, linalg_detail::solve_sb02md("care", problem));
+  } catch (const NumericalError&) {
+    return std::nullopt;
+  }
+}
+
+// The stabilizing candidate with the smaller residual (the pencil's when neither stabilizes).
+CareCandidate better_candidate(std::optional<CareCandidate> schur, CareCandidate pencil) {
+  const bool keep_schur =
+      schur && schur->stabilizing &&
+      (!pencil.stabilizing || schur->iterate.residual < pencil.iterate.residual);
+  return keep_schur ? std::move(*schur) : std::move(pencil);
+}
+
+RiccatiSolution care_solution(CareCandidate candidate) {
+  linalg_detail::require_stabilizing("care", RiccatiTime::continuous, candidate.poles);
+  return {std::move(candidate.iterate.X), std::move(candidate.iterate.K),
+          std::move(candidate.poles), candidate.iterate.residual};
+}
+
 }  // namespace
 
 RiccatiSolution care(const Matrix& A, const Matrix& B, const Matrix& Q, const Matrix& R,
                      const Matrix& S) {
-  using linalg_detail::RiccatiTime;
   const RiccatiProblem problem = linalg_detail::validated_riccati_problem("care", A, B, Q, R, S);
-  RiccatiIterate solution = linalg_detail::newton_refined(
-      evaluate_care(problem, linalg_detail::solve_sb02od("care", RiccatiTime::continuous, problem)),
-      [&](Matrix X) { return evaluate_care(problem, std::move(X)); },
-      [&](const RiccatiIterate& iterate) { return care_newton_correction(problem, iterate); });
-  ComplexVector poles =
-      Eigen::EigenSolver<Matrix>(problem.A - problem.B * solution.K, false).eigenvalues();
-  linalg_detail::require_stabilizing("care", RiccatiTime::continuous, poles);
-  return {std::move(solution.X), std::move(solution.K), std::move(poles), solution.residual};
+  std::optional<CareCandidate> schur = schur_candidate(problem);
+  if (schur && schur->stabilizing && schur->iterate.residual <= kSchurResidualTolerance)
+    return care_solution(std::move(*schur));
+  std::optional<CareCandidate> pencil;
+  try {
+    pencil = refined_candidate(
+        problem, linalg_detail::solve_sb02od("care", RiccatiTime::continuous, problem));
+  } catch (const NumericalError&) {
+    if (!schur || !schur->stabilizing) throw;  // SB02OD's message names the reason
+  }
+  return care_solution(pencil ? better_candidate(std::move(schur), std::move(*pencil))
+                              : std::move(*schur));
 }
 
 }  // namespace quell

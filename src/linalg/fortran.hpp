@@ -137,6 +137,31 @@ void sb02od_(const char* dico, const char* jobb, const char* fact, const char* u
              quell::fortran::fchar_len, quell::fortran::fchar_len, quell::fortran::fchar_len,
              quell::fortran::fchar_len);
 
+// SB02MD: continuous or discrete algebraic Riccati equation Q + AᵀX + XA − XGX = 0 (DICO 'C')
+// by Laub's Schur method on the 2N×2N Hamiltonian [A −G; −Q −Aᵀ] (DGEES, ordered). G and Q
+// symmetric, the UPLO triangle used; Q is overwritten by X; for DICO 'C' A is unchanged. WR, WI,
+// BWORK: 2N; S, U: 2N×2N; IWORK 2N; LDWORK ≥ max(2, 6N) (more for blocked DGEES). INFO 1: A
+// singular (discrete), 2: QR failed, 3: reordering failed, 4: fewer than N stable eigenvalues,
+// 5: U₁₁ singular (RCOND < eps).
+void sb02md_(const char* dico, const char* hinv, const char* uplo, const char* scal,
+             const char* sort, const quell::fortran::fint* n, double* a,
+             const quell::fortran::fint* lda, const double* g, const quell::fortran::fint* ldg,
+             double* q, const quell::fortran::fint* ldq, double* rcond, double* wr, double* wi,
+             double* s, const quell::fortran::fint* lds, double* u, const quell::fortran::fint* ldu,
+             quell::fortran::fint* iwork, double* dwork, const quell::fortran::fint* ldwork,
+             quell::fortran::flogical* bwork, quell::fortran::fint* info, quell::fortran::fchar_len,
+             quell::fortran::fchar_len, quell::fortran::fchar_len, quell::fortran::fchar_len,
+             quell::fortran::fchar_len);
+
+// DGEEV (LAPACK): eigenvalues (and optionally eigenvectors) of a general matrix: balancing,
+// Hessenberg reduction, Francis QR (DHSEQR). A is overwritten. JOBVL = JOBVR = 'N': values only,
+// LWORK ≥ 3N; LWORK = −1 is a workspace query. INFO > 0: the QR algorithm failed to converge.
+void dgeev_(const char* jobvl, const char* jobvr, const quell::fortran::fint* n, double* a,
+            const quell::fortran::fint* lda, double* wr, double* wi, double* vl,
+            const quell::fortran::fint* ldvl, double* vr, const quell::fortran::fint* ldvr,
+            double* work, const quell::fortran::fint* lwork, quell::fortran::fint* info,
+            quell::fortran::fchar_len, quell::fortran::fchar_len);
+
 // AB13DD: L-infinity norm of a continuous or discrete descriptor system (Bruinsma–Steinbuch).
 // A, E, B, C, D are inputs only (the routine works on copies in DWORK).
 void ab13dd_(const char* dico, const char* jobe, const char* equil, const char* jobd,

@@ -1,7 +1,8 @@
-// The part of care and dare they share: argument validation and the call of SLICOT SB02OD
-// (van Dooren, "A generalized eigenvalue approach for solving Riccati equations", SIAM J. Sci.
-// Stat. Comput. 2(2), 1981: deflating subspace of the extended Hamiltonian / symplectic pencil,
-// ordered generalized Schur form). Private to the linalg module.
+// The part of care and dare they share: argument validation, the state balancing of the problem
+// and the check of its solution, the call of SLICOT SB02OD (van Dooren, "A generalized
+// eigenvalue approach for solving Riccati equations", SIAM J. Sci. Stat. Comput. 2(2), 1981:
+// deflating subspace of the extended Hamiltonian / symplectic pencil, ordered generalized Schur
+// form), Newton refinement and the stability check. Private to the linalg module.
 #pragma once
 
 #include <Eigen/Cholesky>
@@ -120,20 +121,31 @@ inline Matrix call_sb02od(const char* routine, RiccatiTime time, const Matrix& A
   return X;
 }
 
-// Solves the Riccati equation of `problem` by SB02OD on the balanced problem and returns the
-// symmetric part of X; throws NumericalError on failure. The balancing is a state scaling
-// x = D x̃ with D from A (balancing_scales): Ã = D⁻¹AD, B̃ = D⁻¹B, Q̃ = DQD, L̃ = DS, and
-// X = D⁻¹X̃D⁻¹. Without it SB02OD fails (info 4) on the thesis cantilever: the modal blocks
+// The problem in scaled state coordinates x = D x̃, D = diag(d) with d from A
+// (balancing_scales): Ã = D⁻¹AD, B̃ = D⁻¹B, Q̃ = DQD, S̃ = DS (R unchanged); its solution is
+// X̃ = DXD. Without it SB02OD fails (info 4) on the thesis cantilever: the modal blocks
 // [0 1; −ω² −2ζω] with ω up to 5e4 have eigenvector condition ~ω, balanced they have ~1.
-inline Matrix solve_sb02od(const char* routine, RiccatiTime time, const RiccatiProblem& problem) {
-  const Vector d = balancing_scales(problem.A);
-  const Matrix A = d.cwiseInverse().asDiagonal() * problem.A * d.asDiagonal();
-  const Matrix B = d.cwiseInverse().asDiagonal() * problem.B;
-  Matrix Q = d.asDiagonal() * problem.Q * d.asDiagonal();
-  Matrix L = d.asDiagonal() * problem.S;
-  Matrix R = problem.R;
-  Matrix X = call_sb02od(routine, time, A, B, Q, R, L);
-  X = d.cwiseInverse().asDiagonal() * X * d.cwiseInverse().asDiagonal();
+struct BalancedRiccatiProblem {
+  Vector d;
+  Matrix A, B, Q, S;
+};
+
+inline BalancedRiccatiProblem balanced(const RiccatiProblem& problem) {
+  Vector d = balancing_scales(problem.A);
+  const auto D = d.asDiagonal();
+  const auto D_inverse = d.cwiseInverse().asDiagonal();
+  Matrix A = D_inverse * problem.A * D;
+  Matrix B = D_inverse * problem.B;
+  Matrix Q = D * problem.Q * D;
+  Matrix S = D * problem.S;
+  return {std::move(d), std::move(A), std::move(B), std::move(Q), std::move(S)};
+}
+
+// X = D⁻¹X̃D⁻¹ from the solution X̃ of the balanced problem, made exactly symmetric; throws
+// NumericalError if X̃ is not finite or not symmetric to kSolutionSymmetryTolerance.
+inline Matrix unbalanced_solution(const char* routine, const Vector& d, const Matrix& X_balanced) {
+  const auto D_inverse = d.cwiseInverse().asDiagonal();
+  const Matrix X = D_inverse * X_balanced * D_inverse;
   require<NumericalError>(X.allFinite(), "{}: the solution X has non-finite entries", routine);
   const double asymmetry = X.size() == 0 ? 0.0 : (X - X.transpose()).cwiseAbs().maxCoeff();
   const double magnitude = X.size() == 0 ? 0.0 : X.cwiseAbs().maxCoeff();
@@ -142,6 +154,15 @@ inline Matrix solve_sb02od(const char* routine, RiccatiTime time, const RiccatiP
                           "{:.3g}): the equation is too ill-conditioned",
                           routine, asymmetry, magnitude);
   return symmetric_part(X);
+}
+
+// Solves the Riccati equation of `problem` by SB02OD on the balanced problem and returns the
+// symmetric part of X; throws NumericalError on failure.
+inline Matrix solve_sb02od(const char* routine, RiccatiTime time, const RiccatiProblem& problem) {
+  BalancedRiccatiProblem scaled = balanced(problem);
+  Matrix R = problem.R;
+  return unbalanced_solution(routine, scaled.d,
+                             call_sb02od(routine, time, scaled.A, scaled.B, scaled.Q, R, scaled.S));
 }
 
 // A candidate solution X with its gain K, the residual matrix of the equation at X and its norm
@@ -175,12 +196,21 @@ RiccatiIterate newton_refined(RiccatiIterate iterate, Evaluate evaluate, Correct
   return iterate;
 }
 
-// Throws NumericalError unless every closed-loop pole is stable (Re < 0, or |.| < 1).
+inline bool is_stable(RiccatiTime time, const Complex& pole) {
+  return time == RiccatiTime::continuous ? pole.real() < 0.0 : std::abs(pole) < 1.0;
+}
+
+// Whether every closed-loop pole is stable (Re < 0, or |.| < 1).
+inline bool stabilizing(RiccatiTime time, const ComplexVector& poles) {
+  return std::all_of(poles.begin(), poles.end(),
+                     [time](const Complex& pole) { return is_stable(time, pole); });
+}
+
+// Throws NumericalError unless every closed-loop pole is stable, naming the first unstable one.
 inline void require_stabilizing(const char* routine, RiccatiTime time, const ComplexVector& poles) {
   const bool continuous = time == RiccatiTime::continuous;
   for (const Complex& pole : poles) {
-    const bool stable = continuous ? pole.real() < 0.0 : std::abs(pole) < 1.0;
-    require<NumericalError>(stable,
+    require<NumericalError>(is_stable(time, pole),
                             "{}: the computed solution does not stabilize: closed-loop pole "
                             "{:.6g}{:+.6g}i has {} {:.3g}; is (A, B) stabilizable, and (Q, A) "
                             "free of unobservable modes on the {}?",

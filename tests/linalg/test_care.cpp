@@ -1,9 +1,11 @@
-// Tests of care (continuous algebraic Riccati equation, SLICOT SB02OD + balancing + Newton).
+// Tests of care (continuous algebraic Riccati equation: balancing, SLICOT SB02MD (Schur) with
+// SB02OD (pencil) as the fallback, Newton refinement).
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
 
+#include "linalg/riccati_schur.hpp"
 #include "linalg/tolerances.hpp"
 #include "matrix_compare.hpp"
 #include "quell/base/error.hpp"
@@ -19,6 +21,21 @@ using testing::kSecondMethodTolerance;
 
 using ::testing::HasSubstr;
 using testing::matrices_near;
+
+// care keeps the Schur solution when its refined relative residual is at most 1e-10 (care.cpp);
+// a raw SB02MD residual below this means the Schur path is the one taken.
+constexpr double kCareSchurAccepted = 1e-10;
+// lqr's bar for an accurate solution (src/control/lqr.cpp): eight correct digits.
+constexpr double kCareIllConditionedResidual = 1e-8;
+
+// The relative residual of AᵀX + XA − (XB + S)R⁻¹(BᵀX + Sᵀ) + Q = 0, recomputed here.
+double care_relative_residual(const Matrix& A, const Matrix& B, const Matrix& Q, const Matrix& R,
+                              const Matrix& S, const Matrix& X) {
+  const Matrix XBS = X * B + S;
+  const Matrix coupling = XBS * R.llt().solve(XBS.transpose());
+  const Matrix residual = A.transpose() * X + X * A - coupling + Q;
+  return residual.norm() / (2.0 * (A.transpose() * X).norm() + coupling.norm() + Q.norm());
+}
 
 // Oracle: closed form X = (a + √(a² + b²q/r))·r/b², K = bX/r, pole −√(a² + b²q/r).
 TEST(Care, ScalarClosedForm) {
@@ -59,6 +76,77 @@ TEST(Care, CrossTermMatchesTransformedProblem) {
   EXPECT_TRUE(matrices_near(with_s.X, without_s.X, kSecondMethodTolerance));
   EXPECT_TRUE(matrices_near(with_s.K, without_s.K + RinvSt, kSecondMethodTolerance));
   EXPECT_LT(with_s.residual, kResidualTolerance);
+}
+
+// Oracle: closed form with cross term s (scalar): u = v − (s/r)x leaves ā = a − bs/r,
+// q̄ = q − s²/r, X = (ā + √(ā² + b²q̄/r))·r/b², K = (bX + s)/r, pole −√(ā² + b²q̄/r). The raw
+// Schur solution (SB02MD) already meets the acceptance bound, so care returns the Schur path.
+TEST(Care, CrossTermScalarClosedForm) {
+  const double a = 0.7, b = 2.0, q = 3.0, r = 0.5, s = 0.4;
+  const Matrix A = Matrix::Constant(1, 1, a), B = Matrix::Constant(1, 1, b);
+  const Matrix Q = Matrix::Constant(1, 1, q), R = Matrix::Constant(1, 1, r);
+  const Matrix S = Matrix::Constant(1, 1, s);
+  const double a_bar = a - b * s / r, q_bar = q - s * s / r;
+  const double root = std::sqrt(a_bar * a_bar + b * b * q_bar / r);
+  const double x = (a_bar + root) * r / (b * b);
+  const linalg_detail::RiccatiProblem problem =
+      linalg_detail::validated_riccati_problem("care", A, B, Q, R, S);
+  const Matrix X_schur = linalg_detail::solve_sb02md("care", problem);
+  EXPECT_LT(care_relative_residual(A, B, Q, R, S, X_schur), kCareSchurAccepted);
+  const RiccatiSolution solution = care(A, B, Q, R, S);
+  EXPECT_NEAR(solution.X(0, 0), x, kClosedFormTolerance);
+  EXPECT_NEAR(solution.K(0, 0), (b * x + s) / r, kClosedFormTolerance);
+  EXPECT_NEAR(solution.closed_loop_poles(0).real(), -root, kClosedFormTolerance);
+}
+
+// Oracle: a second method, SLICOT SB02OD on the extended pencil (called directly), on a seeded
+// well-conditioned random problem (20 states, 4 inputs, cross term): the raw Schur solution
+// meets the acceptance bound, so care returns the Schur path, and it agrees with the pencil's.
+TEST(Care, SchurPathAgreesWithPencil) {
+  const Eigen::Index n = 20, m = 4;
+  const Matrix A = testing::random_matrix(n, n, 91u);
+  const Matrix B = testing::random_matrix(n, m, 92u);
+  const Matrix C = testing::random_matrix(n, n, 93u);
+  const Matrix Q = C.transpose() * C + Matrix::Identity(n, n);
+  const Matrix R = Matrix::Identity(m, m) + 0.1 * Matrix::Ones(m, m);
+  const Matrix S = 0.1 * testing::random_matrix(n, m, 94u);
+  const linalg_detail::RiccatiProblem problem =
+      linalg_detail::validated_riccati_problem("care", A, B, Q, R, S);
+  const Matrix X_schur = linalg_detail::solve_sb02md("care", problem);
+  EXPECT_LT(care_relative_residual(A, B, Q, R, S, X_schur), kCareSchurAccepted);
+  const Matrix X_pencil =
+      linalg_detail::solve_sb02od("care", linalg_detail::RiccatiTime::continuous, problem);
+  const RiccatiSolution solution = care(A, B, Q, R, S);
+  EXPECT_TRUE(matrices_near(solution.X, X_pencil, kSecondMethodTolerance * X_pencil.norm()));
+  EXPECT_LT(solution.residual, kResidualTolerance);
+  const Matrix closed_loop = A - B * solution.K;
+  EXPECT_LT(Eigen::EigenSolver<Matrix>(closed_loop, false).eigenvalues().real().maxCoeff(), 0.0);
+}
+
+// Oracle: the residual recomputed here and a second formulation. R = [1 + ε, 1; 1, 1] with
+// ε = 1e-14 (Arnold & Laub's ill-conditioned R, cond ~4e14; A = diag(−0.1, −0.02),
+// B = [0.1 0; 0.001 0.01], Q = CᵀC, C = [10 100]): forming G = BR⁻¹Bᵀ for the Schur method loses
+// about 14 digits and the refined Schur solution misses the acceptance bound (residual 1.6e-10),
+// so care also solves on the pencil and keeps the better solution; lqr's bar must still hold.
+// The input change u = Vv with R = VΛVᵀ gives the same X for (A, BV, Q, Λ); the two agree to
+// 2e-9 relative (X depends weakly on the cheap input direction; K only to cond(R)·eps ~ 1e-2).
+TEST(Care, IllConditionedRFallsBackAndStaysAccurate) {
+  const double epsilon = 1e-14;
+  const Matrix A = (Matrix(2, 2) << -0.1, 0.0, 0.0, -0.02).finished();
+  const Matrix B = (Matrix(2, 2) << 0.1, 0.0, 0.001, 0.01).finished();
+  const Matrix C = (Matrix(1, 2) << 10.0, 100.0).finished();
+  const Matrix Q = C.transpose() * C;
+  const Matrix R = (Matrix(2, 2) << 1.0 + epsilon, 1.0, 1.0, 1.0).finished();
+  const RiccatiSolution solution = care(A, B, Q, R);
+  EXPECT_LT(care_relative_residual(A, B, Q, R, Matrix::Zero(2, 2), solution.X),
+            kCareIllConditionedResidual);
+  EXPECT_LT(solution.residual, kCareIllConditionedResidual);
+  EXPECT_LT(solution.closed_loop_poles.real().maxCoeff(), 0.0);
+  const Eigen::SelfAdjointEigenSolver<Matrix> eigen(R);
+  const RiccatiSolution rotated =
+      care(A, B * eigen.eigenvectors(), Q, Matrix(eigen.eigenvalues().asDiagonal()));
+  constexpr double kTwoFormulationsTolerance = 1e-7;  // 2e-9 measured, 50x margin
+  EXPECT_TRUE(matrices_near(solution.X, rotated.X, kTwoFormulationsTolerance * solution.X.norm()));
 }
 
 // Oracle: the residual of the equation recomputed here, independent of SB02OD, and stability
