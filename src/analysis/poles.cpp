@@ -1,13 +1,13 @@
-// Poles as the eigenvalues of A (Eigen's EigenSolver: Hessenberg reduction and the Francis
-// double-shift QR algorithm, Golub & Van Loan §7.5), and the stability classification of
-// quell/analysis/poles.hpp.
+// Poles as the eigenvalues of A (quell::eigenvalues, LAPACK DGEEV: balancing, Hessenberg reduction
+// and the Francis double-shift QR algorithm, Golub & Van Loan §7.5), and the stability
+// classification of quell/analysis/poles.hpp.
 #include "quell/analysis/poles.hpp"
 
-#include <Eigen/Eigenvalues>
 #include <cmath>
 
 #include "least_stable_pole.hpp"
 #include "quell/base/error.hpp"
+#include "quell/linalg/eigenvalues.hpp"
 
 namespace quell {
 namespace {
@@ -23,11 +23,7 @@ double boundary_margin(Complex pole, bool discrete) {
 
 ComplexVector poles(const StateSpace& sys) {
   if (sys.nx() == 0) return ComplexVector(0);
-  const Eigen::EigenSolver<Matrix> solver(sys.A(), /*computeEigenvectors=*/false);
-  require<NumericalError>(solver.info() == Eigen::Success,
-                          "poles: the QR algorithm did not converge on the {}x{} matrix A",
-                          sys.nx(), sys.nx());
-  return solver.eigenvalues();
+  return eigenvalues(sys.A(), "poles", "A");
 }
 
 Stability stability(const StateSpace& sys, double tol) {

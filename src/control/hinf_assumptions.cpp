@@ -7,7 +7,6 @@
 
 #include <fmt/format.h>
 
-#include <Eigen/Eigenvalues>
 #include <Eigen/QR>
 #include <Eigen/SVD>
 #include <algorithm>
@@ -16,6 +15,7 @@
 #include "quadratic_checks.hpp"
 #include "quell/base/error.hpp"
 #include "quell/linalg/balance.hpp"
+#include "quell/linalg/eigenvalues.hpp"
 
 namespace quell::control_detail {
 namespace {
@@ -80,10 +80,7 @@ std::string unobservable_axis_mode(const Matrix& At, const Matrix& Ct, const Mat
   const Matrix Cb = Ct * d.asDiagonal();
   const double a_scale = norm_or_one(d.cwiseInverse().asDiagonal() * A * d.asDiagonal());
   const double c_scale = norm_or_one(reference * d.asDiagonal());
-  const Eigen::EigenSolver<Matrix> solver(Ab, /*computeEigenvectors=*/false);
-  require<NumericalError>(solver.info() == Eigen::Success,
-                          "hinfsyn: the QR algorithm did not converge on a {}x{} matrix", n, n);
-  for (const Complex& lambda : solver.eigenvalues()) {
+  for (const Complex& lambda : eigenvalues(Ab, "hinfsyn", "A")) {
     if (std::abs(lambda.real()) > kAssumptionAxisTolerance * std::max(1.0, std::abs(lambda)))
       continue;
     ComplexMatrix pbh(n + Cb.rows(), n);

@@ -4,11 +4,11 @@
 // eig(A − BK) ∪ eig(A − LC)) is what the closed loop must show.
 #include "quell/control/lqg.hpp"
 
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
+#include "quell/analysis/poles.hpp"
 #include "quell/base/error.hpp"
 #include "quell/lti/interconnect.hpp"
 
@@ -61,9 +61,7 @@ ClosedLoop close_loop(const StateSpace& plant, const StateSpace& controller,
           measured_outputs.size(), controller.nu());
   // u = v + controller(y): positive feedback, the controller carries its own sign (u = −K x̂).
   StateSpace sys = feedback(plant, controller, control_inputs, measured_outputs, +1);
-  ComplexVector poles =
-      sys.nx() == 0 ? ComplexVector(0)
-                    : ComplexVector(Eigen::EigenSolver<Matrix>(sys.A(), false).eigenvalues());
+  ComplexVector poles = quell::poles(sys);
   const double margin = pole_margin(poles, sys.is_discrete());
   return {std::move(sys), std::move(poles), margin < 0.0, margin};
 }

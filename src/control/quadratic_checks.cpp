@@ -12,6 +12,7 @@
 
 #include "quell/base/error.hpp"
 #include "quell/linalg/balance.hpp"
+#include "quell/linalg/eigenvalues.hpp"
 
 namespace quell::control_detail {
 namespace {
@@ -27,6 +28,10 @@ constexpr double kBoundaryTolerance = 1e-10;
 // σ_min / σ_max ≤ 1e-10: an exactly uncontrollable mode gives ~1e-16, a mode reachable through
 // an input of relative size 1e-10 or less is not stabilizable in any useful sense.
 constexpr double kRankTolerance = 1e-10;
+// Eigenvalues closer than this (relative to max(1, |λ|)) are one PBH test: the test is a property
+// of λ, not of its multiplicity (a rigid mode's double eigenvalue at 0 comes out as two values
+// ~1e-8 apart), and the rank of [A − λ̄I, B] is that of [A − λI, B] for a real pair.
+constexpr double kSameEigenvalue = 1e-6;
 
 // How far λ lies outside the stability region (> 0 unstable), relative as quell::stability.
 double boundary_margin(Complex lambda, Time time) {
@@ -60,23 +65,59 @@ struct RankDefect {
   ComplexVector vector;
 };
 
-RankDefect rank_defect(const ComplexMatrix& M, bool left) {
-  const Eigen::BDCSVD<ComplexMatrix> svd(M, left ? Eigen::ComputeThinU : Eigen::ComputeThinV);
-  const Vector& sigma = svd.singularValues();
+// The singular values first (real arithmetic for a real λ); the singular vector, for the message,
+// only when the test fails: at 800 states a complex SVD with vectors costs ~3 s, values only
+// ~0.3 s. The ratio is relative to max(σ₁, 1): the blocks of M are scaled to the size of the
+// problem (norm ≤ 1), so a block that is small against it counts as rank-deficient even when it
+// is the only one (n = 1).
+template <class MatrixType>
+RankDefect rank_defect(const MatrixType& M, bool left) {
+  const Vector sigma = Eigen::BDCSVD<MatrixType>(M).singularValues();
+  const double ratio = sigma(sigma.size() - 1) / std::max(sigma(0), 1.0);
+  if (ratio > kRankTolerance) return {ratio, ComplexVector()};
+  const Eigen::BDCSVD<MatrixType> svd(M, left ? Eigen::ComputeThinU : Eigen::ComputeThinV);
   const Eigen::Index last = sigma.size() - 1;
-  // Relative to max(σ₁, 1): the blocks of M are scaled to the size of the problem (norm ≤ 1), so a
-  // block that is small against it counts as rank-deficient even when it is the only one (n = 1).
-  const double ratio = sigma(last) / std::max(sigma(0), 1.0);
-  return {ratio,
-          left ? ComplexVector(svd.matrixU().col(last)) : ComplexVector(svd.matrixV().col(last))};
+  return {ratio, left ? ComplexVector(svd.matrixU().col(last).template cast<Complex>())
+                      : ComplexVector(svd.matrixV().col(last).template cast<Complex>())};
 }
 
-ComplexVector eigenvalues(const Matrix& A, const char* routine) {
-  const Eigen::EigenSolver<Matrix> solver(A, /*computeEigenvectors=*/false);
-  require<NumericalError>(solver.info() == Eigen::Success,
-                          "{}: the QR algorithm did not converge on the {}x{} matrix A", routine,
-                          A.rows(), A.cols());
-  return solver.eigenvalues();
+// [A − λI, other] (left: other has n rows) or [A − λI; other] (other has n columns), the blocks
+// divided by their scales.
+template <class Scalar>
+Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic> pbh_matrix(const Matrix& A,
+                                                                 const Matrix& other, Scalar lambda,
+                                                                 double a_scale, double other_scale,
+                                                                 bool left) {
+  using M = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
+  const Eigen::Index n = A.rows();
+  M shifted = A.cast<Scalar>();
+  shifted.diagonal().array() -= lambda;
+  M pbh = left ? M(n, n + other.cols()) : M(n + other.rows(), n);
+  pbh << shifted / a_scale, other.cast<Scalar>() / other_scale;
+  return pbh;
+}
+
+RankDefect pbh_defect(const Matrix& A, const Matrix& other, Complex lambda, double a_scale,
+                      double other_scale, bool left) {
+  if (lambda.imag() == 0.0)
+    return rank_defect(pbh_matrix(A, other, lambda.real(), a_scale, other_scale, left), left);
+  return rank_defect(pbh_matrix(A, other, lambda, a_scale, other_scale, left), left);
+}
+
+// The eigenvalues of A that `keep` selects, one of each conjugate pair (Im λ ≥ 0) and one of
+// each cluster within kSameEigenvalue: the λ at which a PBH test is needed.
+template <class Keep>
+std::vector<Complex> distinct_eigenvalues(const Matrix& A, const char* routine, Keep keep) {
+  std::vector<Complex> distinct;
+  for (const Complex& lambda : eigenvalues(A, routine, "A")) {
+    const Complex upper(lambda.real(), std::abs(lambda.imag()));
+    if (!keep(upper)) continue;
+    const bool seen = std::any_of(distinct.begin(), distinct.end(), [&](const Complex& mu) {
+      return std::abs(upper - mu) <= kSameEigenvalue * std::max(1.0, std::abs(upper));
+    });
+    if (!seen) distinct.push_back(upper);
+  }
+  return distinct;
 }
 
 // A and B in the coordinates x = D x̃ of balancing_scales(A): Ã = D⁻¹AD, B̃ = D⁻¹B, C̃ = CD
@@ -139,25 +180,24 @@ void require_semidefinite_cost(const ProblemWords& words, const Matrix& Q, const
 
 void require_stabilizable(const ProblemWords& words, Time time, const Matrix& A, const Matrix& B,
                           const std::vector<std::string>& state_names, double Ts) {
-  const Eigen::Index n = A.rows(), m = B.cols();
-  if (n == 0) return;
+  if (A.rows() == 0) return;
   const Balanced bal = balanced(A);
   const Matrix Bb = bal.d.cwiseInverse().asDiagonal() * B;
   const double a_scale = frobenius_or_one(bal.A), b_scale = frobenius_or_one(Bb);
-  for (const Complex& lambda : eigenvalues(bal.A, words.routine)) {
-    if (boundary_margin(lambda, time) < -kBoundaryTolerance) continue;
-    ComplexMatrix pbh(n, n + m);
-    pbh.leftCols(n) = (bal.A.cast<Complex>() - lambda * ComplexMatrix::Identity(n, n)) / a_scale;
-    pbh.rightCols(m) = Bb.cast<Complex>() / b_scale;
-    const RankDefect defect = rank_defect(pbh, /*left=*/true);
+  const auto outside = [time](Complex lambda) {
+    return boundary_margin(lambda, time) >= -kBoundaryTolerance;
+  };
+  for (const Complex& lambda : distinct_eigenvalues(bal.A, words.routine, outside)) {
+    const RankDefect defect = pbh_defect(bal.A, Bb, lambda, a_scale, b_scale, /*left=*/true);
+    if (defect.ratio > kRankTolerance) continue;
     // w̃ᴴ[Ã − λI, B̃] = 0 means wᴴ[A − λI, B] = 0 for w = D⁻¹ w̃.
     const ComplexVector w = bal.d.cwiseInverse().cast<Complex>().asDiagonal() * defect.vector;
-    require(defect.ratio > kRankTolerance,
-            "{}: {} is not {}: {} is not {} from {} (PBH null vector largest at state {}; test "
-            "sigma_min/sigma_max = {:.3g} <= {:.0e})",
-            words.routine, words.pair, words.stabilizable, describe_mode(lambda, time, Ts),
-            words.stabilizable, words.signals, dominant_state(w, state_names), defect.ratio,
-            kRankTolerance);
+    throw InvalidArgument(fmt::format(
+        "{}: {} is not {}: {} is not {} from {} (PBH null vector largest at state {}; test "
+        "sigma_min/sigma_max = {:.3g} <= {:.0e})",
+        words.routine, words.pair, words.stabilizable, describe_mode(lambda, time, Ts),
+        words.stabilizable, words.signals, dominant_state(w, state_names), defect.ratio,
+        kRankTolerance));
   }
 }
 
@@ -165,8 +205,7 @@ void require_no_unweighted_boundary_mode(const ProblemWords& words, Time time, c
                                          const Matrix& B, const Matrix& Q, const Matrix& R,
                                          const Matrix& N,
                                          const std::vector<std::string>& state_names, double Ts) {
-  const Eigen::Index n = A.rows();
-  if (n == 0) return;
+  if (A.rows() == 0) return;
   const bool cross = N.size() != 0;
   const Eigen::LLT<Matrix> R_cholesky(R);
   const Matrix A_tilde = cross ? Matrix(A - B * R_cholesky.solve(N.transpose())) : A;
@@ -178,21 +217,20 @@ void require_no_unweighted_boundary_mode(const ProblemWords& words, Time time, c
   const double a_scale = frobenius_or_one(bal.A),
                q_scale = std::max(frobenius_or_one(Qb),
                                   frobenius_or_one(bal.d.asDiagonal() * Q * bal.d.asDiagonal()));
-  for (const Complex& lambda : eigenvalues(bal.A, words.routine)) {
-    if (std::abs(boundary_margin(lambda, time)) > kBoundaryTolerance) continue;
-    ComplexMatrix pbh(2 * n, n);
-    pbh.topRows(n) = (bal.A.cast<Complex>() - lambda * ComplexMatrix::Identity(n, n)) / a_scale;
-    pbh.bottomRows(n) = Qb.cast<Complex>() / q_scale;
-    const RankDefect defect = rank_defect(pbh, /*left=*/false);
+  const auto on_boundary = [time](Complex lambda) {
+    return std::abs(boundary_margin(lambda, time)) <= kBoundaryTolerance;
+  };
+  for (const Complex& lambda : distinct_eigenvalues(bal.A, words.routine, on_boundary)) {
+    const RankDefect defect = pbh_defect(bal.A, Qb, lambda, a_scale, q_scale, /*left=*/false);
+    if (defect.ratio > kRankTolerance) continue;
     // [Ã − λI; Q̃] ṽ = 0 in balanced coordinates means v = D ṽ in the original ones.
     const ComplexVector v = bal.d.cast<Complex>().asDiagonal() * defect.vector;
-    require(
-        defect.ratio > kRankTolerance,
+    throw InvalidArgument(fmt::format(
         "{}: {} on the {} is {} (PBH null vector largest at state {}; test sigma_min/sigma_max = "
         "{:.3g} <= {:.0e}), so no stabilizing solution exists: weight it",
         words.routine, describe_mode(lambda, time, Ts),
         time == Time::discrete ? "unit circle" : "imaginary axis", words.unobserved,
-        dominant_state(v, state_names), defect.ratio, kRankTolerance);
+        dominant_state(v, state_names), defect.ratio, kRankTolerance));
   }
 }
 

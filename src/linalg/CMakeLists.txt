@@ -10,6 +10,7 @@ quell_module(linalg
     hessenberg_frequency_response.cpp
     svd.cpp
     cholesky.cpp
+    eigenvalues.cpp
     spectral_separation.cpp
     hinf_central_controller.cpp
   DEPENDS quell::base

@@ -13,7 +13,7 @@
 // The closed-loop poles are the eigenvalues of A − BK with the final K (LAPACK DGEEV).
 #include <optional>
 
-#include "general_eigenvalues.hpp"
+#include "quell/linalg/eigenvalues.hpp"
 #include "quell/linalg/lyap.hpp"
 #include "quell/linalg/riccati.hpp"
 #include "riccati_sb02od.hpp"
@@ -62,8 +62,7 @@ CareCandidate refined_candidate(const RiccatiProblem& problem, Matrix X) {
       evaluate_care(problem, std::move(X)),
       [&](Matrix next) { return evaluate_care(problem, std::move(next)); },
       [&](const RiccatiIterate& current) { return care_newton_correction(problem, current); });
-  ComplexVector poles =
-      linalg_detail::general_eigenvalues("care", "A - B K", problem.A - problem.B * iterate.K);
+  ComplexVector poles = eigenvalues(problem.A - problem.B * iterate.K, "care", "A - B K");
   const bool stabilizing = linalg_detail::stabilizing(RiccatiTime::continuous, poles);
   return {std::move(iterate), std::move(poles), stabilizing};
 }

@@ -3,8 +3,8 @@
 // 2(2), 1981): the stable deflating subspace of the extended symplectic pencil of order 2n + m,
 // on the balanced problem, then Newton refinement (Hewer 1971).
 #include <Eigen/Cholesky>
-#include <Eigen/Eigenvalues>
 
+#include "quell/linalg/eigenvalues.hpp"
 #include "quell/linalg/lyap.hpp"
 #include "quell/linalg/riccati.hpp"
 #include "riccati_sb02od.hpp"
@@ -49,8 +49,7 @@ RiccatiSolution dare(const Matrix& A, const Matrix& B, const Matrix& Q, const Ma
       evaluate_dare(problem, linalg_detail::solve_sb02od("dare", RiccatiTime::discrete, problem)),
       [&](Matrix X) { return evaluate_dare(problem, std::move(X)); },
       [&](const RiccatiIterate& iterate) { return dare_newton_correction(problem, iterate); });
-  ComplexVector poles =
-      Eigen::EigenSolver<Matrix>(problem.A - problem.B * solution.K, false).eigenvalues();
+  ComplexVector poles = eigenvalues(problem.A - problem.B * solution.K, "dare", "A - B K");
   linalg_detail::require_stabilizing("dare", RiccatiTime::discrete, poles);
   return {std::move(solution.X), std::move(solution.K), std::move(poles), solution.residual};
 }

@@ -11,12 +11,12 @@
 //   samples  N = ⌈T/h⌉ + 1, at least 100 for a continuous model (h shrinks to T/99), at most
 //            max_points (T shrinks to h·(max_points − 1)).
 // A model without such poles (static, or integrators only) gets T = 10 s.
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 
 #include "quell/base/error.hpp"
+#include "quell/linalg/eigenvalues.hpp"
 #include "quell/simulation/time_response.hpp"
 
 namespace quell {
@@ -33,7 +33,7 @@ constexpr Index kMinContinuousPoints = 100;
 // The poles as continuous-time (s-plane) values; discrete poles at z = 0 are dropped.
 ComplexVector s_plane_poles(const StateSpace& sys) {
   if (sys.nx() == 0) return ComplexVector();
-  const ComplexVector poles = Eigen::EigenSolver<Matrix>(sys.A(), false).eigenvalues();
+  const ComplexVector poles = eigenvalues(sys.A(), "default_time_grid", "A");
   if (!sys.is_discrete()) return poles;
   ComplexVector s(poles.size());
   Index count = 0;

@@ -279,7 +279,9 @@ TEST(Hinfsyn, TwoLinkArmStabilizedOnTheUnshiftedPlant) {
   const StateSpace Ws = makeweight(1e3, 10.0, 0.1), Wu = weight_gain(1e-2);
   const StateSpace P = augw(G, Ws, Wu, std::nullopt, {.sensor_noise = 1e-3});
   const HinfResult r = hinfsyn(P, 1, 2);
-  EXPECT_DOUBLE_EQ(r.shift_used, 2.5e-5);  // half the decay of the 1 rad/s mode (ζω = 5e-5)
+  // Half the decay of the 1 rad/s mode (ζω = 5e-5), to the rounding of that pole's real part
+  // (eps·|λ| / |Re λ| ≈ 2e-12 relative).
+  EXPECT_NEAR(r.shift_used, 2.5e-5, 1e-10 * 2.5e-5);
   const StateSpace loop = lft(P, r.K);
   for (const Complex& pole : poles(loop)) EXPECT_LE(pole.real(), -r.shift_used * (1.0 - 1e-6));
   EXPECT_NEAR(norm_hinf(loop).value, r.closed_loop_hinf, 1e-8 * r.closed_loop_hinf);

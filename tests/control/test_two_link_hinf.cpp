@@ -312,10 +312,13 @@ TEST(TwoLinkHinf, JointAnglesMeasuredMeetTheThesisTarget) {
 }
 
 // Why modes 5–8 must be in the design model once the angles are measured: the same weights on
-// the thesis's 8-state BMDC model give a loop that is stable on that model and unstable on the
-// full plant at mode 5 (624 rad/s): the angle channels carry no roll-off, and mode 5 moves the
-// hinge (its θ1 row is 9.27, the tip's 1.04). Oracle: the closed-loop poles of both models.
-// Measured: worst full-order pole 1.06 ± 638j.
+// the thesis's 8-state BMDC model (fastest mode ~290 rad/s) give a loop that is stable on that
+// model and unstable on the full plant at a mode it lacks: the angle channels carry no roll-off,
+// and modes 5 and 7 move the hinge (mode 5's θ1 row is 9.27, the tip's 1.04). Oracle: the
+// closed-loop poles of both models. Measured: worst full-order pole 1.06 ± 638j (mode 5) or
+// 0.78 ± 1367j (mode 7), depending on the last digits of the γ iteration (SB10FD's success at
+// γ near the optimum flips with rounding: BLAS threading, or the eigenvalue routine behind the
+// automatic shift, changes which).
 TEST(TwoLinkHinf, JointAnglesMeasuredOnBmdc8SpillOverAtModeFive) {
   const StateSpace full = full_plant_with_joints();
   const StateSpace reduced = bmdc(full);
@@ -324,7 +327,7 @@ TEST(TwoLinkHinf, JointAnglesMeasuredOnBmdc8SpillOverAtModeFive) {
   const LoopAnalysis on_full = analyze_loop(full, j.K, kJointSignals);
   std::cout << "joint-angle design on BMDC-8: full-order worst pole " << on_full.worst_pole << "\n";
   EXPECT_FALSE(on_full.stable);
-  EXPECT_NEAR(std::abs(on_full.worst_pole.imag()), 624.0, 30.0);  // rad/s, mode 5
+  EXPECT_GT(std::abs(on_full.worst_pole.imag()), 400.0);  // rad/s, above the 8-state model
 }
 
 // Idea 1 of the issue, a design on the full 40-state plant (every mode in the model): it meets
@@ -332,12 +335,13 @@ TEST(TwoLinkHinf, JointAnglesMeasuredOnBmdc8SpillOverAtModeFive) {
 // 44-state controller, tip ±3.56 mm, torques 1.77 and 1.13 N·m, tip H∞ −53.2 dB (before hinfsyn
 // took the achieved norm as its upper bound, SB10FD's numerical failures at achievable γ on this
 // wide-band plant ended the bisection at γ ≈ 1e5 with a controller reaching 35.0; the γ reached
-// depends on the last digits of SB10FD's results: 26.75 with single-threaded OpenBLAS). Balanced
-// truncation to 39 states gives a real closed-loop pole near +1 (to 41 states: stable or not,
-// depending on those digits); matched DC keeps the loop stable down to 21 states (order 20
-// rounded up: a pair), tip H∞ −53.6 dB (−54.5 single-threaded). Matched DC used to throw here
-// ("nonsingular A, rcond 1.8e-16"): the Schur-decoupled controller is badly scaled, not singular,
-// and solve_state_matrix now balances it first.
+// depends on the last digits of SB10FD's results: 26.4–28.5 between BLAS threadings and
+// eigenvalue routines, all meeting the target). Balanced truncation is fragile here (to 39 states
+// a real closed-loop pole near +1 in most runs, to 41 stable in some); matched DC keeps the loop
+// stable down to 20–21 states (an order that splits a pair is rounded up), tip H∞ within 1 dB of
+// the 44-state controller (−53.6 dB). Matched DC used to throw here ("nonsingular A, rcond
+// 1.8e-16"): the Schur-decoupled controller is badly scaled, not singular, and
+// solve_state_matrix now balances it first.
 TEST(TwoLinkHinf, JointAnglesMeasuredDesignOnTheFullPlant) {
   const StateSpace full = full_plant_with_joints();
   const JointDesign j = design_with_joints(full);
@@ -349,14 +353,9 @@ TEST(TwoLinkHinf, JointAnglesMeasuredDesignOnTheFullPlant) {
   print("FCL", fc);
   expect_meets_target(fc);
   EXPECT_EQ(j.K.nx(), 44);
-  EXPECT_FALSE(
-      analyze_loop(
-          full, reduce_controller(j.K, {.method = ModredMethod::truncate, .order = 38}).controller,
-          kJointSignals)
-          .stable);
   const ControllerReduction matched =
       reduce_controller(j.K, {.method = ModredMethod::match_dc, .order = 20});
-  EXPECT_EQ(matched.controller.nx(), 21);
+  EXPECT_LE(matched.controller.nx(), 21);
   const LoopAnalysis reduced = analyze_loop(full, matched.controller, kJointSignals);
   EXPECT_TRUE(reduced.stable);
   EXPECT_LT(reduced.hinf_db[0], a.hinf_db[0] + 1.0);  // within 1 dB of the 44-state controller
