@@ -1,11 +1,14 @@
 // Gramians against closed forms and the Lyapunov residual.
 #include <gtest/gtest.h>
 
+#include <Eigen/SparseCore>
 #include <cmath>
 #include <cstdio>
+#include <random>
 #include <string>
 #include <vector>
 
+#include "analysis/modal_lyapunov.hpp"
 #include "matrix_compare.hpp"
 #include "modal_models.hpp"
 #include "quell/analysis/gram.hpp"
@@ -104,6 +107,132 @@ TEST(Gram, ModalDiscreteAgreesWithDense) {
   EXPECT_TRUE(testing::matrices_near(gram(sys, GramianType::controllability, GramMethod::modal),
                                      gram(sys, GramianType::controllability, GramMethod::dense),
                                      kGramTol));
+}
+
+// A block-diagonal A from its diagonal blocks, and B, C standard normal (seeded).
+StateSpace block_diagonal_model(const std::vector<Matrix>& blocks, double Ts, unsigned seed) {
+  Eigen::Index n = 0;
+  for (const Matrix& block : blocks) n += block.rows();
+  Matrix A = Matrix::Zero(n, n);
+  Eigen::Index start = 0;
+  for (const Matrix& block : blocks) {
+    A.block(start, start, block.rows(), block.rows()) = block;
+    start += block.rows();
+  }
+  std::mt19937 generator(seed);
+  std::normal_distribution<double> normal;
+  Matrix B(n, 2), C(3, n);
+  for (auto& x : B.reshaped()) x = normal(generator);
+  for (auto& x : C.reshaped()) x = normal(generator);
+  return StateSpace(A, B, C, Matrix::Zero(3, 2), Ts);
+}
+
+Matrix mode_block(double omega, double zeta) {
+  Matrix block(2, 2);
+  block << 0.0, 1.0, -omega * omega, -2.0 * zeta * omega;
+  return block;
+}
+
+// exp(A T) of a 2×2 block with eigenvalues σ ± jν: e^{σT}(cos(νT) I + sin(νT)/ν (A − σI)).
+Matrix discrete_mode_block(double omega, double zeta, double Ts) {
+  const Matrix A = mode_block(omega, zeta);
+  const double sigma = -zeta * omega, nu = omega * std::sqrt(1.0 - zeta * zeta);
+  const Matrix shifted = A - sigma * Matrix::Identity(2, 2);
+  return std::exp(sigma * Ts) *
+         (std::cos(nu * Ts) * Matrix::Identity(2, 2) + std::sin(nu * Ts) / nu * shifted);
+}
+
+void expect_modal_agrees_with_dense(const StateSpace& sys) {
+  ASSERT_TRUE(modal_blocks(sys.A()).has_value());
+  for (const GramianType type : {GramianType::controllability, GramianType::observability}) {
+    const double difference =
+        scaled_difference(gram(sys, type, GramMethod::modal), gram(sys, type, GramMethod::dense));
+    EXPECT_LE(difference, kPathAgreement) << (type == GramianType::controllability ? "Wc" : "Wo");
+  }
+}
+
+// Oracle: the dense path (SB03MD). The modal path mixes its closed form (lightly and well damped
+// modes, a non-modal complex block) with its Kronecker fallback (an overdamped block with real
+// eigenvalues, nearly critically damped blocks whose eigenvectors are nearly parallel: at
+// ζ = 1 − 1e-8, κ(V) ≈ 1.4e4 and the closed form would lose κ(V)²ε ≈ 4e-8; 1×1 blocks) in one
+// model, pairs of all kinds.
+TEST(Gram, ModalMixedBlocksAgreeWithDense) {
+  Matrix complex_block(2, 2);
+  complex_block << -1.0, 4.0, -2.0, -3.0;
+  const std::vector<Matrix> blocks{
+      mode_block(30.0, 5e-5), mode_block(50.0, 1.5),        Matrix::Constant(1, 1, -7.0),
+      mode_block(200.0, 0.3), mode_block(80.0, 0.999),      mode_block(120.0, 1.0 - 1e-8),
+      complex_block,          Matrix::Constant(1, 1, -0.5), mode_block(1e3, 5e-5)};
+  expect_modal_agrees_with_dense(block_diagonal_model(blocks, 0.0, 5));
+}
+
+// Oracle: the dense Stein solver (SB03MD, discrete) on lightly damped discretized modes
+// (|λ| = e^{−ζωT}, 1 − |λ| down to 5e-6: the Stein denominators λᵢλ̄ⱼ − 1 are small; the dense
+// solver's own error grows like ε/(1 − |λ|²), 2e-10 at 1 − |λ| = 5e-7) mixed with a
+// real-eigenvalue block and a 1×1 block (the Kronecker fallback).
+TEST(Gram, ModalDiscreteLightlyDampedAgreesWithDense) {
+  Matrix real_block(2, 2);
+  real_block << 0.5, 0.1, 0.0, -0.2;
+  const double Ts = 1e-3;
+  const std::vector<Matrix> blocks{discrete_mode_block(100.0, 5e-5, Ts),
+                                   discrete_mode_block(300.0, 5e-5, Ts),
+                                   discrete_mode_block(300.0 * (1.0 + 1e-6), 5e-5, Ts),
+                                   real_block,
+                                   discrete_mode_block(2e3, 0.05, Ts),
+                                   Matrix::Constant(1, 1, 0.7)};
+  expect_modal_agrees_with_dense(block_diagonal_model(blocks, Ts, 9));
+}
+
+// Oracle: the dense path (SB03MD). Two modes of nearly (ω and ω(1 + 1e-9)) or exactly the same
+// frequency: λᵢ + λ̄ⱼ ≈ −2ζω, so the cross block is as large as the diagonal ones and its
+// denominator rests on the damping alone.
+TEST(Gram, ModalNearCoincidentFrequenciesAgreeWithDense) {
+  for (const double offset : {1e-9, 0.0})
+    for (const double omega : {1.0, 300.0, 4e4}) {
+      const std::vector<Matrix> blocks{mode_block(omega, 5e-5),
+                                       mode_block(omega * (1.0 + offset), 5e-5)};
+      SCOPED_TRACE(::testing::Message() << "omega " << omega << " offset " << offset);
+      expect_modal_agrees_with_dense(block_diagonal_model(blocks, 0.0, 17));
+    }
+}
+
+// Oracle: the residual ‖A Wc + Wc Aᵀ + B Bᵀ‖_F / ‖B Bᵀ‖_F, independent of the solver, on a
+// thesis-like 800-state model (ζ = 5e-5, ω log-uniform in [50, 5e4], inputs on the velocities).
+// Mode by mode the residual is the rounding of 4ζω·Wc(v, v) against b² (ε‖B Bᵀ‖ each), so 1e-13
+// leaves a margin of 25 over the measured 3.7e-15 (the dense path: 5e-15). With inputs on the
+// positions too this measure is meaningless: ω²·Wc(p, v) ≈ ω²b²/2 rounds to ε·ω² ≈ 1e-6‖B Bᵀ‖
+// for any solver.
+constexpr double kResidual800 = 1e-13;
+
+TEST(Gram, ModalResidualAt800States) {
+  const StateSpace modes = testing::random_modal_model(400, 5e-5, 50.0, 5e4, 2, 2, 23);
+  Matrix B = modes.B();
+  for (Eigen::Index k = 0; k < B.rows(); k += 2) B.row(k).setZero();
+  const StateSpace sys(modes.A(), B, modes.C());
+  const Matrix Wc = gram(sys, GramianType::controllability, GramMethod::modal);
+  const Eigen::SparseMatrix<double> A = sys.A().sparseView();
+  const Matrix Q = B * B.transpose();
+  const Matrix AW = A * Wc;
+  const double residual = (AW + AW.transpose() + Q).norm() / Q.norm();
+  EXPECT_LE(residual, kResidual800);
+  std::printf("800 states: relative residual %.3g\n", residual);
+}
+
+// Oracle: λᵢ + λⱼ = 0 makes the block equation singular (gram rejects such models first; the
+// solver's own check): an undamped mode with itself (λ + λ̄ = 0, closed form) and a rigid mode
+// with itself (double eigenvalue 0, Kronecker fallback), each named by its first state.
+TEST(Gram, ModalLyapunovSingularPairNamesTheBlocks) {
+  for (const double rigid : {0.0, 1.0}) {
+    const Matrix marginal = rigid == 1.0 ? mode_block(0.0, 0.0) : mode_block(20.0, 0.0);
+    const StateSpace sys = block_diagonal_model({mode_block(10.0, 0.01), marginal}, 0.0, 3);
+    try {
+      detail::modal_lyapunov(sys.A(), {2, 2}, sys.B(), false, false);
+      FAIL() << "expected NumericalError";
+    } catch (const NumericalError& e) {
+      EXPECT_NE(std::string(e.what()).find("blocks at states 3 and 3"), std::string::npos)
+          << e.what();
+    }
+  }
 }
 
 // Oracle: the definition of the block structure, on hand-made matrices.
