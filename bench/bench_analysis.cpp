@@ -49,14 +49,11 @@ void BM_Poles200States(benchmark::State& state) {
 }
 BENCHMARK(BM_Poles200States)->Unit(benchmark::kMillisecond);
 
-// The controllability Gramian by the modal path (closed form per pair of modes, O(n²)) at 40,
-// 200 and 800 states (the size); bench_reduction has the dense path beside it.
-void BM_Gram(benchmark::State& state) {
-  const StateSpace sys = modal_model(state.range(0) / 2, 2, 2);
+void BM_Gram60States(benchmark::State& state) {
+  const StateSpace sys = modal_model(30, 3, 2);
   for (auto _ : state)
     benchmark::DoNotOptimize(quell::gram(sys, quell::GramianType::controllability));
-  state.SetComplexityN(state.range(0));
 }
-BENCHMARK(BM_Gram)->Arg(40)->Arg(200)->Arg(800)->Unit(benchmark::kMillisecond)->Complexity();
+BENCHMARK(BM_Gram60States)->Unit(benchmark::kMillisecond);
 
 }  // namespace
