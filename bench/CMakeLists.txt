@@ -1,8 +1,9 @@
-# Google Benchmarks, one file per module; never run by `make test`.
+# Google Benchmarks, one file per module; never run by `make test`. Their main() is
+# benchmark_main.cpp (quell's process settings, then Google Benchmark's).
 function(quell_bench name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS" ${ARGN})
-  add_executable(${name} ${ARG_SOURCES})
-  target_link_libraries(${name} PRIVATE ${ARG_DEPENDS} quell_warnings benchmark::benchmark_main)
+  add_executable(${name} ${ARG_SOURCES} benchmark_main.cpp)
+  target_link_libraries(${name} PRIVATE ${ARG_DEPENDS} quell_warnings benchmark::benchmark)
 endfunction()
 
 quell_bench(bench_linalg SOURCES bench_linalg.cpp DEPENDS quell::linalg)

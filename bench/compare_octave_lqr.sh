@@ -7,7 +7,7 @@
 # rad/s, 1 input on the velocity states, 1 output on the positions, seeded, made by Octave;
 # weights Q = 1e6·CᵀC (the tip), R = 1. Then the thesis cantilever (examples/cantilever/
 # cantilever.json, 40 states) for several tip weights. For a time ratio where Octave succeeds:
-# "mild" models, 20 and 100 modes, ζ = 0.02, ω 50 .. 500 rad/s.
+# "mild" models, 20, 100 and 400 modes, ζ = 0.02, ω 50 .. 500 rad/s.
 # Usage: bench/compare_octave_lqr.sh [BUILD_DIR]   (not part of `make test`)
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
@@ -49,7 +49,7 @@ end
 for modes = [20 100 400]
   save_and_run(sprintf("modal%d.mat", 2 * modes), modal_model(modes, 5e-5, 5e4));
 end
-for modes = [20 100]
+for modes = [20 100 400]
   save_and_run(sprintf("mild%d.mat", 2 * modes), modal_model(modes, 0.02, 500));
 end
 m = jsondecode(fileread("cantilever.json"));
@@ -64,7 +64,7 @@ echo "compare_octave_lqr: Octave" >&2
 octave_out="$(octave --no-gui --norc -q compare.m 2>&1 | grep -E '^\{')"
 echo "compare_octave_lqr: quell" >&2
 quell_out="$("$build/bench/compare_octave_lqr" modal40.mat modal200.mat modal800.mat mild40.mat \
-  mild200.mat cantilever.json)"
+  mild200.mat mild800.mat cantilever.json)"
 echo "octave:"; echo "$octave_out"
 echo "quell:"; echo "$quell_out"
 field() { sed -nE "s/.*\"$2\": \"?([^,}\"]*)\"?.*/\1/p" <<<"$1"; }
