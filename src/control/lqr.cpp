@@ -1,8 +1,9 @@
 // Linear-quadratic regulator (Kalman, "Contributions to the theory of optimal control", Bol. Soc.
 // Mat. Mexicana 5, 1960; the cross term and the output weighting as in Anderson & Moore, Optimal
 // Control: Linear Quadratic Methods, 1990, §2.4 and §6.1), MATLAB's lqr / dlqr / lqry
-// conventions, through quell::care / quell::dare (SLICOT SB02OD on the balanced problem, then
-// Newton refinement) after checks that name a failing condition in the design's own terms.
+// conventions, through quell::care / quell::dare (SLICOT SB02MD or SB02OD on the balanced
+// problem, then Newton refinement) after checks that name a failing condition in the design's
+// own terms.
 #include "quell/control/lqr.hpp"
 
 #include "quell/base/error.hpp"
