@@ -1,5 +1,5 @@
-// The quell side of bench/compare_octave_reduction.sh: times hsvd (all values, and the 10 leading
-// ones) and the reduction to 10 states
+// The quell side of bench/compare_octave_reduction.sh: times the controllability Gramian, hsvd (all
+// values, and the 10 leading ones) and the reduction to 10 states
 // (matched DC and balanced truncation, without the H∞ error) on the model files the script wrote
 // with Octave, and prints the seconds as one JSON object per model.
 // Usage: compare_octave_reduction MODEL.mat...
@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "median_time.hpp"
+#include "quell/analysis/gram.hpp"
 #include "quell/base/heap.hpp"
 #include "quell/io/model_file.hpp"
 #include "quell/reduction/balreal.hpp"
@@ -32,6 +33,8 @@ int main(int argc, char** argv) {
                         .sum();
       });
     };
+    const double gram_s = quell::bench::median_seconds(
+        3, [&] { checksum += quell::gram(sys, quell::GramianType::controllability).trace(); });
     const double hsvd_s =
         quell::bench::median_seconds(3, [&] { checksum += quell::hsvd(sys).sum(); });
     const double hsv10_s =
@@ -39,9 +42,9 @@ int main(int argc, char** argv) {
     const double spa_s = reduce_with(quell::ReductionMethod::match_dc);
     const double bta_s = reduce_with(quell::ReductionMethod::truncate);
     fmt::print(
-        "{{\"states\": {}, \"hsvd\": {:.6g}, \"hsv10\": {:.6g}, \"spa\": {:.6g}, "
-        "\"bta\": {:.6g}, \"checksum\": {:.3g}}}\n",
-        sys.nx(), hsvd_s, hsv10_s, spa_s, bta_s, checksum);
+        "{{\"states\": {}, \"gram\": {:.6g}, \"hsvd\": {:.6g}, \"hsv10\": {:.6g}, "
+        "\"spa\": {:.6g}, \"bta\": {:.6g}, \"checksum\": {:.3g}}}\n",
+        sys.nx(), gram_s, hsvd_s, hsv10_s, spa_s, bta_s, checksum);
   }
   return 0;
 }

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Side by side: Hankel singular values and reduction to 10 states in quell and in GNU Octave's
-# control package (hsvd; spamodred = singular perturbation / matched DC, btamodred = balanced
+# Side by side: the controllability Gramian, Hankel singular values and reduction to 10 states in
+# quell and in GNU Octave's control package (gram; hsvd; spamodred = singular perturbation / matched DC, btamodred = balanced
 # truncation; Octave has no balred), on the same model files, in one run: the time ratios
 # (Octave / quell; > 1 means quell is faster) and the log-log slope 40 → 800 states of both.
 # hsv10 is quell's `hsvd(sys, 10)` (the 10 leading values, O(n²) on a modal model of ≥ 128
@@ -35,10 +35,11 @@ end
 for modes = [20 100 400]
   sys = modal_model(modes, 50, 5e4);
   save_model(sprintf("modal%d.mat", 2 * modes), sys);
+  t_gram = median_time(@() gram(sys, "c"), 3);
   t_hsvd = median_time(@() hsvd(sys), 3);
   t_spa = median_time(@() spamodred(sys, 10), 3);
   t_bta = median_time(@() btamodred(sys, 10), 3);
-  printf("{\"states\": %d, \"hsvd\": %.6g, \"spa\": %.6g, \"bta\": %.6g}\n", 2 * modes, t_hsvd, t_spa, t_bta);
+  printf("{\"states\": %d, \"gram\": %.6g, \"hsvd\": %.6g, \"spa\": %.6g, \"bta\": %.6g}\n", 2 * modes, t_gram, t_hsvd, t_spa, t_bta);
 end
 % The hard cases: report what Octave says, and how far its Gramian is from the closed form
 % Wc(2k-1, 2k-1) = |b_k|^2 / (4 zeta w_k^3) of mode k (exact up to O(zeta) coupling terms).
@@ -81,14 +82,14 @@ printf "%-7s %-6s %12s %12s %10s\n" states op octave_s quell_s ratio
 for n in 40 200 800; do
   o="$(grep "\"states\": $n," <<<"$octave_out")"
   q="$(grep "\"states\": $n," <<<"$quell_out")"
-  for op in hsvd hsv10 spa bta; do
+  for op in gram hsvd hsv10 spa bta; do
     oop="${op/hsv10/hsvd}"
     awk -v n="$n" -v op="$op" -v o="$(field "$o" "$oop")" -v q="$(field "$q" "$op")" \
       'BEGIN { printf "%-7s %-6s %12.4g %12.4g %10.1f\n", n, op, o, q, o / q }'
   done
 done
 echo "scaling exponent (log-log slope 40 -> 800 states):"
-for op in hsvd hsv10 spa bta; do
+for op in gram hsvd hsv10 spa bta; do
   o40="$(field "$(grep '"states": 40,' <<<"$octave_out")" "${op/hsv10/hsvd}")"
   o800="$(field "$(grep '"states": 800,' <<<"$octave_out")" "${op/hsv10/hsvd}")"
   q40="$(field "$(grep '"states": 40,' <<<"$quell_out")" "$op")"

@@ -35,6 +35,13 @@ constexpr double kAxisTolerance = 1e-9;
 constexpr double kNormAcceptance = 1e-6;
 // The automatic shift is at most 1e-3·max(1, ρ(A)) so that it stays small against the dynamics.
 constexpr double kShiftCap = 1e-3;
+// When SB10FD fails at every γ on A + εI with the automatic ε, the design is tried again on
+// A + 10ᵏεI, k = 1, 2, 3 (each plant checked against the assumptions). With a rigid mode at 0
+// the X-Riccati Hamiltonian of A + εI has eigenvalues ±ε, which SB10FD can take for imaginary
+// ones: on the 40-state 2L2JM with the joint angles measured and a low-pass Ws, every γ up to
+// 1e40 failed at ε = 2.5e-5 ("X-Riccati has no stabilizing solution") and ε = 2.5e-4 gives γ 16.
+constexpr int kShiftRetries = 3;
+constexpr double kShiftRetryStep = 10.0;
 // The bracket search steps γ by decades, over at most 40 of them each way.
 constexpr double kBracketStep = 10.0;
 constexpr int kMaxDecades = 40;
@@ -239,24 +246,67 @@ std::string pole_list(const ComplexVector& poles) {
   return text;
 }
 
+// The outcome of a search: the best controller, the shift it was designed with, the norm it
+// achieves on the shifted plant and the number of suboptimal solves.
+struct Design {
+  Controller K;
+  double shift = 0.0;
+  double gamma = 0.0;
+  int iterations = 0;
+};
+
+// The best controller on A + shift·I (the plant checked before), or NumericalError when no γ is.
+Design search_at(const StateSpace& P, Index nmeas, Index ncon, double shift,
+                 const HinfOptions& options) {
+  const SolverPlant plant = solver_plant(P, shift, nmeas, ncon);
+  Search search{plant};
+  bracket(search, options);
+  bisect(search, options);
+  return {std::move(*search.best), shift, search.hi, search.iterations};
+}
+
+// search_at with the automatic shift and, when no γ is achievable there (or SB10FD reports a rank
+// failure that quell's own assumption check did not find), with the larger shifts of
+// kShiftRetries; the first failure is reported, with its type, if none works.
+Design search_with_retries(const StateSpace& P, Index nmeas, Index ncon, double automatic,
+                           const HinfOptions& options) {
+  try {
+    return search_at(P, nmeas, ncon, automatic, options);
+  } catch (const Error& first) {
+    if (options.shift >= 0.0 || automatic == 0.0) throw;
+    std::string tried;
+    for (int k = 1; k <= kShiftRetries; ++k) {
+      const double larger = automatic * std::pow(kShiftRetryStep, k);
+      tried += fmt::format("{}{:.3g}", tried.empty() ? "" : ", ", larger);
+      try {
+        require_assumptions(P, nmeas, ncon, larger);
+        return search_at(P, nmeas, ncon, larger, options);
+      } catch (const Error&) {
+        continue;  // that shift breaks an assumption or fails too: try the next
+      }
+    }
+    const std::string message =
+        fmt::format("{} (at eps = {:.3g}; also tried eps = {})", first.what(), automatic, tried);
+    if (dynamic_cast<const InvalidArgument*>(&first) != nullptr) throw InvalidArgument(message);
+    throw NumericalError(message);
+  }
+}
+
 }  // namespace
 
 HinfResult hinfsyn(const StateSpace& P, Index nmeas, Index ncon, const HinfOptions& options) {
   require_fits(P, nmeas, ncon);
   require_options(options);
-  const double shift = checked_shift(P, nmeas, ncon, options.shift);
-  const SolverPlant plant = solver_plant(P, shift, nmeas, ncon);
-  Search search{plant};
-  bracket(search, options);
-  bisect(search, options);
-
-  HinfResult r{.K = as_model(*search.best, shift)
+  const double automatic = checked_shift(P, nmeas, ncon, options.shift);
+  const Design design = search_with_retries(P, nmeas, ncon, automatic, options);
+  const double shift = design.shift;
+  HinfResult r{.K = as_model(design.K, shift)
                         .with_input_names({P.output_names().end() - nmeas, P.output_names().end()})
                         .with_output_names({P.input_names().end() - ncon, P.input_names().end()})
                         .with_state_names(numbered_names("xK", P.nx()))};
-  r.gamma = search.hi;
+  r.gamma = design.gamma;
   r.shift_used = shift;
-  r.iterations = search.iterations;
+  r.iterations = design.iterations;
   const StateSpace loop = lft(P, r.K);
   r.closed_loop_poles = poles(loop);
   require<NumericalError>(stability(loop) == Stability::stable,
@@ -264,6 +314,11 @@ HinfResult hinfsyn(const StateSpace& P, Index nmeas, Index ncon, const HinfOptio
                           "unshifted plant (closed-loop poles {}); not returned",
                           r.gamma, pole_list(r.closed_loop_poles));
   r.closed_loop_hinf = norm_hinf(loop).value;
+  if (shift != automatic)
+    r.warnings.push_back(fmt::format(
+        "no gamma was achievable on A + {:.3g} I (SB10FD failed at every gamma): designed on "
+        "A + {:.3g} I",
+        automatic, shift));
   if (shift > 0.0)
     r.warnings.push_back(fmt::format(
         "designed on A + {:.3g} I (poles on the imaginary axis): every closed-loop pole has "

@@ -19,6 +19,7 @@
 // thesis's kind of disturbance (seeded uniform [−10, 10] N held at 100 Hz, Appendix F), the
 // thesis's targets and numbers (tip within ±4 mm, torques within ±2 Nm, −58.2 dB), the spillover
 // the issue reports for a naive design (unstable full-order loop).
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -241,17 +242,23 @@ struct JointDesign {
 // z = [Ws tip; Wu τ1; Wu τ2]. Ws = 600/m, flat, on the noise-free tip only (1.7 mm of tip per
 // 10 N; a MIMO 1×3 weight picks the tip); Wu as the tip-only design (0.05/N·m at DC rising to
 // 500/N·m above ~300 rad/s, order 2: the roll-off for the modes above the design model).
-JointDesign design_with_joints(const StateSpace& model) {
+// The tip's weight on the measurement vector [tip; θ1; θ2]: `tip` (1×1) on the first entry.
+StateSpace tip_only(const StateSpace& tip) {
+  Matrix pick = Matrix::Zero(1, 3);
+  pick(0, 0) = 1.0;
+  return series(StateSpace::gain(pick), tip);
+}
+
+JointDesign design_with_joints(const StateSpace& model,
+                               const StateSpace& Ws = tip_only(weight_gain(600.0))) {
   Matrix force = Matrix::Identity(3, 3);
   force(1, 1) = kForce;
   const Matrix scale = measurement_scale();
   const StateSpace G = series(series(StateSpace::gain(force), model), StateSpace::gain(scale))
                            .with_input_groups({{"control", {0, 2}}, {"disturbance", {1}}});
-  Matrix tip_weight = Matrix::Zero(1, 3);
-  tip_weight(0, 0) = 600.0;
   const StateSpace Wu = weight(0.05, 300.0, 500.0, 2);
-  const StateSpace P = augw(G, StateSpace::gain(tip_weight), diagonal_weight({Wu, Wu}),
-                            std::nullopt, {.sensor_noise = kTipNoise});
+  const StateSpace P =
+      augw(G, Ws, diagonal_weight({Wu, Wu}), std::nullopt, {.sensor_noise = kTipNoise});
   HinfResult h = hinfsyn(P, /*nmeas=*/3, /*ncon=*/2);
   StateSpace K = series(StateSpace::gain(scale), h.K);
   return {std::move(h), std::move(K)};
@@ -359,6 +366,31 @@ TEST(TwoLinkHinf, JointAnglesMeasuredDesignOnTheFullPlant) {
   const LoopAnalysis reduced = analyze_loop(full, matched.controller, kJointSignals);
   EXPECT_TRUE(reduced.stable);
   EXPECT_LT(reduced.hinf_db[0], a.hinf_db[0] + 1.0);  // within 1 dB of the 44-state controller
+}
+
+// A low-pass tip weight (6000/m at DC, 600 at 10 rad/s, 60 at high frequency) on the same
+// joint-angle plant: on A + 2.5e-5·I (the automatic shift: half the decay of the 1 rad/s mode)
+// SB10FD fails at every γ up to 1e40 ("the X-Riccati equation has no stabilizing solution"),
+// though the problem is regular (quell's assumption check passes); with the rigid mode the
+// X-Hamiltonian has eigenvalues ±ε. hinfsyn then designs on 10ε (oracles: the closed-loop poles
+// of the unshifted plant, all with Re ≤ −10ε; its H∞ norm by norm_hinf against γ). Measured:
+// γ 15.9, tip 6.81 mm, torques 1.65 / 1.76 N·m, tip H∞ −33.6 dB — the low-pass weight asks less
+// above 10 rad/s than the flat 600/m of the designs above, so it does not meet the 4 mm.
+TEST(TwoLinkHinf, LowPassWeightNeedsALargerShift) {
+  const StateSpace full = full_plant_with_joints();
+  const StateSpace Ws = tip_only(weight(6000.0, 10.0, 60.0));
+  const JointDesign j = design_with_joints(full, Ws);
+  std::cout << "low-pass Ws: gamma " << j.h.gamma << ", shift " << j.h.shift_used << "\n";
+  EXPECT_NEAR(j.h.shift_used, 2.5e-4, 1e-9);
+  ASSERT_FALSE(j.h.warnings.empty());
+  EXPECT_THAT(j.h.warnings.front(),
+              ::testing::HasSubstr("no gamma was achievable on A + 2.5e-05 I"));
+  const auto [t, d] = disturbance();
+  const LoopAnalysis a = analyze_loop(full, j.K, kJointSignals);
+  ASSERT_TRUE(a.stable);
+  EXPECT_LE(a.worst_pole.real(), -j.h.shift_used * (1.0 - 1e-6));
+  EXPECT_LE(j.h.closed_loop_hinf, j.h.gamma * (1.0 + 1e-6));
+  print("FCL, low-pass Ws", LoopCase{a, simulate_loop(a.disturbance_loop, d, t)});
 }
 
 }  // namespace
