@@ -13,6 +13,10 @@ out="${1:?usage: thesis_comparison.sh OUTDIR}"
 quell="${QUELL:-quell}"
 "$here/../scripts/install-deps.sh" gnuplot-nox
 mkdir -p "$out"
+# Relative paths (make demo passes build/release/apps/quell/quell and out/demo/comparison) must
+# survive the cd into each system's directory below.
+out="$(cd "$out" && pwd)"
+if [[ "$quell" == */* ]]; then quell="$(cd "$(dirname "$quell")" && pwd)/$(basename "$quell")"; fi
 
 # excitation NAME COLUMNS EXCITED DT DURATION FORMULA: a CSV with t, one column per input, the
 # excited one given by an awk expression in t.
@@ -79,5 +83,6 @@ compare five_dof five_dof/fivedof_modes.csv "d=dof1:disturbance m2=dof6 m3=dof7"
 
 for name in cantilever two_link five_dof; do
   printf '\n### %s\n\n```\n' "$name"; cat "$out/$name/table.txt"
-  printf '```\n\nfigure: %s\n' "$out/$name/tip.svg"
+  # Relative to OUTDIR's parent, where demo.sh writes this table (comparison.md next to OUTDIR).
+  printf '```\n\nfigure: %s\n' "$(basename "$out")/$name/tip.svg"
 done
