@@ -29,12 +29,12 @@ constexpr double kResidualLimit = 1e-9;
 struct ScaledGramians {
   const Matrix& Wc;
   const Matrix& Wo;
-  Vector d;
+  Vector d, d_inv;
 
   // Q̂ X and P̂ X (X n×k).
   Matrix Q_times(const Matrix& X) const {
-    return d.cwiseInverse().asDiagonal() *
-           Matrix(Wo.selfadjointView<Eigen::Lower>() * (d.cwiseInverse().asDiagonal() * X));
+    return d_inv.asDiagonal() *
+           Matrix(Wo.selfadjointView<Eigen::Lower>() * (d_inv.asDiagonal() * X));
   }
   Matrix P_times(const Matrix& X) const {
     return d.asDiagonal() * Matrix(Wc.selfadjointView<Eigen::Lower>() * (d.asDiagonal() * X));
@@ -46,13 +46,13 @@ class ScaledGramianProduct {
  public:
   using Scalar = double;
   explicit ScaledGramianProduct(const ScaledGramians& g)
-      : g_(g), d_inv_(g.d.cwiseInverse()), work_(g.d.size()), work2_(g.d.size()) {}
+      : g_(g), work_(g.d.size()), work2_(g.d.size()) {}
   Index rows() const { return g_.d.size(); }
   Index cols() const { return g_.d.size(); }
   void perform_op(const double* x_in, double* y_out) const {
     const Eigen::Map<const Vector> x(x_in, rows());
     Eigen::Map<Vector> y(y_out, rows());
-    work_ = d_inv_.cwiseProduct(x);
+    work_ = g_.d_inv.cwiseProduct(x);
     work2_.noalias() = g_.Wo.selfadjointView<Eigen::Lower>() * work_;
     y.noalias() = g_.Wc.selfadjointView<Eigen::Lower>() * work2_;
     y.array() *= g_.d.array();
@@ -60,7 +60,6 @@ class ScaledGramianProduct {
 
  private:
   const ScaledGramians& g_;
-  Vector d_inv_;
   mutable Vector work_, work2_;
 };
 
@@ -88,7 +87,8 @@ std::optional<LeadingBalancing> leading_balancing(const Matrix& Wc, const Matrix
   if ((p.array() <= 0.0).any() || (q.array() <= 0.0).any()) return std::nullopt;
   // D = (q/p)^{1/4} equalizes the diagonals, D Wc D and D⁻¹ Wo D⁻¹ both √(pᵢqᵢ): for a lightly
   // damped modal model this is nearly balanced already, so the scaled product is close to normal.
-  const ScaledGramians g{Wc, Wo, (q.array() / p.array()).pow(0.25)};
+  const Vector d = (q.array() / p.array()).pow(0.25);
+  const ScaledGramians g{Wc, Wo, d, d.cwiseInverse()};
   const std::optional<Matrix> X = dominant_subspace(g, k);
   if (!X) return std::nullopt;
 
@@ -116,11 +116,11 @@ std::optional<LeadingBalancing> leading_balancing(const Matrix& Wc, const Matrix
     for (Index j = 0; j < W.cols(); ++j) sum += s2(j) * W.col(j).cwiseAbs2().dot(s2);
     return std::sqrt(sum);
   };
-  const double scale = scaled_norm(Wc, g.d) * scaled_norm(Wo, g.d.cwiseInverse()) * That.norm();
+  const double scale = scaled_norm(Wc, g.d) * scaled_norm(Wo, g.d_inv) * That.norm();
   b.residual = scale > 0.0 ? residual.norm() / scale : 0.0;
   if (!(b.residual <= kResidualLimit)) return std::nullopt;
   // Back to the original coordinates: x̂ = D x, so T = D⁻¹ T̂ and Tinv = Σ⁻¹ T̂ᵀ Q̂ D = Σ⁻¹ (Q̂T̂)ᵀ D.
-  b.T = g.d.cwiseInverse().asDiagonal() * That;
+  b.T = g.d_inv.asDiagonal() * That;
   b.Tinv = b.sigma.cwiseInverse().asDiagonal() * QT.transpose() * g.d.asDiagonal();
   b.trace = (Wc.array() * Wo.array()).sum();  // trace(Wc Wo) = Σᵢⱼ Wcᵢⱼ Woⱼᵢ, Wo symmetric
   return b;

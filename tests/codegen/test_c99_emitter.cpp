@@ -135,7 +135,7 @@ TEST(C99Emitter, TextAndCounts) {
 // Oracle: the C compiler itself (gcc -std=c99 -Wall -Wextra -Wpedantic -Werror), for both forms,
 // with and without saturation, with and without an integrating state.
 TEST(C99Emitter, CompilesWarningFree) {
-  const testing::ScratchDirectory dir;
+  const testing::TempDir dir;
   for (const StateSpace& K : {seeded_controller(10), with_integrator(seeded_controller(10))})
     for (const RealizationForm form : {RealizationForm::modal, RealizationForm::balanced})
       for (const bool saturate : {false, true}) {
@@ -159,7 +159,7 @@ TEST(C99Emitter, CompilesWarningFree) {
 // bound is not vacuous: within kBoundSlack of the measured (the bound adds every rounding error
 // with the same sign, linear in N for the integrator; actual errors random-walk, ~√N).
 TEST(C99Emitter, CompiledCodeMatchesDoubleWithinTheFloat32Bound) {
-  const testing::ScratchDirectory dir;
+  const testing::TempDir dir;
   const StateSpace K = with_integrator(seeded_controller(11));
   for (const RealizationForm form : {RealizationForm::modal, RealizationForm::balanced}) {
     const auto r = codegen::realize_controller(K, {.Ts = kTs, .form = form});
@@ -182,7 +182,7 @@ TEST(C99Emitter, CompiledCodeMatchesDoubleWithinTheFloat32Bound) {
 // keeps integrating; with conditional integration it is held, so u leaves the limit as soon as
 // y changes sign.
 TEST(C99Emitter, ConditionalIntegrationHoldsTheIntegratorWhileSaturated) {
-  const testing::ScratchDirectory dir;
+  const testing::TempDir dir;
   const StateSpace integrator(Matrix::Zero(1, 1), Matrix::Ones(1, 1), Matrix::Ones(1, 1),
                               Matrix::Zero(1, 1));
   const auto r = codegen::realize_controller(integrator, {.Ts = 1.0});
@@ -201,7 +201,7 @@ TEST(C99Emitter, ConditionalIntegrationHoldsTheIntegratorWhileSaturated) {
 
 // Oracle: the contract: a non-finite measurement gives u = 0, a reset state and a fault.
 TEST(C99Emitter, NonFiniteMeasurementResetsAndCountsAFault) {
-  const testing::ScratchDirectory dir;
+  const testing::TempDir dir;
   const auto r = codegen::realize_controller(seeded_controller(12), {.Ts = kTs});
   testing::write_code(codegen::emit_c99(r, {.prefix = "nan"}), dir.path());
   codegen::CompiledController k(dir.path(), "nan", kTs, 1, 2);
@@ -226,7 +226,7 @@ TEST(C99Emitter, BadOptionsAreRejected) {
 
 // Oracle: the build's own report: a compile error surfaces with the compiler's message.
 TEST(CompiledController, BuildFailureShowsTheCompilerOutput) {
-  const testing::ScratchDirectory dir;
+  const testing::TempDir dir;
   std::ofstream(dir.path() / "broken.h") << "#include <stdint.h>\n";
   std::ofstream(dir.path() / "broken.c") << "this is not C;\n";
   EXPECT_THAT([&] { codegen::CompiledController(dir.path(), "broken", kTs, 1, 1); },
@@ -246,7 +246,7 @@ TEST(CrossCompile, CortexM7ObjectHasCodeAndNoStaticRam) {
   if (!codegen::program_available("arm-none-eabi-gcc"))
     GTEST_SKIP() << "arm-none-eabi-gcc not installed (apt-get install gcc-arm-none-eabi "
                     "libnewlib-arm-none-eabi)";
-  const testing::ScratchDirectory dir;
+  const testing::TempDir dir;
   const auto r = codegen::realize_controller(seeded_controller(14), {.Ts = kTs});
   const codegen::GeneratedCode code = codegen::emit_c99(r, {.prefix = "m7"});
   testing::write_code(code, dir.path());

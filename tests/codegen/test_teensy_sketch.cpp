@@ -55,7 +55,7 @@ codegen::CompileResult build(const std::string& compiler, std::vector<std::strin
 }
 
 TEST(TeensySketch, CompilesOnTheHostMockAndCommandsTheMotors) {
-  const testing::ScratchDirectory dir;
+  const testing::TempDir dir;
   const testing::ThesisDesign design = testing::five_dof_hinf();
   const auto r = codegen::realize_controller(design.controller, {.Ts = design.Ts});
   const codegen::GeneratedCode code = codegen::emit_c99(r, {.prefix = "five_dof"});

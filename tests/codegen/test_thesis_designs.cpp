@@ -31,7 +31,7 @@ struct DesignCheck {
   codegen::Float32ErrorBound bound;
 };
 
-void expect_compiles(const testing::ScratchDirectory& dir, const codegen::GeneratedCode& code) {
+void expect_compiles(const testing::TempDir& dir, const codegen::GeneratedCode& code) {
   std::vector<std::string> flags = codegen::strict_c99_flags();
   flags.insert(flags.end(), {"-O2", "-c"});
   const codegen::CompileResult host = codegen::compile_c(
@@ -50,7 +50,7 @@ void expect_compiles(const testing::ScratchDirectory& dir, const codegen::Genera
 
 DesignCheck check_design(const testing::ThesisDesign& design, const hardware::HardwareSetup& hw,
                          codegen::RealizationForm form) {
-  const testing::ScratchDirectory dir;
+  const testing::TempDir dir;
   const auto r = codegen::realize_controller(design.controller, {.Ts = design.Ts, .form = form});
   DesignCheck c{.code = codegen::emit_c99(r, {.prefix = design.name}), .hil = {}, .bound = {}};
   testing::write_code(c.code, dir.path());
