@@ -5,6 +5,7 @@ quell_module(analysis
     freqresp.cpp
     bode.cpp
     sigma.cpp
+    modal_frequency_response.cpp
     gram.cpp
     modal_blocks.cpp
     modal_lyapunov.cpp

@@ -1,12 +1,15 @@
 // Frequency response on a grid: G(s) = C (sI − A)⁻¹ B + D at s = jω (continuous) or
-// s = e^{jωTs} (discrete), one Hessenberg reduction for the whole grid (SLICOT TB05AD through
-// quell::HessenbergFrequencyResponse; Laub 1986). Default grid as MATLAB's bode.
+// s = e^{jωTs} (discrete): for a modal (block-diagonal) A in residue form, O(n·p·m) per
+// frequency (quell::ModalFrequencyResponse); otherwise one Hessenberg reduction for the whole
+// grid (SLICOT TB05AD through quell::HessenbergFrequencyResponse; Laub 1986). Default grid as
+// MATLAB's bode.
 #include "quell/analysis/freqresp.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 
+#include "quell/analysis/modal_frequency_response.hpp"
 #include "quell/analysis/poles.hpp"
 #include "quell/base/error.hpp"
 #include "quell/linalg/hessenberg_frequency_response.hpp"
@@ -32,10 +35,13 @@ double natural_frequency(Complex pole, double Ts) {
   return pole == Complex(0.0, 0.0) ? 0.0 : std::abs(std::log(pole)) / Ts;
 }
 
-}  // namespace
+NumericalError pole_at(Eigen::Index k, double w, const NumericalError& error) {
+  return NumericalError(fmt::format(
+      "freqresp: frequency w({}) = {} rad/s is a pole of the model: {}", k + 1, w, error.what()));
+}
 
-FrequencyResponse freqresp(const StateSpace& sys, const Vector& w) {
-  require_frequencies(w);
+// General A: one Hessenberg reduction, O(n²·(m + p)) per frequency.
+FrequencyResponse hessenberg_freqresp(const StateSpace& sys, const Vector& w) {
   const HessenbergFrequencyResponse response(sys.A(), sys.B(), sys.C());
   FrequencyResponse result{w, {}};
   result.response.reserve(static_cast<std::size_t>(w.size()));
@@ -43,12 +49,45 @@ FrequencyResponse freqresp(const StateSpace& sys, const Vector& w) {
     try {
       result.response.push_back(response(evaluation_point(sys, w(k))) + sys.D());
     } catch (const NumericalError& error) {
-      throw NumericalError(
-          fmt::format("freqresp: frequency w({}) = {} rad/s is a pole of the model: {}", k + 1,
-                      w(k), error.what()));
+      throw pole_at(k, w(k), error);
     }
   }
   return result;
+}
+
+// Modal A: the residue form, O(n·p·m) per frequency, the whole grid in two matrix products.
+FrequencyResponse modal_freqresp(const StateSpace& sys, const ModalFrequencyResponse& response,
+                                 const Vector& w) {
+  ComplexVector points(w.size());
+  for (Eigen::Index k = 0; k < w.size(); ++k) points(k) = evaluation_point(sys, w(k));
+  ComplexMatrix g;
+  try {
+    g = response.evaluate(points);
+  } catch (const NumericalError&) {  // name the first pole on the grid as the general path does
+    for (Eigen::Index k = 0; k < w.size(); ++k) {
+      try {
+        static_cast<void>(response(points(k)));
+      } catch (const NumericalError& error) {
+        throw pole_at(k, w(k), error);
+      }
+    }
+    throw;
+  }
+  FrequencyResponse result{w, {}};
+  result.response.reserve(static_cast<std::size_t>(w.size()));
+  for (Eigen::Index k = 0; k < w.size(); ++k)
+    result.response.push_back(g.col(k).reshaped(sys.ny(), sys.nu()));
+  return result;
+}
+
+}  // namespace
+
+FrequencyResponse freqresp(const StateSpace& sys, const Vector& w) {
+  require_frequencies(w);
+  if (sys.nx() > 0)
+    if (const std::optional<ModalFrequencyResponse> modal = ModalFrequencyResponse::of(sys))
+      return modal_freqresp(sys, *modal, w);
+  return hessenberg_freqresp(sys, w);
 }
 
 Vector logspace_frequencies(double wmin, double wmax, Eigen::Index points) {

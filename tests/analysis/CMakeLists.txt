@@ -2,6 +2,7 @@ quell_test(test_analysis
   SOURCES
     modal_models.cpp
     test_freqresp.cpp
+    test_modal_frequency_response.cpp
     test_norms.cpp
     test_poles.cpp
     test_gram.cpp

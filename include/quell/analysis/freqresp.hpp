@@ -1,5 +1,7 @@
 // Frequency response G(jω) (or G(e^{jωTs})) on a grid of frequencies, and Bode / singular-value
-// data derived from it. A is reduced to Hessenberg form once, so each frequency costs O(n²).
+// data derived from it. A modal (block-diagonal) A costs O(n·p·m) per frequency (residue form,
+// quell::ModalFrequencyResponse); any other A is reduced to Hessenberg form once, so each
+// frequency costs O(n²·(m + p)).
 #pragma once
 
 #include <vector>
