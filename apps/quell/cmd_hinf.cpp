@@ -83,8 +83,11 @@ void report(const HinfResult& r, const SynthesisOptions& s, const char* command)
                        {"controller_states", r.K.nx()},
                        {"warnings", warnings}});
   }
-  fmt::print(stderr, "{}: gamma {:.6g}, closed-loop H-infinity norm {:.6g}, shift {:.3g}\n",
-             command, r.gamma, r.closed_loop_hinf, r.shift_used);
+  for (const std::string& w : r.warnings) fmt::print(stderr, "warning: {}\n", w);
+  fmt::print(stderr, "{}: gamma {:.6g}, closed-loop H-infinity norm {}, shift {:.3g}\n", command,
+             r.gamma,
+             r.closed_loop_hinf ? fmt::format("{:.6g}", *r.closed_loop_hinf) : std::string("-"),
+             r.shift_used);
 }
 
 void add_weight_options(CLI::App& command, WeightOptions& w) {

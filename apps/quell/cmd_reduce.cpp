@@ -56,10 +56,6 @@ std::size_t rigid_count(const RigidSplit& split) {
   return static_cast<std::size_t>((split.rigid.nx() + 1) / 2);
 }
 
-nlohmann::json json_optional(const std::optional<double>& value) {
-  return value ? json_number(*value) : nlohmann::json();
-}
-
 void run_hsv(const HsvOptions& options) {
   const StateSpace sys = read_model(options.model);
   const RigidSplit split = rigid_split(sys, options.selection());
@@ -114,16 +110,19 @@ void run_reduce(const ReduceOptions& options) {
   print_warnings(r.warnings);
   if (!options.output.empty()) write_model(r.sys, options.output);
   nlohmann::json result = {{"order", r.order},
-                           {"error_bound", json_optional(r.error_bound)},
-                           {"hinf_error", json_optional(r.hinf_error)},
+                           {"error_bound", json_number(r.error_bound)},
+                           {"hinf_error", json_number(r.hinf_error)},
                            {"dc_gain_error", json_number(r.dc_gain_error)},
                            {"rigid", rigid_count(r.split)},
                            {"rigid_modes", json_indices(r.split.rigid_modes)}};
   if (r.rounded_from) result["rounded_from"] = *r.rounded_from;
   if (options.json) return print_json(result);
-  fmt::print("order {}, error bound {}, H-infinity error {}, DC gain error {:.3g}\n", r.order,
-             r.error_bound ? fmt::format("{:.6g}", *r.error_bound) : "-",
-             r.hinf_error ? fmt::format("{:.6g}", *r.hinf_error) : "-", r.dc_gain_error);
+  const auto shown = [](const std::optional<double>& value, const char* format) {
+    return value ? fmt::format(fmt::runtime(format), *value) : std::string("-");
+  };
+  fmt::print("order {}, error bound {}, H-infinity error {}, DC gain error {}\n", r.order,
+             shown(r.error_bound, "{:.6g}"), shown(r.hinf_error, "{:.6g}"),
+             shown(r.dc_gain_error, "{:.3g}"));
 }
 
 void add_split_options(CLI::App& command, SplitOptions& options) {

@@ -126,8 +126,8 @@ json reduction_stage(const Case& c, const StateSpace& full, const fs::path& dir,
               {"rigid_states", red.split.rigid.nx()},
               {"hsv", json_vector(red.hsv)},
               {"warnings", red.warnings}};
-  if (red.error_bound) result["error_bound"] = json_number(*red.error_bound);
-  if (red.hinf_error) result["hinf_error"] = json_number(*red.hinf_error);
+  result["error_bound"] = json_number(red.error_bound);
+  result["hinf_error"] = json_number(red.hinf_error);
   result["dc_gain_error"] = json_number(red.dc_gain_error);
   if (red.hsv.size() > 0) {
     hsv_figure(red.hsv, red.order - red.split.rigid.nx(), dir / "hsv.svg");

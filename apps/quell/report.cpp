@@ -72,9 +72,9 @@ std::string number(const json& value) {
   return value.is_string() ? html_escape(value.get<std::string>()) : value.dump();
 }
 
-// A field that may be absent: "-".
+// A field that may be absent or null (a figure that could not be computed): "-".
 std::string optional_number(const json& object, const char* key) {
-  return object.contains(key) ? number(object[key]) : "-";
+  return object.contains(key) && !object[key].is_null() ? number(object[key]) : "-";
 }
 
 std::string joined(const json& names) {
@@ -110,7 +110,7 @@ std::string reduction_section(const json& red) {
       "2&Sigma;&sigma;</th><th>H&infin; error</th><th>DC-gain error</th></tr>\n<tr><td>{}</td>"
       "<td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr></table>\n",
       red["order"].get<int>(), red["rigid_states"].get<int>(), optional_number(red, "error_bound"),
-      optional_number(red, "hinf_error"), number(red["dc_gain_error"]));
+      optional_number(red, "hinf_error"), optional_number(red, "dc_gain_error"));
   for (const auto& w : red["warnings"])
     html += fmt::format("<p class=\"warning\">{}</p>\n", html_escape(w.get<std::string>()));
   return html;

@@ -163,7 +163,12 @@ Attempt achievable(const SolverPlant& p, double gamma) {
     return {std::nullopt, "the central controller does not stabilize the (shifted) plant"};
   // SB10FD can return INFO = 0 below the optimum on lightly damped plants (on the 5-DOF arm:
   // γ = 0.93 accepted, closed-loop norm 0.999): the norm decides.
-  const double norm = norm_hinf(*loop).value;
+  double norm = 0.0;
+  try {
+    norm = norm_hinf(*loop).value;
+  } catch (const NumericalError& e) {
+    return {std::nullopt, fmt::format("the closed-loop norm could not be computed ({})", e.what())};
+  }
   if (!(norm <= gamma * (1.0 + kNormAcceptance)))
     return {std::nullopt, fmt::format("the central controller reaches only {:.6g}", norm)};
   a.norm = norm;
@@ -313,7 +318,14 @@ HinfResult hinfsyn(const StateSpace& P, Index nmeas, Index ncon, const HinfOptio
                           "hinfsyn: the controller at gamma = {:.6g} does not stabilize the "
                           "unshifted plant (closed-loop poles {}); not returned",
                           r.gamma, pole_list(r.closed_loop_poles));
-  r.closed_loop_hinf = norm_hinf(loop).value;
+  try {
+    r.closed_loop_hinf = norm_hinf(loop).value;
+  } catch (const NumericalError& e) {
+    r.warnings.push_back(fmt::format(
+        "the closed-loop H-infinity norm on the unshifted plant could not be computed ({}): the "
+        "controller is not verified against gamma",
+        e.what()));
+  }
   if (shift != automatic)
     r.warnings.push_back(fmt::format(
         "no gamma was achievable on A + {:.3g} I (SB10FD failed at every gamma): designed on "
@@ -324,9 +336,9 @@ HinfResult hinfsyn(const StateSpace& P, Index nmeas, Index ncon, const HinfOptio
         "designed on A + {:.3g} I (poles on the imaginary axis): every closed-loop pole has "
         "Re <= -{:.3g}",
         shift, shift));
-  if (r.closed_loop_hinf > r.gamma * (1.0 + 1e-6))
+  if (r.closed_loop_hinf && *r.closed_loop_hinf > r.gamma * (1.0 + 1e-6))
     r.warnings.push_back(fmt::format("the closed-loop H-infinity norm {:.6g} exceeds gamma {:.6g}",
-                                     r.closed_loop_hinf, r.gamma));
+                                     *r.closed_loop_hinf, r.gamma));
   return r;
 }
 

@@ -13,6 +13,10 @@ nlohmann::json json_number(double value) {
   return value;
 }
 
+nlohmann::json json_number(const std::optional<double>& value) {
+  return value ? json_number(*value) : nlohmann::json();
+}
+
 nlohmann::json json_matrix(const Matrix& M) {
   nlohmann::json rows = nlohmann::json::array();
   for (Eigen::Index i = 0; i < M.rows(); ++i) {

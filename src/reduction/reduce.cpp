@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <numeric>
+#include <string_view>
 
 #include "quell/analysis/modal_solve.hpp"
 #include "quell/analysis/norms.hpp"
@@ -31,15 +32,35 @@ Matrix static_gain(const StateSpace& stable) {
   return stable.D() - stable.C() * solve_state_matrix(stable.A(), stable.B()).X;
 }
 
-// The DC-gain error `error_dc` relative to the oscillatory part's largest DC gain, and the H∞ norm
-// of the error system error() when asked for (built only then: it has n + r states).
-template <class ErrorModel>
-void measure_errors(const StateSpace& oscillatory, const Matrix& error_dc, ErrorModel error,
+// A figure of the error that cannot be computed is a warning and no value, never the failure of
+// the reduction (the reduced model is the result; its error figures are a report on it).
+template <class Figure>
+std::optional<double> error_figure(std::string_view name, Figure figure,
+                                   std::vector<std::string>& warnings) {
+  try {
+    return figure();
+  } catch (const NumericalError& error) {
+    warnings.push_back(fmt::format("the {} could not be computed: {}", name, error.what()));
+    return std::nullopt;
+  }
+}
+
+// The DC-gain error error_dc() relative to the oscillatory part's largest DC gain, and the H∞
+// norm of the error system error() when asked for (built only then: it has n + r states).
+template <class DcError, class ErrorModel>
+void measure_errors(const StateSpace& oscillatory, DcError error_dc, ErrorModel error,
                     const ReductionOptions& options, ReductionResult& result) {
-  const double scale = static_gain(oscillatory).cwiseAbs().maxCoeff();
-  const double difference = error_dc.cwiseAbs().maxCoeff();
-  result.dc_gain_error = scale > 0.0 ? difference / scale : difference;
-  if (options.compute_hinf_error) result.hinf_error = norm_hinf(error()).value;
+  result.dc_gain_error = error_figure(
+      "DC gain error",
+      [&] {
+        const double scale = static_gain(oscillatory).cwiseAbs().maxCoeff();
+        const double difference = error_dc().cwiseAbs().maxCoeff();
+        return scale > 0.0 ? difference / scale : difference;
+      },
+      result.warnings);
+  if (options.compute_hinf_error)
+    result.hinf_error = error_figure(
+        "H-infinity error", [&] { return norm_hinf(error()).value; }, result.warnings);
 }
 
 void check_options(const StateSpace& sys, const ReductionOptions& options, Index rigid_states) {
@@ -89,7 +110,7 @@ ReductionResult balanced_reduction(const StateSpace& sys, const ReductionOptions
   result.hsv = b.hsv;
   result.error_bound = b.error_bound;
   measure_errors(
-      oscillatory, static_gain(oscillatory) - static_gain(b.sys),
+      oscillatory, [&] { return Matrix(static_gain(oscillatory) - static_gain(b.sys)); },
       [&] { return parallel(oscillatory, negated(b.sys)); }, options, result);
   note_rounding(result);
   return result;
@@ -117,7 +138,7 @@ ReductionResult modal_reduction(const StateSpace& sys, const ReductionOptions& o
   const StateSpace error(sys.A()(dropped, dropped), sys.B()(dropped, Eigen::all),
                          sys.C()(Eigen::all, dropped), Matrix::Zero(sys.ny(), sys.nu()));
   measure_errors(
-      oscillatory, static_gain(error), [&] { return error; }, options, result);
+      oscillatory, [&] { return static_gain(error); }, [&] { return error; }, options, result);
   note_rounding(result);
   return result;
 }

@@ -55,8 +55,8 @@ void expect_optimal(const HinfResult& r, double gamma_opt, double tol) {
   EXPECT_GE(r.gamma, gamma_opt * (1.0 - kRounding));
   EXPECT_LE(r.gamma, gamma_opt / (1.0 - tol) * (1.0 + kRounding));
   // No stabilizing controller does better than γ_opt; the theory gives ≤ γ.
-  EXPECT_GE(r.closed_loop_hinf, gamma_opt * (1.0 - kNormSlack));
-  EXPECT_LE(r.closed_loop_hinf, r.gamma * (1.0 + kNormSlack));
+  EXPECT_GE(r.closed_loop_hinf.value(), gamma_opt * (1.0 - kNormSlack));
+  EXPECT_LE(r.closed_loop_hinf.value(), r.gamma * (1.0 + kNormSlack));
   for (const Complex& pole : r.closed_loop_poles) EXPECT_LT(pole.real(), 0.0);
 }
 
@@ -87,8 +87,8 @@ TEST(Hinfsyn, AutomaticShiftOnAnAxisPole) {
   EXPECT_DOUBLE_EQ(r.shift_used, eps);
   EXPECT_GE(r.gamma, optimal_gamma(eps) * (1.0 - kRounding));
   EXPECT_LE(r.gamma, optimal_gamma(eps) / (1.0 - kGammaTol) * (1.0 + kRounding));
-  EXPECT_GE(r.closed_loop_hinf, std::sqrt(2.0) * (1.0 - kNormSlack));
-  EXPECT_LE(r.closed_loop_hinf, r.gamma * (1.0 + kNormSlack));
+  EXPECT_GE(r.closed_loop_hinf.value(), std::sqrt(2.0) * (1.0 - kNormSlack));
+  EXPECT_LE(r.closed_loop_hinf.value(), r.gamma * (1.0 + kNormSlack));
   for (const Complex& pole : r.closed_loop_poles) EXPECT_LE(pole.real(), -eps * (1.0 - 1e-6));
   EXPECT_FALSE(r.warnings.empty());
 }
@@ -101,7 +101,7 @@ TEST(Hinfsyn, BracketFromTheUser) {
   const HinfResult r = hinfsyn(P, 1, 1, {.gamma_min = 3.0, .gamma_max = 10.0});
   EXPECT_LE(r.gamma, 3.0 * (1.0 + kRounding));
   EXPECT_GE(r.gamma, optimal_gamma(1.0) * (1.0 - kRounding));
-  EXPECT_NEAR(r.gamma, r.closed_loop_hinf, kNormSlack * r.gamma);
+  EXPECT_NEAR(r.gamma, r.closed_loop_hinf.value(), kNormSlack * r.gamma);
   try {
     hinfsyn(P, 1, 1, {.gamma_min = 1.0, .gamma_max = 2.0});
     FAIL() << "expected NumericalError";
@@ -221,8 +221,8 @@ TEST(Mixsyn, DoubleIntegratorNeedsTheShift) {
   EXPECT_GT(r.shift_used, 0.0);
   const StateSpace loop = lft(augw(G, Ws, Wu, std::nullopt), r.K);
   EXPECT_EQ(stability(loop), Stability::stable);
-  EXPECT_NEAR(norm_hinf(loop).value, r.closed_loop_hinf, 1e-8 * r.closed_loop_hinf);
-  EXPECT_LE(r.closed_loop_hinf, r.gamma * (1.0 + kNormSlack));
+  EXPECT_NEAR(norm_hinf(loop).value, r.closed_loop_hinf.value(), 1e-8 * r.closed_loop_hinf.value());
+  EXPECT_LE(r.closed_loop_hinf.value(), r.gamma * (1.0 + kNormSlack));
 }
 
 }  // namespace
@@ -241,7 +241,7 @@ TEST(Hinfsyn, TrackingFormAgreesWithOctave) {
   const StateSpace P = augw(G, makeweight(100.0, 1.0, 0.5), weight_gain(0.1), std::nullopt);
   const HinfResult r = hinfsyn(P, 1, 1, {.gamma_tol = 1e-6});
   EXPECT_NEAR(r.gamma, 0.5627498949, kOctaveAgreement * 0.5627498949);
-  EXPECT_LE(r.closed_loop_hinf, r.gamma * (1.0 + kNormSlack));
+  EXPECT_LE(r.closed_loop_hinf.value(), r.gamma * (1.0 + kNormSlack));
 }
 
 TEST(Hinfsyn, DisturbanceFormAgreesWithOctave) {
@@ -261,7 +261,7 @@ TEST(Hinfsyn, DisturbanceFormAgreesWithOctave) {
                             weight_gain(0.1), {.sensor_noise = 0.01});
   const HinfResult r = hinfsyn(P, 1, 2, {.gamma_tol = 1e-6});
   EXPECT_NEAR(r.gamma, 0.4996062824, kOctaveAgreement * 0.4996062824);
-  EXPECT_LE(r.closed_loop_hinf, r.gamma * (1.0 + kNormSlack));
+  EXPECT_LE(r.closed_loop_hinf.value(), r.gamma * (1.0 + kNormSlack));
 }
 
 // The thesis's 2L2JM (40 states from the modal table, a rigid mode at 0 and the printed 1 rad/s
@@ -284,10 +284,10 @@ TEST(Hinfsyn, TwoLinkArmStabilizedOnTheUnshiftedPlant) {
   EXPECT_NEAR(r.shift_used, 2.5e-5, 1e-10 * 2.5e-5);
   const StateSpace loop = lft(P, r.K);
   for (const Complex& pole : poles(loop)) EXPECT_LE(pole.real(), -r.shift_used * (1.0 - 1e-6));
-  EXPECT_NEAR(norm_hinf(loop).value, r.closed_loop_hinf, 1e-8 * r.closed_loop_hinf);
-  EXPECT_LE(r.closed_loop_hinf, r.gamma * (1.0 + kNormSlack));
+  EXPECT_NEAR(norm_hinf(loop).value, r.closed_loop_hinf.value(), 1e-8 * r.closed_loop_hinf.value());
+  EXPECT_LE(r.closed_loop_hinf.value(), r.gamma * (1.0 + kNormSlack));
   // Octave's hinfsyn on the unshifted plant reports γ = ‖Fl‖∞ = 1.0000 (measured 1.014 here).
-  EXPECT_LE(r.closed_loop_hinf, 1.05);
+  EXPECT_LE(r.closed_loop_hinf.value(), 1.05);
 }
 
 }  // namespace

@@ -356,7 +356,7 @@ TEST(TwoLinkHinf, JointAnglesMeasuredDesignOnTheFullPlant) {
   const LoopAnalysis a = analyze_loop(full, j.K, kJointSignals);
   const LoopCase fc{a, simulate_loop(a.disturbance_loop, d, t)};
   std::cout << "joint-angle design on the full plant: gamma " << j.h.gamma << ", closed-loop norm "
-            << j.h.closed_loop_hinf << ", controller " << j.K.nx() << " states\n";
+            << j.h.closed_loop_hinf.value() << ", controller " << j.K.nx() << " states\n";
   print("FCL", fc);
   expect_meets_target(fc);
   EXPECT_EQ(j.K.nx(), 44);
@@ -389,7 +389,7 @@ TEST(TwoLinkHinf, LowPassWeightNeedsALargerShift) {
   const LoopAnalysis a = analyze_loop(full, j.K, kJointSignals);
   ASSERT_TRUE(a.stable);
   EXPECT_LE(a.worst_pole.real(), -j.h.shift_used * (1.0 - 1e-6));
-  EXPECT_LE(j.h.closed_loop_hinf, j.h.gamma * (1.0 + 1e-6));
+  EXPECT_LE(j.h.closed_loop_hinf.value(), j.h.gamma * (1.0 + 1e-6));
   print("FCL, low-pass Ws", LoopCase{a, simulate_loop(a.disturbance_loop, d, t)});
 }
 

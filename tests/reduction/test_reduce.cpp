@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "analysis/modal_models.hpp"
 #include "matrix_compare.hpp"
 #include "quell/analysis/dcgain.hpp"
 #include "quell/base/error.hpp"
@@ -60,7 +61,7 @@ TEST(Reduce, CantileverAppendixK) {
   std::printf("Appendix K BMDC: max deviation from the printed entries %.3g\n", distance);
   EXPECT_LE(distance, kPrinted);
   EXPECT_TRUE(r.split.rigid_modes.empty());
-  EXPECT_LE(r.dc_gain_error, kDcExact);
+  EXPECT_LE(r.dc_gain_error.value(), kDcExact);
   EXPECT_LE(r.hinf_error.value(), r.error_bound.value() * (1 + kBoundSlack));
 }
 
@@ -81,7 +82,7 @@ TEST(Reduce, TwoLinkAppendixL) {
   const double distance = printed_distance(r.sys, A, B, C, 4);
   std::printf("Appendix L BMDC: max deviation from the printed entries %.3g\n", distance);
   EXPECT_LE(distance, kPrinted);
-  EXPECT_LE(r.dc_gain_error, kDcExact);
+  EXPECT_LE(r.dc_gain_error.value(), kDcExact);
 }
 
 // Oracle: thesis Appendix M, the 10-state BMDC model as printed, with the thesis's rigid modes
@@ -120,7 +121,7 @@ TEST(Reduce, FiveDofAppendixM) {
   const ReductionResult automatic = reduce(testing::five_dof(), match_dc(10));
   EXPECT_EQ(automatic.split.rigid_modes, (std::vector<Index>{1, 2}));
   EXPECT_EQ(automatic.sys.nx(), 10);
-  EXPECT_LE(automatic.dc_gain_error, kDcExact);
+  EXPECT_LE(automatic.dc_gain_error.value(), kDcExact);
   // Mode 4 has the largest HSVs of the automatic oscillatory part, so both 10-state models drop
   // the same HSVs: the same a-priori bound.
   EXPECT_NEAR(automatic.error_bound.value() / r.error_bound.value(), 1.0, 1e-6);
@@ -179,6 +180,29 @@ TEST(Reduce, ModalTruncationAppendixK) {
       reduce(testing::two_link(), {.method = ReductionMethod::modal, .order = 8});
   EXPECT_EQ(two.sys.A(), testing::two_link().A().topLeftCorner(8, 8));
   EXPECT_EQ(modal_truncation(sys, 2).A(), r.sys.A());
+}
+
+// The issue-16 model (100 modes, ω log-uniform in 5…5000 rad/s, ζ = 5e-5, 3 inputs, 1 output),
+// on which SLICOT AB13DD's QR algorithm did not converge: the reduction is the result, its H∞
+// error a figure. Oracles: the error bounds of balanced truncation (Glover 1984) when the figure
+// is there, a warning naming it when it is not; the reduced model's DC gain (matched DC) either
+// way.
+TEST(Reduce, ErrorFigureNeverFailsTheReduction) {
+  const StateSpace sys = testing::random_modal_model(100, 5e-5, 5.0, 5000.0, 3, 1, 16);
+  ReductionOptions options = match_dc(10);
+  options.rigid = RigidSelection::parse("0");  // ζω = 2.5e-4 rad/s at 5 rad/s: not rigid
+  const ReductionResult r = reduce(sys, options);
+  ASSERT_EQ(r.sys.nx(), 10);
+  EXPECT_TRUE(testing::matrices_near(dcgain(r.sys), dcgain(sys), kDcExact));
+  if (r.hinf_error) {
+    EXPECT_GE(*r.hinf_error, r.hsv(10) * (1.0 - kBoundSlack));
+    EXPECT_LE(*r.hinf_error, r.error_bound.value() * (1.0 + kBoundSlack));
+  } else {
+    ASSERT_FALSE(r.warnings.empty());
+    EXPECT_NE(r.warnings.back().find("the H-infinity error could not be computed"),
+              std::string::npos)
+        << r.warnings.back();
+  }
 }
 
 TEST(Reduce, BadInput) {

@@ -33,11 +33,13 @@ struct HinfOptions {
 };
 
 struct HinfResult {
-  StateSpace K;                     // the controller, u = K y (MATLAB sign convention)
-  double gamma = 0.0;               // the closed-loop norm the returned controller achieves on
-                                    // the shifted plant P_ε (the upper end of the final bracket;
-                                    // the optimum of P_ε lies within gamma_tol below it)
-  double closed_loop_hinf = 0.0;    // ‖Fl(P, K)‖∞ on the unshifted P, by quell::norm_hinf
+  StateSpace K;        // the controller, u = K y (MATLAB sign convention)
+  double gamma = 0.0;  // the closed-loop norm the returned controller achieves on
+                       // the shifted plant P_ε (the upper end of the final bracket;
+                       // the optimum of P_ε lies within gamma_tol below it)
+  // ‖Fl(P, K)‖∞ on the unshifted P, by quell::norm_hinf; nothing, with a warning, when that norm
+  // could not be computed (the controller is then returned unverified against γ).
+  std::optional<double> closed_loop_hinf;
   ComplexVector closed_loop_poles;  // of Fl(P, K) on the unshifted P, all stable
   double shift_used = 0.0;
   int iterations = 0;                 // suboptimal solves (bracket search and bisection)

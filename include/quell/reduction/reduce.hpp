@@ -44,12 +44,15 @@ struct ReductionResult {
   std::optional<Eigen::Index> rounded_from;
   Vector hsv;  // Hankel singular values of the oscillatory part (balanced methods)
   std::optional<double> error_bound;  // 2·Σ discarded σ (balanced methods)
-  std::optional<double> hinf_error;   // ‖G_osc − G_osc,red‖∞ (when computed)
+  // ‖G_osc − G_osc,red‖∞ when asked for and computed (a warning says why when it could not be).
+  std::optional<double> hinf_error;
   // max |G_osc(0) − G_osc,red(0)| / max |G_osc(0)| (entries of the DC gain matrices; 0 when
-  // G_osc(0) = 0): rounding level for match_dc.
-  double dc_gain_error = 0.0;
+  // G_osc(0) = 0): rounding level for match_dc. Nothing, with a warning, when it could not be
+  // computed.
+  std::optional<double> dc_gain_error;
   RigidSplit split;
-  std::vector<std::string> warnings;  // of the split, and of a rounded order
+  // of the split, of a rounded order, and of an error figure that could not be computed
+  std::vector<std::string> warnings;
 };
 
 // Throws InvalidArgument when the order is larger than the model, smaller than the rigid part,
