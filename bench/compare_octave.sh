@@ -19,19 +19,10 @@ cat > "$work/compare.m" <<'OCTAVE'
 pkg load control
 source("octave_common.m");
 rand("seed", 1); randn("seed", 1);
-function sys = modal_model(modes, m, p)
-  w = logspace(log10(50), log10(5e4), modes);
-  zeta = 5e-5 + 0.02 * rand(1, modes);
-  A = zeros(2 * modes); B = zeros(2 * modes, m); C = zeros(p, 2 * modes);
-  for i = 1:modes
-    k = 2 * i - 1;
-    A(k:k+1, k:k+1) = [0 1; -w(i)^2, -2 * zeta(i) * w(i)];
-    B(k + 1, :) = randn(1, m);
-    C(:, k) = randn(p, 1);
-  end
-  sys = ss(A, B, C, zeros(p, m));
+function sys = mild_model(modes, m, p)
+  sys = modal_model(logspace(log10(50), log10(5e4), modes), 5e-5 + 0.02 * rand(1, modes), m, p);
 end
-lsim_sys = modal_model(30, 3, 2); bode_sys = modal_model(100, 1, 1); hinf_sys = modal_model(30, 3, 2);
+lsim_sys = mild_model(30, 3, 2); bode_sys = mild_model(100, 1, 1); hinf_sys = mild_model(30, 3, 2);
 save_model("lsim.mat", lsim_sys); save_model("bode.mat", bode_sys); save_model("hinf.mat", hinf_sys);
 N = 1e6; dt = 1e-4; t = (0:N-1)' * dt;
 u = [sin(2*pi*1*t), sin(2*pi*2*t), sin(2*pi*3*t)];

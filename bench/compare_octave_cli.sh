@@ -29,17 +29,6 @@ trap 'rm -rf "$work"' EXIT
 cat > "$work/compare.m" <<'OCTAVE'
 pkg load control
 source("octave_common.m");
-function sys = modal_model(w, zeta, m, p)
-  modes = numel(w);
-  A = zeros(2 * modes); B = zeros(2 * modes, m); C = zeros(p, 2 * modes);
-  for i = 1:modes
-    k = 2 * i - 1;
-    A(k:k+1, k:k+1) = [0 1; -w(i)^2, -2 * zeta(i) * w(i)];
-    B(k + 1, :) = randn(1, m);
-    C(:, k) = randn(p, 1);
-  end
-  sys = ss(A, B, C, zeros(p, m));
-end
 function w = log_uniform(modes, wmin, wmax)
   w = sort(wmin * (wmax / wmin) .^ rand(1, modes));
 end

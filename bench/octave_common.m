@@ -12,3 +12,16 @@ function s = median_time(f, repeats)
   end
   s = median(times);
 end
+% A modal model (thesis eq. 3-33): mode i at w(i) rad/s with damping zeta(i), inputs on the
+% velocity states and outputs on the positions, entries from randn (seed it first).
+function sys = modal_model(w, zeta, m, p)
+  modes = numel(w);
+  A = zeros(2 * modes); B = zeros(2 * modes, m); C = zeros(p, 2 * modes);
+  for i = 1:modes
+    k = 2 * i - 1;
+    A(k:k+1, k:k+1) = [0 1; -w(i)^2, -2 * zeta(i) * w(i)];
+    B(k + 1, :) = randn(1, m);
+    C(:, k) = randn(p, 1);
+  end
+  sys = ss(A, B, C, zeros(p, m));
+end
