@@ -10,11 +10,12 @@
 #            200-state modal model at 1000 frequencies 1 … 1e5 rad/s (Octave: freqresp, as its
 #            bode fails on 200 states); quell writes the Bode CSV
 #   hinf     H∞ norm of a 200-state modal model (100 modes, ω log-uniform in 5 … 5000 rad/s,
-#            ζ = 5e-5, 3 inputs, 1 output): Octave's norm at its default tol 0.01 (its
-#            tol 1e-10 fails on this model; the script says so), quell at its default 1e-10
+#            ζ = 5e-5, 3 inputs, 1 output): Octave's norm at its default tol 0.01, on the first
+#            seed where it does not fail (the notes list its failures, also at tol 1e-10),
+#            quell at its default 1e-10
 #   reduce   an 800-state model built the same way, reduced to 10 states by matched DC with the
 #            Hankel singular values and the H∞ norm of the error (Octave: hsvd + spamodred + norm
-#            of the difference at its default tol)
+#            of the difference at its default tol; the first seed where Octave gets through)
 # Prints one line per operation: name, Octave s, quell s, ratio; Octave's failures as text.
 # Usage: bench/compare_octave_cli.sh [BUILD_DIR]   (not part of `make test`; a few minutes)
 set -euo pipefail
@@ -37,33 +38,54 @@ sim_sys = modal_model(logspace(log10(50), log10(5e4), 30), 5e-5 + 0.02 * rand(1,
 bode_modal = modal_model(logspace(log10(50), log10(5e4), 100), 5e-5 * ones(1, 100), 1, 1);
 [Q, ~] = qr(randn(200));
 bode_general = ss(Q' * bode_modal.a * Q, Q' * bode_modal.b, bode_modal.c * Q, bode_modal.d);
-hinf_sys = modal_model(log_uniform(100, 5, 5000), 5e-5 * ones(1, 100), 3, 1);
-big_sys = modal_model(log_uniform(400, 5, 5000), 5e-5 * ones(1, 400), 3, 1);
 save_model("sim.mat", sim_sys); save_model("bode_modal.mat", bode_modal);
-save_model("bode_general.mat", bode_general); save_model("hinf.mat", hinf_sys);
-save_model("big.mat", big_sys);
+save_model("bode_general.mat", bode_general);
 N = 1e6; dt = 1e-4; t = (0:N-1)' * dt;
 u = [sin(2*pi*1*t), sin(2*pi*2*t), sin(2*pi*3*t)];
 w = logspace(0, 5, 1000);
 printf("{\"op\": \"sim\", \"seconds\": %.6g}\n", median_time(@() lsim(sim_sys, u, t), 1));
 printf("{\"op\": \"bode-general\", \"seconds\": %.6g}\n", median_time(@() freqresp(bode_general, w), 3));
 printf("{\"op\": \"bode-modal\", \"seconds\": %.6g}\n", median_time(@() freqresp(bode_modal, w), 3));
-try
-  norm(hinf_sys, inf, 1e-10);
-  printf("note: Octave norm(hinf, inf, 1e-10) succeeded\n");
-catch e
-  printf("note: Octave norm(hinf, inf, 1e-10) fails: %s\n", strtrim(e.message));
+% The H-infinity model: the first seed whose model Octave's norm gets through at its default
+% tol 0.01 (it fails on some, at 1e-10 on more: the notes say which).
+for seed = 1:20
+  rand("seed", 100 + seed); randn("seed", 100 + seed);
+  hinf_sys = modal_model(log_uniform(100, 5, 5000), 5e-5 * ones(1, 100), 3, 1);
+  try
+    norm(hinf_sys, inf, 1e-10);
+    printf("note: Octave norm(hinf, inf, 1e-10) succeeded (seed %d)\n", 100 + seed);
+  catch e
+    printf("note: Octave norm(hinf, inf, 1e-10) fails (seed %d): %s\n", 100 + seed, strtrim(e.message));
+  end
+  try
+    t_hinf = median_time(@() norm(hinf_sys, inf), 3);
+    save_model("hinf.mat", hinf_sys);
+    printf("{\"op\": \"hinf\", \"seconds\": %.6g}\n", t_hinf);
+    printf("note: Octave norm(hinf, inf) at its default tol: %.10g (seed %d)\n", norm(hinf_sys, inf), 100 + seed);
+    break;
+  catch e
+    printf("note: Octave norm(hinf, inf) at its default tol fails (seed %d): %s\n", 100 + seed, strtrim(e.message));
+  end
 end
-printf("{\"op\": \"hinf\", \"seconds\": %.6g}\n", median_time(@() norm(hinf_sys, inf), 3));
 function n = reduce_and_measure(sys)
-  hsvd(sys);
+  h = hsvd(sys);
   r = spamodred(sys, 10);
   n = norm(sys - r, inf);
 end
-try
-  printf("{\"op\": \"reduce\", \"seconds\": %.6g}\n", median_time(@() reduce_and_measure(big_sys), 1));
-catch e
-  printf("note: Octave reduction of the 800-state model fails: %s\n", strtrim(e.message));
+% The 800-state model: the first seed on which Octave's reduction gets through (its norm of the
+% error system fails on some at the default tol).
+for seed = 1:5
+  rand("seed", 200 + seed); randn("seed", 200 + seed);
+  big_sys = modal_model(log_uniform(400, 5, 5000), 5e-5 * ones(1, 400), 3, 1);
+  save_model("big.mat", big_sys);
+  try
+    t_reduce = median_time(@() reduce_and_measure(big_sys), 1);
+    printf("{\"op\": \"reduce\", \"seconds\": %.6g}\n", t_reduce);
+    printf("note: Octave's H-infinity error of the 800-state reduction: %.6g (seed %d)\n", reduce_and_measure(big_sys), 200 + seed);
+    break;
+  catch e
+    printf("note: Octave's reduction of the 800-state model fails (seed %d): %s\n", 200 + seed, strtrim(e.message));
+  end
 end
 OCTAVE
 
@@ -79,14 +101,14 @@ awk 'BEGIN { pi = atan2(0, -1); print "t,u1,u2,u3";
 have_npy=0
 if "$quell" convert u.csv u.npy >/dev/null 2>&1; then have_npy=1; fi
 
-# Median wall time of REPEATS runs of a command, in seconds.
+# Median wall time of REPEATS runs of a command, in seconds; "failed" when a run fails.
 median_wall() {
   local repeats="$1"; shift
   local times=()
   for _ in $(seq "$repeats"); do
     local start end
     start="$(date +%s.%N)"
-    "$@" >/dev/null
+    if ! "$@" >/dev/null 2>"$work/stderr"; then echo failed; return; fi
     end="$(date +%s.%N)"
     times+=("$(awk -v a="$start" -v b="$end" 'BEGIN { printf "%.6f", b - a }')")
   done
@@ -113,8 +135,10 @@ octave_seconds() { grep -F "\"op\": \"$1\"" <<<"$octave_out" | sed -E 's/.*"seco
 for op in sim sim-npy bode-general bode-modal hinf reduce; do
   q="${quell_s[$op]:-}"
   o="$(octave_seconds "${op%-npy}")"
-  if [ -z "$q" ]; then printf "%-13s %12s %12s %8s\n" "$op" "${o:-failed}" "n/a" -; continue; fi
-  if [ -z "$o" ]; then printf "%-13s %12s %12.4g %8s\n" "$op" failed "$q" -; continue; fi
+  if [ -z "$q" ] || [ "$q" = failed ] || [ -z "$o" ]; then
+    printf "%-13s %12s %12s %8s\n" "$op" "${o:-failed}" "${q:-n/a}" -
+    continue
+  fi
   awk -v op="$op" -v o="$o" -v q="$q" 'BEGIN { printf "%-13s %12.4g %12.4g %8.1f\n", op, o, q, o / q }'
 done
 printf "%-13s %12s %12.4g %8s\n" "process-start" - "${quell_s[start]}" -
