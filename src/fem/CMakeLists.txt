@@ -8,6 +8,7 @@ quell_module(fem
     mesh.cpp
     dof_map.cpp
     rigid_body_modes.cpp
+    clique_assembly.cpp
     assembly.cpp
     matrix_market.cpp
     joint_coordinate_model.cpp

@@ -1,15 +1,19 @@
-// Nodal assembly of a frame structure: element matrices rotated to global axes (Tᵀ·k·T),
-// gathered through each element end's DOF functionals (a double node at revolute joints), plus
-// lumped masses, springs, and joint springs/dampers; rigid-body motions from the kinematics.
-// Cook, Malkus, Plesha and Witt, "Concepts and Applications of Finite Element Analysis", 4th
-// ed., §2.5 (assembly) and §9.2 (constraints by transformation).
+// Nodal assembly of a frame structure: element matrices rotated to global axes (Tᵀ·k·T, block
+// by block), gathered through each element end's DOF functionals (a double node at revolute
+// joints), plus lumped masses, springs, and joint springs/dampers; rigid-body motions from the
+// kinematics. Cook, Malkus, Plesha and Witt, "Concepts and Applications of Finite Element
+// Analysis", 4th ed., §2.5 (assembly) and §9.2 (constraints by transformation).
 #include <fmt/format.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <numeric>
+#include <thread>
 
+#include "fem/clique_assembly.hpp"
 #include "fem/mesh.hpp"
 #include "fem/rigid_body_modes.hpp"
+#include "fem/run_tasks.hpp"
 #include "quell/base/error.hpp"
 #include "quell/fem/fe_model.hpp"
 
@@ -33,22 +37,19 @@ Eigen::Matrix3d link_frame(const Structure& s, const Link& link) {
   return R;
 }
 
-// Adds w·f·fᵀ (f over free DOFs) to a triplet list.
-void add_outer(const DofMap& dofs, const RawFunctional& f, double w, Triplets& t) {
-  for (const auto& [ri, ci] : f)
-    for (const auto& [rj, cj] : f) {
-      const int i = dofs.free_index(ri), j = dofs.free_index(rj);
-      if (i >= 0 && j >= 0) t.emplace_back(i, j, w * ci * cj);
-    }
-}
-
 RawFunctional difference(RawFunctional a, const RawFunctional& b) {
   for (const auto& [r, c] : b) a.emplace_back(r, -c);
   return a;
 }
 
-// Builds one element of `link` between mesh nodes a, b (k-th element of the link).
-FeElement make_element(const Structure& s, const Mesh& mesh, int l, std::size_t k) {
+// Elements per thread below which another thread does not pay (an element costs ~1 µs, starting
+// a thread ~0.1 ms).
+constexpr std::size_t kElementsPerThread = 2000;
+
+// Builds the k-th element of link l, whose frame is `frame`; `components` are the dimension's
+// node components.
+FeElement make_element(const Structure& s, const Mesh& mesh, int l, std::size_t k,
+                       const Eigen::Matrix3d& frame, std::span<const Component> components) {
   const Link& link = s.links[std::size_t(l)];
   const std::vector<int>& nodes = mesh.dofs.link_nodes(l);
   const int a = nodes[k], b = nodes[k + 1];
@@ -56,40 +57,163 @@ FeElement make_element(const Structure& s, const Mesh& mesh, int l, std::size_t 
   FeElement e;
   e.link = l;
   e.length = (mesh.position[std::size_t(b)] - mesh.position[std::size_t(a)]).norm();
-  e.frame = link_frame(s, link);
+  e.frame = frame;
   e.beam = {mat.E, mat.G, mat.rho, s.sections[std::size_t(link.section)].properties};
   e.theory = link.theory;
   e.mass = link.mass;
-  std::vector<RawFunctional> rows;
+  std::array<DofMap::RawTerms, 12> rows;
+  std::array<int, 12> terms{};
+  std::size_t count = 0;
   for (int end = 0; end < 2; ++end) {
     const bool link_end = (end == 0 && k == 0) || (end == 1 && k + 2 == nodes.size());
-    for (Component c : node_components(s.dimension))
-      rows.push_back(mesh.dofs.raw_functional(end == 0 ? a : b, link_end ? l : -1, end, c));
+    for (Component c : components) {
+      terms[count] = mesh.dofs.raw_terms(end == 0 ? a : b, link_end ? l : -1, end, c, rows[count]);
+      ++count;
+    }
   }
-  for (const RawFunctional& f : rows)
-    for (const auto& [raw, coefficient] : f)
-      if (const int i = mesh.dofs.free_index(raw);
-          i >= 0 && std::find(e.dofs.begin(), e.dofs.end(), i) == e.dofs.end())
-        e.dofs.push_back(i);
-  e.gather = Eigen::MatrixXd::Zero(Eigen::Index(rows.size()), Eigen::Index(e.dofs.size()));
-  for (std::size_t r = 0; r < rows.size(); ++r)
-    for (const auto& [raw, coefficient] : rows[r])
-      if (const int i = mesh.dofs.free_index(raw); i >= 0) {
-        const auto col = std::find(e.dofs.begin(), e.dofs.end(), i) - e.dofs.begin();
-        e.gather(Eigen::Index(r), col) += coefficient;
-      }
+  // The free DOFs in order of first appearance, then G(r, column of DOF) = coefficient.
+  std::array<int, kMaxCliqueDofs> free{};
+  std::size_t size = 0;
+  auto column = [&](int i) {
+    return std::find(free.begin(), free.begin() + size, i) - free.begin();
+  };
+  for (std::size_t r = 0; r < count; ++r)
+    for (int t = 0; t < terms[r]; ++t)
+      if (const int i = mesh.dofs.free_index(rows[r][std::size_t(t)].first);
+          i >= 0 && column(i) == std::ptrdiff_t(size))
+        free[size++] = i;
+  e.dofs.assign(free.begin(), free.begin() + size);
+  e.gather = Eigen::MatrixXd::Zero(Eigen::Index(count), Eigen::Index(size));
+  for (std::size_t r = 0; r < count; ++r)
+    for (int t = 0; t < terms[r]; ++t)
+      if (const int i = mesh.dofs.free_index(rows[r][std::size_t(t)].first); i >= 0)
+        e.gather(Eigen::Index(r), column(i)) += rows[r][std::size_t(t)].second;
   return e;
 }
 
-void add_element(const FeElement& e, Dimension d, Triplets& K, Triplets& M) {
-  const ElementMatrices g = global_element_matrices(e, d);
-  const Eigen::MatrixXd Ke = e.gather.transpose() * g.K * e.gather;
-  const Eigen::MatrixXd Me = e.gather.transpose() * g.M * e.gather;
-  for (std::size_t i = 0; i < e.dofs.size(); ++i)
-    for (std::size_t j = 0; j < e.dofs.size(); ++j) {
-      K.emplace_back(e.dofs[i], e.dofs[j], Ke(Eigen::Index(i), Eigen::Index(j)));
-      M.emplace_back(e.dofs[i], e.dofs[j], Me(Eigen::Index(i), Eigen::Index(j)));
+// The elements of every link, in link order, built by `threads` threads.
+std::vector<FeElement> make_elements(const Structure& s, const Mesh& mesh, int threads) {
+  std::vector<std::size_t> first{0};  // per link: the index of its first element
+  for (std::size_t l = 0; l < s.links.size(); ++l)
+    first.push_back(first.back() + mesh.dofs.link_nodes(int(l)).size() - 1);
+  std::vector<Eigen::Matrix3d> frames;
+  for (const Link& link : s.links) frames.push_back(link_frame(s, link));
+  const std::vector<Component> components = node_components(s.dimension);
+  std::vector<FeElement> elements(first.back());
+  run_tasks(threads, [&](int t) {
+    const std::size_t lo = elements.size() * std::size_t(t) / std::size_t(threads);
+    const std::size_t hi = elements.size() * std::size_t(t + 1) / std::size_t(threads);
+    std::size_t l = std::size_t(std::upper_bound(first.begin(), first.end(), lo) - first.begin());
+    for (std::size_t i = lo; i < hi; ++i) {
+      while (first[l] <= i) ++l;  // element i belongs to link l − 1
+      elements[i] = make_element(s, mesh, int(l - 1), i - first[l - 1], frames[l - 1], components);
     }
+  });
+  return elements;
+}
+
+// The 3 × 3 block of the element rotation: the frame, in a plane its x–y part and rz unchanged.
+Eigen::Matrix3d block_rotation(const Eigen::Matrix3d& frame, Dimension d) {
+  if (d == Dimension::space) return frame;
+  Eigen::Matrix3d t = Eigen::Matrix3d::Identity();
+  t.topLeftCorner<2, 2>() = frame.topLeftCorner<2, 2>();
+  return t;
+}
+
+template <int N>
+FixedElementMatrices<N> local_fixed(const FeElement& e) {
+  if constexpr (N == 6)
+    return frame2d_element_fixed(e.beam, e.length, e.theory, e.mass);
+  else
+    return frame3d_element_fixed(e.beam, e.length, e.theory, e.mass);
+}
+
+// Copies the upper triangle of A to its lower one.
+template <class Matrix>
+void mirror_upper(Matrix& A) {
+  for (Eigen::Index j = 0; j < A.cols(); ++j)
+    for (Eigen::Index i = j + 1; i < A.rows(); ++i) A(i, j) = A(j, i);
+}
+
+// Tᵀ·k·T for T = diag(t, …, t) (3 × 3 blocks t), block by block: the upper blocks tᵀ·k_ab·t,
+// the lower triangle mirrored, so the result is exactly symmetric.
+template <int N>
+FixedElementMatrices<N> global_fixed(const FeElement& e) {
+  constexpr Dimension d = N == 6 ? Dimension::plane : Dimension::space;
+  const FixedElementMatrices<N> local = local_fixed<N>(e);
+  const Eigen::Matrix3d t = block_rotation(e.frame, d);
+  FixedElementMatrices<N> g;
+  for (int a = 0; a < N / 3; ++a)
+    for (int b = a; b < N / 3; ++b) {
+      g.K.template block<3, 3>(3 * a, 3 * b).noalias() =
+          t.transpose() * local.K.template block<3, 3>(3 * a, 3 * b) * t;
+      g.M.template block<3, 3>(3 * a, 3 * b).noalias() =
+          t.transpose() * local.M.template block<3, 3>(3 * a, 3 * b) * t;
+    }
+  mirror_upper(g.K);
+  mirror_upper(g.M);
+  return g;
+}
+
+// Gᵀ·g·G over the element's free DOFs (G = e.gather). When each column of G is a unit vector (no
+// hinge with an oblique axis), a selection of g's entries.
+template <int N>
+void gathered_blocks(const FeElement& e, CliqueMatrix& K, CliqueMatrix& M) {
+  const FixedElementMatrices<N> g = global_fixed<N>(e);
+  const Eigen::Index size = Eigen::Index(e.dofs.size());
+  K.resize(size, size);
+  M.resize(size, size);
+  std::array<Eigen::Index, kMaxCliqueDofs> row{};
+  bool selection = true;
+  for (Eigen::Index c = 0; c < size && selection; ++c) {
+    const auto column = e.gather.col(c);
+    selection =
+        (column.array() != 0.0).count() == 1 && column.maxCoeff(&row[std::size_t(c)]) == 1.0;
+  }
+  if (selection) {
+    for (Eigen::Index b = 0; b < size; ++b)
+      for (Eigen::Index a = 0; a < size; ++a) {
+        K(a, b) = g.K(row[std::size_t(a)], row[std::size_t(b)]);
+        M(a, b) = g.M(row[std::size_t(a)], row[std::size_t(b)]);
+      }
+    return;
+  }
+  const Eigen::Matrix<double, N, Eigen::Dynamic, Eigen::ColMajor, N, kMaxCliqueDofs> G = e.gather;
+  K.noalias() = G.transpose().lazyProduct(g.K.lazyProduct(G).eval());
+  M.noalias() = G.transpose().lazyProduct(g.M.lazyProduct(G).eval());
+  mirror_upper(K);
+  mirror_upper(M);
+}
+
+// A weighted outer product w·f·fᵀ over the free DOFs.
+struct Outer {
+  std::vector<int> dofs;             // distinct free DOFs
+  std::vector<double> coefficients;  // f on them
+  double weight = 0.0;
+  bool mass = false;  // adds to M (true) or K
+};
+
+// f over the free DOFs: fixed DOFs dropped, repeated ones summed.
+Outer free_outer(const DofMap& dofs, const RawFunctional& f, double w, bool mass) {
+  Outer o{{}, {}, w, mass};
+  for (const auto& [raw, coefficient] : f)
+    if (const int i = dofs.free_index(raw); i >= 0) {
+      const auto at = std::find(o.dofs.begin(), o.dofs.end(), i) - o.dofs.begin();
+      if (at == Eigen::Index(o.dofs.size())) {
+        o.dofs.push_back(i);
+        o.coefficients.push_back(coefficient);
+      } else {
+        o.coefficients[std::size_t(at)] += coefficient;
+      }
+    }
+  return o;
+}
+
+// Adds w·f·fᵀ (f over free DOFs) to a triplet list.
+void add_outer(const Outer& o, Triplets& t) {
+  for (std::size_t a = 0; a < o.dofs.size(); ++a)
+    for (std::size_t b = 0; b < o.dofs.size(); ++b)
+      t.emplace_back(o.dofs[a], o.dofs[b], o.weight * (o.coefficients[a] * o.coefficients[b]));
 }
 
 // Relative rotation of each released link at a revolute joint: θ_link − a·r_node.
@@ -158,17 +282,10 @@ void check_mechanisms(const Structure& s, Eigen::Index rigid) {
 }  // namespace
 
 Eigen::MatrixXd element_rotation(const FeElement& e, Dimension d) {
-  const Eigen::Matrix3d& R = e.frame;
-  if (d == Dimension::plane) {
-    Eigen::Matrix3d t = Eigen::Matrix3d::Identity();
-    t.topLeftCorner<2, 2>() = R.topLeftCorner<2, 2>();
-    Eigen::MatrixXd T = Eigen::MatrixXd::Zero(6, 6);
-    T.topLeftCorner<3, 3>() = t;
-    T.bottomRightCorner<3, 3>() = t;
-    return T;
-  }
-  Eigen::MatrixXd T = Eigen::MatrixXd::Zero(12, 12);
-  for (int b = 0; b < 4; ++b) T.block<3, 3>(3 * b, 3 * b) = R;
+  const Eigen::Matrix3d t = block_rotation(e.frame, d);
+  const int blocks = d == Dimension::plane ? 2 : 4;
+  Eigen::MatrixXd T = Eigen::MatrixXd::Zero(3 * blocks, 3 * blocks);
+  for (int b = 0; b < blocks; ++b) T.block<3, 3>(3 * b, 3 * b) = t;
   return T;
 }
 
@@ -178,62 +295,89 @@ ElementMatrices local_element_matrices(const FeElement& e, Dimension d) {
 }
 
 ElementMatrices global_element_matrices(const FeElement& e, Dimension d) {
-  const ElementMatrices local = local_element_matrices(e, d);
-  const Eigen::MatrixXd T = element_rotation(e, d);
-  return {T.transpose() * local.K * T, T.transpose() * local.M * T};
+  if (d == Dimension::plane) {
+    const FixedElementMatrices<6> g = global_fixed<6>(e);
+    return {g.K, g.M};
+  }
+  const FixedElementMatrices<12> g = global_fixed<12>(e);
+  return {g.K, g.M};
 }
 
-FeModel assemble(const Structure& s) {
+FeModel assemble(const Structure& s, const AssemblyOptions& options) {
+  require(options.threads >= 0, "assemble: options.threads: expected >= 0, got {}",
+          options.threads);
   check_connected(s);
   Mesh mesh = MeshBuilder::build(s);
+  std::size_t element_count = 0;
+  for (std::size_t l = 0; l < s.links.size(); ++l)
+    element_count += mesh.dofs.link_nodes(int(l)).size() - 1;
+  const int threads =
+      options.threads > 0
+          ? options.threads
+          : int(std::clamp<std::size_t>(element_count / kElementsPerThread, 1,
+                                        std::max(1u, std::thread::hardware_concurrency())));
   FeModel fe;
   fe.dimension = s.dimension;
-  Triplets K, M, C;
-  std::size_t elements = 0;
-  for (std::size_t l = 0; l < s.links.size(); ++l)
-    elements += mesh.dofs.link_nodes(int(l)).size() - 1;
-  const std::size_t per_element = s.dimension == Dimension::plane ? 36 : 144;
-  K.reserve(elements * per_element);
-  M.reserve(elements * per_element);
-  fe.elements.reserve(elements);
-  for (std::size_t l = 0; l < s.links.size(); ++l)
-    for (std::size_t k = 0; k + 1 < mesh.dofs.link_nodes(int(l)).size(); ++k) {
-      fe.elements.push_back(make_element(s, mesh, int(l), k));
-      add_element(fe.elements.back(), s.dimension, K, M);
-      fe.element_damping.push_back(s.materials[std::size_t(s.links[l].material)].damping_ratio);
-    }
+  fe.elements = make_elements(s, mesh, threads);
+  fe.element_damping.reserve(fe.elements.size());
+  for (const FeElement& e : fe.elements)
+    fe.element_damping.push_back(
+        s.materials[std::size_t(s.links[std::size_t(e.link)].material)].damping_ratio);
+
+  std::vector<Outer> outers;  // lumped masses, springs, stiff hinges; after the elements
   for (const LumpedMass& m : s.masses)
     for (Component c : node_components(s.dimension)) {
       const double w = int(c) < 3 ? m.mass : m.inertia[int(c) - 3];
-      if (w > 0.0) add_outer(mesh.dofs, mesh.dofs.raw_functional(m.at, c), w, M);
+      if (w > 0.0)
+        outers.push_back(free_outer(mesh.dofs, mesh.dofs.raw_functional(m.at, c), w, true));
     }
   std::vector<RawFunctional> held;
   for (const Spring& sp : s.springs) {
     RawFunctional f = mesh.dofs.raw_functional(sp.a.at, sp.a.component);
     if (sp.b) f = difference(f, mesh.dofs.raw_functional(sp.b->at, sp.b->component));
-    add_outer(mesh.dofs, f, sp.stiffness, K);
+    outers.push_back(free_outer(mesh.dofs, f, sp.stiffness, false));
     held.push_back(f);
   }
+  Triplets C;
   for (const auto& [joint, f] : hinge_rotations(s, mesh.dofs)) {
     if (joint->stiffness > 0.0) {
-      add_outer(mesh.dofs, f, joint->stiffness, K);
+      outers.push_back(free_outer(mesh.dofs, f, joint->stiffness, false));
       held.push_back(f);
     }
-    if (joint->damping > 0.0) add_outer(mesh.dofs, f, joint->damping, C);
+    if (joint->damping > 0.0) add_outer(free_outer(mesh.dofs, f, joint->damping, false), C);
   }
+
+  Cliques cliques;
+  cliques.reserve(fe.elements.size() + outers.size(),
+                  fe.elements.size() * std::size_t(kMaxCliqueDofs));
+  for (const FeElement& e : fe.elements) cliques.add(e.dofs);
+  for (const Outer& o : outers) cliques.add(o.dofs);
+  const int elements = int(fe.elements.size());
+  auto blocks = [&](int c, CliqueMatrix& K, CliqueMatrix& M) {
+    if (c < elements) {
+      const FeElement& e = fe.elements[std::size_t(c)];
+      if (s.dimension == Dimension::plane)
+        gathered_blocks<6>(e, K, M);
+      else
+        gathered_blocks<12>(e, K, M);
+      return;
+    }
+    const Outer& o = outers[std::size_t(c - elements)];
+    const Eigen::Index size = Eigen::Index(o.dofs.size());
+    K.setZero(size, size);
+    M.setZero(size, size);
+    CliqueMatrix& A = o.mass ? M : K;
+    for (Eigen::Index b = 0; b < size; ++b)
+      for (Eigen::Index a = 0; a < size; ++a)
+        A(a, b) = o.weight * (o.coefficients[std::size_t(a)] * o.coefficients[std::size_t(b)]);
+  };
   const Eigen::Index n = mesh.dofs.size();
-  fe.K.resize(n, n);
-  fe.M.resize(n, n);
+  Eigen::SparseMatrix<double> pattern = clique_pattern(n, cliques, threads);
+  fe.K = pattern;
+  fe.M.swap(pattern);
+  assemble_cliques(cliques, blocks, threads, fe.K, fe.M);
   fe.C.resize(n, n);
-  fe.K.setFromTriplets(K.begin(), K.end());
-  fe.M.setFromTriplets(M.begin(), M.end());
   fe.C.setFromTriplets(C.begin(), C.end());
-  // Products Tᵀ·k·T round differently above and below the diagonal: make K, M, C exactly
-  // symmetric ((a + b)/2 is commutative in floating point).
-  for (Eigen::SparseMatrix<double>* A : {&fe.K, &fe.M, &fe.C}) {
-    const Eigen::SparseMatrix<double> At = A->transpose();
-    *A = 0.5 * (*A + At);
-  }
   fe.rigid_modes = rigid_body_modes(s, mesh, held);
   check_mechanisms(s, fe.rigid_modes.cols());
   fe.dofs = std::move(mesh.dofs);

@@ -25,21 +25,33 @@ int DofMap::mesh_node(const PointRef& p, std::string_view address) const {
   return link_nodes_[std::size_t(p.link)][std::size_t(it - f.begin())];
 }
 
-DofMap::RawFunctional DofMap::raw_functional(int node, int link, int end, Component c) const {
+int DofMap::raw_terms(int node, int link, int end, Component c, RawTerms& terms) const {
   const Dimension d = structure_.dimension;
   const int slot = component_slot(d, c);
   const int hinge = link >= 0 ? hinge_dof_[std::size_t(link)][std::size_t(end)] : -1;
-  if (hinge < 0 || int(c) < 3) return {{node * node_dofs_ + slot, 1.0}};
-  if (d == Dimension::plane) return {{hinge, 1.0}};
+  if (hinge < 0 || int(c) < 3) {
+    terms[0] = {node * node_dofs_ + slot, 1.0};
+    return 1;
+  }
+  if (d == Dimension::plane) {
+    terms[0] = {hinge, 1.0};
+    return 1;
+  }
   const Eigen::Vector3d& a = hinge_axis_[std::size_t(link)];
   const int i = int(c) - 3;
-  RawFunctional f;
+  int count = 0;
   for (int k = 0; k < 3; ++k) {
     const double coefficient = (i == k ? 1.0 : 0.0) - a[i] * a[k];
-    if (coefficient != 0.0) f.emplace_back(node * node_dofs_ + 3 + k, coefficient);
+    if (coefficient != 0.0) terms[std::size_t(count++)] = {node * node_dofs_ + 3 + k, coefficient};
   }
-  if (a[i] != 0.0) f.emplace_back(hinge, a[i]);
-  return f;
+  if (a[i] != 0.0) terms[std::size_t(count++)] = {hinge, a[i]};
+  return count;
+}
+
+DofMap::RawFunctional DofMap::raw_functional(int node, int link, int end, Component c) const {
+  RawTerms terms;
+  const int count = raw_terms(node, link, end, c, terms);
+  return {terms.begin(), terms.begin() + count};
 }
 
 DofMap::RawFunctional DofMap::raw_functional(const PointRef& p, Component c) const {

@@ -70,8 +70,8 @@ Block4 bending(const BeamProperties& beam, double I, double kappa, double l, Bea
   return bending_block(beam.E * I, beam.rho * A, l, phi, I / A);
 }
 
-template <class Block>
-void scatter(const Block& b, std::span<const int> dofs, ElementMatrices& e) {
+template <class Block, int N>
+void scatter(const Block& b, std::span<const int> dofs, FixedElementMatrices<N>& e) {
   for (std::size_t i = 0; i < dofs.size(); ++i)
     for (std::size_t j = 0; j < dofs.size(); ++j) {
       e.K(dofs[i], dofs[j]) += b.K(Eigen::Index(i), Eigen::Index(j));
@@ -90,8 +90,9 @@ Block4 flip_rotations(Block4 b) {
 // HRZ lumping of one family of DOFs (axial, torsion, or one bending plane): keep the diagonal,
 // scaled so that the translational (or, for torsion, rotational) entries `primary` sum to the
 // family's total inertia.
-void lump_family(const Eigen::MatrixXd& consistent, std::span<const int> family,
-                 std::span<const int> primary, double total, Eigen::MatrixXd& lumped) {
+template <int N>
+void lump_family(const Eigen::Matrix<double, N, N>& consistent, std::span<const int> family,
+                 std::span<const int> primary, double total, Eigen::Matrix<double, N, N>& lumped) {
   double sum = 0.0;
   for (int i : primary) sum += consistent(i, i);
   for (int i : family) lumped(i, i) = consistent(i, i) * total / sum;
@@ -110,17 +111,17 @@ void check_arguments(const BeamProperties& beam, double L, BeamTheory theory) {
 
 }  // namespace
 
-ElementMatrices frame2d_element(const BeamProperties& beam, double L, BeamTheory theory,
-                                MassModel mass) {
+FixedElementMatrices<6> frame2d_element_fixed(const BeamProperties& beam, double L,
+                                              BeamTheory theory, MassModel mass) {
   check_arguments(beam, L, theory);
-  ElementMatrices e{Eigen::MatrixXd::Zero(6, 6), Eigen::MatrixXd::Zero(6, 6)};
+  FixedElementMatrices<6> e{FixedMatrix<6>::Zero(), FixedMatrix<6>::Zero()};
   constexpr std::array axial{0, 3};
   constexpr std::array plane{1, 2, 4, 5};
   const double A = beam.section.A;
   scatter(bar_block(beam.E * A, beam.rho * A, L), axial, e);
   scatter(bending(beam, beam.section.Iy, beam.section.kappa_z, L, theory), plane, e);
   if (mass == MassModel::consistent) return e;
-  Eigen::MatrixXd lumped = Eigen::MatrixXd::Zero(6, 6);
+  FixedMatrix<6> lumped = FixedMatrix<6>::Zero();
   const double m = beam.rho * A * L;
   lump_family(e.M, axial, axial, m, lumped);
   lump_family(e.M, plane, std::array{1, 4}, m, lumped);
@@ -128,13 +129,13 @@ ElementMatrices frame2d_element(const BeamProperties& beam, double L, BeamTheory
   return e;
 }
 
-ElementMatrices frame3d_element(const BeamProperties& beam, double L, BeamTheory theory,
-                                MassModel mass) {
+FixedElementMatrices<12> frame3d_element_fixed(const BeamProperties& beam, double L,
+                                               BeamTheory theory, MassModel mass) {
   check_arguments(beam, L, theory);
   const SectionProperties& s = beam.section;
   require(s.Iz > 0.0 && s.J > 0.0 && beam.G > 0.0,
           "3D frame element: need Iz, J, G > 0, got {}, {}, {}", s.Iz, s.J, beam.G);
-  ElementMatrices e{Eigen::MatrixXd::Zero(12, 12), Eigen::MatrixXd::Zero(12, 12)};
+  FixedElementMatrices<12> e{FixedMatrix<12>::Zero(), FixedMatrix<12>::Zero()};
   constexpr std::array axial{0, 6};
   constexpr std::array torsion{3, 9};
   constexpr std::array plane_xy{1, 5, 7, 11};  // v, θz
@@ -145,7 +146,7 @@ ElementMatrices frame3d_element(const BeamProperties& beam, double L, BeamTheory
   scatter(bending(beam, s.Iz, s.kappa_y, L, theory), plane_xy, e);
   scatter(flip_rotations(bending(beam, s.Iy, s.kappa_z, L, theory)), plane_xz, e);
   if (mass == MassModel::consistent) return e;
-  Eigen::MatrixXd lumped = Eigen::MatrixXd::Zero(12, 12);
+  FixedMatrix<12> lumped = FixedMatrix<12>::Zero();
   const double m = beam.rho * s.A * L;
   lump_family(e.M, axial, axial, m, lumped);
   lump_family(e.M, torsion, torsion, beam.rho * Ip * L, lumped);
@@ -153,6 +154,18 @@ ElementMatrices frame3d_element(const BeamProperties& beam, double L, BeamTheory
   lump_family(e.M, plane_xz, std::array{2, 8}, m, lumped);
   e.M = lumped;
   return e;
+}
+
+ElementMatrices frame2d_element(const BeamProperties& beam, double L, BeamTheory theory,
+                                MassModel mass) {
+  const FixedElementMatrices<6> e = frame2d_element_fixed(beam, L, theory, mass);
+  return {e.K, e.M};
+}
+
+ElementMatrices frame3d_element(const BeamProperties& beam, double L, BeamTheory theory,
+                                MassModel mass) {
+  const FixedElementMatrices<12> e = frame3d_element_fixed(beam, L, theory, mass);
+  return {e.K, e.M};
 }
 
 }  // namespace quell::fem

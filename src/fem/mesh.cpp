@@ -40,7 +40,13 @@ Mesh MeshBuilder::build(const Structure& s) {
   DofMap& map = mesh.dofs;
   map.structure_ = s;
   map.node_dofs_ = s.dimension == Dimension::plane ? 3 : 6;
+  for (const Link& link : s.links) map.link_fractions_.push_back(link_mesh(link));
+  std::size_t mesh_nodes = s.nodes.size();
+  for (const std::vector<double>& f : map.link_fractions_) mesh_nodes += f.size() - 2;
+  mesh.position.reserve(mesh_nodes);
+  mesh.owner.reserve(mesh_nodes);
   std::vector<std::string> node_names;
+  node_names.reserve(mesh_nodes);
   for (const Node& n : s.nodes) {
     mesh.position.push_back(n.position);
     mesh.owner.push_back(-1);
@@ -50,7 +56,7 @@ Mesh MeshBuilder::build(const Structure& s) {
     const Link& link = s.links[l];
     const Eigen::Vector3d a = s.nodes[std::size_t(link.from)].position;
     const Eigen::Vector3d b = s.nodes[std::size_t(link.to)].position;
-    std::vector<double> fractions = link_mesh(link);
+    const std::vector<double>& fractions = map.link_fractions_[l];
     std::vector<int> nodes{link.from};
     for (std::size_t i = 1; i + 1 < fractions.size(); ++i) {
       nodes.push_back(int(mesh.position.size()));
@@ -60,11 +66,11 @@ Mesh MeshBuilder::build(const Structure& s) {
     }
     nodes.push_back(link.to);
     map.link_nodes_.push_back(std::move(nodes));
-    map.link_fractions_.push_back(std::move(fractions));
   }
   const int nd = map.node_dofs_;
   int raw = int(mesh.position.size()) * nd;
   std::vector<std::string> raw_names;
+  raw_names.reserve(std::size_t(raw));
   const std::vector<Component> comps = node_components(s.dimension);
   for (const std::string& n : node_names)
     for (Component c : comps) raw_names.push_back(fmt::format("{}:{}", n, component_name(c)));
@@ -91,7 +97,7 @@ Mesh MeshBuilder::build(const Structure& s) {
   for (int r = 0; r < raw; ++r)
     if (!fixed[std::size_t(r)]) {
       map.free_[std::size_t(r)] = int(map.names_.size());
-      map.names_.push_back(raw_names[std::size_t(r)]);
+      map.names_.push_back(std::move(raw_names[std::size_t(r)]));
     }
   return mesh;
 }

@@ -1,4 +1,4 @@
 # Unit tests of the fem module.
 quell_test(test_fem SOURCES test_structure_file.cpp test_frame_element.cpp test_dof_map.cpp
-           test_matrix_market.cpp test_rigid_body_modes.cpp
+           test_matrix_market.cpp test_rigid_body_modes.cpp test_assembly.cpp
            DEPENDS quell::fem)

@@ -57,6 +57,13 @@ class DofMap {
   // The same at mesh node `node`, seen from the end `end` (0 from, 1 to) of `link`; link = −1
   // for the node itself.
   RawFunctional raw_functional(int node, int link, int end, Component c) const;
+  // A raw functional has at most this many terms (a rotation at an oblique hinge: the node's
+  // three rotations and the link's own).
+  static constexpr int kMaxTerms = 4;
+  using RawTerms = std::array<std::pair<int, double>, kMaxTerms>;
+  // raw_functional(node, link, end, c) written to `terms` without allocating; returns the number
+  // of terms.
+  int raw_terms(int node, int link, int end, Component c, RawTerms& terms) const;
   Dimension dimension() const { return structure_.dimension; }
   // The structure the map was built from (its names, for messages and listings).
   const Structure& structure() const { return structure_; }
@@ -102,11 +109,20 @@ struct FeModel {
   std::vector<double> element_damping;  // per element: its material's damping ratio ζ
 };
 
+struct AssemblyOptions {
+  // Threads of the element loops and the sparse assembly; 0: std::thread::hardware_concurrency(),
+  // at most one per 2000 elements. K, M and C are the same bit for bit for every count.
+  int threads = 0;
+};
+
 // Assembles K, M, C of a structure: frame elements per link (thesis eqs. 3-6, 3-12 in a plane),
-// a double node at each revolute joint, supports, lumped masses, springs. Throws FileError
-// (file:line:column: field: message) when the structure is disconnected, or when its number of
-// rigid-body modes differs from the declared `mechanisms`.
-FeModel assemble(const Structure& structure);
+// a double node at each revolute joint, supports, lumped masses, springs. K and M share one
+// sparsity pattern (the union of the elements', masses' and springs' entries, explicit zeros
+// included) and are exactly symmetric. Linear time and memory in the number of elements.
+// Throws FileError (file:line:column: field: message) when the structure is disconnected, or
+// when its number of rigid-body modes differs from the declared `mechanisms`; InvalidArgument
+// for options.threads < 0.
+FeModel assemble(const Structure& structure, const AssemblyOptions& options = {});
 
 // Rotation T from the element's global DOF vector to its local one (blocks of the frame).
 Eigen::MatrixXd element_rotation(const FeElement& element, Dimension dimension);

@@ -29,6 +29,16 @@ struct ElementMatrices {
   Eigen::MatrixXd M;  // local mass
 };
 
+// The same in fixed-size storage (N = 6 in a plane, 12 in space): no heap allocation, for
+// assembly loops.
+template <int N>
+using FixedMatrix = Eigen::Matrix<double, N, N>;
+template <int N>
+struct FixedElementMatrices {
+  FixedMatrix<N> K;  // local stiffness
+  FixedMatrix<N> M;  // local mass
+};
+
 // 2D element of length L > 0, local DOFs (u1, v1, θ1, u2, v2, θ2): u axial, v transverse
 // (deflection in the plane, along the local y = ez × x), θ = dv/dx. Bending uses section.Iy
 // (the in-plane bending inertia, see SectionProperties) and, for Timoshenko, kappa_z.
@@ -41,5 +51,13 @@ ElementMatrices frame2d_element(const BeamProperties& beam, double L, BeamTheory
 // polar mass moment ρ(Iy + Iz).
 ElementMatrices frame3d_element(const BeamProperties& beam, double L, BeamTheory theory,
                                 MassModel mass);
+
+// frame2d_element and frame3d_element in fixed-size storage (the same matrices). Throw
+// InvalidArgument unless L > 0 and E, rho, A, Iy > 0 (in space also Iz, J, G > 0; Timoshenko
+// also G, kappa_y, kappa_z > 0).
+FixedElementMatrices<6> frame2d_element_fixed(const BeamProperties& beam, double L,
+                                              BeamTheory theory, MassModel mass);
+FixedElementMatrices<12> frame3d_element_fixed(const BeamProperties& beam, double L,
+                                               BeamTheory theory, MassModel mass);
 
 }  // namespace quell::fem
