@@ -307,15 +307,14 @@ FeModel assemble(const Structure& s, const AssemblyOptions& options) {
   require(options.threads >= 0, "assemble: options.threads: expected >= 0, got {}",
           options.threads);
   check_connected(s);
-  Mesh mesh = MeshBuilder::build(s);
-  std::size_t element_count = 0;
-  for (std::size_t l = 0; l < s.links.size(); ++l)
-    element_count += mesh.dofs.link_nodes(int(l)).size() - 1;
+  std::size_t element_estimate = 0;  // before stations split links: enough to pick a count
+  for (const Link& link : s.links) element_estimate += std::size_t(std::max(link.elements, 1));
   const int threads =
       options.threads > 0
           ? options.threads
-          : int(std::clamp<std::size_t>(element_count / kElementsPerThread, 1,
+          : int(std::clamp<std::size_t>(element_estimate / kElementsPerThread, 1,
                                         std::max(1u, std::thread::hardware_concurrency())));
+  Mesh mesh = MeshBuilder::build(s, threads);
   FeModel fe;
   fe.dimension = s.dimension;
   fe.elements = make_elements(s, mesh, threads);

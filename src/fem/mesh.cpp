@@ -7,6 +7,8 @@
 
 #include <cmath>
 
+#include "fem/run_tasks.hpp"
+
 namespace quell::fem {
 namespace {
 
@@ -35,7 +37,7 @@ int component_slot(Dimension d, Component c) {
   }
 }
 
-Mesh MeshBuilder::build(const Structure& s) {
+Mesh MeshBuilder::build(const Structure& s, int threads) {
   Mesh mesh;
   DofMap& map = mesh.dofs;
   map.structure_ = s;
@@ -68,12 +70,9 @@ Mesh MeshBuilder::build(const Structure& s) {
     map.link_nodes_.push_back(std::move(nodes));
   }
   const int nd = map.node_dofs_;
-  int raw = int(mesh.position.size()) * nd;
-  std::vector<std::string> raw_names;
-  raw_names.reserve(std::size_t(raw));
-  const std::vector<Component> comps = node_components(s.dimension);
-  for (const std::string& n : node_names)
-    for (Component c : comps) raw_names.push_back(fmt::format("{}:{}", n, component_name(c)));
+  const int node_raw = int(mesh.position.size()) * nd;
+  int raw = node_raw;
+  std::vector<std::string> hinge_names;
   map.hinge_dof_.assign(s.links.size(), {-1, -1});
   map.hinge_axis_.assign(s.links.size(), Eigen::Vector3d::UnitZ());
   for (const Joint& j : s.joints)
@@ -82,10 +81,11 @@ Mesh MeshBuilder::build(const Structure& s) {
       const int end = link.from == j.node ? 0 : 1;
       map.hinge_dof_[std::size_t(l)][std::size_t(end)] = raw++;
       map.hinge_axis_[std::size_t(l)] = j.axis;
-      raw_names.push_back(hinge_dof_name(link, end, j.axis, s.dimension));
+      hinge_names.push_back(hinge_dof_name(link, end, j.axis, s.dimension));
     }
   mesh.raw_size = raw;
 
+  const std::vector<Component> comps = node_components(s.dimension);
   std::vector<bool> fixed(std::size_t(raw), false);
   for (const Support& sup : s.supports) {
     const int node = map.mesh_node(sup.at, "support");
@@ -94,11 +94,25 @@ Mesh MeshBuilder::build(const Structure& s) {
         fixed[std::size_t(node * nd + component_slot(s.dimension, c))] = true;
   }
   map.free_.assign(std::size_t(raw), -1);
+  int free = 0;
   for (int r = 0; r < raw; ++r)
-    if (!fixed[std::size_t(r)]) {
-      map.free_[std::size_t(r)] = int(map.names_.size());
-      map.names_.push_back(std::move(raw_names[std::size_t(r)]));
-    }
+    if (!fixed[std::size_t(r)]) map.free_[std::size_t(r)] = free++;
+  // Names `node:component` of the free node DOFs, the mesh nodes split among the threads.
+  map.names_.resize(std::size_t(free));
+  const int nodes = int(mesh.position.size());
+  run_tasks(threads, [&](int t) {
+    for (int k = nodes * t / threads; k < nodes * (t + 1) / threads; ++k)
+      for (int c = 0; c < nd; ++c)
+        if (const int i = map.free_[std::size_t(k * nd + c)]; i >= 0) {
+          const std::string_view component = component_name(comps[std::size_t(c)]);
+          std::string& name = map.names_[std::size_t(i)];
+          name.reserve(node_names[std::size_t(k)].size() + 1 + component.size());
+          name.append(node_names[std::size_t(k)]).append(1, ':').append(component);
+        }
+  });
+  for (std::size_t h = 0; h < hinge_names.size(); ++h)
+    if (const int i = map.free_[std::size_t(node_raw) + h]; i >= 0)
+      map.names_[std::size_t(i)] = std::move(hinge_names[h]);
   return mesh;
 }
 

@@ -23,7 +23,8 @@ int component_slot(Dimension d, Component c);
 
 class MeshBuilder {
  public:
-  static Mesh build(const Structure& s);
+  // The mesh and DOF map of s; `threads` (≥ 1) threads format the DOF names.
+  static Mesh build(const Structure& s, int threads);
 };
 
 }  // namespace quell::fem
