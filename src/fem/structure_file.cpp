@@ -7,6 +7,9 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <string_view>
+#include <unordered_map>
+#include <unordered_set>
 
 #include "quell/base/error.hpp"
 #include "quell/fem/structure.hpp"
@@ -33,12 +36,27 @@ std::vector<std::string> names_of(const Items& items) {
   return names;
 }
 
-// Looks `n`'s value up by name in `items`; fails with the nearest valid name.
+// Positions of items by name (a structure may have 10⁴ nodes, each link naming two); the items
+// must outlive it.
+using NameIndex = std::unordered_map<std::string_view, int>;
+template <class Items>
+NameIndex name_index(const Items& items) {
+  NameIndex index;
+  for (std::size_t i = 0; i < items.size(); ++i) index.emplace(items[i].name, int(i));
+  return index;
+}
+
+// Looks `n`'s value up by name in `items` (through `index` if given); fails with the nearest
+// valid name.
 template <class Items>
 int lookup(const YamlReader& r, const Items& items, const YAML::Node& n, std::string_view field,
-           std::string_view kind) {
+           std::string_view kind, const NameIndex* index = nullptr) {
   const std::string name = r.scalar(n, field);
-  const int i = index_of(items, name);
+  int i = -1;
+  if (!index)
+    i = index_of(items, name);
+  else if (const auto it = index->find(name); it != index->end())
+    i = it->second;
   if (i < 0)
     r.fail(n, field,
            fmt::format("unknown {} '{}'{}", kind, name, suggestion(name, names_of(items))));
@@ -53,15 +71,14 @@ void for_each_entry(const YamlReader& r, const YAML::Node& root, const char* key
   const YAML::Node section = root[key];
   if (!section) return;
   if (!section.IsMap()) r.fail(section, key, "expected a map of name: definition");
-  std::vector<std::string> seen;
+  std::unordered_set<std::string> seen;
   for (const auto& kv : section) {
     const std::string name = kv.first.Scalar();
     const std::string field = fmt::format("{}.{}", key, name);
     if (name.empty() || name.find_first_of(stations ? ": " : "@: ") != std::string::npos)
       r.fail(kv.first, field, "a name must be non-empty without '@', ':' or spaces");
-    if (std::find(seen.begin(), seen.end(), name) != seen.end())
+    if (!seen.insert(name).second)
       r.fail(kv.first, field, fmt::format("duplicate name '{}'", name));
-    seen.push_back(name);
     f(name, kv.second, field, source_location(kv.first));
   }
 }
@@ -144,23 +161,34 @@ Section read_section(const YamlReader& r, const std::string& name, const YAML::N
   return s;
 }
 
-Link read_link(const YamlReader& r, const Structure& s, const std::string& name,
-               const YAML::Node& n, const std::string& field, SourceLocation where) {
+// What the links need of s.nodes, found once: their index by name and the structure's size.
+struct NodeTable {
+  NameIndex names;
+  double size = 0.0;  // max |position| [m]
+};
+
+NodeTable node_table(const Structure& s) {
+  NodeTable t{name_index(s.nodes)};
+  for (const Node& node : s.nodes) t.size = std::max(t.size, node.position.norm());
+  return t;
+}
+
+Link read_link(const YamlReader& r, const Structure& s, const NodeTable& nodes,
+               const std::string& name, const YAML::Node& n, const std::string& field,
+               SourceLocation where) {
   r.only_keys(n, field, {"from", "to", "material", "section", "elements", "up", "theory", "mass"});
   Link l;
   l.name = name;
   l.where = where;
-  l.from = lookup(r, s.nodes, r.required(n, "from", field), field + ".from", "node");
-  l.to = lookup(r, s.nodes, r.required(n, "to", field), field + ".to", "node");
+  l.from = lookup(r, s.nodes, r.required(n, "from", field), field + ".from", "node", &nodes.names);
+  l.to = lookup(r, s.nodes, r.required(n, "to", field), field + ".to", "node", &nodes.names);
   l.material =
       lookup(r, s.materials, r.required(n, "material", field), field + ".material", "material");
   l.section = lookup(r, s.sections, r.required(n, "section", field), field + ".section", "section");
   l.elements = r.count(r.required(n, "elements", field), field + ".elements");
   const Eigen::Vector3d axis =
       s.nodes[std::size_t(l.to)].position - s.nodes[std::size_t(l.from)].position;
-  double size = 0.0;
-  for (const Node& node : s.nodes) size = std::max(size, node.position.norm());
-  if (axis.norm() <= kZeroLength * std::max(size, 1.0))
+  if (axis.norm() <= kZeroLength * std::max(nodes.size, 1.0))
     r.fail(n, field,
            fmt::format("zero length: nodes '{}' and '{}' coincide",
                        s.nodes[std::size_t(l.from)].name, s.nodes[std::size_t(l.to)].name));
@@ -416,8 +444,9 @@ Structure read_root(const YamlReader& r, const YAML::Node& root, std::string fil
   for_each_entry(r, root, "nodes", [&](auto& name, auto& n, auto& field, auto where) {
     s.nodes.push_back({name, r.vector(n, field, coordinates), where});
   });
+  const NodeTable nodes = node_table(s);
   for_each_entry(r, root, "links", [&](auto& name, auto& n, auto& field, auto where) {
-    s.links.push_back(read_link(r, s, name, n, field, where));
+    s.links.push_back(read_link(r, s, nodes, name, n, field, where));
   });
   if (s.links.empty()) r.fail(root, "links", "a structure needs at least one link");
   for_each_entry(r, root, "points", [&](auto& name, auto& n, auto& field, auto where) {
