@@ -182,11 +182,11 @@ void add_outer(const Eigen::VectorXd& f, double w, Eigen::MatrixXd& A) {
 }
 
 // The functional of the hinge spring of released link l at joint j: θ_link − a·r_node over the
-// free DOFs (as the structure format defines it).
+// free DOFs (as the structure format defines it; in a plane a = ez).
 Eigen::VectorXd hinge_functional(const FeModel& fe, const Structure& s, const Joint& j, int l) {
   const int end = s.links[std::size_t(l)].from == j.node ? 0 : 1;
   Eigen::VectorXd f = Eigen::VectorXd::Zero(fe.dofs.size());
-  for (int k = 0; k < 3; ++k) {
+  for (int k = fe.dimension == Dimension::space ? 0 : 2; k < 3; ++k) {
     const Component c = Component(3 + k);
     for (const auto& [raw, v] : fe.dofs.raw_functional(j.node, l, end, c))
       if (const int i = fe.dofs.free_index(raw); i >= 0) f[i] += j.axis[k] * v;
@@ -207,8 +207,10 @@ Dense dense_assembly(const FeModel& fe, const Structure& s) {
   const Eigen::Index n = fe.dofs.size();
   Dense d{Eigen::MatrixXd::Zero(n, n), Eigen::MatrixXd::Zero(n, n), Eigen::MatrixXd::Zero(n, n)};
   for (const FeElement& e : fe.elements) {
-    const Eigen::MatrixXd TG = element_rotation(e, Dimension::space) * e.gather;
-    const ElementMatrices local = frame3d_element(e.beam, e.length, e.theory, e.mass);
+    const Eigen::MatrixXd TG = element_rotation(e, fe.dimension) * e.gather;
+    const ElementMatrices local = fe.dimension == Dimension::space
+                                      ? frame3d_element(e.beam, e.length, e.theory, e.mass)
+                                      : frame2d_element(e.beam, e.length, e.theory, e.mass);
     const Eigen::MatrixXd Ke = TG.transpose() * local.K * TG;
     const Eigen::MatrixXd Me = TG.transpose() * local.M * TG;
     for (std::size_t a = 0; a < e.dofs.size(); ++a)
@@ -218,9 +220,9 @@ Dense dense_assembly(const FeModel& fe, const Structure& s) {
       }
   }
   for (const LumpedMass& m : s.masses)
-    for (int c = 0; c < 6; ++c)
-      add_outer(Eigen::VectorXd(fe.dofs.functional(DofAddress{m.at, Component(c)})),
-                c < 3 ? m.mass : m.inertia[c - 3], d.M);
+    for (const Component c : node_components(fe.dimension))
+      add_outer(Eigen::VectorXd(fe.dofs.functional(DofAddress{m.at, c})),
+                int(c) < 3 ? m.mass : m.inertia[int(c) - 3], d.M);
   for (const Spring& sp : s.springs) {
     Eigen::VectorXd f = fe.dofs.functional(sp.a);
     if (sp.b) f -= Eigen::VectorXd(fe.dofs.functional(*sp.b));
@@ -247,6 +249,32 @@ TEST(Assembly, RandomFramesMatchDenseElementByElementAssembly) {
       EXPECT_LE(relative_difference(Eigen::MatrixXd(fe.M), d.M), kAssemblyRounding) << seed;
       EXPECT_LE(relative_difference(Eigen::MatrixXd(fe.C), d.C), kAssemblyRounding) << seed;
     }
+}
+
+// A plane frame: a portal with a hinged, spring-restrained beam, a lumped mass at a station and
+// springs, two elements lumped and one link Timoshenko.
+const char* kPlaneFrame = R"(
+materials: {steel: {E: 2.1e11, rho: 7850, damping: 0.01}}
+sections: {bar: {shape: rectangle, width: 0.02, height: 0.04}}
+nodes: {a: [0, 0], b: [0.3, 1.1], c: [1.4, 1.3], d: [1.6, 0]}
+links:
+  ab: {from: a, to: b, material: steel, section: bar, elements: 3}
+  bc: {from: b, to: c, material: steel, section: bar, elements: 4, theory: timoshenko}
+  cd: {from: c, to: d, material: steel, section: bar, elements: 2, mass: lumped}
+joints: {hinge: {type: revolute, node: c, stiffness: 5.0e3, damping: 0.5}}
+supports: {a: fixed, d: pinned}
+masses: [{at: bc@0.25L, mass: 0.8, inertia: 0.01}]
+springs: [{dofs: [b:ux, c:uy], stiffness: 2.0e4}, {dof: bc@0.25L:rz, stiffness: 1.0e3}]
+)";
+
+// Oracle: the same dense element-by-element assembly in a plane (frame2d_element).
+TEST(Assembly, PlaneFrameMatchesDenseElementByElementAssembly) {
+  const Structure s = parse_structure(kPlaneFrame);
+  const FeModel fe = assemble(s);
+  const Dense d = dense_assembly(fe, s);
+  EXPECT_LE(relative_difference(Eigen::MatrixXd(fe.K), d.K), kAssemblyRounding);
+  EXPECT_LE(relative_difference(Eigen::MatrixXd(fe.M), d.M), kAssemblyRounding);
+  EXPECT_LE(relative_difference(Eigen::MatrixXd(fe.C), d.C), kAssemblyRounding);
 }
 
 // Oracle: kinetic energy of a rigid translation r is the total mass, rᵀ·M·r = Σ ρAL + Σ m
