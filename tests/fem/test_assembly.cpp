@@ -316,6 +316,17 @@ TEST(Assembly, ExactlySymmetricAndTheSameForEveryThreadCount) {
   }
 }
 
+// An element error raised on a worker thread reaches the caller (a structure built in code, past
+// the file reader's checks).
+TEST(Assembly, ElementErrorsPropagateFromEveryThread) {
+  Structure s = parse_structure(random_frame(7, 12, 4, true).yaml);
+  s.materials[0].E = -1.0;
+  for (const int threads : {1, 2, 3})
+    EXPECT_THAT([&] { (void)assemble(s, {.threads = threads}); },
+                ::testing::ThrowsMessage<InvalidArgument>(
+                    ::testing::HasSubstr("frame element: need E, rho, A, Iy > 0, got -1")));
+}
+
 TEST(Assembly, NegativeThreadCountIsRejected) {
   EXPECT_THAT([] { (void)assemble(parse_structure(cantilever_yaml("euler_bernoulli")), {-1}); },
               ::testing::ThrowsMessage<InvalidArgument>(
