@@ -7,6 +7,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <cassert>
 #include <numeric>
 #include <thread>
 
@@ -42,8 +43,9 @@ RawFunctional difference(RawFunctional a, const RawFunctional& b) {
   return a;
 }
 
-// Elements per thread below which another thread does not pay (an element costs ~1 µs, starting
-// a thread ~0.1 ms).
+// Elements per thread below which another thread does not pay: an element costs ~5 µs of the
+// whole assembly (16 k instructions per element on the 1e5-DOF grillage, callgrind), so 2000 are
+// ~10 ms, against ~0.1 ms to start a thread and the imbalance of a loaded machine.
 constexpr std::size_t kElementsPerThread = 2000;
 
 // Builds the k-th element of link l, whose frame is `frame`; `components` are the dimension's
@@ -80,8 +82,10 @@ FeElement make_element(const Structure& s, const Mesh& mesh, int l, std::size_t 
   for (std::size_t r = 0; r < count; ++r)
     for (int t = 0; t < terms[r]; ++t)
       if (const int i = mesh.dofs.free_index(rows[r][std::size_t(t)].first);
-          i >= 0 && column(i) == std::ptrdiff_t(size))
+          i >= 0 && column(i) == std::ptrdiff_t(size)) {
+        assert(size < free.size());  // 7 raw DOFs per end at most (DofMap::kMaxTerms)
         free[size++] = i;
+      }
   e.dofs.assign(free.begin(), free.begin() + size);
   e.gather = Eigen::MatrixXd::Zero(Eigen::Index(count), Eigen::Index(size));
   for (std::size_t r = 0; r < count; ++r)
