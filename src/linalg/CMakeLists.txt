@@ -7,6 +7,8 @@ quell_module(linalg
     dare.cpp
     expm.cpp
     linf_norm.cpp
+    linf_norm_level_set.cpp
+    hamiltonian_level_set.cpp
     hessenberg_frequency_response.cpp
     svd.cpp
     cholesky.cpp

@@ -162,6 +162,23 @@ void dgeev_(const char* jobvl, const char* jobvr, const quell::fortran::fint* n,
             double* work, const quell::fortran::fint* lwork, quell::fortran::fint* info,
             quell::fortran::fchar_len, quell::fortran::fchar_len);
 
+// MB03XD (SLICOT): eigenvalues of the Hamiltonian matrix [A G; Q −Aᵀ] (G = Gᵀ, Q = Qᵀ) by the
+// symplectic URV and periodic Schur decompositions (Benner, Mehrmann & Xu 1998): backward stable,
+// the eigenvalues in exact (λ, −λ) pairs. QG (N×(N+1)): Q's lower triangle in columns 1..N, G's
+// upper triangle in columns 2..N+1. JOB 'E', JOBU 'N', JOBV 'N': values only, the N with
+// Im λ ≥ 0 (real ones: the positive) in WR, WI; T N×N workspace; LDWORK ≥ max(2, 7N + N²).
+// DWORK(2) returns the 1-norm of the (balanced) Hamiltonian. INFO > 0: periodic QR failed.
+void mb03xd_(const char* balanc, const char* job, const char* jobu, const char* jobv,
+             const quell::fortran::fint* n, double* a, const quell::fortran::fint* lda, double* qg,
+             const quell::fortran::fint* ldqg, double* t, const quell::fortran::fint* ldt,
+             double* u1, const quell::fortran::fint* ldu1, double* u2,
+             const quell::fortran::fint* ldu2, double* v1, const quell::fortran::fint* ldv1,
+             double* v2, const quell::fortran::fint* ldv2, double* wr, double* wi,
+             quell::fortran::fint* ilo, double* scale, double* dwork,
+             const quell::fortran::fint* ldwork, quell::fortran::fint* info,
+             quell::fortran::fchar_len, quell::fortran::fchar_len, quell::fortran::fchar_len,
+             quell::fortran::fchar_len);
+
 // AB13DD: L-infinity norm of a continuous or discrete descriptor system (Bruinsma–Steinbuch).
 // A, E, B, C, D are inputs only (the routine works on copies in DWORK).
 void ab13dd_(const char* dico, const char* jobe, const char* equil, const char* jobd,

@@ -1,31 +1,18 @@
 // L∞ norm through SLICOT AB13DD (Bruinsma & Steinbuch, "A fast algorithm to compute the
-// H∞-norm of a transfer function matrix", Systems & Control Letters 14, 1990), with E = I.
+// H∞-norm of a transfer function matrix", Systems & Control Letters 14, 1990), with E = I; where
+// AB13DD fails, quell's own level-set iteration (linf_norm_level_set.cpp).
 #include "quell/linalg/linf_norm.hpp"
 
 #include <algorithm>
 #include <limits>
 
 #include "fortran.hpp"
-#include "quell/base/error.hpp"
+#include "linf_norm_checks.hpp"
 
 namespace quell {
 namespace {
 
 using fortran::fint;
-
-void require_arguments(const Matrix& A, const Matrix& B, const Matrix& C, const Matrix& D,
-                       double Ts, double tol) {
-  const Eigen::Index n = A.rows();
-  require(A.cols() == n, "linf_norm: A must be square, got {}x{}", A.rows(), A.cols());
-  require(B.rows() == n, "linf_norm: B must have {} rows (as A), got {}", n, B.rows());
-  require(C.cols() == n, "linf_norm: C must have {} columns (as A), got {}", n, C.cols());
-  require(D.rows() == C.rows() && D.cols() == B.cols(), "linf_norm: D must be {}x{}, got {}x{}",
-          C.rows(), B.cols(), D.rows(), D.cols());
-  require(A.allFinite() && B.allFinite() && C.allFinite() && D.allFinite(),
-          "linf_norm: A, B, C and D must have finite entries");
-  require(std::isfinite(Ts) && Ts >= 0.0, "linf_norm: Ts must be 0 or positive, got {}", Ts);
-  require(tol >= 0.0 && tol < 1.0, "linf_norm: tol must be in [0, 1), got {}", tol);
-}
 
 // Real workspace: the upper bound documented in AB13DD, and room for blocked LAPACK calls.
 fint real_workspace(fint n, fint m, fint p) {
@@ -38,19 +25,11 @@ fint complex_workspace(fint n, fint m, fint p) {
   return std::max(1, (n + m) * (n + p) + 2 * std::min(p, m) + std::max(p, m)) + 64 * (n + m + p);
 }
 
-void throw_on_failure(fint info) {
-  require<NumericalError>(info != 2, "linf_norm: AB13DD: the QR/QZ algorithm did not converge");
-  require<NumericalError>(info != 3, "linf_norm: AB13DD: the SVD algorithm did not converge");
-  require<NumericalError>(info != 4,
-                          "linf_norm: AB13DD did not converge in 30 iterations; increase tol");
-  require<NumericalError>(info == 0, "linf_norm: AB13DD failed with INFO = {}", info);
-}
-
 }  // namespace
 
 PeakGain linf_norm(const Matrix& A, const Matrix& B, const Matrix& C, const Matrix& D, double Ts,
                    double tol) {
-  require_arguments(A, B, C, D, Ts, tol);
+  linalg_detail::require_linf_arguments("linf_norm", A, B, C, D, Ts, tol);
   const fint n = fint(A.rows()), m = fint(B.cols()), p = fint(C.rows());
   if (m == 0 || p == 0) return {0.0, 0.0};
   const bool discrete = Ts > 0.0;
@@ -68,7 +47,10 @@ PeakGain linf_norm(const Matrix& A, const Matrix& B, const Matrix& C, const Matr
   ab13dd_(discrete ? "D" : "C", "I", "S", jobd, &n, &m, &p, fpeak, A.data(), &ldn, &no_e, &lde,
           B.data(), &ldn, C.data(), &ldp, D.data(), &ldp, gpeak, &tol, iwork.data(), dwork.data(),
           &ldwork, cwork.data(), &lcwork, &info, 1, 1, 1, 1);
-  throw_on_failure(fortran::check_argument_error("AB13DD", info));
+  // INFO 2 (QR/QZ not converged), 3 (SVD not converged), 4 (no convergence in 30 iterations);
+  // 1 (E singular) cannot occur with E = I.
+  if (fortran::check_argument_error("AB13DD", info) != 0)
+    return linf_norm_level_set(A, B, C, D, Ts, tol);
   // AB13DD codes a value x as the pair (x(1), x(2)) with x(2) = 0 meaning infinity; discrete
   // frequencies are in rad/sample.
   constexpr double inf = std::numeric_limits<double>::infinity();
