@@ -12,5 +12,6 @@ quell_module(analysis
     modal_solve.cpp
     norm_h2.cpp
     norm_hinf.cpp
+    modal_hinf_norm.cpp
     delay_margin.cpp
   DEPENDS quell::lti)

@@ -1,22 +1,29 @@
-// H∞ norm: +inf (at the offending pole's frequency) unless the model is stable by the tolerance
-// of quell/analysis/poles.hpp, else the L∞ norm by SLICOT AB13DD (Bruinsma & Steinbuch 1990)
-// through quell::linf_norm.
+// H∞ norm: the certified modal search (modal_hinf_norm.cpp) when A is block diagonal; otherwise
+// +inf (at the offending pole's frequency) unless the model is stable by the tolerance of
+// quell/analysis/poles.hpp, else the L∞ norm by SLICOT AB13DD (Bruinsma & Steinbuch 1990), or by
+// quell's level-set iteration where AB13DD fails, through quell::linf_norm.
 #include <limits>
 
 #include "least_stable_pole.hpp"
+#include "modal_hinf_norm.hpp"
 #include "quell/analysis/norms.hpp"
 #include "quell/analysis/poles.hpp"
+#include "quell/base/error.hpp"
 #include "quell/linalg/linf_norm.hpp"
 
 namespace quell {
 
 HinfNorm norm_hinf(const StateSpace& sys, double tol) {
+  require(tol >= 0.0 && tol < 1.0, "norm_hinf: tol must be in [0, 1), got {}", tol);
+  if (const auto modal = detail::modal_hinf_norm(sys, tol)) return *modal;
+  constexpr double inf = std::numeric_limits<double>::infinity();
   if (stability(sys) != Stability::stable) {
     const auto worst = detail::least_stable_pole(sys, poles(sys));
-    return {std::numeric_limits<double>::infinity(), worst.frequency};
+    return {inf, worst.frequency, inf, HinfMethod::unstable};
   }
   const PeakGain peak = linf_norm(sys.A(), sys.B(), sys.C(), sys.D(), sys.Ts(), tol);
-  return {peak.value, peak.frequency};
+  return {peak.value, peak.frequency, peak.value * (1 + 2 * tol),
+          peak.method == PeakGainMethod::ab13dd ? HinfMethod::ab13dd : HinfMethod::level_set};
 }
 
 }  // namespace quell

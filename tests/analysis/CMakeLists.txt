@@ -4,6 +4,7 @@ quell_test(test_analysis
     test_freqresp.cpp
     test_modal_frequency_response.cpp
     test_norms.cpp
+    test_modal_hinf_norm.cpp
     test_poles.cpp
     test_gram.cpp
     test_delay_margin.cpp
