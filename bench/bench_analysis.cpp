@@ -1,14 +1,19 @@
 // Google Benchmarks of the analysis module on thesis-like lightly damped modal models
-// (ζ = 5e-5, ω log-spread over 50 .. 5e4 rad/s, seeded B and C).
+// (ζ = 5e-5, ω log-spread over 50 .. 5e4 rad/s, seeded B and C), and the H∞ norm on the models of
+// issue 16 (ζ = 5e-5, ω log-uniform in 5 .. 5000 rad/s, 3 inputs, 1 output).
 #include <benchmark/benchmark.h>
 
+#include <Eigen/LU>
+#include <algorithm>
 #include <cmath>
 #include <random>
+#include <vector>
 
 #include "quell/analysis/freqresp.hpp"
 #include "quell/analysis/gram.hpp"
 #include "quell/analysis/norms.hpp"
 #include "quell/analysis/poles.hpp"
+#include "quell/linalg/linf_norm.hpp"
 
 namespace {
 
@@ -42,6 +47,92 @@ void BM_NormHinf60States(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(quell::norm_hinf(sys));
 }
 BENCHMARK(BM_NormHinf60States)->Unit(benchmark::kMillisecond);
+
+// The models of issue 16: `modes` modes with ω log-uniform in 5 .. 5000 rad/s, ζ = 5e-5, B (3
+// inputs) and C (1 output) standard normal, seeded.
+StateSpace issue_model(Eigen::Index modes, unsigned seed = 16) {
+  constexpr double zeta = 5e-5;
+  std::mt19937 generator(seed);
+  std::uniform_real_distribution<double> exponent(std::log(5.0), std::log(5000.0));
+  std::normal_distribution<double> normal;
+  const Eigen::Index n = 2 * modes;
+  Matrix A = Matrix::Zero(n, n), B(n, 3), C(1, n);
+  for (Eigen::Index k = 0; k < modes; ++k) {
+    const double w = std::exp(exponent(generator));
+    A.block<2, 2>(2 * k, 2 * k) << 0.0, 1.0, -w * w, -2.0 * zeta * w;
+  }
+  for (auto& x : B.reshaped()) x = normal(generator);
+  for (auto& x : C.reshaped()) x = normal(generator);
+  return StateSpace(A, B, C);
+}
+
+// x → T x with T = I + 0.1·N(0, 1/n) entries: a dense, well-conditioned realization of sys.
+StateSpace similarity_transformed(const StateSpace& sys, unsigned seed) {
+  std::mt19937 generator(seed);
+  std::normal_distribution<double> normal(0.0, 0.1 / std::sqrt(double(sys.nx())));
+  Matrix T = Matrix::Identity(sys.nx(), sys.nx());
+  for (auto& x : T.reshaped()) x += normal(generator);
+  const Eigen::PartialPivLU<Matrix> lu(T);
+  return StateSpace(lu.solve(sys.A() * T), lu.solve(sys.B()), sys.C() * T, sys.D());
+}
+
+// The modal H∞ search at 200, 800 and 2000 states (AB13DD fails on the first after 25 s).
+void BM_NormHinfModal(benchmark::State& state) {
+  const StateSpace sys = issue_model(state.range(0) / 2);
+  for (auto _ : state) benchmark::DoNotOptimize(quell::norm_hinf(sys));
+}
+BENCHMARK(BM_NormHinfModal)->Arg(200)->Arg(800)->Arg(2000)->Unit(benchmark::kMillisecond);
+
+// The error system of a reduction to 10 states, as quell::reduce builds it (quell::parallel):
+// blkdiag(A_osc modal 800 states, A_red dense 10×10), here A_red the five lowest modes of G_osc
+// with 0.1 % frequency errors in a dense realization, C_red = −C.
+void BM_NormHinfErrorSystem800Plus10(benchmark::State& state) {
+  const StateSpace full = issue_model(400);
+  std::vector<Eigen::Index> states;
+  std::vector<std::pair<double, Eigen::Index>> omega;
+  for (Eigen::Index k = 0; k < 400; ++k) omega.emplace_back(-full.A()(2 * k + 1, 2 * k), k);
+  std::sort(omega.begin(), omega.end());
+  for (int i = 0; i < 5; ++i) {
+    states.push_back(2 * omega[std::size_t(i)].second);
+    states.push_back(2 * omega[std::size_t(i)].second + 1);
+  }
+  Matrix Ar = full.A()(states, states);
+  for (Eigen::Index k = 0; k < 10; k += 2) Ar(k + 1, k) *= 1.002;
+  const StateSpace reduced = similarity_transformed(
+      StateSpace(Ar, full.B()(states, Eigen::all), -full.C()(Eigen::all, states), full.D()), 3);
+  Matrix A = Matrix::Zero(810, 810), B(810, 3), C(1, 810);
+  A.topLeftCorner(800, 800) = full.A();
+  A.bottomRightCorner(10, 10) = reduced.A();
+  B << full.B(), reduced.B();
+  C << full.C(), reduced.C();
+  const StateSpace error(A, B, C);
+  for (auto _ : state) benchmark::DoNotOptimize(quell::norm_hinf(error));
+}
+BENCHMARK(BM_NormHinfErrorSystem800Plus10)->Unit(benchmark::kMillisecond);
+
+// A general (non-modal) 60-state model: norm_hinf goes to linf_norm (AB13DD); the level-set
+// fallback alone on the same model.
+void BM_NormHinf60StatesGeneral(benchmark::State& state) {
+  const StateSpace sys = similarity_transformed(modal_model(30, 3, 2), 5);
+  for (auto _ : state) benchmark::DoNotOptimize(quell::norm_hinf(sys));
+}
+BENCHMARK(BM_NormHinf60StatesGeneral)->Unit(benchmark::kMillisecond);
+
+void BM_LinfNormLevelSet60StatesGeneral(benchmark::State& state) {
+  const StateSpace sys = similarity_transformed(modal_model(30, 3, 2), 5);
+  for (auto _ : state)
+    benchmark::DoNotOptimize(quell::linf_norm_level_set(sys.A(), sys.B(), sys.C(), sys.D()));
+}
+BENCHMARK(BM_LinfNormLevelSet60StatesGeneral)->Unit(benchmark::kMillisecond);
+
+// AB13DD on the 60-state modal model of BM_NormHinf60States: what norm_hinf cost before the
+// modal search.
+void BM_LinfNormAb13dd60StatesModal(benchmark::State& state) {
+  const StateSpace sys = modal_model(30, 3, 2);
+  for (auto _ : state)
+    benchmark::DoNotOptimize(quell::linf_norm(sys.A(), sys.B(), sys.C(), sys.D()));
+}
+BENCHMARK(BM_LinfNormAb13dd60StatesModal)->Unit(benchmark::kMillisecond);
 
 void BM_Poles200States(benchmark::State& state) {
   const StateSpace sys = modal_model(100, 2, 2);

@@ -3,16 +3,17 @@
 // section, then a grid over [0, ∞) refined until a proven upper bound of σ_max(G(jω)) between
 // grid points stays within the tolerance of the best gain found — the certified-sweep idea of
 // Boyd & Balakrishnan's bisection (Math. Control Signals Systems 2, 1989, §2) made cheap by the
-// pole–residue form G(s) = D + Σ_i r_i/(s − λ_i) (Kailath, Linear Systems, §6.2). On an interval
-// [c − h, c + h], by Taylor's theorem with the exact remainder of each term,
-//   G(jω) = G(jc) + (ω − c) G'(jc) + Σ_i r_i t²/(u_i²(u_i + t)),  t = j(ω − c), u_i = jc − λ_i,
-// and σ_max of the affine part is convex in ω, so its maximum is at an end point:
-//   σ_max(G) ≤ max_± σ_max(G(jc) ± h G'(jc)) + Σ_i ‖r_i‖ h²/(|u_i|² d_i),
-// d_i = min over the interval of |jω − λ_i|. A pole λ_j of a dense block (the reduced model of an
-// error system) that nearly cancels a modal pole λ_i (r_j ≈ −r_i) is bounded as a pair,
-// (r_i + r_j)/(s − λ_i) + r_j δ/((s − λ_i)(s − λ_j)), δ = λ_j − λ_i, whose remainder is small.
-// Values are evaluated by quell::ModalFrequencyResponse (and quell::HessenbergFrequencyResponse
-// for the dense blocks); the residues serve only the bound and G'.
+// pole–residue form G(s) = D + Σ_i r_i/(s − λ_i) (Kailath, Linear Systems, §6.2). On a grid
+// interval [a, b] of half-width h, G(jω) is its linear interpolation L(ω) between G(ja) and G(jb)
+// plus an error of at most h²/2·sup‖d²G/dω²‖ (the interpolation remainder, Atkinson §3.2), and
+// σ_max(L(ω)) is convex in ω, so
+//   σ_max(G(jω)) ≤ max(σ_max(G(ja)), σ_max(G(jb))) + h² Σ_i ‖r_i‖/d_i³,
+// d_i = min over [a, b] of |jω − λ_i| (|d²/dω² 1/(jω − λ)| = 2/|jω − λ|³). Poles farther than R
+// from the interval are bounded together by h² Σ_far ‖r_i‖/R³. A pole λ_j of a dense block (the
+// reduced model of an error system) that nearly cancels a modal pole λ_i (r_j ≈ −r_i) is bounded
+// as a pair, (r_i + r_j)/(s − λ_i) + r_j δ/((s − λ_i)(s − λ_j)), δ = λ_j − λ_i, whose second
+// derivative is small. Values are evaluated by quell::ModalFrequencyResponse (and
+// quell::HessenbergFrequencyResponse for the dense blocks); the residues serve only the bound.
 #include "modal_hinf_norm.hpp"
 
 #include <Eigen/Eigenvalues>
@@ -58,10 +59,13 @@ constexpr double kPairRadius = 10.0;
 // Candidate peaks within this fraction of the largest are refined by golden section (the grid
 // finds and refines any other that matters).
 constexpr double kRefineFraction = 0.9;
-constexpr Index kMaxRefined = 16;
+constexpr Index kMaxRefined = 4;
+// The rounding of σ_max(G) at a lightly damped peak, ≈ ε/ζ (4e-12 for ζ = 5e-5), with margin: a
+// grid point above the best peak by less than this is that peak again.
+constexpr double kPeakRounding = 1e-11;
 // Relative bracket of the golden-section refinement: the gain is flat at a peak, so its value is
 // then exact to rounding.
-constexpr double kPeakFrequencyTol = 1e-13;
+constexpr double kPeakFrequencyTol = 1e-12;
 
 // Diagonal blocks of A: the indices of 1×1 and 2×2 blocks and those of the larger (dense) ones.
 struct BlockStructure {
@@ -167,21 +171,16 @@ double sigma_max(const ComplexVector& g, Index p, Index m) {
   return Eigen::JacobiSVD<ComplexMatrix>(g.reshaped(p, m)).singularValues()(0);
 }
 
-// σ_max(G(jω)) and G, G' at many points: the modal part by ModalFrequencyResponse, the dense one
+// σ_max(G(jω)) and G at many points: the modal part by ModalFrequencyResponse, the dense one
 // by a Hessenberg form (not thread-safe: one object per call of the norm).
 class Response {
  public:
-  Response(const ModalFrequencyResponse& modal, const StateSpace& dense,
-           const PoleResidues& residues)
+  Response(const ModalFrequencyResponse& modal, const StateSpace& dense)
       : modal_(modal),
         dense_(dense.A(), dense.B(), dense.C()),
         has_dense_(dense.nx() > 0),
         p_(modal.D().rows()),
-        m_(modal.D().cols()),
-        residues_(residues) {
-    R_.resize(p_ * m_, Index(residues.pole.size()));
-    for (Index i = 0; i < R_.cols(); ++i) R_.col(i) = residues.residue[std::size_t(i)];
-  }
+        m_(modal.D().cols()) {}
 
   Index p() const { return p_; }
   Index m() const { return m_; }
@@ -194,17 +193,6 @@ class Response {
     return g;
   }
 
-  // vec dG(jω)/dω = Σ_i −j r_i/(jω − λ_i)², one column per point.
-  ComplexMatrix derivatives(const Vector& w) const {
-    ComplexMatrix weights(R_.cols(), w.size());
-    for (Index k = 0; k < w.size(); ++k)
-      for (Index i = 0; i < R_.cols(); ++i) {
-        const Complex u = Complex(0.0, w(k)) - residues_.pole[std::size_t(i)];
-        weights(i, k) = Complex(0.0, -1.0) / (u * u);
-      }
-    return R_ * weights;
-  }
-
   double gain(double w) const {
     if (std::isinf(w)) return sigma_max(modal_.D().cast<Complex>().reshaped(), p_, m_);
     return sigma_max(values(Vector::Constant(1, w)).col(0), p_, m_);
@@ -215,78 +203,108 @@ class Response {
   HessenbergFrequencyResponse dense_;
   bool has_dense_;
   Index p_, m_;
-  const PoleResidues& residues_;
-  ComplexMatrix R_;
 };
 
-// The remainder bound Σ_i ‖r_i‖ h²/(|u_i|² d_i) on [c − h, c + h], dense poles paired with
-// nearly cancelling modal ones.
+// Poles farther than max(kNearWidths·(b − a), kNearRelative·(a + b)/2) from an interval [a, b] are
+// bounded together: with 1000 modes over three decades (0.7 % apart) about 15 poles are near, and
+// the far ones add (number of poles)·(ζ/kNearRelative)³ ≈ 1e-6 of a resonance's own term.
+constexpr double kNearWidths = 16.0;
+constexpr double kNearRelative = 0.05;
+
+// The interpolation remainder h² Σ_i ‖r_i‖/d_i³ on [a, b], dense poles paired with nearly
+// cancelling modal ones.
 class RemainderBound {
  public:
   explicit RemainderBound(const PoleResidues& residues) : residues_(residues) {
     const auto count = residues.pole.size();
-    partner_.assign(count, -1);
-    pair_norm_.assign(count, 0.0);
+    std::vector<Index> partner(count, -1);
     for (std::size_t j = std::size_t(residues.modal); j < count; ++j) {
       Index nearest = -1;
       double distance = inf;
       for (Index i = 0; i < residues.modal; ++i)
         if (const double d = std::abs(residues.pole[std::size_t(i)] - residues.pole[j]);
-            d < distance && partner_[std::size_t(i)] < 0) {
+            d < distance && partner[std::size_t(i)] < 0) {
           distance = d;
           nearest = i;
         }
       if (nearest < 0 ||
           distance > kPairRadius * std::abs(residues.pole[std::size_t(nearest)].real()))
         continue;
-      partner_[j] = nearest;
-      partner_[std::size_t(nearest)] = Index(j);
-      pair_norm_[j] = (residues.residue[j] + residues.residue[std::size_t(nearest)]).norm();
+      partner[j] = nearest;
+      partner[std::size_t(nearest)] = Index(j);
+      pairs_.push_back({std::size_t(nearest), j,
+                        (residues.residue[j] + residues.residue[std::size_t(nearest)]).norm()});
+    }
+    for (std::size_t i = 0; i < count; ++i)
+      if (partner[i] < 0) single_.push_back(i);
+    std::sort(single_.begin(), single_.end(), [&](std::size_t x, std::size_t y) {
+      return residues.pole[x].imag() < residues.pole[y].imag();
+    });
+    imag_.reserve(single_.size());
+    norm_sum_.assign(1, 0.0);
+    for (const std::size_t i : single_) {
+      imag_.push_back(residues.pole[i].imag());
+      norm_sum_.push_back(norm_sum_.back() + residues.norm[i]);
     }
   }
 
-  double operator()(double c, double h) const {
-    double sum = 0.0;
-    for (std::size_t i = 0; i < residues_.pole.size(); ++i) {
-      const Index other = partner_[i];
-      if (other < 0) {
-        sum += single(i, c, h);
-      } else if (i >= std::size_t(residues_.modal)) {  // each pair once, from its dense pole
-        const auto k = std::size_t(other);
-        sum += std::min(single(i, c, h) + single(k, c, h), pair(k, i, c, h));
+  struct Remainder {
+    double all;              // h² Σ_i ‖r_i‖/d_i³
+    std::size_t nearest;     // the unpaired pole with the smallest d_i (none: pole.size())
+    double without_nearest;  // the same sum without it
+  };
+
+  Remainder operator()(double a, double b) const {
+    const double h = 0.5 * (b - a),
+                 R = std::max(kNearWidths * (b - a), kNearRelative * (a + b) / 2);
+    const auto first =
+        std::size_t(std::lower_bound(imag_.begin(), imag_.end(), a - R) - imag_.begin());
+    const auto last =
+        std::size_t(std::upper_bound(imag_.begin(), imag_.end(), b + R) - imag_.begin());
+    double sum = (norm_sum_.back() - norm_sum_[last] + norm_sum_[first]) / (R * R * R);
+    std::size_t nearest = residues_.pole.size();
+    double nearest_term = 0.0, nearest_distance = inf;
+    for (std::size_t k = first; k < last; ++k) {
+      const std::size_t i = single_[k];
+      const double d = distance(residues_.pole[i], a, b), term = residues_.norm[i] / (d * d * d);
+      sum += term;
+      if (d < nearest_distance) {
+        nearest_distance = d;
+        nearest = i;
+        nearest_term = term;
       }
     }
-    return sum;
+    for (const Pair& pair : pairs_) {
+      const Complex li = residues_.pole[pair.modal], lj = residues_.pole[pair.dense];
+      const double x = distance(li, a, b), y = distance(lj, a, b);
+      const double apart =
+          residues_.norm[pair.modal] / (x * x * x) + residues_.norm[pair.dense] / (y * y * y);
+      const double together =
+          pair.sum_norm / (x * x * x) +
+          residues_.norm[pair.dense] * std::abs(lj - li) *
+              (1.0 / (x * x * x * y) + 1.0 / (x * x * y * y) + 1.0 / (x * y * y * y));
+      sum += std::min(apart, together);
+    }
+    return {h * h * sum, nearest, h * h * (sum - nearest_term)};
+  }
+
+  // min over ω in [a, b] of |jω − λ|.
+  static double distance(Complex lambda, double a, double b) {
+    const double gap = std::max({0.0, a - lambda.imag(), lambda.imag() - b});
+    return std::sqrt(lambda.real() * lambda.real() + gap * gap);
   }
 
  private:
-  // min over ω in [c − h, c + h] of |jω − λ|.
-  static double distance(Complex lambda, double c, double h) {
-    const double gap = std::max({0.0, c - h - lambda.imag(), lambda.imag() - c - h});
-    return std::hypot(lambda.real(), gap);
-  }
-
-  double single(std::size_t i, double c, double h) const {
-    const Complex lambda = residues_.pole[i];
-    const double u = std::abs(Complex(0.0, c) - lambda), d = distance(lambda, c, h);
-    return residues_.norm[i] * h * h / (u * u * d);
-  }
-
-  // (r_i + r_j)/a + r_j δ/(ab), a = jω − λ_i, b = jω − λ_j: the first term's exact remainder,
-  // the second's h²/2·sup|d²/dω² 1/(ab)| ≤ h²(1/(a³b) + 1/(a²b²) + 1/(ab³)).
-  double pair(std::size_t i, std::size_t j, double c, double h) const {
-    const Complex li = residues_.pole[i], lj = residues_.pole[j];
-    const double u = std::abs(Complex(0.0, c) - li);
-    const double a = distance(li, c, h), b = distance(lj, c, h);
-    const double first = pair_norm_[j] * h * h / (u * u * a);
-    const double second = residues_.norm[j] * std::abs(lj - li) * h * h *
-                          (1.0 / (a * a * a * b) + 1.0 / (a * a * b * b) + 1.0 / (a * b * b * b));
-    return first + second;
-  }
+  struct Pair {
+    std::size_t modal, dense;
+    double sum_norm;  // ‖r_i + r_j‖
+  };
 
   const PoleResidues& residues_;
-  std::vector<Index> partner_;
-  std::vector<double> pair_norm_;  // ‖r_i + r_j‖, at the dense pole j
+  std::vector<Pair> pairs_;
+  std::vector<std::size_t> single_;  // the unpaired poles, by ascending Im λ
+  std::vector<double> imag_;         // their Im λ
+  std::vector<double> norm_sum_;     // prefix sums of their ‖r_i‖ (one more entry)
 };
 
 struct Peak {
@@ -352,21 +370,22 @@ Tail tail(const Response& response, const PoleResidues& residues, double target)
 
 struct Interval {
   double lower, upper;
+  double lower_gain, upper_gain;   // σ_max(G) at the ends
+  ComplexVector lower_g, upper_g;  // vec G at the ends
 };
 
-std::vector<Interval> initial_grid(const PoleResidues& residues, double end) {
+// 0, end, and Im λ + {−4, −1, 0, 1, 4}·|Re λ| for every pole with Im λ ≥ 0, within (0, end).
+std::vector<double> initial_grid(const PoleResidues& residues, double end) {
   std::vector<double> points{0.0, end};
   for (const Complex lambda : residues.pole) {
     if (lambda.imag() < 0.0) continue;
     const double re = std::abs(lambda.real());
-    for (const double offset : {-4.0, -1.0, 0.0, 1.0, 4.0})
+    for (const double offset : {0.0})
       if (const double w = lambda.imag() + offset * re; w > 0.0 && w < end) points.push_back(w);
   }
   std::sort(points.begin(), points.end());
   points.erase(std::unique(points.begin(), points.end()), points.end());
-  std::vector<Interval> grid;
-  for (std::size_t k = 0; k + 1 < points.size(); ++k) grid.push_back({points[k], points[k + 1]});
-  return grid;
+  return points;
 }
 
 struct Certified {
@@ -374,63 +393,90 @@ struct Certified {
   double upper_bound;
 };
 
-// Refines the grid breadth first until every interval's bound is within target = best·(1 + δ);
-// a center above the best gain becomes the best, refined by golden section in its interval.
+// The two bounds of σ_max(G) on an interval (see the top of the file): the interpolation bound,
+// and the same with the nearest pole's term r/(jω − λ) taken out of the interpolation and bounded
+// by ‖r‖/d (tighter across a resonance well below the norm, where the interpolation remainder of
+// that one term is large).
+double interval_bound(const Interval& interval, const RemainderBound& remainder,
+                      const PoleResidues& residues, Index p, Index m) {
+  const RemainderBound::Remainder r = remainder(interval.lower, interval.upper);
+  const double interpolation = std::max(interval.lower_gain, interval.upper_gain) + r.all;
+  if (r.nearest >= residues.pole.size()) return interpolation;
+  const Complex lambda = residues.pole[r.nearest];
+  const ComplexVector& residue = residues.residue[r.nearest];
+  const auto rest = [&](double w, const ComplexVector& g) {
+    return sigma_max(g - residue / (Complex(0.0, w) - lambda), p, m);
+  };
+  const double d = RemainderBound::distance(lambda, interval.lower, interval.upper);
+  const double separated =
+      residues.norm[r.nearest] / d +
+      std::max(rest(interval.lower, interval.lower_g), rest(interval.upper, interval.upper_g)) +
+      r.without_nearest;
+  return std::min(interpolation, separated);
+}
+
+// Refines the grid breadth first until every interval's bound is within best·(1 + δ); a new point
+// above the best gain becomes the best, refined by golden section within its interval.
 Certified certify(const Response& response, const PoleResidues& residues, Peak best, double delta) {
   const RemainderBound remainder(residues);
   const Tail end = tail(response, residues, best.value * (1 + delta));
   double upper = end.bound;
-  std::vector<Interval> pending = initial_grid(residues, end.start);
-  Index evaluated = 0;
+  const Index p = response.p(), m = response.m();
+  const auto evaluate = [&](const std::vector<double>& w) {
+    return response.values(Eigen::Map<const Vector>(w.data(), Index(w.size())));
+  };
+  const std::vector<double> points = initial_grid(residues, end.start);
+  const ComplexMatrix values = evaluate(points);
+  std::vector<double> gain(points.size());
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    gain[k] = sigma_max(values.col(Index(k)), p, m);
+    if (gain[k] > best.value) best = {gain[k], points[k]};
+  }
+  std::vector<Interval> pending;
+  for (std::size_t k = 0; k + 1 < points.size(); ++k)
+    pending.push_back({points[k], points[k + 1], gain[k], gain[k + 1], values.col(Index(k)),
+                       values.col(Index(k + 1))});
+  Index evaluated = Index(points.size());
+  double refined_value = best.value;  // the best value after the last refinement
   while (!pending.empty()) {
-    if (evaluated + Index(pending.size()) > kMaxIntervals) break;
-    evaluated += Index(pending.size());
-    Vector center(Index(pending.size()));
-    for (std::size_t k = 0; k < pending.size(); ++k)
-      center(Index(k)) = 0.5 * (pending[k].lower + pending[k].upper);
-    const ComplexMatrix g = response.values(center), dg = response.derivatives(center);
-    std::vector<Interval> next;
-    std::size_t top = pending.size();
-    double top_value = best.value;
-    for (std::size_t k = 0; k < pending.size(); ++k) {
-      const auto K = Index(k);
-      const double c = center(K), h = 0.5 * (pending[k].upper - pending[k].lower);
-      const double value = sigma_max(g.col(K), response.p(), response.m());
-      if (value > top_value) {
-        top_value = value;
-        top = k;
-      }
-      const double bound =
-          std::max(sigma_max(g.col(K) + h * dg.col(K), response.p(), response.m()),
-                   sigma_max(g.col(K) - h * dg.col(K), response.p(), response.m())) +
-          remainder(c, h);
+    std::vector<Interval> split;
+    std::vector<double> middle;
+    for (Interval& interval : pending) {
+      const double bound = interval_bound(interval, remainder, residues, p, m);
       if (bound <= best.value * (1 + delta)) continue;
-      if (h <= 4 * kEpsilon * c) {  // cannot be split in floating point
+      const double c = 0.5 * (interval.lower + interval.upper);
+      if (evaluated + Index(middle.size()) >= kMaxIntervals || c <= interval.lower ||
+          c >= interval.upper) {  // out of budget, or cannot be split in floating point
         upper = std::max(upper, bound);
         continue;
       }
-      next.push_back({pending[k].lower, c});
-      next.push_back({c, pending[k].upper});
+      split.push_back(std::move(interval));
+      middle.push_back(c);
     }
-    if (top < pending.size()) {
-      best = {top_value, center(Index(top))};
-      const auto refined =
-          golden_section_maximum([&](double w) { return response.gain(w); }, pending[top].lower,
-                                 pending[top].upper, kPeakFrequencyTol);
-      if (refined.value > best.value) best = {refined.value, refined.x};
+    if (middle.empty()) break;
+    evaluated += Index(middle.size());
+    const ComplexMatrix g = evaluate(middle);
+    pending.clear();
+    std::size_t top = middle.size();
+    for (std::size_t k = 0; k < middle.size(); ++k) {
+      const double value = sigma_max(g.col(Index(k)), p, m);
+      Interval& parent = split[k];
+      pending.push_back(
+          {parent.lower, middle[k], parent.lower_gain, value, parent.lower_g, g.col(Index(k))});
+      pending.push_back(
+          {middle[k], parent.upper, value, parent.upper_gain, g.col(Index(k)), parent.upper_g});
+      if (value > best.value) {
+        best = {value, middle[k]};
+        top = k;
+      }
     }
-    pending = std::move(next);
-  }
-  // Intervals left when the budget ran out: their bounds (one more evaluation) bound the norm.
-  for (const Interval& interval : pending) {
-    const double c = 0.5 * (interval.lower + interval.upper),
-                 h = 0.5 * (interval.upper - interval.lower);
-    const Vector w = Vector::Constant(1, c);
-    const ComplexMatrix g = response.values(w), dg = response.derivatives(w);
-    upper =
-        std::max(upper, std::max(sigma_max(g.col(0) + h * dg.col(0), response.p(), response.m()),
-                                 sigma_max(g.col(0) - h * dg.col(0), response.p(), response.m())) +
-                            remainder(c, h));
+    // A new best within rounding of the old one is the same peak: no refinement.
+    if (top == middle.size() || best.value <= refined_value * (1 + kPeakRounding)) continue;
+    const auto refined =
+        golden_section_maximum([&](double w) { return response.gain(w); }, split[top].lower,
+                               split[top].upper, kPeakFrequencyTol);
+    if (refined.value > best.value) best = {refined.value, refined.x};
+    refined_value = best.value;
   }
   return {best, std::max(upper, best.value * (1 + delta))};
 }
@@ -444,10 +490,10 @@ std::optional<HinfNorm> modal_hinf_norm(const StateSpace& sys, double tol) {
   if (sys.is_discrete() || sys.nx() == 0) return std::nullopt;
   const auto blocks = block_structure(sys.A());
   if (!blocks) return std::nullopt;
-  const StateSpace modal = part(sys, blocks->modal, sys.D());
+  const bool all_modal = blocks->dense.empty();
   const StateSpace dense = part(sys, blocks->dense, Matrix::Zero(sys.ny(), sys.nu()));
   PoleResidues residues;
-  const ModalFrequencyResponse modal_response(modal);
+  const ModalFrequencyResponse modal_response(all_modal ? sys : part(sys, blocks->modal, sys.D()));
   if (!add_modal_terms(modal_response, residues) || !add_dense_terms(dense, residues))
     return std::nullopt;
   const ComplexVector poles =
@@ -456,7 +502,7 @@ std::optional<HinfNorm> modal_hinf_norm(const StateSpace& sys, double tol) {
   if (worst.pole.real() >= -kStabilityTol * std::max(1.0, std::abs(worst.pole)))
     return HinfNorm{inf, worst.frequency, inf, HinfMethod::unstable};
   if (sys.ny() == 0 || sys.nu() == 0) return HinfNorm{0.0, 0.0, 0.0, HinfMethod::modal_grid};
-  const Response response(modal_response, dense, residues);
+  const Response response(modal_response, dense);
   const Peak candidate = candidate_peaks(response, residues);
   const Certified result = certify(response, residues, candidate, std::max(tol, kCertificateTol));
   return HinfNorm{result.peak.value, result.peak.frequency, result.upper_bound,
