@@ -7,7 +7,8 @@ function(quell_bench name)
 endfunction()
 
 quell_bench(bench_linalg SOURCES bench_linalg.cpp DEPENDS quell::linalg)
-quell_bench(bench_analysis SOURCES bench_analysis.cpp DEPENDS quell::analysis)
+quell_bench(bench_analysis SOURCES bench_analysis.cpp ../tests/analysis/modal_models.cpp
+  DEPENDS quell::analysis)
 quell_bench(bench_simulation SOURCES bench_simulation.cpp DEPENDS quell::simulation)
 quell_bench(bench_fem SOURCES bench_fem.cpp DEPENDS quell::modal)
 quell_bench(bench_reduction SOURCES bench_reduction.cpp DEPENDS quell::reduction)

@@ -3,12 +3,12 @@
 // issue 16 (ζ = 5e-5, ω log-uniform in 5 .. 5000 rad/s, 3 inputs, 1 output).
 #include <benchmark/benchmark.h>
 
-#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 #include <random>
 #include <vector>
 
+#include "../tests/analysis/modal_models.hpp"
 #include "quell/analysis/freqresp.hpp"
 #include "quell/analysis/gram.hpp"
 #include "quell/analysis/norms.hpp"
@@ -50,31 +50,11 @@ BENCHMARK(BM_NormHinf60States)->Unit(benchmark::kMillisecond);
 
 // The models of issue 16: `modes` modes with ω log-uniform in 5 .. 5000 rad/s, ζ = 5e-5, B (3
 // inputs) and C (1 output) standard normal, seeded.
-StateSpace issue_model(Eigen::Index modes, unsigned seed = 16) {
-  constexpr double zeta = 5e-5;
-  std::mt19937 generator(seed);
-  std::uniform_real_distribution<double> exponent(std::log(5.0), std::log(5000.0));
-  std::normal_distribution<double> normal;
-  const Eigen::Index n = 2 * modes;
-  Matrix A = Matrix::Zero(n, n), B(n, 3), C(1, n);
-  for (Eigen::Index k = 0; k < modes; ++k) {
-    const double w = std::exp(exponent(generator));
-    A.block<2, 2>(2 * k, 2 * k) << 0.0, 1.0, -w * w, -2.0 * zeta * w;
-  }
-  for (auto& x : B.reshaped()) x = normal(generator);
-  for (auto& x : C.reshaped()) x = normal(generator);
-  return StateSpace(A, B, C);
+StateSpace issue_model(Eigen::Index modes) {
+  return quell::testing::random_modal_model(modes, 5e-5, 5.0, 5000.0, 3, 1, 16);
 }
 
-// x → T x with T = I + 0.1·N(0, 1/n) entries: a dense, well-conditioned realization of sys.
-StateSpace similarity_transformed(const StateSpace& sys, unsigned seed) {
-  std::mt19937 generator(seed);
-  std::normal_distribution<double> normal(0.0, 0.1 / std::sqrt(double(sys.nx())));
-  Matrix T = Matrix::Identity(sys.nx(), sys.nx());
-  for (auto& x : T.reshaped()) x += normal(generator);
-  const Eigen::PartialPivLU<Matrix> lu(T);
-  return StateSpace(lu.solve(sys.A() * T), lu.solve(sys.B()), sys.C() * T, sys.D());
-}
+using quell::testing::similarity_transformed;
 
 // The modal H∞ search at 200, 800 and 2000 states (AB13DD fails on the first after 25 s).
 void BM_NormHinfModal(benchmark::State& state) {

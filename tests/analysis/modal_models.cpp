@@ -1,5 +1,6 @@
 #include "modal_models.hpp"
 
+#include <Eigen/LU>
 #include <cmath>
 #include <random>
 
@@ -33,6 +34,15 @@ StateSpace random_modal_model(Eigen::Index modes, double zeta, double wmin, doub
   for (auto& x : B.reshaped()) x = normal(generator);
   for (auto& x : C.reshaped()) x = normal(generator);
   return modal_model(omega, zeta, B, C);
+}
+
+StateSpace similarity_transformed(const StateSpace& sys, unsigned seed) {
+  std::mt19937 generator(seed);
+  std::normal_distribution<double> normal(0.0, 0.1 / std::sqrt(double(sys.nx())));
+  Matrix T = Matrix::Identity(sys.nx(), sys.nx());
+  for (auto& x : T.reshaped()) x += normal(generator);
+  const Eigen::PartialPivLU<Matrix> lu(T);
+  return StateSpace(lu.solve(sys.A() * T), lu.solve(sys.B()), sys.C() * T, sys.D(), sys.Ts());
 }
 
 }  // namespace quell::testing

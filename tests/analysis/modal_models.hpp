@@ -17,4 +17,8 @@ StateSpace modal_model(const Vector& omega, double zeta, const Matrix& B, const 
 StateSpace random_modal_model(Eigen::Index modes, double zeta, double wmin, double wmax,
                               Eigen::Index inputs, Eigen::Index outputs, unsigned seed);
 
+// x → T x with T = I + 0.1·N(0, 1/n) entries (seeded): a dense, well-conditioned realization of
+// sys (same transfer matrix up to rounding).
+StateSpace similarity_transformed(const StateSpace& sys, unsigned seed);
+
 }  // namespace quell::testing

@@ -5,10 +5,13 @@
 // linf_norm on a similarity-transformed (non-modal) copy.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <complex>
+#include <limits>
 #include <random>
+#include <vector>
 
 #include "modal_models.hpp"
 #include "quell/analysis/norms.hpp"
@@ -22,6 +25,7 @@ using Index = Eigen::Index;
 using LongComplex = std::complex<long double>;
 
 constexpr double zeta = 5e-5;
+constexpr double inf = std::numeric_limits<double>::infinity();
 // The grid certifies value·(1 + 1e-9) (the floor of norm_hinf's certificate, documented in
 // norms.hpp); the value is a refined peak, exact to the rounding of G there, ≈ ε/ζ ≈ 4e-12.
 constexpr double kCertificateTol = 1e-9;
@@ -106,8 +110,8 @@ void expect_matches_sweep(const StateSpace& sys, const char* name) {
               norm.peak_frequency, sweep.value, seconds);
 }
 
-// Oracle: extended-precision sweep. The issue's 200-state model, on which AB13DD stops after
-// 25 s with "the QR/QZ algorithm did not converge" (seed 16: measured once; not rerun here).
+// Oracle: extended-precision sweep. The issue's 200-state model (AB13DD fails on it: see
+// Ab13ddFailureFallsBackToLevelSet).
 TEST(ModalHinf, Issue200StatesMatchesLongDoubleSweep) {
   expect_matches_sweep(issue_model(200, 16), "200 states");
 }
@@ -118,6 +122,128 @@ TEST(ModalHinf, Issue800StatesMatchesLongDoubleSweep) {
 
 TEST(ModalHinf, Issue2000StatesMatchesLongDoubleSweep) {
   expect_matches_sweep(issue_model(2000, 20), "2000 states");
+}
+
+// Oracle: closed form for well separated modes (ω = 10, 100, 1000 rad/s, ζ = 1e-3, 2 inputs and 2
+// outputs). Mode k alone is c_k b_kᵀ/(s² + 2ζω_k s + ω_k²), of peak ‖c_k‖‖b_k‖/(2ζω_k²√(1 − ζ²));
+// near it (|ω − ω_k| ≤ 1 % of ω_k) the others add at most Σ_j ‖c_j‖‖b_j‖/|ω_j² − ω²|: the norm
+// is the largest peak to within that interaction bound.
+TEST(ModalHinf, SeparatedModesMatchClosedForm) {
+  const double z = 1e-3;
+  const Vector omega = (Vector(3) << 10.0, 100.0, 1000.0).finished();
+  Matrix B = Matrix::Zero(6, 2), C = Matrix::Zero(2, 6);
+  const double scale[3] = {1.0, 40.0, 900.0};
+  for (Index k = 0; k < 3; ++k) {
+    B.row(2 * k + 1) << scale[k] * 0.6, scale[k] * -0.8;
+    C.col(2 * k) << 1.0, 2.0;
+  }
+  const StateSpace sys = testing::modal_model(omega, z, B, C);
+  double best = 0.0, interaction = 0.0;
+  for (Index k = 0; k < 3; ++k) {
+    const double gain = B.row(2 * k + 1).norm() * C.col(2 * k).norm();
+    const double peak = gain / (2 * z * omega(k) * omega(k) * std::sqrt(1 - z * z));
+    double others = 0.0;
+    for (Index j = 0; j < 3; ++j) {
+      if (j == k) continue;
+      const double near = omega(k) * (omega(j) > omega(k) ? 1.01 : 0.99);
+      others += B.row(2 * j + 1).norm() * C.col(2 * j).norm() /
+                std::abs(omega(j) * omega(j) - near * near);
+    }
+    if (peak > best) {
+      best = peak;
+      interaction = others;
+    }
+  }
+  const HinfNorm norm = norm_hinf(sys);
+  EXPECT_EQ(norm.method, HinfMethod::modal_grid);
+  EXPECT_NEAR(norm.value, best, interaction);
+  EXPECT_NEAR(norm.peak_frequency, omega(0), 0.01 * omega(0));
+}
+
+// The error system G − G_r of a reduction as quell::reduce builds it (quell::parallel): A =
+// blkdiag(A modal, A_r), here G_r the three lowest modes of G with 0.2 % frequency errors and the
+// sign of C reversed. Oracle: the same system with A_r in modal form (the pure modal search) and
+// the long-double sweep of it; the dense realization of A_r (a similarity transform) takes the
+// modal-plus-dense search, whose Hessenberg evaluation differs by rounding only.
+TEST(ModalHinf, ErrorSystemWithDenseBlockMatchesModalForm) {
+  const StateSpace full = issue_model(60, 4);
+  std::vector<std::pair<double, Index>> omega;
+  for (Index k = 0; k < 30; ++k) omega.emplace_back(-full.A()(2 * k + 1, 2 * k), k);
+  std::sort(omega.begin(), omega.end());
+  std::vector<Index> kept;
+  for (std::size_t i = 0; i < 3; ++i) {
+    kept.push_back(2 * omega[i].second);
+    kept.push_back(2 * omega[i].second + 1);
+  }
+  Matrix Ar = full.A()(kept, kept);
+  for (Index k = 0; k < 6; k += 2) Ar(k + 1, k) *= 1.004;  // ω² · 1.004: ω · 1.002
+  const StateSpace reduced_modal(Ar, full.B()(kept, Eigen::all), -full.C()(Eigen::all, kept),
+                                 full.D());
+  const auto error_system = [&](const StateSpace& reduced) {
+    Matrix A = Matrix::Zero(66, 66), B(66, 3), C(1, 66);
+    A.topLeftCorner(60, 60) = full.A();
+    A.bottomRightCorner(6, 6) = reduced.A();
+    B << full.B(), reduced.B();
+    C << full.C(), reduced.C();
+    return StateSpace(A, B, C);
+  };
+  const StateSpace modal = error_system(reduced_modal);
+  const StateSpace dense = error_system(testing::similarity_transformed(reduced_modal, 9));
+  const HinfNorm reference = norm_hinf(modal);
+  const HinfNorm norm = norm_hinf(dense);
+  const SweepPeak sweep = sweep_peak(modal);
+  EXPECT_EQ(norm.method, HinfMethod::modal_grid);
+  EXPECT_LE(double(sweep.value), reference.upper_bound);
+  EXPECT_NEAR(reference.value / double(sweep.value), 1.0, kPeakRounding);
+  // The dense block's rounding (cond(T)·ε relative at the reduced poles, amplified by 1/ζ near
+  // them) could perturb the norm (measured: equal to the last digit); 1e-9 is the certificate's
+  // own tolerance.
+  EXPECT_NEAR(norm.value / reference.value, 1.0, kCertificateTol);
+  EXPECT_LE(norm.upper_bound, norm.value * (1 + kCertificateTol) * (1 + 1e-15));
+}
+
+// Oracle: a second method. linf_norm's level-set fallback (what it returns where AB13DD fails;
+// called directly here) on a dense similarity transform of an issue-like model agrees with the
+// modal search on the modal form. Rounding in the transformed model, ≈ cond(T)·ε·ω/(ζω) at the
+// peaks, allows 1e-7 (measured ≤ 2e-8 on 80–150-state models).
+constexpr double kTransformedTol = 1e-7;
+
+TEST(ModalHinf, LevelSetFallbackOnDenseRealizationMatchesModal) {
+  const StateSpace sys = issue_model(80, 1);
+  const StateSpace general = testing::similarity_transformed(sys, 2);
+  const HinfNorm modal = norm_hinf(sys);
+  const PeakGain fallback = linf_norm_level_set(general.A(), general.B(), general.C(), general.D());
+  EXPECT_EQ(fallback.method, PeakGainMethod::level_set);
+  EXPECT_NEAR(fallback.value / modal.value, 1.0, kTransformedTol);
+  EXPECT_NEAR(fallback.frequency / modal.peak_frequency, 1.0, 1e-6);
+}
+
+// Oracle: a second method. On the issue's 200-state model AB13DD fails ("the QR/QZ algorithm did
+// not converge"); linf_norm then returns its level-set iteration, which agrees with the modal
+// search (both evaluate the same modal model: to the rounding of G at the peak).
+TEST(ModalHinf, Ab13ddFailureFallsBackToLevelSet) {
+  const StateSpace sys = issue_model(200, 16);
+  const PeakGain peak = linf_norm(sys.A(), sys.B(), sys.C(), sys.D());
+  EXPECT_EQ(peak.method, PeakGainMethod::level_set);
+  EXPECT_NEAR(peak.value / norm_hinf(sys).value, 1.0, kPeakRounding);
+}
+
+// Oracle: the contract of norm_hinf. A modal model with one unstable mode (ζ < 0) or a rigid mode
+// (ω = 0) has +inf at that mode's frequency, also when its other modes are many.
+TEST(ModalHinf, UnstableOrMarginalModeIsInfinite) {
+  const StateSpace base = issue_model(40, 3);
+  Matrix A = base.A();
+  A(11, 11) = -A(11, 11);  // mode 5: ζ → −ζ
+  const HinfNorm unstable = norm_hinf(StateSpace(A, base.B(), base.C()));
+  EXPECT_EQ(unstable.value, inf);
+  EXPECT_EQ(unstable.method, HinfMethod::unstable);
+  EXPECT_NEAR(unstable.peak_frequency, std::sqrt(-A(11, 10)), 1e-6 * std::sqrt(-A(11, 10)));
+  A = base.A();
+  A(11, 10) = 0.0;  // mode 5: ω → 0, a pole at 0
+  A(11, 11) = 0.0;
+  const HinfNorm rigid = norm_hinf(StateSpace(A, base.B(), base.C()));
+  EXPECT_EQ(rigid.value, inf);
+  EXPECT_EQ(rigid.peak_frequency, 0.0);
 }
 
 }  // namespace
