@@ -1,0 +1,512 @@
+// H∞ norm of a modal model by a certified frequency search: the gain at every mode's peak
+// frequency (the single-mode peak √(ω_d² − σ²) of a pole σ + jω_d), the best refined by golden
+// section, then a grid over [0, ∞) refined until a proven upper bound of σ_max(G(jω)) between
+// grid points stays within the tolerance of the best gain found — the certified-sweep idea of
+// Boyd & Balakrishnan's bisection (Math. Control Signals Systems 2, 1989, §2) made cheap by the
+// pole–residue form G(s) = D + Σ_i r_i/(s − λ_i) (Kailath, Linear Systems, §6.2). On a grid
+// interval [a, b] of half-width h, G(jω) is its linear interpolation L(ω) between G(ja) and G(jb)
+// plus an error of at most h²/2·sup‖d²G/dω²‖ (the interpolation remainder, Atkinson §3.2), and
+// σ_max(L(ω)) is convex in ω, so
+//   σ_max(G(jω)) ≤ max(σ_max(G(ja)), σ_max(G(jb))) + h² Σ_i ‖r_i‖/d_i³,
+// d_i = min over [a, b] of |jω − λ_i| (|d²/dω² 1/(jω − λ)| = 2/|jω − λ|³). Poles farther than R
+// from the interval are bounded together by h² Σ_far ‖r_i‖/R³. A pole λ_j of a dense block (the
+// reduced model of an error system) that nearly cancels a modal pole λ_i (r_j ≈ −r_i) is bounded
+// as a pair, (r_i + r_j)/(s − λ_i) + r_j δ/((s − λ_i)(s − λ_j)), δ = λ_j − λ_i, whose second
+// derivative is small. Values are evaluated by quell::ModalFrequencyResponse (and
+// quell::HessenbergFrequencyResponse for the dense blocks); the residues serve only the bound.
+#include "modal_hinf_norm.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+#include <Eigen/SVD>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "least_stable_pole.hpp"
+#include "quell/analysis/modal_frequency_response.hpp"
+#include "quell/linalg/golden_section.hpp"
+#include "quell/linalg/hessenberg_frequency_response.hpp"
+
+namespace quell::detail {
+namespace {
+
+using Index = Eigen::Index;
+
+constexpr double inf = std::numeric_limits<double>::infinity();
+constexpr double kEpsilon = std::numeric_limits<double>::epsilon();
+
+// Dense diagonal blocks up to this total order are evaluated by a Hessenberg form (O(r²) per
+// frequency) and bounded through their eigendecomposition; larger ones take the general path.
+constexpr Index kMaxDenseOrder = 64;
+// The grid certifies value·(1 + max(tol, kCertificateTol)): below 1e-9 the bound is dominated by
+// the rounding of G at a lightly damped peak (ε/ζ ≈ 4e-12 for ζ = 5e-5) times the grid's
+// refinement, and the count of intervals grows as log(1/tol) per peak only.
+constexpr double kCertificateTol = 1e-9;
+// Grid intervals evaluated at most (each costs O(n·p·m)); beyond, upper_bound is the largest
+// bound of the intervals left, still proven, but looser.
+constexpr Index kMaxIntervals = 200000;
+// A 2×2 block whose real poles agree to this relative distance has residues that cancel to
+// working precision (a double pole): the general path takes it.
+constexpr double kDoublePoleTol = 1e-8;
+// Eigenvectors of a dense block with a condition number above this give residues too inaccurate
+// for the bound.
+constexpr double kMaxEigenvectorCondition = 1e10;
+// A dense pole is bounded together with the nearest modal pole when within this many of its
+// half-bandwidths |Re λ|.
+constexpr double kPairRadius = 10.0;
+// Candidate peaks within this fraction of the largest are refined by golden section (the grid
+// finds and refines any other that matters).
+constexpr double kRefineFraction = 0.9;
+constexpr Index kMaxRefined = 4;
+// The rounding of σ_max(G) at a lightly damped peak, ≈ ε/ζ (4e-12 for ζ = 5e-5), with margin: a
+// grid point above the best peak by less than this is that peak again.
+constexpr double kPeakRounding = 1e-11;
+// Relative bracket of the golden-section refinement: the gain is flat at a peak, so its value is
+// then exact to rounding.
+constexpr double kPeakFrequencyTol = 1e-12;
+
+// Diagonal blocks of A: the indices of 1×1 and 2×2 blocks and those of the larger (dense) ones.
+struct BlockStructure {
+  std::vector<Index> modal, dense;
+};
+
+// Splits A at every j with no entry coupling indices < j to indices ≥ j.
+std::optional<BlockStructure> block_structure(const Matrix& A) {
+  const Index n = A.rows();
+  std::vector<Index> reach(std::size_t(n), 0);  // the farthest index coupled to i, by row or column
+  for (Index j = 0; j < n; ++j)
+    for (Index i = 0; i < n; ++i)
+      if (A(i, j) != 0.0) {
+        reach[std::size_t(i)] = std::max(reach[std::size_t(i)], j);
+        reach[std::size_t(j)] = std::max(reach[std::size_t(j)], i);
+      }
+  BlockStructure blocks;
+  Index start = 0, farthest = 0;
+  for (Index i = 0; i < n; ++i) {
+    farthest = std::max(farthest, reach[std::size_t(i)]);
+    if (farthest > i) continue;
+    auto& target = i - start + 1 <= 2 ? blocks.modal : blocks.dense;
+    for (Index k = start; k <= i; ++k) target.push_back(k);
+    start = i + 1;
+  }
+  if (blocks.modal.empty() || Index(blocks.dense.size()) > kMaxDenseOrder) return std::nullopt;
+  return blocks;
+}
+
+StateSpace part(const StateSpace& sys, const std::vector<Index>& states, const Matrix& D) {
+  return StateSpace(sys.A()(states, states), sys.B()(states, Eigen::all),
+                    sys.C()(Eigen::all, states), D);
+}
+
+// G(s) = D + Σ_i residue.col(i)/(s − pole(i)), residues vec(p×m) column-major.
+struct PoleResidues {
+  std::vector<Complex> pole;
+  std::vector<ComplexVector> residue;
+  std::vector<double> norm;  // ‖r_i‖_F ≥ ‖r_i‖₂
+  Index modal = 0;           // poles 0..modal−1 are the modal blocks', the rest the dense ones'
+
+  void add(Complex lambda, ComplexVector r) {
+    pole.push_back(lambda);
+    norm.push_back(r.norm());
+    residue.push_back(std::move(r));
+  }
+};
+
+// (s R1 + R0)/(s² − t s + d) = r/(s − μ) + r̄/(s − μ̄) with r = (μ R1 + R0)/(μ − μ̄), or two real
+// poles; (R0)/(s − t) for a 1×1 block. False for a double real pole.
+bool add_modal_terms(const ModalFrequencyResponse& response, PoleResidues& out) {
+  for (std::size_t k = 0; k < response.terms().size(); ++k) {
+    const ModalTerm& term = response.terms()[k];
+    const Vector R1 = response.R1().col(Index(k)), R0 = response.R0().col(Index(k));
+    if (term.size == 1) {
+      out.add(term.trace, R0.cast<Complex>());
+      continue;
+    }
+    const double half = 0.5 * term.trace;
+    const double discriminant = half * half - term.determinant;
+    if (discriminant < 0.0) {
+      const Complex mu(half, std::sqrt(-discriminant));
+      const ComplexVector r =
+          (mu * R1.cast<Complex>() + R0.cast<Complex>()) / (2.0 * mu - 2.0 * half);
+      out.add(mu, r);
+      out.add(std::conj(mu), r.conjugate());
+      continue;
+    }
+    const double root = std::sqrt(discriminant);
+    if (root <= kDoublePoleTol * (std::abs(half) + root)) return false;
+    const double mu1 = half + std::copysign(root, half), mu2 = term.determinant / mu1;
+    out.add(mu1, ((mu1 * R1 + R0) / (mu1 - mu2)).cast<Complex>());
+    out.add(mu2, ((mu2 * R1 + R0) / (mu2 - mu1)).cast<Complex>());
+  }
+  out.modal = Index(out.pole.size());
+  return true;
+}
+
+// C(sI − A)⁻¹B = Σ (C v_i)(w_iᵀ B)/(s − λ_i) with A = V Λ V⁻¹, wᵢᵀ the rows of V⁻¹. False when V is
+// too ill-conditioned.
+bool add_dense_terms(const StateSpace& dense, PoleResidues& out) {
+  if (dense.nx() == 0) return true;
+  const Eigen::EigenSolver<Matrix> eigen(dense.A());
+  if (eigen.info() != Eigen::Success) return false;
+  const ComplexMatrix V = eigen.eigenvectors();
+  const Eigen::PartialPivLU<ComplexMatrix> lu(V);
+  const ComplexMatrix W = lu.inverse();
+  if (!W.allFinite() ||
+      V.cwiseAbs().colwise().sum().maxCoeff() * W.cwiseAbs().colwise().sum().maxCoeff() >
+          kMaxEigenvectorCondition)
+    return false;
+  const ComplexMatrix CV = dense.C() * V, WB = W * dense.B();
+  for (Index i = 0; i < V.cols(); ++i) {
+    const ComplexMatrix r = CV.col(i) * WB.row(i);
+    out.add(eigen.eigenvalues()(i), r.reshaped());
+  }
+  return true;
+}
+
+double sigma_max(const ComplexVector& g, Index p, Index m) {
+  if (g.size() == 0) return 0.0;
+  if (p == 1 || m == 1) return g.norm();
+  return Eigen::JacobiSVD<ComplexMatrix>(g.reshaped(p, m)).singularValues()(0);
+}
+
+// σ_max(G(jω)) and G at many points: the modal part by ModalFrequencyResponse, the dense one
+// by a Hessenberg form (not thread-safe: one object per call of the norm).
+class Response {
+ public:
+  Response(const ModalFrequencyResponse& modal, const StateSpace& dense)
+      : modal_(modal),
+        dense_(dense.A(), dense.B(), dense.C()),
+        has_dense_(dense.nx() > 0),
+        p_(modal.D().rows()),
+        m_(modal.D().cols()) {}
+
+  Index p() const { return p_; }
+  Index m() const { return m_; }
+
+  // vec G(jω_k), one column per point.
+  ComplexMatrix values(const Vector& w) const {
+    ComplexMatrix g = modal_.evaluate(Complex(0.0, 1.0) * w.cast<Complex>());
+    if (has_dense_)
+      for (Index k = 0; k < w.size(); ++k) g.col(k) += dense_(Complex(0.0, w(k))).reshaped();
+    return g;
+  }
+
+  double gain(double w) const {
+    if (std::isinf(w)) return sigma_max(modal_.D().cast<Complex>().reshaped(), p_, m_);
+    return sigma_max(values(Vector::Constant(1, w)).col(0), p_, m_);
+  }
+
+ private:
+  const ModalFrequencyResponse& modal_;
+  HessenbergFrequencyResponse dense_;
+  bool has_dense_;
+  Index p_, m_;
+};
+
+// Poles farther than max(kNearWidths·(b − a), kNearRelative·(a + b)/2) from an interval [a, b] are
+// bounded together: with 1000 modes over three decades (0.7 % apart) about 15 poles are near, and
+// the far ones add (number of poles)·(ζ/kNearRelative)³ ≈ 1e-6 of a resonance's own term.
+constexpr double kNearWidths = 16.0;
+constexpr double kNearRelative = 0.05;
+
+// The interpolation remainder h² Σ_i ‖r_i‖/d_i³ on [a, b], dense poles paired with nearly
+// cancelling modal ones.
+class RemainderBound {
+ public:
+  explicit RemainderBound(const PoleResidues& residues) : residues_(residues) {
+    const auto count = residues.pole.size();
+    std::vector<Index> partner(count, -1);
+    for (std::size_t j = std::size_t(residues.modal); j < count; ++j) {
+      Index nearest = -1;
+      double distance = inf;
+      for (Index i = 0; i < residues.modal; ++i)
+        if (const double d = std::abs(residues.pole[std::size_t(i)] - residues.pole[j]);
+            d < distance && partner[std::size_t(i)] < 0) {
+          distance = d;
+          nearest = i;
+        }
+      if (nearest < 0 ||
+          distance > kPairRadius * std::abs(residues.pole[std::size_t(nearest)].real()))
+        continue;
+      partner[j] = nearest;
+      partner[std::size_t(nearest)] = Index(j);
+      pairs_.push_back({std::size_t(nearest), j,
+                        (residues.residue[j] + residues.residue[std::size_t(nearest)]).norm()});
+    }
+    for (std::size_t i = 0; i < count; ++i)
+      if (partner[i] < 0) single_.push_back(i);
+    std::sort(single_.begin(), single_.end(), [&](std::size_t x, std::size_t y) {
+      return residues.pole[x].imag() < residues.pole[y].imag();
+    });
+    imag_.reserve(single_.size());
+    norm_sum_.assign(1, 0.0);
+    for (const std::size_t i : single_) {
+      imag_.push_back(residues.pole[i].imag());
+      norm_sum_.push_back(norm_sum_.back() + residues.norm[i]);
+    }
+  }
+
+  struct Remainder {
+    double all;              // h² Σ_i ‖r_i‖/d_i³
+    std::size_t nearest;     // the unpaired pole with the smallest d_i (none: pole.size())
+    double without_nearest;  // the same sum without it
+  };
+
+  Remainder operator()(double a, double b) const {
+    const double h = 0.5 * (b - a),
+                 R = std::max(kNearWidths * (b - a), kNearRelative * (a + b) / 2);
+    const auto first =
+        std::size_t(std::lower_bound(imag_.begin(), imag_.end(), a - R) - imag_.begin());
+    const auto last =
+        std::size_t(std::upper_bound(imag_.begin(), imag_.end(), b + R) - imag_.begin());
+    double sum = (norm_sum_.back() - norm_sum_[last] + norm_sum_[first]) / (R * R * R);
+    std::size_t nearest = residues_.pole.size();
+    double nearest_term = 0.0, nearest_distance = inf;
+    for (std::size_t k = first; k < last; ++k) {
+      const std::size_t i = single_[k];
+      const double d = distance(residues_.pole[i], a, b), term = residues_.norm[i] / (d * d * d);
+      sum += term;
+      if (d < nearest_distance) {
+        nearest_distance = d;
+        nearest = i;
+        nearest_term = term;
+      }
+    }
+    for (const Pair& pair : pairs_) {
+      const Complex li = residues_.pole[pair.modal], lj = residues_.pole[pair.dense];
+      const double x = distance(li, a, b), y = distance(lj, a, b);
+      const double apart =
+          residues_.norm[pair.modal] / (x * x * x) + residues_.norm[pair.dense] / (y * y * y);
+      const double together =
+          pair.sum_norm / (x * x * x) +
+          residues_.norm[pair.dense] * std::abs(lj - li) *
+              (1.0 / (x * x * x * y) + 1.0 / (x * x * y * y) + 1.0 / (x * y * y * y));
+      sum += std::min(apart, together);
+    }
+    return {h * h * sum, nearest, h * h * (sum - nearest_term)};
+  }
+
+  // min over ω in [a, b] of |jω − λ|.
+  static double distance(Complex lambda, double a, double b) {
+    const double gap = std::max({0.0, a - lambda.imag(), lambda.imag() - b});
+    return std::sqrt(lambda.real() * lambda.real() + gap * gap);
+  }
+
+ private:
+  struct Pair {
+    std::size_t modal, dense;
+    double sum_norm;  // ‖r_i + r_j‖
+  };
+
+  const PoleResidues& residues_;
+  std::vector<Pair> pairs_;
+  std::vector<std::size_t> single_;  // the unpaired poles, by ascending Im λ
+  std::vector<double> imag_;         // their Im λ
+  std::vector<double> norm_sum_;     // prefix sums of their ‖r_i‖ (one more entry)
+};
+
+struct Peak {
+  double value, frequency;
+};
+
+// The gains at ω = ∞ (σ_max(D)), ω = 0 and every complex pole's single-mode peak frequency; the
+// largest ones refined by golden section within ±2 half-bandwidths.
+Peak candidate_peaks(const Response& response, const PoleResidues& residues) {
+  std::vector<double> frequency, halfwidth;
+  for (const Complex lambda : residues.pole) {
+    const double re = std::abs(lambda.real()), im = lambda.imag();
+    if (im <= 0.0) continue;
+    frequency.push_back(im > re ? std::sqrt((im - re) * (im + re)) : im);
+    halfwidth.push_back(re);
+  }
+  Peak best{response.gain(inf), inf};
+  if (const double g0 = response.gain(0.0); g0 > best.value) best = {g0, 0.0};
+  if (frequency.empty()) return best;
+  const ComplexMatrix g =
+      response.values(Eigen::Map<const Vector>(frequency.data(), Index(frequency.size())));
+  std::vector<std::pair<double, std::size_t>> ranked;
+  for (std::size_t k = 0; k < frequency.size(); ++k)
+    ranked.emplace_back(sigma_max(g.col(Index(k)), response.p(), response.m()), k);
+  std::sort(ranked.rbegin(), ranked.rend());
+  const double threshold = kRefineFraction * std::max(best.value, ranked.front().first);
+  for (std::size_t r = 0; r < ranked.size() && r < std::size_t(kMaxRefined); ++r) {
+    const auto [value, k] = ranked[r];
+    if (value < threshold) break;
+    if (value > best.value) best = {value, frequency[k]};
+    const double lo = std::max(0.0, frequency[k] - 2 * halfwidth[k]),
+                 hi = frequency[k] + 2 * halfwidth[k];
+    const auto refined = golden_section_maximum([&](double w) { return response.gain(w); }, lo, hi,
+                                                kPeakFrequencyTol);
+    if (refined.value > best.value) best = {refined.value, refined.x};
+  }
+  return best;
+}
+
+// An Ω with every pole's |λ| below it and the tail bound σ_max(D) + Σ ‖r_i‖/d_i on [Ω, ∞) at or
+// below `target` (Ω doubled until then; +inf bound if never).
+struct Tail {
+  double start, bound;
+};
+
+Tail tail(const Response& response, const PoleResidues& residues, double target) {
+  double omega = 1.0;
+  for (const Complex lambda : residues.pole) omega = std::max(omega, 2.0 * std::abs(lambda));
+  const double sigma_D = response.gain(inf);
+  double bound = inf;
+  for (int doubling = 0; doubling < 1000 && omega < std::numeric_limits<double>::max() / 4;
+       ++doubling, omega *= 2) {
+    bound = sigma_D;
+    for (std::size_t i = 0; i < residues.pole.size(); ++i) {
+      const Complex lambda = residues.pole[i];
+      const double gap = std::max(0.0, omega - lambda.imag());
+      bound += residues.norm[i] / std::hypot(lambda.real(), gap);
+    }
+    if (bound <= target) break;
+  }
+  return {omega, bound};
+}
+
+struct Interval {
+  double lower, upper;
+  double lower_gain, upper_gain;   // σ_max(G) at the ends
+  ComplexVector lower_g, upper_g;  // vec G at the ends
+};
+
+// 0, end, and Im λ + {−4, −1, 0, 1, 4}·|Re λ| for every pole with Im λ ≥ 0, within (0, end).
+std::vector<double> initial_grid(const PoleResidues& residues, double end) {
+  std::vector<double> points{0.0, end};
+  for (const Complex lambda : residues.pole) {
+    if (lambda.imag() < 0.0) continue;
+    const double re = std::abs(lambda.real());
+    for (const double offset : {0.0})
+      if (const double w = lambda.imag() + offset * re; w > 0.0 && w < end) points.push_back(w);
+  }
+  std::sort(points.begin(), points.end());
+  points.erase(std::unique(points.begin(), points.end()), points.end());
+  return points;
+}
+
+struct Certified {
+  Peak peak;
+  double upper_bound;
+};
+
+// The two bounds of σ_max(G) on an interval (see the top of the file): the interpolation bound,
+// and the same with the nearest pole's term r/(jω − λ) taken out of the interpolation and bounded
+// by ‖r‖/d (tighter across a resonance well below the norm, where the interpolation remainder of
+// that one term is large).
+double interval_bound(const Interval& interval, const RemainderBound& remainder,
+                      const PoleResidues& residues, Index p, Index m) {
+  const RemainderBound::Remainder r = remainder(interval.lower, interval.upper);
+  const double interpolation = std::max(interval.lower_gain, interval.upper_gain) + r.all;
+  if (r.nearest >= residues.pole.size()) return interpolation;
+  const Complex lambda = residues.pole[r.nearest];
+  const ComplexVector& residue = residues.residue[r.nearest];
+  const auto rest = [&](double w, const ComplexVector& g) {
+    return sigma_max(g - residue / (Complex(0.0, w) - lambda), p, m);
+  };
+  const double d = RemainderBound::distance(lambda, interval.lower, interval.upper);
+  const double separated =
+      residues.norm[r.nearest] / d +
+      std::max(rest(interval.lower, interval.lower_g), rest(interval.upper, interval.upper_g)) +
+      r.without_nearest;
+  return std::min(interpolation, separated);
+}
+
+// Refines the grid breadth first until every interval's bound is within best·(1 + δ); a new point
+// above the best gain becomes the best, refined by golden section within its interval.
+Certified certify(const Response& response, const PoleResidues& residues, Peak best, double delta) {
+  const RemainderBound remainder(residues);
+  const Tail end = tail(response, residues, best.value * (1 + delta));
+  double upper = end.bound;
+  const Index p = response.p(), m = response.m();
+  const auto evaluate = [&](const std::vector<double>& w) {
+    return response.values(Eigen::Map<const Vector>(w.data(), Index(w.size())));
+  };
+  const std::vector<double> points = initial_grid(residues, end.start);
+  const ComplexMatrix values = evaluate(points);
+  std::vector<double> gain(points.size());
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    gain[k] = sigma_max(values.col(Index(k)), p, m);
+    if (gain[k] > best.value) best = {gain[k], points[k]};
+  }
+  std::vector<Interval> pending;
+  for (std::size_t k = 0; k + 1 < points.size(); ++k)
+    pending.push_back({points[k], points[k + 1], gain[k], gain[k + 1], values.col(Index(k)),
+                       values.col(Index(k + 1))});
+  Index evaluated = Index(points.size());
+  double refined_value = best.value;  // the best value after the last refinement
+  while (!pending.empty()) {
+    std::vector<Interval> split;
+    std::vector<double> middle;
+    for (Interval& interval : pending) {
+      const double bound = interval_bound(interval, remainder, residues, p, m);
+      if (bound <= best.value * (1 + delta)) continue;
+      const double c = 0.5 * (interval.lower + interval.upper);
+      if (evaluated + Index(middle.size()) >= kMaxIntervals || c <= interval.lower ||
+          c >= interval.upper) {  // out of budget, or cannot be split in floating point
+        upper = std::max(upper, bound);
+        continue;
+      }
+      split.push_back(std::move(interval));
+      middle.push_back(c);
+    }
+    if (middle.empty()) break;
+    evaluated += Index(middle.size());
+    const ComplexMatrix g = evaluate(middle);
+    pending.clear();
+    std::size_t top = middle.size();
+    for (std::size_t k = 0; k < middle.size(); ++k) {
+      const double value = sigma_max(g.col(Index(k)), p, m);
+      Interval& parent = split[k];
+      pending.push_back(
+          {parent.lower, middle[k], parent.lower_gain, value, parent.lower_g, g.col(Index(k))});
+      pending.push_back(
+          {middle[k], parent.upper, value, parent.upper_gain, g.col(Index(k)), parent.upper_g});
+      if (value > best.value) {
+        best = {value, middle[k]};
+        top = k;
+      }
+    }
+    // A new best within rounding of the old one is the same peak: no refinement.
+    if (top == middle.size() || best.value <= refined_value * (1 + kPeakRounding)) continue;
+    const auto refined =
+        golden_section_maximum([&](double w) { return response.gain(w); }, split[top].lower,
+                               split[top].upper, kPeakFrequencyTol);
+    if (refined.value > best.value) best = {refined.value, refined.x};
+    refined_value = best.value;
+  }
+  return {best, std::max(upper, best.value * (1 + delta))};
+}
+
+// The stability test of quell::stability (default tolerance) on the blocks' poles.
+constexpr double kStabilityTol = 1e-10;
+
+}  // namespace
+
+std::optional<HinfNorm> modal_hinf_norm(const StateSpace& sys, double tol) {
+  if (sys.is_discrete() || sys.nx() == 0) return std::nullopt;
+  const auto blocks = block_structure(sys.A());
+  if (!blocks) return std::nullopt;
+  const bool all_modal = blocks->dense.empty();
+  const StateSpace dense = part(sys, blocks->dense, Matrix::Zero(sys.ny(), sys.nu()));
+  PoleResidues residues;
+  const ModalFrequencyResponse modal_response(all_modal ? sys : part(sys, blocks->modal, sys.D()));
+  if (!add_modal_terms(modal_response, residues) || !add_dense_terms(dense, residues))
+    return std::nullopt;
+  const ComplexVector poles =
+      Eigen::Map<const ComplexVector>(residues.pole.data(), Index(residues.pole.size()));
+  const LeastStablePole worst = least_stable_pole(sys, poles);
+  if (worst.pole.real() >= -kStabilityTol * std::max(1.0, std::abs(worst.pole)))
+    return HinfNorm{inf, worst.frequency, inf, HinfMethod::unstable};
+  if (sys.ny() == 0 || sys.nu() == 0) return HinfNorm{0.0, 0.0, 0.0, HinfMethod::modal_grid};
+  const Response response(modal_response, dense);
+  const Peak candidate = candidate_peaks(response, residues);
+  const Certified result = certify(response, residues, candidate, std::max(tol, kCertificateTol));
+  return HinfNorm{result.peak.value, result.peak.frequency, result.upper_bound,
+                  HinfMethod::modal_grid};
+}
+
+}  // namespace quell::detail
