@@ -52,7 +52,7 @@ constexpr Index kMaxIntervals = 200000;
 constexpr double kDoublePoleTol = 1e-8;
 // Eigenvectors of a dense block with a condition number above this give residues too inaccurate
 // for the bound.
-constexpr double kMaxEigenvectorCondition = 1e10;
+constexpr double kMaxDenseEigenvectorCondition = 1e10;
 // A dense pole is bounded together with the nearest modal pole when within this many of its
 // half-bandwidths |Re λ|.
 constexpr double kPairRadius = 10.0;
@@ -155,7 +155,7 @@ bool add_dense_terms(const StateSpace& dense, PoleResidues& out) {
   const ComplexMatrix W = lu.inverse();
   if (!W.allFinite() ||
       V.cwiseAbs().colwise().sum().maxCoeff() * W.cwiseAbs().colwise().sum().maxCoeff() >
-          kMaxEigenvectorCondition)
+          kMaxDenseEigenvectorCondition)
     return false;
   const ComplexMatrix CV = dense.C() * V, WB = W * dense.B();
   for (Index i = 0; i < V.cols(); ++i) {
