@@ -20,18 +20,20 @@ struct ModalSystem {
   Matrix A, B, C;
 };
 
-// n/2 modes, ω log-spaced from 50 to 5e4 rad/s, ζ = 5e-5, random actuator and sensor values.
-ModalSystem modal_system(Eigen::Index n, Eigen::Index m) {
+// n/2 modes, ω log-spaced from 50 to 5e4 rad/s (to 50·omega_span), ζ = 5e-5 (or zeta), random
+// actuator and sensor values.
+ModalSystem modal_system(Eigen::Index n, Eigen::Index m, double zeta = 5e-5,
+                         double omega_span = 1e3) {
   std::mt19937 generator(2026);
   std::normal_distribution<double> normal;
   const Eigen::Index modes = n / 2;
   ModalSystem s{Matrix::Zero(n, n), Matrix::Zero(n, m), Matrix::Zero(1, n)};
   for (Eigen::Index i = 0; i < modes; ++i) {
     const double omega =
-        50.0 * std::pow(1e3, double(i) / double(std::max<Eigen::Index>(1, modes - 1)));
+        50.0 * std::pow(omega_span, double(i) / double(std::max<Eigen::Index>(1, modes - 1)));
     s.A(2 * i, 2 * i + 1) = 1.0;
     s.A(2 * i + 1, 2 * i) = -omega * omega;
-    s.A(2 * i + 1, 2 * i + 1) = -2.0 * 5e-5 * omega;
+    s.A(2 * i + 1, 2 * i + 1) = -2.0 * zeta * omega;
     for (Eigen::Index j = 0; j < m; ++j) s.B(2 * i + 1, j) = normal(generator);
     s.C(0, 2 * i) = normal(generator);
   }
@@ -61,6 +63,17 @@ void BM_care(benchmark::State& state) {
 BENCHMARK(BM_care)->Arg(40)->Arg(200)->Unit(benchmark::kMillisecond);
 // The size (800 states, seconds per solve): one iteration is enough.
 BENCHMARK(BM_care)->Arg(800)->Iterations(1)->Unit(benchmark::kSecond);
+
+// The "mild" models of bench/compare_octave_lqr.sh (ζ = 0.02, ω 50 .. 500 rad/s, Q = 1e6·CᵀC,
+// R = 1), where Octave's lqr succeeds: the Schur solution needs no Newton step there.
+void BM_care_mild(benchmark::State& state) {
+  const ModalSystem s = modal_system(state.range(0), 1, 0.02, 10.0);
+  const Matrix Q = 1e6 * s.C.transpose() * s.C;
+  const Matrix R = Matrix::Identity(1, 1);
+  for (auto _ : state) benchmark::DoNotOptimize(quell::care(s.A, s.B, Q, R));
+}
+BENCHMARK(BM_care_mild)->Arg(200)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_care_mild)->Arg(800)->Iterations(1)->Unit(benchmark::kSecond);
 
 void BM_dare(benchmark::State& state) {
   const ModalSystem s = modal_system(state.range(0), 1);

@@ -4,6 +4,8 @@ quell_module(linalg
     balance.cpp
     lyap.cpp
     care.cpp
+    riccati_schur.cpp
+    stable_invariant_subspace.cpp
     dare.cpp
     expm.cpp
     linf_norm.cpp

@@ -1,11 +1,11 @@
 // Continuous-time algebraic Riccati equation with cross term, on the balanced problem, by two
-// methods, each followed by Newton refinement (Kleinman 1968):
-// - first Laub's Schur method (SLICOT SB02MD: "A Schur method for solving algebraic Riccati
-//   equations", IEEE TAC 24(6), 1979) on the 2n×2n Hamiltonian, for speed: DGEES on 2n is
-//   cheaper than QZ on the pencil of order 2n + m (on the modal benchmark models 0.11 s against
-//   0.36 s at 200 states, 3.8 s against 50 s at 800);
-// - then, when SB02MD fails or its refined solution is not good (relative residual above
-//   kSchurResidualTolerance, or not stabilizing), SLICOT SB02OD (van Dooren, "A generalized
+// methods, each followed by Newton refinement (Kleinman 1968) when its residual asks for it:
+// - first Laub's Schur method (riccati_schur.cpp: "A Schur method for solving algebraic Riccati
+//   equations", IEEE TAC 24(6), 1979) on the 2n×2n Hamiltonian, for speed: DGEES on 2n and a
+//   blocked reordering are cheaper than QZ on the pencil of order 2n + m (on the modal benchmark
+//   models 0.11 s against 0.36 s at 200 states, 2.7 s against 50 s at 800);
+// - then, when the Schur method fails or its refined solution is not good (relative residual
+//   above kSchurResidualTolerance, or not stabilizing), SLICOT SB02OD (van Dooren, "A generalized
 //   eigenvalue approach for solving Riccati equations", SIAM J. Sci. Stat. Comput. 2(2), 1981):
 //   the stable deflating subspace of the extended Hamiltonian pencil of order 2n + m, for
 //   robustness: it never forms G = BR⁻¹Bᵀ, so it keeps its accuracy when R is ill-conditioned
@@ -32,8 +32,15 @@ using linalg_detail::RiccatiTime;
 // this means the Schur method lost accuracy (e.g. R with cond ~1e14: G = BR⁻¹Bᵀ loses digits).
 constexpr double kSchurResidualTolerance = 1e-10;
 
+// A Newton step (a Lyapunov solve: 0.8 to 1.2 s at 800 states, as much as a third of the Schur
+// method) is taken only when the relative residual is above 1e-13, about 500 eps: the Schur
+// solution of a well-conditioned problem has ~n·eps relative residual (3e-14 measured on the
+// 800-state modal models), which a step can only bring to 1e-16, never to more correct digits
+// in X than its conditioning allows; the lightly damped models start at 1e-7 and take the step.
+constexpr double kNewtonResidualThreshold = 1e-13;
+
 // K = R⁻¹(BᵀX + Sᵀ) and the residual AᵀX + XA − (XB + S)K + Q, relative to
-// 2‖AᵀX‖_F + ‖(XB + S)K‖_F + ‖Q‖_F; computed independently of SB02MD and SB02OD.
+// 2‖AᵀX‖_F + ‖(XB + S)K‖_F + ‖Q‖_F; computed independently of the Schur method and SB02OD.
 RiccatiIterate evaluate_care(const RiccatiProblem& problem, Matrix X) {
   Matrix K = problem.R_cholesky.solve(problem.B.transpose() * X + problem.S.transpose());
   const Matrix AtX = problem.A.transpose() * X;
@@ -61,16 +68,17 @@ CareCandidate refined_candidate(const RiccatiProblem& problem, Matrix X) {
   RiccatiIterate iterate = linalg_detail::newton_refined(
       evaluate_care(problem, std::move(X)),
       [&](Matrix next) { return evaluate_care(problem, std::move(next)); },
-      [&](const RiccatiIterate& current) { return care_newton_correction(problem, current); });
+      [&](const RiccatiIterate& current) { return care_newton_correction(problem, current); },
+      kNewtonResidualThreshold);
   ComplexVector poles = eigenvalues(problem.A - problem.B * iterate.K, "care", "A - B K");
   const bool stabilizing = linalg_detail::stabilizing(RiccatiTime::continuous, poles);
   return {std::move(iterate), std::move(poles), stabilizing};
 }
 
-// The Schur method's refined solution, or nothing when SB02MD (or the refinement) fails.
+// The Schur method's refined solution, or nothing when it (or the refinement) fails.
 std::optional<CareCandidate> schur_candidate(const RiccatiProblem& problem) {
   try {
-    return refined_candidate(problem, linalg_detail::solve_sb02md("care", problem));
+    return refined_candidate(problem, linalg_detail::solve_laub_schur("care", problem));
   } catch (const NumericalError&) {
     return std::nullopt;
   }

@@ -137,22 +137,6 @@ void sb02od_(const char* dico, const char* jobb, const char* fact, const char* u
              quell::fortran::fchar_len, quell::fortran::fchar_len, quell::fortran::fchar_len,
              quell::fortran::fchar_len);
 
-// SB02MD: continuous or discrete algebraic Riccati equation Q + AᵀX + XA − XGX = 0 (DICO 'C')
-// by Laub's Schur method on the 2N×2N Hamiltonian [A −G; −Q −Aᵀ] (DGEES, ordered). G and Q
-// symmetric, the UPLO triangle used; Q is overwritten by X; for DICO 'C' A is unchanged. WR, WI,
-// BWORK: 2N; S, U: 2N×2N; IWORK 2N; LDWORK ≥ max(2, 6N) (more for blocked DGEES). INFO 1: A
-// singular (discrete), 2: QR failed, 3: reordering failed, 4: fewer than N stable eigenvalues,
-// 5: U₁₁ singular (RCOND < eps).
-void sb02md_(const char* dico, const char* hinv, const char* uplo, const char* scal,
-             const char* sort, const quell::fortran::fint* n, double* a,
-             const quell::fortran::fint* lda, const double* g, const quell::fortran::fint* ldg,
-             double* q, const quell::fortran::fint* ldq, double* rcond, double* wr, double* wi,
-             double* s, const quell::fortran::fint* lds, double* u, const quell::fortran::fint* ldu,
-             quell::fortran::fint* iwork, double* dwork, const quell::fortran::fint* ldwork,
-             quell::fortran::flogical* bwork, quell::fortran::fint* info, quell::fortran::fchar_len,
-             quell::fortran::fchar_len, quell::fortran::fchar_len, quell::fortran::fchar_len,
-             quell::fortran::fchar_len);
-
 // DGEEV (LAPACK): eigenvalues (and optionally eigenvectors) of a general matrix: balancing,
 // Hessenberg reduction, Francis QR (DHSEQR). A is overwritten. JOBVL = JOBVR = 'N': values only,
 // LWORK ≥ 3N; LWORK = −1 is a workspace query. INFO > 0: the QR algorithm failed to converge.
@@ -204,5 +188,53 @@ void sb10fd_(const quell::fortran::fint* n, const quell::fortran::fint* m,
              double* rcond, const double* tol, quell::fortran::fint* iwork, double* dwork,
              const quell::fortran::fint* ldwork, quell::fortran::flogical* bwork,
              quell::fortran::fint* info);
+
+// For care's Schur method (src/linalg/riccati_schur.cpp, stable_invariant_subspace.cpp):
+// DGEES (LAPACK): real Schur form M = Z T Zᵀ (balancing by permutation, Hessenberg reduction,
+// Francis QR by DHSEQR); JOBVS 'V' returns Z; SORT 'N' leaves the eigenvalues unordered (SELECT
+// and BWORK unreferenced). LWORK = −1 is a workspace query. INFO > 0: the QR algorithm failed.
+void dgees_(const char* jobvs, const char* sort,
+            quell::fortran::flogical (*select)(const double* wr, const double* wi),
+            const quell::fortran::fint* n, double* a, const quell::fortran::fint* lda,
+            quell::fortran::fint* sdim, double* wr, double* wi, double* vs,
+            const quell::fortran::fint* ldvs, double* work, const quell::fortran::fint* lwork,
+            quell::fortran::flogical* bwork, quell::fortran::fint* info, quell::fortran::fchar_len,
+            quell::fortran::fchar_len);
+
+// DTRSEN (LAPACK): reorders a real Schur form T so that the SELECTed eigenvalues lead (DTREXC's
+// adjacent swaps, Bai & Demmel 1993), Q ← Q W (COMPQ 'V'); M returns their number. JOB 'N': no
+// condition numbers, LWORK ≥ max(1, N), LIWORK ≥ 1. INFO 1: a swap was rejected (eigenvalues too
+// close), T partly reordered.
+void dtrsen_(const char* job, const char* compq, const quell::fortran::flogical* select,
+             const quell::fortran::fint* n, double* t, const quell::fortran::fint* ldt, double* q,
+             const quell::fortran::fint* ldq, double* wr, double* wi, quell::fortran::fint* m,
+             double* s, double* sep, double* work, const quell::fortran::fint* lwork,
+             quell::fortran::fint* iwork, const quell::fortran::fint* liwork,
+             quell::fortran::fint* info, quell::fortran::fchar_len, quell::fortran::fchar_len);
+
+// DGEMM (BLAS 3): C := alpha op(A) op(B) + beta C.
+void dgemm_(const char* transa, const char* transb, const quell::fortran::fint* m,
+            const quell::fortran::fint* n, const quell::fortran::fint* k, const double* alpha,
+            const double* a, const quell::fortran::fint* lda, const double* b,
+            const quell::fortran::fint* ldb, const double* beta, double* c,
+            const quell::fortran::fint* ldc, quell::fortran::fchar_len, quell::fortran::fchar_len);
+
+// DGETRF (LAPACK): LU factorization with partial pivoting, P A = L U, blocked. INFO > 0: U(i, i)
+// is exactly zero.
+void dgetrf_(const quell::fortran::fint* m, const quell::fortran::fint* n, double* a,
+             const quell::fortran::fint* lda, quell::fortran::fint* ipiv,
+             quell::fortran::fint* info);
+
+// DGECON (LAPACK): estimate of the reciprocal condition number of A from DGETRF's factors
+// (NORM '1': in the 1-norm, ANORM = ‖A‖₁ before factorization); WORK 4N, IWORK N.
+void dgecon_(const char* norm, const quell::fortran::fint* n, const double* a,
+             const quell::fortran::fint* lda, const double* anorm, double* rcond, double* work,
+             quell::fortran::fint* iwork, quell::fortran::fint* info, quell::fortran::fchar_len);
+
+// DGETRS (LAPACK): solves op(A) X = B with DGETRF's factors (TRANS 'T': Aᵀ X = B).
+void dgetrs_(const char* trans, const quell::fortran::fint* n, const quell::fortran::fint* nrhs,
+             const double* a, const quell::fortran::fint* lda, const quell::fortran::fint* ipiv,
+             double* b, const quell::fortran::fint* ldb, quell::fortran::fint* info,
+             quell::fortran::fchar_len);
 
 }  // extern "C"

@@ -175,14 +175,16 @@ struct RiccatiIterate {
 // Iterative refinement by Newton's method (Kleinman, IEEE TAC 13(1), 1968, continuous; Hewer,
 // IEEE TAC 16(4), 1971, discrete; as a refinement step, Benner & Byers, IEEE TAC 43(1), 1998):
 // X ← X + Δ with Δ from the Lyapunov equation of the closed loop, `correction(iterate)`, and
-// `evaluate(X)` giving the new iterate. The balanced generalized Schur solution of a lightly
-// damped modal model (ω up to 5e4) has relative residual ~1e-6; one step brings it to ~1e-14.
-// Stops when a step does not halve the residual, keeping the best iterate.
+// `evaluate(X)` giving the new iterate, while the relative residual is above `residual_goal`
+// (no step at all when the first iterate meets it). The balanced generalized Schur solution of
+// a lightly damped modal model (ω up to 5e4) has relative residual ~1e-6; one step brings it to
+// ~1e-14. Stops when a step does not halve the residual, keeping the best iterate.
+inline constexpr double kNewtonResidualGoal = 1e-14;  // a few rounding errors relative to the terms
 template <class Evaluate, class Correction>
-RiccatiIterate newton_refined(RiccatiIterate iterate, Evaluate evaluate, Correction correction) {
+RiccatiIterate newton_refined(RiccatiIterate iterate, Evaluate evaluate, Correction correction,
+                              double residual_goal = kNewtonResidualGoal) {
   constexpr int kMaxNewtonSteps = 3;
-  constexpr double kResidualGoal = 1e-14;  // a few rounding errors relative to the terms
-  for (int step = 0; step < kMaxNewtonSteps && iterate.residual > kResidualGoal; ++step) {
+  for (int step = 0; step < kMaxNewtonSteps && iterate.residual > residual_goal; ++step) {
     Matrix X;
     try {
       X = iterate.X + correction(iterate);

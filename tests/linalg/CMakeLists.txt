@@ -2,6 +2,7 @@ quell_test(test_linalg
   SOURCES
     test_lyap.cpp
     test_care.cpp
+    test_stable_invariant_subspace.cpp
     test_dare.cpp
     test_xerbla.cpp
     test_expm.cpp

@@ -1,9 +1,11 @@
-// Tests of care (continuous algebraic Riccati equation: balancing, SLICOT SB02MD (Schur) with
-// SB02OD (pencil) as the fallback, Newton refinement).
+// Tests of care (continuous algebraic Riccati equation: balancing, Laub's Schur method by DGEES
+// and a blocked reordering, SLICOT SB02OD (pencil) as the fallback, Newton refinement when the
+// residual asks for it).
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <tuple>
 
 #include "linalg/riccati_schur.hpp"
 #include "linalg/tolerances.hpp"
@@ -23,8 +25,11 @@ using ::testing::HasSubstr;
 using testing::matrices_near;
 
 // care keeps the Schur solution when its refined relative residual is at most 1e-10 (care.cpp);
-// a raw SB02MD residual below this means the Schur path is the one taken.
+// a raw Schur residual below this means the Schur path is the one taken.
 constexpr double kCareSchurAccepted = 1e-10;
+// care takes a Newton step only above this relative residual (care.cpp's
+// kNewtonResidualThreshold): below it, care returns the Schur solution unchanged.
+constexpr double kCareNewtonThreshold = 1e-13;
 // lqr's bar for an accurate solution (src/control/lqr.cpp): eight correct digits.
 constexpr double kCareIllConditionedResidual = 1e-8;
 
@@ -80,7 +85,7 @@ TEST(Care, CrossTermMatchesTransformedProblem) {
 
 // Oracle: closed form with cross term s (scalar): u = v − (s/r)x leaves ā = a − bs/r,
 // q̄ = q − s²/r, X = (ā + √(ā² + b²q̄/r))·r/b², K = (bX + s)/r, pole −√(ā² + b²q̄/r). The raw
-// Schur solution (SB02MD) already meets the acceptance bound, so care returns the Schur path.
+// Schur solution already meets the acceptance bound, so care returns the Schur path.
 TEST(Care, CrossTermScalarClosedForm) {
   const double a = 0.7, b = 2.0, q = 3.0, r = 0.5, s = 0.4;
   const Matrix A = Matrix::Constant(1, 1, a), B = Matrix::Constant(1, 1, b);
@@ -91,7 +96,7 @@ TEST(Care, CrossTermScalarClosedForm) {
   const double x = (a_bar + root) * r / (b * b);
   const linalg_detail::RiccatiProblem problem =
       linalg_detail::validated_riccati_problem("care", A, B, Q, R, S);
-  const Matrix X_schur = linalg_detail::solve_sb02md("care", problem);
+  const Matrix X_schur = linalg_detail::solve_laub_schur("care", problem);
   EXPECT_LT(care_relative_residual(A, B, Q, R, S, X_schur), kCareSchurAccepted);
   const RiccatiSolution solution = care(A, B, Q, R, S);
   EXPECT_NEAR(solution.X(0, 0), x, kClosedFormTolerance);
@@ -99,28 +104,71 @@ TEST(Care, CrossTermScalarClosedForm) {
   EXPECT_NEAR(solution.closed_loop_poles(0).real(), -root, kClosedFormTolerance);
 }
 
-// Oracle: a second method, SLICOT SB02OD on the extended pencil (called directly), on a seeded
-// well-conditioned random problem (20 states, 4 inputs, cross term): the raw Schur solution
-// meets the acceptance bound, so care returns the Schur path, and it agrees with the pencil's.
+// Oracle: a second method, SLICOT SB02OD on the extended pencil (called directly), on seeded
+// well-conditioned random problems with a cross term: 20 states and 4 inputs, and 150 states and
+// 30 inputs, large enough for the blocked reordering to sweep many windows (a 300×300
+// Hamiltonian, windows of 64 rows). The raw Schur solution meets the acceptance bound, so care
+// returns the Schur path, and it agrees with the pencil's.
 TEST(Care, SchurPathAgreesWithPencil) {
-  const Eigen::Index n = 20, m = 4;
-  const Matrix A = testing::random_matrix(n, n, 91u);
-  const Matrix B = testing::random_matrix(n, m, 92u);
-  const Matrix C = testing::random_matrix(n, n, 93u);
-  const Matrix Q = C.transpose() * C + Matrix::Identity(n, n);
-  const Matrix R = Matrix::Identity(m, m) + 0.1 * Matrix::Ones(m, m);
-  const Matrix S = 0.1 * testing::random_matrix(n, m, 94u);
+  for (const auto& [n, m, seed] : {std::tuple{20, 4, 91u}, std::tuple{150, 30, 71u}}) {
+    SCOPED_TRACE(::testing::Message() << "n " << n);
+    const Matrix A = testing::random_matrix(n, n, seed);
+    const Matrix B = testing::random_matrix(n, m, seed + 1);
+    const Matrix C = testing::random_matrix(n, n, seed + 2);
+    const Matrix Q = C.transpose() * C + Matrix::Identity(n, n);
+    const Matrix R = Matrix::Identity(m, m) + 0.1 * Matrix::Ones(m, m);
+    const Matrix S = 0.1 * testing::random_matrix(n, m, seed + 3);
+    const linalg_detail::RiccatiProblem problem =
+        linalg_detail::validated_riccati_problem("care", A, B, Q, R, S);
+    const Matrix X_schur = linalg_detail::solve_laub_schur("care", problem);
+    EXPECT_LT(care_relative_residual(A, B, Q, R, S, X_schur), kCareSchurAccepted);
+    const Matrix X_pencil =
+        linalg_detail::solve_sb02od("care", linalg_detail::RiccatiTime::continuous, problem);
+    EXPECT_TRUE(matrices_near(X_schur, X_pencil, kSecondMethodTolerance * X_pencil.norm()));
+    const RiccatiSolution solution = care(A, B, Q, R, S);
+    EXPECT_TRUE(matrices_near(solution.X, X_pencil, kSecondMethodTolerance * X_pencil.norm()));
+    EXPECT_LT(solution.residual, kResidualTolerance);
+    const Matrix closed_loop = A - B * solution.K;
+    EXPECT_LT(Eigen::EigenSolver<Matrix>(closed_loop, false).eigenvalues().real().maxCoeff(), 0.0);
+  }
+}
+
+// Oracle: SB02OD (a second method) and the residual recomputed here, on a seeded 120-state modal
+// model (ζ = 0.02, ω 50 .. 500 rad/s, Q = 1e6·CᵀC, R = 1): the raw Schur solution is already
+// below the Newton threshold, so care returns it unchanged (no Lyapunov solve), bit for bit.
+TEST(Care, ModalModelSkipsNewtonBelowThreshold) {
+  const testing::ModalModel model = testing::mild_modal_model(60, 81u);
+  const Matrix Q = 1e6 * model.C.transpose() * model.C;
+  const Matrix R = Matrix::Identity(1, 1), S = Matrix::Zero(model.A.rows(), 1);
   const linalg_detail::RiccatiProblem problem =
-      linalg_detail::validated_riccati_problem("care", A, B, Q, R, S);
-  const Matrix X_schur = linalg_detail::solve_sb02md("care", problem);
-  EXPECT_LT(care_relative_residual(A, B, Q, R, S, X_schur), kCareSchurAccepted);
+      linalg_detail::validated_riccati_problem("care", model.A, model.B, Q, R, S);
+  const Matrix X_schur = linalg_detail::solve_laub_schur("care", problem);
   const Matrix X_pencil =
       linalg_detail::solve_sb02od("care", linalg_detail::RiccatiTime::continuous, problem);
-  const RiccatiSolution solution = care(A, B, Q, R, S);
-  EXPECT_TRUE(matrices_near(solution.X, X_pencil, kSecondMethodTolerance * X_pencil.norm()));
-  EXPECT_LT(solution.residual, kResidualTolerance);
-  const Matrix closed_loop = A - B * solution.K;
-  EXPECT_LT(Eigen::EigenSolver<Matrix>(closed_loop, false).eigenvalues().real().maxCoeff(), 0.0);
+  EXPECT_TRUE(matrices_near(X_schur, X_pencil, kSecondMethodTolerance * X_pencil.norm()));
+  EXPECT_LT(care_relative_residual(model.A, model.B, Q, R, S, X_schur), kCareNewtonThreshold);
+  const RiccatiSolution solution = care(model.A, model.B, Q, R);
+  EXPECT_EQ(solution.X, X_schur);
+  EXPECT_LT(solution.closed_loop_poles.real().maxCoeff(), 0.0);
+}
+
+// Oracle: the residual recomputed here. On the thesis cantilever (ζ = 5e-5, ω to 5.19e4 rad/s)
+// the raw Schur solution misses the Newton threshold, so care refines it: the returned residual
+// is below the raw one and at rounding level.
+TEST(Care, LightlyDampedModelTakesNewtonStep) {
+  const testing::ModalModel model = testing::thesis_cantilever();
+  const Eigen::Index n = model.A.rows();
+  const Matrix Q = 1e6 * model.C.transpose() * model.C + 1e-6 * Matrix::Identity(n, n);
+  const Matrix R = Matrix::Identity(1, 1), S = Matrix::Zero(n, 1);
+  const linalg_detail::RiccatiProblem problem =
+      linalg_detail::validated_riccati_problem("care", model.A, model.B, Q, R, S);
+  const double raw = care_relative_residual(model.A, model.B, Q, R, S,
+                                            linalg_detail::solve_laub_schur("care", problem));
+  EXPECT_GT(raw, kCareNewtonThreshold);
+  const RiccatiSolution solution = care(model.A, model.B, Q, R);
+  const double refined = care_relative_residual(model.A, model.B, Q, R, S, solution.X);
+  EXPECT_LT(refined, raw);
+  EXPECT_LT(refined, kResidualTolerance);
 }
 
 // Oracle: the residual recomputed here and a second formulation. R = [1 + ε, 1; 1, 1] with

@@ -1,7 +1,10 @@
-// Test systems for the linalg tests: seeded random matrices and the thesis cantilever.
+// Test systems for the linalg tests: seeded random matrices, the thesis cantilever and seeded
+// modal models.
 #pragma once
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
 #include <random>
 
 #include "quell/linalg/types.hpp"
@@ -61,6 +64,34 @@ inline ModalModel thesis_cantilever() {
     model.A(2 * i + 1, 2 * i + 1) = -2.0 * model.zeta * w;
     model.B(2 * i + 1, 0) = model.b(i);
     model.C(0, 2 * i) = 2.2;
+  }
+  return model;
+}
+
+// A seeded modal model like the benchmarks' "mild" ones (bench/compare_octave_lqr.sh): `modes`
+// blocks [0 1; −ω² −2ζω] with ζ = 0.02 and ω log-spaced over 50 .. 500 rad/s, B (one input) on
+// the velocity rows and C (one output) on the displacement rows, N(0, 1) entries.
+inline ModalModel mild_modal_model(Eigen::Index modes, unsigned seed) {
+  std::mt19937 generator(seed);
+  std::normal_distribution<double> normal;
+  ModalModel model;
+  model.zeta = 0.02;
+  model.omega.resize(modes);
+  model.b.resize(modes);
+  const Eigen::Index n = 2 * modes;
+  model.A = Matrix::Zero(n, n);
+  model.B = Matrix::Zero(n, 1);
+  model.C = Matrix::Zero(1, n);
+  for (Eigen::Index i = 0; i < modes; ++i) {
+    const double w =
+        50.0 * std::pow(10.0, double(i) / double(std::max<Eigen::Index>(1, modes - 1)));
+    model.omega(i) = w;
+    model.b(i) = normal(generator);
+    model.A(2 * i, 2 * i + 1) = 1.0;
+    model.A(2 * i + 1, 2 * i) = -w * w;
+    model.A(2 * i + 1, 2 * i + 1) = -2.0 * model.zeta * w;
+    model.B(2 * i + 1, 0) = model.b(i);
+    model.C(0, 2 * i) = normal(generator);
   }
   return model;
 }

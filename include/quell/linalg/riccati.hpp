@@ -1,6 +1,7 @@
 // Algebraic Riccati equations, continuous (CARE) and discrete (DARE), with cross term S, on the
-// diagonally balanced problem followed by Newton refinement steps: CARE by Laub's Schur method
-// (SLICOT SB02MD) with the generalized Schur method (SB02OD) as fallback, DARE by SB02OD.
+// diagonally balanced problem followed by Newton refinement steps when the residual asks for
+// them: CARE by Laub's Schur method (LAPACK DGEES and a blocked reordering of the Hamiltonian's
+// Schur form) with the generalized Schur method (SLICOT SB02OD) as fallback, DARE by SB02OD.
 // Conventions are MATLAB's icare / idare.
 #pragma once
 

@@ -1,0 +1,146 @@
+// Laub's Schur method for the continuous algebraic Riccati equation (A. J. Laub, "A Schur method
+// for solving algebraic Riccati equations", IEEE TAC 24(6), 1979; the data as SLICOT SB02MD
+// forms it): on the balanced problem, the real Schur form of the Hamiltonian
+// H = [Ā −cG; −Q̄/c −Āᵀ] by LAPACK DGEES, its stable invariant subspace [U₁; U₂] by the blocked
+// reordering of stable_invariant_subspace.cpp, X̃ = c·U₂U₁⁻¹.
+// Why not SB02MD itself: it reorders with DTRSEN, whose level-1 rotations cost as much as DGEES
+// at 800 states (DGEES 2.2 s, DTRSEN 1.9 s; the blocked reordering 0.5 s). Why not the
+// structure-preserving SLICOT MB03XD + MB03ZD (Benner, Mehrmann & Xu, Numer. Math. 78(3), 1998;
+// J. Comput. Appl. Math. 86, 1997): with Debian's SLICOT 5.0 they took 6.6 s + 2.9 s at 800
+// states (unblocked periodic QR), and their X had residual 1e-13 where this has 3e-14.
+#include "riccati_schur.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "fortran.hpp"
+#include "stable_invariant_subspace.hpp"
+
+namespace quell::linalg_detail {
+namespace {
+
+using fortran::fint;
+
+// The blocks of the Hamiltonian for the balanced problem, with the cross term and R folded in
+// (as SLICOT SB02MT documents): with R = LLᵀ, W_B = L⁻¹Bᵀ and W_S = L⁻¹Sᵀ, G = W_BᵀW_B = BR⁻¹Bᵀ,
+// Ā = A − W_BᵀW_S = A − BR⁻¹Sᵀ, Q̄ = Q − W_SᵀW_S = Q − SR⁻¹Sᵀ.
+struct HamiltonianData {
+  Matrix A, G, Q;
+};
+
+HamiltonianData hamiltonian_data(const BalancedRiccatiProblem& scaled,
+                                 const Eigen::LLT<Matrix>& R_cholesky) {
+  const auto L = R_cholesky.matrixL();
+  const Matrix W_B = L.solve(scaled.B.transpose());
+  const Matrix W_S = L.solve(scaled.S.transpose());
+  return {scaled.A - W_B.transpose() * W_S, W_B.transpose() * W_B,
+          scaled.Q - W_S.transpose() * W_S};
+}
+
+// c: X = cY turns the equation into ĀᵀY + YĀ − Y(cG)Y + Q̄/c = 0; the power of two nearest to
+// √(‖Q̄‖₁/‖G‖₁) gives cG and Q̄/c equal norms (the aim of SB02MD's SCAL = 'G'), exactly. 1 when
+// G or Q̄ is zero.
+double riccati_scaling(const Matrix& G, const Matrix& Q) {
+  const double g = G.cwiseAbs().colwise().sum().maxCoeff();
+  const double q = Q.cwiseAbs().colwise().sum().maxCoeff();
+  if (!(g > 0.0 && q > 0.0)) return 1.0;
+  return std::exp2(std::round(0.5 * std::log2(q / g)));
+}
+
+Matrix hamiltonian(const HamiltonianData& data, double c) {
+  const Eigen::Index n = data.A.rows();
+  Matrix H(2 * n, 2 * n);
+  H.topLeftCorner(n, n) = data.A;
+  H.topRightCorner(n, n) = -c * data.G;
+  H.bottomLeftCorner(n, n) = -data.Q / c;
+  H.bottomRightCorner(n, n) = -data.A.transpose();
+  return H;
+}
+
+struct RealSchur {
+  Matrix T, Z;  // H = Z T Zᵀ
+};
+
+// DGEES (JOBVS 'V', SORT 'N'); throws NumericalError when the QR algorithm fails.
+RealSchur real_schur(const char* routine, Matrix H) {
+  const fint n = static_cast<fint>(H.rows()), ld = std::max<fint>(1, n);
+  const auto size = static_cast<std::size_t>(ld);
+  Matrix Z(n, n);
+  std::vector<double> wr(size), wi(size);
+  fint sdim = 0, info = 0;
+  fortran::flogical unused_bwork = 0;
+  const char jobvs = 'V', sort = 'N';
+  const auto call = [&](double* work, fint lwork) {
+    fortran::clear_argument_error();
+    dgees_(&jobvs, &sort, nullptr, &n, H.data(), &ld, &sdim, wr.data(), wi.data(), Z.data(), &ld,
+           work, &lwork, &unused_bwork, &info, 1, 1);
+    info = fortran::check_argument_error("DGEES", info);
+  };
+  double optimal = 0.0;
+  call(&optimal, -1);  // workspace query
+  std::vector<double> work(static_cast<std::size_t>(std::max(optimal, 3.0 * ld)));
+  call(work.data(), static_cast<fint>(work.size()));
+  require<NumericalError>(info == 0,
+                          "{}: the QR algorithm did not converge on the {}x{} Hamiltonian matrix "
+                          "(DGEES info {})",
+                          routine, n, n, info);
+  return {std::move(H), std::move(Z)};
+}
+
+// Y = U₂U₁⁻¹ for the 2n×n basis U = [U₁; U₂], from U₁ᵀYᵀ = U₂ᵀ (LU with partial pivoting,
+// DGETRF/DGETRS); throws NumericalError when U₁ is singular to working precision (1-norm RCOND
+// below eps, SB02MD's test): no stabilizing solution, or one too ill-conditioned to compute.
+Matrix subspace_solution(const char* routine, const Matrix& U) {
+  const Eigen::Index n = U.cols();
+  Matrix U1 = U.topRows(n);
+  Matrix Y_transpose = U.bottomRows(n).transpose();
+  const fint order = static_cast<fint>(n), ld = std::max<fint>(1, order);
+  const auto size = static_cast<std::size_t>(ld);
+  const double norm = U1.cwiseAbs().colwise().sum().maxCoeff();
+  std::vector<fint> pivots(size), iwork(size);
+  std::vector<double> work(4 * size);
+  double rcond = 0.0;
+  fint info = 0;
+  fortran::clear_argument_error();
+  dgetrf_(&order, &order, U1.data(), &ld, pivots.data(), &info);
+  info = fortran::check_argument_error("DGETRF", info);
+  if (info == 0) {
+    const char one_norm = '1';
+    fortran::clear_argument_error();
+    dgecon_(&one_norm, &order, U1.data(), &ld, &norm, &rcond, work.data(), iwork.data(), &info, 1);
+    info = fortran::check_argument_error("DGECON", info);
+  }
+  require<NumericalError>(rcond >= std::numeric_limits<double>::epsilon(),
+                          "{}: the stable invariant subspace of the Hamiltonian has a singular "
+                          "first block (reciprocal condition {:.3g}): no stabilizing solution, or "
+                          "one too ill-conditioned to compute",
+                          routine, rcond);
+  const char transpose = 'T';
+  fortran::clear_argument_error();
+  dgetrs_(&transpose, &order, &order, U1.data(), &ld, pivots.data(), Y_transpose.data(), &ld, &info,
+          1);
+  fortran::check_argument_error("DGETRS", info);
+  return Y_transpose.transpose();
+}
+
+}  // namespace
+
+Matrix solve_laub_schur(const char* routine, const RiccatiProblem& problem) {
+  const Eigen::Index n = problem.A.rows();
+  if (n == 0) return Matrix(0, 0);
+  const BalancedRiccatiProblem scaled = balanced(problem);
+  const HamiltonianData data = hamiltonian_data(scaled, problem.R_cholesky);
+  const double c = riccati_scaling(data.G, data.Q);
+  RealSchur schur = real_schur(routine, hamiltonian(data, c));
+  const Matrix U = stable_invariant_subspace(routine, std::move(schur.T), std::move(schur.Z));
+  require<NumericalError>(U.cols() == n,
+                          "{}: the Hamiltonian matrix has {} eigenvalues with negative real part, "
+                          "{} expected: it has eigenvalues on (or numerically on) the imaginary "
+                          "axis",
+                          routine, U.cols(), n);
+  return unbalanced_solution(routine, scaled.d, c * subspace_solution(routine, U));
+}
+
+}  // namespace quell::linalg_detail
