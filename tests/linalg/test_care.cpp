@@ -134,9 +134,12 @@ TEST(Care, SchurPathAgreesWithPencil) {
 }
 
 // Oracle: SB02OD (a second method) and the residual recomputed here, on a seeded 120-state modal
-// model (ζ = 0.02, ω 50 .. 500 rad/s, Q = 1e6·CᵀC, R = 1): the raw Schur solution is already
-// below the Newton threshold, so care returns it unchanged (no Lyapunov solve), bit for bit.
+// model (ζ = 0.02, ω 50 .. 500 rad/s, Q = 1e6·CᵀC, R = 1): the raw Schur solution (relative
+// residual 1.8e-14) is already below the Newton threshold, so care returns it unchanged (no
+// Lyapunov solve), bit for bit. SB02OD's raw solution is the less accurate one here (residual
+// 2.3e-11): the two agree to 2.7e-10 relative (Frobenius), hence kPencilAgreement.
 TEST(Care, ModalModelSkipsNewtonBelowThreshold) {
+  constexpr double kPencilAgreement = 1e-8;  // 2.7e-10 measured, the pencil's own error
   const testing::ModalModel model = testing::mild_modal_model(60, 81u);
   const Matrix Q = 1e6 * model.C.transpose() * model.C;
   const Matrix R = Matrix::Identity(1, 1), S = Matrix::Zero(model.A.rows(), 1);
@@ -145,7 +148,7 @@ TEST(Care, ModalModelSkipsNewtonBelowThreshold) {
   const Matrix X_schur = linalg_detail::solve_laub_schur("care", problem);
   const Matrix X_pencil =
       linalg_detail::solve_sb02od("care", linalg_detail::RiccatiTime::continuous, problem);
-  EXPECT_TRUE(matrices_near(X_schur, X_pencil, kSecondMethodTolerance * X_pencil.norm()));
+  EXPECT_LT((X_schur - X_pencil).norm(), kPencilAgreement * X_pencil.norm());
   EXPECT_LT(care_relative_residual(model.A, model.B, Q, R, S, X_schur), kCareNewtonThreshold);
   const RiccatiSolution solution = care(model.A, model.B, Q, R);
   EXPECT_EQ(solution.X, X_schur);
@@ -153,8 +156,8 @@ TEST(Care, ModalModelSkipsNewtonBelowThreshold) {
 }
 
 // Oracle: the residual recomputed here. On the thesis cantilever (ζ = 5e-5, ω to 5.19e4 rad/s)
-// the raw Schur solution misses the Newton threshold, so care refines it: the returned residual
-// is below the raw one and at rounding level.
+// the raw Schur solution misses the Newton threshold (relative residual 1.6e-10), so care
+// refines it: the returned residual is below the raw one and at rounding level (5e-17).
 TEST(Care, LightlyDampedModelTakesNewtonStep) {
   const testing::ModalModel model = testing::thesis_cantilever();
   const Eigen::Index n = model.A.rows();
@@ -174,8 +177,9 @@ TEST(Care, LightlyDampedModelTakesNewtonStep) {
 // Oracle: the residual recomputed here and a second formulation. R = [1 + ε, 1; 1, 1] with
 // ε = 1e-14 (Arnold & Laub's ill-conditioned R, cond ~4e14; A = diag(−0.1, −0.02),
 // B = [0.1 0; 0.001 0.01], Q = CᵀC, C = [10 100]): forming G = BR⁻¹Bᵀ for the Schur method loses
-// about 14 digits and the refined Schur solution misses the acceptance bound (residual 1.6e-10),
-// so care also solves on the pencil and keeps the better solution; lqr's bar must still hold.
+// about 14 digits (raw Schur residual 7e-3) and the refined Schur solution misses the acceptance
+// bound, so care also solves on the pencil and keeps the better solution (residual 3.8e-10);
+// lqr's bar must still hold.
 // The input change u = Vv with R = VΛVᵀ gives the same X for (A, BV, Q, Λ); the two agree to
 // 2e-9 relative (X depends weakly on the cheap input direction; K only to cond(R)·eps ~ 1e-2).
 TEST(Care, IllConditionedRFallsBackAndStaysAccurate) {
