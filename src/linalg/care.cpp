@@ -3,7 +3,7 @@
 // - first Laub's Schur method (riccati_schur.cpp: "A Schur method for solving algebraic Riccati
 //   equations", IEEE TAC 24(6), 1979) on the 2n×2n Hamiltonian, for speed: DGEES on 2n and a
 //   blocked reordering are cheaper than QZ on the pencil of order 2n + m (on the modal benchmark
-//   models 0.11 s against 0.36 s at 200 states, 2.7 s against 50 s at 800);
+//   models 0.1 s against 0.36 s at 200 states, 3.6 s against 50 s at 800);
 // - then, when the Schur method fails or its refined solution is not good (relative residual
 //   above kSchurResidualTolerance, or not stabilizing), SLICOT SB02OD (van Dooren, "A generalized
 //   eigenvalue approach for solving Riccati equations", SIAM J. Sci. Stat. Comput. 2(2), 1981):

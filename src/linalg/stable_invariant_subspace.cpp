@@ -22,9 +22,9 @@ namespace {
 using fortran::fint;
 using Index = Eigen::Index;
 
-// 64-row windows and chunks of half a window, as Kressner recommends: measured within 10 % of
-// the best among windows of 48 to 192 rows at N = 1600 (the window's swaps grow with its size,
-// the number of products with the number of windows).
+// Chunks of half a window: a chunk sweep takes distance / (window − chunk) windows and there are
+// m / chunk sweeps, fewest at chunk = window / 2. The window's size barely matters: at N = 1600,
+// 64, 96 and 128 rows measured 0.38 to 0.44 s alike (fewer windows, but more swaps in each).
 constexpr Index kWindow = 64;
 constexpr Index kChunk = kWindow / 2;
 
