@@ -7,7 +7,6 @@ quell_module(analysis
     sigma.cpp
     modal_frequency_response.cpp
     gram.cpp
-    modal_blocks.cpp
     modal_lyapunov.cpp
     modal_solve.cpp
     norm_h2.cpp

@@ -15,6 +15,7 @@ quell_module(linalg
     svd.cpp
     cholesky.cpp
     eigenvalues.cpp
+    diagonal_blocks.cpp
     spectral_separation.cpp
     hinf_central_controller.cpp
   DEPENDS quell::base

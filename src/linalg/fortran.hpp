@@ -146,6 +146,11 @@ void dgeev_(const char* jobvl, const char* jobvr, const quell::fortran::fint* n,
             double* work, const quell::fortran::fint* lwork, quell::fortran::fint* info,
             quell::fortran::fchar_len, quell::fortran::fchar_len);
 
+// DLANV2 (LAPACK): the Schur factorization of a real 2×2 matrix in standardized form, and its
+// eigenvalues (rt1r, rt1i), (rt2r, rt2i) — the last step of DHSEQR, so DGEEV's values for a block.
+void dlanv2_(double* a, double* b, double* c, double* d, double* rt1r, double* rt1i, double* rt2r,
+             double* rt2i, double* cs, double* sn);
+
 // MB03XD (SLICOT): eigenvalues of the Hamiltonian matrix [A G; Q −Aᵀ] (G = Gᵀ, Q = Qᵀ) by the
 // symplectic URV and periodic Schur decompositions (Benner, Mehrmann & Xu 1998): backward stable,
 // the eigenvalues in exact (λ, −λ) pairs. QG (N×(N+1)): Q's lower triangle in columns 1..N, G's

@@ -20,7 +20,7 @@
 namespace quell {
 namespace {
 
-constexpr double inf = std::numeric_limits<double>::infinity();
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 // Each step at least doubles the number of correct digits near the peak (Boyd & Balakrishnan,
 // Theorem 2); more steps than this mean spurious level-set frequencies.
@@ -82,7 +82,7 @@ constexpr double kPeakFrequencyTol = 1e-13;
 // peak of a single mode with that pole) for complex poles, |λ_k| for real ones: the starting lower
 // bound of Bruinsma & Steinbuch, with every pole instead of one.
 Peak initial_lower_bound(const ComplexVector& poles, const Gain& gain) {
-  Peak best{gain(inf), inf};
+  Peak best{gain(kInfinity), kInfinity};
   const auto consider = [&](double w) {
     if (const double value = gain(w); value > best.value) best = {value, w};
   };
@@ -128,7 +128,7 @@ PeakGain linf_norm_level_set(const Matrix& A, const Matrix& B, const Matrix& C, 
   if (B.cols() == 0 || C.rows() == 0) return {0.0, 0.0, PeakGainMethod::level_set};
   const ComplexVector poles = eigenvalues(A, "linf_norm_level_set", "A");
   if (const auto boundary = boundary_pole(poles, Ts))
-    return {inf, Ts == 0.0 ? std::abs(boundary->imag()) : std::abs(std::arg(*boundary)) / Ts,
+    return {kInfinity, Ts == 0.0 ? std::abs(boundary->imag()) : std::abs(std::arg(*boundary)) / Ts,
             PeakGainMethod::level_set};
   if (Ts == 0.0) {
     const Peak peak = continuous_peak({A, B, C, D}, poles, tol);

@@ -7,5 +7,6 @@ quell_test(test_linalg
     test_xerbla.cpp
     test_expm.cpp
     test_svd.cpp
+    test_eigenvalues.cpp
     test_linf_norm_level_set.cpp
   DEPENDS quell::linalg)

@@ -5,6 +5,7 @@
 #include <optional>
 #include <vector>
 
+#include "quell/linalg/diagonal_blocks.hpp"
 #include "quell/lti/state_space.hpp"
 
 namespace quell {
@@ -22,11 +23,11 @@ enum class GramMethod { automatic, dense, modal };
 // for method = modal when A is not block diagonal.
 Matrix gram(const StateSpace& sys, GramianType type, GramMethod method = GramMethod::automatic);
 
-// The diagonal blocks of A when A is block diagonal with 1×1 and 2×2 blocks along the diagonal
-// without any permutation (modal form [0 1; −ω² −2ζω], rigid [0 1; 0 0], real poles): states k
-// and k+1 share a block when A(k, k+1) ≠ 0 or A(k+1, k) ≠ 0, and every entry outside the blocks
-// must be exactly 0 (no tolerance: modal models are built with exact zeros). Returns the block
-// sizes in order (summing to n), or nothing when A has another structure. O(n²).
-std::optional<std::vector<Eigen::Index>> modal_blocks(const Matrix& A);
+// The diagonal blocks of a modal A (quell::diagonal_blocks,
+// include/quell/linalg/diagonal_blocks.hpp: 1×1 and 2×2 blocks in place, exact zeros outside them),
+// or nothing for another structure.
+inline std::optional<std::vector<Eigen::Index>> modal_blocks(const Matrix& A) {
+  return diagonal_blocks(A);
+}
 
 }  // namespace quell

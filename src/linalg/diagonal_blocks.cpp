@@ -1,8 +1,8 @@
 // Detection of a block-diagonal (modal) A with 1×1 and 2×2 diagonal blocks, in place: the
 // structure of thesis eq. 3-33 (A = blkdiag([0 1; −ωᵢ² −2ζᵢωᵢ])).
-#include <vector>
+#include "quell/linalg/diagonal_blocks.hpp"
 
-#include "quell/analysis/gram.hpp"
+#include <vector>
 
 namespace quell {
 namespace {
@@ -25,7 +25,7 @@ bool zero_outside(const Matrix& A, const std::vector<Index>& sizes) {
 
 }  // namespace
 
-std::optional<std::vector<Index>> modal_blocks(const Matrix& A) {
+std::optional<std::vector<Index>> diagonal_blocks(const Matrix& A) {
   const Index n = A.rows();
   if (n == 0 || A.cols() != n) return std::nullopt;
   std::vector<Index> sizes;

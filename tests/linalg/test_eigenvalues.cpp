@@ -1,0 +1,87 @@
+// Eigenvalues of block-diagonal (modal) matrices, computed block by block, against the closed
+// form of a mode and against DGEEV on the same matrix under a permutation that hides the block
+// structure (a second method: the full Hessenberg QR).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <random>
+#include <vector>
+
+#include "quell/linalg/diagonal_blocks.hpp"
+#include "quell/linalg/eigenvalues.hpp"
+
+namespace quell {
+namespace {
+
+using Index = Eigen::Index;
+
+// Both are backward stable on blocks of norm ≤ ω²; the eigenvalues of a lightly damped block are
+// well conditioned (distinct, normal up to a diagonal scaling of size ω).
+constexpr double kRelativeTol = 1e-12;
+
+std::vector<Complex> sorted(const ComplexVector& v) {
+  std::vector<Complex> values(v.begin(), v.end());
+  std::sort(values.begin(), values.end(), [](Complex a, Complex b) {
+    return a.real() != b.real() ? a.real() < b.real() : a.imag() < b.imag();
+  });
+  return values;
+}
+
+// Oracle: λ = −ζω ± iω√(1 − ζ²) for [0 1; −ω² −2ζω].
+TEST(Eigenvalues, ModalBlockIsTheClosedForm) {
+  for (const double omega : {5.0, 5e4}) {
+    const double zeta = 5e-5;
+    Matrix A(2, 2);
+    A << 0.0, 1.0, -omega * omega, -2.0 * zeta * omega;
+    const ComplexVector values = eigenvalues(A);
+    const Complex expected(-zeta * omega, omega * std::sqrt(1.0 - zeta * zeta));
+    EXPECT_LE(std::abs(values(0) - expected), kRelativeTol * omega) << omega;
+    EXPECT_LE(std::abs(values(1) - std::conj(expected)), kRelativeTol * omega) << omega;
+  }
+}
+
+// Oracle: DGEEV on P M Pᵀ (P a random permutation: the same spectrum, no longer block diagonal
+// in place). The matrix has every kind of block with simple eigenvalues: light, no and heavy
+// damping, a real pole, a rotation block (a rigid mode's Jordan block is defective: DGEEV's
+// values for it are only √ε accurate).
+TEST(Eigenvalues, BlockDiagonalMatchesDgeevOfPermutedMatrix) {
+  std::mt19937 generator(2026);
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  const Index modes = 60, n = 2 * modes + 3;
+  Matrix M = Matrix::Zero(n, n);
+  for (Index k = 0; k < modes; ++k) {
+    const double omega = 5.0 * std::pow(1e3, uniform(generator));
+    const double zeta = k == 7 ? 0.0 : (k % 5 == 0 ? 2.0 : 5e-5);
+    M.block<2, 2>(2 * k, 2 * k) << 0.0, 1.0, -omega * omega, -2.0 * zeta * omega;
+  }
+  M(n - 3, n - 3) = -4.0;
+  M.block<2, 2>(n - 2, n - 2) << -0.5, 3.0, -2.0, -0.5;
+  ASSERT_TRUE(diagonal_blocks(M).has_value());
+  std::vector<Index> order(static_cast<std::size_t>(n));
+  std::iota(order.begin(), order.end(), 0);
+  std::shuffle(order.begin(), order.end(), generator);
+  const Matrix permuted = M(order, order);
+  ASSERT_FALSE(diagonal_blocks(permuted).has_value());
+  const std::vector<Complex> blockwise = sorted(eigenvalues(M));
+  const std::vector<Complex> dgeev = sorted(eigenvalues(permuted));
+  const double scale = M.cwiseAbs().maxCoeff();
+  for (std::size_t k = 0; k < blockwise.size(); ++k)
+    EXPECT_LE(std::abs(blockwise[k] - dgeev[k]),
+              kRelativeTol * std::max(1.0, std::sqrt(scale)) * std::max(1.0, std::abs(dgeev[k])))
+        << "eigenvalue " << k << ": " << blockwise[k] << " vs " << dgeev[k];
+}
+
+TEST(Eigenvalues, StructureNeedsExactZerosOutsideTheBlocks) {
+  Matrix A = Matrix::Zero(4, 4);
+  A.block<2, 2>(0, 0) << 0, 1, -4, -0.1;
+  A.block<2, 2>(2, 2) << 0, 1, -9, -0.1;
+  EXPECT_EQ(diagonal_blocks(A), (std::vector<Index>{2, 2}));
+  A(0, 3) = 1e-300;
+  EXPECT_FALSE(diagonal_blocks(A).has_value());
+  EXPECT_FALSE(diagonal_blocks(Matrix(0, 0)).has_value());
+}
+
+}  // namespace
+}  // namespace quell
