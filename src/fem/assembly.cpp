@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cassert>
 #include <numeric>
+#include <optional>
 #include <thread>
 
 #include "fem/clique_assembly.hpp"
@@ -161,24 +162,45 @@ FixedElementMatrices<N> global_fixed(const FeElement& e) {
 
 // Gᵀ·g·G over the element's free DOFs (G = e.gather). When each column of G is a unit vector (no
 // hinge with an oblique axis), a selection of g's entries.
+// The row of G's only nonzero in each column when that nonzero is 1 (G selects entries), or
+// nothing.
+std::optional<std::array<Eigen::Index, kMaxCliqueDofs>> selected_rows(const Eigen::MatrixXd& G) {
+  std::array<Eigen::Index, kMaxCliqueDofs> row{};
+  for (Eigen::Index c = 0; c < G.cols(); ++c) {
+    const double* column = G.data() + c * G.rows();
+    Eigen::Index hit = -1;
+    for (Eigen::Index r = 0; r < G.rows(); ++r)
+      if (column[r] != 0.0) {
+        if (hit >= 0 || column[r] != 1.0) return std::nullopt;
+        hit = r;
+      }
+    if (hit < 0) return std::nullopt;
+    row[std::size_t(c)] = hit;
+  }
+  return row;
+}
+
+// Gᵀ·g·G over the element's free DOFs (G = e.gather). When each column of G is a unit vector (no
+// hinge with an oblique axis), a selection of g's entries: g itself for an element whose DOFs are
+// all free and in order.
 template <int N>
 void gathered_blocks(const FeElement& e, CliqueMatrix& K, CliqueMatrix& M) {
   const FixedElementMatrices<N> g = global_fixed<N>(e);
   const Eigen::Index size = Eigen::Index(e.dofs.size());
-  K.resize(size, size);
-  M.resize(size, size);
-  std::array<Eigen::Index, kMaxCliqueDofs> row{};
-  bool selection = true;
-  for (Eigen::Index c = 0; c < size && selection; ++c) {
-    const auto column = e.gather.col(c);
-    selection =
-        (column.array() != 0.0).count() == 1 && column.maxCoeff(&row[std::size_t(c)]) == 1.0;
-  }
-  if (selection) {
+  if (const auto row = selected_rows(e.gather)) {
+    bool identity = size == N;
+    for (Eigen::Index c = 0; c < size && identity; ++c) identity = (*row)[std::size_t(c)] == c;
+    if (identity) {
+      K = g.K;
+      M = g.M;
+      return;
+    }
+    K.resize(size, size);
+    M.resize(size, size);
     for (Eigen::Index b = 0; b < size; ++b)
       for (Eigen::Index a = 0; a < size; ++a) {
-        K(a, b) = g.K(row[std::size_t(a)], row[std::size_t(b)]);
-        M(a, b) = g.M(row[std::size_t(a)], row[std::size_t(b)]);
+        K(a, b) = g.K((*row)[std::size_t(a)], (*row)[std::size_t(b)]);
+        M(a, b) = g.M((*row)[std::size_t(a)], (*row)[std::size_t(b)]);
       }
     return;
   }
