@@ -5,7 +5,10 @@
 
 #include <fmt/format.h>
 
+#include <array>
+#include <charconv>
 #include <cmath>
+#include <string_view>
 
 #include "fem/run_tasks.hpp"
 
@@ -19,6 +22,18 @@ std::string hinge_dof_name(const Link& l, int end, const Eigen::Vector3d& axis, 
   axis.cwiseAbs().maxCoeff(&k);
   if (std::abs(axis[k]) == 1.0) return fmt::format("{}@{}:r{}", l.name, at, "xyz"[k]);
   return fmt::format("{}@{}:raxis", l.name, at);
+}
+
+// `link@{:.9g}L`: a mesh node inside a link. std::to_chars gives printf's %.9g (as fmt does,
+// checked on every i/e, e ≤ 2000, and 10⁶ random fractions) at a tenth of fmt's cost.
+std::string station_name(std::string_view link, double fraction) {
+  std::array<char, 32> digits;
+  const auto end = std::to_chars(digits.data(), digits.data() + digits.size(), fraction,
+                                 std::chars_format::general, 9)
+                       .ptr;
+  std::string name;
+  name.reserve(link.size() + std::size_t(end - digits.data()) + 2);
+  return name.append(link).append(1, '@').append(digits.data(), end).append(1, 'L');
 }
 
 }  // namespace
@@ -64,7 +79,7 @@ Mesh MeshBuilder::build(const Structure& s, int threads) {
       nodes.push_back(int(mesh.position.size()));
       mesh.position.push_back(a + fractions[i] * (b - a));
       mesh.owner.push_back(int(l));
-      node_names.push_back(fmt::format("{}@{:.9g}L", link.name, fractions[i]));
+      node_names.push_back(station_name(link.name, fractions[i]));
     }
     nodes.push_back(link.to);
     map.link_nodes_.push_back(std::move(nodes));
