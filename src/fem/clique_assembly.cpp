@@ -1,8 +1,8 @@
 // Assembly of sparse symmetric matrices from cliques: the compressed-column pattern from the DOF
-// lists (Davis, "Direct Methods for Sparse Linear Systems", SIAM 2006, §2.4: column counts, then
-// the rows of each column gathered with a marker array) and the values summed in place, one
-// column range per thread (Cook, Malkus, Plesha and Witt, "Concepts and Applications of Finite
-// Element Analysis", 4th ed., §2.5).
+// lists (Davis, "Direct Methods for Sparse Linear Systems", SIAM 2006, ch. 2: column counts and
+// their cumulative sum as in cs_compress, the rows of each column gathered through a marker array
+// as in cs_scatter) and the values summed in place, one column range per thread (Cook, Malkus,
+// Plesha and Witt, "Concepts and Applications of Finite Element Analysis", 4th ed., §2.5).
 #include "fem/clique_assembly.hpp"
 
 #include <algorithm>

@@ -1,10 +1,11 @@
 // Assembly of sparse symmetric matrices from cliques: each clique (an element, a lumped mass, a
 // spring) is a dense symmetric block over a short list of DOFs, and the matrix is the sum of the
 // blocks. The compressed-column pattern of the sum is built once from the DOF lists (Davis,
-// "Direct Methods for Sparse Linear Systems", SIAM 2006, §2.4 and §7.1: column counts, then each
-// column's rows gathered with a marker array) and shared by the stiffness and the mass; the values
-// are summed in place, column range by column range (Cook, Malkus, Plesha and Witt, "Concepts and
-// Applications of Finite Element Analysis", 4th ed., §2.5).
+// "Direct Methods for Sparse Linear Systems", SIAM 2006, ch. 2: column counts and their cumulative
+// sum as in cs_compress, each column's rows gathered through a marker array as in cs_scatter) and
+// shared by the stiffness and the mass; the values are summed in place, column range by column
+// range (Cook, Malkus, Plesha and Witt, "Concepts and Applications of Finite Element Analysis",
+// 4th ed., §2.5).
 #pragma once
 
 #include <Eigen/Core>
