@@ -10,7 +10,7 @@ packages=(
   libmatio-dev nlohmann-json3-dev libcli11-dev libfmt-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libyaml-cpp-dev libspectra-dev libsuitesparse-dev libfftw3-dev calculix-ccx gnuplot-nox
-  gcc-arm-none-eabi libnewlib-arm-none-eabi valgrind chromium
+  gcc-arm-none-eabi libnewlib-arm-none-eabi valgrind chromium libfast-float-dev
   "$@"
 )
 

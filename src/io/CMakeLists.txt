@@ -7,6 +7,9 @@ quell_module(io
     json_value.cpp
     model_file.cpp
     csv.cpp
+    mapped_file.cpp
+    npy.cpp
+    time_series_file.cpp
     text_file.cpp
   DEPENDS quell::lti nlohmann_json::nlohmann_json
   PRIVATE PkgConfig::MATIO)

@@ -48,8 +48,11 @@ void write_json_file(const std::filesystem::path& path,
                      const std::map<std::string, Matrix>& matrices, const StringLists& strings,
                      const StructSet& structs);
 FileContent read_mat_file(const std::filesystem::path& path);
+// zlib for models and matrices; none for long time series, which zlib barely shrinks (the
+// mantissas are noise) at many times the cost of writing them.
+enum class MatCompression { zlib, none };
 void write_mat_file(const std::filesystem::path& path,
                     const std::map<std::string, Matrix>& matrices, const StringLists& strings,
-                    const StructSet& structs);
+                    const StructSet& structs, MatCompression compression = MatCompression::zlib);
 
 }  // namespace quell::io

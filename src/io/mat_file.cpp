@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 #include <matio.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <fstream>
@@ -71,6 +72,10 @@ Eigen::Index cols_of(const matvar_t& v) { return static_cast<Eigen::Index>(v.dim
 std::optional<Matrix> dense_matrix(const matvar_t& v) {
   Matrix M(rows_of(v), cols_of(v));
   if (M.size() > 0 && v.data == nullptr) return std::nullopt;
+  if (v.data_type == MAT_T_DOUBLE) {  // both column-major: one copy (a long time series)
+    std::copy_n(static_cast<const double*>(v.data), M.size(), M.data());
+    return M;
+  }
   for (Eigen::Index k = 0; k < M.size(); ++k) {
     const auto value = element(v.data, v.data_type, static_cast<std::size_t>(k));
     if (!value) return std::nullopt;
@@ -252,10 +257,13 @@ std::optional<MatrixSet> struct_fields(matvar_t& v) {
   return fields;
 }
 
-void write_variable(mat_t* file, const fs::path& path, const MatVariable& variable) {
-  require<FileError>(
-      variable != nullptr && Mat_VarWrite(file, variable.get(), MAT_COMPRESSION_ZLIB) == 0,
-      "{}: cannot write variable '{}'", display(path), variable == nullptr ? "?" : variable->name);
+void write_variable(mat_t* file, const fs::path& path, const MatVariable& variable,
+                    MatCompression compression) {
+  const matio_compression method =
+      compression == MatCompression::zlib ? MAT_COMPRESSION_ZLIB : MAT_COMPRESSION_NONE;
+  require<FileError>(variable != nullptr && Mat_VarWrite(file, variable.get(), method) == 0,
+                     "{}: cannot write variable '{}'", display(path),
+                     variable == nullptr ? "?" : variable->name);
 }
 
 }  // namespace
@@ -283,13 +291,16 @@ FileContent read_mat_file(const fs::path& path) {
 }
 
 void write_mat_file(const fs::path& path, const std::map<std::string, Matrix>& matrices,
-                    const StringLists& strings, const StructSet& structs) {
+                    const StringLists& strings, const StructSet& structs,
+                    MatCompression compression) {
   MatFile file(Mat_CreateVer(path.c_str(), nullptr, MAT_FT_MAT5));
   require<FileError>(file != nullptr, "{}: cannot create a MAT file", display(path));
-  for (const auto& [name, M] : matrices) write_variable(file.get(), path, double_array(name, M));
-  for (const auto& [name, list] : strings) write_variable(file.get(), path, char_cell(name, list));
+  for (const auto& [name, M] : matrices)
+    write_variable(file.get(), path, double_array(name, M), compression);
+  for (const auto& [name, list] : strings)
+    write_variable(file.get(), path, char_cell(name, list), compression);
   for (const auto& [name, fields] : structs)
-    write_variable(file.get(), path, numeric_struct(name, fields));
+    write_variable(file.get(), path, numeric_struct(name, fields), compression);
   require<FileError>(Mat_Close(file.release()) == 0, "{}: write error on closing", display(path));
 }
 

@@ -1,0 +1,30 @@
+// Private to the io module: the bytes of a file mapped read-only into memory (POSIX mmap), for the
+// readers of large text files: the page cache is read in place, without a copy into a buffer
+// that would first have to be allocated and zeroed. A file that cannot be mapped (a pipe, an
+// empty file) is read into memory instead.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+namespace quell::io {
+
+class MappedFile {
+ public:
+  // FileError "FILE: cannot open (reason)" (also for a directory), "FILE: read error".
+  explicit MappedFile(const std::filesystem::path& path);
+  ~MappedFile();
+  MappedFile(const MappedFile&) = delete;
+  MappedFile& operator=(const MappedFile&) = delete;
+
+  std::string_view bytes() const { return bytes_; }
+
+ private:
+  void* map_ = nullptr;
+  std::size_t size_ = 0;
+  std::string copy_;  // the content when the file is not mapped
+  std::string_view bytes_;
+};
+
+}  // namespace quell::io
