@@ -1,5 +1,6 @@
-// quell welch / tfestimate / fft / fir / filter / filtfilt: spectra of CSV time series (the `t`
-// column gives the samples' order; the rate is --fs), FIR design, and filtering of CSV columns.
+// quell welch / tfestimate / fft / fir / filter / filtfilt: spectra of time series (.csv, .npy or
+// .mat; the `t` column gives the samples' order; the rate is --fs), FIR design, and filtering of
+// their columns.
 #include <fmt/format.h>
 
 #include <memory>
@@ -8,8 +9,8 @@
 
 #include "commands.hpp"
 #include "quell/base/error.hpp"
-#include "quell/io/csv.hpp"
 #include "quell/io/json_value.hpp"
+#include "quell/io/time_series_file.hpp"
 #include "quell/signal/fft.hpp"
 #include "quell/signal/filter.hpp"
 #include "quell/signal/fir1.hpp"
@@ -101,11 +102,11 @@ void write_frequency_table(const std::string& path, const Vector& f,
   header.insert(header.end(), names.begin(), names.end());
   Matrix table(f.size(), values.cols() + 1);
   table << f, values;
-  write_csv(path, header, table);
+  write_table(path, header, table);
 }
 
 void run_welch(const WelchCommand& c) {
-  const TimeSeries x = read_csv(c.signal);
+  const TimeSeries x = read_time_series(c.signal);
   const Spectrum s = welch(x.values(), c.spectrum.welch());
   if (!c.spectrum.output.empty()) write_frequency_table(c.spectrum.output, s.f, x.names(), s.psd);
   if (c.spectrum.json)
@@ -113,8 +114,8 @@ void run_welch(const WelchCommand& c) {
 }
 
 void run_tfestimate(const TfestimateCommand& c) {
-  const TimeSeries u = read_csv(c.input);
-  const TimeSeries y = read_csv(c.output_signal);
+  const TimeSeries u = read_time_series(c.input);
+  const TimeSeries y = read_time_series(c.output_signal);
   require(u.channels() == 1, "{}: expected one input signal column besides t, got {}", c.input,
           u.channels());
   require(u.samples() == y.samples(), "{} has {} samples, {} has {}: expected equally many",
@@ -165,7 +166,7 @@ nlohmann::json json_peaks(const AmplitudeSpectrum& s, Eigen::Index count) {
 
 void run_fft(const FftCommand& c) {
   require(c.peaks >= 0, "--peaks: expected ≥ 0, got {}", c.peaks);
-  const TimeSeries x = read_csv(c.signal);
+  const TimeSeries x = read_time_series(c.signal);
   const AmplitudeSpectrum s = amplitude_spectrum(x.values(), c.fs);
   if (!c.output.empty()) write_frequency_table(c.output, s.f, x.names(), s.amplitude);
   if (!c.json) return;
@@ -186,16 +187,16 @@ void run_fir(const FirCommand& c) {
                "quell fir: order {} incremented to {}: a passband at Nyquist needs an "
                "even order (as MATLAB fir1)\n",
                c.order, b.size() - 1);
-  if (!c.output.empty()) write_csv(c.output, {"b"}, b);
+  if (!c.output.empty()) write_table(c.output, {"b"}, b);
   if (c.json || c.output.empty()) print_json({{"b", json_vector(b)}});
 }
 
 void run_filter(const FilterCommand& c, bool zero_phase) {
-  const TimeSeries x = read_csv(c.input);
+  const TimeSeries x = read_time_series(c.input);
   const Vector b = to_vector(c.b), a = to_vector(c.a);
   const Matrix y = zero_phase ? filtfilt(b, a, x.values()) : filter(b, a, x.values());
   const TimeSeries result(x.t(), y, x.names());
-  if (!c.output.empty()) write_csv(c.output, result);
+  if (!c.output.empty()) write_time_series(c.output, result);
   if (c.json) {
     nlohmann::json out{{"t", json_vector(result.t())}};
     for (Eigen::Index j = 0; j < y.cols(); ++j)
@@ -223,13 +224,17 @@ void add_spectrum_options(CLI::App& command, SpectrumOptions& o) {
       ->check(CLI::IsMember({"none", "constant", "linear"}))
       ->capture_default_str();
   command.add_flag("--json", o.json, "print the result as one JSON object");
-  command.add_option("-o,--output", o.output, "write the result as CSV (first column f)");
+  command.add_option("-o,--output", o.output,
+                     "write the result (.csv, .npy or .mat; first column f)");
 }
 
 void add_welch_command(CLI::App& app) {
   auto c = std::make_shared<WelchCommand>();
   CLI::App* welch = app.add_subcommand("welch", "power spectral density (Welch, as pwelch)");
-  welch->add_option("SIGNAL", c->signal, "CSV: t, then one column per signal")->required();
+  welch
+      ->add_option("SIGNAL", c->signal,
+                   "time series (.csv, .npy or .mat): t, then one column per signal")
+      ->required();
   add_spectrum_options(*welch, c->spectrum);
   welch->callback([c] { run_welch(*c); });
 }
@@ -237,8 +242,11 @@ void add_welch_command(CLI::App& app) {
 void add_tfestimate_command(CLI::App& app) {
   auto c = std::make_shared<TfestimateCommand>();
   CLI::App* tf = app.add_subcommand("tfestimate", "H1 transfer estimate and coherence (Welch)");
-  tf->add_option("IN", c->input, "CSV: t, the input signal")->required();
-  tf->add_option("OUT", c->output_signal, "CSV: t, one column per output signal")->required();
+  tf->add_option("IN", c->input, "time series (.csv, .npy or .mat): t, the input signal")
+      ->required();
+  tf->add_option("OUT", c->output_signal,
+                 "time series (.csv, .npy or .mat): t, one column per output signal")
+      ->required();
   add_spectrum_options(*tf, c->spectrum);
   tf->callback([c] { run_tfestimate(*c); });
 }
@@ -246,11 +254,14 @@ void add_tfestimate_command(CLI::App& app) {
 void add_fft_command(CLI::App& app) {
   auto c = std::make_shared<FftCommand>();
   CLI::App* fft = app.add_subcommand("fft", "one-sided amplitude spectrum (and its peaks)");
-  fft->add_option("SIGNAL", c->signal, "CSV: t, then one column per signal")->required();
+  fft->add_option("SIGNAL", c->signal,
+                  "time series (.csv, .npy or .mat): t, then one column per signal")
+      ->required();
   fft->add_option("--fs", c->fs, "sample rate, Hz")->required();
   fft->add_option("--peaks", c->peaks, "report the k largest peaks of each column");
   fft->add_flag("--json", c->json, "print {\"f\", \"amplitude\", [\"peaks\"]}");
-  fft->add_option("-o,--output", c->output, "write the spectrum as CSV (first column f)");
+  fft->add_option("-o,--output", c->output,
+                  "write the spectrum (.csv, .npy or .mat; first column f)");
   fft->callback([c] { run_fft(*c); });
 }
 
@@ -269,17 +280,21 @@ void add_fir_command(CLI::App& app) {
       ->capture_default_str();
   fir->add_flag("--noscale", c->noscale, "do not scale the passband gain to 1");
   fir->add_flag("--json", c->json, "print {\"b\": [...]} (also the default without -o)");
-  fir->add_option("-o,--output", c->output, "write the coefficients as CSV (column b)");
+  fir->add_option("-o,--output", c->output,
+                  "write the coefficients (.csv, .npy or .mat; column b)");
   fir->callback([c] { run_fir(*c); });
 }
 
 void add_filter_command(CLI::App& app, const char* name, const char* description, bool zero_phase) {
   auto c = std::make_shared<FilterCommand>();
   CLI::App* command = app.add_subcommand(name, description);
-  command->add_option("IN", c->input, "CSV: t, then one column per signal")->required();
+  command
+      ->add_option("IN", c->input,
+                   "time series (.csv, .npy or .mat): t, then one column per signal")
+      ->required();
   command->add_option("--b", c->b, "numerator b0,b1,...")->required()->delimiter(',');
   command->add_option("--a", c->a, "denominator a0,a1,... (default 1: FIR)")->delimiter(',');
-  command->add_option("-o,--output", c->output, "write the filtered signals as CSV");
+  command->add_option("-o,--output", c->output, "write the filtered signals (.csv, .npy or .mat)");
   command->add_flag("--json", c->json, "print {\"t\": [...], NAME: [...], ...}");
   command->callback([c, zero_phase] { run_filter(*c, zero_phase); });
 }
@@ -291,8 +306,8 @@ void add_signal_commands(CLI::App& app) {
   add_tfestimate_command(app);
   add_fft_command(app);
   add_fir_command(app);
-  add_filter_command(app, "filter", "filter CSV columns with b/a (direct form II transposed)",
-                     false);
+  add_filter_command(app, "filter",
+                     "filter time series columns with b/a (direct form II transposed)", false);
   add_filter_command(app, "filtfilt", "zero-phase forward-backward filtering (MATLAB filtfilt)",
                      true);
 }

@@ -1,4 +1,5 @@
-// quell sim / impulse / step: time responses written as CSV (t, then one column per output).
+// quell sim / impulse / step: time responses written as CSV, .npy or .mat by the extension (t,
+// then one column per output; docs/file-formats.md).
 #include <fmt/format.h>
 
 #include <memory>
@@ -6,9 +7,9 @@
 
 #include "commands.hpp"
 #include "quell/base/error.hpp"
-#include "quell/io/csv.hpp"
 #include "quell/io/json_value.hpp"
 #include "quell/io/model_file.hpp"
+#include "quell/io/time_series_file.hpp"
 #include "quell/simulation/time_response.hpp"
 
 namespace quell::cli {
@@ -39,12 +40,12 @@ void print_series(const Vector& t, const Matrix& y, const std::vector<std::strin
 
 void run_sim(const SimOptions& options) {
   const StateSpace sys = read_model(options.model);
-  const TimeSeries u = read_csv(options.input);
+  const TimeSeries u = read_time_series(options.input);
   require(u.channels() == sys.nu(), "{}: the model has {} inputs, the input file has {} columns",
           options.input, sys.nu(), u.channels());
   const TimeSeries y =
       lsim(sys, u, {.hold = options.method == "foh" ? InputHold::foh : InputHold::zoh});
-  if (!options.output.empty()) write_csv(options.output, y);
+  if (!options.output.empty()) write_time_series(options.output, y);
   if (options.json) print_series(y.t(), y.values(), y.names());
 }
 
@@ -73,7 +74,7 @@ void run_response(const ResponseOptions& options, bool impulse_response) {
       names.push_back(
           sys.nu() == 1 ? out : out + "_from_" + sys.input_names()[static_cast<std::size_t>(j)]);
     }
-  if (!options.output.empty()) write_csv(options.output, TimeSeries(t, y, names));
+  if (!options.output.empty()) write_time_series(options.output, TimeSeries(t, y, names));
   if (options.json) print_series(t, y, names);
 }
 
@@ -83,7 +84,7 @@ CLI::App* add_response_command(CLI::App& app, const char* name, const char* desc
   add_model_argument(*command, options->model);
   command->add_option("--tfinal", options->tfinal, "final time, s (default: from the poles)");
   command->add_option("--dt", options->dt, "time step, s (continuous models)");
-  command->add_option("-o,--output", options->output, "write the response as CSV");
+  command->add_option("-o,--output", options->output, "write the response (.csv, .npy or .mat)");
   command->add_flag("--json", options->json, "print {\"t\": [...], NAME: [...], ...}");
   return command;
 }
@@ -94,12 +95,14 @@ void add_sim_commands(CLI::App& app) {
   auto sim_options = std::make_shared<SimOptions>();
   CLI::App* sim = app.add_subcommand("sim", "simulate the response to an input time series (lsim)");
   add_model_argument(*sim, sim_options->model);
-  sim->add_option("--input", sim_options->input, "input CSV: t, then one column per model input")
+  sim->add_option("--input", sim_options->input,
+                  "input time series (.csv, .npy or .mat): t, then one column per model input")
       ->required();
   sim->add_option("--method", sim_options->method, "input hold between samples: zoh or foh")
       ->check(CLI::IsMember({"zoh", "foh"}))
       ->capture_default_str();
-  sim->add_option("-o,--output", sim_options->output, "output CSV: t, then one column per output");
+  sim->add_option("-o,--output", sim_options->output,
+                  "output time series (.csv, .npy or .mat): t, then one column per output");
   sim->add_flag("--json", sim_options->json, "print the outputs as one JSON object");
   sim->callback([sim_options] { run_sim(*sim_options); });
 

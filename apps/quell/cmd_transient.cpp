@@ -12,9 +12,9 @@
 #include "plant_source.hpp"
 #include "quell/base/error.hpp"
 #include "quell/fem/structure.hpp"
-#include "quell/io/csv.hpp"
 #include "quell/io/json_value.hpp"
 #include "quell/io/model_file.hpp"
+#include "quell/io/time_series_file.hpp"
 #include "quell/modal/second_order_model.hpp"
 #include "quell/simulation/compare_models.hpp"
 #include "quell/simulation/newmark.hpp"
@@ -62,13 +62,13 @@ std::function<void(double)> progress_printer() {
 void run_transient(const TransientOptions& options) {
   const PlantSpecs specs = plant_specs(options.plant);
   const SecondOrderSystem system = structural_model(options, specs);
-  const TimeSeries u = channels_as(read_csv(options.input), system.input_names);
+  const TimeSeries u = channels_as(read_time_series(options.input), system.input_names);
   // Worth a progress report beyond ~10^8 multiply-adds.
   const bool long_run =
       double(u.samples()) * double(system.M.nonZeros() + system.K.nonZeros()) > 1e8;
   const TimeSeries y = newmark(
       system, u, {.gamma = options.gamma, .progress = long_run ? progress_printer() : nullptr});
-  if (!options.output.empty()) write_csv(options.output, y);
+  if (!options.output.empty()) write_time_series(options.output, y);
   if (options.json) {
     nlohmann::json result{{"t", json_vector(y.t())}};
     for (Eigen::Index k = 0; k < y.channels(); ++k)
@@ -103,8 +103,8 @@ std::string compared_output(const CompareOptions& options, const TimeSeries& ref
 }
 
 void run_compare(const CompareOptions& options) {
-  const TimeSeries reference = read_csv(options.reference);
-  const TimeSeries input = read_csv(options.input);
+  const TimeSeries reference = read_time_series(options.reference);
+  const TimeSeries input = read_time_series(options.input);
   std::vector<StateSpace> models;
   for (const std::string& path : options.models) models.push_back(read_model(path));
   const std::string output = compared_output(options, reference, models);
@@ -146,24 +146,30 @@ void add_transient_commands(CLI::App& app) {
       "transient", "Newmark response of a structure or modal table to an input time series");
   add_plant_source_options(*newmark_command, transient->plant);
   newmark_command
-      ->add_option("--input", transient->input, "input CSV: t, one column per --inputs signal")
+      ->add_option("--input", transient->input,
+                   "input time series (.csv, .npy or .mat): t, one column per --inputs signal")
       ->required();
   newmark_command
       ->add_option("--gamma", transient->gamma,
                    "Newmark γ: β = (1+γ)²/4, δ = 1/2+γ (ANSYS TINTP; 0 = trapezoidal rule)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
-  newmark_command->add_option("-o,--output", transient->output,
-                              "output CSV: t, one column per --outputs signal");
+  newmark_command->add_option(
+      "-o,--output", transient->output,
+      "output time series (.csv, .npy or .mat): t, one column per --outputs signal");
   newmark_command->add_flag("--json", transient->json, "print {\"t\": [...], NAME: [...], ...}");
   newmark_command->callback([transient] { run_transient(*transient); });
 
   auto compare = std::make_shared<CompareOptions>();
   CLI::App* command = app.add_subcommand(
       "compare", "normalized RMS of models against a reference response (thesis Tables 3.4-3.6)");
-  command->add_option("REF", compare->reference, "reference response CSV (t, outputs)")->required();
+  command
+      ->add_option("REF", compare->reference, "reference response (.csv, .npy or .mat: t, outputs)")
+      ->required();
   command->add_option("MODELS", compare->models, "model files (.mat or .json)")->required();
-  command->add_option("--input", compare->input, "input CSV: t, one column per model input")
+  command
+      ->add_option("--input", compare->input,
+                   "input time series (.csv, .npy or .mat): t, one column per model input")
       ->required();
   command->add_option("--output", compare->output, "the output channel to compare");
   command->add_option("--method", compare->method, "input hold between samples: foh or zoh")

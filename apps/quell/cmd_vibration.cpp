@@ -11,9 +11,9 @@
 
 #include "commands.hpp"
 #include "quell/base/error.hpp"
-#include "quell/io/csv.hpp"
 #include "quell/io/json_value.hpp"
 #include "quell/io/model_file.hpp"
+#include "quell/io/time_series_file.hpp"
 #include "quell/signal/rms.hpp"
 #include "quell/vibration/excitation.hpp"
 #include "quell/vibration/iso8608.hpp"
@@ -67,7 +67,7 @@ TimeSeries excitation(const ExciteOptions& o) {
 
 void run_excite(const ExciteOptions& o) {
   const TimeSeries u = excitation(o);
-  if (!o.output.empty()) write_csv(o.output, u);
+  if (!o.output.empty()) write_time_series(o.output, u);
   if (!o.json) return;
   nlohmann::json rms_values = nlohmann::json::object();
   for (Eigen::Index k = 0; k < u.channels(); ++k)
@@ -118,7 +118,7 @@ void add_excite_command(CLI::App& app) {
   c->add_option("--waviness", o->iso.waviness, "iso8608: w")->capture_default_str();
   c->add_flag("--derivatives", o->iso.derivatives,
               "iso8608: also NAME_vel and NAME_acc (exact derivatives)");
-  c->add_option("-o,--output", o->output, "CSV: t, then the signal");
+  c->add_option("-o,--output", o->output, "time series (.csv, .npy or .mat): t, then the signal");
   c->add_flag("--json", o->json, "print a summary (samples, rms, ...)");
   c->callback([o] { run_excite(*o); });
 }
@@ -175,7 +175,7 @@ void run_harmonic(const StateSpace& sys, const TransmissibilityOptions& o) {
   if (!o.output.empty()) {
     Matrix table(t.f_hz.size(), 3);
     table << t.f_hz, t.magnitude, t_db;
-    write_csv(o.output, {"f_hz", "magnitude", "db"}, table);
+    write_table(o.output, {"f_hz", "magnitude", "db"}, table);
   }
   if (o.json)
     print_json({{"mode", "harmonic"},
@@ -211,13 +211,13 @@ RandomTransmissibility in_band(const RandomTransmissibility& r, double fmin, dou
 }
 
 void run_random(const StateSpace& sys, const TransmissibilityOptions& o) {
-  const TimeSeries base = read_csv(o.random);
+  const TimeSeries base = read_time_series(o.random);
   require(base.is_uniform(), "{}: expected a uniform time grid", o.random);
   const TimeSeries y =
       o.measured ? measured(sys, o, base)
                  : simulate_base_motion(sys, o.base_input, o.output_name, base,
                                         o.hold == "zoh" ? InputHold::zoh : InputHold::foh);
-  if (!o.response.empty()) write_csv(o.response, y);
+  if (!o.response.empty()) write_time_series(o.response, y);
   const WelchOptions welch{.fs = 1.0 / base.sample_time(),
                            .window = parse_window_type(o.window),
                            .nperseg = o.nperseg,
@@ -231,7 +231,7 @@ void run_random(const StateSpace& sys, const TransmissibilityOptions& o) {
   if (!o.output.empty()) {
     Matrix table(r.f_hz.size(), 6);
     table << r.f_hz, r.td, td_db, r.h1, h1_db, r.coherence;
-    write_csv(o.output, {"f_hz", "td", "td_db", "h1", "h1_db", "coherence"}, table);
+    write_table(o.output, {"f_hz", "td", "td_db", "h1", "h1_db", "coherence"}, table);
   }
   if (o.json)
     print_json({{"mode", "random"},
@@ -270,11 +270,12 @@ void add_transmissibility_command(CLI::App& app) {
   c->add_option("--points", o->points, "harmonic: grid points (+ the exact peaks)")
       ->capture_default_str();
   c->add_option("--random", o->random,
-                "random base motion: CSV t, base displacement [m] (first column), simulated "
+                "random base motion (.csv, .npy or .mat): t, base displacement [m] (first column), "
+                "simulated "
                 "with lsim; Welch of base and response (eq. 2-7 and H1)")
       ->excludes(harmonic);
   c->add_flag("--measured", o->measured,
-              "random: the CSV also holds the measured response in a column named as --output "
+              "random: the file also holds the measured response in a column named as --output "
               "(no simulation)");
   c->add_option("--window", o->window, "random: hamming | hann | rect | blackman")
       ->capture_default_str();
@@ -284,12 +285,12 @@ void add_transmissibility_command(CLI::App& app) {
   c->add_option("--hold", o->hold, "random: base motion between samples, foh | zoh")
       ->check(CLI::IsMember({"foh", "zoh"}))
       ->capture_default_str();
-  c->add_option("--response", o->response, "random: write t, base, output as CSV");
+  c->add_option("--response", o->response, "random: write t, base, output (.csv, .npy or .mat)");
   c->add_option("--min-prominence", o->peaks.min_prominence_db, "peaks: dB over their saddles")
       ->capture_default_str();
   c->add_option("--max-peaks", o->peaks.max_peaks, "peaks: keep the largest k (0: all)")
       ->capture_default_str();
-  c->add_option("-o,--output-file", o->output, "CSV of the curve");
+  c->add_option("-o,--output-file", o->output, "the curve as a table (.csv, .npy or .mat)");
   c->add_flag("--json", o->json, "print {\"peaks\": [...], \"curve\": {...}}");
   c->callback([o] { run_transmissibility(*o); });
 }
