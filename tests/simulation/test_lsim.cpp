@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/QR>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -142,6 +143,42 @@ TEST(Lsim, ContinuousAgreesWithTheC2dModel) {
   const SimulationResult foh = lsim(sys, u0, t, {.hold = InputHold::foh, .x0 = {}});
   const SimulationResult foh_d = lsim(c2d(sys, 0.01, {.method = Discretization::foh}), u0, t);
   EXPECT_TRUE(matrices_near(foh.y, foh_d.y, kSameRecurrenceTol));
+}
+
+// Oracle: the dense path. A modal model (30 modes [0 1; −ω² −2ζω], ω from 1 to 30 rad/s, 3
+// inputs, 2 outputs), whose Φ lsim steps block by block, against the same transfer function in
+// a seeded orthogonal basis Q, whose Φ is dense: y agrees, and the states map back
+// (x_modal = x_dense Qᵀ row by row), for both holds, over a length that is not a multiple of
+// lsim's blocks of samples.
+TEST(Lsim, ModalBlocksAgreeWithTheDensePathForBothHolds) {
+  const Eigen::Index modes = 30, n = 2 * modes;
+  std::mt19937 rng(7);
+  std::normal_distribution<double> normal;
+  Matrix A = Matrix::Zero(n, n), B = Matrix::Zero(n, 3), C = Matrix::Zero(2, n);
+  for (Eigen::Index k = 0; k < modes; ++k) {
+    const double w = double(k + 1), zeta = 0.02;
+    A.block<2, 2>(2 * k, 2 * k) << 0, 1, -w * w, -2 * zeta * w;
+    for (Eigen::Index j = 0; j < 3; ++j) B(2 * k + 1, j) = normal(rng);
+    for (Eigen::Index i = 0; i < 2; ++i) C(i, 2 * k) = w * normal(rng);
+  }
+  const StateSpace modal(A, B, C);
+  const Matrix Q = Eigen::HouseholderQR<Matrix>(Matrix::NullaryExpr(n, n, [&] {
+                     return normal(rng);
+                   })).householderQ();
+  const StateSpace dense(Q.transpose() * A * Q, Q.transpose() * B, C * Q);
+  const Vector t = grid(2500, 1e-3);
+  Matrix u(t.size(), 3);
+  for (Eigen::Index j = 0; j < 3; ++j)
+    u.col(j) = (2 * std::numbers::pi * double(j + 1) * t.array()).sin();
+  // The two routes round differently: ~1e-16 per operation, grown over 2500 steps and by the
+  // ω² = 900 spread of the blocks' entries, which the dense basis mixes.
+  constexpr double kBasisTol = 1e-10;
+  for (const InputHold hold : {InputHold::zoh, InputHold::foh}) {
+    const SimulationResult by_blocks = lsim(modal, u, t, {.hold = hold, .keep_states = true});
+    const SimulationResult by_dense = lsim(dense, u, t, {.hold = hold, .keep_states = true});
+    EXPECT_TRUE(matrices_near(by_blocks.y, by_dense.y, kBasisTol));
+    EXPECT_TRUE(matrices_near(by_blocks.x, Matrix(by_dense.x * Q.transpose()), kBasisTol));
+  }
 }
 
 // Oracle: closed-form free responses of each block of a block-diagonal model whose states are
