@@ -1,7 +1,8 @@
 // Private to the io module: the bytes of a file mapped read-only into memory (POSIX mmap), for the
 // readers of large text files: the page cache is read in place, without a copy into a buffer
 // that would first have to be allocated and zeroed. A file that cannot be mapped (a pipe, an
-// empty file) is read into memory instead.
+// empty file) is read into memory instead. As with any reader of a mapped file, another process
+// that truncates the file while it is read makes the reading process fail (SIGBUS).
 #pragma once
 
 #include <filesystem>
