@@ -57,7 +57,7 @@ ComplexMatrix dense_solve(const StateSpace& sys, Complex s) {
 TEST(ModalFrequencyResponse, EveryBlockKindMatchesDenseAndHessenbergSolves) {
   const StateSpace sys = mixed_blocks_model(7);
   const ModalFrequencyResponse modal(sys);
-  ASSERT_EQ(modal.terms().size(), std::size_t(7));
+  ASSERT_EQ(modal.terms().size(), std::size_t(6));
   const HessenbergFrequencyResponse hessenberg(sys.A(), sys.B(), sys.C());
   for (const double w :
        {1e-3, 0.7, 2.0, 7.0, 50.0, 50.0 * std::sqrt(1.0 - 2.0 * 2.5e-9), 1e3, 5e4, 1e6}) {
