@@ -19,13 +19,29 @@ struct NormOptions {
   bool json = false;
 };
 
+const char* method_name(HinfMethod method) {
+  switch (method) {
+    case HinfMethod::unstable:
+      return "unstable";
+    case HinfMethod::modal_grid:
+      return "modal_grid";
+    case HinfMethod::ab13dd:
+      return "ab13dd";
+    case HinfMethod::level_set:
+      return "level_set";
+  }
+  return "unknown";
+}
+
 void run_norm(const NormOptions& options) {
   const StateSpace sys = read_model(options.model);
   if (options.hinf) {
     const HinfNorm norm = norm_hinf(sys, options.tol);
     if (options.json)
-      return print_json(
-          {{"hinf", json_number(norm.value)}, {"peak_rad_s", json_number(norm.peak_frequency)}});
+      return print_json({{"hinf", json_number(norm.value)},
+                         {"peak_rad_s", json_number(norm.peak_frequency)},
+                         {"upper_bound", json_number(norm.upper_bound)},
+                         {"method", method_name(norm.method)}});
     return fmt::print("hinf = {:.12g} at {:.12g} rad/s\n", norm.value, norm.peak_frequency);
   }
   const double value = norm_h2(sys);
@@ -47,7 +63,8 @@ void add_norm_command(CLI::App& app) {
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   command->add_flag("--json", options->json,
-                    "print {\"hinf\": x, \"peak_rad_s\": w} or {\"h2\": x}; infinity as \"inf\"");
+                    "print {\"hinf\": x, \"peak_rad_s\": w, \"upper_bound\": u, \"method\": "
+                    "m} or {\"h2\": x}; infinity as \"inf\"");
   command->callback([options] { run_norm(*options); });
 }
 
