@@ -19,20 +19,6 @@ struct NormOptions {
   bool json = false;
 };
 
-const char* method_name(HinfMethod method) {
-  switch (method) {
-    case HinfMethod::unstable:
-      return "unstable";
-    case HinfMethod::modal_grid:
-      return "modal_grid";
-    case HinfMethod::ab13dd:
-      return "ab13dd";
-    case HinfMethod::level_set:
-      return "level_set";
-  }
-  return "unknown";
-}
-
 void run_norm(const NormOptions& options) {
   const StateSpace sys = read_model(options.model);
   if (options.hinf) {
@@ -41,7 +27,7 @@ void run_norm(const NormOptions& options) {
       return print_json({{"hinf", json_number(norm.value)},
                          {"peak_rad_s", json_number(norm.peak_frequency)},
                          {"upper_bound", json_number(norm.upper_bound)},
-                         {"method", method_name(norm.method)}});
+                         {"method", to_string(norm.method)}});
     return fmt::print("hinf = {:.12g} at {:.12g} rad/s\n", norm.value, norm.peak_frequency);
   }
   const double value = norm_h2(sys);

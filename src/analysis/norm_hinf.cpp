@@ -26,4 +26,18 @@ HinfNorm norm_hinf(const StateSpace& sys, double tol) {
           peak.method == PeakGainMethod::ab13dd ? HinfMethod::ab13dd : HinfMethod::level_set};
 }
 
+const char* to_string(HinfMethod method) {
+  switch (method) {
+    case HinfMethod::unstable:
+      return "unstable";
+    case HinfMethod::modal_grid:
+      return "modal_grid";
+    case HinfMethod::ab13dd:
+      return "ab13dd";
+    case HinfMethod::level_set:
+      return "level_set";
+  }
+  return "unknown";
+}
+
 }  // namespace quell

@@ -18,6 +18,9 @@ enum class HinfMethod {
   level_set,   // quell::linf_norm by quell's level-set iteration (AB13DD failed)
 };
 
+// "unstable", "modal_grid", "ab13dd", "level_set".
+const char* to_string(HinfMethod method);
+
 struct HinfNorm {
   double value;           // sup σ_max(G); +inf when sys has a pole on the stability boundary or is
                           // unstable
