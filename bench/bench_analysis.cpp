@@ -105,6 +105,15 @@ void BM_LinfNormLevelSet60StatesGeneral(benchmark::State& state) {
 }
 BENCHMARK(BM_LinfNormLevelSet60StatesGeneral)->Unit(benchmark::kMillisecond);
 
+// The Hamiltonian level-set iteration on the modal models of BM_NormHinfModal: what certifying
+// them by the Hamiltonian would cost (norm_hinf does not: the grid is cheaper at every size).
+void BM_LinfNormLevelSetModal(benchmark::State& state) {
+  const StateSpace sys = issue_model(state.range(0) / 2);
+  for (auto _ : state)
+    benchmark::DoNotOptimize(quell::linf_norm_level_set(sys.A(), sys.B(), sys.C(), sys.D()));
+}
+BENCHMARK(BM_LinfNormLevelSetModal)->Arg(60)->Arg(200)->Unit(benchmark::kMillisecond);
+
 // AB13DD on the 60-state modal model of BM_NormHinf60States: what norm_hinf cost before the
 // modal search.
 void BM_LinfNormAb13dd60StatesModal(benchmark::State& state) {

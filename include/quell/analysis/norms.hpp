@@ -40,9 +40,11 @@ struct HinfNorm {
 // frequency, the best refined by golden-section search, then a grid over [0, ∞) refined until a
 // proven bound of σ_max between its points (second order, from the pole–residue form) stays
 // below value·(1 + max(tol, 1e-9)) everywhere; a larger gain found on the way becomes the value.
-// O(n·p·m) per frequency, no O(n³) step: 2000 states in tens of milliseconds. upper_bound is the
-// proven bound (larger only if 200000 grid intervals do not suffice). Stability of such a model
-// is decided from its blocks' poles by the test of quell::stability.
+// O(n·p·m) per frequency, no O(n³) step (measured, ζ = 5e-5, 3 inputs, 1 output: 1.3 ms at 200
+// states, 16 ms at 800, 0.1 s at 2000). upper_bound is the proven bound (larger only if 200000
+// grid intervals do not suffice). The Hamiltonian level-set test is not used on these models: it
+// costs more at every size measured (6.5 ms at 60 states, 0.19 s at 200, O(n³)). Stability of
+// such a model is decided from its blocks' poles by the test of quell::stability.
 //
 // Every other model (general A, discrete modal models, modal models whose residues cannot be
 // formed: a 2×2 block with a double real pole, a dense block with ill-conditioned eigenvectors)
