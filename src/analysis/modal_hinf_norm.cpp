@@ -35,14 +35,13 @@ namespace {
 using Index = Eigen::Index;
 
 constexpr double inf = std::numeric_limits<double>::infinity();
-constexpr double kEpsilon = std::numeric_limits<double>::epsilon();
 
 // Dense diagonal blocks up to this total order are evaluated by a Hessenberg form (O(r²) per
 // frequency) and bounded through their eigendecomposition; larger ones take the general path.
 constexpr Index kMaxDenseOrder = 64;
-// The grid certifies value·(1 + max(tol, kCertificateTol)): below 1e-9 the bound is dominated by
-// the rounding of G at a lightly damped peak (ε/ζ ≈ 4e-12 for ζ = 5e-5) times the grid's
-// refinement, and the count of intervals grows as log(1/tol) per peak only.
+// The grid certifies value·(1 + max(tol, kCertificateTol)): 1e-9 stays well above the rounding of
+// G at a lightly damped peak (ε/ζ ≈ 4e-12 for ζ = 5e-5), which a finer certificate could not tell
+// from a real excess.
 constexpr double kCertificateTol = 1e-9;
 // Grid intervals evaluated at most (each costs O(n·p·m)); beyond, upper_bound is the largest
 // bound of the intervals left, still proven, but looser.
