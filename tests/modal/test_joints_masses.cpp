@@ -34,13 +34,15 @@ double beam_hz(double x, double length) {
   return x * x / (length * length) * std::sqrt(kE * kInertia / (kRho * kArea)) / two_pi;
 }
 
-// Oracle: a hinge with a very stiff spring (k = 1e9 N·m/rad, 6e6 × EI/L) makes the 2L2JM a
+// Oracle: a hinge with a very stiff spring (k = 1e8 N·m/rad, 6e5 × EI/L) makes the 2L2JM a
 // pinned–free beam of length 2 m: one rigid mode, then the roots of tan x = tanh x (Blevins,
-// Formulas for Natural Frequency and Mode Shape, Table 8-1), to about EI/(kL).
+// Formulas for Natural Frequency and Mode Shape, Table 8-1), to about EI/(kL) ≈ 2e-6. Not
+// stiffer: the dense solver's error in the first flexible mode grows with k (k = 1e9: ±2e-5,
+// different on two machines of this workplace; 1e11: 1 %), rounding, not physics.
 TEST(Joints, StiffHingeSpringGivesPinnedFreeBeam) {
   std::string yaml = testing::two_link_yaml(50);
   yaml.replace(yaml.find("mechanisms: 2"), 13, "mechanisms: 1");
-  yaml.replace(yaml.find("node: joint2}"), 13, "node: joint2, stiffness: 1.0e9}");
+  yaml.replace(yaml.find("node: joint2}"), 13, "node: joint2, stiffness: 1.0e8}");
   const ModalSolution s = modal_analysis(fem::assemble(fem::parse_structure(yaml)), {.modes = 6});
   EXPECT_EQ(s.rigid_modes, 1);
   EXPECT_EQ(s.omega[0], 0.0);
