@@ -28,10 +28,11 @@ void run_hinfsyn(const std::string& spec) {
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     fmt::print(
-        "{{\"case\": \"{}\", \"seconds\": {:.6g}, \"gamma\": {:.8g}, \"closed_loop_hinf\": {:.8g}, "
+        "{{\"case\": \"{}\", \"seconds\": {:.6g}, \"gamma\": {:.8g}, \"closed_loop_hinf\": {}, "
         "\"shift\": {:.3g}, \"max_real\": {:.6g}, \"iterations\": {}}}\n",
-        name, seconds, r.gamma, r.closed_loop_hinf, r.shift_used,
-        r.closed_loop_poles.real().maxCoeff(), r.iterations);
+        name, seconds, r.gamma,
+        r.closed_loop_hinf ? fmt::format("{:.8g}", *r.closed_loop_hinf) : std::string("null"),
+        r.shift_used, r.closed_loop_poles.real().maxCoeff(), r.iterations);
   } catch (const quell::Error& e) {
     fmt::print("{{\"case\": \"{}\", \"error\": \"{}\"}}\n", name, e.what());
   }
