@@ -1,6 +1,6 @@
 // The quell side of bench/compare_octave.sh: times the operations that the script also times in
 // GNU Octave's control package, on the same model files, and prints the seconds as JSON.
-// Usage: compare_octave LSIM_MODEL BODE_MODEL HINF_MODEL
+// Usage: compare_octave LSIM_MODEL BODE_MODEL HINF_MODEL HINF200_MODEL
 #include <fmt/core.h>
 
 #include <algorithm>
@@ -18,13 +18,14 @@
 
 int main(int argc, char** argv) {
   quell::keep_freed_memory();
-  if (argc != 4) {
-    fmt::print(stderr, "usage: compare_octave LSIM_MODEL BODE_MODEL HINF_MODEL\n");
+  if (argc != 5) {
+    fmt::print(stderr, "usage: compare_octave LSIM_MODEL BODE_MODEL HINF_MODEL HINF200_MODEL\n");
     return 2;
   }
   const quell::StateSpace lsim_model = quell::read_model(argv[1]);
   const quell::StateSpace bode_model = quell::read_model(argv[2]);
   const quell::StateSpace hinf_model = quell::read_model(argv[3]);
+  const quell::StateSpace hinf200_model = quell::read_model(argv[4]);
 
   // The same input as the Octave side: u_j(t_k) = sin(2π (j+1) t_k) at dt = 1e-4 s, 10⁶ samples.
   constexpr Eigen::Index kSamples = 1000000;
@@ -45,7 +46,11 @@ int main(int argc, char** argv) {
       5, [&] { checksum += quell::bode(bode_model, w).magnitude_db.sum(); });
   const double hinf_s =
       quell::bench::median_seconds(5, [&] { checksum += quell::norm_hinf(hinf_model).value; });
-  fmt::print("{{\"lsim\": {:.6g}, \"bode\": {:.6g}, \"hinf\": {:.6g}, \"checksum\": {:.6g}}}\n",
-             lsim_s, bode_s, hinf_s, checksum);
+  const double hinf200_s =
+      quell::bench::median_seconds(5, [&] { checksum += quell::norm_hinf(hinf200_model).value; });
+  fmt::print(
+      "{{\"lsim\": {:.6g}, \"bode\": {:.6g}, \"hinf\": {:.6g}, \"hinf200\": {:.6g}, "
+      "\"checksum\": {:.6g}}}\n",
+      lsim_s, bode_s, hinf_s, hinf200_s, checksum);
   return 0;
 }

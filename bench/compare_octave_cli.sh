@@ -15,7 +15,9 @@
 #            quell at its default 1e-10
 #   reduce   an 800-state model built the same way, reduced to 10 states by matched DC with the
 #            Hankel singular values and the H∞ norm of the error (Octave: hsvd + spamodred + norm
-#            of the difference at its default tol; the first seed where Octave gets through)
+#            of the difference at its default tol; the first seed where Octave gets through; where
+#            it fails on all, reduce-no-norm is Octave's hsvd + spamodred alone against quell's
+#            whole reduce, H∞ error included)
 # Prints one line per operation: name, Octave s, quell s, ratio; Octave's failures as text.
 # Usage: bench/compare_octave_cli.sh [BUILD_DIR]   (not part of `make test`; a few minutes)
 set -euo pipefail
@@ -30,9 +32,6 @@ trap 'rm -rf "$work"' EXIT
 cat > "$work/compare.m" <<'OCTAVE'
 pkg load control
 source("octave_common.m");
-function w = log_uniform(modes, wmin, wmax)
-  w = sort(wmin * (wmax / wmin) .^ rand(1, modes));
-end
 rand("seed", 1); randn("seed", 1);
 sim_sys = modal_model(logspace(log10(50), log10(5e4), 30), 5e-5 + 0.02 * rand(1, 30), 3, 2);
 bode_modal = modal_model(logspace(log10(50), log10(5e4), 100), 5e-5 * ones(1, 100), 1, 1);
@@ -87,6 +86,9 @@ for seed = 1:5
     printf("note: Octave's reduction of the 800-state model fails (seed %d): %s\n", 200 + seed, strtrim(e.message));
   end
 end
+% What Octave gets through on the last of them, without the H-infinity error: a lower bound of
+% its reduction time (quell's reduce always includes that error).
+printf("{\"op\": \"reduce-no-norm\", \"seconds\": %.6g}\n", median_time(@() {hsvd(big_sys), spamodred(big_sys, 10)}, 1));
 OCTAVE
 
 cp "$root/bench/octave_common.m" "$work/"
@@ -99,7 +101,8 @@ awk 'BEGIN { pi = atan2(0, -1); print "t,u1,u2,u3";
   for (k = 0; k < 1000000; k++) { t = k * 1e-4;
     printf "%.17g,%.17g,%.17g,%.17g\n", t, sin(2*pi*t), sin(4*pi*t), sin(6*pi*t) } }' > u.csv
 have_npy=0
-if "$quell" convert u.csv u.npy >/dev/null 2>&1; then have_npy=1; fi
+# The identity filter (b = 1) rewrites the series in the format of the output's extension.
+if "$quell" filter u.csv --b 1 -o u.npy >/dev/null 2>&1; then have_npy=1; fi
 
 # Median wall time of REPEATS runs of a command, in seconds; "failed" when a run fails.
 median_wall() {
@@ -125,14 +128,17 @@ quell_s[bode-general]="$(median_wall 5 "$quell" bode bode_general.mat --wmin 1 -
 quell_s[bode-modal]="$(median_wall 5 "$quell" bode bode_modal.mat --wmin 1 --wmax 1e5 --points 1000 -o b.csv)"
 quell_s[hinf]="$(median_wall 5 "$quell" norm hinf.mat --hinf)"
 quell_s[reduce]="$(median_wall 3 "$quell" reduce big.mat --order 10 --method matchdc --rigid 0 -o r.mat --json)"
+quell_s[reduce-no-norm]="${quell_s[reduce]}"
 quell_s[start]="$(median_wall 5 "$quell" --version)"
 
 echo "$octave_out" | grep '^note:' || true
 echo "quell hinf: $("$quell" norm hinf.mat --hinf 2>&1 | head -1)"
 echo "quell reduce: $("$quell" reduce big.mat --order 10 --method matchdc --rigid 0 --json 2>&1 | tr -d '\n' | cut -c1-200)"
 printf "%-13s %12s %12s %8s\n" operation octave_s quell_s ratio
-octave_seconds() { grep -F "\"op\": \"$1\"" <<<"$octave_out" | sed -E 's/.*"seconds": ([^}]*)}.*/\1/'; }
-for op in sim sim-npy bode-general bode-modal hinf reduce; do
+octave_seconds() {
+  grep -F "\"op\": \"$1\"" <<<"$octave_out" | sed -E 's/.*"seconds": ([^}]*)}.*/\1/' || true
+}
+for op in sim sim-npy bode-general bode-modal hinf reduce reduce-no-norm; do
   q="${quell_s[$op]:-}"
   o="$(octave_seconds "${op%-npy}")"
   if [ -z "$q" ] || [ "$q" = failed ] || [ -z "$o" ]; then

@@ -25,3 +25,7 @@ function sys = modal_model(w, zeta, m, p)
   end
   sys = ss(A, B, C, zeros(p, m));
 end
+% modes frequencies log-uniform in [wmin, wmax] rad/s (seeded by rand), ascending.
+function w = log_uniform(modes, wmin, wmax)
+  w = sort(wmin * (wmax / wmin) .^ rand(1, modes));
+end
