@@ -20,9 +20,6 @@ cat > "$work/compare.m" <<'OCTAVE'
 pkg load control
 source("octave_common.m");
 rand("seed", 1); randn("seed", 1);
-function sys = mild_model(modes, m, p)
-  sys = modal_model(logspace(log10(50), log10(5e4), modes), 5e-5 + 0.02 * rand(1, modes), m, p);
-end
 lsim_sys = mild_model(30, 3, 2); bode_sys = mild_model(100, 1, 1); hinf_sys = mild_model(30, 3, 2);
 save_model("lsim.mat", lsim_sys); save_model("bode.mat", bode_sys); save_model("hinf.mat", hinf_sys);
 % The 200-state model of bench/compare_octave_cli.sh (seed 101: one Octave's norm gets through).

@@ -33,7 +33,7 @@ cat > "$work/compare.m" <<'OCTAVE'
 pkg load control
 source("octave_common.m");
 rand("seed", 1); randn("seed", 1);
-sim_sys = modal_model(logspace(log10(50), log10(5e4), 30), 5e-5 + 0.02 * rand(1, 30), 3, 2);
+sim_sys = mild_model(30, 3, 2);
 bode_modal = modal_model(logspace(log10(50), log10(5e4), 100), 5e-5 * ones(1, 100), 1, 1);
 [Q, ~] = qr(randn(200));
 bode_general = ss(Q' * bode_modal.a * Q, Q' * bode_modal.b, bode_modal.c * Q, bode_modal.d);

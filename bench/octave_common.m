@@ -29,3 +29,7 @@ end
 function w = log_uniform(modes, wmin, wmax)
   w = sort(wmin * (wmax / wmin) .^ rand(1, modes));
 end
+% The mildly damped benchmark model: modes log-spaced from 50 to 5e4 rad/s, ζ = 5e-5 + 0.02·U(0, 1).
+function sys = mild_model(modes, m, p)
+  sys = modal_model(logspace(log10(50), log10(5e4), modes), 5e-5 + 0.02 * rand(1, modes), m, p);
+end

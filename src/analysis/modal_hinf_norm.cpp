@@ -26,6 +26,7 @@
 
 #include "least_stable_pole.hpp"
 #include "quell/analysis/modal_frequency_response.hpp"
+#include "quell/linalg/diagonal_blocks.hpp"
 #include "quell/linalg/golden_section.hpp"
 #include "quell/linalg/hessenberg_frequency_response.hpp"
 
@@ -71,24 +72,16 @@ struct BlockStructure {
   std::vector<Index> modal, dense;
 };
 
-// Splits A at every j with no entry coupling indices < j to indices ≥ j.
+// The states of the 1×1 and 2×2 blocks and those of the larger (dense) ones of A
+// (quell::decoupled_blocks); nothing without modal blocks or with more than kMaxDenseOrder dense
+// states.
 std::optional<BlockStructure> block_structure(const Matrix& A) {
-  const Index n = A.rows();
-  std::vector<Index> reach(std::size_t(n), 0);  // the farthest index coupled to i, by row or column
-  for (Index j = 0; j < n; ++j)
-    for (Index i = 0; i < n; ++i)
-      if (A(i, j) != 0.0) {
-        reach[std::size_t(i)] = std::max(reach[std::size_t(i)], j);
-        reach[std::size_t(j)] = std::max(reach[std::size_t(j)], i);
-      }
   BlockStructure blocks;
-  Index start = 0, farthest = 0;
-  for (Index i = 0; i < n; ++i) {
-    farthest = std::max(farthest, reach[std::size_t(i)]);
-    if (farthest > i) continue;
-    auto& target = i - start + 1 <= 2 ? blocks.modal : blocks.dense;
-    for (Index k = start; k <= i; ++k) target.push_back(k);
-    start = i + 1;
+  Index start = 0;
+  for (const Index size : decoupled_blocks(A)) {
+    auto& target = size <= 2 ? blocks.modal : blocks.dense;
+    for (Index k = start; k < start + size; ++k) target.push_back(k);
+    start += size;
   }
   if (blocks.modal.empty() || Index(blocks.dense.size()) > kMaxDenseOrder) return std::nullopt;
   return blocks;

@@ -1,40 +1,42 @@
-// Detection of a block-diagonal (modal) A with 1×1 and 2×2 diagonal blocks, in place: the
-// structure of thesis eq. 3-33 (A = blkdiag([0 1; −ωᵢ² −2ζᵢωᵢ])).
+// The finest splitting of a matrix into decoupled diagonal blocks, in place (no permutation): the
+// index j starts a new block when no entry couples an index below j to one at or above it. Modal
+// state-space models (thesis eq. 3-33, A = blkdiag([0 1; −ωᵢ² −2ζᵢωᵢ])) split into 1×1 and 2×2
+// blocks.
 #include "quell/linalg/diagonal_blocks.hpp"
 
+#include <algorithm>
 #include <vector>
 
 namespace quell {
-namespace {
 
 using Index = Eigen::Index;
 
-// True when every entry of A outside the diagonal blocks is exactly zero.
-bool zero_outside(const Matrix& A, const std::vector<Index>& sizes) {
-  Index start = 0;
-  for (const Index size : sizes) {
-    for (Index j = start; j < start + size; ++j) {
-      if (start > 0 && !A.col(j).head(start).isZero(0.0)) return false;
-      const Index below = start + size;
-      if (below < A.rows() && !A.col(j).tail(A.rows() - below).isZero(0.0)) return false;
-    }
-    start += size;
+std::vector<Index> decoupled_blocks(const Matrix& A) {
+  const Index n = A.rows();
+  // reach[i]: the farthest index coupled to i, by its row or its column.
+  std::vector<Index> reach(static_cast<std::size_t>(n), 0);
+  for (Index j = 0; j < n; ++j)
+    for (Index i = 0; i < n; ++i)
+      if (A(i, j) != 0.0) {
+        reach[std::size_t(i)] = std::max(reach[std::size_t(i)], j);
+        reach[std::size_t(j)] = std::max(reach[std::size_t(j)], i);
+      }
+  std::vector<Index> sizes;
+  Index start = 0, farthest = 0;
+  for (Index i = 0; i < n; ++i) {
+    farthest = std::max(farthest, reach[std::size_t(i)]);
+    if (farthest > i) continue;
+    sizes.push_back(i - start + 1);
+    start = i + 1;
   }
-  return true;
+  return sizes;
 }
 
-}  // namespace
-
 std::optional<std::vector<Index>> diagonal_blocks(const Matrix& A) {
-  const Index n = A.rows();
-  if (n == 0 || A.cols() != n) return std::nullopt;
-  std::vector<Index> sizes;
-  for (Index k = 0; k < n;) {
-    const bool pair = k + 1 < n && (A(k, k + 1) != 0.0 || A(k + 1, k) != 0.0);
-    sizes.push_back(pair ? 2 : 1);
-    k += sizes.back();
-  }
-  if (!zero_outside(A, sizes)) return std::nullopt;
+  if (A.rows() == 0 || A.cols() != A.rows()) return std::nullopt;
+  std::vector<Index> sizes = decoupled_blocks(A);
+  if (std::any_of(sizes.begin(), sizes.end(), [](Index size) { return size > 2; }))
+    return std::nullopt;
   return sizes;
 }
 

@@ -45,16 +45,17 @@ std::optional<double> error_figure(std::string_view name, Figure figure,
   }
 }
 
-// The DC-gain error error_dc() relative to the oscillatory part's largest DC gain, and the H∞
-// norm of the error system error() when asked for (built only then: it has n + r states).
+// The DC-gain error error_dc(G_osc(0)) relative to the oscillatory part's largest DC gain, and
+// the H∞ norm of the error system error() when asked for (built only then: it has n + r states).
 template <class DcError, class ErrorModel>
 void measure_errors(const StateSpace& oscillatory, DcError error_dc, ErrorModel error,
                     const ReductionOptions& options, ReductionResult& result) {
   result.dc_gain_error = error_figure(
       "DC gain error",
       [&] {
-        const double scale = static_gain(oscillatory).cwiseAbs().maxCoeff();
-        const double difference = error_dc().cwiseAbs().maxCoeff();
+        const Matrix full = static_gain(oscillatory);
+        const double scale = full.cwiseAbs().maxCoeff();
+        const double difference = error_dc(full).cwiseAbs().maxCoeff();
         return scale > 0.0 ? difference / scale : difference;
       },
       result.warnings);
@@ -110,7 +111,7 @@ ReductionResult balanced_reduction(const StateSpace& sys, const ReductionOptions
   result.hsv = b.hsv;
   result.error_bound = b.error_bound;
   measure_errors(
-      oscillatory, [&] { return Matrix(static_gain(oscillatory) - static_gain(b.sys)); },
+      oscillatory, [&](const Matrix& full) { return Matrix(full - static_gain(b.sys)); },
       [&] { return parallel(oscillatory, negated(b.sys)); }, options, result);
   note_rounding(result);
   return result;
@@ -138,7 +139,8 @@ ReductionResult modal_reduction(const StateSpace& sys, const ReductionOptions& o
   const StateSpace error(sys.A()(dropped, dropped), sys.B()(dropped, Eigen::all),
                          sys.C()(Eigen::all, dropped), Matrix::Zero(sys.ny(), sys.nu()));
   measure_errors(
-      oscillatory, [&] { return static_gain(error); }, [&] { return error; }, options, result);
+      oscillatory, [&](const Matrix&) { return static_gain(error); }, [&] { return error; },
+      options, result);
   note_rounding(result);
   return result;
 }

@@ -83,5 +83,19 @@ TEST(Eigenvalues, StructureNeedsExactZerosOutsideTheBlocks) {
   EXPECT_FALSE(diagonal_blocks(Matrix(0, 0)).has_value());
 }
 
+// Oracle: a matrix assembled from known blocks (a 3×3 dense one coupled only through its corner
+// entries, a 1×1, a 2×2 lower triangular one) splits into exactly those blocks; with a 3×3 block
+// it is not modal.
+TEST(Eigenvalues, DecoupledBlocksAreTheFinestSplitting) {
+  Matrix A = Matrix::Zero(6, 6);
+  A(0, 2) = 1.0;  // states 0 and 2 coupled, 1 in between: one block of 3
+  A(1, 1) = -1.0;
+  A(3, 3) = -2.0;
+  A(5, 4) = 4.0;  // one entry below the diagonal couples 4 and 5
+  EXPECT_EQ(decoupled_blocks(A), (std::vector<Index>{3, 1, 2}));
+  EXPECT_FALSE(diagonal_blocks(A).has_value());
+  EXPECT_TRUE(decoupled_blocks(Matrix(0, 0)).empty());
+}
+
 }  // namespace
 }  // namespace quell
