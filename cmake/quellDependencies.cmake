@@ -8,6 +8,45 @@ find_package(fmt REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(LAPACK REQUIRED)
 find_package(PkgConfig REQUIRED)
+
+# A target whose property QUELL_STATIC_DEPENDENCIES is on (the quell executable) links the
+# libraries below from their static archives where Debian ships them, every other target (tests,
+# the Python extension, projects that find_package(quell)) the shared ones. A command's process
+# start is then 4 instead of 10 ms of CPU: the dynamic loader's symbol lookups in OpenBLAS,
+# libgfortran, SuiteSparse, FFTW and yaml-cpp were half of it.
+set(quell_static_link "$<BOOL:$<TARGET_PROPERTY:QUELL_STATIC_DEPENDENCIES>>")
+# quell_dependency(NAME SHARED ARCHIVE_NAME [ARCHIVE_DEPENDENCY ...]): the imported target NAME,
+# SHARED (a library or target) or, when static, the archive found by ARCHIVE_NAME followed by the
+# archives or libraries it needs; without the archive, always SHARED.
+function(quell_dependency name shared archive_name)
+  if(TARGET ${name})
+    return()
+  endif()
+  string(MAKE_C_IDENTIFIER "QUELL_ARCHIVE_${archive_name}" archive_variable)
+  find_library(${archive_variable} NAMES ${archive_name}
+               HINTS ${CMAKE_CXX_IMPLICIT_LINK_DIRECTORIES} NO_CACHE)
+  add_library(${name} INTERFACE IMPORTED)
+  if(${archive_variable})
+    target_link_libraries(${name} INTERFACE
+                          "$<IF:${quell_static_link},${${archive_variable}},${shared}>"
+                          "$<${quell_static_link}:${ARGN}>")
+  else()
+    target_link_libraries(${name} INTERFACE ${shared})
+  endif()
+endfunction()
+
+# The Fortran run time of the static OpenBLAS and SLICOT, itself static.
+find_library(QUELL_GFORTRAN_ARCHIVE NAMES libgfortran.a HINTS ${CMAKE_CXX_IMPLICIT_LINK_DIRECTORIES}
+             NO_CACHE)
+find_library(QUELL_QUADMATH_ARCHIVE NAMES libquadmath.a HINTS ${CMAKE_CXX_IMPLICIT_LINK_DIRECTORIES}
+             NO_CACHE)
+find_package(Threads REQUIRED)
+if(QUELL_GFORTRAN_ARCHIVE AND QUELL_QUADMATH_ARCHIVE)
+  quell_dependency(quell_lapack "${LAPACK_LIBRARIES}" libopenblas.a
+                   ${QUELL_GFORTRAN_ARCHIVE} ${QUELL_QUADMATH_ARCHIVE} Threads::Threads m)
+else()
+  quell_dependency(quell_lapack "${LAPACK_LIBRARIES}" no-static-fortran-run-time)
+endif()
 # matio (and the HDF5 behind its v7.3 files) are linked into executables from their static archives:
 # Debian's shared libhdf5 pulls libcurl, GnuTLS, LDAP and Kerberos into every process, 37
 # libraries whose symbol lookups were half of the 20 ms start of each quell command.
@@ -31,6 +70,7 @@ if(NOT TARGET quell_matio)
                         ZLIB::ZLIB ${CMAKE_DL_LIBS} m)
 endif()
 find_package(yaml-cpp REQUIRED)
+quell_dependency(quell_yaml_cpp yaml-cpp libyaml-cpp.a)
 find_package(spectra REQUIRED CONFIG)
 
 # SuiteSparse CHOLMOD (supernodal sparse Cholesky, METIS nested dissection); Debian 12 ships no
@@ -40,23 +80,27 @@ find_library(CHOLMOD_LIBRARY NAMES cholmod REQUIRED)
 # SuiteSparseQR (rank-revealing sparse QR: the kinematic rigid-body modes), imported the same way.
 find_library(SPQR_LIBRARY NAMES spqr REQUIRED)
 find_library(SUITESPARSECONFIG_LIBRARY NAMES suitesparseconfig REQUIRED)
-if(NOT TARGET SuiteSparse::CHOLMOD)
-  add_library(SuiteSparse::CHOLMOD UNKNOWN IMPORTED)
-  set_target_properties(SuiteSparse::CHOLMOD PROPERTIES IMPORTED_LOCATION "${CHOLMOD_LIBRARY}"
-                        INTERFACE_INCLUDE_DIRECTORIES "${CHOLMOD_INCLUDE_DIR}")
-  add_library(SuiteSparse::SPQR UNKNOWN IMPORTED)
-  set_target_properties(SuiteSparse::SPQR PROPERTIES IMPORTED_LOCATION "${SPQR_LIBRARY}"
-                        INTERFACE_INCLUDE_DIRECTORIES "${CHOLMOD_INCLUDE_DIR}")
-  target_link_libraries(SuiteSparse::SPQR INTERFACE SuiteSparse::CHOLMOD
-                        "${SUITESPARSECONFIG_LIBRARY}")
-endif()
+# CHOLMOD's archive needs its orderings (AMD, COLAMD, CAMD, CCOLAMD: archives too), METIS (Debian
+# ships it shared only) and GNU OpenMP; its BLAS and LAPACK come after it, from the linalg module.
+find_library(METIS_LIBRARY NAMES metis libmetis.so.5 REQUIRED)
+find_library(QUELL_GOMP_LIBRARY NAMES gomp HINTS ${CMAKE_CXX_IMPLICIT_LINK_DIRECTORIES} NO_CACHE)
+set(quell_suitesparse_archives)
+foreach(ordering ccolamd camd colamd amd suitesparseconfig)
+  find_library(QUELL_ARCHIVE_${ordering} NAMES lib${ordering}.a NO_CACHE)
+  list(APPEND quell_suitesparse_archives ${QUELL_ARCHIVE_${ordering}})
+endforeach()
+quell_dependency(SuiteSparse::CHOLMOD "${CHOLMOD_LIBRARY}" libcholmod.a
+                 ${quell_suitesparse_archives} ${METIS_LIBRARY} ${QUELL_GOMP_LIBRARY})
+target_include_directories(SuiteSparse::CHOLMOD INTERFACE "${CHOLMOD_INCLUDE_DIR}")
+quell_dependency(SuiteSparse::SPQR "${SPQR_LIBRARY};${SUITESPARSECONFIG_LIBRARY}" libspqr.a
+                 ${quell_suitesparse_archives})
+target_link_libraries(SuiteSparse::SPQR INTERFACE SuiteSparse::CHOLMOD)
 
 # FFTW 3 (double precision): the FFTs of the signal module.
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
+quell_dependency(quell_fftw3 PkgConfig::FFTW3 libfftw3.a)
+target_include_directories(quell_fftw3 INTERFACE ${FFTW3_INCLUDE_DIRS})
 
 find_library(SLICOT_LIBRARY NAMES slicot REQUIRED)
-if(NOT TARGET slicot::slicot)
-  add_library(slicot::slicot UNKNOWN IMPORTED)
-  set_target_properties(slicot::slicot PROPERTIES IMPORTED_LOCATION "${SLICOT_LIBRARY}")
-  target_link_libraries(slicot::slicot INTERFACE LAPACK::LAPACK)
-endif()
+quell_dependency(slicot::slicot "${SLICOT_LIBRARY}" libslicot.a)
+target_link_libraries(slicot::slicot INTERFACE quell_lapack)

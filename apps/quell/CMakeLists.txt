@@ -31,6 +31,7 @@ target_link_libraries(quell PRIVATE quell::analysis quell::simulation quell::io 
                                     quell::signal quell::study quell::report CLI11::CLI11
                                     quell_warnings)
 # A position-dependent executable, though the libraries are PIC for the Python extension: a PIE
-# start spends ~6 ms more in relocations (15 against 9 ms for `quell --version`).
-set_target_properties(quell PROPERTIES POSITION_INDEPENDENT_CODE OFF)
+# start spends ~6 ms more in relocations (15 against 9 ms for `quell --version`). Its third-party
+# libraries come from their static archives (cmake/quellDependencies.cmake).
+set_target_properties(quell PROPERTIES POSITION_INDEPENDENT_CODE OFF QUELL_STATIC_DEPENDENCIES ON)
 target_link_options(quell PRIVATE -no-pie)

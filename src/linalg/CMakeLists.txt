@@ -32,4 +32,4 @@ quell_module(linalg
     h2_optimal_controller.cpp
     frequency_weighted_reduction.cpp
   DEPENDS quell::base
-  PRIVATE slicot::slicot LAPACK::LAPACK)
+  PRIVATE slicot::slicot quell_lapack)

@@ -13,4 +13,4 @@ quell_module(signal
     filter.cpp
     filtfilt.cpp
   DEPENDS quell::base
-  PRIVATE PkgConfig::FFTW3)
+  PRIVATE quell_fftw3)

@@ -4,4 +4,4 @@ quell_module(yaml
   SOURCES
     nearest_name.cpp
     yaml_reader.cpp
-  DEPENDS quell::base yaml-cpp)
+  DEPENDS quell::base quell_yaml_cpp)
