@@ -29,6 +29,20 @@ void require_point(Complex s, Index point) {
           s.imag());
 }
 
+// |q| and 1/q from |q|² = q·q̄: a square root and two real divisions, where std::abs (hypot)
+// and the complex division of the run-time library (scaled against overflow) took a quarter
+// of a modal bode; those where |q|² leaves the normal range.
+struct Reciprocal {
+  double magnitude;
+  Complex value;
+};
+
+Reciprocal reciprocal(Complex q) {
+  const double squared = std::norm(q);
+  if (std::isnormal(squared)) return {std::sqrt(squared), std::conj(q) / squared};
+  return {std::abs(q), 1.0 / q};
+}
+
 }  // namespace
 
 Complex ModalTerm::denominator(Complex s) const {
@@ -101,16 +115,16 @@ ComplexMatrix ModalFrequencyResponse::evaluate(const ComplexVector& s) const {
                                ? magnitude + std::abs(term.trace)
                                : magnitude * magnitude + std::abs(term.trace) * magnitude +
                                      std::abs(term.determinant);
-      require<NumericalError>(std::abs(q) > kEpsilon * scale,
+      const Reciprocal inverse = reciprocal(q);
+      require<NumericalError>(inverse.magnitude > kEpsilon * scale,
                               "modal frequency response: point {} ({}{:+}i) is a pole of the "
                               "block at states {}..{} to working precision",
                               j + 1, s(j).real(), s(j).imag(), term.first_state + 1,
                               term.first_state + term.size);
-      const Complex inverse = 1.0 / q;
-      alpha_re(k, j) = inverse.real();
-      alpha_im(k, j) = inverse.imag();
+      alpha_re(k, j) = inverse.value.real();
+      alpha_im(k, j) = inverse.value.imag();
       if (term.size == 1) continue;
-      const Complex ratio = s(j) * inverse;
+      const Complex ratio = s(j) * inverse.value;
       beta_re(k, j) = ratio.real();
       beta_im(k, j) = ratio.imag();
     }
