@@ -4,13 +4,17 @@
 // is propagated in blocks of samples: the input terms Γ·U and the outputs C·X + D·U of a block
 // are one matrix product each, so only Φ·x remains per sample. Φ is split into the independent
 // diagonal blocks it has after a permutation (a modal model's 2×2 blocks stay 2×2 under e^{ATs}),
-// which makes a step O(Σ bᵢ²) instead of O(n²) without any change of basis.
+// which makes a step O(Σ bᵢ²) instead of O(n²) without any change of basis. Independent groups of
+// states evolve apart: on long records they are dealt to a few threads, each simulating its groups
+// and their share C_g·x_g of the output.
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
+#include <thread>
 #include <utility>
 
 #include "quell/base/error.hpp"
+#include "quell/base/run_tasks.hpp"
 #include "quell/linalg/coupled_groups.hpp"
 #include "quell/lti/sampled_hold.hpp"
 #include "quell/simulation/time_response.hpp"
@@ -24,6 +28,10 @@ using Index = Eigen::Index;
 constexpr double kGridRtol = 1e-6;
 // Samples per block: the block's states (n × kBlock doubles) stay in cache while C·X is formed.
 constexpr Index kBlock = 1024;
+// Automatic threads: one per kStatesPerThread states, on records of at least kParallelSamples
+// samples (a thread costs ~0.1 ms to start; 2^16 samples of 16 states take ~10 ms).
+constexpr Index kStatesPerThread = 16;
+constexpr Index kParallelSamples = Index{1} << 16;
 
 void require_input(const StateSpace& sys, const Matrix& u, const Vector& t, const Vector& x0) {
   require(t.size() >= 1, "lsim: the time grid t is empty, expected at least one sample");
@@ -35,6 +43,25 @@ void require_input(const StateSpace& sys, const Matrix& u, const Vector& t, cons
           "lsim: x0 must have {} entries (one per state) or none, got {}", sys.nx(), x0.size());
   require(u.allFinite() && x0.allFinite(), "lsim: u and x0 must be finite");
   require(t.allFinite(), "lsim: the time grid t must be finite");
+}
+
+using Groups = std::vector<std::vector<Index>>;
+
+int thread_count(const LsimOptions& options, Index samples, Index states, std::size_t groups) {
+  require(options.threads >= 0, "lsim: options.threads: expected >= 0, got {}", options.threads);
+  const auto limit = static_cast<Index>(std::clamp<std::size_t>(groups, 1, kBlock));
+  if (options.threads > 0) return static_cast<int>(std::min<Index>(options.threads, limit));
+  if (samples < kParallelSamples) return 1;
+  const Index cores = std::max<Index>(1, std::thread::hardware_concurrency());
+  return static_cast<int>(std::max<Index>(1, std::min({cores, states / kStatesPerThread, limit})));
+}
+
+// The groups dealt to `parts` parts in turn: coupled_groups orders them by size, so each part
+// gets a like share of each size and keeps that order.
+std::vector<Groups> deal(const Groups& groups, int parts) {
+  std::vector<Groups> dealt(static_cast<std::size_t>(parts));
+  for (std::size_t g = 0; g < groups.size(); ++g) dealt[g % dealt.size()].push_back(groups[g]);
+  return dealt;
 }
 
 // The grid's step; for a discrete model it must equal Ts, for a continuous one it must be uniform.
@@ -61,8 +88,8 @@ struct BlockDiagonal {
   std::vector<Matrix> larger;  // the other blocks, in order
 };
 
-BlockDiagonal block_diagonal(const Matrix& Phi) {
-  const auto groups = coupled_groups(Phi);
+// Φ's blocks on `groups` (independent groups of Φ's states, ordered by size).
+BlockDiagonal block_diagonal(const Matrix& Phi, const Groups& groups) {
   BlockDiagonal blocks;
   const auto count = [&](std::size_t size) {
     return std::count_if(groups.begin(), groups.end(),
@@ -91,23 +118,25 @@ BlockDiagonal block_diagonal(const Matrix& Phi) {
   return blocks;
 }
 
-// The recurrence in permuted coordinates, with workspaces sized once: the loop does not allocate.
+// The recurrence of a set of Φ's independent groups in permuted coordinates, with workspaces
+// sized once: the loop does not allocate. Its output is those states' share C_g·x_g (+ D·u when
+// `feedthrough`).
 class Propagator {
  public:
-  Propagator(SampledHold hold, const StateSpace& sys)
-      : blocks_(block_diagonal(hold.Phi)),
+  Propagator(const SampledHold& hold, const StateSpace& sys, const Groups& groups, bool feedthrough)
+      : blocks_(block_diagonal(hold.Phi, groups)),
         C_(sys.C()(Eigen::all, blocks_.order)),
-        D_(sys.D()),
+        D_(feedthrough ? sys.D() : Matrix()),
         Gamma0_(hold.Gamma0(blocks_.order, Eigen::all)),
         Gamma1_(hold.Gamma1.size() ? Matrix(hold.Gamma1(blocks_.order, Eigen::all)) : Matrix()),
-        X_(sys.nx(), kBlock),
-        W_(sys.nx(), kBlock),
+        X_(C_.cols(), kBlock),
+        W_(C_.cols(), kBlock),
         U_(sys.nu(), kBlock + 1),
         Y_(sys.ny(), kBlock) {}
 
-  SimulationResult run(const Matrix& u, const Vector& t, const Vector& x0, bool keep_states) {
-    const Index N = t.size(), n = C_.cols();
-    SimulationResult result{t, Matrix(N, C_.rows()), keep_states ? Matrix(N, n) : Matrix()};
+  // y (samples × p) = this part's output; its states into their columns of `states` if given.
+  void run(const Matrix& u, const Vector& x0, Matrix& y, Matrix* states) {
+    const Index N = u.rows(), n = C_.cols();
     Vector x = Vector::Zero(n);
     for (Index i = 0; i < n && x0.size() > 0; ++i) x(i) = x0(blocks_.order[i]);
     for (Index k0 = 0; k0 < N; k0 += kBlock) {
@@ -120,11 +149,10 @@ class Propagator {
         step(X_.col(i).data(), W_.col(i).data(), X_.col(i + 1).data());
       if (k0 + L < N) step(X_.col(L - 1).data(), W_.col(L - 1).data(), x.data());
       Y_.leftCols(L).noalias() = C_ * X_.leftCols(L);
-      Y_.leftCols(L).noalias() += D_ * U_.leftCols(L);
-      result.y.middleRows(k0, L) = Y_.leftCols(L).transpose();
-      if (keep_states) store_states(result.x, k0, L);
+      if (D_.size() > 0) Y_.leftCols(L).noalias() += D_ * U_.leftCols(L);
+      y.middleRows(k0, L) = Y_.leftCols(L).transpose();
+      if (states != nullptr) store_states(*states, k0, L);
     }
-    return result;
   }
 
  private:
@@ -182,8 +210,19 @@ SimulationResult lsim(const StateSpace& sys, const Matrix& u, const Vector& t,
                       const LsimOptions& options) {
   require_input(sys, u, t, options.x0);
   const double h = grid_step(sys, t);
-  Propagator propagator(recurrence(sys, h, options.hold), sys);
-  SimulationResult result = propagator.run(u, t, options.x0, options.keep_states);
+  const SampledHold hold = recurrence(sys, h, options.hold);
+  const Groups groups = coupled_groups(hold.Phi);
+  const int threads = thread_count(options, t.size(), sys.nx(), groups.size());
+  const std::vector<Groups> parts = deal(groups, threads);
+  SimulationResult result{t, Matrix(t.size(), sys.ny()),
+                          options.keep_states ? Matrix(t.size(), sys.nx()) : Matrix()};
+  std::vector<Matrix> shares(parts.size() - 1, Matrix(t.size(), sys.ny()));
+  run_tasks(threads, [&](int part) {
+    Propagator propagator(hold, sys, parts[std::size_t(part)], part == 0);
+    Matrix& y = part == 0 ? result.y : shares[std::size_t(part - 1)];
+    propagator.run(u, options.x0, y, options.keep_states ? &result.x : nullptr);
+  });
+  for (const Matrix& share : shares) result.y += share;
   require<NumericalError>(result.y.allFinite() && result.x.allFinite(),
                           "lsim: the response overflows over {} samples (an unstable model?)",
                           t.size());

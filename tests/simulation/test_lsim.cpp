@@ -40,6 +40,22 @@ double relative_error(const Vector& y, const Vector& exact) {
 
 Vector grid(Eigen::Index N, double h) { return Vector::LinSpaced(N, 0.0, h * double(N - 1)); }
 
+// A seeded modal model: mode k at ω = w_step·(k + 1), ζ = zeta, m inputs on the velocities and p
+// outputs on the positions with normal entries (outputs scaled by ω when `scale_outputs`).
+StateSpace random_modal(Eigen::Index modes, Eigen::Index m, Eigen::Index p, double w_step,
+                        double zeta, bool scale_outputs, std::mt19937& rng) {
+  const Eigen::Index n = 2 * modes;
+  std::normal_distribution<double> normal;
+  Matrix A = Matrix::Zero(n, n), B = Matrix::Zero(n, m), C = Matrix::Zero(p, n);
+  for (Eigen::Index k = 0; k < modes; ++k) {
+    const double w = w_step * double(k + 1);
+    A.block<2, 2>(2 * k, 2 * k) << 0, 1, -w * w, -2 * zeta * w;
+    for (Eigen::Index j = 0; j < m; ++j) B(2 * k + 1, j) = normal(rng);
+    for (Eigen::Index i = 0; i < p; ++i) C(i, 2 * k) = (scale_outputs ? w : 1.0) * normal(rng);
+  }
+  return StateSpace(A, B, C);
+}
+
 class SecondOrder : public ::testing::TestWithParam<double> {
  protected:
   const double w = 2 * std::numbers::pi * 5, zeta = GetParam();
@@ -151,17 +167,11 @@ TEST(Lsim, ContinuousAgreesWithTheC2dModel) {
 // (x_modal = x_dense Qᵀ row by row), for both holds, over a length that is not a multiple of
 // lsim's blocks of samples.
 TEST(Lsim, ModalBlocksAgreeWithTheDensePathForBothHolds) {
-  const Eigen::Index modes = 30, n = 2 * modes;
+  const Eigen::Index n = 60;
   std::mt19937 rng(7);
   std::normal_distribution<double> normal;
-  Matrix A = Matrix::Zero(n, n), B = Matrix::Zero(n, 3), C = Matrix::Zero(2, n);
-  for (Eigen::Index k = 0; k < modes; ++k) {
-    const double w = double(k + 1), zeta = 0.02;
-    A.block<2, 2>(2 * k, 2 * k) << 0, 1, -w * w, -2 * zeta * w;
-    for (Eigen::Index j = 0; j < 3; ++j) B(2 * k + 1, j) = normal(rng);
-    for (Eigen::Index i = 0; i < 2; ++i) C(i, 2 * k) = w * normal(rng);
-  }
-  const StateSpace modal(A, B, C);
+  const StateSpace modal = random_modal(n / 2, 3, 2, 1.0, 0.02, true, rng);
+  const Matrix &A = modal.A(), &B = modal.B(), &C = modal.C();
   const Matrix Q = Eigen::HouseholderQR<Matrix>(Matrix::NullaryExpr(n, n, [&] {
                      return normal(rng);
                    })).householderQ();
@@ -198,8 +208,6 @@ TEST(Lsim, KeepsTheStatesOfABlockDiagonalModelInTheirOriginalOrder) {
   const Vector t = grid(301, 0.01);
   Vector x0(6);
   x0 << 1, 2, 3, 4, 5, 6;
-  const SimulationResult r =
-      lsim(sys, Matrix::Zero(t.size(), 1), t, {.x0 = x0, .keep_states = true});
   Matrix exact(t.size(), 6);
   for (Eigen::Index k = 0; k < t.size(); ++k) {
     const double s = t(k), decay = std::exp(-sigma * s), e2 = std::exp(-2 * s);
@@ -211,8 +219,44 @@ TEST(Lsim, KeepsTheStatesOfABlockDiagonalModelInTheirOriginalOrder) {
     exact(k, 5) = e2 * 6;
   }
   constexpr double kFewStepsTol = 1e-12;
-  EXPECT_TRUE(matrices_near(r.x, exact, kFewStepsTol));
-  EXPECT_TRUE(matrices_near(r.y, exact, kFewStepsTol));
+  // One thread, the three groups dealt to two and to three threads, more threads than groups.
+  for (const int threads : {1, 2, 3, 5}) {
+    SCOPED_TRACE(threads);
+    const SimulationResult r = lsim(sys, Matrix::Zero(t.size(), 1), t,
+                                    {.x0 = x0, .keep_states = true, .threads = threads});
+    EXPECT_TRUE(matrices_near(r.x, exact, kFewStepsTol));
+    EXPECT_TRUE(matrices_near(r.y, exact, kFewStepsTol));
+  }
+}
+
+// Oracle: the one-thread result. Threads take the modes in turn and sum their outputs, the first
+// adding D·u: with feedthrough, an initial state and foh, the response of 30 modes over 3000
+// samples (not a multiple of the blocks of samples) is the same to the rounding of that sum.
+TEST(Lsim, ThreadsShareTheModesWithoutChangingTheResponse) {
+  const Eigen::Index n = 60;
+  std::mt19937 rng(11);
+  std::normal_distribution<double> normal;
+  const StateSpace modal = random_modal(n / 2, 2, 3, 5.0, 0.01, false, rng);
+  const StateSpace sys(modal.A(), modal.B(), modal.C(),
+                       Matrix::NullaryExpr(3, 2, [&] { return normal(rng); }));
+  const Vector t = grid(3000, 1e-3);
+  Matrix u(t.size(), 2);
+  u.col(0) = (7.0 * t.array()).sin();
+  u.col(1) = (13.0 * t.array()).cos();
+  const Vector x0 = Vector::NullaryExpr(n, [&] { return normal(rng); });
+  const LsimOptions one{.hold = InputHold::foh, .x0 = x0, .keep_states = true, .threads = 1};
+  const SimulationResult reference = lsim(sys, u, t, one);
+  constexpr double kSumTol = 1e-13;  // a sum of 30 terms in another order
+  for (const int threads : {2, 3, 4}) {
+    SCOPED_TRACE(threads);
+    LsimOptions options = one;
+    options.threads = threads;
+    const SimulationResult r = lsim(sys, u, t, options);
+    EXPECT_TRUE(matrices_near(r.y, reference.y, kSumTol));
+    EXPECT_TRUE(matrices_near(r.x, reference.x, kSumTol));
+  }
+  EXPECT_THAT([&] { lsim(sys, u, t, {.threads = -1}); },
+              ThrowsMessage<InvalidArgument>(HasSubstr("options.threads: expected >= 0, got -1")));
 }
 
 // Oracle: x[k] = aᵏ x0 for a discrete model, which is propagated without resampling.

@@ -17,6 +17,10 @@ struct LsimOptions {
   InputHold hold = InputHold::zoh;  // inter-sample behaviour of u for a continuous model
   Vector x0;                        // initial state; empty = zero
   bool keep_states = false;         // fill SimulationResult::x (samples × n; memory!)
+  // Threads for the independent groups of states (a modal model's modes); 0: one per 16 states
+  // up to the cores, on records of ≥ 2^16 samples, else one. The result does not depend on it
+  // beyond the rounding of the sum of the groups' outputs.
+  int threads = 0;
 };
 
 struct SimulationResult {
@@ -30,6 +34,7 @@ struct SimulationResult {
 // empty nor n long. The hold is ignored for a discrete model; with foh the states returned are
 // those of the continuous model. Cost per sample: the input and output terms as matrix products
 // over blocks of 1024 samples, plus Φ·x, which exploits a block-diagonal Φ (a modal model).
+// Throws InvalidArgument for options.threads < 0.
 SimulationResult lsim(const StateSpace& sys, const Matrix& u, const Vector& t,
                       const LsimOptions& options = {});
 
