@@ -19,8 +19,16 @@ using Index = Eigen::Index;
 
 constexpr std::string_view needed = "a state-space model needs A, B, C; D and Ts are optional";
 
-Matrix shaped_A(const fs::path& path, const MatrixEntry& A) {
-  if (!A.flat) return A.value;
+// The entry `name` moved out of the set (which keeps an empty one): a model's matrices are not
+// copied on their way from the file into the StateSpace (800 states: 5 MB and its page faults
+// for each copy).
+MatrixEntry take_matrix(MatrixSet& set, const std::string& name, const fs::path& path) {
+  require_matrix(set, name, path, needed);
+  return std::move(set.find(name)->second);
+}
+
+Matrix shaped_A(const fs::path& path, MatrixEntry A) {
+  if (!A.flat) return std::move(A.value);
   require<FileError>(A.value.size() <= 1,
                      "{}: A is a flat list of {} numbers, expected a square matrix written as an "
                      "array of rows",
@@ -30,8 +38,8 @@ Matrix shaped_A(const fs::path& path, const MatrixEntry& A) {
 
 // B of a single-input model (n numbers), of a single-state model (one number per input), or
 // of a model without inputs ([]).
-Matrix shaped_B(const fs::path& path, const MatrixEntry& B, Index n) {
-  if (!B.flat) return B.value;
+Matrix shaped_B(const fs::path& path, MatrixEntry B, Index n) {
+  if (!B.flat) return std::move(B.value);
   const Index length = B.value.size();
   if (length == 0) return Matrix(n, 0);
   if (length == n) return B.value;
@@ -44,8 +52,8 @@ Matrix shaped_B(const fs::path& path, const MatrixEntry& B, Index n) {
 
 // C of a single-output model (n numbers), of a single-state model (one number per output), or
 // of a model without outputs ([]).
-Matrix shaped_C(const fs::path& path, const MatrixEntry& C, Index n) {
-  if (!C.flat) return C.value;
+Matrix shaped_C(const fs::path& path, MatrixEntry C, Index n) {
+  if (!C.flat) return std::move(C.value);
   const Index length = C.value.size();
   if (length == 0) return Matrix(0, n);
   if (length == n) return C.value.transpose();
@@ -118,10 +126,14 @@ StateSpace::Groups input_groups(const fs::path& path, const io::FileContent& con
 }
 
 StateSpace named(StateSpace sys, const fs::path& path, const io::FileContent& content) {
-  if (const auto* list = names(path, content, "InputName")) sys = sys.with_input_names(*list);
-  if (const auto* list = names(path, content, "OutputName")) sys = sys.with_output_names(*list);
-  if (const auto* list = names(path, content, "StateName")) sys = sys.with_state_names(*list);
-  return sys.with_input_groups(input_groups(path, content, sys.nu()));  // checks repeats
+  if (const auto* list = names(path, content, "InputName"))
+    sys = std::move(sys).with_input_names(*list);
+  if (const auto* list = names(path, content, "OutputName"))
+    sys = std::move(sys).with_output_names(*list);
+  if (const auto* list = names(path, content, "StateName"))
+    sys = std::move(sys).with_state_names(*list);
+  StateSpace::Groups groups = input_groups(path, content, sys.nu());
+  return std::move(sys).with_input_groups(std::move(groups));  // checks repeats
 }
 
 // The input groups as MATLAB stores them: a struct of 1-based input numbers (1×k doubles).
@@ -140,15 +152,16 @@ io::StructSet group_struct(const StateSpace& sys) {
 }  // namespace
 
 StateSpace read_model(const fs::path& path) {
-  const io::FileContent content = io::read_file_content(path);
-  const MatrixSet& set = content.matrices;
-  const Matrix A = shaped_A(path, require_matrix(set, "A", path, needed));
-  const Matrix B = shaped_B(path, require_matrix(set, "B", path, needed), A.rows());
-  const Matrix C = shaped_C(path, require_matrix(set, "C", path, needed), A.rows());
-  const Matrix D = shaped_D(path, set, B, C, A.rows());
+  io::FileContent content = io::read_file_content(path);
+  MatrixSet& set = content.matrices;
+  Matrix A = shaped_A(path, take_matrix(set, "A", path));
+  Matrix B = shaped_B(path, take_matrix(set, "B", path), A.rows());
+  Matrix C = shaped_C(path, take_matrix(set, "C", path), A.rows());
+  Matrix D = shaped_D(path, set, B, C, A.rows());
   const double Ts = sample_time(path, set);
   try {
-    return named(StateSpace(A, B, C, D, Ts), path, content);
+    return named(StateSpace(std::move(A), std::move(B), std::move(C), std::move(D), Ts), path,
+                 content);
   } catch (const InvalidArgument& error) {
     throw FileError(fmt::format("{}: {}", io::display(path), error.what()));
   }
