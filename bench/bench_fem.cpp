@@ -12,6 +12,7 @@
 #include "quell/fem/fe_model.hpp"
 #include "quell/fem/structure.hpp"
 #include "quell/modal/modal_analysis.hpp"
+#include "quell/modal/modal_assurance.hpp"
 
 namespace {
 
@@ -65,5 +66,15 @@ void BM_Lowest30Modes3dFrame(benchmark::State& state) {
   state.counters["dofs"] = double(fe.dofs.size());
 }
 BENCHMARK(BM_Lowest30Modes3dFrame)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
+
+// Mode tracking between two poses: MAC of range(0) modes on 3000 DOFs against the same modes in
+// reverse order, slightly perturbed, and their pairing.
+void BM_MacAndPairing(benchmark::State& state) {
+  const Eigen::Index modes = state.range(0);
+  const quell::Matrix a = quell::Matrix::Random(3000, modes);
+  const quell::Matrix b = a.rowwise().reverse() + 0.01 * quell::Matrix::Random(3000, modes);
+  for (auto _ : state) benchmark::DoNotOptimize(quell::pair_modes(quell::modal_assurance(a, b)));
+}
+BENCHMARK(BM_MacAndPairing)->Arg(10)->Arg(50)->Unit(benchmark::kMicrosecond);
 
 }  // namespace

@@ -18,5 +18,6 @@ quell_module(modal
     modal_state_space.cpp
     participation.cpp
     plant_rows.cpp
+    modal_assurance.cpp
   DEPENDS quell::fem quell::lti
   PRIVATE Spectra::Spectra SuiteSparse::CHOLMOD)
