@@ -1,0 +1,75 @@
+// Eigensystem realization algorithm (Juang & Pappa, J. Guidance 8(5), 1985, eqs. 16–27): the block
+// Hankel matrices of the Markov parameters, their SVD (Eigen's divide-and-conquer BDCSVD), and
+// the balanced realization of the leading singular subspace.
+#include "quell/identification/era.hpp"
+
+#include <Eigen/SVD>
+#include <cmath>
+
+#include "quell/base/error.hpp"
+
+namespace quell {
+namespace {
+
+using Index = Eigen::Index;
+
+void require_parameters(const std::vector<Matrix>& markov, double Ts) {
+  require(markov.size() >= 3, "era: expected at least 3 Markov parameters (h0, h1, h2), got {}",
+          markov.size());
+  require(std::isfinite(Ts) && Ts > 0.0, "era: the sample time Ts must be positive, got {}", Ts);
+  for (std::size_t k = 0; k < markov.size(); ++k) {
+    require(markov[k].rows() == markov[0].rows() && markov[k].cols() == markov[0].cols(),
+            "era: Markov parameter h{} is {}x{}, expected {}x{} as h0", k, markov[k].rows(),
+            markov[k].cols(), markov[0].rows(), markov[0].cols());
+    require(markov[k].allFinite(), "era: Markov parameter h{} is not finite", k);
+  }
+  require(markov[0].size() > 0, "era: the Markov parameters are empty (no input or no output)");
+}
+
+// [h_{i+j+shift}] for block rows i < r and block columns j < s.
+Matrix block_hankel(const std::vector<Matrix>& markov, Index r, Index s, Index shift) {
+  const Index p = markov[0].rows(), m = markov[0].cols();
+  Matrix H(r * p, s * m);
+  for (Index i = 0; i < r; ++i)
+    for (Index j = 0; j < s; ++j) H.block(i * p, j * m, p, m) = markov[std::size_t(i + j + shift)];
+  return H;
+}
+
+Index chosen_order(const Vector& sigma, const EraOptions& options) {
+  const Index above_zero = (sigma.array() > 0.0).count();
+  if (options.order > 0) {
+    require(options.order <= above_zero,
+            "era: order {} requested, but the Hankel matrix has {} nonzero singular values",
+            options.order, above_zero);
+    return options.order;
+  }
+  require(options.order == 0, "era: order must be >= 0 (0: automatic), got {}", options.order);
+  require(options.rtol > 0.0 && options.rtol < 1.0, "era: rtol must be in (0, 1), got {}",
+          options.rtol);
+  return (sigma.array() > options.rtol * sigma(0)).count();
+}
+
+}  // namespace
+
+EraResult era(const std::vector<Matrix>& markov, double Ts, const EraOptions& options) {
+  require_parameters(markov, Ts);
+  const Index N = Index(markov.size()), p = markov[0].rows(), m = markov[0].cols();
+  const Index r = options.rows > 0 ? options.rows : (N - 1) / 2;
+  require(r >= 1 && r <= N - 2, "era: rows must be in 1..{} for {} Markov parameters, got {}",
+          N - 2, N, r);
+  const Index s = N - 1 - r;  // H₁ reaches h_{r+s} = h_{N−1}
+  const Matrix H0 = block_hankel(markov, r, s, 1), H1 = block_hankel(markov, r, s, 2);
+  const Eigen::BDCSVD<Matrix> svd(H0, Eigen::ComputeThinU | Eigen::ComputeThinV);
+  const Vector& sigma = svd.singularValues();
+  const Index n = chosen_order(sigma, options);
+  require(n >= 1, "era: no singular value above rtol·σ1 (the parameters after h0 are zero)");
+  const Vector root = sigma.head(n).cwiseSqrt();
+  const Matrix Un = svd.matrixU().leftCols(n), Vn = svd.matrixV().leftCols(n);
+  const Matrix A = root.cwiseInverse().asDiagonal() * (Un.transpose() * H1 * Vn) *
+                   root.cwiseInverse().asDiagonal();
+  const Matrix B = (root.asDiagonal() * Vn.transpose()).leftCols(m);
+  const Matrix C = (Un * root.asDiagonal()).topRows(p);
+  return {StateSpace(A, B, C, markov[0], Ts), sigma, n};
+}
+
+}  // namespace quell
