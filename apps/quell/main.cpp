@@ -65,6 +65,7 @@ constexpr std::array kFamilies{
     CommandFamily{"minreal ctrb obsv", quell::cli::add_minreal_commands},
     CommandFamily{"d2c d2d", quell::cli::add_d2c_commands},
     CommandFamily{"dss", quell::cli::add_dss_command},
+    CommandFamily{"era", quell::cli::add_era_command},
 };
 
 std::vector<std::string> split_names(std::string_view names) {
