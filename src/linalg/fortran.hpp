@@ -432,4 +432,35 @@ void ab13md_(const char* fact, const quell::fortran::fint* n, const quell::fortr
              const quell::fortran::fint* lzwork, quell::fortran::fint* info,
              quell::fortran::fchar_len);
 
+// IB01AD (SLICOT): the processed triangular factor R of the block Hankel matrices of input-output
+// data (METH 'M' MOESP, 'N' N4SID; ALG 'C' Cholesky of the correlation matrix; BATCH 'O' one
+// block; CTRL 'N') and the singular values SV (L·NOBR) that estimate the order N (TOL < 0: the
+// largest logarithmic gap). INFO 1: a fast algorithm failed (QR used: IWARN), 2: the SVD did
+// not converge.
+void ib01ad_(const char* meth, const char* alg, const char* jobd, const char* batch,
+             const char* conct, const char* ctrl, const quell::fortran::fint* nobr,
+             const quell::fortran::fint* m, const quell::fortran::fint* l,
+             const quell::fortran::fint* nsmp, const double* u, const quell::fortran::fint* ldu,
+             const double* y, const quell::fortran::fint* ldy, quell::fortran::fint* n, double* r,
+             const quell::fortran::fint* ldr, double* sv, const double* rcond, const double* tol,
+             quell::fortran::fint* iwork, double* dwork, const quell::fortran::fint* ldwork,
+             quell::fortran::fint* iwarn, quell::fortran::fint* info, quell::fortran::fchar_len,
+             quell::fortran::fchar_len, quell::fortran::fchar_len, quell::fortran::fchar_len,
+             quell::fortran::fchar_len, quell::fortran::fchar_len);
+
+// IB01BD (SLICOT): A, C, B, D of order N from IB01AD's R (JOB 'A'; JOBCK 'N': no covariances or
+// Kalman gain). INFO 2: the SVD did not converge, 3: a singular triangular matrix.
+void ib01bd_(const char* meth, const char* job, const char* jobck, const quell::fortran::fint* nobr,
+             const quell::fortran::fint* n, const quell::fortran::fint* m,
+             const quell::fortran::fint* l, const quell::fortran::fint* nsmpl, double* r,
+             const quell::fortran::fint* ldr, double* a, const quell::fortran::fint* lda, double* c,
+             const quell::fortran::fint* ldc, double* b, const quell::fortran::fint* ldb, double* d,
+             const quell::fortran::fint* ldd, double* q, const quell::fortran::fint* ldq,
+             double* ry, const quell::fortran::fint* ldry, double* s,
+             const quell::fortran::fint* lds, double* k, const quell::fortran::fint* ldk,
+             const double* tol, quell::fortran::fint* iwork, double* dwork,
+             const quell::fortran::fint* ldwork, quell::fortran::flogical* bwork,
+             quell::fortran::fint* iwarn, quell::fortran::fint* info, quell::fortran::fchar_len,
+             quell::fortran::fchar_len, quell::fortran::fchar_len);
+
 }  // extern "C"

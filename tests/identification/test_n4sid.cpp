@@ -1,0 +1,84 @@
+// Subspace identification. Oracle: the system that made the records (noise-free samples of a
+// known discrete model driven by a seeded white input): the identified model has its poles and
+// its frequency response, by both N4SID and MOESP.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "quell/analysis/freqresp.hpp"
+#include "quell/analysis/poles.hpp"
+#include "quell/base/error.hpp"
+#include "quell/identification/n4sid.hpp"
+#include "quell/simulation/time_response.hpp"
+#include "sorted_complex.hpp"
+
+namespace quell {
+namespace {
+
+using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
+
+// Two lightly damped discrete modes (z = r e^{±iφ}) and a real pole, 2 inputs, 2 outputs.
+StateSpace known_system() {
+  Matrix A = Matrix::Zero(5, 5);
+  const auto rotation = [](double r, double phi) {
+    Eigen::Matrix2d R;
+    R << r * std::cos(phi), r * std::sin(phi), -r * std::sin(phi), r * std::cos(phi);
+    return R;
+  };
+  A.block<2, 2>(0, 0) = rotation(0.98, 0.3);
+  A.block<2, 2>(2, 2) = rotation(0.9, 1.1);
+  A(4, 4) = 0.5;
+  Matrix B(5, 2), C(2, 5), D(2, 2);
+  B << 1, 0, 0, 1, 1, 1, 0.5, -1, 1, 0.3;
+  C << 1, 0.2, 0.5, 0, 1, 0, 1, 0.3, 1, -0.5;
+  D << 0.1, 0, 0, 0.2;
+  return StateSpace(A, B, C, D, 0.01);
+}
+
+TEST(N4sid, IdentifiesTheSystemOfNoiseFreeRecordsByBothMethods) {
+  const StateSpace sys = known_system();
+  const Eigen::Index samples = 2000;
+  std::mt19937 rng(17);
+  std::normal_distribution<double> normal;
+  const Matrix u = Matrix::NullaryExpr(samples, 2, [&] { return normal(rng); });
+  const Vector t = Vector::LinSpaced(samples, 0.0, 0.01 * double(samples - 1));
+  const Matrix y = lsim(sys, u, t).y;
+  Vector w(3);
+  w << 1.0, 30.0, 110.0;
+  const FrequencyResponse exact = freqresp(sys, w);
+  const std::vector<Complex> exact_poles = testing::sorted_complex(poles(sys));
+  // Exact data: measured 1e-14 (poles) and 1.4e-14 (response), rounding in the factorizations of
+  // 2000 samples; the margin is for other BLAS.
+  constexpr double kNoiseFreeTol = 1e-10;
+  for (const SubspaceMethod method : {SubspaceMethod::n4sid, SubspaceMethod::moesp}) {
+    SCOPED_TRACE(method == SubspaceMethod::n4sid ? "n4sid" : "moesp");
+    const IdentifiedModel id = n4sid(u, y, 0.01, {.method = method});
+    EXPECT_EQ(id.order, 5);  // the largest gap of the singular values
+    const std::vector<Complex> found = testing::sorted_complex(poles(id.model));
+    ASSERT_EQ(found.size(), exact_poles.size());
+    for (std::size_t k = 0; k < found.size(); ++k)
+      EXPECT_LT(std::abs(found[k] - exact_poles[k]), kNoiseFreeTol) << "pole " << k;
+    const FrequencyResponse g = freqresp(id.model, w);
+    for (Eigen::Index k = 0; k < w.size(); ++k)
+      EXPECT_LT((g.response[std::size_t(k)] - exact.response[std::size_t(k)]).norm(),
+                kNoiseFreeTol * exact.response[std::size_t(k)].norm());
+  }
+}
+
+// Oracle: the contract in n4sid.hpp and subspace_identification.hpp.
+TEST(N4sid, BadInputNamesWhatIsWrong) {
+  const Matrix u = Matrix::Ones(30, 1), y = Matrix::Ones(30, 1);
+  EXPECT_THAT([&] { n4sid(u, y, 0.0); }, ThrowsMessage<InvalidArgument>(HasSubstr("Ts")));
+  EXPECT_THAT(
+      [&] { n4sid(u, y, 0.1, {.block_rows = 10}); },
+      ThrowsMessage<InvalidArgument>(HasSubstr("expected at least 2(m + l + 1)s - 1 = 59")));
+  EXPECT_THAT([&] { n4sid(u, Matrix(Matrix::Ones(29, 1)), 0.1); },
+              ThrowsMessage<InvalidArgument>(HasSubstr("u has 30 samples and y 29")));
+  EXPECT_THAT([&] { n4sid(u, y, 0.1, {.order = 3, .block_rows = 3}); },
+              ThrowsMessage<InvalidArgument>(HasSubstr("order must be in 0..2")));
+}
+
+}  // namespace
+}  // namespace quell
