@@ -35,6 +35,7 @@ void add_minreal_commands(CLI::App& app);  // minreal, ctrb, obsv
 void add_d2c_commands(CLI::App& app);      // d2c, d2d
 void add_dss_command(CLI::App& app);
 void add_era_command(CLI::App& app);
+void add_n4sid_command(CLI::App& app);
 
 // Prints one JSON object on stdout (the --json result of a subcommand).
 void print_json(const nlohmann::json& result);

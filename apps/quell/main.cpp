@@ -66,6 +66,7 @@ constexpr std::array kFamilies{
     CommandFamily{"d2c d2d", quell::cli::add_d2c_commands},
     CommandFamily{"dss", quell::cli::add_dss_command},
     CommandFamily{"era", quell::cli::add_era_command},
+    CommandFamily{"n4sid", quell::cli::add_n4sid_command},
 };
 
 std::vector<std::string> split_names(std::string_view names) {

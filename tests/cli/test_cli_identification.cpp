@@ -1,5 +1,5 @@
-// CLI tests of `quell era`. Oracle: `quell damp` of the model whose impulse response (`quell
-// impulse`) the command identifies: the same modes.
+// CLI tests of `quell era` and `quell n4sid`. Oracle: `quell damp` of the model whose records
+// (`quell impulse`, `quell sim`) the commands identify: the same modes.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -37,6 +37,30 @@ TEST_F(CliTest, EraOfAnImpulseRecordHasTheModesOfTheModel) {
                 kRealizationTol);
   }
   EXPECT_TRUE(fs::exists(dir_ / "identified.json"));
+}
+
+// Oracle: `quell damp` of the model that `quell sim` drove with seeded white noise (`quell
+// excite`): n4sid and moesp find its order and its modes from the two records.
+TEST_F(CliTest, N4sidOfSimulatedRecordsHasTheModesOfTheModel) {
+  file("two_modes.json", kTwoModes);
+  ASSERT_EQ(quell("excite white --fs 100 --duration 10 -o u.csv").status, 0);
+  ASSERT_EQ(quell("sim two_modes.json --input u.csv -o y.csv").status, 0);
+  const auto poles = nlohmann::json::parse(quell("damp two_modes.json --json").out)["poles"];
+  for (const char* method : {"n4sid", "moesp"}) {
+    SCOPED_TRACE(method);
+    const CliResult run = quell(std::string("n4sid u.csv y.csv --json --method ") + method);
+    ASSERT_EQ(run.status, 0) << run.err;
+    const auto found = nlohmann::json::parse(run.out);
+    EXPECT_EQ(found["order"], 4);
+    ASSERT_EQ(found["modes"].size(), 2u);
+    constexpr double kNoiseFreeTol = 1e-8;
+    for (std::size_t k = 0; k < 2; ++k) {
+      EXPECT_NEAR(found["modes"][k]["frequency_hz"].get<double>(),
+                  poles[2 * k]["frequency"].get<double>() / (2 * std::numbers::pi), kNoiseFreeTol);
+      EXPECT_NEAR(found["modes"][k]["damping"].get<double>(), poles[2 * k]["damping"].get<double>(),
+                  kNoiseFreeTol);
+    }
+  }
 }
 
 TEST_F(CliTest, EraRefusesColumnsThatDoNotSplitIntoTheInputs) {
