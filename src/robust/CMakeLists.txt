@@ -1,0 +1,8 @@
+quell_module(robust
+  SOURCES
+    block_structure.cpp
+    mu_scaled_bound.cpp
+    mu_upper_bound_dg.cpp
+    mu_lower_bound_power.cpp
+    mussv.cpp
+  DEPENDS quell::linalg)

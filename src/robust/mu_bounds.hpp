@@ -1,0 +1,46 @@
+// The pieces of mussv, private to the robust module: the scaled eigenvalue problem of the D/G
+// upper bound, quell's own minimization of it, and the power-iteration lower bound.
+#pragma once
+
+#include <vector>
+
+#include "quell/linalg/types.hpp"
+#include "quell/robust/block_structure.hpp"
+#include "quell/robust/mussv.hpp"
+
+namespace quell::robust_detail {
+
+// Where block i sits: its rows of Δ (= columns of M) start at `r`, its columns of Δ (= rows of
+// M) at `c`.
+struct BlockOffset {
+  Eigen::Index r = 0, c = 0;
+};
+std::vector<BlockOffset> block_offsets(const BlockStructure& blocks);
+
+// The scalings as X_i = D_i² (1×1 for a full block, n×n for a repeated scalar) and G_i (n×n,
+// zero unless real) assembled into X_c (Σc×Σc), X_r (Σr×Σr) and G (Σr×Σc).
+struct AssembledScalings {
+  ComplexMatrix Xc, Xr, G;
+};
+AssembledScalings assemble_scalings(const BlockStructure& blocks,
+                                    const std::vector<ComplexMatrix>& X,
+                                    const std::vector<ComplexMatrix>& G);
+
+// The generalized eigenvalues λ (ascending) and eigenvectors V (Vᴴ X_r V = I) of the pencil
+// (Mᴴ X_c M + j(G M − Mᴴ Gᴴ), X_r); the scaled bound is √max(λ_max, 0). Throws InvalidArgument
+// if X_r is not positive definite.
+struct ScaledPencil {
+  Vector lambda;
+  ComplexMatrix V;
+};
+ScaledPencil scaled_pencil(const ComplexMatrix& M, const AssembledScalings& scalings);
+
+// The D/G upper bound minimized over Hermitian X_i > 0 and G_i (Young, Newlin & Doyle 1995) for
+// any structure: upper, D and G filled in, the rest of the result untouched.
+void mu_upper_bound_dg(const ComplexMatrix& M, const BlockStructure& blocks, MussvResult& result);
+
+// The power-iteration lower bound: lower and Delta filled in, the rest untouched.
+void mu_lower_bound_power(const ComplexMatrix& M, const BlockStructure& blocks,
+                          const MussvOptions& options, MussvResult& result);
+
+}  // namespace quell::robust_detail

@@ -1,0 +1,82 @@
+// μ bounds of a constant matrix (MATLAB mussv): the upper bound by SLICOT AB13MD (Fan, Tits &
+// Doyle, IEEE TAC 36, 1991) where the structure is one it accepts, by quell's D/G minimization
+// otherwise (Young, Newlin & Doyle, Int. J. Robust Nonlinear Control 5, 1995); the lower bound
+// by the power iteration (Packard, Fan & Doyle, CDC 1988; Young & Doyle, IEEE TAC 42, 1997).
+#include "quell/robust/mussv.hpp"
+
+#include <algorithm>
+
+#include "quell/base/error.hpp"
+#include "quell/linalg/structured_singular_value.hpp"
+#include "robust/mu_bounds.hpp"
+
+namespace quell {
+namespace {
+
+// AB13MD takes full complex blocks (square; a non-square one is padded with zero rows or
+// columns of M, which leaves μ unchanged) and scalars, complex or real, but no repeated scalar.
+bool ab13md_accepts(const BlockStructure& blocks) {
+  return std::all_of(blocks.begin(), blocks.end(), [](const UncertaintyBlock& block) {
+    return block.kind == BlockKind::full_complex || block.rows == 1;
+  });
+}
+
+void upper_bound_ab13md(const ComplexMatrix& M, const BlockStructure& blocks, MussvResult& result) {
+  const std::vector<robust_detail::BlockOffset> offsets = robust_detail::block_offsets(blocks);
+  std::vector<Ab13mdBlock> square;
+  Eigen::Index n = 0;
+  for (const UncertaintyBlock& block : blocks) {
+    square.push_back(
+        {.size = std::max(block.rows, block.cols), .real = block.kind == BlockKind::repeated_real});
+    n += square.back().size;
+  }
+  ComplexMatrix padded = ComplexMatrix::Zero(n, n);
+  Eigen::Index row = 0;
+  for (std::size_t i = 0; i < blocks.size(); ++i) {
+    Eigen::Index col = 0;
+    for (std::size_t j = 0; j < blocks.size(); ++j) {
+      padded.block(row, col, blocks[i].cols, blocks[j].rows) =
+          M.block(offsets[i].c, offsets[j].r, blocks[i].cols, blocks[j].rows);
+      col += square[j].size;
+    }
+    row += square[i].size;
+  }
+  const Ab13mdBound bound = mu_upper_bound_ab13md(padded, square);
+  result.upper = bound.bound;
+  result.method = MuUpperMethod::ab13md;
+  Eigen::Index at = 0;
+  for (const Ab13mdBlock& block : square) {
+    result.D.push_back(ComplexMatrix::Constant(1, 1, bound.d(at)));
+    result.G.push_back(ComplexMatrix::Constant(1, 1, block.real ? bound.g(at) : 0.0));
+    at += block.size;
+  }
+}
+
+}  // namespace
+
+MussvResult mussv(const ComplexMatrix& M, const BlockStructure& blocks,
+                  const MussvOptions& options) {
+  check_block_structure(blocks, M.rows(), M.cols(), "mussv: M");
+  require(M.allFinite(), "mussv: M has non-finite entries (NaN or Inf)");
+  require(options.restarts >= 0, "mussv: restarts is {} (expected ≥ 0)", options.restarts);
+  MussvResult result;
+  if (M.isZero(0.0)) {
+    for (const UncertaintyBlock& block : blocks) {
+      const Eigen::Index n = block.kind == BlockKind::full_complex ? 1 : block.rows;
+      result.D.push_back(ComplexMatrix::Identity(n, n));
+      result.G.push_back(ComplexMatrix::Zero(n, n));
+    }
+    result.Delta = ComplexMatrix::Zero(M.cols(), M.rows());
+    return result;
+  }
+  if (ab13md_accepts(blocks)) {
+    upper_bound_ab13md(M, blocks, result);
+  } else {
+    robust_detail::mu_upper_bound_dg(M, blocks, result);
+    result.method = MuUpperMethod::dg_scaling;
+  }
+  robust_detail::mu_lower_bound_power(M, blocks, options, result);
+  return result;
+}
+
+}  // namespace quell
