@@ -5,4 +5,5 @@ quell_module(robust
     mu_upper_bound_dg.cpp
     mu_lower_bound_power.cpp
     mussv.cpp
-  DEPENDS quell::linalg)
+    mussv_frequency.cpp
+  DEPENDS quell::analysis)

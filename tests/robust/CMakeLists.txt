@@ -2,4 +2,5 @@ quell_test(test_robust
   SOURCES
     test_block_structure.cpp
     test_mussv.cpp
+    test_mussv_frequency.cpp
   DEPENDS quell::robust)
