@@ -6,4 +6,8 @@ quell_module(robust
     mu_lower_bound_power.cpp
     mussv.cpp
     mussv_frequency.cpp
+    uncertain_parameter.cpp
+    upper_lft.cpp
+    uncertain_second_order.cpp
+    usample.cpp
   DEPENDS quell::analysis)

@@ -36,11 +36,15 @@ struct ScaledPencil {
 ScaledPencil scaled_pencil(const ComplexMatrix& M, const AssembledScalings& scalings);
 
 // The D/G upper bound minimized over Hermitian X_i > 0 and G_i (Young, Newlin & Doyle 1995) for
-// any structure: upper, D and G filled in, the rest of the result untouched.
-void mu_upper_bound_dg(const ComplexMatrix& M, const BlockStructure& blocks, MussvResult& result);
+// any structure: upper, D and G filled in, the rest of the result untouched. The minimization
+// stops early once the bound is within 1e-6 (relative) of `lower`, a known lower bound (0: none).
+void mu_upper_bound_dg(const ComplexMatrix& M, const BlockStructure& blocks, double lower,
+                       MussvResult& result);
 
-// The power-iteration lower bound: lower and Delta filled in, the rest untouched.
+// The power-iteration lower bound: lower and Delta filled in, the rest untouched. The restarts
+// and the real sweeps stop once the bound is within 1e-6 of `upper`, a known upper bound (inf:
+// none).
 void mu_lower_bound_power(const ComplexMatrix& M, const BlockStructure& blocks,
-                          const MussvOptions& options, MussvResult& result);
+                          const MussvOptions& options, double upper, MussvResult& result);
 
 }  // namespace quell::robust_detail

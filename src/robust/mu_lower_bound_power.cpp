@@ -22,12 +22,15 @@ namespace {
 
 constexpr int kPowerIterations = 200;
 // The iteration has converged when |λ| changes by less than this (relative) in one step.
-constexpr double kPowerTolerance = 1e-12;
+constexpr double kPowerTolerance = 1e-10;
 // An eigenvalue of M Q counts as real when |Im λ| ≤ kRealTolerance·|λ|: the bisection of a
 // crossing reaches ~1e-15 in the swept parameter, so a crossing gives |Im λ|/|λ| far below this.
 constexpr double kRealTolerance = 1e-10;
-constexpr int kSweepPoints = 24;  // grid of a swept parameter before bisection
-constexpr int kBisections = 60;
+constexpr int kSweepPoints = 16;  // grid of a swept parameter before bisection
+constexpr int kBisections = 45;   // the bracket shrinks to 2⁻⁴⁵ ≈ 3e-14 of the grid step
+// The restarts and sweeps stop once the lower bound is within this (relative) of the upper one:
+// AB13MD's bound is itself accurate to ~1e-6.
+constexpr double kBoundsMet = 1e-6;
 // Eigenvalues of M Q below kNegligible·σ̄(M) are rounding errors of zero ones (ε·n·σ̄(M)).
 constexpr double kNegligible = 1e-12;
 
@@ -37,14 +40,26 @@ struct Candidate {
   ComplexMatrix Delta;
 };
 
-// Keeps Δ = Q/λ for the largest admissible eigenvalue λ of M Q: any for complex structures (the
-// phase is absorbed by the blocks), real ones only when a block is real.
-void consider(const ComplexMatrix& M, const ComplexMatrix& Q, bool real_blocks, Candidate& best) {
-  const double norm = Eigen::JacobiSVD<ComplexMatrix>(Q).singularValues()(0);
+// σ̄(Q) of a block-diagonal Q: the largest σ̄ of its blocks.
+double structured_norm(const BlockStructure& blocks, const std::vector<BlockOffset>& offsets,
+                       const ComplexMatrix& Q) {
+  double norm = 0.0;
+  for (std::size_t i = 0; i < blocks.size(); ++i) {
+    const auto Qi = Q.block(offsets[i].r, offsets[i].c, blocks[i].rows, blocks[i].cols);
+    norm = std::max(norm, blocks[i].kind == BlockKind::full_complex
+                              ? Eigen::JacobiSVD<ComplexMatrix>(Qi).singularValues()(0)
+                              : std::abs(Qi(0, 0)));
+  }
+  return norm;
+}
+
+// Keeps Δ = Q/λ for the largest admissible eigenvalue λ of M Q (its eigenvalues given): any for
+// complex structures (the phase is absorbed by the blocks), real ones only when a block is real.
+void consider(const ComplexVector& eigenvalues, const ComplexMatrix& Q, double norm,
+              bool real_blocks, Candidate& best) {
   if (norm == 0.0) return;
-  const Eigen::ComplexEigenSolver<ComplexMatrix> eig(M * Q, false);
-  for (Eigen::Index k = 0; k < eig.eigenvalues().size(); ++k) {
-    const Complex lambda = eig.eigenvalues()(k);
+  for (Eigen::Index k = 0; k < eigenvalues.size(); ++k) {
+    const Complex lambda = eigenvalues(k);
     const double magnitude = std::abs(lambda);
     if (magnitude <= best.floor || magnitude / norm <= best.lower) continue;
     if (real_blocks && std::abs(lambda.imag()) > kRealTolerance * magnitude) continue;
@@ -119,6 +134,7 @@ ComplexMatrix singular_start(const ComplexMatrix& M, const BlockStructure& block
 // The eigenvectors of the last alignment: x (Σc) and u = Mᴴ y (Σr).
 struct Alignment {
   ComplexVector x, u;
+  double rho = 0.0;  // |λ|/σ̄(Q) reached
 };
 
 Alignment power_iteration(const ComplexMatrix& M, const BlockStructure& blocks,
@@ -127,19 +143,23 @@ Alignment power_iteration(const ComplexMatrix& M, const BlockStructure& blocks,
   Alignment last;
   double previous = -1.0;
   for (int iteration = 0; iteration < kPowerIterations; ++iteration) {
-    consider(M, Q, real_blocks, best);
     const Eigen::ComplexEigenSolver<ComplexMatrix> eig(M * Q);
+    const double norm = structured_norm(blocks, offsets, Q);
+    consider(eig.eigenvalues(), Q, norm, real_blocks, best);
     Eigen::Index k = 0;
     eig.eigenvalues().cwiseAbs().maxCoeff(&k);
     const Complex lambda = eig.eigenvalues()(k);
     if (std::abs(lambda) == 0.0) return last;
-    const Eigen::PartialPivLU<ComplexMatrix> lu(eig.eigenvectors());
-    // yᴴ = row k of V⁻¹, so that yᴴ x = 1.
-    const ComplexVector y = lu.solve(ComplexMatrix::Identity(M.rows(), M.rows())).row(k).adjoint();
+    // yᴴ = row k of V⁻¹ (Vᴴ y = e_k), so that yᴴ x = 1.
+    const ComplexVector y =
+        eig.eigenvectors().adjoint().partialPivLu().solve(ComplexVector::Unit(M.rows(), k));
     if (!y.allFinite()) return last;
-    last = {.x = eig.eigenvectors().col(k), .u = M.adjoint() * y};
+    last = {.x = eig.eigenvectors().col(k), .u = M.adjoint() * y, .rho = std::abs(lambda) / norm};
+    const ComplexMatrix before = Q;
     align(blocks, offsets, last.x, last.u, std::conj(lambda), Q);
-    if (std::abs(std::abs(lambda) - previous) <= kPowerTolerance * std::abs(lambda)) break;
+    // A fixed point (real blocks flip between ±1 and settle), or |λ| converged.
+    if (Q == before || std::abs(std::abs(lambda) - previous) <= kPowerTolerance * std::abs(lambda))
+      break;
     previous = std::abs(lambda);
   }
   return last;
@@ -148,7 +168,8 @@ Alignment power_iteration(const ComplexMatrix& M, const BlockStructure& blocks,
 // Sweeps Q(p) = set(p) over [lo, hi] for eigenvalues of M Q(p) crossing the real axis, tracked
 // between grid points by nearest neighbour, and bisects each crossing.
 template <class Set>
-void sweep_crossings(const ComplexMatrix& M, double lo, double hi, const Set& set, bool real_blocks,
+void sweep_crossings(const ComplexMatrix& M, const BlockStructure& blocks,
+                     const std::vector<BlockOffset>& offsets, double lo, double hi, const Set& set,
                      Candidate& best) {
   const auto spectrum = [&](double p) {
     return Eigen::ComplexEigenSolver<ComplexMatrix>(M * set(p), false).eigenvalues().eval();
@@ -178,7 +199,8 @@ void sweep_crossings(const ComplexMatrix& M, double lo, double hi, const Set& se
           right = value;
         }
       }
-      consider(M, set(0.5 * (a + b)), real_blocks, best);
+      const ComplexMatrix Q = set(0.5 * (a + b));
+      consider(spectrum(0.5 * (a + b)), Q, structured_norm(blocks, offsets, Q), true, best);
     }
     p0 = p1;
     e0 = e1;
@@ -196,7 +218,7 @@ void sweep_real_parameters(const ComplexMatrix& M, const BlockStructure& blocks,
           q * ComplexMatrix::Identity(blocks[i].rows, blocks[i].rows);
       return Qp;
     };
-    sweep_crossings(M, -1.0, 1.0, set, true, best);
+    sweep_crossings(M, blocks, offsets, -1.0, 1.0, set, best);
   }
   const bool complex_blocks = std::any_of(blocks.begin(), blocks.end(), [](const auto& block) {
     return block.kind != BlockKind::repeated_real;
@@ -210,7 +232,7 @@ void sweep_real_parameters(const ComplexMatrix& M, const BlockStructure& blocks,
             std::polar(1.0, phase);
     return Qp;
   };
-  sweep_crossings(M, 0.0, 2.0 * std::numbers::pi, rotate, true, best);
+  sweep_crossings(M, blocks, offsets, 0.0, 2.0 * std::numbers::pi, rotate, best);
 }
 
 // The vertices q_i = sign Re(e^{jθ} sᵢ), sᵢ = uᵢᴴ xᵢ, θ ∈ [0, π), of the real blocks: the
@@ -247,18 +269,27 @@ void sweep_phase_vertices(const ComplexMatrix& M, const BlockStructure& blocks,
 }  // namespace
 
 void mu_lower_bound_power(const ComplexMatrix& M, const BlockStructure& blocks,
-                          const MussvOptions& options, MussvResult& result) {
+                          const MussvOptions& options, double upper, MussvResult& result) {
   const std::vector<BlockOffset> offsets = block_offsets(blocks);
   const bool real_blocks = has_real_blocks(blocks);
   std::mt19937_64 generator(options.seed);
   Candidate best{.floor = kNegligible * Eigen::JacobiSVD<ComplexMatrix>(M).singularValues()(0)};
-  for (int start = 0; start <= options.restarts; ++start) {
+  const auto met = [&] { return best.lower >= upper * (1.0 - kBoundsMet); };
+  ComplexMatrix best_Q;
+  Alignment best_alignment;
+  for (int start = 0; start <= options.restarts && !met(); ++start) {
     ComplexMatrix Q =
         start == 0 ? singular_start(M, blocks, offsets) : random_start(blocks, offsets, generator);
     const Alignment alignment = power_iteration(M, blocks, offsets, real_blocks, Q, best);
-    if (!real_blocks) continue;
-    sweep_real_parameters(M, blocks, offsets, Q, best);
-    sweep_phase_vertices(M, blocks, offsets, Q, alignment, best);
+    if (start == 0 || alignment.rho > best_alignment.rho) {
+      best_Q = Q;
+      best_alignment = alignment;
+    }
+  }
+  // The real sweeps from the start that reached the largest spectral radius.
+  if (real_blocks && !met()) {
+    sweep_real_parameters(M, blocks, offsets, best_Q, best);
+    if (!met()) sweep_phase_vertices(M, blocks, offsets, best_Q, best_alignment, best);
   }
   result.lower = best.lower;
   result.Delta = best.lower > 0.0

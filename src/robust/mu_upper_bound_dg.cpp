@@ -19,15 +19,17 @@ namespace quell::robust_detail {
 namespace {
 
 // The temperatures of the smoothing, relative to σ̄(M)² = 1 after scaling: the smoothed value
-// exceeds λ_max by at most t·log(n), so the last stage is within 1e-9·log(n) of the non-smooth
+// exceeds λ_max by at most t·log(n), so the last stage is within 1e-8·log(n) of the non-smooth
 // objective at the same scalings.
-constexpr double kTemperatures[] = {1e-2, 1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9};
+constexpr double kTemperatures[] = {1e-2, 1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8};
 // BFGS iterations per temperature, and its stop: a step that changes the smoothed value by less
 // than kStallTolerance (relative) three times in a row.
 constexpr int kIterationsPerStage = 150;
 constexpr double kStallTolerance = 1e-13;
 constexpr double kArmijo = 1e-4;  // sufficient decrease of the backtracking line search
 constexpr int kBacktracks = 40;
+// The minimization stops once the bound is within this (relative) of a known lower bound.
+constexpr double kBoundsMet = 1e-6;
 // The scalings are kept within a box: |log| of each diagonal entry of X_i (a full block's
 // scale, the diagonal of L_i L_iᴴ's factor) ≤ kLogLimit and |G_i| entries ≤ kGLimit (M scaled
 // to σ̄ = 1). The bound is a generalized eigenvalue of (A, X_r); with cond(X_r) ≤ e^{2·9} ≈ 7e7
@@ -161,7 +163,8 @@ Smoothed smoothed_bound(const ComplexMatrix& M, const BlockStructure& blocks,
 
 }  // namespace
 
-void mu_upper_bound_dg(const ComplexMatrix& M, const BlockStructure& blocks, MussvResult& result) {
+void mu_upper_bound_dg(const ComplexMatrix& M, const BlockStructure& blocks, double lower,
+                       MussvResult& result) {
   const double scale = Eigen::JacobiSVD<ComplexMatrix>(M).singularValues()(0);
   const ComplexMatrix Ms = M / scale;
   const std::vector<BlockOffset> offsets = block_offsets(blocks);
@@ -169,11 +172,14 @@ void mu_upper_bound_dg(const ComplexMatrix& M, const BlockStructure& blocks, Mus
   for (const UncertaintyBlock& block : blocks) count += parameter_count(block);
   Vector theta = Vector::Zero(count), best_theta = theta;
   double best = std::numeric_limits<double>::infinity();
+  const double target = std::pow(lower / scale * (1.0 + kBoundsMet), 2);
   for (const double t : kTemperatures) {
+    if (best <= target) break;
     Smoothed current = smoothed_bound(Ms, blocks, offsets, theta, t);
     Matrix H = Matrix::Identity(count, count);  // inverse Hessian estimate
     int stalls = 0;
-    for (int iteration = 0; iteration < kIterationsPerStage && stalls < 3; ++iteration) {
+    for (int iteration = 0; iteration < kIterationsPerStage && stalls < 3 && best > target;
+         ++iteration) {
       if (current.lambda_max < best) {
         best = current.lambda_max;
         best_theta = theta;

@@ -5,6 +5,7 @@
 #include "quell/robust/mussv.hpp"
 
 #include <algorithm>
+#include <limits>
 
 #include "quell/base/error.hpp"
 #include "quell/linalg/structured_singular_value.hpp"
@@ -69,13 +70,16 @@ MussvResult mussv(const ComplexMatrix& M, const BlockStructure& blocks,
     result.Delta = ComplexMatrix::Zero(M.cols(), M.rows());
     return result;
   }
+  // Each bound stops early when it meets the other: AB13MD's first, else the lower bound first.
   if (ab13md_accepts(blocks)) {
     upper_bound_ab13md(M, blocks, result);
+    robust_detail::mu_lower_bound_power(M, blocks, options, result.upper, result);
   } else {
-    robust_detail::mu_upper_bound_dg(M, blocks, result);
+    robust_detail::mu_lower_bound_power(M, blocks, options, std::numeric_limits<double>::infinity(),
+                                        result);
+    robust_detail::mu_upper_bound_dg(M, blocks, result.lower, result);
     result.method = MuUpperMethod::dg_scaling;
   }
-  robust_detail::mu_lower_bound_power(M, blocks, options, result);
   return result;
 }
 

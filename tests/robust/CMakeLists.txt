@@ -3,4 +3,5 @@ quell_test(test_robust
     test_block_structure.cpp
     test_mussv.cpp
     test_mussv_frequency.cpp
+    test_uncertain_model.cpp
   DEPENDS quell::robust)

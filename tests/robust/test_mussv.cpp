@@ -133,7 +133,7 @@ TEST(Mussv, RankOneRealScalarsClosedForm) {
   expect_consistent(M, blocks, r);
   // Second method: quell's own D/G minimization on the same structure.
   MussvResult own;
-  robust_detail::mu_upper_bound_dg(M, blocks, own);
+  robust_detail::mu_upper_bound_dg(M, blocks, 0.0, own);
   EXPECT_GE(own.upper, exact * (1 - kDgTolerance));
   EXPECT_LE(own.upper, exact * (1 + kOwnRankOne));
   EXPECT_NEAR(mu_scaled_bound(M, blocks, own.D, own.G) / own.upper, 1.0, kDgTolerance);
@@ -150,7 +150,7 @@ TEST(Mussv, RankOneRealVectorsRealScalarsClosedForm) {
   for (const char* text : {"-1,0;-1,0;-1,0", "-1,0;1,1;-1,0"}) {
     expect_exact(M, text, exact, MuUpperMethod::ab13md, kAb13mdTolerance);
     MussvResult own;
-    robust_detail::mu_upper_bound_dg(M, parse_block_structure(text), own);
+    robust_detail::mu_upper_bound_dg(M, parse_block_structure(text), 0.0, own);
     EXPECT_NEAR(own.upper / exact, 1.0, kDgTolerance) << text;
   }
 }
@@ -228,7 +228,7 @@ TEST(Mussv, SlicotExampleAndOwnMinimizationAgree) {
   EXPECT_NEAR(r.upper / kPublished, 1.0, kPublishedDigits);
   expect_consistent(M, blocks, r);
   MussvResult own;
-  robust_detail::mu_upper_bound_dg(M, blocks, own);
+  robust_detail::mu_upper_bound_dg(M, blocks, 0.0, own);
   EXPECT_NEAR(own.upper / kPublished, 1.0, kDgTolerance);
 }
 
