@@ -10,4 +10,5 @@ quell_module(robust
     upper_lft.cpp
     uncertain_second_order.cpp
     usample.cpp
+    robstab.cpp
   DEPENDS quell::analysis)

@@ -16,7 +16,10 @@ namespace {
 
 // AB13MD takes full complex blocks (square; a non-square one is padded with zero rows or
 // columns of M, which leaves μ unchanged) and scalars, complex or real, but no repeated scalar.
+// A structure of one real scalar is left out: AB13MD (libslicot 5.0) returns 0 for it even for
+// a real M ≠ 0, where μ = |M|.
 bool ab13md_accepts(const BlockStructure& blocks) {
+  if (blocks.size() == 1 && blocks[0].kind == BlockKind::repeated_real) return false;
   return std::all_of(blocks.begin(), blocks.end(), [](const UncertaintyBlock& block) {
     return block.kind == BlockKind::full_complex || block.rows == 1;
   });

@@ -4,4 +4,5 @@ quell_test(test_robust
     test_mussv.cpp
     test_mussv_frequency.cpp
     test_uncertain_model.cpp
+    test_robstab.cpp
   DEPENDS quell::robust)

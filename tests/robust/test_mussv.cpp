@@ -263,6 +263,18 @@ TEST(Mussv, BadInputIsOneClearMessage) {
             "mussv: M has non-finite entries (NaN or Inf)");
 }
 
+// Oracle: one real scalar, det(1 − mδ) = 0 at δ = 1/m for a real m (μ = |m|), never for a
+// complex one (μ = 0); AB13MD returns 0 for the real case, so quell's own bound serves it.
+TEST(Mussv, OneRealScalar) {
+  ComplexMatrix M(1, 1);
+  M << -0.676;
+  expect_exact(M, "-1,0", 0.676, MuUpperMethod::dg_scaling, kDgTolerance);
+  M << Complex(-0.676, 0.1);
+  const MussvResult r = mussv(M, parse_block_structure("-1,0"));
+  EXPECT_EQ(r.lower, 0.0);
+  EXPECT_LE(r.upper, 1e-3);  // the G scaling drives it towards μ = 0, to the box on G
+}
+
 // M = 0: μ = 0 for every structure, without calling the solvers.
 TEST(Mussv, ZeroMatrixHasZeroMu) {
   const BlockStructure blocks = parse_block_structure("2,0;1,2");

@@ -1,0 +1,55 @@
+// Robust stability margin (MATLAB robstab): the largest factor k such that the loop M–Δ is
+// stable for every Δ in the structure with ‖Δ‖ < k, k = 1 / sup_ω μ(M(jω)) (Packard & Doyle,
+// Automatica 29, 1993, §10; Zhou, Doyle & Glover 1996, Theorem 11.8), bounded by the μ bounds
+// over frequency; for an uncertain plant and a controller, the destabilizing parameter values in
+// physical units, checked by the poles of the loop built with them.
+#pragma once
+
+#include <vector>
+
+#include "quell/linalg/types.hpp"
+#include "quell/lti/state_space.hpp"
+#include "quell/robust/block_structure.hpp"
+#include "quell/robust/mussv_frequency.hpp"
+#include "quell/robust/uncertain_model.hpp"
+
+namespace quell {
+
+struct RobstabOptions {
+  MussvFrequencyOptions mussv;
+  // The frequencies (rad/s, ascending); empty: ω = 0 and the default grid of M (200 points).
+  Vector frequencies;
+};
+
+struct RobustStabilityMargin {
+  double lower = 0.0;  // 1 / peak μ upper bound: stable for every ‖Δ‖ < lower (on the grid)
+  double upper = 0.0;  // 1 / peak μ lower bound: a Δ of norm `upper` destabilizes (inf: none found)
+  double critical_frequency = 0.0;  // rad/s where that Δ puts a pole of the loop
+  Matrix Delta;  // that Δ (normalized, real on real blocks), empty if none was found
+  MussvFrequencyResult mu;
+};
+
+// The margin of the stable loop M–Δ (M(s) from Δ's outputs to its inputs, Σc outputs and Σr
+// inputs for the structure). Throws InvalidArgument if M does not fit the structure or is
+// unstable (Δ = 0 is then already unstable); as mussv_frequency otherwise.
+RobustStabilityMargin robstab(const StateSpace& M, const BlockStructure& blocks,
+                              const RobstabOptions& options = {});
+
+struct PhysicalRobustStability {
+  RobustStabilityMargin margin;       // for δ normalized to [−1, 1] over each parameter's range
+  std::vector<double> destabilizing;  // the parameter values of margin.Delta (empty if none)
+  ComplexVector poles;                // of the closed loop with the plant at those values
+  // The pole nearest j·critical_frequency and its distance relative to max(ω, the smallest
+  // nominal closed-loop pole magnitude): ≤ 0.01 is "on the axis within 1 %".
+  Complex critical_pole;
+  double axis_distance = 0.0;
+};
+
+// The margin of the plant's family under the controller K (y → u, negative feedback u = −K y),
+// with the worst parameter values in physical units and the verification by poles. The ranges
+// scale about their centres: a margin k means stability for every pᵢ in cᵢ ± k·hᵢ. Throws
+// InvalidArgument if K does not fit the plant or the loop at the centres is unstable.
+PhysicalRobustStability robstab(const UncertainModel& plant, const StateSpace& K,
+                                const RobstabOptions& options = {});
+
+}  // namespace quell

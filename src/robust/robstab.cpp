@@ -1,0 +1,79 @@
+// Robust stability margins from μ over frequency (Packard & Doyle, Automatica 29, 1993, §10;
+// Zhou, Doyle & Glover, "Robust and Optimal Control", 1996, Theorem 11.8: M–Δ is stable for all
+// stable Δ with ‖Δ‖∞ < 1/β iff sup_ω μ(M(jω)) ≤ β), and their check by the poles of the loop
+// closed with the destabilizing perturbation found by the lower bound.
+#include "quell/robust/robstab.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "quell/analysis/freqresp.hpp"
+#include "quell/analysis/poles.hpp"
+#include "quell/base/error.hpp"
+#include "quell/lti/interconnect.hpp"
+#include "quell/robust/upper_lft.hpp"
+
+namespace quell {
+namespace {
+
+constexpr Eigen::Index kDefaultPoints = 200;
+
+// u = −K y around P's last inputs and outputs.
+StateSpace negative_feedback_loop(const StateSpace& P, const StateSpace& K) {
+  return lft(P, StateSpace(K.A(), K.B(), -K.C(), -K.D(), K.Ts()));
+}
+
+}  // namespace
+
+RobustStabilityMargin robstab(const StateSpace& M, const BlockStructure& blocks,
+                              const RobstabOptions& options) {
+  check_block_structure(blocks, M.ny(), M.nu(), "robstab: M");
+  require(stability(M) == Stability::stable,
+          "robstab: the nominal loop M is {} (expected stable: Δ = 0 must be stable)",
+          to_string(stability(M)));
+  Vector w = options.frequencies;
+  if (w.size() == 0) {
+    const Vector grid = default_frequencies(M, kDefaultPoints);
+    w.resize(grid.size() + 1);
+    w << 0.0, grid;  // ω = 0: a real pole crossing through the origin
+  }
+  RobustStabilityMargin margin;
+  margin.mu = mussv_frequency(M, blocks, w, options.mussv);
+  const double inf = std::numeric_limits<double>::infinity();
+  margin.lower = margin.mu.peak_upper > 0.0 ? 1.0 / margin.mu.peak_upper : inf;
+  margin.upper = margin.mu.peak_lower > 0.0 ? 1.0 / margin.mu.peak_lower : inf;
+  if (margin.mu.peak_lower > 0.0) {
+    margin.critical_frequency = margin.mu.peak_lower_frequency;
+    margin.Delta = margin.mu.worst.Delta.real();
+  }
+  return margin;
+}
+
+PhysicalRobustStability robstab(const UncertainModel& plant, const StateSpace& K,
+                                const RobstabOptions& options) {
+  const Eigen::Index R = plant.perturbation_size();
+  const Eigen::Index ny = plant.P.ny() - R, nu = plant.P.nu() - R;
+  require(K.nu() == ny && K.ny() == nu,
+          "robstab: K has {} inputs and {} outputs, the plant {} outputs and {} inputs (expected "
+          "K: y -> u)",
+          K.nu(), K.ny(), ny, nu);
+  const StateSpace M = negative_feedback_loop(plant.P, K);
+  PhysicalRobustStability result{.margin = robstab(M, plant.blocks(), options)};
+  if (result.margin.Delta.size() == 0) return result;
+  Eigen::Index at = 0;
+  for (std::size_t i = 0; i < plant.parameters.size(); ++i) {
+    result.destabilizing.push_back(plant.parameters[i].value(result.margin.Delta(at, at)));
+    at += plant.repetitions[i];
+  }
+  result.poles = poles(negative_feedback_loop(upper_lft(plant.P, result.margin.Delta), K));
+  const Complex critical(0.0, result.margin.critical_frequency);
+  Eigen::Index nearest = 0;
+  (result.poles.array() - critical).abs().minCoeff(&nearest);
+  result.critical_pole = result.poles(nearest);
+  const double scale = std::max(result.margin.critical_frequency, poles(M).cwiseAbs().minCoeff());
+  result.axis_distance = std::abs(result.critical_pole - critical) / scale;
+  return result;
+}
+
+}  // namespace quell

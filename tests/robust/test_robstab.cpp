@@ -1,0 +1,78 @@
+// Robust stability margin against a closed form: a chain ground–k₀–m₀–k₀₁–m₁–k₁₂–m₂ with
+// positive position feedback u = g x₂ at m₂ is stable while the springs in series stay stiffer
+// than g (Thomson–Tait: M, C > 0, so stable iff the closed-loop stiffness K − g e₂e₂ᵀ > 0), i.e.
+// for k₀ > k₀* = 1/(1/g − 1/k₀₁ − 1/k₁₂); with k₀ ∈ c ± h the margin is (c − k₀*)/h, lost at
+// ω = 0. Second oracle: seeded samples inside the ranges are all stable.
+#include <gtest/gtest.h>
+
+#include "quell/analysis/poles.hpp"
+#include "quell/base/error.hpp"
+#include "quell/lti/interconnect.hpp"
+#include "quell/robust/robstab.hpp"
+#include "quell/robust/uncertain_model.hpp"
+#include "thrown_message.hpp"
+
+namespace quell {
+namespace {
+
+// The margin's upper bound comes from the exact μ at ω = 0 (a real 1×1 M(0)); AB13MD's bound
+// there is exact too, to its threshold.
+constexpr double kMarginTolerance = 1e-6;
+constexpr double kOnAxis = 0.01;  // the task's "on the axis within 1 %"
+
+constexpr double kGain = 20.0, k01 = 200.0, k12 = 150.0;
+
+SecondOrderSystem chain(double k0) {
+  Matrix K(3, 3);
+  K << k0 + k01, -k01, 0.0, -k01, k01 + k12, -k12, 0.0, -k12, k12;
+  const Matrix M = Vector::Constant(3, 1.0).asDiagonal();
+  SecondOrderSystem s;
+  s.M = M.sparseView();
+  s.K = K.sparseView();
+  s.C = Matrix(0.05 * M + 2e-3 * K).sparseView();
+  s.F = Vector::Unit(3, 2);
+  s.Cd = Vector::Unit(3, 2).transpose();
+  s.Cv = s.Ca = Matrix::Zero(1, 3);
+  s.base_displacement = s.base_velocity = s.base_acceleration = Matrix::Zero(1, 1);
+  s.input_names = {"f"};
+  s.output_names = {"x2"};
+  return s;
+}
+
+TEST(Robstab, PositivePositionFeedbackMarginIsTheSeriesSpringClosedForm) {
+  const UncertainParameter k0 = uncertain_range("k0", 100.0, 50.0, 150.0);
+  const UncertainModel plant = uncertain_second_order(chain(k0.nominal), {spring(k0, 0, -1, 3)});
+  const StateSpace K = StateSpace::gain(Matrix::Constant(1, 1, -kGain));  // u = −K y = g y
+  const PhysicalRobustStability r = robstab(plant, K);
+  const double critical = 1.0 / (1.0 / kGain - 1.0 / k01 - 1.0 / k12);  // 26.087
+  const double exact = (k0.center() - critical) / k0.half_range();      // 1.478
+  EXPECT_LE(r.margin.lower, exact * (1 + kMarginTolerance));
+  EXPECT_NEAR(r.margin.upper / exact, 1.0, kMarginTolerance);
+  EXPECT_EQ(r.margin.critical_frequency, 0.0);
+  ASSERT_EQ(r.destabilizing.size(), 1u);
+  EXPECT_NEAR(r.destabilizing[0] / critical, 1.0, kMarginTolerance);
+  EXPECT_LE(r.axis_distance, kOnAxis);
+  // Second oracle: the family inside its ranges (margin > 1) is stable, sample by sample.
+  for (const std::vector<double>& values : usample(plant, 30, 7)) {
+    // u = g y closed directly (quell::lft is positive feedback).
+    const StateSpace loop =
+        lft(instantiate(plant, values), StateSpace::gain(Matrix::Constant(1, 1, kGain)));
+    EXPECT_EQ(stability(loop), Stability::stable) << values[0];
+  }
+}
+
+TEST(Robstab, BadInputIsOneClearMessage) {
+  const UncertainModel plant = uncertain_second_order(
+      chain(100.0), {spring(uncertain_range("k0", 100.0, 50.0, 150.0), 0, -1, 3)});
+  EXPECT_EQ(testing::thrown_message<InvalidArgument>(
+                [&] { robstab(plant, StateSpace::gain(Matrix::Zero(2, 1))); }),
+            "robstab: K has 1 inputs and 2 outputs, the plant 1 outputs and 1 inputs (expected "
+            "K: y -> u)");
+  // Gain 1000 > the series stiffness 46: the loop at the centres is already unstable.
+  EXPECT_EQ(testing::thrown_message<InvalidArgument>(
+                [&] { robstab(plant, StateSpace::gain(Matrix::Constant(1, 1, -1000.0))); }),
+            "robstab: the nominal loop M is unstable (expected stable: Δ = 0 must be stable)");
+}
+
+}  // namespace
+}  // namespace quell
