@@ -26,9 +26,10 @@ add_executable(quell
   cmd_place.cpp
   cmd_minreal.cpp
   cmd_d2c.cpp
-  cmd_dss.cpp)
+  cmd_dss.cpp
+  cmd_robust.cpp)
 target_link_libraries(quell PRIVATE quell::analysis quell::simulation quell::io quell::modal quell::reduction quell::control quell::vibration quell::hardware quell::codegen quell::yaml
-                                    quell::signal quell::study quell::report CLI11::CLI11
+                                    quell::signal quell::study quell::report quell::robust CLI11::CLI11
                                     quell_warnings)
 # A position-dependent executable, though the libraries are PIC for the Python extension: a PIE
 # start spends ~6 ms more in relocations (15 against 9 ms for `quell --version`).

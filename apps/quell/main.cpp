@@ -56,6 +56,7 @@ int main(int argc, char** argv) {
   quell::cli::add_minreal_commands(app);
   quell::cli::add_d2c_commands(app);
   quell::cli::add_dss_command(app);
+  quell::cli::add_mussv_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -8,3 +8,8 @@ quell_test(test_cli SOURCES cli_test.cpp test_cli_ss.cpp test_cli_reduce.cpp tes
 target_compile_definitions(test_cli PRIVATE QUELL_EXE="$<TARGET_FILE:quell>"
                                            QUELL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_cli quell)
+
+quell_test(test_cli_robust SOURCES test_cli_mussv.cpp DEPENDS quell::io quell::robust)
+target_compile_definitions(test_cli_robust PRIVATE QUELL_EXE="$<TARGET_FILE:quell>"
+                                                  QUELL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(test_cli_robust quell)

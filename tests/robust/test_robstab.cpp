@@ -10,6 +10,7 @@
 #include "quell/lti/interconnect.hpp"
 #include "quell/robust/robstab.hpp"
 #include "quell/robust/uncertain_model.hpp"
+#include "series_spring_chain.hpp"
 #include "thrown_message.hpp"
 
 namespace quell {
@@ -20,32 +21,16 @@ namespace {
 constexpr double kMarginTolerance = 1e-6;
 constexpr double kOnAxis = 0.01;  // the task's "on the axis within 1 %"
 
-constexpr double kGain = 20.0, k01 = 200.0, k12 = 150.0;
-
-SecondOrderSystem chain(double k0) {
-  Matrix K(3, 3);
-  K << k0 + k01, -k01, 0.0, -k01, k01 + k12, -k12, 0.0, -k12, k12;
-  const Matrix M = Vector::Constant(3, 1.0).asDiagonal();
-  SecondOrderSystem s;
-  s.M = M.sparseView();
-  s.K = K.sparseView();
-  s.C = Matrix(0.05 * M + 2e-3 * K).sparseView();
-  s.F = Vector::Unit(3, 2);
-  s.Cd = Vector::Unit(3, 2).transpose();
-  s.Cv = s.Ca = Matrix::Zero(1, 3);
-  s.base_displacement = s.base_velocity = s.base_acceleration = Matrix::Zero(1, 1);
-  s.input_names = {"f"};
-  s.output_names = {"x2"};
-  return s;
-}
+constexpr double kGain = 20.0;
 
 TEST(Robstab, PositivePositionFeedbackMarginIsTheSeriesSpringClosedForm) {
   const UncertainParameter k0 = uncertain_range("k0", 100.0, 50.0, 150.0);
-  const UncertainModel plant = uncertain_second_order(chain(k0.nominal), {spring(k0, 0, -1, 3)});
+  const UncertainModel plant =
+      uncertain_second_order(testing::series_spring_chain(k0.nominal), {spring(k0, 0, -1, 3)});
   const StateSpace K = StateSpace::gain(Matrix::Constant(1, 1, -kGain));  // u = −K y = g y
   const PhysicalRobustStability r = robstab(plant, K);
-  const double critical = 1.0 / (1.0 / kGain - 1.0 / k01 - 1.0 / k12);  // 26.087
-  const double exact = (k0.center() - critical) / k0.half_range();      // 1.478
+  const double critical = testing::series_spring_critical_k0(kGain);  // 26.087
+  const double exact = (k0.center() - critical) / k0.half_range();    // 1.478
   EXPECT_LE(r.margin.lower, exact * (1 + kMarginTolerance));
   EXPECT_NEAR(r.margin.upper / exact, 1.0, kMarginTolerance);
   EXPECT_EQ(r.margin.critical_frequency, 0.0);
@@ -62,8 +47,9 @@ TEST(Robstab, PositivePositionFeedbackMarginIsTheSeriesSpringClosedForm) {
 }
 
 TEST(Robstab, BadInputIsOneClearMessage) {
-  const UncertainModel plant = uncertain_second_order(
-      chain(100.0), {spring(uncertain_range("k0", 100.0, 50.0, 150.0), 0, -1, 3)});
+  const UncertainModel plant =
+      uncertain_second_order(testing::series_spring_chain(100.0),
+                             {spring(uncertain_range("k0", 100.0, 50.0, 150.0), 0, -1, 3)});
   EXPECT_EQ(testing::thrown_message<InvalidArgument>(
                 [&] { robstab(plant, StateSpace::gain(Matrix::Zero(2, 1))); }),
             "robstab: K has 1 inputs and 2 outputs, the plant 1 outputs and 1 inputs (expected "
