@@ -1,0 +1,14 @@
+quell_module(robust
+  SOURCES
+    block_structure.cpp
+    mu_scaled_bound.cpp
+    mu_upper_bound_dg.cpp
+    mu_lower_bound_power.cpp
+    mussv.cpp
+    mussv_frequency.cpp
+    uncertain_parameter.cpp
+    upper_lft.cpp
+    uncertain_second_order.cpp
+    usample.cpp
+    robstab.cpp
+  DEPENDS quell::analysis)
