@@ -8,7 +8,6 @@
 #include <optional>
 
 #include "commands.hpp"
-#include "dss_command.hpp"
 #include "quell/analysis/descriptor_analysis.hpp"
 #include "quell/base/error.hpp"
 #include "quell/io/json_value.hpp"

@@ -33,6 +33,7 @@ void add_zero_commands(CLI::App& app);     // zero, dcgain, damp
 void add_place_command(CLI::App& app);
 void add_minreal_commands(CLI::App& app);  // minreal, ctrb, obsv
 void add_d2c_commands(CLI::App& app);      // d2c, d2d
+void add_dss_command(CLI::App& app);
 
 // Prints one JSON object on stdout (the --json result of a subcommand).
 void print_json(const nlohmann::json& result);

@@ -8,7 +8,6 @@
 #include <iostream>
 
 #include "commands.hpp"
-#include "dss_command.hpp"
 #include "quell/base/error.hpp"
 #include "quell/base/heap.hpp"
 #include "quell/base/utf8.hpp"
