@@ -9,6 +9,8 @@
 //   const StateSpace T = thiran(0.025, 0.01);                             // order 3 all-pass
 #pragma once
 
+#include <vector>
+
 #include "quell/lti/state_space.hpp"
 
 namespace quell {
@@ -16,15 +18,23 @@ namespace quell {
 struct SystemDelays {
   double input_delay = 0.0;   // s, on every input
   double output_delay = 0.0;  // s, on every output
+  // Per channel (MATLAB's InputDelay / OutputDelay vectors), s: empty, or one entry per input
+  // (output), added to input_delay (output_delay).
+  std::vector<double> input_delays;
+  std::vector<double> output_delays;
 };
 
-// zoh discretization of y(t) = G(u(t − τi))(t − τo), exact at the samples for piecewise-constant
-// u. With τi = d·Ts + θ (θ > 0): x[k+1] = Φ x[k] + Γ(Ts − θ) u[k − d] + Φ(Ts − θ)Γ(θ) u[k − d − 1],
-// Φ(t) = e^{At}, Γ(t) = ∫₀ᵗ e^{As} ds B: (d + 1)·m extra states holding past inputs ([delay; x]
-// order as delay_input). With τo = d·Ts + θ (θ > 0): the output of the state θ before the sample,
-// C Φ(Ts − θ) x + (C Γ(Ts − θ) + D) u, delayed by d + 1 whole samples ((d + 1)·p extra states).
-// Whole-sample delays use d samples and no split. Throws InvalidArgument if sys is discrete, Ts
-// is not finite and positive, or a delay is negative or not finite.
+// zoh discretization of y_i(t) = ỹ_i(t − τo_i), ỹ = G(u_j(t − τi_j)), exact at the samples for
+// piecewise-constant u, every channel with its own delay and both sides at once. With
+// τi_j = d_j·Ts + θ_j (θ_j > 0) the plant sees u_j[k − d_j − 1] on the first θ_j of each interval
+// and u_j[k − d_j] on the rest: x[k+1] = Φ x[k] + Σ_j Γ(Ts − θ_j) b_j u_j[k − d_j] +
+// Φ(Ts − θ_j)Γ(θ_j) b_j u_j[k − d_j − 1], Φ(t) = e^{At}, Γ(t) = ∫₀ᵗ e^{As} ds B, with d_j + 1
+// past values of u_j as states (d_j for θ_j = 0). With τo_i = d_i·Ts + θ_i (θ_i > 0): output i
+// taken θ_i before the sample, ỹ_i(kTs + Ts − θ_i) (the inputs' switching inside the interval
+// included), held for d_i + 1 samples (d_i for θ_i = 0). States: [the past inputs, channel by
+// channel; x; the past outputs, channel by channel]. No delay at all: c2d(sys, Ts). Throws
+// InvalidArgument if sys is discrete, Ts is not finite and positive, a delay is negative or not
+// finite, or a per-channel vector has the wrong length (naming the side and the count).
 StateSpace c2d_delayed(const StateSpace& sys, double Ts, const SystemDelays& delays);
 
 // The order-N Thiran all-pass approximating z^{−D}, D = tau/Ts samples, N = ⌈D⌉ (MATLAB thiran):
