@@ -432,4 +432,38 @@ void ab13md_(const char* fact, const quell::fortran::fint* n, const quell::fortr
              const quell::fortran::fint* lzwork, quell::fortran::fint* info,
              quell::fortran::fchar_len);
 
+// SG03BD (SLICOT): the Cholesky factor U of the solution of the stable generalized Lyapunov
+// equation, op(A)ᵀ X op(E) + op(E)ᵀ X op(A) = −SCALE² op(B)ᵀ op(B) (DICO 'C') or
+// op(A)ᵀ X op(A) − op(E)ᵀ X op(E) = −SCALE² op(B)ᵀ op(B) ('D'), X = op(U)ᵀ op(U), by Penzl's
+// extension of Hammarling's method on the QZ form (FACT 'N': computed here). TRANS 'N': op(K) =
+// K, B M×N in an array of max(1, M, N) rows and N columns; U (N×N, upper triangular) overwrites
+// it. LDWORK ≥ max(1, 4N, 6N − 6). INFO 1: (nearly) singular pencil, perturbed; 4: QZ failed;
+// 5/6: the pencil is not c-/d-stable.
+void sg03bd_(const char* dico, const char* fact, const char* trans, const quell::fortran::fint* n,
+             const quell::fortran::fint* m, double* a, const quell::fortran::fint* lda, double* e,
+             const quell::fortran::fint* lde, double* q, const quell::fortran::fint* ldq, double* z,
+             const quell::fortran::fint* ldz, double* b, const quell::fortran::fint* ldb,
+             double* scale, double* alphar, double* alphai, double* beta, double* dwork,
+             const quell::fortran::fint* ldwork, quell::fortran::fint* info,
+             quell::fortran::fchar_len, quell::fortran::fchar_len, quell::fortran::fchar_len);
+
+// AG08BD (SLICOT): from the system pencil [A − λE, B; C, D] (A, E L×N), a regular pencil
+// Af − λEf (the leading NFZ×NFZ of A and E on exit) whose generalized eigenvalues are the finite
+// Smith zeros, with the infinite zeros (NIZ; INFZ(i) divisors of degree i, i ≤ DINFZ), the right
+// and left Kronecker indices (KRONR, KRONL) and the multiplicities of infinite eigenvalues (INFE)
+// (Misra, Van Dooren & Varga, Automatica 30, 1994). B and C are overwritten. INFZ N + 1, KRONR
+// N + M + 1, INFE 1 + min(L + P, N + M), KRONL L + P + 1, IWORK N + max(1, M); LDWORK ≥
+// max(4(L + N), max(L + P, M + N)(M + N) + max(1, 5 max(L + P, M + N))) with EQUIL 'S'.
+void ag08bd_(const char* equil, const quell::fortran::fint* l, const quell::fortran::fint* n,
+             const quell::fortran::fint* m, const quell::fortran::fint* p, double* a,
+             const quell::fortran::fint* lda, double* e, const quell::fortran::fint* lde, double* b,
+             const quell::fortran::fint* ldb, double* c, const quell::fortran::fint* ldc,
+             const double* d, const quell::fortran::fint* ldd, quell::fortran::fint* nfz,
+             quell::fortran::fint* nrank, quell::fortran::fint* niz, quell::fortran::fint* dinfz,
+             quell::fortran::fint* nkror, quell::fortran::fint* ninfe, quell::fortran::fint* nkrol,
+             quell::fortran::fint* infz, quell::fortran::fint* kronr, quell::fortran::fint* infe,
+             quell::fortran::fint* kronl, const double* tol, quell::fortran::fint* iwork,
+             double* dwork, const quell::fortran::fint* ldwork, quell::fortran::fint* info,
+             quell::fortran::fchar_len);
+
 }  // extern "C"

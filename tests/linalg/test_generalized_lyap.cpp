@@ -1,4 +1,6 @@
-// Tests of glyap / dglyap (SLICOT SG03AD) and generalized_eigenvalues (LAPACK DGGEV). Oracles:
+// Tests of glyap / dglyap (SLICOT SG03AD), glyapchol / dglyapchol (SLICOT SG03BD) and
+// generalized_eigenvalues (LAPACK DGGEV). Oracles: the factors' products against SG03AD's
+// solutions (a second method: Bartels–Stewart instead of Hammarling);
 // closed forms of the scalar equations; E invertible reduces each to the standard equation of
 // E⁻¹A (quell::lyap / dlyap, SB03MD: a second method); the pencil diag(−2, 1) − λ diag(1, 0),
 // whose finite eigenvalue is −2 and whose other one is infinite; the residual; the messages.
@@ -6,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/LU>
+#include <cmath>
 #include <random>
 
 #include "linalg/tolerances.hpp"
@@ -33,9 +36,13 @@ TEST(Glyap, ScalarClosedForms) {
               kClosedFormTolerance);
 }
 
-// Oracle: with X the solution of the standard equation of F = E⁻¹A and E⁻¹ Q E⁻ᵀ, A X Eᵀ + E X Aᵀ
-// + Q = E (F X + X Fᵀ + E⁻¹QE⁻ᵀ) Eᵀ = 0: the same X.
-TEST(Glyap, InvertibleEIsTheStandardEquationOfEInverseA) {
+// A stable F − 4I (F randn), E = 2I + 0.3·randn and G randn (n×2), seed 18: the pencil
+// (E F, E) is stable and Schur stable for 0.1·F.
+struct Pencil {
+  Matrix F, E, G;
+};
+
+Pencil seeded_pencil() {
   std::mt19937 rng(18);
   std::normal_distribution<double> n(0.0, 1.0);
   Matrix F(4, 4), E(4, 4), G(4, 2);
@@ -44,6 +51,13 @@ TEST(Glyap, InvertibleEIsTheStandardEquationOfEInverseA) {
   for (auto& x : G.reshaped()) x = n(rng);
   E += 2.0 * Matrix::Identity(4, 4);
   F -= 4.0 * Matrix::Identity(4, 4);  // stable enough for both equations below
+  return {F, E, G};
+}
+
+// Oracle: with X the solution of the standard equation of F = E⁻¹A and E⁻¹ Q E⁻ᵀ, A X Eᵀ + E X Aᵀ
+// + Q = E (F X + X Fᵀ + E⁻¹QE⁻ᵀ) Eᵀ = 0: the same X.
+TEST(Glyap, InvertibleEIsTheStandardEquationOfEInverseA) {
+  const auto [F, E, G] = seeded_pencil();
   const Matrix A = E * F, Q = G * G.transpose();
   const Matrix Einv = E.inverse();
   const Matrix Qs = Einv * Q * Einv.transpose();
@@ -64,6 +78,37 @@ TEST(Glyap, MessagesNameTheInput) {
   // The eigenvalue λ = a/e = 0 makes λ + λ = 0: singular.
   EXPECT_THAT([] { (void)glyap(scalar(0.0), scalar(1.0), scalar(1.0)); },
               ::testing::ThrowsMessage<NumericalError>(HasSubstr("singular")));
+}
+
+// Oracle: Rᵀ R of SG03BD's factor equals SG03AD's solution of the same equation with Q = B Bᵀ,
+// and R is upper triangular with a nonnegative diagonal.
+TEST(Glyapchol, FactorsProductIsTheSg03adSolution) {
+  const auto [F, E, B] = seeded_pencil();
+  const Matrix Q = B * B.transpose();
+  const LyapunovFactor c = glyapchol(E * F, E, B);
+  EXPECT_TRUE(matrices_near(c.R.transpose() * c.R, glyap(E * F, E, Q).X, kSecondMethodTolerance));
+  EXPECT_TRUE(c.R.isUpperTriangular(0.0));
+  EXPECT_GE(c.R.diagonal().minCoeff(), 0.0);
+  EXPECT_LT(c.residual, kResidualTolerance);
+  const Matrix Ad = E * (0.1 * F);  // |λ(E⁻¹A)| < 1
+  const LyapunovFactor d = dglyapchol(Ad, E, B);
+  EXPECT_TRUE(matrices_near(d.R.transpose() * d.R, dglyap(Ad, E, Q).X, kSecondMethodTolerance));
+  EXPECT_TRUE(d.R.isUpperTriangular(0.0));
+  EXPECT_LT(d.residual, kResidualTolerance);
+}
+
+// Oracle (scalar closed form): a x e + e x a + b² = 0 → x = −b²/(2ae), r = √x.
+TEST(Glyapchol, ScalarClosedFormAndMessages) {
+  EXPECT_NEAR(glyapchol(scalar(-3.0), scalar(2.0), scalar(6.0)).R(0, 0), std::sqrt(3.0),
+              kClosedFormTolerance);
+  EXPECT_THAT([] { (void)glyapchol(scalar(1.0), scalar(2.0), scalar(1.0)); },
+              ::testing::ThrowsMessage<NumericalError>(
+                  HasSubstr("glyapchol: the pencil A - lambda E is not stable (Re < 0): it has "
+                            "the eigenvalue 0.5")));
+  EXPECT_THAT([] { (void)dglyapchol(scalar(3.0), scalar(2.0), scalar(1.0)); },
+              ::testing::ThrowsMessage<NumericalError>(HasSubstr("is not Schur stable")));
+  EXPECT_THAT([] { (void)glyapchol(scalar(-1.0), scalar(1.0), Matrix::Ones(2, 1)); },
+              ::testing::ThrowsMessage<InvalidArgument>(HasSubstr("glyapchol: B must be 1x")));
 }
 
 // Oracle: det(A − λE) = (−2 − λ)(1 − 0·λ): one finite eigenvalue −2, one infinite.
