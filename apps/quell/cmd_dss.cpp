@@ -1,6 +1,7 @@
 // quell dss FILE: a descriptor model E x' = A x + B u, y = C x + D u (MATLAB dss) from a matrix
-// file: its finite poles and the number of infinite ones, its Gramians when it is stable with E
-// invertible, and -o its explicit state-space form (E⁻¹A, E⁻¹B, C, D) when E is invertible.
+// file: its finite poles and the number of infinite ones, its zeros (SLICOT AG08BD), its Gramians
+// and their Cholesky factors (SG03AD, SG03BD) when it is stable with E invertible, and -o its
+// explicit state-space form (E⁻¹A, E⁻¹B, C, D) when E is invertible.
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -9,6 +10,7 @@
 
 #include "commands.hpp"
 #include "quell/analysis/descriptor_analysis.hpp"
+#include "quell/analysis/zero.hpp"
 #include "quell/base/error.hpp"
 #include "quell/io/json_value.hpp"
 #include "quell/io/matrix_file.hpp"
@@ -57,12 +59,17 @@ void run_dss(const DssOptions& options) {
         return sys.is_discrete() ? std::abs(l) < 1.0 : l.real() < 0.0;
       });
   if (options.json) {
+    const DescriptorZeros z = zero(sys);
     nlohmann::json result = {{"poles", json_complex(p.finite)},
                              {"infinite_poles", p.infinite},
+                             {"zeros", json_complex(z.finite)},
+                             {"infinite_zeros", z.infinite},
                              {"explicit", explicit_model.has_value()}};
     if (stable) {
       result["Wc"] = json_matrix(gram(sys, GramianType::controllability));
       result["Wo"] = json_matrix(gram(sys, GramianType::observability));
+      result["Rc"] = json_matrix(gram_factor(sys, GramianType::controllability));
+      result["Ro"] = json_matrix(gram_factor(sys, GramianType::observability));
     }
     return print_json(result);
   }
@@ -75,7 +82,8 @@ void run_dss(const DssOptions& options) {
 void add_dss_command(CLI::App& app) {
   auto options = std::make_shared<DssOptions>();
   CLI::App* command = app.add_subcommand(
-      "dss", "descriptor model E x' = A x + B u (MATLAB dss): poles, Gramians, explicit form");
+      "dss",
+      "descriptor model E x' = A x + B u (MATLAB dss): poles, zeros, Gramians, explicit form");
   command
       ->add_option("FILE", options->file, "matrix file with E (default I), A, B, C, D (default 0)")
       ->required();
@@ -84,7 +92,8 @@ void add_dss_command(CLI::App& app) {
   command->add_option("-o,--output", options->output,
                       "write the explicit model (E^-1 A, E^-1 B, C, D) (.mat or .json)");
   command->add_flag("--json", options->json,
-                    "print {\"poles\", \"infinite_poles\", \"explicit\", \"Wc\"?, \"Wo\"?}");
+                    "print {\"poles\", \"infinite_poles\", \"zeros\", \"infinite_zeros\", "
+                    "\"explicit\", \"Wc\"?, \"Wo\"?, \"Rc\"?, \"Ro\"?}");
   command->callback([options] { run_dss(*options); });
 }
 

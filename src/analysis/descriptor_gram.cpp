@@ -1,8 +1,10 @@
 // Gramians of a descriptor model by the generalized Lyapunov equations (Stykel, "Gramian-based
 // model reduction for descriptor systems", Math. Control Signals Systems 16, 2004, §3 for the
-// proper case with E invertible), solved by SLICOT SG03AD (quell::glyap / dglyap).
+// proper case with E invertible), solved by SLICOT SG03AD (quell::glyap / dglyap), or as Cholesky
+// factors by SLICOT SG03BD (quell::glyapchol / dglyapchol).
 #include <fmt/format.h>
 
+#include <Eigen/QR>
 #include <algorithm>
 #include <cmath>
 
@@ -42,6 +44,20 @@ Matrix gram(const DescriptorSystem& sys, GramianType type) {
   const Matrix Y = (discrete ? dglyap(At, Et, Q) : glyap(At, Et, Q)).X;
   const Matrix Wo = Et * Y * sys.E();
   return 0.5 * (Wo + Wo.transpose());
+}
+
+Matrix gram_factor(const DescriptorSystem& sys, GramianType type) {
+  require_stable_pencil(sys);
+  const auto factor = [&](const Matrix& A, const Matrix& E, const Matrix& B) {
+    return (sys.is_discrete() ? dglyapchol(A, E, B) : glyapchol(A, E, B)).R;
+  };
+  if (type == GramianType::controllability) return factor(sys.A(), sys.E(), sys.B());
+  // Y = Sᵀ S from the dual pencil; Wo = Eᵀ Y E = (S E)ᵀ (S E) = Rᵀ R with S E = Q R.
+  const Matrix SE = factor(sys.A().transpose(), sys.E().transpose(), sys.C().transpose()) * sys.E();
+  Matrix R = SE.householderQr().matrixQR().triangularView<Eigen::Upper>();
+  for (Eigen::Index i = 0; i < R.rows(); ++i)
+    if (R(i, i) < 0.0) R.row(i) *= -1.0;  // Rᵀ R is unchanged by the row's sign
+  return R;
 }
 
 }  // namespace quell

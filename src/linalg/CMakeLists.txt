@@ -31,5 +31,6 @@ quell_module(linalg
     minimal_realization.cpp
     h2_optimal_controller.cpp
     frequency_weighted_reduction.cpp
+    descriptor_zeros.cpp
   DEPENDS quell::base
   PRIVATE slicot::slicot LAPACK::LAPACK)

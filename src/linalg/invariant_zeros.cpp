@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "fortran.hpp"
-#include "matrix_checks.hpp"
 #include "quell/base/error.hpp"
+#include "system_checks.hpp"
 
 namespace quell {
 
@@ -47,16 +47,8 @@ ComplexVector pencil_eigenvalues(Matrix AF, Matrix BF, const char* routine) {
 
 ComplexVector invariant_zeros(const Matrix& A, const Matrix& B, const Matrix& C, const Matrix& D,
                               const char* routine) {
-  using namespace linalg_detail;
-  require_square(routine, "A", A);
+  linalg_detail::require_system(routine, A, B, C, D);
   const Eigen::Index nx = A.rows();
-  require_shape(routine, "B", B, nx, B.cols());
-  require_shape(routine, "C", C, C.rows(), nx);
-  require_shape(routine, "D", D, C.rows(), B.cols());
-  require_finite(routine, "A", A);
-  require_finite(routine, "B", B);
-  require_finite(routine, "C", C);
-  require_finite(routine, "D", D);
   if (nx == 0) return {};
   const fint n = static_cast<fint>(nx), m = static_cast<fint>(B.cols()),
              p = static_cast<fint>(C.rows());

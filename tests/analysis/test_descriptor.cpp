@@ -2,7 +2,9 @@
 // (E, E·F, E·G, C, D) from an explicit model (F, G, C, D) is that model: its explicit form gives
 // back F and G, its poles are eig(F) (quell::poles of the explicit model), its Gramians are the
 // explicit model's (quell::gram, SB03MD), its frequency response is the explicit model's
-// (quell::freqresp); a singular E has its infinite poles counted and no explicit form.
+// (quell::freqresp), the products of its Gramian factors (SG03BD) are those Gramians (SG03AD),
+// its zeros (AG08BD) are the explicit model's (AB08ND); a singular E has its infinite poles
+// counted and no explicit form, and its zeros are those of the hand-derived explicit model.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -14,6 +16,7 @@
 #include "quell/analysis/freqresp.hpp"
 #include "quell/analysis/gram.hpp"
 #include "quell/analysis/poles.hpp"
+#include "quell/analysis/zero.hpp"
 #include "quell/base/error.hpp"
 
 namespace quell {
@@ -89,6 +92,36 @@ TEST(Descriptor, DiscreteGramiansEqualTheExplicitOnes) {
             kEquivalenceTolerance * fr.response[0].norm());
 }
 
+// Oracle: SG03AD's Gramians (gram) against the products of SG03BD's factors (gram_factor), both
+// times; the factors are upper triangular.
+TEST(Descriptor, GramianFactorsMultiplyToTheGramians) {
+  for (const double Ts : {0.0, 0.01}) {
+    const Pair p = seeded_pair(Ts);
+    for (const GramianType type : {GramianType::controllability, GramianType::observability}) {
+      const Matrix W = gram(p.descriptor, type), R = gram_factor(p.descriptor, type);
+      EXPECT_TRUE(R.isUpperTriangular(0.0));
+      EXPECT_GE(R.diagonal().minCoeff(), 0.0);
+      EXPECT_LT((R.transpose() * R - W).norm(), kEquivalenceTolerance * W.norm()) << Ts;
+    }
+  }
+}
+
+// Oracle: the zeros of the descriptor model (AG08BD) are those of its explicit form (AB08ND on
+// (F, G, C, D)); square with D invertible: no infinite zero.
+TEST(Descriptor, ZerosEqualThoseOfTheExplicitForm) {
+  const Pair p = seeded_pair(0.0);
+  const DescriptorZeros z = zero(p.descriptor);
+  const ComplexVector expected = zero(p.explicit_model);
+  ASSERT_EQ(z.finite.size(), expected.size());
+  ASSERT_EQ(z.finite.size(), 5);  // D invertible: n zeros, the poles of the inverse system
+  // Matched by distance, not by a sort: a complex pair's real parts differ at rounding level
+  // between the two computations, which can swap the pair in a sorted order.
+  for (const Complex e : expected)
+    EXPECT_LT((z.finite.array() - e).abs().minCoeff(), kEquivalenceTolerance * std::abs(e)) << e;
+  EXPECT_EQ(z.infinite, 0);
+  EXPECT_EQ(z.normal_rank, 5 + 2);
+}
+
 // Oracle (by hand): E = diag(1, 0), A = diag(−2, 1): x1' = −2 x1 + u, 0 = x2 + u; G(s) =
 // 1/(s + 2) − 1 with C = [1 1]: one finite pole −2, one infinite, no explicit form.
 TEST(Descriptor, SingularEHasInfinitePoles) {
@@ -102,6 +135,14 @@ TEST(Descriptor, SingularEHasInfinitePoles) {
   EXPECT_NEAR(freqresp(sys, 1.0)(0, 0).real(), (1.0 / Complex(2.0, 1.0) - 1.0).real(), 1e-12);
   EXPECT_THAT([&] { (void)explicit_state_space(sys); },
               ::testing::ThrowsMessage<InvalidArgument>(HasSubstr("E is singular")));
+  // G(s) = 1/(s + 2) − 1 = −(s + 1)/(s + 2), the explicit (−2, 1, 1, −1): one zero at −1.
+  const DescriptorZeros z = zero(sys);
+  ASSERT_EQ(z.finite.size(), 1);
+  EXPECT_NEAR(std::abs(z.finite(0) - Complex(-1.0, 0.0)), 0.0, 1e-12);
+  const ComplexVector explicit_zero =
+      zero(StateSpace(Matrix::Constant(1, 1, -2.0), Matrix::Ones(1, 1), Matrix::Ones(1, 1),
+                      Matrix::Constant(1, 1, -1.0)));
+  EXPECT_NEAR(std::abs(z.finite(0) - explicit_zero(0)), 0.0, 1e-12);
   EXPECT_THAT([&] { (void)gram(sys, GramianType::controllability); },
               ::testing::ThrowsMessage<NumericalError>(HasSubstr("1 infinite poles")));
   EXPECT_THAT(
