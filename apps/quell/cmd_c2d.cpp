@@ -1,9 +1,12 @@
-// quell c2d SYS --ts T --method zoh|foh|tustin [--input-delay t --output-delay t] -o OUT:
-// discretize a continuous model (delays exactly, zoh); quell thiran TAU --ts T -o OUT: the Thiran
+// quell c2d SYS --ts T --method zoh|foh|tustin [--input-delay t[,t...] --output-delay t[,t...]]
+// -o OUT: discretize a continuous model (delays exactly, zoh; one delay for every channel or one
+// per channel); quell thiran TAU --ts T -o OUT: the Thiran
 // all-pass approximation of a fractional delay.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <memory>
+#include <vector>
 
 #include "commands.hpp"
 #include "quell/base/error.hpp"
@@ -19,8 +22,8 @@ struct C2dCommandOptions {
   double Ts = 0.0;
   std::string method = "zoh";
   double prewarp = 0.0;
-  double input_delay = 0.0;
-  double output_delay = 0.0;
+  std::vector<double> input_delay;   // one value: every input; else one per input
+  std::vector<double> output_delay;  // one value: every output; else one per output
   std::string output;
 };
 
@@ -30,16 +33,28 @@ struct ThiranOptions {
   std::string output;
 };
 
+// --input-delay / --output-delay as SystemDelays: a single value is the common delay, a list
+// the per-channel one (its length checked by c2d_delayed).
+void set_delays(const std::vector<double>& values, double& common, std::vector<double>& each) {
+  if (values.size() == 1)
+    common = values.front();
+  else
+    each = values;
+}
+
 void run_c2d(const C2dCommandOptions& options) {
   const StateSpace sys = read_model(options.model);
-  if (options.input_delay > 0.0 || options.output_delay > 0.0) {
+  const auto delayed = [](const std::vector<double>& values) {
+    return std::any_of(values.begin(), values.end(), [](double t) { return t != 0.0; });
+  };
+  if (delayed(options.input_delay) || delayed(options.output_delay)) {
     require(options.method == "zoh",
             "--input-delay/--output-delay: exact delays are discretized with zoh, got --method {}",
             options.method);
-    return write_model(
-        c2d_delayed(sys, options.Ts,
-                    {.input_delay = options.input_delay, .output_delay = options.output_delay}),
-        options.output);
+    SystemDelays delays;
+    set_delays(options.input_delay, delays.input_delay, delays.input_delays);
+    set_delays(options.output_delay, delays.output_delay, delays.output_delays);
+    return write_model(c2d_delayed(sys, options.Ts, delays), options.output);
   }
   const StateSpace discrete =
       c2d(sys, options.Ts,
@@ -65,9 +80,14 @@ void add_c2d_command(CLI::App& app) {
       ->required();
   command
       ->add_option("--input-delay", options->input_delay,
-                   "delay on every input, s (exact: extra states hold past inputs)")
+                   "delay on every input, or t1,t2,... one per input, s (exact: extra states hold "
+                   "past inputs)")
+      ->delimiter(',')
       ->check(CLI::NonNegativeNumber);
-  command->add_option("--output-delay", options->output_delay, "delay on every output, s")
+  command
+      ->add_option("--output-delay", options->output_delay,
+                   "delay on every output, or t1,t2,... one per output, s")
+      ->delimiter(',')
       ->check(CLI::NonNegativeNumber);
   command->callback([options] { run_c2d(*options); });
 
