@@ -38,7 +38,10 @@ nanobind_add_module(_quell NB_STATIC
   src/control.cpp
   src/signal.cpp
   src/structures.cpp
-  src/study.cpp)
+  src/study.cpp
+  src/toolbox_analysis.cpp
+  src/toolbox_lti.cpp
+  src/toolbox_control.cpp)
 # nanobind's and Python's headers are not written for quell's warning flags.
 set_property(TARGET nanobind-static PROPERTY SYSTEM ON)
 target_link_libraries(_quell PRIVATE quell::analysis quell::simulation quell::io quell::modal

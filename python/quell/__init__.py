@@ -38,8 +38,6 @@ from ._quell import (
     append,
     augw,
     balreal,
-    balred,
-    c2d,
     close_loop,
     csd,
     dcgain,
@@ -47,7 +45,6 @@ from ._quell import (
     diagonal_weight,
     feedback,
     gain,
-    gram,
     hinfsyn,
     hsvd,
     impulse,
@@ -73,6 +70,35 @@ from ._quell import (
     weight_tf,
     welch,
 )
+# The control toolbox of issue 18 (python/src/toolbox_*.cpp).
+from ._quell import (
+    DampTable,
+    DescriptorSystem,
+    DiskMargin,
+    H2Result,
+    LyapunovSolution,
+    Margin,
+    MimoDiskMargins,
+    PlaceResult,
+    RankedMatrix,
+    StabilityMargins,
+    SylvesterSolution,
+    UnstableBalred,
+    WeightedBalred,
+    allmargin,
+    balred_unstable,
+    d2c,
+    d2d,
+    damp,
+    diskmargin,
+    h2syn,
+    margin,
+    minreal,
+    thiran,
+    weighted_balred,
+    zero,
+    zeros,
+)
 from . import fem, modal, study
 
 __all__ = [
@@ -84,6 +110,13 @@ __all__ = [
     "load_model", "lqe", "lqg", "lqr", "lsim", "makeweight", "mixsyn", "modal", "norm", "norm_h2",
     "norm_hinf", "parallel", "poles", "reduce", "save_model", "series", "sigma", "ss", "stability",
     "step", "tfestimate", "weight_gain", "weight_tf", "welch", "study",
+]
+__all__ += [
+    "DampTable", "DescriptorSystem", "DiskMargin", "H2Result", "LyapunovSolution", "Margin",
+    "MimoDiskMargins", "PlaceResult", "RankedMatrix", "StabilityMargins", "SylvesterSolution",
+    "UnstableBalred", "WeightedBalred", "allmargin", "balred_unstable", "ctrb", "d2c", "d2d",
+    "damp", "diskmargin", "dlyap", "dss", "h2syn", "initial_response", "lyap", "margin", "minreal",
+    "obsv", "place", "thiran", "weighted_balred", "zero", "zeros",
 ]
 
 
@@ -182,3 +215,139 @@ def fir1(n: int, Wn, ftype: str = "low", window: str = "hamming", scale: bool = 
     """MATLAB fir1: order-n window-method FIR filter with band edge(s) Wn (a number or a list,
     fractions of the Nyquist frequency); returns the coefficients b."""
     return _quell.fir1(n, _np.atleast_1d(_np.asarray(Wn, dtype=float)), ftype, window, scale)
+
+
+def c2d(sys: StateSpace, Ts: float, method: str = "zoh", prewarp_frequency: float = 0.0, *,
+        input_delay=0.0, output_delay=0.0) -> StateSpace:
+    """Discretizes a continuous model with sample time Ts [s]: method 'zoh', 'foh' or 'tustin'
+    (prewarp_frequency [rad/s], tustin only; 0: none). input_delay / output_delay [s] (zoh only;
+    MATLAB's InputDelay / OutputDelay): a number for every input (output) or one per channel;
+    the delayed model discretized exactly, a delay of d*Ts + theta becoming d + 1 samples of
+    past inputs (outputs) as extra states, both sides at once too. Raises InvalidArgument for a
+    discrete sys, Ts <= 0, an unknown method, a negative delay, a per-channel list of the wrong
+    length or delays with another method than zoh; NumericalError when tustin's alpha I - A is
+    singular."""
+    delays = [_np.asarray(d, dtype=float) for d in (input_delay, output_delay)]
+    if not any(d.any() for d in delays):
+        return _quell.c2d(sys, Ts, method, prewarp_frequency)
+    if method != "zoh":
+        raise InvalidArgument(f"c2d: delays are discretized with method 'zoh', got '{method}'")
+    common = [float(d) if d.ndim == 0 else 0.0 for d in delays]
+    each = [[] if d.ndim == 0 else list(d.ravel()) for d in delays]
+    return _quell._c2d_delayed(sys, Ts, common[0], common[1], each[0], each[1])
+
+
+def gram(sys, type: str):
+    """Controllability ('c': A Wc + Wc A^T + B B^T = 0) or observability ('o') Gramian, n x n
+    (discrete: the Stein equations; O(n^2) for a modal A), as python-control's gram. A
+    DescriptorSystem: the generalized equations (SLICOT SG03AD), DescriptorSystem.gram. Raises
+    InvalidArgument for an unstable or marginal model (naming its least stable pole) or another
+    type."""
+    if isinstance(sys, DescriptorSystem):
+        return sys.gram(type)
+    return _quell.gram(sys, type)
+
+
+def balred(sys: StateSpace, orders: int, method: str = "matchdc", *, input_weight=None,
+           output_weight=None) -> StateSpace:
+    """The reduced model of `orders` states, as python-control's balred(sys, orders, method) and
+    MATLAB's: balanced truncation ('truncate') or singular perturbation with matched DC gain
+    ('matchdc'). A model with unstable (or marginal) poles is split G = G_s + G_u (SLICOT TB01KD)
+    and only G_s reduced (balred_unstable; orders counts every state); input_weight W /
+    output_weight V: frequency-weighted balanced reduction of ||V (G - Gr) W|| (weighted_balred,
+    SLICOT AB09ID). Raises InvalidArgument for an order outside the unstable states..n or
+    another method; NumericalError when A22 of the balanced model is singular (matchdc)."""
+    if input_weight is not None or output_weight is not None:
+        return weighted_balred(sys, orders, input_weight, output_weight, method).sys
+    if sys.isctime() and stability(sys) != "stable":
+        return balred_unstable(sys, orders, method).sys
+    return _quell.balred(sys, orders, method)
+
+
+def _state_matrices(A, other, name: str, rows: bool):
+    # (A, B) or (A, C) of python-control's ctrb / obsv / place as a StateSpace of those matrices.
+    a = _np.atleast_2d(_np.asarray(A, dtype=float))
+    x = _np.atleast_2d(_np.asarray(other, dtype=float))
+    if rows:  # C: p x n
+        return StateSpace(a, _np.zeros((a.shape[0], 1)), x, _np.zeros((x.shape[0], 1)))
+    if x.shape[0] != a.shape[0] and x.shape[1] == a.shape[0]:
+        raise InvalidArgument(f"{name}: B must have {a.shape[0]} rows, got {x.shape[0]}")
+    return StateSpace(a, x, _np.zeros((1, a.shape[0])), _np.zeros((1, x.shape[1])))
+
+
+def ctrb(A, B=None) -> RankedMatrix:
+    """[B, AB, ..., A^(n-1) B] and its rank (python-control's ctrb(A, B), or ctrb(sys));
+    numpy.asarray(result) is the matrix."""
+    return _quell._ctrb(A if B is None else _state_matrices(A, B, "ctrb", rows=False))
+
+
+def obsv(A, C=None) -> RankedMatrix:
+    """[C; CA; ...; C A^(n-1)] and its rank (python-control's obsv(A, C), or obsv(sys));
+    numpy.asarray(result) is the matrix."""
+    return _quell._obsv(A if C is None else _state_matrices(A, C, "obsv", rows=True))
+
+
+def place(A, B, p=None) -> PlaceResult:
+    """Pole placement u = -K x with eig(A - B K) = p (SLICOT SB01BD, Varga's Schur method):
+    python-control's place(A, B, p), or place(sys, p). numpy.asarray(result) is K. For several
+    inputs K is Varga's, not the robust method's (python-control/MATLAB place), the poles agree.
+    Raises InvalidArgument for a wrong count of poles or a set not closed under conjugation,
+    NumericalError when (A, B) is not controllable."""
+    if p is None:
+        sys, poles = A, B
+    else:
+        sys, poles = _state_matrices(A, B, "place", rows=False), p
+    return _quell._place(sys, _np.atleast_1d(_np.asarray(poles, dtype=complex)))
+
+
+def _square(X) -> _np.ndarray:
+    return _np.atleast_2d(_np.asarray(X, dtype=float))
+
+
+def lyap(A, Q, C=None, E=None):
+    """python-control's lyap: lyap(A, Q) solves A X + X A^T + Q = 0 (any Q; SLICOT SB03MD, a
+    non-symmetric Q as the Sylvester equation), lyap(A, Q, C) the Sylvester equation
+    A X + X Q + C = 0 (SB04MD), lyap(A, Q, None, E) the generalized A X E^T + E X A^T + Q = 0
+    (SG03AD). Returns a LyapunovSolution / SylvesterSolution (X, residual; numpy.asarray gives
+    X). Raises InvalidArgument on sizes, NumericalError for a singular equation."""
+    a, q = _square(A), _square(Q)
+    if C is not None and E is not None:
+        raise InvalidArgument("lyap: give C (Sylvester) or E (generalized), not both")
+    if C is not None:
+        return _quell._sylvester(a, q, _square(C))
+    if E is not None:
+        return _quell._glyap(a, _square(E), q)
+    return _quell._lyap(a, q)
+
+
+def dlyap(A, Q, C=None, E=None):
+    """python-control's dlyap: dlyap(A, Q) solves A X A^T - X + Q = 0 (SB03MD), dlyap(A, Q, C)
+    the Sylvester equation A X Q^T - X + C = 0 (python-control's convention; MATLAB's
+    dlyap(A, B, C) is A X B - X + C = 0, i.e. Q = B^T here; SB04QD), dlyap(A, Q, None, E) the
+    generalized A X A^T - E X E^T + Q = 0 (SG03AD). Returns as lyap."""
+    a, q = _square(A), _square(Q)
+    if C is not None and E is not None:
+        raise InvalidArgument("dlyap: give C (Sylvester) or E (generalized), not both")
+    if C is not None:
+        return _quell._dsylvester(a, _np.ascontiguousarray(q.T), _square(C))
+    if E is not None:
+        return _quell._dglyap(a, _square(E), q)
+    return _quell._dlyap(a, q)
+
+
+def dss(A, B, C, D, E, dt: float = 0.0) -> DescriptorSystem:
+    """A descriptor model E x' = A x + B u, y = C x + D u in MATLAB's argument order
+    dss(A, B, C, D, E) (D a scalar 0: zero). Raises InvalidArgument naming a wrong size."""
+    a = _matrix(A, None, None, "A")
+    b = _matrix(B, None, None, "B")
+    c = _matrix(C, None, None, "C")
+    return DescriptorSystem(_matrix(E, None, None, "E"), a, b, c,
+                            _matrix(D, c.shape[0], b.shape[1], "D"), float(dt))
+
+
+def initial_response(sys: StateSpace, T=None, X0=0.0) -> TimeResponse:
+    """python-control's initial_response(sys, T, X0): the free response from X0 (n entries, or
+    a scalar for every state) on T (None: a grid from the poles). Also quell.initial(sys, X0,
+    T)."""
+    x0 = _np.broadcast_to(_np.asarray(X0, dtype=float), (sys.nstates,)).copy()
+    return initial(sys, x0, None if T is None else _np.asarray(T, dtype=float))

@@ -6,7 +6,10 @@
 
 #include <nanobind/nanobind.h>
 
+#include <string_view>
 #include <utility>
+
+#include "quell/reduction/modred.hpp"
 
 namespace quell::python {
 
@@ -40,5 +43,36 @@ void bind_signal(nb::module_& m);
 void bind_structures(nb::module_& m);
 // The study pipeline from a case file and its report (run_study, StudyResult).
 void bind_study(nb::module_& m);
+// The control toolbox (issue 18): margins, zeros, damp, ctrb/obsv (toolbox_analysis.cpp); d2c,
+// d2d, delayed c2d, thiran, minreal, DescriptorSystem (toolbox_lti.cpp); place, h2syn, the
+// Lyapunov and Sylvester equations, balred of unstable and weighted (toolbox_control.cpp).
+void bind_toolbox_analysis(nb::module_& m);
+void bind_toolbox_lti(nb::module_& m);
+void bind_toolbox_control(nb::module_& m);
+
+// Gives a bound result class numpy's __array__ protocol: np.asarray(result) is its `field` (the
+// principal matrix, as python-control returns it bare), the other attributes stay reachable.
+template <class T>
+void def_array_of(nb::class_<T>& cls, const char* field) {
+  using namespace nb::literals;
+  cls.def(
+      "__array__",
+      [field](nb::handle self, nb::handle dtype, nb::handle /*copy*/) {
+        return nb::module_::import_("numpy").attr("asarray")(self.attr(field), dtype);
+      },
+      "dtype"_a = nb::none(), "copy"_a = nb::none());
+}
+
+// Gives a bound result class tuple unpacking, `a, b = result`, of the named attributes (the
+// python-control return order of the function that produces it).
+template <class T, class... Names>
+void def_unpacking(nb::class_<T>& cls, Names... names) {
+  cls.def("__iter__",
+          [names...](nb::handle self) { return nb::iter(nb::make_tuple(self.attr(names)...)); });
+}
+
+// python-control's balred methods: 'matchdc' (singular perturbation) and 'truncate'; raises
+// InvalidArgument for another (reduction.cpp).
+ModredMethod parse_balred_method(std::string_view method);
 
 }  // namespace quell::python

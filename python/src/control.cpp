@@ -23,8 +23,13 @@ namespace {
 using OptionalMatrix = std::optional<Matrix>;
 using OptionalModel = std::optional<StateSpace>;
 
-HinfOptions hinf_options(double gamma_tol, double gamma_min, double gamma_max, double shift) {
-  return {.gamma_min = gamma_min, .gamma_max = gamma_max, .gamma_tol = gamma_tol, .shift = shift};
+HinfOptions hinf_options(double gamma_tol, double gamma_min, double gamma_max, double shift,
+                         double gamma = 0.0) {
+  return {.gamma_min = gamma_min,
+          .gamma_max = gamma_max,
+          .gamma_tol = gamma_tol,
+          .shift = shift,
+          .gamma = gamma};
 }
 
 AugwOptions augw_options(std::vector<Eigen::Index> disturbance_inputs, double sensor_noise) {
@@ -131,16 +136,18 @@ void bind_control(nb::module_& m) {
   m.def(
       "hinfsyn",
       [](const StateSpace& P, Eigen::Index nmeas, Eigen::Index ncon, double gamma_tol,
-         double gamma_min, double gamma_max, double shift) {
-        return hinfsyn(P, nmeas, ncon, hinf_options(gamma_tol, gamma_min, gamma_max, shift));
+         double gamma_min, double gamma_max, double shift, double gamma) {
+        return hinfsyn(P, nmeas, ncon, hinf_options(gamma_tol, gamma_min, gamma_max, shift, gamma));
       },
       "P"_a, "nmeas"_a, "ncon"_a, "gamma_tol"_a = 1e-3, "gamma_min"_a = 0.0, "gamma_max"_a = 0.0,
-      "shift"_a = -1.0, nb::call_guard<nb::gil_scoped_release>(),
+      "shift"_a = -1.0, "gamma"_a = 0.0, nb::call_guard<nb::gil_scoped_release>(),
       "H-infinity synthesis (Glover & Doyle 1988; SLICOT SB10FD at each gamma of a bisection to "
       "relative width gamma_tol): P has inputs [w; u] (the last ncon are u) and outputs [z; y] "
       "(the last nmeas are y). Rigid-body modes are handled by a shift (-1: automatic, 0: none). "
+      "A discrete P (dt > 0) is solved by SLICOT SB10DD. gamma > 0: the suboptimal central "
+      "controller at that level alone, no bisection (MATLAB hinfsyn(P, nmeas, ncon, gamma)). "
       "Raises InvalidArgument naming the failed assumption in plain words; NumericalError when "
-      "no gamma in the bracket is achievable or K does not stabilize P.");
+      "no gamma in the bracket (or the fixed gamma) is achievable or K does not stabilize P.");
   m.def(
       "mixsyn",
       [](const StateSpace& G, const OptionalModel& W1, const OptionalModel& W2,

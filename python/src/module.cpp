@@ -17,4 +17,7 @@ NB_MODULE(_quell, m) {
   quell::python::bind_signal(m);
   quell::python::bind_structures(m);
   quell::python::bind_study(m);
+  quell::python::bind_toolbox_analysis(m);
+  quell::python::bind_toolbox_lti(m);
+  quell::python::bind_toolbox_control(m);
 }

@@ -19,15 +19,14 @@ namespace quell::python {
 
 using namespace nb::literals;
 
-namespace {
-
-// python-control's method names: 'matchdc' (singular perturbation) and 'truncate'.
 ModredMethod parse_balred_method(std::string_view method) {
   if (method == "matchdc") return ModredMethod::match_dc;
   if (method == "truncate") return ModredMethod::truncate;
   throw InvalidArgument(
       fmt::format("balred: method must be 'matchdc' or 'truncate', got '{}'", method));
 }
+
+namespace {
 
 ReductionMethod parse_reduction_method(std::string_view method) {
   if (method == "matchdc") return ReductionMethod::match_dc;
