@@ -124,8 +124,8 @@ ReductionResult modal_reduction(const StateSpace& sys, const ReductionOptions& o
   while (kept < *options.order) kept += (*blocks)[static_cast<std::size_t>(modes++)];
   for (const Index mode : split.rigid_modes)
     require(mode <= modes,
-            "reduce: order {} drops rigid mode {} (modal truncation keeps the first "
-            "modes; the rigid part has no finite error)",
+            "reduce: order {} drops rigid or unstable mode {} (modal truncation keeps the "
+            "first modes; the rigid part has no finite error)",
             *options.order, mode);
   std::vector<std::string> warnings = split.warnings;
   const StateSpace oscillatory = split.oscillatory;

@@ -2,7 +2,9 @@
 // is a selection of diagonal blocks; a general A goes through an ordered Schur form and a
 // Sylvester decoupling (SLICOT TB01KD, linalg's spectral_separation) (the thesis's BMDC,
 // sections 3.8 and 3.10: "the full order model without the rigid modes was balanced ... the rigid
-// modes were attached").
+// modes were attached"). Unstable poles (Re λ > tol) join the rigid part, as MATLAB balred keeps
+// the unstable part of G unreduced: the part that is split off and re-attached unchanged is every
+// pole with Re λ ≥ −tol.
 #include "quell/reduction/rigid_split.hpp"
 
 #include <algorithm>
@@ -28,8 +30,15 @@ struct Mode {
   Index start = 0;
   Index size = 0;
   double decay = 0.0;      // max |Re λ| of its poles, rad/s
+  double growth = 0.0;     // max Re λ of its poles, rad/s (> 0: unstable)
   double magnitude = 0.0;  // max |λ|, rad/s
 };
+
+// The automatic rule: a mode whose poles all lie within tol of the imaginary axis (rigid), or
+// one with a pole to the right of it (unstable: it has no Gramian and is kept unreduced).
+bool automatically_rigid(const Mode& mode, double tol) {
+  return mode.decay <= tol || mode.growth > tol;
+}
 
 std::vector<Mode> modes_of(const StateSpace& sys, const std::vector<Index>& blocks) {
   std::vector<Mode> modes;
@@ -38,8 +47,8 @@ std::vector<Mode> modes_of(const StateSpace& sys, const std::vector<Index>& bloc
     const Matrix block = sys.A().block(start, start, size, size);
     const ComplexVector lambda =
         poles(StateSpace(block, Matrix(size, 0), Matrix(0, size), Matrix(0, 0)));
-    modes.push_back(
-        {start, size, lambda.real().cwiseAbs().maxCoeff(), lambda.cwiseAbs().maxCoeff()});
+    modes.push_back({start, size, lambda.real().cwiseAbs().maxCoeff(), lambda.real().maxCoeff(),
+                     lambda.cwiseAbs().maxCoeff()});
     start += size;
   }
   return modes;
@@ -60,7 +69,8 @@ std::vector<Index> select(const std::vector<Mode>& modes, const RigidSelection& 
   switch (selection.rule) {
     case RigidSelection::Rule::automatic:
       for (Index k = 0; k < count; ++k)
-        if (modes[static_cast<std::size_t>(k)].decay <= selection.tol) chosen.push_back(k);
+        if (automatically_rigid(modes[static_cast<std::size_t>(k)], selection.tol))
+          chosen.push_back(k);
       break;
     case RigidSelection::Rule::count: {
       require(selection.count >= 0 && selection.count <= count,
@@ -94,8 +104,9 @@ std::vector<std::string> warnings_for(const std::vector<Mode>& modes,
   for (std::size_t k = 0; k < modes.size(); ++k) {
     const Mode& mode = modes[k];
     const bool rigid = std::binary_search(chosen.begin(), chosen.end(), Index(k));
-    const bool automatic = mode.decay <= tol;
-    const bool near = mode.decay >= tol / kWarningFactor && mode.decay <= tol * kWarningFactor;
+    const bool automatic = automatically_rigid(mode, tol);
+    const bool near = mode.growth <= tol && mode.decay >= tol / kWarningFactor &&
+                      mode.decay <= tol * kWarningFactor;
     if (rigid != automatic)
       warnings.push_back(fmt::format(
           "mode {} (|lambda| = {:.4g} rad/s, |Re lambda| = {:.3g}) is taken as {}, but the "
@@ -122,8 +133,8 @@ StateSpace states_of(const StateSpace& sys, const std::vector<Index>& states, bo
 }
 
 // A general A: ordered Schur form and decoupling (TB01KD), the poles with Re λ < −tol in the
-// oscillatory part, the others in the rigid part. A count of 0 needs no structure: the whole
-// model is the oscillatory part.
+// oscillatory part, the others (rigid, or unstable) in the rigid part. A count of 0 needs no
+// structure: the whole model is the oscillatory part.
 RigidSplit general_split(const StateSpace& sys, const RigidSelection& selection) {
   if (selection.rule == RigidSelection::Rule::count && selection.count == 0) {
     std::vector<Index> all(static_cast<std::size_t>(sys.nx()));
@@ -142,12 +153,9 @@ RigidSplit general_split(const StateSpace& sys, const RigidSelection& selection)
   const SpectralSeparation s = spectral_separation(sys.A(), sys.B(), sys.C(), -selection.tol);
   std::vector<std::string> warnings;
   for (const Complex lambda : s.eigenvalues) {
-    require(lambda.real() <= selection.tol,
-            "rigid split: pole {:.6g}{:+.6g}j is unstable (Re > {:.3g}): neither rigid nor "
-            "oscillatory",
-            lambda.real(), lambda.imag(), selection.tol);
     const double decay = std::abs(lambda.real());
-    if (decay >= selection.tol / kWarningFactor && decay <= selection.tol * kWarningFactor)
+    if (lambda.real() <= selection.tol && decay >= selection.tol / kWarningFactor &&
+        decay <= selection.tol * kWarningFactor)
       warnings.push_back(fmt::format(
           "pole {:.6g}{:+.6g}j (|Re| = {:.3g}) is within a factor {} of the rigid tolerance "
           "{:.3g} rad/s; taken as {}",

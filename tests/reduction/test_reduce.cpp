@@ -3,12 +3,16 @@
 // ‖G − G_r‖∞ ≤ 2·Σ discarded σ) and the exact DC gain of matched DC.
 #include <gtest/gtest.h>
 
+#include <Eigen/QR>
 #include <cmath>
 #include <cstdio>
+#include <random>
 
 #include "analysis/modal_models.hpp"
+#include "dense_response.hpp"
 #include "matrix_compare.hpp"
 #include "quell/analysis/dcgain.hpp"
+#include "quell/analysis/poles.hpp"
 #include "quell/base/error.hpp"
 #include "quell/reduction/modal_truncation.hpp"
 #include "quell/reduction/reduce.hpp"
@@ -203,6 +207,93 @@ TEST(Reduce, ErrorFigureNeverFailsTheReduction) {
               std::string::npos)
         << r.warnings.back();
   }
+}
+
+// The cantilever with three unstable poles in front, a modal A: a real pole at +0.5 and the pair
+// 0.1 ± 1.997j of the block [0 1; −4 0.2], both seen by the input and the output.
+StateSpace unstable_cantilever() {
+  const StateSpace stable = testing::cantilever();
+  const Index n = stable.nx() + 3;
+  Matrix A = Matrix::Zero(n, n), B(n, 1), C(1, n);
+  A(0, 0) = 0.5;
+  A.block(1, 1, 2, 2) << 0.0, 1.0, -4.0, 0.2;
+  A.bottomRightCorner(stable.nx(), stable.nx()) = stable.A();
+  B << 1.0, 0.0, 1.0, stable.B();
+  C << 1e-3, 1e-3, 0.0, stable.C();
+  return StateSpace(A, B, C, stable.D());
+}
+
+// The unstable poles of unstable_cantilever(), exactly.
+const Complex kUnstablePoles[] = {{0.5, 0.0}, {0.1, std::sqrt(3.99)}, {0.1, -std::sqrt(3.99)}};
+
+// Each of kUnstablePoles is a pole of `reduced` to `tol` (absolute), and `reduced` has no other
+// unstable pole.
+void expect_unstable_poles_kept(const StateSpace& reduced, double tol) {
+  const ComplexVector kept = poles(reduced);
+  for (const Complex lambda : kUnstablePoles)
+    EXPECT_LE((kept.array() - lambda).abs().minCoeff(), tol) << lambda;
+  EXPECT_EQ((kept.real().array() > 0.0).count(), 3);
+}
+
+// max over a log grid of σ_max(G(jω) − G_r(jω)) by dense solves: a lower bound on ‖G − G_r‖∞
+// that needs neither model stable.
+double sampled_error(const StateSpace& sys, const StateSpace& reduced) {
+  double worst = 0.0;
+  for (const double omega : Vector::LinSpaced(400, -1.0, 5.0))
+    worst = std::max(worst, (testing::dense_response(sys, std::pow(10.0, omega)) -
+                             testing::dense_response(reduced, std::pow(10.0, omega)))
+                                .norm());
+  return worst;
+}
+
+// Oracle: MATLAB balred's treatment of an unstable plant: the unstable poles kept exactly, the
+// error ‖G − G_r‖ (sampled by dense solves, SISO: |·|) within Glover's bound 2·Σ discarded σ of
+// the stable part, and matched DC's DC gain equal to the plant's (dcgain, an LU solve).
+TEST(Reduce, UnstablePlantKeepsItsUnstablePoles) {
+  // The kept blocks are copies of the plant's: their poles to the eigenvalue solver's rounding.
+  constexpr double kModalCopies = 1e-12;
+  const StateSpace sys = unstable_cantilever();
+  for (const ReductionMethod method : {ReductionMethod::truncate, ReductionMethod::match_dc}) {
+    const ReductionResult r = reduce(sys, {.method = method, .order = 9});
+    ASSERT_EQ(r.order, 9);
+    EXPECT_EQ(r.split.rigid.nx(), 3);
+    EXPECT_EQ(r.split.rigid_modes, (std::vector<Index>{1, 2}));
+    expect_unstable_poles_kept(r.sys, kModalCopies);
+    const double bound = r.error_bound.value();
+    EXPECT_LE(r.hinf_error.value(), bound * (1 + kBoundSlack));
+    EXPECT_LE(sampled_error(sys, r.sys), bound * (1 + kBoundSlack));
+    if (method == ReductionMethod::match_dc) {
+      EXPECT_NEAR(dcgain(r.sys)(0, 0) / dcgain(sys)(0, 0), 1.0, kDcExact);
+    }
+  }
+  // Modal truncation keeps the unstable modes (the first ones) and drops the last ones.
+  const ReductionResult modal = reduce(sys, {.method = ReductionMethod::modal, .order = 7});
+  expect_unstable_poles_kept(modal.sys, kModalCopies);
+  EXPECT_LE(sampled_error(sys, modal.sys), modal.hinf_error.value() * (1 + kBoundSlack));
+}
+
+// Oracle: the same plant with its unstable states mixed with the first stable mode by a random
+// rotation (a general A: the TB01KD split) gives the same Hankel singular values of its stable
+// part (invariant under similarity), keeps the unstable poles, and its error is within the bound.
+TEST(Reduce, UnstablePlantInGeneralCoordinates) {
+  // TB01KD's Schur form has backward error ~n·eps·‖A‖ on ‖A‖_F ~ 1e9 (the fastest mode's ω²):
+  // the kept poles move by about 1e-7 and the HSVs by 1e-7 relative.
+  constexpr double kSchurBackward = 1e-6;
+  const StateSpace modal = unstable_cantilever();
+  std::mt19937 generator(18);
+  std::normal_distribution<double> normal;
+  Matrix M(5, 5);
+  for (auto& x : M.reshaped()) x = normal(generator);
+  Matrix T = Matrix::Identity(modal.nx(), modal.nx());
+  T.topLeftCorner(5, 5) = M.householderQr().householderQ();
+  const StateSpace sys(T.transpose() * modal.A() * T, T.transpose() * modal.B(), modal.C() * T,
+                       modal.D());
+  const ReductionResult r = reduce(sys, match_dc(9));
+  const ReductionResult expected = reduce(modal, match_dc(9));
+  EXPECT_EQ(r.split.rigid.nx(), 3);
+  expect_unstable_poles_kept(r.sys, kSchurBackward);
+  for (Index k = 0; k < 6; ++k) EXPECT_NEAR(r.hsv(k) / expected.hsv(k), 1.0, kSchurBackward) << k;
+  EXPECT_LE(sampled_error(sys, r.sys), r.error_bound.value() * (1 + kSchurBackward));
 }
 
 TEST(Reduce, BadInput) {

@@ -55,6 +55,11 @@ struct ReductionResult {
   std::vector<std::string> warnings;
 };
 
+// An unstable plant is reduced as MATLAB balred reduces it: with the automatic rigid selection,
+// the unstable poles (Re λ > rigid.tol) are split off with the rigid ones (G = G_kept + G_osc,
+// a modal block selection or SLICOT TB01KD), only the stable G_osc is reduced, and G_kept is
+// added back unchanged: every unstable pole is kept exactly, and error_bound, hinf_error and
+// dc_gain_error are those of G_osc (‖G − G_r‖∞ = ‖G_osc − G_osc,r‖∞). The order counts them.
 // Throws InvalidArgument when the order is larger than the model, smaller than the rigid part,
 // neither or both of order/tol are given, tol is used with modal, the model has no stable part,
 // or (modal) an order drops a rigid mode; NumericalError for a singular A₂₂ in match_dc. The

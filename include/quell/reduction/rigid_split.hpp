@@ -15,7 +15,8 @@ namespace quell {
 // block [0 1; −ω² −2ζω], or a 1×1 block), numbered from 1 in state order.
 struct RigidSelection {
   enum class Rule {
-    automatic,  // every mode whose poles all have |Re λ| ≤ tol
+    automatic,  // every mode whose poles all have |Re λ| ≤ tol, and every unstable one (a
+                // pole with Re λ > tol: kept unreduced, as MATLAB balred keeps the unstable part)
     count,      // the `count` modes nearest the origin (by max |λ| of the block)
     modes       // the listed modes
   };
@@ -29,8 +30,8 @@ struct RigidSelection {
 };
 
 struct RigidSplit {
-  StateSpace rigid;                              // the rigid modes' states (in mode order), D = 0
-  StateSpace oscillatory;                        // the other states (in order), with D
+  StateSpace rigid;        // the rigid (and unstable) modes' states (in mode order), D = 0
+  StateSpace oscillatory;  // the other states (in order), with D
   std::vector<Eigen::Index> rigid_modes;         // 1-based mode numbers
   std::vector<Eigen::Index> rigid_states;        // 0-based states of `rigid` in the input model
   std::vector<Eigen::Index> oscillatory_states;  // 0-based states of `oscillatory`
@@ -42,8 +43,9 @@ struct RigidSplit {
 // Needs a continuous model; counts other than 0 and lists need a modal A (quell::modal_blocks;
 // a count of 0 on a general A makes the whole model the oscillatory part). Throws
 // InvalidArgument otherwise, for a mode number out of range or repeated, a count larger than the
-// number of modes, tol < 0, or (general A) a pole with Re λ > tol; NumericalError when TB01KD
-// cannot decouple the parts.
+// number of modes or tol < 0; NumericalError when TB01KD cannot decouple the parts. With the
+// automatic rule the oscillatory part is stable (every pole Re λ < −tol) and `rigid` holds the
+// rigid and the unstable poles (general A: the poles with Re λ ≥ −tol, in TB01KD's order).
 RigidSplit rigid_split(const StateSpace& sys, const RigidSelection& selection);
 
 // G_rigid + reduced: the rigid states first, then the reduced model's (thesis Appendices L, M),
