@@ -157,18 +157,34 @@ void BM_DiscreteSylvester(benchmark::State& state) {
 }
 BENCHMARK(BM_DiscreteSylvester)->Arg(60)->Arg(200)->Unit(benchmark::kMillisecond);
 
-// The generalized Lyapunov equation A X Eᵀ + E X Aᵀ + B Bᵀ = 0 (SG03AD) with E = I + 0.1·randn
-// and A = E·(modal A).
-void BM_GeneralizedLyap(benchmark::State& state) {
-  const ModalSystem s = modal_system(state.range(0), 1);
-  const Eigen::Index n = s.A.rows();
+// The generalized Lyapunov equation A X Eᵀ + E X Aᵀ + B Bᵀ = 0 with E = I + 0.1·randn and
+// A = E·(modal A, ζ = 0.02, ω 50 .. 5e3): for X (SG03AD), and for its Cholesky factor X = Rᵀ R
+// (SG03BD, Hammarling). With the thesis's ζ = 5e-5 up to 5e4 rad/s both solvers report the
+// equation as nearly singular (SG03AD's separation estimate; SG03BD's residual 2.6e-8 > 1e-8).
+struct GeneralizedSystem {
+  Matrix A, E, B;
+};
+
+GeneralizedSystem generalized_system(Eigen::Index n) {
+  const ModalSystem s = modal_system(n, 1, 0.02, 100.0);
   std::mt19937 generator(9);
   std::normal_distribution<double> normal;
   Matrix E = Matrix::Identity(n, n);
   for (auto& x : E.reshaped()) x += 0.1 * normal(generator) / std::sqrt(double(n));
-  const Matrix A = E * s.A, Q = s.B * s.B.transpose();
-  for (auto _ : state) benchmark::DoNotOptimize(quell::glyap(A, E, Q));
+  return {E * s.A, E, s.B};
+}
+
+void BM_GeneralizedLyap(benchmark::State& state) {
+  const GeneralizedSystem g = generalized_system(state.range(0));
+  const Matrix Q = g.B * g.B.transpose();
+  for (auto _ : state) benchmark::DoNotOptimize(quell::glyap(g.A, g.E, Q));
 }
 BENCHMARK(BM_GeneralizedLyap)->Arg(60)->Arg(200)->Unit(benchmark::kMillisecond);
+
+void BM_GeneralizedLyapchol(benchmark::State& state) {
+  const GeneralizedSystem g = generalized_system(state.range(0));
+  for (auto _ : state) benchmark::DoNotOptimize(quell::glyapchol(g.A, g.E, g.B));
+}
+BENCHMARK(BM_GeneralizedLyapchol)->Arg(60)->Arg(200)->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -100,6 +100,16 @@ void BM_BalredUnstableTo12(benchmark::State& state) {
 }
 BENCHMARK(BM_BalredUnstableTo12)->Arg(40)->Arg(200)->Unit(benchmark::kMillisecond);
 
+// quell reduce of the same unstable plant (a modal A: the unstable 1×1 blocks split off with the
+// rigid selection, the stable part reduced by matched DC), beside balred_unstable's TB01KD split.
+void BM_ReduceUnstableTo12(benchmark::State& state) {
+  const StateSpace sys = with_unstable_poles(state.range(0));
+  quell::ReductionOptions options{.method = quell::ReductionMethod::match_dc, .order = 12};
+  options.compute_hinf_error = false;
+  for (auto _ : state) benchmark::DoNotOptimize(quell::reduce(sys, options));
+}
+BENCHMARK(BM_ReduceUnstableTo12)->Arg(40)->Arg(200)->Unit(benchmark::kMillisecond);
+
 // Frequency-weighted balanced truncation (AB09ID, Enns) to 10 states with a first-order input
 // weight 100/(s + 100) on each input.
 void BM_WeightedBalredTo10(benchmark::State& state) {

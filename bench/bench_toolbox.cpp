@@ -1,9 +1,10 @@
 // Google Benchmarks of the control-toolbox functions of issue 18 on seeded dense stable models
 // (A = K − Kᵀ − 0.5 I: eigenvalues −0.5 ± jω, spread by the skew part; B, C Gaussian, seed 18):
 // allmargin, disk margins (on loops scaled to be stable), zero, place, minreal, d2c, c2d with a
-// fractional delay, thiran.
+// fractional delay (on every channel, and per channel), thiran, descriptor zeros.
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <random>
 
 #include "quell/analysis/allmargin.hpp"
@@ -89,6 +90,27 @@ void BM_C2dFractionalInputDelay(benchmark::State& state) {
     benchmark::DoNotOptimize(quell::c2d_delayed(sys, 0.01, {.input_delay = 0.0234}));
 }
 BENCHMARK(BM_C2dFractionalInputDelay)->Arg(20)->Arg(100)->Unit(benchmark::kMillisecond);
+
+// A fractional delay of its own on each input and output (four different fractions).
+void BM_C2dDelaysPerChannel(benchmark::State& state) {
+  const StateSpace sys = seeded_model(state.range(0), 2, 2);
+  const quell::SystemDelays delays{.input_delays = {0.0234, 0.0117},
+                                   .output_delays = {0.0051, 0.0312}};
+  for (auto _ : state) benchmark::DoNotOptimize(quell::c2d_delayed(sys, 0.01, delays));
+}
+BENCHMARK(BM_C2dDelaysPerChannel)->Arg(20)->Arg(100)->Unit(benchmark::kMillisecond);
+
+// Zeros of a descriptor model with E = I + 0.1·randn (SLICOT AG08BD), beside BM_Zero's AB08ND.
+void BM_DescriptorZero(benchmark::State& state) {
+  const StateSpace sys = seeded_model(state.range(0), 2, 2);
+  std::mt19937 generator(19);
+  std::normal_distribution<double> normal;
+  Matrix E = Matrix::Identity(sys.nx(), sys.nx());
+  for (auto& x : E.reshaped()) x += 0.1 * normal(generator) / std::sqrt(double(sys.nx()));
+  const quell::DescriptorSystem descriptor(E, E * sys.A(), E * sys.B(), sys.C(), sys.D());
+  for (auto _ : state) benchmark::DoNotOptimize(quell::zero(descriptor));
+}
+BENCHMARK(BM_DescriptorZero)->Arg(20)->Arg(100)->Unit(benchmark::kMillisecond);
 
 void BM_Thiran(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(quell::thiran(0.0573, 0.01));
