@@ -32,5 +32,6 @@ quell_module(linalg
     h2_optimal_controller.cpp
     frequency_weighted_reduction.cpp
     subspace_identification.cpp
+    descriptor_zeros.cpp
   DEPENDS quell::base
   PRIVATE slicot::slicot quell_lapack)

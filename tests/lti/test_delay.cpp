@@ -10,6 +10,7 @@
 #include <limits>
 #include <random>
 
+#include "discrete_response.hpp"
 #include "matrix_compare.hpp"
 #include "quell/base/error.hpp"
 #include "quell/lti/delay.hpp"
@@ -30,18 +31,6 @@ Complex response(const StateSpace& sys, double w) {
       Complex(0.0, w) * ComplexMatrix::Identity(sys.nx(), sys.nx()) - sys.A().cast<Complex>();
   const ComplexMatrix x = M.partialPivLu().solve(sys.B().cast<Complex>());
   return (sys.C().cast<Complex>() * x)(0, 0) + sys.D()(0, 0);
-}
-
-// Steps a discrete model through the input samples u (rows), from x = 0.
-Matrix simulate(const StateSpace& sys, const Matrix& u) {
-  Vector x = Vector::Zero(sys.nx());
-  Matrix y(u.rows(), sys.ny());
-  for (Eigen::Index k = 0; k < u.rows(); ++k) {
-    const Vector uk = u.row(k).transpose();
-    y.row(k) = (sys.C() * x + sys.D() * uk).transpose();
-    x = sys.A() * x + sys.B() * uk;
-  }
-  return y;
 }
 
 // (n!)² x^{2n+1} / ((2n)! (2n+1)!): the leading term of e^{−x} − R_nn(x).
@@ -108,7 +97,8 @@ TEST(DiscreteDelay, ShiftsASampledSignalOnEachChannel) {
     EXPECT_EQ(z.nx(), 2 * d);
     Matrix shifted = Matrix::Zero(u.rows(), 2);
     shifted.bottomRows(u.rows() - d) = u.topRows(u.rows() - d);
-    EXPECT_TRUE(testing::matrices_near(simulate(z, u), shifted, 0.0)) << "d = " << d;
+    EXPECT_TRUE(testing::matrices_near(testing::discrete_response(z, u), shifted, 0.0))
+        << "d = " << d;
   }
 }
 
@@ -147,7 +137,7 @@ TEST(DelayModel, DiscreteInputAndOutputDelaysShiftTheResponse) {
   expected(7, 0) = -1.0;
   for (const StateSpace& delayed : {delay_input(gain, 0.3), delay_output(gain, 0.3)}) {
     EXPECT_EQ(delayed.nx(), 3);
-    EXPECT_TRUE(testing::matrices_near(simulate(delayed, u), expected, 0.0));
+    EXPECT_TRUE(testing::matrices_near(testing::discrete_response(delayed, u), expected, 0.0));
     EXPECT_EQ(delayed.input_names(), gain.input_names());
     EXPECT_EQ(delayed.output_names(), gain.output_names());
     EXPECT_EQ(delayed.input_groups(), gain.input_groups());
