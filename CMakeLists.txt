@@ -23,6 +23,10 @@ add_subdirectory(src)
 add_subdirectory(apps/quell)
 include(cmake/Install.cmake)
 
+# The fixtures the tests and the benchmarks share (tests/support), built when one of them needs it.
+if(QUELL_BUILD_TESTS OR QUELL_BUILD_BENCH)
+  add_subdirectory(tests/support EXCLUDE_FROM_ALL)
+endif()
 if(QUELL_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -7,14 +7,12 @@ function(quell_bench name)
 endfunction()
 
 quell_bench(bench_linalg SOURCES bench_linalg.cpp DEPENDS quell::linalg)
-quell_bench(bench_analysis SOURCES bench_analysis.cpp ../tests/analysis/modal_models.cpp
-  DEPENDS quell::analysis)
+quell_bench(bench_analysis SOURCES bench_analysis.cpp DEPENDS quell::analysis quell_test_support)
 quell_bench(bench_simulation SOURCES bench_simulation.cpp DEPENDS quell::simulation)
-quell_bench(bench_io SOURCES bench_io.cpp DEPENDS quell::io)
-target_include_directories(bench_io PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # io/temp_dir.hpp
+quell_bench(bench_io SOURCES bench_io.cpp DEPENDS quell::io quell_test_support)  # TempDir
 quell_bench(bench_fem SOURCES bench_fem.cpp DEPENDS quell::modal)
-quell_bench(bench_reduction SOURCES bench_reduction.cpp DEPENDS quell::reduction)
-quell_bench(bench_control SOURCES bench_control.cpp DEPENDS quell::control)
+quell_bench(bench_reduction SOURCES bench_reduction.cpp DEPENDS quell::reduction quell_test_support)
+quell_bench(bench_control SOURCES bench_control.cpp DEPENDS quell::control quell_test_support)
 quell_bench(bench_newmark SOURCES bench_newmark.cpp DEPENDS quell::simulation)
 quell_bench(bench_signal SOURCES bench_signal.cpp DEPENDS quell::signal)
 quell_bench(bench_vibration SOURCES bench_vibration.cpp DEPENDS quell::vibration)

@@ -8,13 +8,13 @@
 #include <random>
 #include <vector>
 
-#include "../tests/analysis/modal_models.hpp"
 #include "quell/analysis/descriptor_analysis.hpp"
 #include "quell/analysis/freqresp.hpp"
 #include "quell/analysis/gram.hpp"
 #include "quell/analysis/norms.hpp"
 #include "quell/analysis/poles.hpp"
 #include "quell/linalg/linf_norm.hpp"
+#include "quell_test/modal_models.hpp"
 
 namespace {
 
@@ -22,18 +22,7 @@ using quell::Matrix;
 using quell::StateSpace;
 
 StateSpace modal_model(Eigen::Index modes, Eigen::Index inputs, Eigen::Index outputs) {
-  constexpr double zeta = 5e-5;
-  std::mt19937 generator(42);
-  std::normal_distribution<double> normal;
-  const Eigen::Index n = 2 * modes;
-  Matrix A = Matrix::Zero(n, n), B(n, inputs), C(outputs, n);
-  for (Eigen::Index k = 0; k < modes; ++k) {
-    const double w = 50.0 * std::pow(1e3, double(k) / double(modes - 1));
-    A.block<2, 2>(2 * k, 2 * k) << 0.0, 1.0, -w * w, -2.0 * zeta * w;
-  }
-  for (auto& x : B.reshaped()) x = normal(generator);
-  for (auto& x : C.reshaped()) x = normal(generator);
-  return StateSpace(A, B, C);
+  return quell::testing::thesis_like_model_dense_io(modes, inputs, outputs);
 }
 
 void BM_Bode200States1000Frequencies(benchmark::State& state) {

@@ -13,7 +13,7 @@
 #include "quell/control/makeweight.hpp"
 #include "quell/linalg/riccati.hpp"
 #include "quell/lti/c2d.hpp"
-#include "thesis_like_models.hpp"
+#include "quell_test/modal_models.hpp"
 
 namespace {
 
@@ -21,7 +21,7 @@ using quell::Matrix;
 using quell::StateSpace;
 
 StateSpace modal_model(Eigen::Index states) {
-  return quell::bench::thesis_like_model(states, 1, 1);
+  return quell::testing::thesis_like_model(states, 1, 1);
 }
 
 void BM_Lqry(benchmark::State& state) {
@@ -49,7 +49,7 @@ namespace {
 // assumption checks, ~20 SB10FD solves of the γ bisection (gamma_tol = 1e-3) and the verification
 // (lft, poles, norm_hinf) included. 20 and 60 states (the 5-DOF arm's size).
 void BM_Hinfsyn(benchmark::State& state) {
-  const StateSpace G = quell::bench::thesis_like_model(state.range(0), 3, 1)
+  const StateSpace G = quell::testing::thesis_like_model(state.range(0), 3, 1)
                            .with_input_groups({{"disturbance", {0}}});
   const StateSpace P = quell::augw(G, quell::makeweight(1e3, 10.0, 0.1), quell::weight_gain(1e-2),
                                    std::nullopt, {.sensor_noise = 1e-3});
@@ -64,7 +64,7 @@ namespace {
 // The BM_Hinfsyn plant discretized (zoh, Ts = 1e-4, below the fastest mode's period 1.3e-4):
 // the γ bisection with SLICOT SB10DD at each γ (gamma_tol = 1e-3), verification included.
 void BM_HinfsynDiscrete(benchmark::State& state) {
-  const StateSpace G = quell::bench::thesis_like_model(state.range(0), 3, 1)
+  const StateSpace G = quell::testing::thesis_like_model(state.range(0), 3, 1)
                            .with_input_groups({{"disturbance", {0}}});
   const StateSpace P =
       quell::c2d(quell::augw(G, quell::makeweight(1e3, 10.0, 0.1), quell::weight_gain(1e-2),
@@ -76,7 +76,7 @@ BENCHMARK(BM_HinfsynDiscrete)->Arg(20)->Arg(60)->Unit(benchmark::kMillisecond)->
 
 // One suboptimal solve at a fixed γ (10× the optimum's order) on the continuous plant.
 void BM_HinfsynFixedGamma(benchmark::State& state) {
-  const StateSpace G = quell::bench::thesis_like_model(state.range(0), 3, 1)
+  const StateSpace G = quell::testing::thesis_like_model(state.range(0), 3, 1)
                            .with_input_groups({{"disturbance", {0}}});
   const StateSpace P = quell::augw(G, quell::makeweight(1e3, 10.0, 0.1), quell::weight_gain(1e-2),
                                    std::nullopt, {.sensor_noise = 1e-3});
@@ -89,7 +89,7 @@ BENCHMARK(BM_HinfsynFixedGamma)->Arg(20)->Arg(60)->Unit(benchmark::kMillisecond)
 // the assumption checks, the two Riccati equations, lft, poles and norm_h2.
 StateSpace h2_plant(Eigen::Index states, double Ts) {
   const StateSpace G =
-      quell::bench::thesis_like_model(states, 3, 1).with_input_groups({{"disturbance", {0}}});
+      quell::testing::thesis_like_model(states, 3, 1).with_input_groups({{"disturbance", {0}}});
   const StateSpace Ws(-Matrix::Constant(1, 1, 10.0), Matrix::Constant(1, 1, 10.0),
                       Matrix::Identity(1, 1), Matrix::Zero(1, 1));
   const StateSpace P =

@@ -8,8 +8,8 @@
 #include <numbers>
 #include <string>
 
-#include "io/temp_dir.hpp"
 #include "quell/io/time_series_file.hpp"
+#include "quell_test/temp_dir.hpp"
 
 namespace {
 

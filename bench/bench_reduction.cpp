@@ -12,7 +12,7 @@
 #include "quell/reduction/reduce.hpp"
 #include "quell/reduction/unstable_balred.hpp"
 #include "quell/reduction/weighted_balred.hpp"
-#include "thesis_like_models.hpp"
+#include "quell_test/modal_models.hpp"
 
 namespace {
 
@@ -20,7 +20,7 @@ using quell::Matrix;
 using quell::StateSpace;
 
 StateSpace modal_model(Eigen::Index states) {
-  return quell::bench::thesis_like_model(states, 2, 2);
+  return quell::testing::thesis_like_model(states, 2, 2);
 }
 
 void BM_GramModal(benchmark::State& state) {

@@ -14,6 +14,9 @@ Rules (each violation is one line FILE:LINE: message; exit status 1 if there is 
      and bench/ use the public headers only;
   4. every module of src/ or include/quell/ has a row in the table, and every row names known
      modules;
+  6. the tests' shared fixtures (the library tests/support, headers "quell_test/...") and bench/
+     include, of the files under tests/, those of tests/support only (a fixture two test
+     directories need moves there);
   5. with --cmake-graph FILE (lines "module: dep dep ...", written by the build from the
      quell_module() calls), the modules each CMake target links are exactly the table's.
 """
@@ -78,6 +81,20 @@ def private_owner(root, path, name):
     return relative.parts[0] if len(relative.parts) > 1 else None
 
 
+def test_file(root, path, name):
+    """The file under tests/ that the quoted include `name` seen from `path` names, or None
+    (include directories of the tests: the file's own, tests/ and tests/support/)."""
+    tests = (root / "tests").resolve()
+    for candidate in (path.parent / name, root / "tests" / name, root / "tests" / "support" / name):
+        if candidate.is_file():
+            resolved = candidate.resolve()
+            try:
+                return resolved.relative_to(tests)
+            except ValueError:
+                return None
+    return None
+
+
 def check(root, cmake_graph=None):
     errors = []
     architecture = root / "docs" / "architecture.md"
@@ -126,6 +143,13 @@ def check(root, cmake_graph=None):
                 if owner is not None and owner != user:
                     report(path, line, f'"{name}" is a private header of {owner}; only src/{owner} '
                            f"and tests/{owner} may include it")
+                    continue
+                if top == "bench" or user == "support":
+                    fixture = test_file(root, path, name)
+                    if fixture is not None and fixture.parts[0] != "support":
+                        report(path, line, f'"{name}" is tests/{fixture.as_posix()}; the test '
+                               f"support library and bench/ include tests/support's fixtures only "
+                               f"(move it to tests/support/quell_test/)")
 
     if cmake_graph is not None:
         for line in cmake_graph.read_text(encoding="utf-8").splitlines():

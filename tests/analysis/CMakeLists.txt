@@ -1,6 +1,5 @@
 quell_test(test_analysis
   SOURCES
-    modal_models.cpp
     test_freqresp.cpp
     test_modal_frequency_response.cpp
     test_norms.cpp
@@ -14,4 +13,4 @@ quell_test(test_analysis
     test_diskmargin.cpp
     test_zero.cpp
     test_damp.cpp
-  DEPENDS quell::analysis)
+  DEPENDS quell::analysis quell_test_support)

@@ -10,9 +10,9 @@
 #include <random>
 
 #include "matrix_compare.hpp"
-#include "modal_models.hpp"
 #include "quell/analysis/freqresp.hpp"
 #include "quell/base/error.hpp"
+#include "quell_test/modal_models.hpp"
 
 namespace quell {
 namespace {

@@ -10,9 +10,9 @@
 
 #include "analysis/modal_lyapunov.hpp"
 #include "matrix_compare.hpp"
-#include "modal_models.hpp"
 #include "quell/analysis/gram.hpp"
 #include "quell/base/error.hpp"
+#include "quell_test/modal_models.hpp"
 
 namespace quell {
 namespace {

@@ -8,11 +8,11 @@
 #include <limits>
 #include <random>
 
-#include "modal_models.hpp"
 #include "quell/analysis/freqresp.hpp"
 #include "quell/analysis/modal_frequency_response.hpp"
 #include "quell/base/error.hpp"
 #include "quell/linalg/hessenberg_frequency_response.hpp"
+#include "quell_test/modal_models.hpp"
 #include "thrown_message.hpp"
 
 namespace quell {

@@ -13,9 +13,9 @@
 #include <random>
 #include <vector>
 
-#include "modal_models.hpp"
 #include "quell/analysis/norms.hpp"
 #include "quell/linalg/linf_norm.hpp"
+#include "quell_test/modal_models.hpp"
 
 namespace quell {
 namespace modal_hinf_test {

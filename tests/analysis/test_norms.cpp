@@ -6,9 +6,9 @@
 #include <limits>
 #include <numbers>
 
-#include "modal_models.hpp"
 #include "quell/analysis/freqresp.hpp"
 #include "quell/analysis/norms.hpp"
+#include "quell_test/modal_models.hpp"
 
 namespace quell {
 namespace norms_test {

@@ -7,9 +7,9 @@
 #include <vector>
 
 #include "matrix_compare.hpp"
-#include "modal_models.hpp"
 #include "quell/analysis/dcgain.hpp"
 #include "quell/analysis/poles.hpp"
+#include "quell_test/modal_models.hpp"
 
 namespace quell {
 namespace {

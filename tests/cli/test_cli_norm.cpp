@@ -4,9 +4,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "../analysis/modal_models.hpp"
 #include "cli_fixture.hpp"
 #include "quell/io/model_file.hpp"
+#include "quell_test/modal_models.hpp"
 
 namespace quell {
 namespace {

@@ -2,10 +2,8 @@
 # arm-none-eabi-gcc; tests/codegen/data/sketch_harness.cpp is built at run time, not here.
 quell_test(test_codegen
   SOURCES
-    ../analysis/modal_models.cpp
-    thesis_designs.cpp
     test_c99_emitter.cpp
     test_thesis_designs.cpp
     test_teensy_sketch.cpp
-  DEPENDS quell::codegen quell::modal quell::reduction)
+  DEPENDS quell::codegen quell::modal quell::reduction quell_test_support)
 target_compile_definitions(test_codegen PRIVATE QUELL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,5 +1,5 @@
 // Test helpers of the codegen tests: writing generated code to a scratch directory
-// (testing::TempDir of io/temp_dir.hpp).
+// (testing::TempDir of quell_test/temp_dir.hpp).
 #pragma once
 
 #include <gtest/gtest.h>
@@ -8,8 +8,8 @@
 #include <fstream>
 #include <string>
 
-#include "io/temp_dir.hpp"
 #include "quell/codegen/c99_emitter.hpp"
+#include "quell_test/temp_dir.hpp"
 
 namespace quell::testing {
 

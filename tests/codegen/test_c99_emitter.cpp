@@ -6,7 +6,6 @@
 
 #include <random>
 
-#include "analysis/modal_models.hpp"
 #include "codegen/codegen_fixture.hpp"
 #include "quell/analysis/freqresp.hpp"
 #include "quell/base/error.hpp"
@@ -16,6 +15,7 @@
 #include "quell/codegen/float32_error_bound.hpp"
 #include "quell/codegen/host_in_the_loop.hpp"
 #include "quell/lti/interconnect.hpp"
+#include "quell_test/modal_models.hpp"
 
 namespace quell {
 namespace {

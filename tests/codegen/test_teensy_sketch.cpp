@@ -16,8 +16,6 @@
 #include <sstream>
 
 #include "codegen/codegen_fixture.hpp"
-#include "codegen/thesis_designs.hpp"
-#include "modal/example_paths.hpp"
 #include "quell/base/error.hpp"
 #include "quell/codegen/c_compiler.hpp"
 #include "quell/codegen/float32_error_bound.hpp"
@@ -26,6 +24,8 @@
 #include "quell/hardware/motor_file.hpp"
 #include "quell/hardware/sensor_file.hpp"
 #include "quell/simulation/sampled_controller.hpp"
+#include "quell_test/example_paths.hpp"
+#include "quell_test/thesis_designs.hpp"
 
 namespace quell {
 namespace {

@@ -10,14 +10,14 @@
 #include <iostream>
 
 #include "codegen/codegen_fixture.hpp"
-#include "codegen/thesis_designs.hpp"
-#include "modal/example_paths.hpp"
 #include "quell/codegen/c99_emitter.hpp"
 #include "quell/codegen/c_compiler.hpp"
 #include "quell/codegen/compiled_controller.hpp"
 #include "quell/codegen/float32_error_bound.hpp"
 #include "quell/codegen/host_in_the_loop.hpp"
 #include "quell/hardware/sensor_file.hpp"
+#include "quell_test/example_paths.hpp"
+#include "quell_test/thesis_designs.hpp"
 
 namespace quell {
 namespace {

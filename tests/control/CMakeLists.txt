@@ -1,6 +1,5 @@
 quell_test(test_control
   SOURCES
-    ../analysis/modal_models.cpp
     test_lqr.cpp
     test_lqe.cpp
     test_lqg.cpp
@@ -14,6 +13,7 @@ quell_test(test_control
     test_two_link_hinf.cpp
     test_five_dof_hinf.cpp
     test_place.cpp
-  DEPENDS quell::control quell::modal quell::reduction quell::simulation)
+  DEPENDS quell::control quell::modal quell::reduction quell::simulation
+          quell_test_support)
 # quell::noisy_plant on its own (issue 17), a small binary beside test_control.
 quell_test(test_noisy_plant SOURCES test_noisy_plant.cpp DEPENDS quell::control quell::analysis)

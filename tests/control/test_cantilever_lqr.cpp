@@ -16,13 +16,13 @@
 #include <cmath>
 #include <random>
 
-#include "modal/example_paths.hpp"
 #include "quell/analysis/norms.hpp"
 #include "quell/control/lqg.hpp"
 #include "quell/modal/modal_import.hpp"
 #include "quell/modal/modal_state_space.hpp"
 #include "quell/reduction/reduce.hpp"
 #include "quell/simulation/time_response.hpp"
+#include "quell_test/example_paths.hpp"
 
 namespace quell {
 namespace cantilever_lqr_test {

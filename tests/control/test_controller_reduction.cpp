@@ -10,13 +10,13 @@
 #include <cmath>
 #include <limits>
 
-#include "analysis/modal_models.hpp"
 #include "quell/analysis/freqresp.hpp"
 #include "quell/analysis/norms.hpp"
 #include "quell/base/error.hpp"
 #include "quell/control/controller_reduction.hpp"
 #include "quell/control/loop_analysis.hpp"
 #include "quell/lti/interconnect.hpp"
+#include "quell_test/modal_models.hpp"
 
 namespace quell {
 namespace {

@@ -22,8 +22,6 @@
 #include <cmath>
 #include <iostream>
 
-#include "modal/example_paths.hpp"
-#include "modal/spec_lists.hpp"
 #include "quell/control/augw.hpp"
 #include "quell/control/controller_reduction.hpp"
 #include "quell/control/hinfsyn.hpp"
@@ -35,7 +33,9 @@
 #include "quell/modal/modal_state_space.hpp"
 #include "quell/reduction/modred.hpp"
 #include "quell/reduction/reduce.hpp"
-#include "thesis_disturbance.hpp"
+#include "quell_test/example_paths.hpp"
+#include "quell_test/spec_lists.hpp"
+#include "quell_test/thesis_disturbance.hpp"
 
 namespace quell {
 namespace five_dof_hinf_test {

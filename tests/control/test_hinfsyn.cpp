@@ -9,8 +9,6 @@
 #include <cmath>
 
 #include "control/first_order_problem.hpp"
-#include "modal/example_paths.hpp"
-#include "modal/spec_lists.hpp"
 #include "quell/analysis/norms.hpp"
 #include "quell/analysis/poles.hpp"
 #include "quell/base/error.hpp"
@@ -20,6 +18,8 @@
 #include "quell/lti/interconnect.hpp"
 #include "quell/modal/modal_import.hpp"
 #include "quell/modal/modal_state_space.hpp"
+#include "quell_test/example_paths.hpp"
+#include "quell_test/spec_lists.hpp"
 
 namespace quell {
 namespace {

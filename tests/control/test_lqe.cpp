@@ -7,11 +7,11 @@
 #include <Eigen/LU>
 #include <cmath>
 
-#include "analysis/modal_models.hpp"
 #include "matrix_compare.hpp"
 #include "quell/base/error.hpp"
 #include "quell/control/lqe.hpp"
 #include "quell/control/lqr.hpp"
+#include "quell_test/modal_models.hpp"
 
 namespace quell {
 namespace lqe_test {

@@ -8,9 +8,9 @@
 #include <algorithm>
 #include <vector>
 
-#include "analysis/modal_models.hpp"
 #include "quell/base/error.hpp"
 #include "quell/control/lqg.hpp"
+#include "quell_test/modal_models.hpp"
 
 namespace quell {
 namespace {

@@ -9,10 +9,10 @@
 #include <cmath>
 #include <random>
 
-#include "analysis/modal_models.hpp"
 #include "matrix_compare.hpp"
 #include "quell/base/error.hpp"
 #include "quell/control/lqr.hpp"
+#include "quell_test/modal_models.hpp"
 
 namespace quell {
 namespace {

@@ -27,8 +27,6 @@
 #include <string>
 #include <vector>
 
-#include "modal/example_paths.hpp"
-#include "modal/spec_lists.hpp"
 #include "quell/control/augw.hpp"
 #include "quell/control/controller_reduction.hpp"
 #include "quell/control/hinfsyn.hpp"
@@ -39,7 +37,9 @@
 #include "quell/modal/modal_import.hpp"
 #include "quell/modal/modal_state_space.hpp"
 #include "quell/reduction/reduce.hpp"
-#include "thesis_disturbance.hpp"
+#include "quell_test/example_paths.hpp"
+#include "quell_test/spec_lists.hpp"
+#include "quell_test/thesis_disturbance.hpp"
 
 namespace quell {
 namespace two_link_hinf_test {

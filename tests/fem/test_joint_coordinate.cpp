@@ -14,13 +14,13 @@
 #include <string>
 #include <vector>
 
-#include "modal/structures.hpp"
 #include "quell/base/error.hpp"
 #include "quell/fem/fe_model.hpp"
 #include "quell/fem/joint_coordinate_model.hpp"
 #include "quell/fem/structure.hpp"
 #include "quell/modal/modal_analysis.hpp"
 #include "quell/modal/modal_model.hpp"
+#include "quell_test/structures.hpp"
 
 namespace quell {
 namespace {

@@ -23,9 +23,6 @@
 #include <cmath>
 #include <iostream>
 
-#include "control/thesis_disturbance.hpp"
-#include "modal/example_paths.hpp"
-#include "modal/spec_lists.hpp"
 #include "quell/analysis/dcgain.hpp"
 #include "quell/analysis/delay_margin.hpp"
 #include "quell/analysis/poles.hpp"
@@ -41,6 +38,9 @@
 #include "quell/reduction/modred.hpp"
 #include "quell/reduction/reduce.hpp"
 #include "quell/vibration/iso8608.hpp"
+#include "quell_test/example_paths.hpp"
+#include "quell_test/spec_lists.hpp"
+#include "quell_test/thesis_disturbance.hpp"
 
 namespace quell::hardware {
 namespace {

@@ -16,8 +16,6 @@
 #include <string>
 #include <vector>
 
-#include "modal/example_paths.hpp"
-#include "modal/spec_lists.hpp"
 #include "quell/modal/modal_import.hpp"
 #include "quell/modal/modal_state_space.hpp"
 #include "quell/modal/second_order_model.hpp"
@@ -25,6 +23,8 @@
 #include "quell/reduction/reduce.hpp"
 #include "quell/simulation/compare_models.hpp"
 #include "quell/simulation/newmark.hpp"
+#include "quell_test/example_paths.hpp"
+#include "quell_test/spec_lists.hpp"
 
 namespace quell {
 namespace {

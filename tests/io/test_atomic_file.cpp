@@ -7,7 +7,7 @@
 
 #include "quell/base/error.hpp"
 #include "quell/io/atomic_file.hpp"
-#include "temp_dir.hpp"
+#include "quell_test/temp_dir.hpp"
 
 namespace quell {
 namespace {

@@ -11,7 +11,7 @@
 
 #include "quell/base/error.hpp"
 #include "quell/io/csv.hpp"
-#include "temp_dir.hpp"
+#include "quell_test/temp_dir.hpp"
 
 namespace quell {
 namespace {

@@ -18,7 +18,7 @@
 #include "quell/io/matrix_file.hpp"
 #include "quell/io/model_file.hpp"
 #include "quell/io/npy.hpp"
-#include "temp_dir.hpp"
+#include "quell_test/temp_dir.hpp"
 
 namespace quell {
 namespace {

@@ -14,7 +14,7 @@
 #include "matrix_compare.hpp"
 #include "quell/base/error.hpp"
 #include "quell/io/matrix_file.hpp"
-#include "temp_dir.hpp"
+#include "quell_test/temp_dir.hpp"
 
 namespace quell {
 namespace {

@@ -11,7 +11,7 @@
 #include "matrix_compare.hpp"
 #include "quell/base/error.hpp"
 #include "quell/io/model_file.hpp"
-#include "temp_dir.hpp"
+#include "quell_test/temp_dir.hpp"
 
 namespace quell {
 namespace model_file_test {

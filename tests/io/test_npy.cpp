@@ -14,7 +14,7 @@
 
 #include "quell/base/error.hpp"
 #include "quell/io/npy.hpp"
-#include "temp_dir.hpp"
+#include "quell_test/temp_dir.hpp"
 
 namespace quell {
 namespace {

@@ -14,7 +14,7 @@
 #include "quell/io/matrix_file.hpp"
 #include "quell/io/npy.hpp"
 #include "quell/io/time_series_file.hpp"
-#include "temp_dir.hpp"
+#include "quell_test/temp_dir.hpp"
 
 namespace quell {
 namespace {

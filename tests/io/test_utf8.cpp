@@ -10,7 +10,7 @@
 #include "quell/base/error.hpp"
 #include "quell/base/utf8.hpp"
 #include "quell/io/model_file.hpp"
-#include "temp_dir.hpp"
+#include "quell_test/temp_dir.hpp"
 
 namespace quell {
 namespace utf8_test {

@@ -30,6 +30,13 @@ CLEAN = {
     "src/upper/upper.cpp": '#include "quell/lower/lower.hpp"\n#include "quell/upper/upper.hpp"\n',
     "tests/lower/test_lower.cpp": '#include "lower/detail.hpp"\n',
     "apps/tool/main.cpp": '#include "quell/upper/upper.hpp"\n',
+    # The shared test fixtures, used by a test and a benchmark; a test's own helper beside it.
+    "tests/support/quell_test/fixture.hpp": '#pragma once\n#include "quell/upper/upper.hpp"\n',
+    "tests/support/fixture.cpp": '#include "quell_test/fixture.hpp"\n',
+    "tests/lower/helper.hpp": "#pragma once\n",
+    "tests/upper/test_upper.cpp": '#include "quell_test/fixture.hpp"\n',
+    "bench/bench_upper.cpp": '#include "quell_test/fixture.hpp"\n#include "median.hpp"\n',
+    "bench/median.hpp": "#pragma once\n",
 }
 
 
@@ -87,6 +94,16 @@ class CheckLayering(unittest.TestCase):
     def test_private_header_in_the_cli_fails(self):
         self.assert_one_violation(with_file("apps/tool/main.cpp", '#include "lower/detail.hpp"\n'),
                                   "apps/tool/main.cpp:1:", "private header of lower")
+
+    def test_test_support_including_a_tests_helper_fails(self):
+        self.assert_one_violation(
+            with_file("tests/support/fixture.cpp", '#include "lower/helper.hpp"\n'),
+            "tests/support/fixture.cpp:1:", '"lower/helper.hpp" is tests/lower/helper.hpp')
+
+    def test_bench_including_a_tests_helper_fails(self):
+        self.assert_one_violation(
+            with_file("bench/bench_upper.cpp", '#include "../tests/lower/helper.hpp"\n'),
+            "bench/bench_upper.cpp:1:", "tests/support's fixtures only")
 
     def test_undocumented_module_fails(self):
         self.assert_one_violation(with_file("src/extra/extra.cpp", "\n"),

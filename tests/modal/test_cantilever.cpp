@@ -10,7 +10,7 @@
 #include "quell/fem/structure.hpp"
 #include "quell/modal/convergence.hpp"
 #include "quell/modal/modal_analysis.hpp"
-#include "structures.hpp"
+#include "quell_test/structures.hpp"
 
 namespace quell {
 namespace {

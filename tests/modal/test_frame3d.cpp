@@ -10,7 +10,7 @@
 #include "quell/fem/structure.hpp"
 #include "quell/modal/modal_analysis.hpp"
 #include "quell/modal/mode_classification.hpp"
-#include "structures.hpp"
+#include "quell_test/structures.hpp"
 
 namespace quell {
 namespace frame3d_test {

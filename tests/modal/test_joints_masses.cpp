@@ -8,7 +8,7 @@
 #include "quell/fem/fe_model.hpp"
 #include "quell/fem/structure.hpp"
 #include "quell/modal/modal_analysis.hpp"
-#include "structures.hpp"
+#include "quell_test/structures.hpp"
 
 namespace quell {
 namespace {

@@ -12,13 +12,13 @@
 #include <random>
 #include <string>
 
-#include "example_paths.hpp"
 #include "quell/base/error.hpp"
 #include "quell/fem/fe_model.hpp"
 #include "quell/fem/structure.hpp"
 #include "quell/modal/modal_analysis.hpp"
 #include "quell/modal/modal_import.hpp"
-#include "structures.hpp"
+#include "quell_test/example_paths.hpp"
+#include "quell_test/structures.hpp"
 
 namespace quell {
 namespace {

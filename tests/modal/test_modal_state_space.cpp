@@ -8,14 +8,15 @@
 #include <complex>
 #include <vector>
 
-#include "example_paths.hpp"
 #include "lti/transfer_function.hpp"
 #include "matrix_compare.hpp"
 #include "quell/base/error.hpp"
 #include "quell/io/model_file.hpp"
 #include "quell/modal/modal_import.hpp"
 #include "quell/modal/modal_state_space.hpp"
-#include "spec_lists.hpp"
+#include "quell_test/example_paths.hpp"
+#include "quell_test/spec_lists.hpp"
+#include "quell_test/thesis_models.hpp"
 
 namespace quell {
 namespace {
@@ -103,21 +104,11 @@ TEST(ModalStateSpace, RebuildsAppendixK) {
   for (std::size_t i = 0; i < b.size(); ++i) expect_rows(sys, b[i].first, b[i].second, c[i]);
 }
 
-// The 2L2JM modal table with Appendix L's rigid basis (examples/two_link/README.md).
-ModalModel appendix_l_modes() {
-  const ModalModel table = read_modal_table(example("two_link/twolink_modes.csv"));
-  const ModalModel rigid = read_modal_table(example("two_link/twolink_rigid_appL.csv"));
-  Eigen::MatrixXd rows = table.rows();
-  rows.leftCols(2) = rigid.rows();
-  EXPECT_EQ(rigid.omega(), table.omega().head(2));
-  return ModalModel(table.omega(), table.dofs(), rows);
-}
-
 // Oracle: thesis Appendix L as printed (inputs: joint-1 torque, disturbance force at L/6,
 // joint-2 torque; output: the tip).
 TEST(ModalStateSpace, RebuildsAppendixL) {
   const ModalPlant plant = modal_state_space(
-      appendix_l_modes(), inputs({"hinge_rot", "L6_disp:disturbance", "middle_rot"}),
+      testing::appendix_l_modes(), inputs({"hinge_rot", "L6_disp:disturbance", "middle_rot"}),
       outputs({"tip_disp"}), ModalDamping::uniform(kThesisZeta));
   const StateSpace& sys = plant.sys;
   ASSERT_EQ(sys.nx(), 40);

@@ -7,7 +7,6 @@
 #include <cmath>
 #include <random>
 
-#include "example_paths.hpp"
 #include "lti/transfer_function.hpp"
 #include "quell/base/error.hpp"
 #include "quell/fem/fe_model.hpp"
@@ -16,8 +15,9 @@
 #include "quell/modal/modal_state_space.hpp"
 #include "quell/modal/participation.hpp"
 #include "quell/modal/second_order_model.hpp"
-#include "spec_lists.hpp"
-#include "structures.hpp"
+#include "quell_test/example_paths.hpp"
+#include "quell_test/spec_lists.hpp"
+#include "quell_test/structures.hpp"
 
 namespace quell {
 namespace {

@@ -1,7 +1,5 @@
 quell_test(test_reduction
   SOURCES
-    ../analysis/modal_models.cpp
-    thesis_models.cpp
     test_balreal.cpp
     test_modred.cpp
     test_rigid_split.cpp
@@ -9,4 +7,4 @@ quell_test(test_reduction
     test_weighted_balred.cpp
     test_reduce.cpp
     test_balred_leading.cpp
-  DEPENDS quell::reduction quell::modal quell::io)
+  DEPENDS quell::reduction quell::modal quell::io quell_test_support)

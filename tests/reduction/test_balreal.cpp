@@ -4,11 +4,11 @@
 
 #include <cmath>
 
-#include "analysis/modal_models.hpp"
 #include "matrix_compare.hpp"
 #include "quell/base/error.hpp"
 #include "quell/reduction/balreal.hpp"
-#include "thesis_models.hpp"
+#include "quell_test/modal_models.hpp"
+#include "quell_test/thesis_models.hpp"
 
 namespace quell {
 namespace {

@@ -4,12 +4,12 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "analysis/modal_models.hpp"
 #include "quell/analysis/freqresp.hpp"
 #include "quell/analysis/gram.hpp"
 #include "quell/base/error.hpp"
 #include "quell/reduction/balreal.hpp"
 #include "quell/reduction/balred.hpp"
+#include "quell_test/modal_models.hpp"
 
 namespace quell {
 namespace balred_leading_test {

@@ -6,13 +6,13 @@
 #include <cmath>
 #include <cstdio>
 
-#include "analysis/modal_models.hpp"
 #include "matrix_compare.hpp"
 #include "quell/analysis/dcgain.hpp"
 #include "quell/base/error.hpp"
 #include "quell/reduction/modal_truncation.hpp"
 #include "quell/reduction/reduce.hpp"
-#include "thesis_models.hpp"
+#include "quell_test/modal_models.hpp"
+#include "quell_test/thesis_models.hpp"
 
 namespace quell {
 namespace {

@@ -9,7 +9,7 @@
 #include "quell/base/error.hpp"
 #include "quell/reduction/balreal.hpp"
 #include "quell/reduction/rigid_split.hpp"
-#include "thesis_models.hpp"
+#include "quell_test/thesis_models.hpp"
 
 namespace quell {
 namespace {

@@ -12,7 +12,6 @@
 #include <string>
 #include <vector>
 
-#include "modal/example_paths.hpp"
 #include "quell/analysis/freqresp.hpp"
 #include "quell/analysis/norms.hpp"
 #include "quell/base/error.hpp"
@@ -24,6 +23,7 @@
 #include "quell/study/case_reader.hpp"
 #include "quell/study/control_plant.hpp"
 #include "quell/study/run_study.hpp"
+#include "quell_test/example_paths.hpp"
 
 namespace quell::study {
 namespace {

@@ -1,7 +1,9 @@
 // The seeded disturbance and the loop printout shared by the thesis H∞ design tests
-// (test_two_link_hinf.cpp, test_five_dof_hinf.cpp).
+// (tests/control/test_two_link_hinf.cpp, test_five_dof_hinf.cpp, tests/hardware, the designs of
+// thesis_designs.hpp): thesis Appendix F's held uniform force.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <random>
@@ -16,13 +18,13 @@ struct Disturbance {
 };
 
 // Uniform in [−amplitude, amplitude], each value held for `hold` s (100 Hz as Appendix F), on a
-// grid of `step` s over `duration` s; seed 2026.
+// grid of `step` s over `duration` s (a hold shorter than a step holds each sample); seed 2026.
 inline Disturbance held_uniform_disturbance(double amplitude, double hold, double step,
                                             double duration) {
   std::mt19937 generator(2026);
   std::uniform_real_distribution<double> force(-amplitude, amplitude);
   const auto samples = static_cast<Eigen::Index>(std::lround(duration / step)) + 1;
-  const auto held = static_cast<Eigen::Index>(std::lround(hold / step));
+  const auto held = std::max<Eigen::Index>(1, std::lround(hold / step));
   Disturbance r{Vector::LinSpaced(samples, 0.0, step * double(samples - 1)),
                 Matrix::Zero(samples, 1)};
   double value = 0.0;

@@ -1,13 +1,7 @@
-// The Must-show designs of issue 8 (see thesis_designs.hpp): the weights and plants of
-// docs/hinf-designs.md and tests/control, repeated here because those builders live in the
-// control tests' anonymous namespaces.
-#include "codegen/thesis_designs.hpp"
+// The Must-show designs of issue 8 (quell_test/thesis_designs.hpp): the weights and plants of
+// docs/hinf-designs.md (thesis sections 4.2 to 4.4).
+#include "quell_test/thesis_designs.hpp"
 
-#include <cmath>
-#include <random>
-
-#include "modal/example_paths.hpp"
-#include "modal/spec_lists.hpp"
 #include "quell/control/augw.hpp"
 #include "quell/control/controller_reduction.hpp"
 #include "quell/control/hinfsyn.hpp"
@@ -19,6 +13,9 @@
 #include "quell/modal/modal_state_space.hpp"
 #include "quell/reduction/modred.hpp"
 #include "quell/reduction/reduce.hpp"
+#include "quell_test/example_paths.hpp"
+#include "quell_test/spec_lists.hpp"
+#include "quell_test/thesis_disturbance.hpp"
 
 namespace quell::testing {
 namespace {
@@ -27,21 +24,6 @@ constexpr double kDuration = 1.0;  // s of each HIL run
 // The 5-DOF controller's reduced order: measured on the 58-state plant sampled at 1 ms, orders
 // 12–14 keep the loop stable, 11 rounds up to 12, 10 and below leave it unstable.
 constexpr Eigen::Index kFiveDofOrder = 12;
-
-// Uniform in [−amplitude, amplitude], each value held `hold` s, on t_k = k·Ts; seed 2026.
-Matrix held_uniform(double amplitude, double hold, double Ts) {
-  std::mt19937 generator(2026);
-  std::uniform_real_distribution<double> value(-amplitude, amplitude);
-  const auto samples = Eigen::Index(std::lround(kDuration / Ts)) + 1;
-  const auto held = std::max<Eigen::Index>(1, Eigen::Index(std::lround(hold / Ts)));
-  Matrix d(samples, 1);
-  double current = 0.0;
-  for (Eigen::Index k = 0; k < samples; ++k) {
-    if (k % held == 0) current = value(generator);
-    d(k, 0) = current;
-  }
-  return d;
-}
 
 StateSpace bmdc(const StateSpace& full, Eigen::Index order) {
   ReductionOptions options{.method = ReductionMethod::match_dc, .order = order};
@@ -75,7 +57,7 @@ ThesisDesign cantilever_lqg() {
           .signals = {.disturbances = {0}, .controls = {1}, .measured = {0}, .performance = {0}},
           .controller = design.controller,
           .Ts = Ts,
-          .d = held_uniform(10.0, 5e-4, Ts)};
+          .d = held_uniform_disturbance(10.0, 5e-4, Ts, kDuration).d};
 }
 
 ThesisDesign two_link_hinf() {
@@ -97,7 +79,7 @@ ThesisDesign two_link_hinf() {
           .signals = {.disturbances = {1}, .controls = {0, 2}, .measured = {0}, .performance = {0}},
           .controller = h.K,
           .Ts = Ts,
-          .d = held_uniform(10.0, 0.01, Ts)};
+          .d = held_uniform_disturbance(10.0, 0.01, Ts, kDuration).d};
 }
 
 ThesisDesign five_dof_hinf() {
@@ -125,7 +107,7 @@ ThesisDesign five_dof_hinf() {
           .signals = {.disturbances = {0}, .controls = {1, 2}, .measured = {0}, .performance = {0}},
           .controller = K,
           .Ts = Ts,
-          .d = held_uniform(2000.0, 0.01, Ts)};
+          .d = held_uniform_disturbance(2000.0, 0.01, Ts, kDuration).d};
 }
 
 }  // namespace quell::testing
