@@ -25,6 +25,8 @@ set(quell_python_sources
   fem.py
   modal.py
   study.py
+  hardware.py
+  codegen.py
   py.typed)
 
 nanobind_add_module(_quell NB_STATIC
@@ -38,12 +40,14 @@ nanobind_add_module(_quell NB_STATIC
   src/control.cpp
   src/signal.cpp
   src/structures.cpp
-  src/study.cpp)
+  src/study.cpp
+  src/hardware.cpp
+  src/codegen.cpp)
 # nanobind's and Python's headers are not written for quell's warning flags.
 set_property(TARGET nanobind-static PROPERTY SYSTEM ON)
 target_link_libraries(_quell PRIVATE quell::analysis quell::simulation quell::io quell::modal
                       quell::reduction quell::control quell::signal quell::fem quell::study
-                      quell::report quell_warnings)
+                      quell::report quell::hardware quell::codegen quell_warnings)
 set_target_properties(_quell PROPERTIES LIBRARY_OUTPUT_DIRECTORY "${QUELL_PYTHON_DIR}/quell")
 # The module's own references bind inside it (no interposition by other extensions' symbols).
 target_link_options(_quell PRIVATE -Wl,-Bsymbolic)

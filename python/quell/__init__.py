@@ -74,6 +74,7 @@ from ._quell import (
     welch,
 )
 from . import fem, modal, study
+from . import codegen, hardware
 
 __all__ = [
     "BalancedRealization", "ClosedLoop", "Error", "FileError", "HinfNorm", "HinfResult",
@@ -84,6 +85,7 @@ __all__ = [
     "load_model", "lqe", "lqg", "lqr", "lsim", "makeweight", "mixsyn", "modal", "norm", "norm_h2",
     "norm_hinf", "parallel", "poles", "reduce", "save_model", "series", "sigma", "ss", "stability",
     "step", "tfestimate", "weight_gain", "weight_tf", "welch", "study",
+    "codegen", "hardware",
 ]
 
 

@@ -40,5 +40,9 @@ void bind_signal(nb::module_& m);
 void bind_structures(nb::module_& m);
 // The study pipeline from a case file and its report (run_study, StudyResult).
 void bind_study(nb::module_& m);
+// The sampled-data loop with the hardware: actuator and sensor files, HardwareLoop.
+void bind_hardware(nb::module_& m);
+// Controller code: realize_controller, emit_c99, float32_error_bound.
+void bind_codegen(nb::module_& m);
 
 }  // namespace quell::python

@@ -17,4 +17,6 @@ NB_MODULE(_quell, m) {
   quell::python::bind_signal(m);
   quell::python::bind_structures(m);
   quell::python::bind_study(m);
+  quell::python::bind_hardware(m);
+  quell::python::bind_codegen(m);
 }
