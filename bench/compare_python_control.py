@@ -5,9 +5,10 @@ hinfsyn on the thesis plants. Prints a Markdown table with the ratio python-cont
 
     build/venv/bin/python bench/compare_python_control.py [--quick]
 
-PYTHONPATH must reach the package (build/release/python, or an installed quell). Each quell time is
-the best of `repeats` runs (the least disturbed by the other load of a shared machine);
-python-control's long calls (seconds) are run once.
+PYTHONPATH must reach the package (build/release/python, or an installed quell). Times are CPU
+seconds of the process (time.process_time; one BLAS thread, so this is the computation's own time,
+independent of the other load of a shared machine). Each quell time is the best of `repeats` runs;
+python-control's long calls (seconds) are run once. `--only lqr` or `--only hinfsyn` runs one part.
 """
 
 from __future__ import annotations
@@ -37,9 +38,9 @@ def best_of(repeats: int, f):
     """(seconds, result) of the fastest of `repeats` calls of f."""
     best, result = np.inf, None
     for _ in range(repeats):
-        start = time.perf_counter()
+        start = time.process_time()
         result = f()
-        best = min(best, time.perf_counter() - start)
+        best = min(best, time.process_time() - start)
     return best, result
 
 
@@ -170,9 +171,9 @@ def control_hinfsyn(P, nmeas, ncon, queue):
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         try:
-            start = time.perf_counter()
+            start = time.process_time()
             gamma = control.hinfsyn(P, nmeas, ncon)[2]
-            queue.put((time.perf_counter() - start, float(gamma)))
+            queue.put((time.process_time() - start, float(gamma)))
         except Exception as e:  # python-control's failure is the result
             queue.put(f"{type(e).__name__}: {str(e).splitlines()[0]}")
 
@@ -201,7 +202,7 @@ def bench_hinfsyn(table: Table, repeats: int, timeout: float):
 def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--quick", action="store_true", help="1e5 lsim samples, 1 repeat")
-    parser.add_argument("--only", choices=["hinfsyn"], help="run one part only")
+    parser.add_argument("--only", choices=["hinfsyn", "lqr"], help="run one part only")
     parser.add_argument("--hinfsyn-timeout", type=float, default=300.0,
                         help="seconds python-control's hinfsyn may take on one plant")
     args = parser.parse_args()
@@ -214,8 +215,10 @@ def main():
         bench_lsim(table, repeats, 100_000 if args.quick else 1_000_000)
         bench_freqresp(table, repeats)
         bench_balred(table, repeats)
+    if args.only in (None, "lqr"):
         bench_lqr(table, repeats)
-    bench_hinfsyn(table, repeats, args.hinfsyn_timeout)
+    if args.only in (None, "hinfsyn"):
+        bench_hinfsyn(table, repeats, args.hinfsyn_timeout)
     print()
     print(table.markdown())
 

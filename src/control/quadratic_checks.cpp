@@ -162,9 +162,19 @@ void require_semidefinite_cost(const ProblemWords& words, const Matrix& Q, const
                                const Matrix& N) {
   if (Q.size() == 0) return;
   const Matrix cost = N.size() == 0 ? Q : Matrix(Q - N * R.llt().solve(N.transpose()));
+  const Matrix symmetric = 0.5 * (cost + cost.transpose());
+  // The test below passes whenever symmetric + τI is positive definite for τ = the tolerance
+  // times a lower bound of `largest` (max |diagonal entry| ≤ max |λ|, and ‖Q‖_F with a cross
+  // term): a Cholesky factorization (n³/3 flops) decides that, and the eigenvalues (Eigen's
+  // tridiagonalization, ~4 times the work) are computed only when it fails, for the test and
+  // its message.
+  const double bound =
+      std::max(symmetric.diagonal().cwiseAbs().maxCoeff(), N.size() == 0 ? 0.0 : Q.norm());
+  Matrix shifted = symmetric;
+  shifted.diagonal().array() += kSemidefiniteTolerance * bound;
+  if (bound > 0.0 && Eigen::LLT<Matrix>(shifted).info() == Eigen::Success) return;
   const Vector eigenvalues =
-      Eigen::SelfAdjointEigenSolver<Matrix>(0.5 * (cost + cost.transpose()), Eigen::EigenvaluesOnly)
-          .eigenvalues();
+      Eigen::SelfAdjointEigenSolver<Matrix>(symmetric, Eigen::EigenvaluesOnly).eigenvalues();
   // Relative to the terms of the difference as well: a Q that N R⁻¹ Nᵀ cancels leaves rounding
   // of either sign, which is not indefiniteness.
   const double largest =

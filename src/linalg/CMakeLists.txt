@@ -9,6 +9,7 @@ quell_module(linalg
     care.cpp
     riccati_schur.cpp
     stable_invariant_subspace.cpp
+    closed_loop_schur.cpp
     dare.cpp
     expm.cpp
     linf_norm.cpp

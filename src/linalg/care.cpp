@@ -10,9 +10,15 @@
 //   the stable deflating subspace of the extended Hamiltonian pencil of order 2n + m, for
 //   robustness: it never forms G = BR⁻¹Bᵀ, so it keeps its accuracy when R is ill-conditioned
 //   and G's formation loses digits.
-// The closed-loop poles are the eigenvalues of A − BK with the final K (LAPACK DGEEV).
+// The Schur method's first Newton step is solved in the Hamiltonian's Schur basis, where the
+// closed loop is already quasi triangular (closed_loop_schur.hpp), and its closed-loop poles are
+// the Hamiltonian's stable eigenvalues: two Schur forms of A − BK (SB03MD's and DGEEV's) are not
+// computed again. The closed-loop poles of SB02OD's solution are the eigenvalues of A − BK with
+// the final K (LAPACK DGEEV).
 #include <optional>
+#include <utility>
 
+#include "closed_loop_schur.hpp"
 #include "quell/linalg/eigenvalues.hpp"
 #include "quell/linalg/lyap.hpp"
 #include "quell/linalg/riccati.hpp"
@@ -64,13 +70,41 @@ struct CareCandidate {
   bool stabilizing;
 };
 
-CareCandidate refined_candidate(const RiccatiProblem& problem, Matrix X) {
-  RiccatiIterate iterate = linalg_detail::newton_refined(
-      evaluate_care(problem, std::move(X)),
-      [&](Matrix next) { return evaluate_care(problem, std::move(next)); },
+RiccatiIterate refined_iterate(const RiccatiProblem& problem, RiccatiIterate iterate) {
+  return linalg_detail::newton_refined(
+      std::move(iterate), [&](Matrix next) { return evaluate_care(problem, std::move(next)); },
       [&](const RiccatiIterate& current) { return care_newton_correction(problem, current); },
       kNewtonResidualThreshold);
+}
+
+CareCandidate with_poles(const RiccatiProblem& problem, RiccatiIterate iterate) {
   ComplexVector poles = eigenvalues(problem.A - problem.B * iterate.K, "care", "A - B K");
+  const bool stabilizing = linalg_detail::stabilizing(RiccatiTime::continuous, poles);
+  return {std::move(iterate), std::move(poles), stabilizing};
+}
+
+CareCandidate refined_candidate(const RiccatiProblem& problem, Matrix X) {
+  return with_poles(problem, refined_iterate(problem, evaluate_care(problem, std::move(X))));
+}
+
+// The Schur solution refined: the first Newton step in the Schur basis (kept when it halves the
+// residual, as newton_refined keeps a step), further steps by lyap. Its poles: the Hamiltonian's
+// stable eigenvalues when the refined residual meets kSchurResidualTolerance (then K is the
+// stabilizing gain to ten digits in the equation); else those of A − BK, for better_candidate.
+CareCandidate schur_refined_candidate(const RiccatiProblem& problem,
+                                      linalg_detail::LaubSchurSolution schur) {
+  RiccatiIterate iterate = evaluate_care(problem, std::move(schur.X));
+  if (iterate.residual > kNewtonResidualThreshold) {
+    if (const auto delta = linalg_detail::newton_correction_in_schur_basis(
+            schur.V, schur.T11, iterate.residual_matrix)) {
+      RiccatiIterate next =
+          evaluate_care(problem, linalg_detail::symmetric_part(iterate.X + *delta));
+      if (next.residual < 0.5 * iterate.residual) iterate = std::move(next);
+    }
+  }
+  iterate = refined_iterate(problem, std::move(iterate));
+  if (iterate.residual > kSchurResidualTolerance) return with_poles(problem, std::move(iterate));
+  ComplexVector poles = linalg_detail::quasi_triangular_eigenvalues(schur.T11);
   const bool stabilizing = linalg_detail::stabilizing(RiccatiTime::continuous, poles);
   return {std::move(iterate), std::move(poles), stabilizing};
 }
@@ -78,7 +112,7 @@ CareCandidate refined_candidate(const RiccatiProblem& problem, Matrix X) {
 // The Schur method's refined solution, or nothing when it (or the refinement) fails.
 std::optional<CareCandidate> schur_candidate(const RiccatiProblem& problem) {
   try {
-    return refined_candidate(problem, linalg_detail::solve_laub_schur("care", problem));
+    return schur_refined_candidate(problem, linalg_detail::laub_schur_solution("care", problem));
   } catch (const NumericalError&) {
     return std::nullopt;
   }

@@ -432,4 +432,14 @@ void ab13md_(const char* fact, const quell::fortran::fint* n, const quell::fortr
              const quell::fortran::fint* lzwork, quell::fortran::fint* info,
              quell::fortran::fchar_len);
 
+// For care's Newton step in the Schur basis (src/linalg/closed_loop_schur.cpp): DTRSYL
+// (LAPACK) solves op(A) X + ISGN X op(B) = SCALE C for quasi upper triangular A (M×M) and B
+// (N×N), X overwriting C; SCALE ≤ 1 avoids overflow. INFO 1: A and −ISGN B have close
+// eigenvalues, perturbed values were used.
+void dtrsyl_(const char* trana, const char* tranb, const quell::fortran::fint* isgn,
+             const quell::fortran::fint* m, const quell::fortran::fint* n, const double* a,
+             const quell::fortran::fint* lda, const double* b, const quell::fortran::fint* ldb,
+             double* c, const quell::fortran::fint* ldc, double* scale, quell::fortran::fint* info,
+             quell::fortran::fchar_len, quell::fortran::fchar_len);
+
 }  // extern "C"

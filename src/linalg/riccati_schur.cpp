@@ -2,7 +2,8 @@
 // for solving algebraic Riccati equations", IEEE TAC 24(6), 1979; the data as SLICOT SB02MD
 // forms it): on the balanced problem, the real Schur form of the Hamiltonian
 // H = [Ā −cG; −Q̄/c −Āᵀ] by LAPACK DGEES, its stable invariant subspace [U₁; U₂] by the blocked
-// reordering of stable_invariant_subspace.cpp, X̃ = c·U₂U₁⁻¹.
+// reordering of stable_invariant_subspace.cpp, X̃ = c·U₂U₁⁻¹; the closed loop Ā − GX̃ = U₁T₁₁U₁⁻¹
+// is returned with it for care's Newton step (closed_loop_schur.hpp).
 // Why not SB02MD itself: it reorders with DTRSEN, whose level-1 rotations cost as much as DGEES
 // at 800 states (DGEES 2.2 s, DTRSEN 1.9 s; the blocked reordering 0.5 s). Why not the
 // structure-preserving SLICOT MB03XD + MB03ZD (Benner, Mehrmann & Xu, Numer. Math. 78(3), 1998;
@@ -13,6 +14,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 #include <vector>
 
 #include "fortran.hpp"
@@ -98,20 +100,28 @@ Matrix subspace_solution(const char* routine, const Matrix& U) {
 
 }  // namespace
 
-Matrix solve_laub_schur(const char* routine, const RiccatiProblem& problem) {
+LaubSchurSolution laub_schur_solution(const char* routine, const RiccatiProblem& problem) {
   const Eigen::Index n = problem.A.rows();
-  if (n == 0) return Matrix(0, 0);
+  if (n == 0) return {Matrix(0, 0), Matrix(0, 0), Matrix(0, 0)};
   const BalancedRiccatiProblem scaled = balanced(problem);
   const HamiltonianData data = hamiltonian_data(scaled, problem.R_cholesky);
   const double c = riccati_scaling(data.G, data.Q);
   RealSchur schur = real_schur(routine, "Hamiltonian matrix", hamiltonian(data, c));
-  const Matrix U = stable_invariant_subspace(routine, std::move(schur.T), std::move(schur.Z));
-  require<NumericalError>(U.cols() == n,
+  OrderedStableSchur ordered =
+      ordered_stable_schur(routine, std::move(schur.T), std::move(schur.Z));
+  require<NumericalError>(ordered.U.cols() == n,
                           "{}: the Hamiltonian matrix has {} eigenvalues with negative real part, "
                           "{} expected: it has eigenvalues on (or numerically on) the imaginary "
                           "axis",
-                          routine, U.cols(), n);
-  return unbalanced_solution(routine, scaled.d, c * subspace_solution(routine, U));
+                          routine, ordered.U.cols(), n);
+  Matrix X = unbalanced_solution(routine, scaled.d, c * subspace_solution(routine, ordered.U));
+  // x = D x̃: A − BK = D (Ã − B̃K̃) D⁻¹ = (D U₁) T₁₁ (D U₁)⁻¹.
+  Matrix V = scaled.d.asDiagonal() * ordered.U.topRows(n);
+  return {std::move(X), std::move(V), std::move(ordered.T11)};
+}
+
+Matrix solve_laub_schur(const char* routine, const RiccatiProblem& problem) {
+  return laub_schur_solution(routine, problem).X;
 }
 
 }  // namespace quell::linalg_detail

@@ -16,4 +16,14 @@ namespace quell::linalg_detail {
 // not symmetric (see unbalanced_solution); care then falls back on SB02OD.
 Matrix solve_laub_schur(const char* routine, const RiccatiProblem& problem);
 
+// The same X with the closed loop of its gain K = R⁻¹(BᵀX + Sᵀ) in the Schur basis of the
+// Hamiltonian: A − BK = V T11 V⁻¹ (up to the rounding of X), V = D U₁ (n×n; D the balancing,
+// U₁ the first block of the stable invariant subspace), T11 (n×n) quasi upper triangular with the
+// Hamiltonian's n stable eigenvalues, the closed-loop poles of the exact solution. Throws as
+// solve_laub_schur.
+struct LaubSchurSolution {
+  Matrix X, V, T11;
+};
+LaubSchurSolution laub_schur_solution(const char* routine, const RiccatiProblem& problem);
+
 }  // namespace quell::linalg_detail

@@ -6,11 +6,12 @@
 // products (DGEMM) then apply to the rest of T and to Z. DTRSEN on the whole matrix applies every
 // rotation to whole rows and columns instead (level-1 work): on the 1600×1600 Hamiltonian of an
 // 800-state modal model it takes 1.9 s, the blocked reordering 0.5 s, both backward stable.
-// Only what the subspace needs is updated: the rows of T above the sorted leading block are
-// never read again and are left stale.
+// Every row of T is updated, so that the leading block T₁₁ (the stable eigenvalues) is the
+// Schur form of M restricted to the subspace: M U = U T₁₁.
 #include "stable_invariant_subspace.hpp"
 
 #include <algorithm>
+#include <utility>
 #include <vector>
 
 #include "fortran.hpp"
@@ -67,10 +68,9 @@ void multiply_into(char transa, Index rows, Index cols, Index inner, const doubl
 }
 
 // Moves the stable eigenvalues of the diagonal window T[lo, hi) to its top (DTRSEN, W ← the
-// window's orthogonal factor), then T[sorted, lo) × [lo, hi) ← T·W, T[lo, hi) × [hi, N) ← WᵀT
-// and Z[:, lo, hi) ← Z·W. Returns the number of stable eigenvalues in the window.
-Index reorder_window(const char* routine, Matrix& T, Matrix& Z, Index sorted, Index lo, Index hi,
-                     WindowWork& w) {
+// window's orthogonal factor), then T[0, lo) × [lo, hi) ← T·W, T[lo, hi) × [hi, N) ← WᵀT and
+// Z[:, lo, hi) ← Z·W. Returns the number of stable eigenvalues in the window.
+Index reorder_window(const char* routine, Matrix& T, Matrix& Z, Index lo, Index hi, WindowWork& w) {
   const Index size = hi - lo, n = T.rows();
   for (Index k = lo; k < hi; k += block_size(T, k)) {
     const bool stable = is_stable(T, k);
@@ -91,9 +91,8 @@ Index reorder_window(const char* routine, Matrix& T, Matrix& Z, Index sorted, In
                           "{}: the real Schur form cannot be reordered: two eigenvalues near "
                           "rows {} to {} are too close to be swapped (DTRSEN info {})",
                           routine, lo, hi, info);
-  if (lo > sorted)
-    multiply_into('N', lo - sorted, size, size, &T(sorted, lo), n, w.W.data(), size, w.product,
-                  &T(sorted, lo), n);
+  if (lo > 0)
+    multiply_into('N', lo, size, size, &T(0, lo), n, w.W.data(), size, w.product, &T(0, lo), n);
   if (hi < n)
     multiply_into('T', size, n - hi, size, w.W.data(), size, &T(lo, hi), n, w.product, &T(lo, hi),
                   n);
@@ -103,7 +102,7 @@ Index reorder_window(const char* routine, Matrix& T, Matrix& Z, Index sorted, In
 
 }  // namespace
 
-Matrix stable_invariant_subspace(const char* routine, Matrix T, Matrix Z) {
+OrderedStableSchur ordered_stable_schur(const char* routine, Matrix T, Matrix Z) {
   const Index n = T.rows();
   WindowWork work(n);
   Index sorted = 0;  // T[0, sorted) holds only stable eigenvalues
@@ -121,7 +120,7 @@ Matrix stable_invariant_subspace(const char* routine, Matrix T, Matrix Z) {
     while (true) {
       Index lo = std::max(sorted, hi - kWindow);
       if (lo > sorted && T(lo, lo - 1) != 0.0) ++lo;  // a window never splits a pair
-      const Index stable = reorder_window(routine, T, Z, sorted, lo, hi, work);
+      const Index stable = reorder_window(routine, T, Z, lo, hi, work);
       if (lo == sorted) {
         require<NumericalError>(stable > 0,
                                 "{}: an eigenvalue of the real Schur form crossed the imaginary "
@@ -139,7 +138,11 @@ Matrix stable_invariant_subspace(const char* routine, Matrix T, Matrix Z) {
                             "imaginary axis during the reordering (real part {:.3g}: numerically "
                             "on the axis)",
                             routine, k, T(k, k));
-  return Z.leftCols(sorted);
+  return {Z.leftCols(sorted), T.topLeftCorner(sorted, sorted)};
+}
+
+Matrix stable_invariant_subspace(const char* routine, Matrix T, Matrix Z) {
+  return ordered_stable_schur(routine, std::move(T), std::move(Z)).U;
 }
 
 }  // namespace quell::linalg_detail

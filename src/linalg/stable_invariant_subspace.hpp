@@ -17,4 +17,11 @@ namespace quell::linalg_detail {
 // the axis).
 Matrix stable_invariant_subspace(const char* routine, Matrix T, Matrix Z);
 
+// The same basis U with the leading block T₁₁ (m×m, quasi upper triangular) of the reordered
+// Schur form: M U = U T₁₁, so T₁₁ holds the stable eigenvalues in its diagonal blocks.
+struct OrderedStableSchur {
+  Matrix U, T11;
+};
+OrderedStableSchur ordered_stable_schur(const char* routine, Matrix T, Matrix Z);
+
 }  // namespace quell::linalg_detail

@@ -5,6 +5,7 @@ quell_test(test_linalg
     test_generalized_lyap.cpp
     test_care.cpp
     test_stable_invariant_subspace.cpp
+    test_closed_loop_schur.cpp
     test_dare.cpp
     test_xerbla.cpp
     test_expm.cpp
