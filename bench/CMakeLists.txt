@@ -7,14 +7,12 @@ function(quell_bench name)
 endfunction()
 
 quell_bench(bench_linalg SOURCES bench_linalg.cpp DEPENDS quell::linalg)
-quell_bench(bench_analysis SOURCES bench_analysis.cpp ../tests/analysis/modal_models.cpp
-  DEPENDS quell::analysis)
+quell_bench(bench_analysis SOURCES bench_analysis.cpp DEPENDS quell::analysis quell_test_support)
 quell_bench(bench_simulation SOURCES bench_simulation.cpp DEPENDS quell::simulation)
-quell_bench(bench_io SOURCES bench_io.cpp DEPENDS quell::io)
-target_include_directories(bench_io PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # io/temp_dir.hpp
+quell_bench(bench_io SOURCES bench_io.cpp DEPENDS quell::io quell_test_support)  # TempDir
 quell_bench(bench_fem SOURCES bench_fem.cpp DEPENDS quell::modal)
-quell_bench(bench_reduction SOURCES bench_reduction.cpp DEPENDS quell::reduction)
-quell_bench(bench_control SOURCES bench_control.cpp DEPENDS quell::control)
+quell_bench(bench_reduction SOURCES bench_reduction.cpp DEPENDS quell::reduction quell_test_support)
+quell_bench(bench_control SOURCES bench_control.cpp DEPENDS quell::control quell_test_support)
 quell_bench(bench_newmark SOURCES bench_newmark.cpp DEPENDS quell::simulation)
 quell_bench(bench_signal SOURCES bench_signal.cpp DEPENDS quell::signal)
 quell_bench(bench_vibration SOURCES bench_vibration.cpp DEPENDS quell::vibration)
@@ -22,6 +20,7 @@ quell_bench(bench_hardware SOURCES bench_hardware.cpp DEPENDS quell::hardware)
 quell_bench(bench_codegen SOURCES bench_codegen.cpp DEPENDS quell::codegen)
 quell_bench(bench_toolbox SOURCES bench_toolbox.cpp DEPENDS quell::control)
 quell_bench(bench_robust SOURCES bench_robust.cpp DEPENDS quell::robust)
+quell_bench(bench_study SOURCES bench_study.cpp DEPENDS quell::study quell_test_support)
 
 # The quell side of bench/compare_octave.sh.
 add_executable(compare_octave compare_octave.cpp)

@@ -100,6 +100,7 @@ from ._quell import (
     zeros,
 )
 from . import fem, modal, study
+from . import codegen, hardware
 
 __all__ = [
     "BalancedRealization", "ClosedLoop", "Error", "FileError", "HinfNorm", "HinfResult",
@@ -110,6 +111,7 @@ __all__ = [
     "load_model", "lqe", "lqg", "lqr", "lsim", "makeweight", "mixsyn", "modal", "norm", "norm_h2",
     "norm_hinf", "parallel", "poles", "reduce", "save_model", "series", "sigma", "ss", "stability",
     "step", "tfestimate", "weight_gain", "weight_tf", "welch", "study",
+    "codegen", "hardware",
 ]
 __all__ += [
     "DampTable", "DescriptorSystem", "DiskMargin", "H2Result", "LyapunovSolution", "Margin",

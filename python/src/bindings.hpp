@@ -74,5 +74,9 @@ void def_unpacking(nb::class_<T>& cls, Names... names) {
 // python-control's balred methods: 'matchdc' (singular perturbation) and 'truncate'; raises
 // InvalidArgument for another (reduction.cpp).
 ModredMethod parse_balred_method(std::string_view method);
+// The sampled-data loop with the hardware: actuator and sensor files, HardwareLoop.
+void bind_hardware(nb::module_& m);
+// Controller code: realize_controller, emit_c99, float32_error_bound.
+void bind_codegen(nb::module_& m);
 
 }  // namespace quell::python

@@ -20,4 +20,6 @@ NB_MODULE(_quell, m) {
   quell::python::bind_toolbox_analysis(m);
   quell::python::bind_toolbox_lti(m);
   quell::python::bind_toolbox_control(m);
+  quell::python::bind_hardware(m);
+  quell::python::bind_codegen(m);
 }

@@ -30,7 +30,7 @@ using testing::kRounding;
 using testing::optimal_gamma;
 
 // Octave's hinfsyn stops its own bisection at a 1 % bracket (its default tolgam 0.01).
-constexpr double kOctaveAgreement = 0.01;
+constexpr double kDiscreteOctaveAgreement = 0.01;
 
 void expect_discrete_stable(const HinfResult& r) {
   for (const Complex& pole : r.closed_loop_poles) EXPECT_LT(std::abs(pole), 1.0);
@@ -51,7 +51,7 @@ TEST(HinfsynDiscrete, TustinPlantReachesTheContinuousOptimum) {
   // The closed loop recomputed here from P and K (an independent lft and norm).
   EXPECT_NEAR(norm_hinf(lft(Pd, r.K)).value, *r.closed_loop_hinf, kNormSlack * r.gamma);
   // Published: Octave 7.3.0 hinfsyn(c2d(P, 0.1, 'tustin'), 1, 1) gives γ = 2.733136837.
-  EXPECT_NEAR(r.gamma, 2.733136837, kOctaveAgreement * r.gamma);
+  EXPECT_NEAR(r.gamma, 2.733136837, kDiscreteOctaveAgreement * r.gamma);
 }
 
 // The zero-order hold at Ts = 1e-3 (ωTs ≪ 1 over the loop's band): the discrete optimum is
@@ -62,7 +62,7 @@ TEST(HinfsynDiscrete, FineZohPlantIsCloseToTheContinuousDesign) {
   const HinfResult r = hinfsyn(Pd, 1, 1, {.gamma_tol = kGammaTol});
   EXPECT_NEAR(r.gamma, optimal_gamma(1.0), kFineSamplingAgreement * optimal_gamma(1.0));
   EXPECT_LE(r.closed_loop_hinf.value(), r.gamma * (1.0 + kNormSlack));
-  EXPECT_NEAR(r.gamma, 2.739772949, kOctaveAgreement * r.gamma);
+  EXPECT_NEAR(r.gamma, 2.739772949, kDiscreteOctaveAgreement * r.gamma);
   expect_discrete_stable(r);
 }
 

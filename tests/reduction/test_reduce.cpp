@@ -8,7 +8,6 @@
 #include <cstdio>
 #include <random>
 
-#include "analysis/modal_models.hpp"
 #include "dense_response.hpp"
 #include "matrix_compare.hpp"
 #include "quell/analysis/dcgain.hpp"
@@ -16,7 +15,8 @@
 #include "quell/base/error.hpp"
 #include "quell/reduction/modal_truncation.hpp"
 #include "quell/reduction/reduce.hpp"
-#include "thesis_models.hpp"
+#include "quell_test/modal_models.hpp"
+#include "quell_test/thesis_models.hpp"
 
 namespace quell {
 namespace {
