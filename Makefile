@@ -18,8 +18,9 @@ configure: deps
 build: configure
 	@cmake --build $(BUILD) -j $(JOBS)
 
+# CTEST_ARGS: more ctest options (`make sanitize` leaves out the label `static`).
 test: build
-	@ctest --test-dir $(BUILD) -j $(JOBS) --output-on-failure
+	@ctest --test-dir $(BUILD) -j $(JOBS) --output-on-failure $(CTEST_ARGS)
 
 demo: build
 	@QUELL=$(BUILD)/apps/quell/quell examples/cantilever/demo.sh $(DEMO_OUT)
@@ -30,9 +31,11 @@ bench: build
 	@for b in $(BUILD)/bench/bench_*; do $$b; done
 
 # The whole suite under AddressSanitizer + UndefinedBehaviorSanitizer with libstdc++'s assertions
-# (build/debug; not yet in CI: its time on 2 cores is unmeasured).
+# (build/debug, no Python extension, no benchmarks; .ci/run runs it after `make test`). Every test
+# that runs code; only the label `static` is left out: headers.compile_alone compiles the public
+# headers and runs nothing (~5 CPU-minutes, the same verdict as in `make test`).
 sanitize:
-	@$(MAKE) --no-print-directory test PRESET=debug
+	@$(MAKE) --no-print-directory test PRESET=debug CTEST_ARGS="-LE static"
 
 # The thread stress test under ThreadSanitizer (build/tsan; docs/architecture.md, "Threads").
 tsan:

@@ -15,6 +15,12 @@ target_include_directories(quell_headers_alone PRIVATE ${PROJECT_SOURCE_DIR}/inc
 # Only the outside libraries the public headers may use (those quellConfig.cmake provides).
 target_link_libraries(quell_headers_alone PRIVATE quell_warnings Eigen3::Eigen fmt::fmt
                       nlohmann_json::nlohmann_json yaml-cpp)
+# The longest test of the suite (~2 CPU-s per header, nearly all of it parsing Eigen; compiling
+# without code generation saves nothing measurable): its translation units build in parallel, and
+# a high COST starts it first so that the other tests fill the cores beside it. Label `static`: it
+# runs no code, so the sanitizer suite (`make sanitize`) leaves it to `make test`.
+cmake_host_system_information(RESULT quell_host_cores QUERY NUMBER_OF_LOGICAL_CORES)
 add_test(NAME headers.compile_alone
-         COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target quell_headers_alone)
-set_tests_properties(headers.compile_alone PROPERTIES TIMEOUT 900)
+         COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target quell_headers_alone
+                 --parallel ${quell_host_cores})
+set_tests_properties(headers.compile_alone PROPERTIES TIMEOUT 900 COST 10000 LABELS static)
