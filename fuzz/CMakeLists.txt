@@ -7,9 +7,9 @@ option(QUELL_FUZZ "Build the libFuzzer harnesses (needs clang)" OFF)
 
 set(quell_examples ${PROJECT_SOURCE_DIR}/examples)
 
-# quell_fuzz_harness(NAME DEPENDS targets... SEEDS files-or-directories...)
+# quell_fuzz_harness(NAME DEPENDS targets... SEEDS files-or-directories... [DEFINES NAME=VALUE...])
 function(quell_fuzz_harness name)
-  cmake_parse_arguments(ARG "" "" "DEPENDS;SEEDS" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "DEPENDS;SEEDS;DEFINES" ${ARGN})
   set(seeds ${ARG_SEEDS})
   foreach(dir regressions seeds)
     if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/${name})
@@ -19,11 +19,13 @@ function(quell_fuzz_harness name)
   if(QUELL_BUILD_TESTS)
     add_executable(replay_${name} fuzz_${name}.cpp replay_main.cpp)
     target_link_libraries(replay_${name} PRIVATE ${ARG_DEPENDS} quell_warnings)
+    target_compile_definitions(replay_${name} PRIVATE ${ARG_DEFINES})
     add_test(NAME fuzz_replay.${name} COMMAND replay_${name} ${seeds})
   endif()
   if(QUELL_FUZZ)
     add_executable(fuzz_${name} fuzz_${name}.cpp)
     target_link_libraries(fuzz_${name} PRIVATE ${ARG_DEPENDS} quell_warnings)
+    target_compile_definitions(fuzz_${name} PRIVATE ${ARG_DEFINES})
     target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
     set_property(GLOBAL APPEND PROPERTY quell_fuzzers fuzz_${name})
   endif()
@@ -47,6 +49,11 @@ quell_fuzz_harness(calculix DEPENDS quell::modal SEEDS ${PROJECT_SOURCE_DIR}/tes
 quell_fuzz_harness(motor DEPENDS quell::hardware SEEDS ${quell_examples}/motors/mst342c02.yaml)
 quell_fuzz_harness(sensor DEPENDS quell::hardware SEEDS ${quell_examples}/sensors/bk4370_arduino.yaml)
 quell_fuzz_harness(actuators DEPENDS quell::hardware SEEDS ${quell_examples}/five_dof/actuators.yaml)
+# The case file's paths resolve against examples/five_dof (fuzz_case.cpp); seeds/case holds the
+# other examples' cases with their paths rewritten relative to that directory.
+file(GLOB quell_example_cases ${quell_examples}/*/case*.yaml)
+quell_fuzz_harness(case DEPENDS quell::study SEEDS ${quell_example_cases}
+  DEFINES QUELL_FUZZ_CASE_DIR="${quell_examples}/five_dof")
 
 if(QUELL_FUZZ)
   get_property(fuzzers GLOBAL PROPERTY quell_fuzzers)
