@@ -26,7 +26,8 @@ add_executable(quell
   cmd_place.cpp
   cmd_minreal.cpp
   cmd_d2c.cpp
-  cmd_dss.cpp)
+  cmd_dss.cpp
+  interrupt_cleanup.cpp)
 target_link_libraries(quell PRIVATE quell::analysis quell::simulation quell::io quell::modal quell::reduction quell::control quell::vibration quell::hardware quell::codegen quell::yaml
                                     quell::signal quell::study quell::report CLI11::CLI11
                                     quell_warnings)

@@ -1,17 +1,27 @@
 // quell run: one case file (docs/case-file.md) from the model to a report — the study module
 // (quell/study/run_study.hpp) runs the stages, printing one line per stage, and the report module
 // (quell/report/write_report.hpp) writes report.html, results.json, the models and the series.
-// Everything is written into a temporary directory next to OUT and moved into place at the end,
-// so OUT never holds a half-written run.
+// Everything is written into a temporary directory next to OUT and moved into place at the end
+// (one atomic rename or exchange, quell/io/atomic_file.hpp), so OUT never holds a half-written
+// run: an error or SIGINT/SIGTERM/SIGHUP removes the temporary directory (interrupt_cleanup.hpp),
+// and the temporary directories that a killed run left (named with its process id) are removed
+// by the next run into the same OUT.
 #include <fmt/format.h>
+#include <signal.h>
+#include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <memory>
 #include <random>
+#include <system_error>
 
 #include "commands.hpp"
+#include "interrupt_cleanup.hpp"
 #include "quell/base/error.hpp"
+#include "quell/io/atomic_file.hpp"
 #include "quell/report/write_report.hpp"
 #include "quell/study/case_reader.hpp"
 #include "quell/study/run_study.hpp"
@@ -26,6 +36,25 @@ struct RunOptions {
   std::string output;
 };
 
+// The prefix of the temporary directories of runs into `out`: ".OUT.tmp-" (then PID-RANDOM).
+std::string temporary_prefix(const fs::path& out) {
+  return fmt::format(".{}.tmp-", out.filename().string());
+}
+
+// Removes the temporary directories of runs into `out` whose process no longer exists (a run
+// killed with SIGKILL, or a machine that stopped); a live process's are left alone.
+void remove_abandoned(const fs::path& parent, const fs::path& out) {
+  const std::string prefix = temporary_prefix(out);
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(parent, ec)) {
+    const std::string name = entry.path().filename().string();
+    if (!name.starts_with(prefix) || !entry.is_directory(ec)) continue;
+    const long pid = std::strtol(name.c_str() + prefix.size(), nullptr, 10);
+    if (pid > 0 && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH)
+      fs::remove_all(entry.path(), ec);
+  }
+}
+
 // A fresh sibling directory of `out` for the run.
 fs::path work_directory(const fs::path& out) {
   require<FileError>(!fs::exists(out) || fs::is_directory(out),
@@ -33,8 +62,10 @@ fs::path work_directory(const fs::path& out) {
   const fs::path parent = fs::absolute(out).parent_path();
   require<FileError>(fs::is_directory(parent), "{}: the parent directory {} does not exist",
                      out.string(), parent.string());
+  remove_abandoned(parent, out);
   std::random_device device;
-  const fs::path dir = parent / fmt::format(".{}.tmp-{:08x}", out.filename().string(), device());
+  const fs::path dir =
+      parent / fmt::format("{}{}-{:08x}", temporary_prefix(out), ::getpid(), device());
   std::error_code ec;
   fs::create_directory(dir, ec);
   require<FileError>(!ec, "{}: cannot write into {}: {}", out.string(), parent.string(),
@@ -42,17 +73,12 @@ fs::path work_directory(const fs::path& out) {
   return dir;
 }
 
-// Moves the finished run into place (replacing an earlier run in `out`).
-void commit_directory(const fs::path& dir, const fs::path& out) {
-  if (fs::exists(out)) fs::remove_all(out);
-  fs::rename(dir, out);
-}
-
 void run(const RunOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   const study::StudySpec spec = study::read_case_file(options.case_file);
   const fs::path out = options.output;
   const fs::path dir = work_directory(out);
+  InterruptCleanup interrupt(dir, out);
   const int stages = study::stage_count(spec) + 1;  // and the report
   try {
     const study::StudyResult result =
@@ -65,9 +91,10 @@ void run(const RunOptions& options) {
     } catch (const Error& e) {
       throw FileError(fmt::format("{}: report: {}", spec.file, e.what()));
     }
-    commit_directory(dir, out);
+    interrupt.commit([&] { replace_directory(dir, out); });
   } catch (...) {
-    fs::remove_all(dir);
+    std::error_code ignored;
+    fs::remove_all(dir, ignored);
     throw;
   }
   const double seconds =

@@ -1,11 +1,13 @@
 // quell: the command-line front end. Exit codes: 0 success, 2 bad input or usage (the message
-// names the input and what is wrong), 3 an internal error (a bug: please report it).
+// names the input and what is wrong) or memory exhausted, 3 an internal error (a bug: please
+// report it).
 #include <fmt/core.h>
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
 #include <iostream>
+#include <new>
 
 #include "commands.hpp"
 #include "dss_command.hpp"
@@ -69,6 +71,10 @@ int main(int argc, char** argv) {
     return kBadInput;
   } catch (const quell::Error& e) {
     fmt::print(stderr, "quell: error: {}\n", quell::valid_utf8(e.what()));
+    return kBadInput;
+  } catch (const std::bad_alloc&) {
+    // A request larger than the memory the process may have (not a bug: the input asked for it).
+    fmt::print(stderr, "quell: error: out of memory (the inputs ask for more than is available)\n");
     return kBadInput;
   } catch (const std::exception& e) {
     fmt::print(stderr, "quell: internal error: {}\n", quell::valid_utf8(e.what()));

@@ -8,3 +8,9 @@ quell_test(test_cli SOURCES cli_test.cpp test_cli_ss.cpp test_cli_reduce.cpp tes
 target_compile_definitions(test_cli PRIVATE QUELL_EXE="$<TARGET_FILE:quell>"
                                            QUELL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_cli quell)
+# Hostile input and faults (NaN/Inf in files; allocation failure, a full disk, SIGINT/SIGKILL):
+# its own executable, since its tests spawn and signal processes and mount a namespace.
+quell_test(test_cli_faults SOURCES test_cli_faults.cpp test_cli_nonfinite.cpp DEPENDS quell::io)
+target_compile_definitions(test_cli_faults PRIVATE QUELL_EXE="$<TARGET_FILE:quell>"
+                                                  QUELL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(test_cli_faults quell)

@@ -43,10 +43,13 @@ class CliTest : public ::testing::Test {
   }
 
   // Runs `quell ARGS` in the test directory; stdout and stderr are captured separately.
-  CliResult quell(const std::string& args) const {
+  CliResult quell(const std::string& args) const { return shell_command(QUELL_EXE " " + args); }
+
+  // Runs the shell command `line` in the test directory, stdout and stderr captured separately.
+  CliResult shell_command(const std::string& line) const {
     const fs::path err = dir_ / "stderr.txt";
     const std::string command =
-        "cd '" + dir_.string() + "' && " QUELL_EXE " " + args + " 2>'" + err.string() + "'";
+        "cd '" + dir_.string() + "' && " + line + " 2>'" + err.string() + "'";
     CliResult run;
     FILE* pipe = popen(command.c_str(), "r");
     std::array<char, 4096> buffer{};
