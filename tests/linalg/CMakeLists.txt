@@ -13,4 +13,5 @@ quell_test(test_linalg
     test_linf_norm_level_set.cpp
     test_block_diagonalization.cpp
     test_hinf_central_controller.cpp
+    test_frequency_weighted_reduction.cpp
   DEPENDS quell::linalg)
