@@ -88,6 +88,20 @@ TEST(Initial, RejectsAGridNotStartingAtZeroAndAWrongStateCount) {
   EXPECT_THROW(initial(sys, Vector::Ones(2), grid(10, 0.1)), InvalidArgument);
 }
 
+// Oracle: the contract (a finite grid); a NaN in the second sample was reported as a grid not
+// starting at 0 before (the step t(1) − t(0) was NaN), now the entry is named.
+TEST(Step, NamesANonFiniteSampleOfTheGrid) {
+  const StateSpace sys(Matrix::Constant(1, 1, -1.0), Matrix::Ones(1, 1), Matrix::Ones(1, 1));
+  Vector t = grid(5, 0.1);
+  t(1) = std::nan("");
+  EXPECT_THAT([&] { (void)step(sys, t); },
+              ::testing::ThrowsMessage<InvalidArgument>(
+                  ::testing::HasSubstr("step: the time grid t must be finite, got t(2) = nan")));
+  t(1) = HUGE_VAL;
+  EXPECT_THAT([&] { (void)impulse(sys, t); },
+              ::testing::ThrowsMessage<InvalidArgument>(::testing::HasSubstr("t(2) = inf")));
+}
+
 // Oracle: the rule documented in default_time_grid.cpp, worked by hand for
 // G = ω²/(s² + 2ζωs + ω²), |λ| = ω: h = π/(10ω), T = 7/(ζω), N = ⌈T/h⌉ + 1.
 TEST(DefaultTimeGrid, FollowsTheDocumentedRule) {
