@@ -28,7 +28,9 @@ add_executable(quell
   cmd_d2c.cpp
   cmd_dss.cpp
   cmd_identify.cpp
-  cmd_robust.cpp)
+  cmd_robust.cpp
+
+  interrupt_cleanup.cpp)
 target_link_libraries(quell PRIVATE quell::analysis quell::simulation quell::io quell::modal quell::reduction quell::control quell::vibration quell::hardware quell::codegen quell::yaml
                                     quell::signal quell::study quell::report quell::identification quell::robust CLI11::CLI11
                                     quell_warnings)

@@ -1,5 +1,6 @@
 // quell: the command-line front end. Exit codes: 0 success, 2 bad input or usage (the message
-// names the input and what is wrong), 3 an internal error (a bug: please report it).
+// names the input and what is wrong) or memory exhausted, 3 an internal error (a bug: please
+// report it).
 #include <fmt/core.h>
 #include <fmt/ranges.h>
 
@@ -9,6 +10,7 @@
 #include <cstdio>
 #include <exception>
 #include <iostream>
+#include <new>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -136,6 +138,10 @@ int main(int argc, char** argv) {
     return kBadInput;
   } catch (const quell::Error& e) {
     fmt::print(stderr, "quell: error: {}\n", quell::valid_utf8(e.what()));
+    return kBadInput;
+  } catch (const std::bad_alloc&) {
+    // A request larger than the memory the process may have (not a bug: the input asked for it).
+    fmt::print(stderr, "quell: error: out of memory (the inputs ask for more than is available)\n");
     return kBadInput;
   } catch (const std::exception& e) {
     fmt::print(stderr, "quell: internal error: {}\n", quell::valid_utf8(e.what()));
