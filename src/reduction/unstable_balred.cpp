@@ -7,6 +7,7 @@
 
 #include <algorithm>
 
+#include "quell/analysis/poles.hpp"
 #include "quell/base/error.hpp"
 #include "quell/linalg/spectral_separation.hpp"
 #include "quell/lti/interconnect.hpp"
@@ -16,7 +17,9 @@ namespace {
 
 using Index = Eigen::Index;
 
-// Poles with Re λ ≥ −1e-10·max(1, ‖A‖_F) are unstable (quell::stability's relative tolerance).
+// Poles with Re λ ≥ −1e-10·max(1, ρ(A)) are unstable: quell::stability's relative tolerance at
+// the largest pole. (‖A‖_F in its place made −0.29 the boundary of a ζ = 5e-5 modal model to
+// 5e4 rad/s, which took 30 of its 42 lightly damped states for unstable.)
 constexpr double kBoundaryTolerance = 1e-10;
 
 }  // namespace
@@ -24,7 +27,8 @@ constexpr double kBoundaryTolerance = 1e-10;
 UnstableBalred balred_unstable(const StateSpace& sys, const BalredOptions& options) {
   require(!sys.is_discrete(), "balred: the unstable split needs a continuous model (Ts = {})",
           sys.Ts());
-  const double boundary = kBoundaryTolerance * std::max(1.0, sys.A().norm());
+  const double radius = sys.nx() > 0 ? poles(sys).cwiseAbs().maxCoeff() : 0.0;
+  const double boundary = kBoundaryTolerance * std::max(1.0, radius);
   const SpectralSeparation s = spectral_separation(sys.A(), sys.B(), sys.C(), -boundary);
   const Index k = s.inside, nu = sys.nx() - k;
   const StateSpace stable_part =
