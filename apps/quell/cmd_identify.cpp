@@ -51,16 +51,10 @@ std::vector<Matrix> markov_of(const TimeSeries& record, Eigen::Index inputs,
   return markov;
 }
 
+// The record's step; the identified models are discrete at it.
 double sample_time(const TimeSeries& record, const std::string& path) {
-  const Vector& t = record.t();
-  require(t.size() >= 2, "{}: expected at least 2 samples, got {}", path, t.size());
-  const double Ts = (t(t.size() - 1) - t(0)) / double(t.size() - 1);
-  constexpr double kUniformRtol = 1e-6;
-  for (Eigen::Index k = 1; k < t.size(); ++k)
-    require(std::abs(t(k) - t(k - 1) - Ts) <= kUniformRtol * Ts,
-            "{}: the samples must be uniform (step {}), but t({}) - t({}) = {}", path, Ts, k + 1, k,
-            t(k) - t(k - 1));
-  return Ts;
+  require(record.is_uniform(), "{}: expected uniform samples (at least 2)", path);
+  return record.sample_time();
 }
 
 // The identified model written to `output` (if given) and reported: order, singular values and

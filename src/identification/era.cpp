@@ -1,12 +1,12 @@
 // Eigensystem realization algorithm (Juang & Pappa, J. Guidance 8(5), 1985, eqs. 16–27): the block
-// Hankel matrices of the Markov parameters, their SVD (Eigen's divide-and-conquer BDCSVD), and
+// Hankel matrices of the Markov parameters, their SVD (quell::svd: LAPACK DGESDD), and
 // the balanced realization of the leading singular subspace.
 #include "quell/identification/era.hpp"
 
-#include <Eigen/SVD>
 #include <cmath>
 
 #include "quell/base/error.hpp"
+#include "quell/linalg/svd.hpp"
 
 namespace quell {
 namespace {
@@ -59,12 +59,12 @@ EraResult era(const std::vector<Matrix>& markov, double Ts, const EraOptions& op
           N - 2, N, r);
   const Index s = N - 1 - r;  // H₁ reaches h_{r+s} = h_{N−1}
   const Matrix H0 = block_hankel(markov, r, s, 1), H1 = block_hankel(markov, r, s, 2);
-  const Eigen::BDCSVD<Matrix> svd(H0, Eigen::ComputeThinU | Eigen::ComputeThinV);
-  const Vector& sigma = svd.singularValues();
+  const SingularValueDecomposition d = svd(H0);
+  const Vector& sigma = d.sigma;
   const Index n = chosen_order(sigma, options);
   require(n >= 1, "era: no singular value above rtol·σ1 (the parameters after h0 are zero)");
   const Vector root = sigma.head(n).cwiseSqrt();
-  const Matrix Un = svd.matrixU().leftCols(n), Vn = svd.matrixV().leftCols(n);
+  const Matrix Un = d.U.leftCols(n), Vn = d.V.leftCols(n);
   const Matrix A = root.cwiseInverse().asDiagonal() * (Un.transpose() * H1 * Vn) *
                    root.cwiseInverse().asDiagonal();
   const Matrix B = (root.asDiagonal() * Vn.transpose()).leftCols(m);

@@ -60,14 +60,15 @@ SubspaceModel subspace_identification(const Matrix& u, const Matrix& y, Index bl
   SubspaceModel model;
   model.singular_values.resize(l * s);
   const fint ldu = std::max(nsmp, 1), ldy = nsmp;
-  const Matrix U = m > 0 ? u : Matrix::Zero(1, 1);
+  const double no_input = 0.0;  // U is not referenced for m = 0, but must be an array
+  const double* U = m > 0 ? u.data() : &no_input;
   const fint ld_ad = 4 * (m + l) * s * (m + l + 1) + (m + l) * 2 * s + 5 * (m + l) * s + 1;
   std::vector<double> dwork(std::size_t(std::max(ld_ad, fint(1))));
   std::vector<fint> iwork(std::size_t(std::max({3, (m + l) * s, m * s + ldr})));
   const double rcond = 0.0, tol_order = order > 0 ? 0.0 : -1.0;
   fint n = 0, iwarn = 0, info = 0;
   fortran::clear_argument_error();
-  ib01ad_(&meth, "C", &jobd, "O", "N", "N", &s, &m, &l, &nsmp, U.data(), &ldu, y.data(), &ldy, &n,
+  ib01ad_(&meth, "C", &jobd, "O", "N", "N", &s, &m, &l, &nsmp, U, &ldu, y.data(), &ldy, &n,
           R.data(), &ldr, model.singular_values.data(), &rcond, &tol_order, iwork.data(),
           dwork.data(), &ld_ad, &iwarn, &info, 1, 1, 1, 1, 1, 1);
   info = fortran::check_argument_error("IB01AD", info);
