@@ -41,6 +41,8 @@ find_library(QUELL_GFORTRAN_ARCHIVE NAMES libgfortran.a HINTS ${CMAKE_CXX_IMPLIC
 find_library(QUELL_QUADMATH_ARCHIVE NAMES libquadmath.a HINTS ${CMAKE_CXX_IMPLICIT_LINK_DIRECTORIES}
              NO_CACHE)
 find_package(Threads REQUIRED)
+# Boost.Math (header only, inside linalg's .cpp files: Brent's method).
+find_package(Boost 1.74 REQUIRED)
 if(QUELL_GFORTRAN_ARCHIVE AND QUELL_QUADMATH_ARCHIVE)
   quell_dependency(quell_lapack "${LAPACK_LIBRARIES}" libopenblas.a
                    ${QUELL_GFORTRAN_ARCHIVE} ${QUELL_QUADMATH_ARCHIVE} Threads::Threads m)

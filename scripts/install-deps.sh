@@ -11,7 +11,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libyaml-cpp-dev libspectra-dev libsuitesparse-dev libfftw3-dev calculix-ccx gnuplot-nox
   gcc-arm-none-eabi libnewlib-arm-none-eabi valgrind chromium libfast-float-dev
-  clang libclang-rt-dev ccache python3-dev python3-venv
+  clang libclang-rt-dev ccache python3-dev python3-venv libboost-dev
   "$@"
 )
 

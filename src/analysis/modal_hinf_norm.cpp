@@ -1,6 +1,6 @@
 // H∞ norm of a modal model by a certified frequency search: the gain at every mode's peak
-// frequency (the single-mode peak √(ω_d² − σ²) of a pole σ + jω_d), the best refined by golden
-// section, then a grid over [0, ∞) refined until a proven upper bound of σ_max(G(jω)) between
+// frequency (the single-mode peak √(ω_d² − σ²) of a pole σ + jω_d), the best refined by Brent's
+// method, then a grid over [0, ∞) refined until a proven upper bound of σ_max(G(jω)) between
 // grid points stays within the tolerance of the best gain found — the certified-sweep idea of
 // Boyd & Balakrishnan's bisection (Math. Control Signals Systems 2, 1989, §2) made cheap by the
 // pole–residue form G(s) = D + Σ_i r_i/(s − λ_i) (Kailath, Linear Systems, §6.2). On a grid
@@ -26,8 +26,8 @@
 
 #include "least_stable_pole.hpp"
 #include "quell/analysis/modal_frequency_response.hpp"
+#include "quell/linalg/brent_maximum.hpp"
 #include "quell/linalg/diagonal_blocks.hpp"
-#include "quell/linalg/golden_section.hpp"
 #include "quell/linalg/hessenberg_frequency_response.hpp"
 
 namespace quell::detail {
@@ -56,16 +56,13 @@ constexpr double kMaxDenseEigenvectorCondition = 1e10;
 // A dense pole is bounded together with the nearest modal pole when within this many of its
 // half-bandwidths |Re λ|.
 constexpr double kPairRadius = 10.0;
-// Candidate peaks within this fraction of the largest are refined by golden section (the grid
+// Candidate peaks within this fraction of the largest are refined by Brent's method (the grid
 // finds and refines any other that matters).
 constexpr double kRefineFraction = 0.9;
 constexpr Index kMaxRefined = 4;
 // The rounding of σ_max(G) at a lightly damped peak, ≈ ε/ζ (4e-12 for ζ = 5e-5), with margin: a
 // grid point above the best peak by less than this is that peak again.
 constexpr double kPeakRounding = 1e-11;
-// Relative bracket of the golden-section refinement: the gain is flat at a peak, so its value is
-// then exact to rounding.
-constexpr double kPeakFrequencyTol = 1e-12;
 
 // Diagonal blocks of A: the indices of 1×1 and 2×2 blocks and those of the larger (dense) ones.
 struct BlockStructure {
@@ -304,7 +301,8 @@ struct Peak {
 };
 
 // The gains at ω = ∞ (σ_max(D)), ω = 0 and every complex pole's single-mode peak frequency; the
-// largest ones refined by golden section within ±2 half-bandwidths.
+// largest ones refined by Brent's method within ±2 half-bandwidths (located there to about
+// 1e-8 of a half-bandwidth: the gain at the refined point is exact to rounding).
 Peak candidate_peaks(const Response& response, const PoleResidues& residues) {
   std::vector<double> frequency, halfwidth;
   for (const Complex lambda : residues.pole) {
@@ -329,8 +327,7 @@ Peak candidate_peaks(const Response& response, const PoleResidues& residues) {
     if (value > best.value) best = {value, frequency[k]};
     const double lo = std::max(0.0, frequency[k] - 2 * halfwidth[k]),
                  hi = frequency[k] + 2 * halfwidth[k];
-    const auto refined = golden_section_maximum([&](double w) { return response.gain(w); }, lo, hi,
-                                                kPeakFrequencyTol);
+    const auto refined = brent_maximum([&](double w) { return response.gain(w); }, lo, hi);
     if (refined.value > best.value) best = {refined.value, refined.x};
   }
   return best;
@@ -408,7 +405,7 @@ double interval_bound(const Interval& interval, const RemainderBound& remainder,
 }
 
 // Refines the grid breadth first until every interval's bound is within best·(1 + δ); a new point
-// above the best gain becomes the best, refined by golden section within its interval.
+// above the best gain becomes the best, refined by Brent's method within its interval.
 Certified certify(const Response& response, const PoleResidues& residues, Peak best, double delta) {
   const RemainderBound remainder(residues);
   const Tail end = tail(response, residues, best.value * (1 + delta));
@@ -464,9 +461,8 @@ Certified certify(const Response& response, const PoleResidues& residues, Peak b
     }
     // A new best within rounding of the old one is the same peak: no refinement.
     if (top == middle.size() || best.value <= refined_value * (1 + kPeakRounding)) continue;
-    const auto refined =
-        golden_section_maximum([&](double w) { return response.gain(w); }, split[top].lower,
-                               split[top].upper, kPeakFrequencyTol);
+    const auto refined = brent_maximum([&](double w) { return response.gain(w); }, split[top].lower,
+                                       split[top].upper);
     if (refined.value > best.value) best = {refined.value, refined.x};
     refined_value = best.value;
   }

@@ -14,6 +14,7 @@ quell_module(linalg
     expm.cpp
     linf_norm.cpp
     linf_norm_level_set.cpp
+    brent_maximum.cpp
     hamiltonian_level_set.cpp
     hessenberg_frequency_response.cpp
     svd.cpp
@@ -35,4 +36,4 @@ quell_module(linalg
     subspace_identification.cpp
     descriptor_zeros.cpp
   DEPENDS quell::base
-  PRIVATE slicot::slicot quell_lapack)
+  PRIVATE slicot::slicot quell_lapack Boost::headers)

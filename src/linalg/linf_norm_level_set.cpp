@@ -11,8 +11,8 @@
 #include <optional>
 
 #include "linf_norm_checks.hpp"
+#include "quell/linalg/brent_maximum.hpp"
 #include "quell/linalg/eigenvalues.hpp"
-#include "quell/linalg/golden_section.hpp"
 #include "quell/linalg/hamiltonian_level_set.hpp"
 #include "quell/linalg/hessenberg_frequency_response.hpp"
 #include "quell/linalg/linf_norm.hpp"
@@ -74,10 +74,6 @@ struct Peak {
   double lower = 0.0, upper = 0.0;  // the level-set interval the frequency was found in, if any
 };
 
-// Relative width of the final golden-section bracket around the peak: the gain is flat there, so
-// its value is then exact to rounding.
-constexpr double kPeakFrequencyTol = 1e-13;
-
 // max(σ_max(D), σ_max(G(0)), σ_max(G(jω_k))) over ω_k = |Im λ_k| and √(Im² λ_k − Re² λ_k) (the
 // peak of a single mode with that pole) for complex poles, |λ_k| for real ones: the starting lower
 // bound of Bruinsma & Steinbuch, with every pole instead of one.
@@ -115,7 +111,7 @@ Peak continuous_peak(const Continuous& sys, const ComplexVector& poles, double t
     best = next;
   }
   if (best.upper <= best.lower) return best;
-  const auto refined = golden_section_maximum(gain, best.lower, best.upper, kPeakFrequencyTol);
+  const auto refined = brent_maximum([&](double w) { return gain(w); }, best.lower, best.upper);
   if (refined.value > best.value) best = {refined.value, refined.x};
   return best;
 }

@@ -12,6 +12,7 @@ quell_test(test_linalg
     test_svd.cpp
     test_eigenvalues.cpp
     test_linf_norm_level_set.cpp
+    test_brent_maximum.cpp
     test_block_diagonalization.cpp
     test_hinf_central_controller.cpp
     test_frequency_weighted_reduction.cpp

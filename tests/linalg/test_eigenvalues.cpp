@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numeric>
 #include <random>
 #include <vector>
@@ -97,6 +98,37 @@ TEST(Eigenvalues, DecoupledBlocksAreTheFinestSplitting) {
   EXPECT_EQ(decoupled_blocks(A), (std::vector<Index>{3, 1, 2}));
   EXPECT_FALSE(diagonal_blocks(A).has_value());
   EXPECT_TRUE(decoupled_blocks(Matrix(0, 0)).empty());
+}
+
+// Oracle: the definition itself — a block ends after index k exactly when the off-diagonal
+// rectangles A(0..k, k+1..n) and A(k+1..n, 0..k) are zero — on random sparse matrices of many
+// sizes (entries anywhere, zero columns, sizes not a multiple of the scan's four-entry steps).
+TEST(Eigenvalues, DecoupledBlocksMatchTheDefinitionOnRandomSparsity) {
+  std::mt19937 rng(17);
+  for (int trial = 0; trial < 300; ++trial) {
+    const Index n = 1 + Index(rng() % 23);
+    Matrix A = Matrix::Zero(n, n);
+    const int entries = int(rng() % std::uint32_t(2 * n + 1));
+    for (int e = 0; e < entries; ++e) {
+      const Index i = Index(rng() % std::uint32_t(n));
+      const Index span = 1 + Index(rng() % 3), j = std::min(n - 1, i + Index(rng() % span));
+      if (rng() % 2)
+        A(i, j) = 1.0 + double(e);
+      else
+        A(j, i) = -0.5;
+    }
+    if (rng() % 5 == 0) A(0, n - 1) = 2.0;  // one far corner entry couples everything
+    std::vector<Index> expected;
+    Index start = 0;
+    for (Index k = 0; k < n; ++k) {
+      const bool ends = k == n - 1 || (A.topRightCorner(k + 1, n - k - 1).isZero(0.0) &&
+                                       A.bottomLeftCorner(n - k - 1, k + 1).isZero(0.0));
+      if (!ends) continue;
+      expected.push_back(k - start + 1);
+      start = k + 1;
+    }
+    ASSERT_EQ(decoupled_blocks(A), expected) << "trial " << trial << "\n" << A;
+  }
 }
 
 // Oracle: the same kind of matrix with its groups interleaved ({0, 3}, {1, 4, 5}, {2}): the
