@@ -32,6 +32,12 @@ constexpr Index kBlock = 1024;
 // samples (a thread costs ~0.1 ms to start; 2^16 samples of 16 states take ~10 ms).
 constexpr Index kStatesPerThread = 16;
 constexpr Index kParallelSamples = Index{1} << 16;
+// Models with up to this many inputs get Γ0 u[k] + Γ1 u[k+1] inside each step (one product of
+// [Γ0 Γ1], n × 2m, with the adjacent columns u[k], u[k+1]); with more, one matrix product per block
+// of samples forms them. With few inputs that product's inner dimension is m, and Eigen's kernel
+// then spends its time zeroing, packing and re-reading the n × kBlock result: a 60-state,
+// 3-input first-order-hold lsim of 2·10⁵ samples took 641M instructions, 492M this way.
+constexpr Index kStepInputs = 8;
 
 void require_input(const StateSpace& sys, const Matrix& u, const Vector& t, const Vector& x0) {
   require(t.size() >= 1, "lsim: the time grid t is empty, expected at least one sample");
@@ -129,8 +135,10 @@ class Propagator {
         D_(feedthrough ? sys.D() : Matrix()),
         Gamma0_(hold.Gamma0(blocks_.order, Eigen::all)),
         Gamma1_(hold.Gamma1.size() ? Matrix(hold.Gamma1(blocks_.order, Eigen::all)) : Matrix()),
+        inputs_in_step_(Gamma0_.cols() <= kStepInputs),
+        Gamma01_(inputs_in_step_ ? stacked(Gamma0_, Gamma1_) : Matrix()),
         X_(C_.cols(), kBlock),
-        W_(C_.cols(), kBlock),
+        W_(inputs_in_step_ ? 0 : C_.cols(), kBlock),
         U_(sys.nu(), kBlock + 1),
         Y_(sys.ny(), kBlock) {}
 
@@ -144,10 +152,9 @@ class Propagator {
       const Index available = std::min(L + 1, N - k0);  // u[k0 .. k0+L], clipped at the end
       U_.leftCols(available) = u.middleRows(k0, available).transpose();
       X_.col(0) = x;
-      form_input_terms(L, available);
-      for (Index i = 0; i + 1 < L; ++i)
-        step(X_.col(i).data(), W_.col(i).data(), X_.col(i + 1).data());
-      if (k0 + L < N) step(X_.col(L - 1).data(), W_.col(L - 1).data(), x.data());
+      if (!inputs_in_step_) form_input_terms(L, available);
+      for (Index i = 0; i + 1 < L; ++i) advance(i, X_.col(i + 1).data());
+      if (k0 + L < N) advance(L - 1, x.data());
       Y_.leftCols(L).noalias() = C_ * X_.leftCols(L);
       if (D_.size() > 0) Y_.leftCols(L).noalias() += D_ * U_.leftCols(L);
       y.middleRows(k0, L) = Y_.leftCols(L).transpose();
@@ -164,24 +171,44 @@ class Propagator {
       W_.leftCols(available - 1).noalias() += Gamma1_ * U_.middleCols(1, available - 1);
   }
 
-  // next = Φ x + w, block by block (the three arrays do not overlap).
-  void step(const double* __restrict x, const double* __restrict w, double* __restrict next) const {
+  // next = x[k+1] from sample i = k − k0 of the block: Φ x[k] + Γ0 u[k] + Γ1 u[k+1] (u[k+1] is in
+  // U_ whenever a step is taken).
+  void advance(Index i, double* next) const {
+    step(X_.col(i).data(), next);
+    if (!inputs_in_step_) {
+      Eigen::Map<Vector>(next, X_.rows()) += W_.col(i);
+      return;
+    }
+    // [u[k]; u[k+1]] are adjacent columns of U_: one product with [Γ0 Γ1].
+    Eigen::Map<Vector>(next, X_.rows()).noalias() +=
+        Gamma01_ * Eigen::Map<const Vector>(U_.col(i).data(), Gamma01_.cols());
+  }
+
+  // [Γ0 Γ1], or Γ0 for a zero-order hold.
+  static Matrix stacked(const Matrix& Gamma0, const Matrix& Gamma1) {
+    if (Gamma1.size() == 0) return Gamma0;
+    Matrix both(Gamma0.rows(), 2 * Gamma0.cols());
+    both << Gamma0, Gamma1;
+    return both;
+  }
+
+  // next = Φ x, block by block (the arrays do not overlap).
+  void step(const double* __restrict x, double* __restrict next) const {
     const Index S = blocks_.singles.size(), P = blocks_.p11.size();
     const double* a = blocks_.singles.data();
-    for (Index i = 0; i < S; ++i) next[i] = w[i] + a[i] * x[i];
+    for (Index i = 0; i < S; ++i) next[i] = a[i] * x[i];
     const double *p11 = blocks_.p11.data(), *p21 = blocks_.p21.data();
     const double *p12 = blocks_.p12.data(), *p22 = blocks_.p22.data();
     const Index first = S, second = S + P;
     for (Index k = 0; k < P; ++k) {
-      next[first + k] = w[first + k] + p11[k] * x[first + k] + p12[k] * x[second + k];
-      next[second + k] = w[second + k] + p21[k] * x[first + k] + p22[k] * x[second + k];
+      next[first + k] = p11[k] * x[first + k] + p12[k] * x[second + k];
+      next[second + k] = p21[k] * x[first + k] + p22[k] * x[second + k];
     }
     Index offset = S + 2 * P;
     for (const Matrix& block : blocks_.larger) {
       const Index b = block.rows();
-      Eigen::Map<Vector> out(next + offset, b);
-      out = Eigen::Map<const Vector>(w + offset, b);
-      out.noalias() += block * Eigen::Map<const Vector>(x + offset, b);
+      Eigen::Map<Vector>(next + offset, b).noalias() =
+          block * Eigen::Map<const Vector>(x + offset, b);
       offset += b;
     }
   }
@@ -193,7 +220,9 @@ class Propagator {
 
   BlockDiagonal blocks_;
   Matrix C_, D_, Gamma0_, Gamma1_;
-  Matrix X_, W_, U_, Y_;
+  bool inputs_in_step_;
+  Matrix Gamma01_;        // [Γ0 Γ1] when the steps form the input terms
+  Matrix X_, W_, U_, Y_;  // W_: Γ0 u + Γ1 u of a block, when not formed in the steps
 };
 
 // The model's own matrices for a discrete model, and for a single sample (h = 0), which takes

@@ -259,6 +259,29 @@ TEST(Lsim, ThreadsShareTheModesWithoutChangingTheResponse) {
               ThrowsMessage<InvalidArgument>(HasSubstr("options.threads: expected >= 0, got -1")));
 }
 
+// Oracle: superposition. A model with 12 inputs (above the count whose input terms are formed
+// inside each step, so they come from one product per block of samples) responds as the sum of
+// its two 6-input halves (formed in the steps), for both holds, with feedthrough.
+TEST(Lsim, ManyInputsAgreeWithTheSumOfTheirHalves) {
+  std::mt19937 rng(23);
+  std::normal_distribution<double> normal;
+  const StateSpace modal = random_modal(20, 12, 2, 3.0, 0.01, true, rng);
+  const Matrix D = Matrix::NullaryExpr(2, 12, [&] { return normal(rng); });
+  const StateSpace all(modal.A(), modal.B(), modal.C(), D);
+  const StateSpace first(modal.A(), modal.B().leftCols(6), modal.C(), D.leftCols(6));
+  const StateSpace second(modal.A(), modal.B().rightCols(6), modal.C(), D.rightCols(6));
+  const Vector t = grid(2100, 1e-3);
+  const Matrix u = Matrix::NullaryExpr(t.size(), 12, [&] { return normal(rng); });
+  constexpr double kSuperpositionTol = 1e-12;  // two sums of the same terms in other orders
+  for (const InputHold hold : {InputHold::zoh, InputHold::foh}) {
+    SCOPED_TRACE(hold == InputHold::zoh ? "zoh" : "foh");
+    const Matrix y = lsim(all, u, t, {.hold = hold}).y;
+    const Matrix halves = lsim(first, u.leftCols(6), t, {.hold = hold}).y +
+                          lsim(second, u.rightCols(6), t, {.hold = hold}).y;
+    EXPECT_TRUE(matrices_near(y, halves, kSuperpositionTol));
+  }
+}
+
 // Oracle: x[k] = aᵏ x0 for a discrete model, which is propagated without resampling.
 TEST(Lsim, DiscreteModelIsPropagatedDirectly) {
   const double a = 0.9, Ts = 0.5;
