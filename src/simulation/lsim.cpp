@@ -1,8 +1,9 @@
 // Linear simulation (MATLAB lsim): a continuous model is sampled once for the input's step with
 // a zero- or first-order hold (Franklin, Powell & Workman, "Digital Control of Dynamic Systems",
 // 3rd ed., §6.3), then the recurrence x[k+1] = Φ x[k] + Γ0 u[k] + Γ1 u[k+1], y[k] = C x[k] + D u[k]
-// is propagated in blocks of samples: the input terms Γ·U and the outputs C·X + D·U of a block
-// are one matrix product each, so only Φ·x remains per sample. Φ is split into the independent
+// is propagated in blocks of samples: the outputs C·X + D·U of a block are one matrix product,
+// and so are the input terms Γ·U of a model with many inputs (with few, each step forms its own),
+// so only Φ·x (+ Γ u) remains per sample. Φ is split into the independent
 // diagonal blocks it has after a permutation (a modal model's 2×2 blocks stay 2×2 under e^{ATs}),
 // which makes a step O(Σ bᵢ²) instead of O(n²) without any change of basis. Independent groups of
 // states evolve apart: on long records they are dealt to a few threads, each simulating its groups
