@@ -134,7 +134,8 @@ const char* parse_data(const char* data, const char* end, Vector& t, Matrix& val
     const char* guess = data + (end - data) * p / threads;
     const char* split = std::find(std::max(guess, part_begin.back()), end, '\n');
     if (split == end) break;
-    part_first.push_back(part_first.back() + std::count(part_begin.back(), split, '\n') + 1);
+    part_first.push_back(part_first.back() +
+                         Eigen::Index(text::count_line_breaks({part_begin.back(), split})) + 1);
     part_begin.push_back(split + 1);
   }
   part_first.push_back(t.size());
@@ -242,7 +243,7 @@ TimeSeries read_csv(const fs::path& path) {
       header_names(path, std::string_view(begin, static_cast<std::size_t>(header_end - begin)));
   require<FileError>(header_end != end, "{}: no data rows after the header", io::display(path));
   const char* const data = header_end + 1;
-  const auto samples = static_cast<Eigen::Index>(std::count(data, end, '\n')) + 1;
+  const auto samples = static_cast<Eigen::Index>(text::count_line_breaks({data, end})) + 1;
   Vector t(samples);
   Matrix values(samples, std::ssize(names) - 1);
   if (const char* row = parse_data(data, end, t, values, threads_for(samples))) {
