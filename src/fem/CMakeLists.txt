@@ -12,5 +12,7 @@ quell_module(fem
     assembly.cpp
     matrix_market.cpp
     joint_coordinate_model.cpp
+    structure_parameter.cpp
+    structure_parameter_text.cpp
   DEPENDS quell::base
   PRIVATE quell::yaml SuiteSparse::SPQR)
