@@ -104,3 +104,9 @@ target_include_directories(quell_fftw3 INTERFACE ${FFTW3_INCLUDE_DIRS})
 find_library(SLICOT_LIBRARY NAMES slicot REQUIRED)
 quell_dependency(slicot::slicot "${SLICOT_LIBRARY}" libslicot.a)
 target_link_libraries(slicot::slicot INTERFACE quell_lapack)
+
+# Ceres Solver (bounded nonlinear least squares): the fits of the updating module, private to it.
+# Its FindMETIS looks for libmetis.so, which Debian 12 ships as libmetis.so.5 only (METIS::METIS
+# would have no location): it gets the library found above.
+set(METIS_LIBRARY_RELEASE "${METIS_LIBRARY}")
+find_package(Ceres 2.1 REQUIRED)

@@ -2,4 +2,5 @@
 quell_test(test_fem SOURCES test_structure_file.cpp test_frame_element.cpp test_dof_map.cpp
            test_matrix_market.cpp test_rigid_body_modes.cpp test_assembly.cpp
            DEPENDS quell::fem)
-quell_test(test_structure_parameter SOURCES test_structure_parameter.cpp DEPENDS quell::fem)
+quell_test(test_structure_parameter SOURCES test_structure_parameter.cpp
+           DEPENDS quell::fem quell_test_support)

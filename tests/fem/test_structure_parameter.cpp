@@ -10,6 +10,7 @@
 #include "quell/base/error.hpp"
 #include "quell/fem/fe_model.hpp"
 #include "quell/fem/structure_parameter.hpp"
+#include "quell_test/parameter_structures.hpp"
 #include "thrown_message.hpp"
 
 namespace quell::fem {
@@ -18,38 +19,15 @@ namespace {
 using quell::testing::thrown_message;
 using ::testing::HasSubstr;
 
-// A plane frame with every kind of parameter: two materials, a rectangle and a direct section,
-// a stiff hinge, a spring and two lumped masses.
-constexpr const char* kFrame = R"(
-mechanisms: 0
-materials:
-  steel: {E: 2.0e11, rho: 7850}
-  alu: {E: 7.0e10, rho: 2700, nu: 0.33}
-sections:
-  bar: {shape: rectangle, width: 0.01, height: 0.02}
-  upper: {A: 1.0e-4, I: 2.0e-9}
-nodes: {base: [0, 0], knee: [1, 0], tip: [2, 0]}
-links:
-  lower: {from: base, to: knee, material: steel, section: bar, elements: 4}
-  upper: {from: knee, to: tip, material: alu, section: upper, elements: 4}
-joints:
-  j2: {type: revolute, node: knee, stiffness: 150}
-supports: {base: fixed}
-springs:
-  - {dof: tip:uy, stiffness: 400}
-masses:
-  - {at: tip, mass: 0.5, inertia: 0.002}
-  - {at: lower@L/2, mass: 0.25}
-)";
-
-Structure frame() { return parse_structure(kFrame, "frame.yaml"); }
+Structure frame() { return parse_structure(quell::testing::kParameterFrame, "frame.yaml"); }
 
 double value(const Structure& s, std::string_view path) {
   return parameter_value(s, parse_structure_parameter(s, path));
 }
 
 TEST(StructureParameter, ReadsTheValuesTheTextStates) {
-  // Oracle: the numbers written in kFrame (and the rectangle's bh³/12 for Iy).
+  // Oracle: the numbers written in quell::testing::kParameterFrame (and the rectangle's bh³/12 for
+  // Iy).
   const Structure s = frame();
   EXPECT_EQ(value(s, "materials.alu.E"), 7.0e10);
   EXPECT_EQ(value(s, "materials.steel.rho"), 7850.0);
@@ -76,7 +54,7 @@ TEST(StructureParameter, SetChangesTheAssemblyAsTheTextWould) {
   Structure s = frame();
   set_parameter_value(s, parse_structure_parameter(s, "joints.j2.stiffness"), 275.0);
   set_parameter_value(s, parse_structure_parameter(s, "masses.tip.mass"), 0.8);
-  std::string text = kFrame;
+  std::string text = quell::testing::kParameterFrame;
   text.replace(text.find("stiffness: 150"), 14, "stiffness: 275");
   text.replace(text.find("mass: 0.5"), 9, "mass: 0.8");
   const FeModel a = assemble(s), b = assemble(parse_structure(text));
@@ -96,7 +74,8 @@ TEST(StructureParameter, WrittenTextReadsBackTheFittedValues) {
       parse_structure_parameter(s, "masses[1].mass")};
   const std::vector<double> values = {7.123456789012345e10, 6.5e-9, 1.0 / 3.0, 412.5, 0.3125};
   for (std::size_t i = 0; i < fitted.size(); ++i) set_parameter_value(s, fitted[i], values[i]);
-  const Structure back = parse_structure(structure_text_with_values(kFrame, s, fitted));
+  const Structure back =
+      parse_structure(structure_text_with_values(quell::testing::kParameterFrame, s, fitted));
   for (std::size_t i = 0; i < fitted.size(); ++i)
     EXPECT_EQ(parameter_value(back, fitted[i]), values[i]) << fitted[i].path;
   EXPECT_EQ(value(back, "materials.alu.G"), value(frame(), "materials.alu.G"));
@@ -144,8 +123,8 @@ TEST(StructureParameter, InadmissibleValuesAreRejected) {
 }
 
 TEST(StructureParameter, TimoshenkoLinksMakeSectionParametersNonAffine) {
-  std::string text = kFrame;
-  text.replace(text.find("elements: 4}"), 12, "elements: 4, theory: timoshenko}");
+  std::string text = quell::testing::kParameterFrame;
+  text.replace(text.find("elements: 8}"), 12, "elements: 8, theory: timoshenko}");
   const Structure s = parse_structure(text);
   EXPECT_FALSE(is_affine(s, parse_structure_parameter(s, "sections.bar.Iy")));
   EXPECT_FALSE(is_affine(s, parse_structure_parameter(s, "materials.steel.E")));
