@@ -105,8 +105,33 @@ find_library(SLICOT_LIBRARY NAMES slicot REQUIRED)
 quell_dependency(slicot::slicot "${SLICOT_LIBRARY}" libslicot.a)
 target_link_libraries(slicot::slicot INTERFACE quell_lapack)
 
-# Ceres Solver (bounded nonlinear least squares): the fits of the updating module, private to it.
-# Its FindMETIS looks for libmetis.so, which Debian 12 ships as libmetis.so.5 only (METIS::METIS
-# would have no location): it gets the library found above.
-set(METIS_LIBRARY_RELEASE "${METIS_LIBRARY}")
-find_package(Ceres 2.1 REQUIRED)
+# Ceres Solver 2.1 (bounded nonlinear least squares): the fits of the updating module, private to
+# it. Imported by hand like CHOLMOD: its CMake package's FindSuiteSparse would append to and
+# reorder the SuiteSparse targets above, and its FindMETIS finds no libmetis.so on Debian 12.
+# Static (the executable): libceres.a with the archives it needs — CXSparse, SPQR, CHOLMOD and
+# their orderings — as one linker group, since CMake keeps one mention of an archive and puts the
+# SuiteSparse ones before libceres.a; glog stays shared (its archive needs libunwind's, whose
+# _Unwind_* would replace GCC's unwinder and break C++ exceptions).
+find_path(CERES_INCLUDE_DIR ceres/ceres.h REQUIRED)
+find_path(GLOG_INCLUDE_DIR glog/logging.h REQUIRED)
+find_library(CERES_LIBRARY NAMES ceres REQUIRED)
+find_library(GLOG_LIBRARY NAMES glog REQUIRED)
+if(NOT TARGET quell_ceres)
+  set(quell_ceres_archives)
+  foreach(archive ceres cxsparse spqr cholmod)
+    find_library(QUELL_ARCHIVE_${archive} NAMES lib${archive}.a NO_CACHE)
+    list(APPEND quell_ceres_archives ${QUELL_ARCHIVE_${archive}})
+  endforeach()
+  list(APPEND quell_ceres_archives ${quell_suitesparse_archives})
+  list(JOIN quell_ceres_archives "$<COMMA>" quell_ceres_group)
+  add_library(quell_ceres INTERFACE IMPORTED)
+  target_include_directories(quell_ceres SYSTEM INTERFACE "${CERES_INCLUDE_DIR}" "${GLOG_INCLUDE_DIR}")
+  if(QUELL_ARCHIVE_ceres)
+    target_link_libraries(quell_ceres INTERFACE
+                          "$<IF:${quell_static_link},-Wl$<COMMA>--start-group$<COMMA>${quell_ceres_group}$<COMMA>--end-group,${CERES_LIBRARY}>"
+                          "$<${quell_static_link}:${GLOG_LIBRARY};${METIS_LIBRARY};${QUELL_GOMP_LIBRARY}>"
+                          quell_lapack Threads::Threads)
+  else()
+    target_link_libraries(quell_ceres INTERFACE ${CERES_LIBRARY})
+  endif()
+endif()

@@ -29,6 +29,7 @@ add_executable(quell
   cmd_dss.cpp
   cmd_identify.cpp
   cmd_robust.cpp
+  cmd_update.cpp
 
   interrupt_cleanup.cpp)
 target_link_libraries(quell PRIVATE quell::analysis quell::simulation quell::io quell::modal quell::reduction quell::control quell::vibration quell::hardware quell::codegen quell::yaml
@@ -39,3 +40,4 @@ target_link_libraries(quell PRIVATE quell::analysis quell::simulation quell::io 
 # libraries come from their static archives (cmake/quellDependencies.cmake).
 set_target_properties(quell PROPERTIES POSITION_INDEPENDENT_CODE OFF QUELL_STATIC_DEPENDENCIES ON)
 target_link_options(quell PRIVATE -no-pie)
+target_link_libraries(quell PRIVATE quell::updating)

@@ -7,4 +7,4 @@ quell_module(updating
     target_matcher.cpp
     model_updating.cpp
   DEPENDS quell::modal
-  PRIVATE quell::yaml Ceres::ceres)
+  PRIVATE quell::yaml quell_ceres)

@@ -48,11 +48,13 @@ struct Evaluation {
 class FrequencyResiduals final : public ceres::CostFunction {
  public:
   FrequencyResiduals(const fem::Structure& s, std::vector<fem::StructureParameter> parameters,
-                     std::vector<Scaling> scaling, const UpdateTargets& targets,
-                     const updating::TargetMatcher& matcher, const ModalOptions& modal)
+                     std::vector<Scaling> scaling, std::vector<double> widths,
+                     const UpdateTargets& targets, const updating::TargetMatcher& matcher,
+                     const ModalOptions& modal)
       : structure_(s),
         parameters_(std::move(parameters)),
         scaling_(std::move(scaling)),
+        widths_(std::move(widths)),
         targets_(targets),
         matcher_(matcher),
         modal_(modal) {
@@ -78,7 +80,13 @@ class FrequencyResiduals final : public ceres::CostFunction {
       e.residuals(i) = t.weight * (e.frequencies(i) - t.frequency) / t.frequency;
     }
     if (!jacobian) return e;
-    e.jacobian = mode_sensitivities(e.structure, e.solution, e.pairs.modes, parameters_).frequency;
+    // A parameter at 0 (a mass, an inertia) has no scale of its own: its step is half the bounds'
+    // width (the matrices are affine in it, so any step is exact; a large one rounds least).
+    std::vector<double> steps(parameters_.size(), 0.0);
+    for (std::size_t j = 0; j < parameters_.size(); ++j)
+      if (fem::parameter_value(e.structure, parameters_[j]) == 0.0) steps[j] = 0.5 * widths_[j];
+    e.jacobian =
+        mode_sensitivities(e.structure, e.solution, e.pairs.modes, parameters_, steps).frequency;
     for (Eigen::Index i = 0; i < m; ++i) {
       const FrequencyTarget& t = targets_.targets[std::size_t(i)];
       e.jacobian.row(i) *= t.weight / t.frequency;
@@ -107,6 +115,7 @@ class FrequencyResiduals final : public ceres::CostFunction {
   const fem::Structure& structure_;
   std::vector<fem::StructureParameter> parameters_;
   std::vector<Scaling> scaling_;
+  std::vector<double> widths_;  // upper − lower per parameter
   const UpdateTargets& targets_;
   const updating::TargetMatcher& matcher_;
   ModalOptions modal_;
@@ -162,11 +171,13 @@ UpdateResult update_structure(const fem::Structure& s, std::span<const Parameter
   require(!bounds.empty(), "model updating: no parameters to fit");
   std::vector<fem::StructureParameter> parameters;
   std::vector<Scaling> scaling;
+  std::vector<double> widths;
   std::set<std::string> seen;
   for (const ParameterBounds& b : bounds) {
     require(seen.insert(b.parameter.path).second, "parameter '{}': given twice", b.parameter.path);
     scaling.push_back(checked_scaling(s, b));
     parameters.push_back(b.parameter);
+    widths.push_back(b.upper - b.lower);
   }
   const fem::FeModel fe = fem::assemble(s);
   const Eigen::Index rigid = fe.rigid_modes.cols();
@@ -176,7 +187,7 @@ UpdateResult update_structure(const fem::Structure& s, std::span<const Parameter
   require(modal.modes <= fe.dofs.size(),
           "model updating: {} modes asked, the structure has {} DOFs", modal.modes, fe.dofs.size());
   const updating::TargetMatcher matcher(targets, fe, modal.modes, rigid);
-  FrequencyResiduals residuals(s, parameters, scaling, targets, matcher, modal);
+  FrequencyResiduals residuals(s, parameters, scaling, widths, targets, matcher, modal);
 
   std::vector<double> x(parameters.size());
   for (std::size_t j = 0; j < x.size(); ++j)

@@ -20,3 +20,9 @@ quell_test(test_cli_faults SOURCES test_cli_faults.cpp test_cli_nonfinite.cpp DE
 target_compile_definitions(test_cli_faults PRIVATE QUELL_EXE="$<TARGET_FILE:quell>"
                                                   QUELL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_cli_faults quell)
+
+# quell update (model updating): its own executable, linking the modal module for its oracles.
+quell_test(test_cli_update SOURCES test_cli_update.cpp DEPENDS quell::modal quell_test_support)
+target_compile_definitions(test_cli_update PRIVATE QUELL_EXE="$<TARGET_FILE:quell>"
+                                                  QUELL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(test_cli_update quell)
