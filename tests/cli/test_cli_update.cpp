@@ -70,6 +70,22 @@ TEST_F(UpdateCliTest, TablePrintsTheFitAndTheIdentifiability) {
   EXPECT_NE(run.out.find("sigma 2"), std::string::npos);
 }
 
+// Oracle: the thesis's Table 3.3 (FEA-A, 37 elements per link), the worked example of
+// examples/two_link/README.md: quell's updated 2L2JM within 0.1 % of each flexible frequency.
+TEST_F(UpdateCliTest, TwoLinkExampleMeetsTheThesisFrequencies) {
+  constexpr double kThesisAgreement = 1e-3;  // the README's table: 0.095 % at most
+  const std::string example = "'" + kSource + "/examples/two_link/";
+  const CliResult run = quell(
+      "update " + example + "structure_update.yaml' --targets " + example +
+      "update_targets.yaml' --parameters "
+      "'materials.steel.E[1.5e11:2.5e11],masses[0].mass[0:0.1],masses[1].mass[0:0.1]' --json");
+  ASSERT_EQ(run.status, 0) << run.err;
+  const auto r = nlohmann::json::parse(run.out);
+  for (const auto& t : r["targets"])
+    EXPECT_LT(std::abs(t["error"].get<double>()), kThesisAgreement);
+  EXPECT_NEAR(r["parameters"][0]["fitted"].get<double>() / 2.0e11, 0.998, kThesisAgreement);
+}
+
 TEST_F(UpdateCliTest, BadInputIsOneLineAndExitTwo) {
   write_cantilever(4, 1.0);
   auto expect_error = [&](const std::string& args, const std::string& message) {
