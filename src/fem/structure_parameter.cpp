@@ -44,7 +44,7 @@ constexpr FieldName kMassFields[] = {{"mass", ParameterField::mass},
 }
 
 template <class Items>
-std::vector<std::string> names_of(const Items& items) {
+std::vector<std::string> listed_names(const Items& items) {
   std::vector<std::string> names;
   for (const auto& i : items) names.emplace_back(i.name);
   return names;
@@ -56,7 +56,7 @@ ParameterField field_of(std::string_view path, std::string_view name, std::strin
   for (const FieldName& f : fields)
     if (f.name == name) return f.field;
   fail(path, fmt::format("unknown property '{}' of a {}{}", name, kind,
-                         suggestion(name, names_of(fields))));
+                         suggestion(name, listed_names(fields))));
 }
 
 template <class Items>
@@ -65,7 +65,7 @@ int named_index(std::string_view path, const Items& items, std::string_view name
   const auto it =
       std::find_if(items.begin(), items.end(), [&](const auto& i) { return i.name == name; });
   if (it == items.end())
-    fail(path, fmt::format("unknown {} '{}'{}", kind, name, suggestion(name, names_of(items))));
+    fail(path, fmt::format("unknown {} '{}'{}", kind, name, suggestion(name, listed_names(items))));
   return int(it - items.begin());
 }
 
@@ -121,7 +121,7 @@ std::string_view canonical_name(ParameterField f) {
 }
 
 template <class S>
-auto& slot(S& s, const StructureParameter& p) {
+auto& value_slot(S& s, const StructureParameter& p) {
   auto in = [&](auto& items, std::string_view kind) -> auto& {
     require(p.index >= 0 && std::size_t(p.index) < items.size(),
             "parameter '{}': index {} outside the structure's {} {}", p.path, p.index, items.size(),
@@ -218,13 +218,13 @@ StructureParameter parse_structure_parameter(const Structure& s, std::string_vie
   return p;
 }
 
-double parameter_value(const Structure& s, const StructureParameter& p) { return slot(s, p); }
+double parameter_value(const Structure& s, const StructureParameter& p) { return value_slot(s, p); }
 
 void set_parameter_value(Structure& s, const StructureParameter& p, double value) {
   const bool zero = may_be_zero(p.field);
   if (!std::isfinite(value) || value < 0.0 || (!zero && value == 0.0))
     fail(p.path, fmt::format("must be {} 0, got {}", zero ? ">=" : ">", value));
-  slot(s, p) = value;
+  value_slot(s, p) = value;
 }
 
 bool may_be_zero(ParameterField field) {
