@@ -109,27 +109,34 @@ target_link_libraries(slicot::slicot INTERFACE quell_lapack)
 # it. Imported by hand like CHOLMOD: its CMake package's FindSuiteSparse would append to and
 # reorder the SuiteSparse targets above, and its FindMETIS finds no libmetis.so on Debian 12.
 # Static (the executable): libceres.a with the archives it needs — CXSparse, SPQR, CHOLMOD and
-# their orderings — as one linker group, since CMake keeps one mention of an archive and puts the
-# SuiteSparse ones before libceres.a; glog stays shared (its archive needs libunwind's, whose
-# _Unwind_* would replace GCC's unwinder and break C++ exceptions).
+# their orderings, glog and its gflags — as one linker group, since CMake keeps one mention of an
+# archive and puts the SuiteSparse ones before libceres.a; then GCC's libgcc_s before glog's
+# libunwind (and its LZMA), so that the C++ exceptions' _Unwind_* stay GCC's (libunwind.a defines
+# them too, and its would break every throw).
 find_path(CERES_INCLUDE_DIR ceres/ceres.h REQUIRED)
 find_path(GLOG_INCLUDE_DIR glog/logging.h REQUIRED)
 find_library(CERES_LIBRARY NAMES ceres REQUIRED)
-find_library(GLOG_LIBRARY NAMES glog REQUIRED)
 if(NOT TARGET quell_ceres)
-  set(quell_ceres_archives)
-  foreach(archive ceres cxsparse spqr cholmod)
+  set(quell_ceres_static ON)
+  set(quell_ceres_group "-Wl")
+  foreach(archive --start-group ceres cxsparse spqr cholmod ccolamd camd colamd amd suitesparseconfig
+                  glog gflags --end-group -lgcc_s unwind lzma)
+    if(archive MATCHES "^-")
+      string(APPEND quell_ceres_group "$<COMMA>${archive}")
+      continue()
+    endif()
     find_library(QUELL_ARCHIVE_${archive} NAMES lib${archive}.a NO_CACHE)
-    list(APPEND quell_ceres_archives ${QUELL_ARCHIVE_${archive}})
+    if(NOT QUELL_ARCHIVE_${archive})
+      set(quell_ceres_static OFF)
+    endif()
+    string(APPEND quell_ceres_group "$<COMMA>${QUELL_ARCHIVE_${archive}}")
   endforeach()
-  list(APPEND quell_ceres_archives ${quell_suitesparse_archives})
-  list(JOIN quell_ceres_archives "$<COMMA>" quell_ceres_group)
   add_library(quell_ceres INTERFACE IMPORTED)
   target_include_directories(quell_ceres SYSTEM INTERFACE "${CERES_INCLUDE_DIR}" "${GLOG_INCLUDE_DIR}")
-  if(QUELL_ARCHIVE_ceres)
+  if(quell_ceres_static)
     target_link_libraries(quell_ceres INTERFACE
-                          "$<IF:${quell_static_link},-Wl$<COMMA>--start-group$<COMMA>${quell_ceres_group}$<COMMA>--end-group,${CERES_LIBRARY}>"
-                          "$<${quell_static_link}:${GLOG_LIBRARY};${METIS_LIBRARY};${QUELL_GOMP_LIBRARY}>"
+                          "$<IF:${quell_static_link},${quell_ceres_group},${CERES_LIBRARY}>"
+                          "$<${quell_static_link}:${METIS_LIBRARY};${QUELL_GOMP_LIBRARY}>"
                           quell_lapack Threads::Threads)
   else()
     target_link_libraries(quell_ceres INTERFACE ${CERES_LIBRARY})
