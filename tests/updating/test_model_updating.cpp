@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <random>
+#include <thread>
 
 #include "quell/base/error.hpp"
 #include "quell/modal/modal_assurance.hpp"
@@ -180,6 +181,39 @@ TEST(ModelUpdating, PairsByKind) {
   EXPECT_EQ(r.targets[1].mode, 1);
   EXPECT_EQ(r.targets[2].mode, 2);
   EXPECT_NEAR(r.parameters[0].fitted, 2.0e11 * scale * scale, kRecoveryTolerance * 2.0e11);
+}
+
+TEST(ModelUpdating, ATargetBeyondTheBoundsStopsAtTheBound) {
+  // Oracle: f ∝ √E, so targets 1.5× the cantilever's ask for E = 2.25·2e11 = 4.5e11; with the
+  // upper bound 3e11 the (one-dimensional, convex in ln E near it) fit ends on that bound.
+  const fem::Structure beam = fem::parse_structure(testing::cantilever_yaml(12));
+  UpdateTargets targets = frequencies_of(beam, 3);
+  for (FrequencyTarget& t : targets.targets) t.frequency *= 1.5;
+  const UpdateResult r =
+      update_structure(beam, bounds(beam, {{"materials.steel.E", 1e11, 3e11}}), targets);
+  EXPECT_NEAR(r.parameters[0].fitted, 3e11, kRecoveryTolerance * 3e11);
+  EXPECT_TRUE(r.parameters[0].at_bound);
+  for (const TargetFit& t : r.targets)  // √(3/4.5) − 1 of every frequency
+    EXPECT_NEAR(t.error(), std::sqrt(3e11 / 4.5e11) - 1.0, kRecoveryTolerance);
+}
+
+TEST(ModelUpdating, ConcurrentFitsEqualTheSerialOne) {
+  // Oracle: the serial fit; the library keeps no shared mutable state (docs/architecture.md,
+  // Threads), so two fits on two threads give the same result bit for bit.
+  const fem::Structure truth = fem::parse_structure(testing::kParameterFrame);
+  const std::vector<ParameterBounds> b =
+      bounds(truth, {{"materials.alu.E", 1e10, 3e11}, {"joints.j2.stiffness", 10.0, 2000.0}});
+  const UpdateTargets targets = frequencies_of(truth, 4);
+  const fem::Structure start = perturbed(truth, b, {1.2, 0.8});
+  const UpdateResult serial = update_structure(start, b, targets);
+  UpdateResult results[2];
+  std::thread first([&] { results[0] = update_structure(start, b, targets); });
+  std::thread second([&] { results[1] = update_structure(start, b, targets); });
+  first.join();
+  second.join();
+  for (const UpdateResult& r : results)
+    for (std::size_t j = 0; j < b.size(); ++j)
+      EXPECT_EQ(r.parameters[j].fitted, serial.parameters[j].fitted);
 }
 
 TEST(ModelUpdating, BadInputNamesWhatIsWrong) {
