@@ -158,6 +158,21 @@ TEST(ModelUpdating, PairsByMacWhenTheTargetsAreShuffled) {
   EXPECT_NEAR(r.parameters[1].fitted, 150.0, kRecoveryTolerance * 150.0);
 }
 
+TEST(ModelUpdating, PairsByModeNumber) {
+  // Oracle: the true values; the targets name their modes (1-based), out of order.
+  const fem::Structure truth = fem::parse_structure(testing::kParameterFrame);
+  const ModalSolution modes = modal_analysis(fem::assemble(truth), {.modes = 6});
+  UpdateTargets targets{.pairing = TargetPairing::mode};
+  for (const int mode : {5, 2, 6})
+    targets.targets.push_back(
+        {.frequency = modes.omega(mode - 1) / (2.0 * std::numbers::pi), .mode = mode});
+  const std::vector<ParameterBounds> b = bounds(truth, {{"joints.j2.stiffness", 10.0, 2000.0}});
+  const UpdateResult r = update_structure(perturbed(truth, b, {0.5}), b, targets);
+  EXPECT_EQ(r.targets[0].mode, 5);
+  EXPECT_EQ(r.targets[1].mode, 2);
+  EXPECT_NEAR(r.parameters[0].fitted, 150.0, kRecoveryTolerance * 150.0);
+}
+
 TEST(ModelUpdating, PairsByKind) {
   // Oracle: the cantilever's first axial mode (√(E/ρ)/4L) and its first two bending modes; the
   // true E recovered from a 1.02²-stiffer beam's frequencies.
