@@ -106,3 +106,41 @@ target_include_directories(quell_fftw3 INTERFACE ${FFTW3_INCLUDE_DIRS})
 find_library(SLICOT_LIBRARY NAMES slicot REQUIRED)
 quell_dependency(slicot::slicot "${SLICOT_LIBRARY}" libslicot.a)
 target_link_libraries(slicot::slicot INTERFACE quell_lapack)
+
+# Ceres Solver 2.1 (bounded nonlinear least squares): the fits of the updating module, private to
+# it. Imported by hand like CHOLMOD: its CMake package's FindSuiteSparse would append to and
+# reorder the SuiteSparse targets above, and its FindMETIS finds no libmetis.so on Debian 12.
+# Static (the executable): libceres.a with the archives it needs — CXSparse, SPQR, CHOLMOD and
+# their orderings, glog and its gflags — as one linker group, since CMake keeps one mention of an
+# archive and puts the SuiteSparse ones before libceres.a; then GCC's libgcc_s before glog's
+# libunwind (and its LZMA), so that the C++ exceptions' _Unwind_* stay GCC's (libunwind.a defines
+# them too, and its would break every throw).
+find_path(CERES_INCLUDE_DIR ceres/ceres.h REQUIRED)
+find_path(GLOG_INCLUDE_DIR glog/logging.h REQUIRED)
+find_library(CERES_LIBRARY NAMES ceres REQUIRED)
+if(NOT TARGET quell_ceres)
+  set(quell_ceres_static ON)
+  set(quell_ceres_group "-Wl")
+  foreach(archive --start-group ceres cxsparse spqr cholmod ccolamd camd colamd amd suitesparseconfig
+                  glog gflags --end-group -lgcc_s unwind lzma)
+    if(archive MATCHES "^-")
+      string(APPEND quell_ceres_group "$<COMMA>${archive}")
+      continue()
+    endif()
+    find_library(QUELL_ARCHIVE_${archive} NAMES lib${archive}.a NO_CACHE)
+    if(NOT QUELL_ARCHIVE_${archive})
+      set(quell_ceres_static OFF)
+    endif()
+    string(APPEND quell_ceres_group "$<COMMA>${QUELL_ARCHIVE_${archive}}")
+  endforeach()
+  add_library(quell_ceres INTERFACE IMPORTED)
+  target_include_directories(quell_ceres SYSTEM INTERFACE "${CERES_INCLUDE_DIR}" "${GLOG_INCLUDE_DIR}")
+  if(quell_ceres_static)
+    target_link_libraries(quell_ceres INTERFACE
+                          "$<IF:${quell_static_link},${quell_ceres_group},${CERES_LIBRARY}>"
+                          "$<${quell_static_link}:${METIS_LIBRARY};${QUELL_GOMP_LIBRARY}>"
+                          quell_lapack Threads::Threads)
+  else()
+    target_link_libraries(quell_ceres INTERFACE ${CERES_LIBRARY})
+  endif()
+endif()
