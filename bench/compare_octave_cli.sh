@@ -23,7 +23,7 @@
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 build="$(cd "${1:-$root/build/release}" && pwd)"
-"$root/scripts/install-deps.sh" octave octave-control
+"$root/scripts/install-deps.sh" octave octave-control hyperfine jq
 cmake --build "$build" --target quell >/dev/null
 quell="$build/apps/quell/quell"
 work="$(mktemp -d)"
@@ -104,18 +104,14 @@ have_npy=0
 # The identity filter (b = 1) rewrites the series in the format of the output's extension.
 if "$quell" filter u.csv --b 1 -o u.npy >/dev/null 2>&1; then have_npy=1; fi
 
-# Median wall time of REPEATS runs of a command, in seconds; "failed" when a run fails.
+# Median wall time of REPEATS runs of a command (after one warm-up run), in seconds, by hyperfine
+# without a shell (-N): the time of the process alone, where timing it between two `date` calls
+# added the start of the second `date` (~1 ms) to every run; "failed" when a run fails.
 median_wall() {
   local repeats="$1"; shift
-  local times=()
-  for _ in $(seq "$repeats"); do
-    local start end
-    start="$(date +%s.%N)"
-    if ! "$@" >/dev/null 2>"$work/stderr"; then echo failed; return; fi
-    end="$(date +%s.%N)"
-    times+=("$(awk -v a="$start" -v b="$end" 'BEGIN { printf "%.6f", b - a }')")
-  done
-  printf "%s\n" "${times[@]}" | sort -g | awk '{ v[NR] = $1 } END { print v[int((NR + 1) / 2)] }'
+  if ! hyperfine -N --warmup 1 --runs "$repeats" --export-json "$work/timing.json" \
+      -- "$*" >/dev/null 2>"$work/stderr"; then echo failed; return; fi
+  jq -r '.results[0].median' "$work/timing.json"
 }
 
 echo "compare_octave_cli: quell" >&2
@@ -124,12 +120,14 @@ quell_s[sim]="$(median_wall 3 "$quell" sim sim.mat --input u.csv --method foh -o
 if [ "$have_npy" = 1 ]; then
   quell_s[sim-npy]="$(median_wall 3 "$quell" sim sim.mat --input u.npy --method foh -o y.npy)"
 fi
-quell_s[bode-general]="$(median_wall 5 "$quell" bode bode_general.mat --wmin 1 --wmax 1e5 --points 1000 -o b.csv)"
-quell_s[bode-modal]="$(median_wall 5 "$quell" bode bode_modal.mat --wmin 1 --wmax 1e5 --points 1000 -o b.csv)"
-quell_s[hinf]="$(median_wall 5 "$quell" norm hinf.mat --hinf)"
+quell_s[bode-general]="$(median_wall 11 "$quell" bode bode_general.mat --wmin 1 --wmax 1e5 --points 1000 -o b.csv)"
+quell_s[bode-modal]="$(median_wall 11 "$quell" bode bode_modal.mat --wmin 1 --wmax 1e5 --points 1000 -o b.csv)"
+quell_s[hinf]="$(median_wall 31 "$quell" norm hinf.mat --hinf)"
+# At Octave's own default tolerance (1 %) as well: quell's default certifies 1e-9.
+quell_s[hinf-tol0.01]="$(median_wall 31 "$quell" norm hinf.mat --hinf --tol 0.01)"
 quell_s[reduce]="$(median_wall 3 "$quell" reduce big.mat --order 10 --method matchdc --rigid 0 -o r.mat --json)"
 quell_s[reduce-no-norm]="${quell_s[reduce]}"
-quell_s[start]="$(median_wall 5 "$quell" --version)"
+quell_s[start]="$(median_wall 31 "$quell" --version)"
 
 echo "$octave_out" | grep '^note:' || true
 echo "quell hinf: $("$quell" norm hinf.mat --hinf 2>&1 | head -1)"
@@ -138,9 +136,9 @@ printf "%-13s %12s %12s %8s\n" operation octave_s quell_s ratio
 octave_seconds() {
   grep -F "\"op\": \"$1\"" <<<"$octave_out" | sed -E 's/.*"seconds": ([^}]*)}.*/\1/' || true
 }
-for op in sim sim-npy bode-general bode-modal hinf reduce reduce-no-norm; do
+for op in sim sim-npy bode-general bode-modal hinf hinf-tol0.01 reduce reduce-no-norm; do
   q="${quell_s[$op]:-}"
-  o="$(octave_seconds "${op%-npy}")"
+  o="$(octave_seconds "$(sed -E 's/-(npy|tol0\.01)$//' <<<"$op")")"
   if [ -z "$q" ] || [ "$q" = failed ] || [ -z "$o" ]; then
     printf "%-13s %12s %12s %8s\n" "$op" "${o:-failed}" "${q:-n/a}" -
     continue
