@@ -363,15 +363,13 @@ struct Interval {
   ComplexVector lower_g, upper_g;  // vec G at the ends
 };
 
-// 0, end, and Im λ + {−4, −1, 0, 1, 4}·|Re λ| for every pole with Im λ ≥ 0, within (0, end).
+// 0, end, and Im λ of every pole with Im λ ≥ 0, within (0, end). (Points at Im λ ± k·|Re λ| as
+// well made the certificate dearer: 15.5M → 18.4M instructions for k ∈ {1}, 21.2M for
+// k ∈ {1, 4}, on the 200-state modal model of bench/compare_octave_cli.sh.)
 std::vector<double> initial_grid(const PoleResidues& residues, double end) {
   std::vector<double> points{0.0, end};
-  for (const Complex lambda : residues.pole) {
-    if (lambda.imag() < 0.0) continue;
-    const double re = std::abs(lambda.real());
-    for (const double offset : {0.0})
-      if (const double w = lambda.imag() + offset * re; w > 0.0 && w < end) points.push_back(w);
-  }
+  for (const Complex lambda : residues.pole)
+    if (const double w = lambda.imag(); w > 0.0 && w < end) points.push_back(w);
   std::sort(points.begin(), points.end());
   points.erase(std::unique(points.begin(), points.end()), points.end());
   return points;
