@@ -12,5 +12,7 @@ quell_module(fem
     assembly.cpp
     matrix_market.cpp
     joint_coordinate_model.cpp
+    pose.cpp
+    forward_kinematics.cpp
   DEPENDS quell::base
   PRIVATE quell::yaml SuiteSparse::SPQR)

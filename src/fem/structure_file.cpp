@@ -1,6 +1,7 @@
 // Reader of the YAML structure file (docs/structure-format.md), with yaml-cpp. Every error is a
 // quell::FileError "FILE:LINE:COLUMN: FIELD: message"; yaml-cpp's Mark gives line and column.
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <yaml-cpp/yaml.h>
 
 #include <Eigen/Geometry>
@@ -12,6 +13,8 @@
 #include <unordered_set>
 
 #include "quell/base/error.hpp"
+#include "quell/fem/forward_kinematics.hpp"
+#include "quell/fem/pose.hpp"
 #include "quell/fem/structure.hpp"
 #include "quell/yaml/nearest_name.hpp"
 #include "quell/yaml/yaml_reader.hpp"
@@ -161,15 +164,96 @@ Section read_section(const YamlReader& r, const std::string& name, const YAML::N
   return s;
 }
 
-// What the links need of s.nodes, found once: their index by name and the structure's size.
+// A joint value (parse_joint_value) of a YAML scalar.
+double joint_value(const YamlReader& r, const YAML::Node& n, JointVariableType type,
+                   const std::string& field) {
+  try {
+    return parse_joint_value(r.scalar(n, field), type, field);
+  } catch (const InvalidArgument& e) {
+    r.fail(n, field, e.what());
+  }
+}
+
+// A unit direction of `coordinates` numbers (non-zero).
+Eigen::Vector3d unit_vector(const YamlReader& r, const YAML::Node& n, const std::string& field,
+                            std::size_t coordinates) {
+  const Eigen::Vector3d v = r.vector(n, field, coordinates);
+  if (v.norm() == 0.0) r.fail(n, field, "must be non-zero");
+  return v.normalized();
+}
+
+JointVariable read_joint_variable(const YamlReader& r, const Structure& s, const std::string& name,
+                                  const YAML::Node& n, const std::string& field,
+                                  SourceLocation where) {
+  r.only_keys(n, field, {"type", "parent", "origin", "axis", "range", "value", "joint"});
+  JointVariable v;
+  v.name = name;
+  v.where = where;
+  const std::string type = r.scalar(r.required(n, "type", field), field + ".type");
+  if (type == "prismatic")
+    v.type = JointVariableType::prismatic;
+  else if (type != "revolute")
+    r.fail(n["type"], field + ".type",
+           fmt::format("unknown joint variable type '{}'{}", type,
+                       suggestion(type, {"revolute", "prismatic"})));
+  if (n["parent"])
+    v.parent = lookup(r, s.joint_variables, n["parent"], field + ".parent", "joint variable");
+  const std::size_t coordinates = s.dimension == Dimension::plane ? 2 : 3;
+  if (n["origin"]) v.origin = r.vector(n["origin"], field + ".origin", coordinates);
+  if (s.dimension == Dimension::plane && v.type == JointVariableType::revolute && n["axis"])
+    r.fail(n["axis"], field + ".axis", "a plane structure's revolute joints turn about z");
+  if (v.type == JointVariableType::prismatic || n["axis"])
+    v.axis = unit_vector(r, r.required(n, "axis", field), field + ".axis", coordinates);
+  const YAML::Node range = r.required(n, "range", field);
+  if (!range.IsSequence() || range.size() != 2)
+    r.fail(range, field + ".range", "expected [lower, upper]");
+  v.lower = joint_value(r, range[0], v.type, field + ".range");
+  v.upper = joint_value(r, range[1], v.type, field + ".range");
+  if (v.lower > v.upper)
+    r.fail(range, field + ".range",
+           fmt::format("lower {} is above upper {}", format_joint_value(v.type, v.lower),
+                       format_joint_value(v.type, v.upper)));
+  if (n["value"]) v.value = joint_value(r, n["value"], v.type, field + ".value");
+  if (v.value < v.lower || v.value > v.upper)
+    r.fail(n["value"] ? n["value"] : range, field + ".value",
+           fmt::format("{} is outside the range [{}, {}]{}", format_joint_value(v.type, v.value),
+                       format_joint_value(v.type, v.lower), format_joint_value(v.type, v.upper),
+                       n["value"] ? "" : " (give the structure's value)"));
+  return v;
+}
+
+// A node: `[x, y(, z)]` in global axes or `{frame: VARIABLE, at: [x, y(, z)]}` in the frame of a
+// joint variable at the structure's pose (`frames`).
+Node read_node(const YamlReader& r, const Structure& s,
+               const std::vector<Eigen::Isometry3d>& frames, const std::string& name,
+               const YAML::Node& n, const std::string& field, SourceLocation where) {
+  const std::size_t coordinates = s.dimension == Dimension::plane ? 2 : 3;
+  Node node{name, {}, where};
+  if (!n.IsMap()) {
+    node.position = r.vector(n, field, coordinates);
+    node.local = node.position;
+    return node;
+  }
+  r.only_keys(n, field, {"frame", "at"});
+  node.frame = lookup(r, s.joint_variables, r.required(n, "frame", field), field + ".frame",
+                      "joint variable");
+  node.local = r.vector(r.required(n, "at", field), field + ".at", coordinates);
+  node.position = frames[std::size_t(node.frame)] * node.local;
+  return node;
+}
+
+// What the links need of s.nodes, found once: their index by name, the structure's size and the
+// rotation of each joint variable's frame at the structure's pose.
 struct NodeTable {
   NameIndex names;
   double size = 0.0;  // max |position| [m]
+  std::vector<Eigen::Matrix3d> rotations;
 };
 
-NodeTable node_table(const Structure& s) {
+NodeTable node_table(const Structure& s, const std::vector<Eigen::Isometry3d>& frames) {
   NodeTable t{name_index(s.nodes)};
   for (const Node& node : s.nodes) t.size = std::max(t.size, node.position.norm());
+  for (const Eigen::Isometry3d& frame : frames) t.rotations.emplace_back(frame.linear());
   return t;
 }
 
@@ -192,13 +276,18 @@ Link read_link(const YamlReader& r, const Structure& s, const NodeTable& nodes,
     r.fail(n, field,
            fmt::format("zero length: nodes '{}' and '{}' coincide",
                        s.nodes[std::size_t(l.from)].name, s.nodes[std::size_t(l.to)].name));
+  // `up` is written in the frame of the `to` node (global axes for a node without a frame).
+  const int frame = s.nodes[std::size_t(l.to)].frame;
+  const Eigen::Matrix3d R =
+      frame < 0 ? Eigen::Matrix3d::Identity() : nodes.rotations[std::size_t(frame)];
   if (n["up"]) {
-    l.up = r.vector(n["up"], field + ".up", 3);
+    l.up = R * r.vector(n["up"], field + ".up", 3);
     if (l.up.cross(axis.normalized()).norm() < 1e-6)
       r.fail(n["up"], field + ".up", "must not be parallel to the link");
   } else if (Eigen::Vector3d::UnitZ().cross(axis.normalized()).norm() < 1e-6) {
     l.up = Eigen::Vector3d::UnitY();
   }
+  l.local_up = R.transpose() * l.up;
   if (n["theory"]) {
     const std::string t = r.scalar(n["theory"], field + ".theory");
     if (t == "timoshenko")
@@ -411,12 +500,42 @@ void check_point_names_unique(const YamlReader& r, const Structure& s) {
              fmt::format("duplicate name: '{}' is also a node or joint", p.name));
 }
 
+// A revolute variable's `joint`: a revolute hinge at the variable's origin, about its axis.
+void read_variable_joint(const YamlReader& r, Structure& s, const YAML::Node& root,
+                         const std::vector<Eigen::Isometry3d>& frames, std::size_t variable) {
+  JointVariable& v = s.joint_variables[variable];
+  const std::string field = "joint_variables." + v.name + ".joint";
+  const YAML::Node n = root["joint_variables"][v.name]["joint"];
+  if (!n) return;
+  if (v.type != JointVariableType::revolute)
+    r.fail(n, field, "only a revolute variable turns a hinge");
+  v.joint = lookup(r, s.joints, n, field, "joint");
+  Joint& j = s.joints[std::size_t(v.joint)];
+  if (!j.revolute) r.fail(n, field, fmt::format("joint '{}' is not revolute", j.name));
+  const Eigen::Isometry3d parent =
+      v.parent < 0 ? Eigen::Isometry3d::Identity() : frames[std::size_t(v.parent)];
+  const Eigen::Vector3d origin = parent * v.origin;
+  const Eigen::Vector3d axis = parent.linear() * v.axis;
+  const Eigen::Vector3d at = s.nodes[std::size_t(j.node)].position;
+  if ((at - origin).norm() > kZeroLength * std::max(1.0, origin.norm()))
+    r.fail(n, field,
+           fmt::format("joint '{}' is at node '{}' ({}), not at the variable's origin ({})", j.name,
+                       s.nodes[std::size_t(j.node)].name, fmt::join(at, ", "),
+                       fmt::join(origin, ", ")));
+  const YAML::Node written_axis = root["joints"][j.name]["axis"];
+  if (written_axis && j.axis.cross(axis).norm() > kZeroLength)
+    r.fail(written_axis, "joints." + j.name + ".axis",
+           fmt::format("differs from the axis of joint variable '{}' ({})", v.name,
+                       fmt::join(axis, ", ")));
+  j.axis = axis;
+}
+
 Structure read_root(const YamlReader& r, const YAML::Node& root, std::string file) {
   Structure s;
   s.file = std::move(file);
   r.only_keys(root, "structure",
               {"dimension", "mechanisms", "materials", "sections", "nodes", "links", "joints",
-               "supports", "masses", "springs", "points"});
+               "supports", "masses", "springs", "points", "joint_variables"});
   if (root["dimension"]) {
     const std::string d = r.scalar(root["dimension"], "dimension");
     if (d == "3d")
@@ -434,17 +553,20 @@ Structure read_root(const YamlReader& r, const YAML::Node& root, std::string fil
              fmt::format("expected a whole number >= 0, found {}", m));
     s.mechanisms = int(m);
   }
-  const std::size_t coordinates = s.dimension == Dimension::plane ? 2 : 3;
   for_each_entry(r, root, "materials", [&](auto& name, auto& n, auto& field, auto where) {
     s.materials.push_back(read_material(r, name, n, field, where));
   });
   for_each_entry(r, root, "sections", [&](auto& name, auto& n, auto& field, auto where) {
     s.sections.push_back(read_section(r, name, n, field, where, s.dimension));
   });
-  for_each_entry(r, root, "nodes", [&](auto& name, auto& n, auto& field, auto where) {
-    s.nodes.push_back({name, r.vector(n, field, coordinates), where});
+  for_each_entry(r, root, "joint_variables", [&](auto& name, auto& n, auto& field, auto where) {
+    s.joint_variables.push_back(read_joint_variable(r, s, name, n, field, where));
   });
-  const NodeTable nodes = node_table(s);
+  const std::vector<Eigen::Isometry3d> frames = joint_frames(s, {});
+  for_each_entry(r, root, "nodes", [&](auto& name, auto& n, auto& field, auto where) {
+    s.nodes.push_back(read_node(r, s, frames, name, n, field, where));
+  });
+  const NodeTable nodes = node_table(s, frames);
   for_each_entry(r, root, "links", [&](auto& name, auto& n, auto& field, auto where) {
     s.links.push_back(read_link(r, s, nodes, name, n, field, where));
   });
@@ -456,6 +578,8 @@ Structure read_root(const YamlReader& r, const YAML::Node& root, std::string fil
     s.joints.push_back(read_joint(r, s, name, n, field, where));
   });
   check_point_names_unique(r, s);
+  for (std::size_t v = 0; v < s.joint_variables.size(); ++v)
+    read_variable_joint(r, s, root, frames, v);
   for_each_entry(
       r, root, "supports",
       [&](auto& name, auto& n, auto& field, auto where) {

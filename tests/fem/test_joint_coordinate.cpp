@@ -26,20 +26,12 @@ namespace quell {
 namespace {
 
 using fem::JointCoordinateModel;
+using testing::bent_two_link_yaml;
 using testing::kArea;
 using testing::kLength;
 using testing::kRho;
 constexpr double kPi = std::numbers::pi;
 constexpr double kLinkMass = kRho * kArea * kLength;
-
-// The 2L2JM of structures.hpp with the second link turned by theta2 [rad] in the drawing.
-std::string bent_two_link_yaml(int elements, double theta2) {
-  std::string yaml = testing::two_link_yaml(elements);
-  const std::string tip = "tip: [2, 0]";
-  yaml.replace(yaml.find(tip), tip.size(),
-               fmt::format("tip: [{:.17g}, {:.17g}]", 1.0 + std::cos(theta2), std::sin(theta2)));
-  return yaml;
-}
 
 // Selection P of the nodal DOFs whose names do not end in `:ux` (nodal q = P·q_sub).
 Eigen::SparseMatrix<double> transverse_selection(const fem::FeModel& fe) {

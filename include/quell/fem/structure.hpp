@@ -51,6 +51,8 @@ struct Node {
   std::string name;
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  // [m]; z = 0 for a plane structure
   SourceLocation where;
+  int frame = -1;  // the joint variable whose frame the node is given in (−1: global axes)
+  Eigen::Vector3d local = Eigen::Vector3d::Zero();  // the coordinates in that frame [m]
 };
 
 // A straight member from node `from` to node `to`, meshed into `elements` elements (more if a
@@ -66,6 +68,9 @@ struct Link {
   MassModel mass = MassModel::consistent;
   std::vector<double> stations;  // fractions in (0, 1) that must be mesh nodes, ascending
   SourceLocation where;
+  // 3D: `up` in the frame of the `to` node (its Node::frame; global axes when −1), so that the
+  // section turns with the frame at another pose (forward_kinematics.hpp).
+  Eigen::Vector3d local_up = Eigen::Vector3d::UnitZ();
 };
 
 // A point of the structure: a node, or a station along a link (fraction of its length).
@@ -128,6 +133,24 @@ struct NamedPoint {
   SourceLocation where;
 };
 
+// A joint variable (`joint_variables:`): a revolute angle or a prismatic extension that places a
+// frame of the kinematic chain (forward_kinematics.hpp). The frame of variable i at value q is
+// T_parent · Trans(origin) · Rot(axis, q) (revolute) or T_parent · Trans(origin + q·axis)
+// (prismatic), with origin and axis in the parent's frame (the global axes when parent = −1).
+enum class JointVariableType { revolute, prismatic };
+
+struct JointVariable {
+  std::string name;
+  JointVariableType type = JointVariableType::revolute;
+  int parent = -1;  // index into Structure::joint_variables (declared before), −1: global axes
+  Eigen::Vector3d origin = Eigen::Vector3d::Zero();  // [m], in the parent's frame
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();   // unit, in the parent's frame
+  double lower = 0.0, upper = 0.0;                   // the range [rad] or [m], lower ≤ upper
+  double value = 0.0;  // the structure's pose: the value its node positions are placed at
+  int joint = -1;      // revolute: the hinge (index into Structure::joints) whose axis it turns
+  SourceLocation where;
+};
+
 struct Structure {
   std::string file;  // the file it was read from (for messages)
   Dimension dimension = Dimension::plane;
@@ -142,6 +165,7 @@ struct Structure {
   std::vector<NamedPoint> points;  // user-declared names (`points:` section)
   int mechanisms = 0;              // declared number of rigid-body modes
   SourceLocation mechanisms_where;
+  std::vector<JointVariable> joint_variables;  // the kinematic chain, parents first
 };
 
 // Reads and validates a structure file. Throws quell::FileError with one message

@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
 #include <string>
 
 namespace quell::testing {
@@ -40,6 +41,15 @@ joints: {{joint2: {{type: revolute, node: joint2}}}}
 supports: {{joint1: pinned}}
 )",
                      elements_per_link);
+}
+
+// The 2L2JM of two_link_yaml with the second link turned by theta2 [rad] in the drawing.
+inline std::string bent_two_link_yaml(int elements, double theta2) {
+  std::string yaml = two_link_yaml(elements);
+  const std::string tip = "tip: [2, 0]";
+  yaml.replace(yaml.find(tip), tip.size(),
+               fmt::format("tip: [{:.17g}, {:.17g}]", 1.0 + std::cos(theta2), std::sin(theta2)));
+  return yaml;
 }
 
 }  // namespace quell::testing
