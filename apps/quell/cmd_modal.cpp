@@ -12,6 +12,7 @@
 #include "commands.hpp"
 #include "quell/base/error.hpp"
 #include "quell/fem/fe_model.hpp"
+#include "quell/fem/forward_kinematics.hpp"
 #include "quell/fem/matrix_market.hpp"
 #include "quell/fem/structure.hpp"
 #include "quell/io/atomic_file.hpp"
@@ -20,6 +21,7 @@
 #include "quell/modal/modal_analysis.hpp"
 #include "quell/modal/modal_import.hpp"
 #include "quell/modal/mode_classification.hpp"
+#include "quell/modal/mode_tracking.hpp"
 
 namespace quell::cli {
 namespace {
@@ -29,6 +31,8 @@ struct ModalCommandOptions {
   Eigen::Index modes = 10;
   std::vector<std::string> dofs;
   std::vector<int> convergence;
+  std::string pose;
+  std::string poses;  // NAME=START:STEP:STOP: mode tracking across the sweep
   bool json = false;
 };
 
@@ -107,10 +111,47 @@ void report_modes(const ModalModel& model, const std::vector<std::string_view>& 
               {"modes", list}});
 }
 
+// The modes tracked by MAC across a sweep of one joint variable: per pose the tracked modes'
+// frequencies, the MAC of each pairing and each mode's place in ascending order (1-based).
+void run_tracking(const fem::Structure& structure, const ModalCommandOptions& options) {
+  const fem::Pose base =
+      options.pose.empty() ? fem::Pose{} : fem::parse_pose(structure, options.pose);
+  const ModeTracking tracking = track_modes(
+      structure, fem::parse_pose_sweep(structure, options.poses, base), {.modes = options.modes});
+  if (options.json) {
+    nlohmann::json poses = nlohmann::json::array();
+    for (const TrackedPose& p : tracking.poses) {
+      nlohmann::json values = nlohmann::json::object();
+      for (const auto& [name, value] : p.pose.values) values[name] = json_number(value);
+      std::vector<int> order;
+      for (const int i : p.order) order.push_back(i + 1);
+      poses.push_back({{"pose", values},
+                       {"frequencies_hz", json_vector(p.frequencies_hz)},
+                       {"mac", json_vector(p.mac)},
+                       {"order", order}});
+    }
+    return print_json({{"rigid_modes", tracking.rigid_modes}, {"poses", poses}});
+  }
+  fmt::print(
+      "modes tracked by MAC ({} rigid): frequencies [Hz], the mode's number at the pose "
+      "in ()\n",
+      tracking.rigid_modes);
+  for (const TrackedPose& p : tracking.poses) {
+    fmt::print("{}:", fem::format_pose(structure, p.pose));
+    for (Eigen::Index j = 0; j < p.frequencies_hz.size(); ++j)
+      fmt::print(" {:.6g} ({})", p.frequencies_hz(j), p.order[std::size_t(j)] + 1);
+    fmt::print("\n");
+  }
+}
+
 void run_modal(const ModalCommandOptions& options) {
   require(!options.structure.empty(),
           "modal: a STRUCTURE file is required (or: modal import FILE)");
-  const fem::Structure structure = fem::read_structure(options.structure);
+  const fem::Structure file = fem::read_structure(options.structure);
+  if (!options.poses.empty()) return run_tracking(file, options);
+  const fem::Structure structure =
+      options.pose.empty() ? file
+                           : fem::structure_at_pose(file, fem::parse_pose(file, options.pose));
   if (!options.convergence.empty()) return run_convergence(structure, options);
   const fem::FeModel fe = fem::assemble(structure);
   const Eigen::Index modes = std::min<Eigen::Index>(options.modes, fe.dofs.size());
@@ -181,6 +222,14 @@ void add_modal_commands(CLI::App& app) {
                    "elements per link to compare, e.g. 3,6,9,42,100: prints the convergence table")
       ->delimiter(',')
       ->check(CLI::PositiveNumber);
+  modal->add_option("--pose", options->pose,
+                    "joint values NAME=VALUE,... (angles in rad or with deg, extensions in m), "
+                    "e.g. q2=30deg,q4=0.25");
+  modal
+      ->add_option("--poses", options->poses,
+                   "NAME=START:STEP:STOP, e.g. q3=0:15:90deg: the modes tracked by MAC across the "
+                   "poses (the others at --pose)")
+      ->excludes("--convergence");
   modal->add_flag("--json", options->json, "print the result as one JSON object");
   auto import_options = std::make_shared<ImportOptions>();
   CLI::App* import = modal->add_subcommand(

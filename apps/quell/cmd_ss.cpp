@@ -27,8 +27,7 @@ void run_ss(const SsOptions& options) {
   const PlantSpecs specs = plant_specs(options.plant);
   const ModalModel modes =
       is_structure(options.plant)
-          ? structure_modes(fem::assemble(fem::read_structure(options.plant.source)), options.plant,
-                            specs)
+          ? structure_modes(fem::assemble(model_structure(options.plant)), options.plant, specs)
           : imported_modes(options.plant);
   const ModalPlant plant =
       modal_state_space(modes, specs.inputs, specs.outputs, modal_damping(options.plant));

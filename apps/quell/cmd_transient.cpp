@@ -39,8 +39,8 @@ SecondOrderSystem structural_model(const TransientOptions& options, const PlantS
           "transient: {}: a structure is damped by its joint dampers plus Rayleigh damping "
           "αM + βK: give --rayleigh ALPHA,BETA (--zeta and --zeta-per-mode are for modal tables)",
           plant.source);
-  return second_order_model(fem::assemble(fem::read_structure(plant.source)), specs.inputs,
-                            specs.outputs, rayleigh_damping(plant));
+  return second_order_model(fem::assemble(model_structure(plant)), specs.inputs, specs.outputs,
+                            rayleigh_damping(plant));
 }
 
 // Progress of a long integration on stderr: a bar redrawn in place on a terminal, a line per 10%

@@ -32,6 +32,9 @@ void add_plant_source_options(CLI::App& command, PlantSource& plant) {
                      "table/CalculiX DOFs NAME=SOURCE ...: SOURCE a CSV column or 'node N dof D'");
   command.add_option("--participation", plant.participation,
                      "table columns of participation factors DIRECTION=COLUMN, e.g. uy=gamma_uy");
+  command.add_option("--pose", plant.pose,
+                     "structure: joint values NAME=VALUE,... (angles in rad or with deg, "
+                     "extensions in m), e.g. q2=30deg,q4=0.25");
 }
 
 }  // namespace quell::cli

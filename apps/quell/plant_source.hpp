@@ -14,12 +14,13 @@ struct PlantSource : study::ModelSpec {
 };
 
 // Registers MODAL_OR_STRUCTURE, --inputs, --outputs, --zeta, --zeta-per-mode, --rayleigh,
-// --modes, --dofs and --participation on `command`.
+// --modes, --dofs, --participation and --pose on `command`.
 void add_plant_source_options(CLI::App& command, PlantSource& plant);
 
 using study::imported_modes;
 using study::is_structure;
 using study::modal_damping;
+using study::model_structure;
 using study::plant_specs;
 using study::PlantSpecs;
 using study::rayleigh_damping;

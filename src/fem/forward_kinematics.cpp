@@ -16,14 +16,7 @@ constexpr double kZeroLinkLength = 1e-12;
 constexpr double kParallelSine = 1e-6;
 
 std::string pose_text(const Structure& s, const Pose& pose) {
-  std::string text;
-  for (const auto& [name, value] : pose.values) {
-    const auto it = std::find_if(s.joint_variables.begin(), s.joint_variables.end(),
-                                 [&](const JointVariable& v) { return v.name == name; });
-    text +=
-        fmt::format("{}{}={}", text.empty() ? "" : ",", name, format_joint_value(it->type, value));
-  }
-  return text.empty() ? "the structure's own pose" : "pose " + text;
+  return pose.values.empty() ? format_pose(s, pose) : "pose " + format_pose(s, pose);
 }
 
 }  // namespace

@@ -79,6 +79,58 @@ double pose_value(const Structure& structure, const Pose& pose, int variable) {
   return it == pose.values.end() ? v.value : it->second;
 }
 
+std::string format_pose(const Structure& structure, const Pose& pose) {
+  std::string text;
+  for (const auto& [name, value] : pose.values) {
+    const int i = variable_index(structure, name);
+    if (i < 0) unknown_variable(structure, name);
+    text += fmt::format("{}{}={}", text.empty() ? "" : ",", name,
+                        format_joint_value(structure.joint_variables[std::size_t(i)].type, value));
+  }
+  return text.empty() ? "the structure's own pose" : text;
+}
+
+std::vector<Pose> parse_pose_sweep(const Structure& structure, std::string_view text,
+                                   const Pose& base) {
+  const std::size_t equals = text.find('=');
+  const std::string_view range = equals == std::string_view::npos ? "" : text.substr(equals + 1);
+  const std::size_t first = range.find(':'), second = range.rfind(':');
+  require(equals != std::string_view::npos && equals > 0 && first != std::string_view::npos &&
+              second != first,
+          "poses: expected NAME=START:STEP:STOP (e.g. q3=0:15:90deg), found '{}'", text);
+  const std::string_view name = text.substr(0, equals);
+  const int i = variable_index(structure, name);
+  if (i < 0) unknown_variable(structure, name);
+  const JointVariable& v = structure.joint_variables[std::size_t(i)];
+  std::string parts[3] = {std::string(range.substr(0, first)),
+                          std::string(range.substr(first + 1, second - first - 1)),
+                          std::string(range.substr(second + 1))};
+  if (parts[2].ends_with("deg") && !parts[0].ends_with("deg") && !parts[1].ends_with("deg")) {
+    parts[0] += "deg";
+    parts[1] += "deg";
+  }
+  const std::string what = fmt::format("poses: {}", name);
+  const double start = parse_joint_value(parts[0], v.type, what);
+  const double step = parse_joint_value(parts[1], v.type, what);
+  const double stop = parse_joint_value(parts[2], v.type, what);
+  require(step > 0.0 && stop >= start,
+          "{}: expected STEP > 0 and STOP >= START, found '{}' (start {}, step {}, stop {})", what,
+          text, format_joint_value(v.type, start), format_joint_value(v.type, step),
+          format_joint_value(v.type, stop));
+  constexpr double kStepTolerance = 1e-9;  // STOP reached by the steps to rounding
+  constexpr double kMaxPoses = 10000;
+  const double steps = std::floor((stop - start) / step + kStepTolerance);
+  require(steps < kMaxPoses, "{}: {} poses, at most {}", what, steps + 1, kMaxPoses);
+  std::vector<Pose> poses;
+  for (int k = 0; k <= int(steps); ++k) {
+    Pose pose = base;
+    pose.values[std::string(name)] = start + k * step;
+    check_pose(structure, pose);
+    poses.push_back(std::move(pose));
+  }
+  return poses;
+}
+
 Pose parse_pose(const Structure& structure, std::string_view text) {
   Pose pose;
   std::size_t start = 0;

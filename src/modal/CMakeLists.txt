@@ -19,5 +19,6 @@ quell_module(modal
     participation.cpp
     plant_rows.cpp
     modal_assurance.cpp
+    mode_tracking.cpp
   DEPENDS quell::fem quell::lti
   PRIVATE Spectra::Spectra SuiteSparse::CHOLMOD)

@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "quell/base/error.hpp"
+#include "quell/fem/pose.hpp"
 #include "quell/modal/plant_spec.hpp"
 #include "quell/yaml/nearest_name.hpp"
 #include "quell/yaml/yaml_reader.hpp"
@@ -45,6 +46,26 @@ std::vector<std::string> specs(const YamlReader& r, const YAML::Node& n, std::st
   return texts;
 }
 
+// `pose:` as {NAME: VALUE, ...} or "NAME=VALUE,..." (the text of quell ss --pose), checked
+// against the model's structure file (its joint variables and ranges).
+std::string pose_text(const YamlReader& r, const YAML::Node& n, const ModelSpec& model) {
+  std::string text;
+  if (n.IsMap())
+    for (const auto& kv : n)
+      text += fmt::format("{}{}={}", text.empty() ? "" : ",", kv.first.Scalar(),
+                          r.scalar(kv.second, "model.pose." + kv.first.Scalar()));
+  else
+    text = r.scalar(n, "model.pose");
+  try {
+    if (!is_structure(model))
+      throw InvalidArgument("a pose needs a structure file (.yaml) as the model's source");
+    (void)fem::parse_pose(fem::read_structure(model.source), text);
+  } catch (const InvalidArgument& e) {
+    r.fail(n, "model.pose", e.what());
+  }
+  return text;
+}
+
 Eigen::Index whole(const YamlReader& r, const YAML::Node& n, std::string_view field) {
   return Eigen::Index(r.count(n, field));
 }
@@ -52,7 +73,7 @@ Eigen::Index whole(const YamlReader& r, const YAML::Node& n, std::string_view fi
 void read_model(const YamlReader& r, const YAML::Node& n, const fs::path& base, StudySpec& c) {
   r.only_keys(n, "model",
               {"source", "modes", "zeta", "zeta_per_mode", "rayleigh", "inputs", "outputs", "dofs",
-               "participation"});
+               "participation", "pose"});
   c.model.source = resolved(r, r.required(n, "source", "model"), "model.source", base);
   if (n["modes"]) c.model.modes = whole(r, n["modes"], "model.modes");
   const int damping =
@@ -71,6 +92,7 @@ void read_model(const YamlReader& r, const YAML::Node& n, const fs::path& base, 
   if (n["dofs"]) c.model.dofs = strings(r, n["dofs"], "model.dofs");
   if (n["participation"])
     c.model.participation = strings(r, n["participation"], "model.participation");
+  if (n["pose"]) c.model.pose = pose_text(r, n["pose"], c.model);
 }
 
 ReductionMethod reduction_method(const YamlReader& r, const YAML::Node& n) {

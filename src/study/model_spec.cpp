@@ -8,6 +8,7 @@
 #include <filesystem>
 
 #include "quell/base/error.hpp"
+#include "quell/fem/forward_kinematics.hpp"
 #include "quell/modal/modal_analysis.hpp"
 #include "quell/modal/modal_import.hpp"
 #include "quell/modal/participation.hpp"
@@ -51,6 +52,12 @@ bool is_structure(const ModelSpec& plant) {
   return extension == ".yaml" || extension == ".yml";
 }
 
+fem::Structure model_structure(const ModelSpec& model) {
+  const fem::Structure structure = fem::read_structure(model.source);
+  if (model.pose.empty()) return structure;
+  return fem::structure_at_pose(structure, fem::parse_pose(structure, model.pose));
+}
+
 ModalModel structure_modes(const fem::FeModel& fe, const ModelSpec& plant,
                            const PlantSpecs& specs) {
   const Eigen::Index modes =
@@ -60,6 +67,9 @@ ModalModel structure_modes(const fem::FeModel& fe, const ModelSpec& plant,
 }
 
 ModalModel imported_modes(const ModelSpec& plant) {
+  require(plant.pose.empty(),
+          "{}: a pose ('{}') needs a structure file with joint variables, not a modal table",
+          plant.source, plant.pose);
   std::vector<DofSource> dofs;
   for (const auto& text : plant.dofs) dofs.push_back(parse_dof_source(text));
   const fs::path file = plant.source;

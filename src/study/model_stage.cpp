@@ -10,7 +10,7 @@ namespace quell::study {
 StudyModel model_stage(const ModelSpec& model) {
   PlantSpecs specs = plant_specs(model);
   std::optional<fem::FeModel> fe;
-  if (is_structure(model)) fe = fem::assemble(fem::read_structure(model.source));
+  if (is_structure(model)) fe = fem::assemble(model_structure(model));
   ModalModel modes = fe ? structure_modes(*fe, model, specs) : imported_modes(model);
   ModalPlant full = modal_state_space(modes, specs.inputs, specs.outputs, modal_damping(model));
   return {std::move(specs), std::move(fe), std::move(modes), std::move(full)};

@@ -6,3 +6,5 @@ quell_test(test_modal SOURCES test_cantilever.cpp test_two_link.cpp test_frame3d
            DEPENDS quell::modal quell::io quell_test_support)
 quell_test(test_joint_coordinate SOURCES ../fem/test_joint_coordinate.cpp
            DEPENDS quell::modal quell_test_support)
+# Mode tracking across poses by MAC (issue 20).
+quell_test(test_mode_tracking SOURCES test_mode_tracking.cpp DEPENDS quell::modal)

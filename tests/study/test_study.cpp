@@ -16,14 +16,18 @@
 #include "quell/analysis/norms.hpp"
 #include "quell/base/error.hpp"
 #include "quell/control/lqg.hpp"
+#include "quell/fem/structure.hpp"
 #include "quell/lti/interconnect.hpp"
+#include "quell/modal/modal_analysis.hpp"
 #include "quell/modal/modal_import.hpp"
 #include "quell/modal/modal_state_space.hpp"
 #include "quell/reduction/reduce.hpp"
 #include "quell/study/case_reader.hpp"
 #include "quell/study/control_plant.hpp"
+#include "quell/study/model_stage.hpp"
 #include "quell/study/run_study.hpp"
 #include "quell_test/example_paths.hpp"
+#include "quell_test/structures.hpp"
 
 namespace quell::study {
 namespace {
@@ -57,6 +61,29 @@ TEST(CaseReader, MissingFileIsAnErrorAtItsField) {
   const std::string text = "model:\n  source: nowhere.csv\n  inputs: [a=x]\n  outputs: [y=z]\n";
   EXPECT_THAT(file_error([&] { parse_case(text, "some/dir/case.yaml"); }),
               HasSubstr("case.yaml:2:11: model.source: no such file: some/dir/nowhere.csv"));
+}
+
+// Oracle: today's bent 2L2JM (the nodal model drawn at θ2 = 60°) has the frequencies of the
+// shipped chain at `model.pose: {q2: 60deg}`; a pose outside the range is an error at its field
+// (line 5, column 9, counted by hand).
+TEST(CaseReader, ModelPoseOfAStructure) {
+  constexpr double kSameModel = 1e-9;  // the same model, nodes placed two ways
+  const std::string dir = testing::example("two_link").string();
+  const auto text = [](const std::string& pose) {
+    return "model:\n  source: structure.yaml\n  inputs: [tau=joint1:rz]\n  outputs: [tip:uy]\n"
+           "  pose: " +
+           pose + "\n  modes: 8\n";
+  };
+  const StudyModel posed = model_stage(parse_case(text("{q2: 60deg}"), dir + "/p.yaml").model);
+  const fem::FeModel bent =
+      fem::assemble(fem::parse_structure(testing::bent_two_link_yaml(42, std::numbers::pi / 3.0)));
+  const ModalSolution solution = modal_analysis(bent, {.modes = 8});
+  for (Eigen::Index k = 2; k < 8; ++k)
+    EXPECT_NEAR(posed.modes.frequencies_hz()(k) / (solution.omega(k) / (2 * std::numbers::pi)), 1.0,
+                kSameModel);
+  EXPECT_EQ(parse_case(text("\"q2=1.0\""), dir + "/p.yaml").model.pose, "q2=1.0");
+  EXPECT_THAT(file_error([&] { parse_case(text("{q2: 200deg}"), dir + "/p.yaml"); }),
+              HasSubstr("p.yaml:5:9: model.pose: pose: q2 = 200 deg is outside its range"));
 }
 
 TEST(CaseReader, UnreadableCaseFile) {

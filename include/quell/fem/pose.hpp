@@ -11,6 +11,7 @@
 #include <map>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "quell/fem/structure.hpp"
 
@@ -42,5 +43,16 @@ double pose_value(const Structure& structure, const Pose& pose, int variable);
 
 // A joint value for messages: "30 deg" for an angle, "0.25 m" for an extension.
 std::string format_joint_value(JointVariableType type, double value);
+// A pose for messages: "q2=30 deg,q4=0.25 m", or "the structure's own pose" when it is empty.
+// Throws InvalidArgument as check_pose for a joint the structure does not have.
+std::string format_pose(const Structure& structure, const Pose& pose);
+
+// A sweep of one joint variable, "NAME=START:STEP:STOP" (each number as parse_joint_value; a
+// `deg` on STOP alone applies to all three: "q3=0:15:90deg"): the poses `base` with NAME at
+// START, START + STEP, ... up to STOP (included when the steps reach it to 1e-9 of a step).
+// Throws InvalidArgument naming the text for a malformed sweep, STEP <= 0, STOP < START, more
+// than 10000 poses, and as parse_pose / check_pose for the joint and the range.
+std::vector<Pose> parse_pose_sweep(const Structure& structure, std::string_view text,
+                                   const Pose& base = {});
 
 }  // namespace quell::fem

@@ -24,6 +24,8 @@ struct ModelSpec {
   Eigen::Index modes = 0;                  // 0: 20 for a structure, all of a table
   std::vector<std::string> dofs;           // table/CalculiX DOFs NAME=SOURCE
   std::vector<std::string> participation;  // table columns DIRECTION=COLUMN
+  std::string
+      pose;  // a structure's joint values "NAME=VALUE,..." (fem::parse_pose); empty: its own
 };
 
 struct PlantSpecs {
@@ -39,10 +41,15 @@ PlantSpecs plant_specs(const ModelSpec& model);
 // (.dat); throws InvalidArgument naming the file for any other extension.
 bool is_structure(const ModelSpec& model);
 
+// The structure file `model.source` at `model.pose` (fem::read_structure, fem::parse_pose,
+// fem::structure_at_pose). Throws FileError as read_structure, InvalidArgument for a bad pose.
+fem::Structure model_structure(const ModelSpec& model);
+
 // A structure's lowest `modes` modes (default 20) at the DOFs the specs name, with the
 // participation factors of the directions its supports fix. Throws as modal_analysis.
 ModalModel structure_modes(const fem::FeModel& fe, const ModelSpec& model, const PlantSpecs& specs);
-// The lowest `modes` modes of a modal table or CalculiX output (reads the file: FileError).
+// The lowest `modes` modes of a modal table or CalculiX output (reads the file: FileError;
+// InvalidArgument when the spec has a pose, which only a structure has).
 ModalModel imported_modes(const ModelSpec& model);
 // zeta, zeta_per_mode or rayleigh as modal damping.
 ModalDamping modal_damping(const ModelSpec& model);

@@ -1,0 +1,54 @@
+// Mode tracking across poses: the modes of a configuration-dependent structure (its joint
+// variables, quell/fem/forward_kinematics.hpp) at a sequence of poses, each flexible mode paired
+// with the mode of the next pose of largest modal assurance criterion (quell/modal/
+// modal_assurance.hpp: Allemang & Brown 1982; the one-to-one assignment of Kuhn 1955), so that a
+// mode keeps its identity — "mode 2, 1st vertical" — where frequencies cross (the MAC-based
+// tracking of parameter studies, e.g. Allemang, Sound and Vibration 37(8), 2003, §"mode
+// tracking").
+//
+//   const Structure s = read_structure("arm.yaml");
+//   const ModeTracking t = track_modes(s, parse_pose_sweep(s, "q3=0:15:90deg"), {.modes = 10});
+//   t.poses[k].frequencies_hz(j)   // tracked mode j at pose k
+#pragma once
+
+#include <vector>
+
+#include "quell/fem/pose.hpp"
+#include "quell/fem/structure.hpp"
+#include "quell/linalg/types.hpp"
+
+namespace quell {
+
+struct ModeTrackingOptions {
+  Eigen::Index modes = 10;  // the lowest modes at the first pose (rigid included) to track
+  // Candidates searched at each later pose: modes + extra_modes (a tracked mode may move up past
+  // modes that were above it).
+  Eigen::Index extra_modes = 4;
+  double threshold = 0.5;  // a pairing below this MAC loses the mode (an error: smaller steps)
+};
+
+// One pose of a tracking: the tracked modes' frequencies, the MAC of each with its mode at the
+// previous pose (1 at the first pose), and each one's place in ascending order at this pose.
+struct TrackedPose {
+  fem::Pose pose;
+  Vector frequencies_hz;   // modes, tracked order (the first pose's ascending order)
+  Vector mac;              // modes
+  std::vector<int> order;  // 0-based number of each tracked mode among this pose's modes
+};
+
+struct ModeTracking {
+  Eigen::Index rigid_modes = 0;  // the first rigid_modes are rigid at every pose (not paired)
+  std::vector<TrackedPose> poses;
+};
+
+// The lowest options.modes modes of `structure` at each of `poses` (structure_at_pose, assemble,
+// modal_analysis), the flexible ones paired pose to pose by MAC of the mass-normalized shapes
+// over all DOFs. The poses must give the same DOFs (joint variables move nodes; they do not
+// change meshes or supports). Throws InvalidArgument for an empty pose list, options out of
+// range (modes < 1, extra_modes < 0, threshold outside [0, 1]), a bad pose (check_pose), a pose
+// with a different DOF map or rigid-mode count; NumericalError naming the mode and the two poses
+// when a mode's best pairing is below the threshold (steps too large for its shape to follow).
+ModeTracking track_modes(const fem::Structure& structure, const std::vector<fem::Pose>& poses,
+                         const ModeTrackingOptions& options = {});
+
+}  // namespace quell

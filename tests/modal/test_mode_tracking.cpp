@@ -1,0 +1,102 @@
+// Mode tracking across poses (quell/modal/mode_tracking.hpp): a cantilever whose length is a
+// prismatic joint variable, where the first axial mode crosses bending modes as it lengthens.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "quell/base/error.hpp"
+#include "quell/fem/pose.hpp"
+#include "quell/fem/structure.hpp"
+#include "quell/modal/mode_tracking.hpp"
+
+namespace quell {
+namespace {
+
+using ::testing::AllOf;
+using ::testing::HasSubstr;
+
+// A 10 mm steel cantilever (thesis Table 3.1) of length 1 + q [m]: the tip in the frame of the
+// prismatic variable q along x, so the one link stretches with q; 20 elements at every length.
+const std::string kTelescopicCantilever = R"(
+materials: {steel: {E: 2.0e11, rho: 7850}}
+sections: {bar: {shape: rectangle, width: 0.01, height: 0.01}}
+joint_variables:
+  q: {type: prismatic, origin: [1, 0], axis: [1, 0], range: [-0.3, 0.6]}
+nodes: {base: [0, 0], tip: {frame: q, at: [0, 0]}}
+links: {beam: {from: base, to: tip, material: steel, section: bar, elements: 20}}
+supports: {base: fixed}
+)";
+
+// Oracle: scaling laws of the FE model of a uniform beam with a fixed number of elements. The
+// element matrices of length h = L/20 give axial K ∝ 1/L, M ∝ L, so ω ∝ 1/L exactly; bending
+// K ∝ 1/L³ (rotations scaled by L: the same eigenvalue problem), M ∝ L, so ω ∝ 1/L². Axial and
+// bending motions of a straight beam are decoupled, so the axial mode crosses the bending modes
+// exactly (no veering): a tracked mode's f·L^p stays constant, p = 1 (axial) or 2 (bending).
+// Sorted by frequency, the axial mode changes its number (checked: the test would fail on
+// untracked modes).
+TEST(ModeTracking, AxialModeKeepsItsIdentityAcrossBendingModes) {
+  constexpr double kScaling = 1e-9;  // the laws are exact; eigensolver rounding ~1e-12
+  const fem::Structure s = fem::parse_structure(kTelescopicCantilever);
+  const std::vector<fem::Pose> poses = fem::parse_pose_sweep(s, "q=-0.2:0.05:0.5");
+  ASSERT_EQ(poses.size(), 15u);
+  const ModeTracking t = track_modes(s, poses, {.modes = 10});
+  EXPECT_EQ(t.rigid_modes, 0);
+  // At L = 0.8 the axial mode (√(E/ρ)/4L ≈ 1577 Hz) is the 8th, between bending modes 7 and 8.
+  const int axial = 7;
+  const auto length = [&](std::size_t k) { return 1.0 + poses[k].values.at("q"); };
+  bool reordered = false;
+  for (std::size_t k = 0; k < poses.size(); ++k) {
+    for (Eigen::Index j = 0; j < 10; ++j) {
+      const double p = j == axial ? 1.0 : 2.0;
+      EXPECT_NEAR(t.poses[k].frequencies_hz(j) * std::pow(length(k), p) /
+                      (t.poses[0].frequencies_hz(j) * std::pow(length(0), p)),
+                  1.0, kScaling)
+          << "pose " << k << ", tracked mode " << j + 1;
+      EXPECT_GT(t.poses[k].mac(j), 0.99);
+    }
+    reordered = reordered || t.poses[k].order[axial] != axial;
+  }
+  EXPECT_TRUE(reordered);
+  EXPECT_EQ(t.poses.back().order[axial], 9);  // at L = 1.5 above bending mode 9
+  // f·L of the axial mode: the closed form √(E/ρ)/4 within the mesh's 1e-3 (20 linear elements)
+  EXPECT_NEAR(t.poses[0].frequencies_hz(axial) * length(0) / (std::sqrt(2.0e11 / 7850) / 4), 1.0,
+              1e-3);
+}
+
+// Oracle: the contract — a step too large for the shapes to follow is a NumericalError naming
+// the mode and the poses; bad sweeps and options are InvalidArgument.
+TEST(ModeTracking, BadInput) {
+  const fem::Structure s = fem::parse_structure(kTelescopicCantilever);
+  EXPECT_THROW((void)track_modes(s, {}), InvalidArgument);
+  EXPECT_THROW((void)track_modes(s, fem::parse_pose_sweep(s, "q=0:0.1:0.2"), {.modes = 0}),
+               InvalidArgument);
+  const auto sweep_error = [&](const std::string& text) {
+    try {
+      (void)fem::parse_pose_sweep(s, text);
+    } catch (const InvalidArgument& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_THAT(sweep_error("q=0:0.1"), HasSubstr("expected NAME=START:STEP:STOP"));
+  EXPECT_THAT(sweep_error("q=0:-0.1:0.5"), HasSubstr("expected STEP > 0"));
+  EXPECT_THAT(sweep_error("q=0:0.1:0.9"),
+              AllOf(HasSubstr("q = 0.7 m is outside its range"), HasSubstr("[-0.3 m, 0.6 m]")));
+  EXPECT_THAT(sweep_error("r=0:0.1:0.2"), HasSubstr("unknown joint 'r'"));
+  EXPECT_THAT(sweep_error("q=0:1:2deg"), HasSubstr("extension is in metres"));
+  // From L = 0.7 to L = 1.6 in one step the axial mode passes three bending modes with shapes
+  // that a MAC threshold of 0.999 does not accept.
+  try {
+    (void)track_modes(s, fem::parse_pose_sweep(s, "q=-0.3:0.9:0.6"), {.threshold = 0.9999});
+    ADD_FAILURE() << "no error";
+  } catch (const NumericalError& e) {
+    EXPECT_THAT(e.what(), AllOf(HasSubstr("has no mode with MAC >= 0.9999"), HasSubstr("q=-0.3 m"),
+                                HasSubstr("q=0.6 m")));
+  }
+}
+
+}  // namespace
+}  // namespace quell
