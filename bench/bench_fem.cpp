@@ -1,15 +1,18 @@
-// Benchmarks of the fem and modal modules: assembly (about 1e4, 1e5, 1e6 DOFs, 1 and 2 threads;
+// Benchmarks of the fem and modal modules: a pose change and the lowest modes of a 3D arm
+// (issue 20), assembly (about 1e4, 1e5, 1e6 DOFs, 1 and 2 threads;
 // the lattice at 1e6) and the lowest 30 modes (sparse shift-invert Lanczos, 1e4 and 1e5 DOFs) of
 // the 3D frames of grillage.hpp — a square grillage of m × m nodes 1 m apart in the x–y plane,
 // steel tube links meshed into e elements each, clamped at the four corners.
 // Peak memory of one assembly: /usr/bin/time -v build/release/bench/bench_fem
 //   --benchmark_filter='BM_Assemble3dFrame/1000000/2' (minus the ~0.1 GB of the parsed structure).
 #include <benchmark/benchmark.h>
+#include <fmt/format.h>
 
 #include <map>
 
 #include "grillage.hpp"
 #include "quell/fem/fe_model.hpp"
+#include "quell/fem/forward_kinematics.hpp"
 #include "quell/fem/structure.hpp"
 #include "quell/modal/modal_analysis.hpp"
 #include "quell/modal/modal_assurance.hpp"
@@ -76,5 +79,58 @@ void BM_MacAndPairing(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(quell::pair_modes(quell::modal_assurance(a, b)));
 }
 BENCHMARK(BM_MacAndPairing)->Arg(10)->Arg(50)->Unit(benchmark::kMicrosecond);
+
+// A 3D arm of the 5-DOF kind (issue 20) with `elements` elements per link: a base column (yaw
+// q1), a boom pitched by q3 and an arm extended by the prismatic q4 (a stretching link here),
+// with a torsional spring at the pitch hinge; steel tubes, the column clamped.
+std::string arm_yaml(int elements) {
+  return fmt::format(R"(
+dimension: 3d
+materials: {{steel: {{E: 2.0e11, rho: 7850}}}}
+sections: {{tube: {{shape: tube, diameter: 0.08, thickness: 0.005}}}}
+joint_variables:
+  q1: {{type: revolute, origin: [0, 0, 0.8], axis: [0, 0, 1], range: [-180deg, 180deg]}}
+  q3: {{type: revolute, parent: q1, origin: [0, 0, 0.4], axis: [0, 1, 0], range: [-60deg, 60deg],
+       joint: pitch}}
+  q4: {{type: prismatic, parent: q3, origin: [1.2, 0, 0], axis: [1, 0, 0], range: [0, 0.8]}}
+nodes:
+  base: [0, 0, 0]
+  yaw: {{frame: q1, at: [0, 0, 0]}}
+  shoulder: {{frame: q1, at: [0, 0, 0.4]}}
+  elbow: {{frame: q3, at: [1.2, 0, 0]}}
+  tip: {{frame: q4, at: [0.6, 0, 0]}}
+links:
+  column: {{from: base, to: yaw, material: steel, section: tube, elements: {0}}}
+  riser: {{from: yaw, to: shoulder, material: steel, section: tube, elements: {0}}}
+  boom: {{from: shoulder, to: elbow, material: steel, section: tube, elements: {0}}}
+  arm: {{from: elbow, to: tip, material: steel, section: tube, elements: {0}}}
+joints:
+  pitch: {{type: revolute, node: shoulder, release: [boom], stiffness: 5.0e4}}
+supports: {{base: fixed}}
+masses:
+  - {{at: tip, mass: 5}}
+)",
+                     elements);
+}
+
+// A pose change and the lowest 10 modes of the arm (about state.range(0) DOFs): the structure
+// placed at a new pose, assembled and solved (sparse shift-invert Lanczos above 1500 DOFs); the
+// file is parsed once, outside the timing.
+void BM_PoseChangeAndModes(benchmark::State& state) {
+  const int elements = int(state.range(0) / 24);  // 4 links × 6 DOFs per node
+  const quell::fem::Structure s = quell::fem::parse_structure(arm_yaml(elements));
+  quell::fem::Pose pose;
+  Eigen::Index dofs = 0;
+  int k = 0;
+  for (auto _ : state) {
+    pose.values["q3"] = 0.1 * (k % 5);
+    pose.values["q4"] = 0.1 * (k++ % 7);
+    const quell::fem::FeModel fe = quell::fem::assemble(quell::fem::structure_at_pose(s, pose));
+    benchmark::DoNotOptimize(quell::modal_analysis(fe, {.modes = 10}));
+    dofs = fe.dofs.size();
+  }
+  state.counters["dofs"] = double(dofs);
+}
+BENCHMARK(BM_PoseChangeAndModes)->Arg(3000)->Arg(10000)->Unit(benchmark::kMillisecond);
 
 }  // namespace
