@@ -12,7 +12,6 @@
 #include "commands.hpp"
 #include "quell/base/error.hpp"
 #include "quell/fem/fe_model.hpp"
-#include "quell/fem/forward_kinematics.hpp"
 #include "quell/fem/matrix_market.hpp"
 #include "quell/fem/structure.hpp"
 #include "quell/io/atomic_file.hpp"
@@ -21,7 +20,9 @@
 #include "quell/modal/modal_analysis.hpp"
 #include "quell/modal/modal_import.hpp"
 #include "quell/modal/mode_classification.hpp"
+#include "quell/fem/pose.hpp"
 #include "quell/modal/mode_tracking.hpp"
+#include "quell/study/model_spec.hpp"
 
 namespace quell::cli {
 namespace {
@@ -32,7 +33,8 @@ struct ModalCommandOptions {
   std::vector<std::string> dofs;
   std::vector<int> convergence;
   std::string pose;
-  std::string poses;  // NAME=START:STEP:STOP: mode tracking across the sweep
+  std::string poses;        // NAME=START:STEP:STOP: mode tracking across the sweep
+  std::string free_joints;  // as study::ModelSpec::free_joints
   bool json = false;
 };
 
@@ -147,11 +149,12 @@ void run_tracking(const fem::Structure& structure, const ModalCommandOptions& op
 void run_modal(const ModalCommandOptions& options) {
   require(!options.structure.empty(),
           "modal: a STRUCTURE file is required (or: modal import FILE)");
-  const fem::Structure file = fem::read_structure(options.structure);
-  if (!options.poses.empty()) return run_tracking(file, options);
-  const fem::Structure structure =
-      options.pose.empty() ? file
-                           : fem::structure_at_pose(file, fem::parse_pose(file, options.pose));
+  if (!options.poses.empty())
+    return run_tracking(
+        study::model_structure({.source = options.structure, .free_joints = options.free_joints}),
+        options);
+  const fem::Structure structure = study::model_structure(
+      {.source = options.structure, .pose = options.pose, .free_joints = options.free_joints});
   if (!options.convergence.empty()) return run_convergence(structure, options);
   const fem::FeModel fe = fem::assemble(structure);
   const Eigen::Index modes = std::min<Eigen::Index>(options.modes, fe.dofs.size());
@@ -225,6 +228,9 @@ void add_modal_commands(CLI::App& app) {
   modal->add_option("--pose", options->pose,
                     "joint values NAME=VALUE,... (angles in rad or with deg, extensions in m), "
                     "e.g. q2=30deg,q4=0.25");
+  modal->add_option("--free-joints", options->free_joints,
+                    "the joint variables whose hinges are free, e.g. q2,q3 (the others locked); "
+                    "none: all locked");
   modal
       ->add_option("--poses", options->poses,
                    "NAME=START:STEP:STOP, e.g. q3=0:15:90deg: the modes tracked by MAC across the "

@@ -35,6 +35,9 @@ void add_plant_source_options(CLI::App& command, PlantSource& plant) {
   command.add_option("--pose", plant.pose,
                      "structure: joint values NAME=VALUE,... (angles in rad or with deg, "
                      "extensions in m), e.g. q2=30deg,q4=0.25");
+  command.add_option("--free-joints", plant.free_joints,
+                     "structure: the joint variables whose hinges are free, e.g. q2,q3 (the "
+                     "others locked); none: all locked");
 }
 
 }  // namespace quell::cli

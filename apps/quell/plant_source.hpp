@@ -14,7 +14,7 @@ struct PlantSource : study::ModelSpec {
 };
 
 // Registers MODAL_OR_STRUCTURE, --inputs, --outputs, --zeta, --zeta-per-mode, --rayleigh,
-// --modes, --dofs, --participation and --pose on `command`.
+// --modes, --dofs, --participation, --pose and --free-joints on `command`.
 void add_plant_source_options(CLI::App& command, PlantSource& plant);
 
 using study::imported_modes;

@@ -14,5 +14,6 @@ quell_module(fem
     joint_coordinate_model.cpp
     pose.cpp
     forward_kinematics.cpp
+    joint_state.cpp
   DEPENDS quell::base
   PRIVATE quell::yaml SuiteSparse::SPQR)

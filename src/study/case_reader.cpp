@@ -2,10 +2,13 @@
 // (quell/yaml/yaml_reader.hpp): every failure is "FILE:LINE:COLUMN: FIELD: message".
 #include "quell/study/case_reader.hpp"
 
+#include <fmt/ranges.h>
+
 #include <algorithm>
 #include <filesystem>
 
 #include "quell/base/error.hpp"
+#include "quell/fem/joint_state.hpp"
 #include "quell/fem/pose.hpp"
 #include "quell/modal/plant_spec.hpp"
 #include "quell/yaml/nearest_name.hpp"
@@ -46,6 +49,18 @@ std::vector<std::string> specs(const YamlReader& r, const YAML::Node& n, std::st
   return texts;
 }
 
+// Runs `check` on the model's structure file; its InvalidArgument becomes a failure at n.
+template <class Check>
+void check_on_structure(const YamlReader& r, const YAML::Node& n, const std::string& field,
+                        const ModelSpec& model, Check check) {
+  try {
+    require(is_structure(model), "{} needs a structure file (.yaml) as the model's source", field);
+    check(fem::read_structure(model.source));
+  } catch (const InvalidArgument& e) {
+    r.fail(n, field, e.what());
+  }
+}
+
 // `pose:` as {NAME: VALUE, ...} or "NAME=VALUE,..." (the text of quell ss --pose), checked
 // against the model's structure file (its joint variables and ranges).
 std::string pose_text(const YamlReader& r, const YAML::Node& n, const ModelSpec& model) {
@@ -56,14 +71,20 @@ std::string pose_text(const YamlReader& r, const YAML::Node& n, const ModelSpec&
                           r.scalar(kv.second, "model.pose." + kv.first.Scalar()));
   else
     text = r.scalar(n, "model.pose");
-  try {
-    if (!is_structure(model))
-      throw InvalidArgument("a pose needs a structure file (.yaml) as the model's source");
-    (void)fem::parse_pose(fem::read_structure(model.source), text);
-  } catch (const InvalidArgument& e) {
-    r.fail(n, "model.pose", e.what());
-  }
+  check_on_structure(r, n, "model.pose", model,
+                     [&](const fem::Structure& s) { (void)fem::parse_pose(s, text); });
   return text;
+}
+
+// `free_joints: [q2, q3]` (or `[]`: all locked) as the text of quell ss --free-joints, checked
+// against the model's structure file.
+std::string free_joints_text(const YamlReader& r, const YAML::Node& n, const ModelSpec& model) {
+  if (!n.IsSequence()) r.fail(n, "model.free_joints", "expected a list of joint names, e.g. [q2]");
+  std::vector<std::string> names;
+  for (const auto& item : n) names.push_back(r.scalar(item, "model.free_joints"));
+  check_on_structure(r, n, "model.free_joints", model,
+                     [&](const fem::Structure& s) { (void)fem::with_free_joints(s, names); });
+  return names.empty() ? "none" : fmt::format("{}", fmt::join(names, ","));
 }
 
 Eigen::Index whole(const YamlReader& r, const YAML::Node& n, std::string_view field) {
@@ -73,7 +94,7 @@ Eigen::Index whole(const YamlReader& r, const YAML::Node& n, std::string_view fi
 void read_model(const YamlReader& r, const YAML::Node& n, const fs::path& base, StudySpec& c) {
   r.only_keys(n, "model",
               {"source", "modes", "zeta", "zeta_per_mode", "rayleigh", "inputs", "outputs", "dofs",
-               "participation", "pose"});
+               "participation", "pose", "free_joints"});
   c.model.source = resolved(r, r.required(n, "source", "model"), "model.source", base);
   if (n["modes"]) c.model.modes = whole(r, n["modes"], "model.modes");
   const int damping =
@@ -93,6 +114,7 @@ void read_model(const YamlReader& r, const YAML::Node& n, const fs::path& base, 
   if (n["participation"])
     c.model.participation = strings(r, n["participation"], "model.participation");
   if (n["pose"]) c.model.pose = pose_text(r, n["pose"], c.model);
+  if (n["free_joints"]) c.model.free_joints = free_joints_text(r, n["free_joints"], c.model);
 }
 
 ReductionMethod reduction_method(const YamlReader& r, const YAML::Node& n) {

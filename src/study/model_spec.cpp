@@ -9,6 +9,7 @@
 
 #include "quell/base/error.hpp"
 #include "quell/fem/forward_kinematics.hpp"
+#include "quell/fem/joint_state.hpp"
 #include "quell/modal/modal_analysis.hpp"
 #include "quell/modal/modal_import.hpp"
 #include "quell/modal/participation.hpp"
@@ -53,9 +54,18 @@ bool is_structure(const ModelSpec& plant) {
 }
 
 fem::Structure model_structure(const ModelSpec& model) {
-  const fem::Structure structure = fem::read_structure(model.source);
-  if (model.pose.empty()) return structure;
-  return fem::structure_at_pose(structure, fem::parse_pose(structure, model.pose));
+  fem::Structure structure = fem::read_structure(model.source);
+  if (!model.pose.empty())
+    structure = fem::structure_at_pose(structure, fem::parse_pose(structure, model.pose));
+  if (model.free_joints.empty()) return structure;
+  std::vector<std::string> free;
+  for (std::size_t start = 0; model.free_joints != "none" && start <= model.free_joints.size();) {
+    const std::size_t comma =
+        std::min(model.free_joints.find(',', start), model.free_joints.size());
+    free.push_back(model.free_joints.substr(start, comma - start));
+    start = comma + 1;
+  }
+  return fem::with_free_joints(structure, free);
 }
 
 ModalModel structure_modes(const fem::FeModel& fe, const ModelSpec& plant,
@@ -67,9 +77,10 @@ ModalModel structure_modes(const fem::FeModel& fe, const ModelSpec& plant,
 }
 
 ModalModel imported_modes(const ModelSpec& plant) {
-  require(plant.pose.empty(),
-          "{}: a pose ('{}') needs a structure file with joint variables, not a modal table",
-          plant.source, plant.pose);
+  require(plant.pose.empty() && plant.free_joints.empty(),
+          "{}: a pose or free joints ('{}{}') need a structure file with joint variables, not a "
+          "modal table",
+          plant.source, plant.pose, plant.free_joints);
   std::vector<DofSource> dofs;
   for (const auto& text : plant.dofs) dofs.push_back(parse_dof_source(text));
   const fs::path file = plant.source;

@@ -53,6 +53,29 @@ TEST_F(CliTest, ModalAndSsAtAPoseMatchTheBentModel) {
   }
 }
 
+// Oracle: the 2L2JM with joint 2 locked is one 2 m beam pinned at joint 1: its first flexible
+// frequency (βL)²/(2πL²)·√(EI/ρA) with βL = 3.9266 (pinned-free, Blevins Table 8-1); `ss` keeps
+// the one rigid mode.
+TEST_F(CliTest, FreeJointsPerAnalysis) {
+  constexpr double kMesh = 1e-4;  // 84 Hermite elements over 2 m
+  const CliResult locked = quell("modal " + kTwoLink + " --modes 3 --json --free-joints none");
+  ASSERT_EQ(locked.status, 0) << locked.err;
+  const auto modes = nlohmann::json::parse(locked.out);
+  EXPECT_EQ(modes["rigid_modes"], 1);
+  const double beta_L = 3.926602312047919, L = 2.0;
+  const double exact =
+      beta_L * beta_L / (2 * std::numbers::pi * L * L) *
+      std::sqrt(testing::kE * testing::kInertia / (testing::kRho * testing::kArea));
+  EXPECT_NEAR(modes["frequencies_hz"][1].get<double>() / exact, 1.0, kMesh);
+  const CliResult ss =
+      quell("ss " + kTwoLink + " --inputs joint1:rz --outputs tip:uy --json --free-joints none");
+  ASSERT_EQ(ss.status, 0) << ss.err;
+  EXPECT_EQ(nlohmann::json::parse(ss.out)["rigid_modes"], 1);
+  const CliResult free = quell("modal " + kTwoLink + " --modes 3 --json --free-joints q2");
+  ASSERT_EQ(free.status, 0) << free.err;
+  EXPECT_EQ(nlohmann::json::parse(free.out)["rigid_modes"], 2);
+}
+
 // Oracle: docs/cli.md — a bad pose is one line on stderr naming the joint, the value and the
 // range, exit 2.
 TEST_F(CliTest, BadPoseIsOneLineAndExitTwo) {
@@ -68,10 +91,11 @@ TEST_F(CliTest, BadPoseIsOneLineAndExitTwo) {
   expect_bad("modal " + kTwoLink + " --pose q3=1", "unknown joint 'q3' (did you mean 'q2'?)");
   expect_bad("modal " + kTwoLink + " --pose q2=30grad", "'30grad'");
   expect_bad("ss " + kTwoLink + " --inputs joint1:rz --outputs tip:uy --pose q2", "NAME=VALUE");
+  expect_bad("modal " + kTwoLink + " --free-joints q9", "free joints: unknown joint 'q9'");
   expect_bad("ss '" + kSource +
                  "/examples/two_link/twolink_modes.csv' --inputs a=hinge_rot"
                  " --outputs t=tip_disp --pose q2=0",
-             "needs a structure file");
+             "need a structure file");
 }
 
 }  // namespace

@@ -1,6 +1,6 @@
 // Joint variables, poses and forward kinematics (docs/structure-format.md `joint_variables`):
 // the 2L2JM written as a chain against today's bent models, positions against hand-computed
-// ones, and every bad pose's message.
+// ones, and every bad pose's message; locked and free joints (quell/fem/joint_state.hpp).
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -12,6 +12,7 @@
 #include "quell/base/error.hpp"
 #include "quell/fem/fe_model.hpp"
 #include "quell/fem/forward_kinematics.hpp"
+#include "quell/fem/joint_state.hpp"
 #include "quell/fem/pose.hpp"
 #include "quell/fem/structure.hpp"
 #include "quell_test/structures.hpp"
@@ -192,6 +193,46 @@ TEST(ForwardKinematics, BadJointVariables) {
       AllOf(HasSubstr("joint_variables.q2.joint"), HasSubstr("not at the variable's origin")));
   EXPECT_THAT(read_error("stiffness: 1.0e4}", "stiffness: 1.0e4, axis: [0, 0, 1]}"),
               AllOf(HasSubstr("joints.shoulder.axis"), HasSubstr("differs from the axis")));
+}
+
+// Oracle: the 2L2JM with joint 2 locked is one straight 2 m beam pinned at joint 1: the
+// pinned-free Euler–Bernoulli frequencies f = (βL)²/(2πL²)·√(EI/ρA), βL the roots of
+// tan βL = tanh βL (Blevins, "Formulas for natural frequency and mode shape", Table 8-1); with
+// joint 2 free it is the file's model (two rigid-body modes).
+TEST(JointState, LockedTwoLinkIsAPinnedFreeBeam) {
+  constexpr double kMesh = 1e-4;  // 40 Hermite elements over 2 m: the first four to ~1e-6
+  const Structure chain = parse_structure(two_link_chain_yaml(20));
+  const Structure locked = with_free_joints(chain, {});
+  EXPECT_EQ(locked.mechanisms, 1);
+  const Eigen::VectorXd w2 = squared_frequencies(assemble(locked));
+  const double L = 2.0, EI = testing::kE * testing::kInertia, rhoA = testing::kRho * testing::kArea;
+  const double beta_L[] = {3.926602312047919, 7.068582745628732, 10.21017612281303,
+                           13.35176877775662};
+  for (int k = 0; k < 4; ++k) {
+    const double exact = beta_L[k] * beta_L[k] / (L * L) * std::sqrt(EI / rhoA);  // rad/s
+    EXPECT_NEAR(std::sqrt(w2(k + 1)) / exact, 1.0, kMesh) << "mode " << k + 2;
+  }
+  const Structure free = with_free_joints(chain, {"q2"});
+  EXPECT_EQ(free.mechanisms, 2);
+  EXPECT_EQ(squared_frequencies(assemble(free)), squared_frequencies(assemble(chain)));
+}
+
+std::string free_joints_error(const Structure& s, const std::vector<std::string>& free) {
+  try {
+    (void)with_free_joints(s, free);
+  } catch (const InvalidArgument& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+// Oracle: the contract of with_free_joints — each bad name is one message naming it.
+TEST(JointState, BadNames) {
+  const Structure s = parse_structure(kSpaceChain);
+  EXPECT_THAT(free_joints_error(s, {"q3"}),
+              AllOf(HasSubstr("unknown joint 'q3'"), HasSubstr("did you mean 'q2'")));
+  EXPECT_THAT(free_joints_error(s, {"q1"}), HasSubstr("'q1' turns no hinge"));
+  EXPECT_THAT(free_joints_error(s, {"q2", "q2"}), HasSubstr("'q2' is given twice"));
 }
 
 }  // namespace

@@ -84,6 +84,17 @@ TEST(CaseReader, ModelPoseOfAStructure) {
   EXPECT_EQ(parse_case(text("\"q2=1.0\""), dir + "/p.yaml").model.pose, "q2=1.0");
   EXPECT_THAT(file_error([&] { parse_case(text("{q2: 200deg}"), dir + "/p.yaml"); }),
               HasSubstr("p.yaml:5:9: model.pose: pose: q2 = 200 deg is outside its range"));
+  // free_joints: [] locks joint 2: one rigid mode instead of two (the pinned base)
+  const std::string locked =
+      "model:\n  source: structure.yaml\n  inputs: [tau=joint1:rz]\n"
+      "  outputs: [tip:uy]\n  free_joints: []\n  modes: 4\n";
+  const StudySpec spec = parse_case(locked, dir + "/p.yaml");
+  EXPECT_EQ(spec.model.free_joints, "none");
+  EXPECT_EQ(model_stage(spec.model).modes.rigid_modes(), 1);
+  std::string unknown = locked;
+  unknown.replace(unknown.find("[]"), 2, "[q5]");
+  EXPECT_THAT(file_error([&] { parse_case(unknown, dir + "/p.yaml"); }),
+              HasSubstr("p.yaml:5:16: model.free_joints: free joints: unknown joint 'q5'"));
 }
 
 TEST(CaseReader, UnreadableCaseFile) {

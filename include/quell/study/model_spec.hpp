@@ -24,8 +24,11 @@ struct ModelSpec {
   Eigen::Index modes = 0;                  // 0: 20 for a structure, all of a table
   std::vector<std::string> dofs;           // table/CalculiX DOFs NAME=SOURCE
   std::vector<std::string> participation;  // table columns DIRECTION=COLUMN
-  std::string
-      pose;  // a structure's joint values "NAME=VALUE,..." (fem::parse_pose); empty: its own
+  // a structure's joint values "NAME=VALUE,..." (fem::parse_pose); empty: the file's own
+  std::string pose;
+  // The joint variables whose hinges are free, "q2,q3" (the others locked; fem::with_free_joints);
+  // "none": all locked; empty: the file's joints as written.
+  std::string free_joints;
 };
 
 struct PlantSpecs {
@@ -42,7 +45,8 @@ PlantSpecs plant_specs(const ModelSpec& model);
 bool is_structure(const ModelSpec& model);
 
 // The structure file `model.source` at `model.pose` (fem::read_structure, fem::parse_pose,
-// fem::structure_at_pose). Throws FileError as read_structure, InvalidArgument for a bad pose.
+// fem::structure_at_pose) with the joints `model.free_joints` free (fem::with_free_joints).
+// Throws FileError as read_structure, InvalidArgument for a bad pose or joint name.
 fem::Structure model_structure(const ModelSpec& model);
 
 // A structure's lowest `modes` modes (default 20) at the DOFs the specs name, with the
