@@ -5,6 +5,9 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <string>
+
 #include "quell/base/error.hpp"
 
 namespace quell::fem {
