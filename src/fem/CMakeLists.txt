@@ -14,5 +14,8 @@ quell_module(fem
     joint_coordinate_model.cpp
     structure_parameter.cpp
     structure_parameter_text.cpp
+    pose.cpp
+    forward_kinematics.cpp
+    joint_state.cpp
   DEPENDS quell::base
   PRIVATE quell::yaml SuiteSparse::SPQR)

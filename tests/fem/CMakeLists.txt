@@ -4,3 +4,5 @@ quell_test(test_fem SOURCES test_structure_file.cpp test_frame_element.cpp test_
            DEPENDS quell::fem)
 quell_test(test_structure_parameter SOURCES test_structure_parameter.cpp
            DEPENDS quell::fem quell_test_support)
+# Joint variables, poses and forward kinematics (issue 20).
+quell_test(test_pose SOURCES test_forward_kinematics.cpp DEPENDS quell::fem quell_test_support)
