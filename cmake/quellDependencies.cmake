@@ -104,3 +104,12 @@ target_include_directories(quell_fftw3 INTERFACE ${FFTW3_INCLUDE_DIRS})
 find_library(SLICOT_LIBRARY NAMES slicot REQUIRED)
 quell_dependency(slicot::slicot "${SLICOT_LIBRARY}" libslicot.a)
 target_link_libraries(slicot::slicot INTERFACE quell_lapack)
+
+# SQLite 3: the result store of the sweep module (Debian libsqlite3-dev).
+find_package(SQLite3 REQUIRED)
+quell_dependency(quell_sqlite3 SQLite::SQLite3 libsqlite3.a Threads::Threads ${CMAKE_DL_LIBS} m)
+target_include_directories(quell_sqlite3 INTERFACE ${SQLite3_INCLUDE_DIRS})
+
+# MPI (optional; Debian libopenmpi-dev): `mpirun -n N quell sweep` distributes a sweep's points.
+# Without it the sweep module refuses to run under an MPI launcher (--shard splits a sweep).
+find_package(MPI COMPONENTS C QUIET)

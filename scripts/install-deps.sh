@@ -12,6 +12,7 @@ packages=(
   libyaml-cpp-dev libspectra-dev libsuitesparse-dev libfftw3-dev calculix-ccx gnuplot-nox
   gcc-arm-none-eabi libnewlib-arm-none-eabi valgrind chromium libfast-float-dev
   clang libclang-rt-dev ccache python3-dev python3-venv
+  libsqlite3-dev libopenmpi-dev openmpi-bin
   "$@"
 )
 

@@ -25,6 +25,7 @@ add_subdirectory(study)
 add_subdirectory(report)
 add_subdirectory(robust)
 add_subdirectory(identification)
+add_subdirectory(sweep)
 
 # The module graph as the targets link it (scripts/check_layering.py compares it with the table of
 # docs/architecture.md); the check runs with every build and as a test.
