@@ -29,10 +29,11 @@ add_executable(quell
   cmd_dss.cpp
   cmd_identify.cpp
   cmd_robust.cpp
+  cmd_sweep.cpp
 
   interrupt_cleanup.cpp)
 target_link_libraries(quell PRIVATE quell::analysis quell::simulation quell::io quell::modal quell::reduction quell::control quell::vibration quell::hardware quell::codegen quell::yaml
-                                    quell::signal quell::study quell::report quell::identification quell::robust CLI11::CLI11
+                                    quell::signal quell::study quell::report quell::identification quell::robust quell::sweep CLI11::CLI11
                                     quell_warnings)
 # A position-dependent executable, though the libraries are PIC for the Python extension: a PIE
 # start spends ~6 ms more in relocations (15 against 9 ms for `quell --version`). Its third-party

@@ -37,6 +37,7 @@ void add_dss_command(CLI::App& app);
 void add_era_command(CLI::App& app);
 void add_n4sid_command(CLI::App& app);
 void add_robust_commands(CLI::App& app);  // mussv, robstab
+void add_sweep_command(CLI::App& app);    // sweep (export, merge)
 
 // Prints one JSON object on stdout (the --json result of a subcommand).
 void print_json(const nlohmann::json& result);

@@ -70,6 +70,7 @@ constexpr std::array kFamilies{
     CommandFamily{"era", quell::cli::add_era_command},
     CommandFamily{"n4sid", quell::cli::add_n4sid_command},
     CommandFamily{"mussv robstab", quell::cli::add_robust_commands},
+    CommandFamily{"sweep", quell::cli::add_sweep_command},
 };
 
 std::vector<std::string> split_names(std::string_view names) {

@@ -34,5 +34,6 @@ quell_module(linalg
     frequency_weighted_reduction.cpp
     subspace_identification.cpp
     descriptor_zeros.cpp
+    blas_threads.cpp
   DEPENDS quell::base
   PRIVATE slicot::slicot quell_lapack)

@@ -507,4 +507,9 @@ void dtrsyl_(const char* trana, const char* tranb, const quell::fortran::fint* i
              double* c, const quell::fortran::fint* ldc, double* scale, quell::fortran::fint* info,
              quell::fortran::fchar_len, quell::fortran::fchar_len);
 
+// For quell::set_blas_threads (src/linalg/blas_threads.cpp): OpenBLAS's C extension that sets
+// the size of its own thread pool (OpenBLAS FAQ, "How can I use OpenBLAS in multi-threaded
+// applications?"). Weak: with a BLAS that does not have it, the address is null.
+__attribute__((weak)) void openblas_set_num_threads(int num_threads);
+
 }  // extern "C"

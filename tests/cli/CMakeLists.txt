@@ -20,3 +20,19 @@ quell_test(test_cli_faults SOURCES test_cli_faults.cpp test_cli_nonfinite.cpp DE
 target_compile_definitions(test_cli_faults PRIVATE QUELL_EXE="$<TARGET_FILE:quell>"
                                                   QUELL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_cli_faults quell)
+
+# quell sweep (issue 21): its own executable, since its tests spawn, signal and (with MPI) run
+# processes under mpirun.
+quell_test(test_cli_sweep SOURCES test_cli_sweep.cpp DEPENDS quell::io quell_test_support)
+target_compile_definitions(test_cli_sweep PRIVATE QUELL_EXE="$<TARGET_FILE:quell>"
+                                                 QUELL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(test_cli_sweep quell)
+
+# quell sweep under mpirun (issue 21): when CMake found MPI and its launcher.
+if(TARGET MPI::MPI_C AND MPIEXEC_EXECUTABLE)
+  quell_test(test_cli_sweep_mpi SOURCES test_cli_sweep_mpi.cpp DEPENDS quell::io quell_test_support)
+  target_compile_definitions(test_cli_sweep_mpi PRIVATE QUELL_EXE="$<TARGET_FILE:quell>"
+                                                       QUELL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                       MPIEXEC="${MPIEXEC_EXECUTABLE}")
+  add_dependencies(test_cli_sweep_mpi quell)
+endif()

@@ -6,7 +6,7 @@
 #include "quell/base/error.hpp"
 #include "quell/study/case_reader.hpp"
 #include "quell/sweep/case_override.hpp"
-#include "small_case.hpp"
+#include "quell_test/sweep_case.hpp"
 #include "thrown_message.hpp"
 
 namespace quell::sweep {

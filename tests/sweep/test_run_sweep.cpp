@@ -11,7 +11,7 @@
 #include "quell/study/run_study.hpp"
 #include "quell/sweep/csv_export.hpp"
 #include "quell/sweep/run_sweep.hpp"
-#include "small_case.hpp"
+#include "quell_test/sweep_case.hpp"
 #include "thrown_message.hpp"
 
 namespace quell::sweep {

@@ -1,7 +1,9 @@
-// The case the sweep tests run: the thesis's cantilever (examples/cantilever, Appendix K) with a
-// 4-state BMDC model, an LQG controller verified on the full model and a short disturbance run;
-// a few tens of ms per study, so a grid of tens of points runs in seconds.
+// The case the sweep tests and benchmarks run: the thesis's cantilever (examples/cantilever,
+// Appendix K) with a 4-state BMDC model, an LQG controller verified on the full model and a short
+// disturbance run; a few tens of ms per study, so a grid of tens of points runs in seconds.
 #pragma once
+
+#include <fmt/format.h>
 
 #include <string>
 

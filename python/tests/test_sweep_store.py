@@ -1,0 +1,64 @@
+"""The result store of `quell sweep` read from Python's sqlite3 (docs/sweep-store.md): the swept
+values and scalars as columns, the arrays as little-endian float64 BLOBs. Oracles: the modal
+table's frequencies omega/2pi, and the CSV export of the same store."""
+
+from __future__ import annotations
+
+import csv
+import math
+import sqlite3
+import struct
+
+
+def small_case(example) -> str:
+    modes = example("cantilever/cantilever_modes.csv")
+    return f"""title: small
+model:
+  source: {modes}
+  zeta: 0.02
+  inputs: [u=rot_L6]
+  outputs: [y=tip_disp]
+reduction: {{method: matchdc, order: 4, rigid: auto}}
+controller: {{type: lqg, control_input: u, q_output: 1.0e7, r: 1, qn: 1, rn: 1.0e-10}}
+disturbance: {{input: u, signal: uniform, amplitude: 10, hold: 0.01, dt: 5.0e-4, duration: 0.2,
+  seed: 2026}}
+vibration: {{fmin: 1, fmax: 1000, points: 50}}
+"""
+
+
+def doubles(blob: bytes) -> list[float]:
+    return list(struct.unpack(f"<{len(blob) // 8}d", blob))
+
+
+def test_store_reads_from_sqlite3(cli, example, tmp_path):
+    (tmp_path / "small.yaml").write_text(small_case(example))
+    status, _, err = cli("sweep", "small.yaml", "--over", "model.zeta=0.01,0.03", "-o", "s.db")
+    assert status == 0, err
+    status, _, err = cli("sweep", "export", "s.db", "--csv", "s.csv")
+    assert status == 0, err
+
+    with sqlite3.connect(tmp_path / "s.db") as db:
+        meta = dict(db.execute("SELECT key, value FROM sweep"))
+        assert meta["format"] == "quell sweep store 1"
+        assert meta["points"] == "2"
+        assert [p for (p,) in db.execute("SELECT path FROM variables ORDER BY position")] == [
+            "model.zeta"]
+        rows = db.execute('SELECT point, "model.zeta", modes, stable_on_full, frequencies_hz, hsv, '
+                          "error FROM points ORDER BY point").fetchall()
+    assert [(r[0], r[1]) for r in rows] == [(0, 0.01), (1, 0.03)]
+
+    omega = [float(line.split(",")[3])
+             for line in example("cantilever/cantilever_modes.csv").read_text().splitlines()[1:]]
+    with open(tmp_path / "s.csv", newline="") as f:
+        exported = list(csv.DictReader(f))
+    for row, line in zip(rows, exported):
+        _, zeta, modes, stable, frequencies, hsv, error = row
+        assert error is None
+        assert modes == 20 and stable == 1
+        f_hz = doubles(frequencies)
+        assert len(f_hz) == 20
+        assert all(math.isclose(f, w / (2 * math.pi), rel_tol=1e-15) for f, w in zip(f_hz, omega))
+        # the export holds the same doubles (shortest round-trip text)
+        assert float(line["model.zeta"]) == zeta
+        assert [float(line[f"frequencies_hz[{i + 1}]"]) for i in range(20)] == f_hz
+        assert [float(line[f"hsv[{i + 1}]"]) for i in range(len(doubles(hsv)))] == doubles(hsv)

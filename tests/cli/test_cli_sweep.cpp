@@ -1,0 +1,183 @@
+// `quell sweep` end to end (docs/sweep.md): the bad inputs of issue 21 (one line, exit 2, the
+// store untouched), the exports of every way of running byte-identical (1 thread, 2 threads, 2
+// shards merged; under MPI in test_cli_sweep_mpi.cpp), and a sweep killed by SIGINT or SIGKILL
+// in its middle continued with --resume to the same export as an uninterrupted run. Oracle: the
+// uninterrupted single-thread export, and the store's content before and after a refusal.
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <chrono>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "sweep_fixture.hpp"
+
+extern char** environ;
+
+namespace quell {
+namespace {
+
+// The longest a sweep of the test may take to show its first finished point.
+constexpr auto kFirstPointTimeout = std::chrono::seconds(120);
+
+class CliSweepTest : public CliSweepFixture {
+ protected:
+  static constexpr const char* kGrid = "--over model.zeta=0.01:0.01:0.04 --over controller.r=1,10";
+
+  // `quell sweep small.yaml GRID ARGS` then its export as CSV text ("" when a step failed).
+  std::string sweep_export(const std::string& args, const std::string& store) {
+    const CliResult run = quell("sweep small.yaml " + std::string(kGrid) + " " + args);
+    EXPECT_EQ(run.status, 0) << run.err;
+    const CliResult exported = quell("sweep export " + store + " --csv " + store + ".csv");
+    EXPECT_EQ(exported.status, 0) << exported.err;
+    return file_bytes(dir_ / (store + ".csv"));
+  }
+
+  // Starts `quell ARGS` (stderr to sweep.err) and returns its process id once the sweep has
+  // stored its first point (the progress line "sweep: 1/").
+  pid_t start_until_first_point(const std::vector<std::string>& args) const {
+    std::vector<std::string> command{QUELL_EXE};
+    command.insert(command.end(), args.begin(), args.end());
+    std::vector<char*> argv;
+    for (std::string& a : command) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    const fs::path err = dir_ / "sweep.err";
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    // SIGINT's default action, whatever the test runner's (an ignored one would be inherited)
+    posix_spawnattr_t attributes;
+    posix_spawnattr_init(&attributes);
+    sigset_t defaults;
+    sigemptyset(&defaults);
+    sigaddset(&defaults, SIGINT);
+    posix_spawnattr_setsigdefault(&attributes, &defaults);
+    posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETSIGDEF);
+    posix_spawn_file_actions_addchdir_np(&actions, dir_.c_str());
+    pid_t pid = 0;
+    EXPECT_EQ(posix_spawn(&pid, QUELL_EXE, &actions, &attributes, argv.data(), environ), 0);
+    posix_spawn_file_actions_destroy(&actions);
+    posix_spawnattr_destroy(&attributes);
+    const auto deadline = std::chrono::steady_clock::now() + kFirstPointTimeout;
+    while (file_bytes(err).find("sweep: 1/") == std::string::npos &&
+           std::chrono::steady_clock::now() < deadline)
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    return pid;
+  }
+
+  // A sweep stopped by `signal` after its first point, then resumed: its export.
+  std::string interrupted_then_resumed(int signal) {
+    const std::string grid_points = "model.zeta=0.005:0.0005:0.03";
+    const pid_t pid = start_until_first_point(
+        {"sweep", "small.yaml", "--over", grid_points, "-o", "cut.db", "--threads", "2"});
+    kill(pid, signal);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == signal)
+        << file_bytes(dir_ / "sweep.err");
+    const CliResult resumed =
+        quell("sweep small.yaml --over " + grid_points + " -o cut.db --resume --threads 2");
+    EXPECT_EQ(resumed.status, 0) << resumed.err;
+    // the resumed run had fewer than all 51 points left: the killed one's are kept
+    EXPECT_EQ(resumed.err.find("sweep: 51 points of 51"), std::string::npos) << resumed.err;
+    EXPECT_EQ(quell("sweep export cut.db --csv cut.csv").status, 0);
+    EXPECT_EQ(quell("sweep small.yaml --over " + grid_points + " -o whole.db --threads 2").status,
+              0);
+    EXPECT_EQ(quell("sweep export whole.db --csv whole.csv").status, 0);
+    EXPECT_EQ(file_bytes(dir_ / "cut.csv"), file_bytes(dir_ / "whole.csv"));
+    return file_bytes(dir_ / "cut.csv");
+  }
+
+  // One line on stderr, "quell: error: " + `message`, exit 2.
+  void expect_refused(const std::string& args, const std::string& message) {
+    const CliResult run = quell(args);
+    EXPECT_EQ(run.status, 2) << args;
+    EXPECT_EQ(run.err, "quell: error: " + message + "\n") << args;
+  }
+};
+
+TEST_F(CliSweepTest, EveryWayOfRunningExportsTheSameBytes) {
+  const std::string serial = sweep_export("-o one.db --threads 1", "one.db");
+  EXPECT_EQ(std::count(serial.begin(), serial.end(), '\n'), 9);  // header + 4 × 2 points
+  EXPECT_EQ(serial.rfind("model.zeta,controller.r,modes,", 0), 0u);
+  EXPECT_EQ(sweep_export("-o two.db --threads 2", "two.db"), serial);
+  for (const char* shard : {"0/2", "1/2"}) {
+    const CliResult part = quell("sweep small.yaml " + std::string(kGrid) + " --shard " + shard +
+                                 " -o part" + std::string(1, shard[0]) + ".db");
+    EXPECT_EQ(part.status, 0) << part.err;
+  }
+  const CliResult merged = quell("sweep merge merged.db part0.db part1.db --json");
+  EXPECT_EQ(merged.status, 0) << merged.err;
+  EXPECT_EQ(merged.out, "{\"merged\":8,\"missing\":[],\"points\":8,\"store\":\"merged.db\"}\n");
+  EXPECT_EQ(quell("sweep export merged.db --csv merged.csv").status, 0);
+  EXPECT_EQ(file_bytes(dir_ / "merged.csv"), serial);
+}
+
+TEST_F(CliSweepTest, SummaryAsJson) {
+  const CliResult run = quell("sweep small.yaml --over controller.r=1,10 -o s.db --json");
+  ASSERT_EQ(run.status, 0) << run.err;
+  const auto summary = nlohmann::json::parse(run.out);
+  EXPECT_EQ(summary["points"], 2);
+  EXPECT_EQ(summary["run"], 2);
+  EXPECT_EQ(summary["failed"], 0);
+  EXPECT_EQ(summary["stored"], 2);
+  // a progress line with the rate and the ETA, and the closing line
+  EXPECT_NE(run.err.find("sweep: 2/2 points (0 failed), "), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find(" points/s, ETA 0 s\n"), std::string::npos) << run.err;
+  const CliResult exported = quell("sweep export s.db --csv s.csv --json");
+  EXPECT_EQ(exported.out, "{\"csv\":\"s.csv\",\"missing\":0,\"points\":2,\"rows\":2}\n");
+}
+
+TEST_F(CliSweepTest, BadInputIsOneLineAndExit2) {
+  expect_refused("sweep small.yaml --over model.zeta=0.05:0.01:0.01 -o x.db",
+                 "--over model.zeta=0.05:0.01:0.01: empty range (0.01 is below 0.05 with a step "
+                 "of 0.01)");
+  expect_refused("sweep small.yaml --over model.zetta=0.01,0.02 -o x.db",
+                 "--over model.zetta: small.yaml has no field model.zetta (did you mean "
+                 "'model.zeta'?)");
+  expect_refused("sweep small.yaml --over model.source=1,2 -o x.db",
+                 "--over model.source: in small.yaml this is '" +
+                     testing::example("cantilever/cantilever_modes.csv").string() +
+                     "', not a number");
+  expect_refused("sweep small.yaml --over model.zeta=0.01,-1 -o x.db",
+                 "small.yaml:4:9: model.zeta: must be >= 0, found -1");
+  expect_refused("sweep small.yaml --over model.zeta=0.01 --shard 2/2 -o x.db",
+                 "--shard 2/2: expected i/N with 0 <= i < N (whole numbers)");
+  EXPECT_FALSE(fs::exists(dir_ / "x.db"));
+}
+
+TEST_F(CliSweepTest, ResumeRefusesAnotherSweepAndLosesNothing) {
+  ASSERT_EQ(quell("sweep small.yaml --over controller.r=1,10 -o s.db").status, 0);
+  const std::string before = file_bytes(dir_ / "s.db");
+  expect_refused("sweep small.yaml --over controller.r=1,10 -o s.db",
+                 "s.db: exists already: give --resume to continue that sweep, or another -o");
+  expect_refused("sweep small.yaml --over controller.r=1,100 -o s.db --resume",
+                 "s.db: a store of another grid (controller.r=1,10; this sweep's is "
+                 "controller.r=1,100): not resumed");
+  file("other.yaml", file_bytes(dir_ / "small.yaml") + "# another case\n");
+  const CliResult other = quell("sweep other.yaml --over controller.r=1,10 -o s.db --resume");
+  EXPECT_EQ(other.status, 2);
+  EXPECT_NE(other.err.find("s.db: a store of another case (small.yaml, hash "), std::string::npos)
+      << other.err;
+  EXPECT_EQ(file_bytes(dir_ / "s.db"), before);
+  // resuming a finished sweep runs nothing and changes nothing
+  const CliResult again = quell("sweep small.yaml --over controller.r=1,10 -o s.db --resume");
+  EXPECT_EQ(again.status, 0) << again.err;
+  EXPECT_NE(again.err.find("sweep: 0 points of 2 to run"), std::string::npos) << again.err;
+}
+
+TEST_F(CliSweepTest, SigintThenResumeGivesTheUninterruptedExport) {
+  EXPECT_FALSE(interrupted_then_resumed(SIGINT).empty());
+}
+
+TEST_F(CliSweepTest, SigkillThenResumeGivesTheUninterruptedExport) {
+  EXPECT_FALSE(interrupted_then_resumed(SIGKILL).empty());
+}
+
+}  // namespace
+}  // namespace quell
