@@ -47,3 +47,4 @@ target_link_libraries(compare_octave_hinfsyn PRIVATE quell::control quell::io qu
 add_executable(compare_scipy_welch compare_scipy_welch.cpp)
 target_link_libraries(compare_scipy_welch PRIVATE quell::signal quell::io quell_warnings)
 quell_bench(bench_identification SOURCES bench_identification.cpp DEPENDS quell::identification)
+quell_bench(bench_sweep SOURCES bench_sweep.cpp DEPENDS quell::sweep quell_test_support)

@@ -154,6 +154,15 @@ sqlite3* connect(const fs::path& path, int flags) {
     throw FileError(fmt::format("{}: cannot open the result store ({})", path.string(), message));
   }
   sqlite3_busy_timeout(db, kBusyTimeoutMs);
+  // Write-ahead log, synced at checkpoints only: a commit is one write(2) to the log, which a
+  // killed process cannot undo (the kernel has it); a power loss may lose the last commits,
+  // never the file's consistency (https://www.sqlite.org/wal.html, pragma synchronous).
+  try {
+    execute(db, path, "PRAGMA journal_mode = WAL; PRAGMA synchronous = NORMAL");
+  } catch (...) {
+    sqlite3_close(db);
+    throw;
+  }
   return db;
 }
 

@@ -2,9 +2,12 @@
 // what was swept (the case's hash, the grid, the shard), a table `variables` of the swept paths,
 // and a table `points` with one row per finished point: the swept values and the scalars of
 // kScalarColumns as REAL columns, the arrays of kArrayColumns as BLOBs of little-endian IEEE 754
-// doubles, the study's failure as TEXT. Each point is written in its own transaction (SQLite's
-// rollback journal, synchronous FULL: a sweep killed at any instant leaves every point it
-// committed and none half-written; https://www.sqlite.org/atomiccommit.html).
+// doubles, the study's failure as TEXT. Each point is written in its own transaction, in
+// SQLite's write-ahead log with synchronous NORMAL: a commit is complete once it is in the log
+// (one write(2), ~0.1 ms), so a sweep killed at any instant leaves every point it committed and
+// none half-written; a power loss may lose the last commits but not the file's consistency
+// (https://www.sqlite.org/wal.html). The log (OUT.db-wal, OUT.db-shm) is folded into OUT.db when
+// the last connection closes.
 //
 // One object is used by one thread at a time (the sweep's pool writes under its lock).
 #pragma once
