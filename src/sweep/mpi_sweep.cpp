@@ -9,8 +9,10 @@
 
 #include <mpi.h>
 
+#include <chrono>
 #include <cstdlib>
 #include <cstring>
+#include <thread>
 
 #include "quell/base/error.hpp"
 
@@ -21,6 +23,9 @@ constexpr int kTagReady = 1;   // worker → 0: the first request, no data
 constexpr int kTagRecord = 2;  // worker → 0: a finished point's record (and the next request)
 constexpr int kTagWork = 3;    // 0 → worker: the point to run (int64)
 constexpr int kTagStop = 4;    // 0 → worker: no more points
+
+// Between two polls for a message: short against a point's study (tens of ms and more).
+constexpr auto kPollInterval = std::chrono::microseconds(200);
 
 // Native bytes of plain values and length-prefixed arrays (one architecture on every rank).
 class Packer {
@@ -104,9 +109,16 @@ PointRecord unpacked(const std::vector<char>& data) {
   return r;
 }
 
-// The next message for this rank from `source` (any: MPI_ANY_SOURCE), received whole.
+// The next message for this rank from `source` (any: MPI_ANY_SOURCE), received whole. Polled
+// (MPI_Iprobe) with a sleep between polls: OpenMPI's blocking MPI_Probe busy-waits, and rank 0,
+// which mostly waits, took a whole core from the ranks that compute (16 points of the 5-DOF case
+// on 2 cores under `mpirun -n 2`: 3.9 CPU-s against 2.3 for the sweep on one thread).
 std::vector<char> receive(int source, MPI_Status& status) {
-  MPI_Probe(source, MPI_ANY_TAG, MPI_COMM_WORLD, &status);
+  for (int arrived = 0;;) {
+    MPI_Iprobe(source, MPI_ANY_TAG, MPI_COMM_WORLD, &arrived, &status);
+    if (arrived != 0) break;
+    std::this_thread::sleep_for(kPollInterval);
+  }
   int bytes = 0;
   MPI_Get_count(&status, MPI_BYTE, &bytes);
   std::vector<char> data(std::size_t(bytes > 0 ? bytes : 0));
