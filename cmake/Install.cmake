@@ -53,6 +53,7 @@ endwhile()
 list(APPEND quell_link_order "${MATIO_ARCHIVE}" "${HDF5_ARCHIVE}" "${SZIP_LIBRARY}" -lz
      "${CHOLMOD_LIBRARY}" "${SPQR_LIBRARY}" "${SUITESPARSECONFIG_LIBRARY}" "${SLICOT_LIBRARY}"
      ${LAPACK_LIBRARIES})
+list(APPEND quell_link_order "${SQLite3_LIBRARIES}" ${MPI_CXX_LIBRARIES})  # the sweep module
 foreach(library IN LISTS CMAKE_DL_LIBS ITEMS m)
   list(APPEND quell_link_order -l${library})
 endforeach()

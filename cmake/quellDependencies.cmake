@@ -111,5 +111,6 @@ quell_dependency(quell_sqlite3 SQLite::SQLite3 libsqlite3.a Threads::Threads ${C
 target_include_directories(quell_sqlite3 INTERFACE ${SQLite3_INCLUDE_DIRS})
 
 # MPI (optional; Debian libopenmpi-dev): `mpirun -n N quell sweep` distributes a sweep's points.
-# Without it the sweep module refuses to run under an MPI launcher (--shard splits a sweep).
-find_package(MPI COMPONENTS C QUIET)
+# Without it the sweep module refuses to run under an MPI launcher (--shard splits a sweep). The
+# CXX component: a consumer project may enable C++ only (the sources use MPI's C interface).
+find_package(MPI COMPONENTS CXX QUIET)

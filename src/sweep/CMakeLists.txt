@@ -1,9 +1,9 @@
 # The sweep module (issue 21): a case file's study run over a grid of its numeric fields on a
 # thread pool or MPI ranks, the records kept in an SQLite result store (resume, shards, merge,
 # CSV export). The MPI build is on when CMake finds MPI (cmake/quellDependencies.cmake).
-if(TARGET MPI::MPI_C)
+if(TARGET MPI::MPI_CXX)
   set(quell_sweep_mpi mpi_sweep.cpp)
-  set(quell_sweep_mpi_library MPI::MPI_C)
+  set(quell_sweep_mpi_library MPI::MPI_CXX)
 else()
   set(quell_sweep_mpi mpi_unavailable.cpp)
   set(quell_sweep_mpi_library)

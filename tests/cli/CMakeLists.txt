@@ -29,7 +29,7 @@ target_compile_definitions(test_cli_sweep PRIVATE QUELL_EXE="$<TARGET_FILE:quell
 add_dependencies(test_cli_sweep quell)
 
 # quell sweep under mpirun (issue 21): when CMake found MPI and its launcher.
-if(TARGET MPI::MPI_C AND MPIEXEC_EXECUTABLE)
+if(TARGET MPI::MPI_CXX AND MPIEXEC_EXECUTABLE)
   quell_test(test_cli_sweep_mpi SOURCES test_cli_sweep_mpi.cpp DEPENDS quell::io quell_test_support)
   target_compile_definitions(test_cli_sweep_mpi PRIVATE QUELL_EXE="$<TARGET_FILE:quell>"
                                                        QUELL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
