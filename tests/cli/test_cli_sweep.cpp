@@ -13,6 +13,7 @@
 #include <chrono>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <thread>
 
 #include "sweep_fixture.hpp"
@@ -116,6 +117,34 @@ TEST_F(CliSweepTest, EveryWayOfRunningExportsTheSameBytes) {
   EXPECT_EQ(merged.out, "{\"merged\":8,\"missing\":[],\"points\":8,\"store\":\"merged.db\"}\n");
   EXPECT_EQ(quell("sweep export merged.db --csv merged.csv").status, 0);
   EXPECT_EQ(file_bytes(dir_ / "merged.csv"), serial);
+}
+
+// --samples N --seed S: the same seed gives the same points (on 1 and 2 threads), another seed
+// others, each inside its range; a store of seed 7 is not resumed with seed 8.
+TEST_F(CliSweepTest, MonteCarloPointsAreSeeded) {
+  const std::string draw = "sweep small.yaml --over model.zeta=0.01:0.01:0.05 --samples 3 ";
+  ASSERT_EQ(quell(draw + "--seed 7 -o a.db --threads 1").status, 0);
+  ASSERT_EQ(quell(draw + "--seed 7 -o b.db --threads 2").status, 0);
+  ASSERT_EQ(quell(draw + "--seed 8 -o c.db").status, 0);
+  for (const char* store : {"a", "b", "c"})
+    ASSERT_EQ(quell(std::string("sweep export ") + store + ".db --csv " + store + ".csv").status,
+              0);
+  const std::string a = file_bytes(dir_ / "a.csv");
+  EXPECT_EQ(std::count(a.begin(), a.end(), '\n'), 4);
+  EXPECT_EQ(file_bytes(dir_ / "b.csv"), a);
+  EXPECT_NE(file_bytes(dir_ / "c.csv"), a);
+  std::istringstream rows(a);
+  std::string row;
+  std::getline(rows, row);  // the header
+  while (std::getline(rows, row)) {
+    const double zeta = std::stod(row.substr(0, row.find(',')));
+    EXPECT_GE(zeta, 0.01);
+    EXPECT_LE(zeta, 0.05);
+  }
+  expect_refused(draw + "--seed 8 -o a.db --resume",
+                 "a.db: a store of another grid (monte carlo 3 points, seed 7: "
+                 "model.zeta=0.01:0.01:0.05; this sweep's is monte carlo 3 points, seed 8: "
+                 "model.zeta=0.01:0.01:0.05): not resumed");
 }
 
 TEST_F(CliSweepTest, SummaryAsJson) {
