@@ -144,3 +144,12 @@ if(NOT TARGET quell_ceres)
     target_link_libraries(quell_ceres INTERFACE ${CERES_LIBRARY})
   endif()
 endif()
+# SQLite 3: the result store of the sweep module (Debian libsqlite3-dev).
+find_package(SQLite3 REQUIRED)
+quell_dependency(quell_sqlite3 SQLite::SQLite3 libsqlite3.a Threads::Threads ${CMAKE_DL_LIBS} m)
+target_include_directories(quell_sqlite3 INTERFACE ${SQLite3_INCLUDE_DIRS})
+
+# MPI (optional; Debian libopenmpi-dev): `mpirun -n N quell sweep` distributes a sweep's points.
+# Without it the sweep module refuses to run under an MPI launcher (--shard splits a sweep). The
+# CXX component: a consumer project may enable C++ only (the sources use MPI's C interface).
+find_package(MPI COMPONENTS CXX QUIET)

@@ -13,6 +13,8 @@ packages=(
   gcc-arm-none-eabi libnewlib-arm-none-eabi valgrind chromium libfast-float-dev
   clang libclang-rt-dev ccache python3-dev python3-venv libboost-dev
   libceres-dev
+  clang libclang-rt-dev ccache python3-dev python3-venv
+  libsqlite3-dev libopenmpi-dev openmpi-bin
   "$@"
 )
 
