@@ -11,4 +11,7 @@ quell_module(robust
     uncertain_second_order.cpp
     usample.cpp
     robstab.cpp
+    skewed_mu_gain.cpp
+    worst_parameters.cpp
+    wcgain.cpp
   DEPENDS quell::analysis)

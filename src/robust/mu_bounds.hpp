@@ -52,4 +52,8 @@ void mu_upper_bound_dg(const ComplexMatrix& M, const BlockStructure& blocks, dou
 void mu_lower_bound_power(const ComplexMatrix& M, const BlockStructure& blocks,
                           const MussvOptions& options, double upper, MussvResult& result);
 
+// μ's upper bound alone, as mussv computes it (AB13MD where it accepts the structure, the D/G
+// minimization otherwise), for M fitting the structure (not checked): 0 for M = 0.
+double mu_upper_bound(const ComplexMatrix& M, const BlockStructure& blocks);
+
 }  // namespace quell::robust_detail

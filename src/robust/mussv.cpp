@@ -86,4 +86,18 @@ MussvResult mussv(const ComplexMatrix& M, const BlockStructure& blocks,
   return result;
 }
 
+namespace robust_detail {
+
+double mu_upper_bound(const ComplexMatrix& M, const BlockStructure& blocks) {
+  if (M.isZero(0.0)) return 0.0;
+  MussvResult result;
+  if (ab13md_accepts(blocks))
+    upper_bound_ab13md(M, blocks, result);
+  else
+    mu_upper_bound_dg(M, blocks, 0.0, result);
+  return result.upper;
+}
+
+}  // namespace robust_detail
+
 }  // namespace quell

@@ -11,18 +11,13 @@
 #include "quell/analysis/freqresp.hpp"
 #include "quell/analysis/poles.hpp"
 #include "quell/base/error.hpp"
-#include "quell/lti/interconnect.hpp"
 #include "quell/robust/upper_lft.hpp"
+#include "robust/negative_feedback_loop.hpp"
 
 namespace quell {
 namespace {
 
 constexpr Eigen::Index kDefaultPoints = 200;
-
-// u = −K y around P's last inputs and outputs.
-StateSpace negative_feedback_loop(const StateSpace& P, const StateSpace& K) {
-  return lft(P, StateSpace(K.A(), K.B(), -K.C(), -K.D(), K.Ts()));
-}
 
 }  // namespace
 
@@ -58,7 +53,7 @@ PhysicalRobustStability robstab(const UncertainModel& plant, const StateSpace& K
           "robstab: K has {} inputs and {} outputs, the plant {} outputs and {} inputs (expected "
           "K: y -> u)",
           K.nu(), K.ny(), ny, nu);
-  const StateSpace M = negative_feedback_loop(plant.P, K);
+  const StateSpace M = robust_detail::negative_feedback_loop(plant.P, K);
   PhysicalRobustStability result{.margin = robstab(M, plant.blocks(), options)};
   if (result.margin.Delta.size() == 0) return result;
   Eigen::Index at = 0;
@@ -66,7 +61,8 @@ PhysicalRobustStability robstab(const UncertainModel& plant, const StateSpace& K
     result.destabilizing.push_back(plant.parameters[i].value(result.margin.Delta(at, at)));
     at += plant.repetitions[i];
   }
-  result.poles = poles(negative_feedback_loop(upper_lft(plant.P, result.margin.Delta), K));
+  result.poles =
+      poles(robust_detail::negative_feedback_loop(upper_lft(plant.P, result.margin.Delta), K));
   const Complex critical(0.0, result.margin.critical_frequency);
   Eigen::Index nearest = 0;
   (result.poles.array() - critical).abs().minCoeff(&nearest);

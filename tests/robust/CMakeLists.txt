@@ -5,4 +5,5 @@ quell_test(test_robust
     test_mussv_frequency.cpp
     test_uncertain_model.cpp
     test_robstab.cpp
+    test_wcgain.cpp
   DEPENDS quell::robust)
