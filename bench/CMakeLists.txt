@@ -19,7 +19,7 @@ quell_bench(bench_vibration SOURCES bench_vibration.cpp DEPENDS quell::vibration
 quell_bench(bench_hardware SOURCES bench_hardware.cpp DEPENDS quell::hardware)
 quell_bench(bench_codegen SOURCES bench_codegen.cpp DEPENDS quell::codegen)
 quell_bench(bench_toolbox SOURCES bench_toolbox.cpp DEPENDS quell::control)
-quell_bench(bench_robust SOURCES bench_robust.cpp DEPENDS quell::robust)
+quell_bench(bench_robust SOURCES bench_robust.cpp DEPENDS quell::robust quell_test_support)
 quell_bench(bench_study SOURCES bench_study.cpp DEPENDS quell::study quell_test_support)
 
 # The quell side of bench/compare_octave.sh.

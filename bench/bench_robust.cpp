@@ -2,7 +2,8 @@
 // modal loop M(s) (ζ = 5e-5, ω 50 .. 5e4 rad/s) for four blocks — complex scalars (AB13MD), real
 // scalars (AB13MD with G, the lower bound's real sweeps), and repeated scalars (quell's own D/G
 // minimization) — and mussv of one constant matrix per structure. Target (issue 19): < 1 s for
-// the 200 frequencies.
+// the 200 frequencies. wcgain of an n-mass chain (a spring and a lumped mass uncertain, position
+// feedback) on its default grid.
 #include <benchmark/benchmark.h>
 
 #include <random>
@@ -10,7 +11,9 @@
 #include "quell/analysis/freqresp.hpp"
 #include "quell/robust/mussv.hpp"
 #include "quell/robust/mussv_frequency.hpp"
-#include "thesis_like_models.hpp"
+#include "quell/robust/uncertain_model.hpp"
+#include "quell/robust/wcgain.hpp"
+#include "quell_test/modal_models.hpp"
 
 namespace {
 
@@ -20,8 +23,8 @@ const char* const kStructures[] = {"1,1;1,1;1,1;1,1", "-1,0;-1,0;-1,0;-1,0", "2,
 
 void BM_MussvFrequency200(benchmark::State& state) {
   const BlockStructure blocks = quell::parse_block_structure(kStructures[state.range(0)]);
-  const quell::StateSpace M = quell::bench::thesis_like_model(70, quell::perturbation_rows(blocks),
-                                                              quell::perturbation_cols(blocks));
+  const quell::StateSpace M = quell::testing::thesis_like_model(
+      70, quell::perturbation_rows(blocks), quell::perturbation_cols(blocks));
   const quell::Vector w = quell::logspace_frequencies(10.0, 1e5, 200);
   double peak = 0.0;
   for (auto _ : state) {
@@ -44,5 +47,44 @@ void BM_MussvConstant(benchmark::State& state) {
   state.SetLabel(kStructures[state.range(0)]);
 }
 BENCHMARK(BM_MussvConstant)->DenseRange(0, 2)->Unit(benchmark::kMicrosecond);
+
+// n unit masses in a chain (ground–k–m–k–…–m, k = 100), Rayleigh damping 0.05 M + 2e-3 K, the
+// disturbance and the control force at the last mass, its position as e and y.
+quell::SecondOrderSystem chain(Eigen::Index n) {
+  quell::Matrix K = quell::Matrix::Zero(n, n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    K(i, i) = i + 1 < n ? 200.0 : 100.0;
+    if (i + 1 < n) K(i, i + 1) = K(i + 1, i) = -100.0;
+  }
+  const quell::Matrix M = quell::Matrix::Identity(n, n);
+  quell::SecondOrderSystem s;
+  s.M = M.sparseView();
+  s.K = K.sparseView();
+  s.C = quell::Matrix(0.05 * M + 2e-3 * K).sparseView();
+  s.F = quell::Matrix::Zero(n, 2);
+  s.F.row(n - 1).setOnes();
+  s.Cd = quell::Matrix::Zero(2, n);
+  s.Cd.col(n - 1).setOnes();
+  s.Cv = s.Ca = quell::Matrix::Zero(2, n);
+  s.base_displacement = s.base_velocity = s.base_acceleration = quell::Matrix::Zero(2, 2);
+  s.input_names = {"d", "u"};
+  s.output_names = {"e", "y"};
+  return s;
+}
+
+void BM_WcgainChain(benchmark::State& state) {
+  const Eigen::Index n = state.range(0);
+  const quell::UncertainModel plant = quell::uncertain_second_order(
+      chain(n), {quell::spring(quell::uncertain_range("k0", 100.0, 50.0, 150.0), 0, -1, n),
+                 quell::lumped_mass(quell::uncertain_range("m1", 1.0, 0.5, 1.5), {1}, n)});
+  const quell::StateSpace K = quell::StateSpace::gain(quell::Matrix::Constant(1, 1, 10.0));
+  double gap = 0.0;
+  for (auto _ : state) {
+    gap = quell::wcgain(plant, K).gap();
+    benchmark::DoNotOptimize(gap);
+  }
+  state.counters["gap"] = gap;
+}
+BENCHMARK(BM_WcgainChain)->Arg(3)->Arg(10)->Unit(benchmark::kMillisecond);
 
 }  // namespace

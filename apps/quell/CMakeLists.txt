@@ -29,6 +29,7 @@ add_executable(quell
   cmd_dss.cpp
   cmd_identify.cpp
   cmd_robust.cpp
+  uncertain_plant_input.cpp
 
   interrupt_cleanup.cpp)
 target_link_libraries(quell PRIVATE quell::analysis quell::simulation quell::io quell::modal quell::reduction quell::control quell::vibration quell::hardware quell::codegen quell::yaml

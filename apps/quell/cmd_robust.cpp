@@ -2,7 +2,9 @@
 // structured singular value of a constant complex matrix ({"re": [[...]], "im": [[...]]}) for a
 // block structure in MATLAB's mussv notation, `quell mussv SYS.mat --blocks BLK [--w ...]` that
 // of a model M(s) over frequency; `quell robstab SYS.mat --blocks BLK` the robust stability
-// margin of the loop M–Δ.
+// margin of the loop M–Δ, `quell robstab PLANT --controller K --param ...` that of an uncertain
+// second-order plant under K; `quell wcgain PLANT --controller K --param ...` the worst-case
+// gain of the loop's channel d → e over the parameters.
 #include <fmt/format.h>
 
 #include <memory>
@@ -17,6 +19,8 @@
 #include "quell/robust/mussv.hpp"
 #include "quell/robust/mussv_frequency.hpp"
 #include "quell/robust/robstab.hpp"
+#include "quell/robust/wcgain.hpp"
+#include "uncertain_plant_input.hpp"
 
 namespace quell::cli {
 namespace {
@@ -29,6 +33,9 @@ struct MussvCliOptions {
   std::vector<double> w;      // frequencies of a model (rad/s); empty: the model's default grid
   Eigen::Index points = 200;  // of the default grid
   bool json = false;
+  // An uncertain plant under a controller (robstab, wcgain): the controller file and --param.
+  std::string controller;
+  std::vector<std::string> params;
 };
 
 // M from "re" and the optional "im" of a .json or .mat file, of one size.
@@ -102,24 +109,104 @@ void run_model(const MussvCliOptions& options, const BlockStructure& blocks) {
              r.peak_upper, r.peak_upper_frequency, r.peak_lower, r.peak_lower_frequency);
 }
 
+// {"NAME": value, ...} of the plant's parameters.
+nlohmann::json json_parameters(const UncertainModel& plant, const std::vector<double>& values) {
+  nlohmann::json out = nlohmann::json::object();
+  for (std::size_t i = 0; i < values.size(); ++i)
+    out[plant.parameters[i].name] = json_number(values[i]);
+  return out;
+}
+
+RobstabOptions robstab_settings(const MussvCliOptions& options) {
+  return {.mussv = {.mussv = {.restarts = options.restarts, .seed = options.seed}},
+          .frequencies = model_frequencies(options)};
+}
+
+// The margin as `quell robstab --json` prints it (without --controller), or printed as text.
+nlohmann::json json_margin(const RobustStabilityMargin& m, const BlockStructure& blocks) {
+  return {{"lower", json_number(m.lower)},
+          {"upper", json_number(m.upper)},
+          {"critical_frequency", json_number(m.critical_frequency)},
+          {"peak_mu_upper", json_number(m.mu.peak_upper)},
+          {"peak_mu_upper_frequency", json_number(m.mu.peak_upper_frequency)},
+          {"blocks", to_string(blocks)},
+          {"delta", json_matrix(m.Delta)}};
+}
+void print_margin(const RobustStabilityMargin& m) {
+  fmt::print("stability margin: {:.10g} <= k <= {:.10g}, destabilized at {:.10g} rad/s\n", m.lower,
+             m.upper, m.critical_frequency);
+}
+
+void run_physical_robstab(const MussvCliOptions& options) {
+  require(options.blocks.empty(),
+          "robstab: --blocks is for a loop M; with --controller the structure comes from --param");
+  const UncertainModel plant = read_uncertain_plant(options.input, options.params);
+  const StateSpace K = read_model(options.controller);
+  const PhysicalRobustStability r = robstab(plant, K, robstab_settings(options));
+  if (options.json) {
+    nlohmann::json out = json_margin(r.margin, plant.blocks());
+    out["destabilizing"] = json_parameters(plant, r.destabilizing);
+    out["critical_pole"] = json_complex(ComplexVector::Constant(1, r.critical_pole));
+    out["axis_distance"] = json_number(r.axis_distance);
+    return print_json(out);
+  }
+  print_margin(r.margin);
+  for (std::size_t i = 0; i < r.destabilizing.size(); ++i)
+    fmt::print("  {} = {:.10g}\n", plant.parameters[i].name, r.destabilizing[i]);
+}
+
 void run_robstab(const MussvCliOptions& options) {
+  if (!options.controller.empty()) return run_physical_robstab(options);
+  require(!options.blocks.empty(),
+          "robstab: --blocks is required for a loop M (or --controller K --param ... for an "
+          "uncertain plant)");
   const BlockStructure blocks = parse_block_structure(options.blocks);
   const StateSpace M = read_model(options.input);
   check_block_structure(blocks, M.ny(), M.nu(), options.input + ": M (outputs x inputs)");
-  const RobustStabilityMargin r =
-      robstab(M, blocks,
-              {.mussv = {.mussv = {.restarts = options.restarts, .seed = options.seed}},
-               .frequencies = model_frequencies(options)});
+  const RobustStabilityMargin r = robstab(M, blocks, robstab_settings(options));
+  if (options.json) return print_json(json_margin(r, blocks));
+  print_margin(r);
+}
+
+void run_wcgain(const MussvCliOptions& options) {
+  const UncertainModel plant = read_uncertain_plant(options.input, options.params);
+  const StateSpace K = read_model(options.controller);
+  const WorstCaseGain r = wcgain(plant, K,
+                                 {.mussv = {.restarts = options.restarts, .seed = options.seed},
+                                  .frequencies = model_frequencies(options)});
   if (options.json)
     return print_json({{"lower", json_number(r.lower)},
                        {"upper", json_number(r.upper)},
-                       {"critical_frequency", json_number(r.critical_frequency)},
-                       {"peak_mu_upper", json_number(r.mu.peak_upper)},
-                       {"peak_mu_upper_frequency", json_number(r.mu.peak_upper_frequency)},
-                       {"blocks", to_string(blocks)},
-                       {"delta", json_matrix(r.Delta)}});
-  fmt::print("stability margin: {:.10g} <= k <= {:.10g}, destabilized at {:.10g} rad/s\n", r.lower,
-             r.upper, r.critical_frequency);
+                       {"gap", json_number(r.gap())},
+                       {"lower_frequency", json_number(r.lower_frequency)},
+                       {"upper_frequency", json_number(r.upper_frequency)},
+                       {"nominal", json_number(r.nominal)},
+                       {"nominal_frequency", json_number(r.nominal_frequency)},
+                       {"worst", json_parameters(plant, r.worst)},
+                       {"w", json_vector(r.frequency)},
+                       {"nominal_sigma", json_vector(r.nominal_sigma)},
+                       {"worst_sigma", json_vector(r.worst_sigma)},
+                       {"upper_sigma", json_vector(r.upper_sigma)}});
+  fmt::print("worst-case gain: {:.10g} <= g <= {:.10g} (nominal {:.10g})\n", r.lower, r.upper,
+             r.nominal);
+  fmt::print("worst plant peaks at {:.10g} rad/s with\n", r.lower_frequency);
+  for (std::size_t i = 0; i < r.worst.size(); ++i)
+    fmt::print("  {} = {:.10g}\n", plant.parameters[i].name, r.worst[i]);
+}
+
+void add_plant_options(CLI::App& command, MussvCliOptions& options, bool required) {
+  CLI::Option* controller =
+      command.add_option("--controller", options.controller,
+                         "the controller K (model file): u = -K y around the plant's last "
+                         "inputs and outputs");
+  CLI::Option* param = command.add_option(
+      "--param", options.params,
+      "an uncertain parameter (repeatable): spring,NAME,NOMINAL,LOWER,UPPER,A,B (B = -1: "
+      "ground) or mass,NAME,NOMINAL,LOWER,UPPER,DOF[,DOF...]; DOFs 0-based");
+  if (required) {
+    controller->required();
+    param->required();
+  }
 }
 
 // A file with a variable "re" is a constant matrix, anything else a model.
@@ -129,12 +216,13 @@ void run_mussv(const MussvCliOptions& options) {
   run_model(options, blocks);
 }
 
+void add_blocks_option(CLI::App& command, MussvCliOptions& options) {
+  command.add_option("--blocks", options.blocks,
+                     "block structure, MATLAB mussv rows 'n,m' (full n×m), 'n,0' (repeated "
+                     "complex), '-n,0' (repeated real) separated by ';'");
+}
+
 void add_common_options(CLI::App& command, MussvCliOptions& options) {
-  command
-      .add_option("--blocks", options.blocks,
-                  "block structure, MATLAB mussv rows 'n,m' (full n×m), 'n,0' (repeated "
-                  "complex), '-n,0' (repeated real) separated by ';'")
-      ->required();
   command.add_option("--restarts", options.restarts, "random restarts of the lower bound")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
@@ -143,37 +231,82 @@ void add_common_options(CLI::App& command, MussvCliOptions& options) {
       ->delimiter(',');
 }
 
+using Run = void (*)(const MussvCliOptions&);
+
+// What a robust subcommand is: its name, its input and what --json prints.
+struct RobustCommand {
+  const char* name;
+  const char* description;
+  const char* input;
+  const char* input_description;
+  const char* json;
+  Run run;
+};
+
+// The subcommand with its positional input, --json and its callback; the caller adds the rest.
+CLI::App* add_robust_command(CLI::App& app, const std::shared_ptr<MussvCliOptions>& options,
+                             const RobustCommand& c) {
+  CLI::App* command = app.add_subcommand(c.name, c.description);
+  command->add_option(c.input, options->input, c.input_description)->required();
+  command->add_flag("--json", options->json, c.json);
+  command->callback([options, run = c.run] { run(*options); });
+  return command;
+}
+
 }  // namespace
 
-// Registers mussv and robstab.
+// Registers mussv, robstab and wcgain.
 void add_robust_commands(CLI::App& app) {
   auto options = std::make_shared<MussvCliOptions>();
-  CLI::App* mussv = app.add_subcommand(
-      "mussv", "structured singular value bounds of a complex matrix or a model's response");
-  mussv
-      ->add_option("M", options->input,
-                   "the matrix ({\"re\": [[...]], \"im\": [[...]]}) or a model file (.mat or "
-                   ".json)")
-      ->required();
+  CLI::App* mussv = add_robust_command(
+      app, options,
+      {.name = "mussv",
+       .description = "structured singular value bounds of a complex matrix or a model's response",
+       .input = "M",
+       .input_description =
+           "the matrix ({\"re\": [[...]], \"im\": [[...]]}) or a model file (.mat or .json)",
+       .json = "print {\"upper\": u, \"lower\": l, \"method\": m, \"blocks\": b, \"delta\": "
+               "{\"re\", \"im\"}}; for a model the peaks and \"peak_frequency\", "
+               "\"lower_frequency\", \"gap\", \"w\", \"mu_upper\", \"mu_lower\"",
+       .run = run_mussv});
+  add_blocks_option(*mussv, *options);
+  mussv->get_option("--blocks")->required();
   add_common_options(*mussv, *options);
   mussv->add_option("--points", options->points, "points of a model's default grid")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  mussv->add_flag("--json", options->json,
-                  "print {\"upper\": u, \"lower\": l, \"method\": m, \"blocks\": b, "
-                  "\"delta\": {\"re\", \"im\"}}; for a model the peaks and \"peak_frequency\", "
-                  "\"lower_frequency\", \"gap\", \"w\", \"mu_upper\", \"mu_lower\"");
-  mussv->callback([options] { run_mussv(*options); });
 
   auto robstab_options = std::make_shared<MussvCliOptions>();
-  CLI::App* robstab = app.add_subcommand(
-      "robstab", "robust stability margin of the loop M–Δ (M: Δ's outputs to its inputs)");
-  add_model_argument(*robstab, robstab_options->input);
+  CLI::App* robstab = add_robust_command(
+      app, robstab_options,
+      {.name = "robstab",
+       .description = "robust stability margin of the loop M–Δ (M: Δ's outputs to its inputs) or "
+                      "of an uncertain plant under a controller",
+       .input = "SYS",
+       .input_description = "the loop M (a model file) with --blocks, or a second-order plant (M, "
+                            "C, K, F, Cd, Cv, Ca) with --controller and --param",
+       .json = "print {\"lower\": k1, \"upper\": k2, \"critical_frequency\": w, "
+               "\"peak_mu_upper\", \"peak_mu_upper_frequency\", \"blocks\", \"delta\"}; with "
+               "--controller also \"destabilizing\", \"critical_pole\", \"axis_distance\"",
+       .run = run_robstab});
+  add_blocks_option(*robstab, *robstab_options);
+  add_plant_options(*robstab, *robstab_options, false);
   add_common_options(*robstab, *robstab_options);
-  robstab->add_flag("--json", robstab_options->json,
-                    "print {\"lower\": k1, \"upper\": k2, \"critical_frequency\": w, "
-                    "\"peak_mu_upper\", \"peak_mu_upper_frequency\", \"blocks\", \"delta\"}");
-  robstab->callback([robstab_options] { run_robstab(*robstab_options); });
+
+  auto wcgain_options = std::make_shared<MussvCliOptions>();
+  CLI::App* wcgain = add_robust_command(
+      app, wcgain_options,
+      {.name = "wcgain",
+       .description = "worst-case gain of a loop channel over uncertain masses and stiffnesses",
+       .input = "PLANT",
+       .input_description = "a second-order plant (M, C, K, F, Cd, Cv, Ca in a .json or .mat "
+                            "file); inputs [d; u], outputs [e; y]",
+       .json = "print {\"lower\", \"upper\", \"gap\", \"lower_frequency\", \"upper_frequency\", "
+               "\"nominal\", \"nominal_frequency\", \"worst\": {NAME: value}, \"w\", "
+               "\"nominal_sigma\", \"worst_sigma\", \"upper_sigma\"}",
+       .run = run_wcgain});
+  add_plant_options(*wcgain, *wcgain_options, true);
+  add_common_options(*wcgain, *wcgain_options);
 }
 
 }  // namespace quell::cli

@@ -69,7 +69,7 @@ constexpr std::array kFamilies{
     CommandFamily{"dss", quell::cli::add_dss_command},
     CommandFamily{"era", quell::cli::add_era_command},
     CommandFamily{"n4sid", quell::cli::add_n4sid_command},
-    CommandFamily{"mussv robstab", quell::cli::add_robust_commands},
+    CommandFamily{"mussv robstab wcgain", quell::cli::add_robust_commands},
 };
 
 std::vector<std::string> split_names(std::string_view names) {

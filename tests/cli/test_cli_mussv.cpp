@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_fixture.hpp"
+#include "one_line_errors.hpp"
 #include "quell/io/model_file.hpp"
 #include "quell/linalg/types.hpp"
 #include "quell/lti/interconnect.hpp"
@@ -88,22 +89,15 @@ TEST_F(CliTest, RobstabOfASeriesSpringLoop) {
 TEST_F(CliTest, MussvBadInputIsOneLineAndExitTwo) {
   file("M.json", R"({"re": [[0, 4], [1, 0]]})");
   file("N.json", R"({"x": 1})");
-  const struct {
-    const char* args;
-    const char* message;
-  } cases[] = {
-      {"mussv M.json --blocks '1,1;2,0'",
-       "M.json: M is 2x2 but the block structure '1,1;2,0' needs 3x3"},
-      {"mussv M.json --blocks '1,x'", "block structure '1,x': row 1 is '1,x'"},
-      {"mussv N.json --blocks 1,1", "N.json: missing variable 'A'"},
-      {"robstab M.json --blocks 1,1", "M.json: missing variable 'A'"},
-  };
-  for (const auto& c : cases) {
-    const CliResult run = quell(c.args);
-    EXPECT_EQ(run.status, 2) << c.args;
-    EXPECT_NE(run.err.find(c.message), std::string::npos) << c.args << ": " << run.err;
-    EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
-  }
+  expect_one_line_errors(
+      {
+          {"mussv M.json --blocks '1,1;2,0'",
+           "M.json: M is 2x2 but the block structure '1,1;2,0' needs 3x3"},
+          {"mussv M.json --blocks '1,x'", "block structure '1,x': row 1 is '1,x'"},
+          {"mussv N.json --blocks 1,1", "N.json: missing variable 'A'"},
+          {"robstab M.json --blocks 1,1", "M.json: missing variable 'A'"},
+      },
+      [this](const std::string& args) { return quell(args); });
 }
 
 }  // namespace

@@ -1,0 +1,27 @@
+// The uncertain plant of `quell wcgain` and `quell robstab --controller`: a second-order model
+// from a matrix file (M, K, F, Cd; C, Cv, Ca optional, zero when absent) and its uncertain
+// parameters from repeated `--param` options.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "quell/robust/uncertain_model.hpp"
+
+namespace quell::cli {
+
+// M q̈ + C q̇ + K q = F u, y = Cd q + Cv q̇ + Ca q̈ from the variables of a .json or .mat file.
+// Throws FileError for a missing M, K, F or Cd, InvalidArgument (naming the file) for sizes that
+// disagree.
+SecondOrderSystem read_second_order_system(const std::string& path);
+
+// One `--param` value: "spring,NAME,NOMINAL,LOWER,UPPER,A,B" (a spring between DOFs A and B,
+// 0-based, B = −1 for ground) or "mass,NAME,NOMINAL,LOWER,UPPER,DOF[,DOF...]" (a lumped mass on
+// those DOFs), for a model of n DOFs. Throws InvalidArgument naming the value and what is wrong.
+AffineParameter parse_affine_parameter(const std::string& text, Eigen::Index n);
+
+// The plant of the file with the parameters (at least one).
+UncertainModel read_uncertain_plant(const std::string& path,
+                                    const std::vector<std::string>& params);
+
+}  // namespace quell::cli
