@@ -1,15 +1,18 @@
 // Google Benchmarks of the linalg module: Lyapunov and Riccati solvers and expm on seeded
 // lightly damped modal systems (the thesis structure: 2×2 blocks [0 1; −ω² −2ζω], ζ = 5e-5); the
-// SVD (all vectors, values only, 12 leading pairs) and the Cholesky factor of random matrices.
+// SVD (all vectors, values only, 12 leading pairs) and the Cholesky factor of random matrices;
+// the SB10YD minimum-phase fit of a D scale's magnitude (100 frequencies, orders 2 and 4).
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <complex>
 #include <random>
 
 #include "quell/linalg/cholesky.hpp"
 #include "quell/linalg/expm.hpp"
 #include "quell/linalg/generalized_lyap.hpp"
 #include "quell/linalg/lyap.hpp"
+#include "quell/linalg/minimum_phase_fit.hpp"
 #include "quell/linalg/riccati.hpp"
 #include "quell/linalg/svd.hpp"
 #include "quell/linalg/sylvester.hpp"
@@ -186,5 +189,20 @@ void BM_GeneralizedLyapchol(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(quell::glyapchol(g.A, g.E, g.B));
 }
 BENCHMARK(BM_GeneralizedLyapchol)->Arg(60)->Arg(200)->Unit(benchmark::kMillisecond);
+
+// The magnitude of a lightly damped second-order lead over four decades, fitted at each order.
+void BM_MinimumPhaseFit(benchmark::State& state) {
+  const Eigen::Index n = 100;
+  quell::Vector w(n), magnitude(n);
+  for (Eigen::Index k = 0; k < n; ++k) {
+    w(k) = std::pow(10.0, -2.0 + 4.0 * k / (n - 1));
+    const std::complex<double> s(0.0, w(k));
+    magnitude(k) = std::abs((s * s + 2.0 * s + 4.0) / (s * s + 0.5 * s + 1.0));
+  }
+  for (auto _ : state)
+    benchmark::DoNotOptimize(
+        quell::fit_minimum_phase(w, magnitude, static_cast<int>(state.range(0))).D);
+}
+BENCHMARK(BM_MinimumPhaseFit)->Arg(2)->Arg(4)->Unit(benchmark::kMicrosecond);
 
 }  // namespace

@@ -27,6 +27,7 @@ quell_module(linalg
     hinf_central_controller.cpp
     invariant_zeros.cpp
     structured_singular_value.cpp
+    minimum_phase_fit.cpp
     matrix_logarithm.cpp
     pole_placement.cpp
     minimal_realization.cpp

@@ -507,4 +507,19 @@ void dtrsyl_(const char* trana, const char* tranb, const quell::fortran::fint* i
              double* c, const quell::fortran::fint* ldc, double* scale, quell::fortran::fint* info,
              quell::fortran::fchar_len, quell::fortran::fchar_len);
 
+// For μ-synthesis's D scales (src/linalg/minimum_phase_fit.cpp): SB10YD (SLICOT) fits frequency
+// data (RFRDAT + j IFRDAT at OMEGA, LENDAT ≥ 2 points, ascending, ≥ 0) by a stable minimum-phase
+// SISO system of order N (N ≤ LENDAT − 1; on exit the order obtained) with FLAG = 1: A (N×N,
+// upper Hessenberg), B, C (N), D (1). Only the magnitude of the data is used (complex cepstrum,
+// Oppenheim & Schafer 1989; least squares by DGELSY). IWORK max(2, 2N + 1), LDWORK and LZWORK as
+// its documentation gives. INFO 1..6: a bilinear transformation, the poles, the inverse system
+// (D ≈ 0), the zeros or the realization could not be computed.
+void sb10yd_(const quell::fortran::fint* discfl, const quell::fortran::fint* flag,
+             const quell::fortran::fint* lendat, const double* rfrdat, const double* ifrdat,
+             const double* omega, quell::fortran::fint* n, double* a,
+             const quell::fortran::fint* lda, double* b, double* c, double* d, const double* tol,
+             quell::fortran::fint* iwork, double* dwork, const quell::fortran::fint* ldwork,
+             quell::fortran::fcomplex* zwork, const quell::fortran::fint* lzwork,
+             quell::fortran::fint* info);
+
 }  // extern "C"

@@ -8,6 +8,7 @@ quell_test(test_linalg
     test_closed_loop_schur.cpp
     test_dare.cpp
     test_xerbla.cpp
+    test_minimum_phase_fit.cpp
     test_expm.cpp
     test_svd.cpp
     test_eigenvalues.cpp
