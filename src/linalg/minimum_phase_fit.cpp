@@ -11,9 +11,10 @@
 #include "quell/base/error.hpp"
 
 namespace quell {
-namespace {
 
 using fortran::fint;
+
+namespace {
 
 constexpr fint kCepstrumPoints = 2048;  // SB10YD's HNPTS
 
