@@ -1,9 +1,14 @@
 // quell era RESPONSE --inputs M: a discrete state-space model from an impulse response record
 // by the eigensystem realization algorithm; quell n4sid INPUT OUTPUT: from input and output
-// records by subspace identification. Both print the singular values that show the order and
-// the modal frequencies and damping of the identified model.
+// records by subspace identification; quell ident DATA --inputs ... --outputs ...: the same from
+// named columns of one record (issue 22's contract). All print the singular values that show the
+// order and the modal frequencies and damping of the identified model. quell modes DATA ...
+// --orders A:B: the stabilization diagram over those orders and the modes it selects.
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
+#include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <memory>
 #include <numbers>
@@ -13,6 +18,7 @@
 #include "quell/base/error.hpp"
 #include "quell/identification/era.hpp"
 #include "quell/identification/n4sid.hpp"
+#include "quell/identification/stabilization_diagram.hpp"
 #include "quell/io/json_value.hpp"
 #include "quell/io/model_file.hpp"
 #include "quell/io/time_series_file.hpp"
@@ -25,6 +31,25 @@ struct N4sidCommandOptions {
   N4sidOptions n4sid;
   std::string method = "n4sid";
   std::string output;
+  bool json = false;
+};
+
+struct IdentCommandOptions {
+  std::string data;
+  std::vector<std::string> inputs, outputs;
+  std::string order = "auto";
+  std::string method = "n4sid";
+  Eigen::Index block_rows = 0;
+  std::string output;
+  bool json = false;
+};
+
+struct ModesCommandOptions {
+  std::string data;
+  std::vector<std::string> inputs, outputs;
+  std::string orders = "2:30";
+  std::string method = "n4sid";
+  Eigen::Index block_rows = 0;
   bool json = false;
 };
 
@@ -79,6 +104,10 @@ void report(const StateSpace& model, const Vector& singular_values, Eigen::Index
                mode["damping"].get<double>());
 }
 
+SubspaceMethod method_of(const std::string& name) {
+  return name == "moesp" ? SubspaceMethod::moesp : SubspaceMethod::n4sid;
+}
+
 void run_era(const EraCommandOptions& options) {
   const TimeSeries record = read_time_series(options.response);
   const EraResult r = era(markov_of(record, options.inputs, options.response),
@@ -94,9 +123,119 @@ void run_n4sid(const N4sidCommandOptions& options) {
           "{} and {}: the input and output records must have the same times", options.input,
           options.output_record);
   N4sidOptions settings = options.n4sid;
-  settings.method = options.method == "moesp" ? SubspaceMethod::moesp : SubspaceMethod::n4sid;
+  settings.method = method_of(options.method);
   const IdentifiedModel r = n4sid(u.values(), y.values(), Ts, settings);
   report(r.model, r.singular_values, r.order, options.output, options.json);
+}
+
+// The columns `names` of the record, side by side; a name the record lacks is refused with the
+// flag that gave it and the record's columns.
+Matrix columns_of(const TimeSeries& record, const std::vector<std::string>& names,
+                  const std::string& flag, const std::string& path) {
+  Matrix columns(record.samples(), Eigen::Index(names.size()));
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    const auto& have = record.names();
+    const auto it = std::find(have.begin(), have.end(), names[k]);
+    require(it != have.end(), "{}: {} names '{}', which is not a column (the columns are: t, {})",
+            path, flag, names[k], fmt::join(have, ", "));
+    columns.col(Eigen::Index(k)) = record.values().col(it - have.begin());
+  }
+  return columns;
+}
+
+// The positive integer that is all of `text`, else 0.
+Eigen::Index positive_integer(std::string_view text) {
+  Eigen::Index value = 0;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  return error == std::errc() && end == text.data() + text.size() && value >= 1 ? value : 0;
+}
+
+// --order: a positive number of states, or auto (0: the largest singular value gap).
+Eigen::Index order_of(const std::string& text) {
+  if (text == "auto") return 0;
+  const Eigen::Index order = positive_integer(text);
+  require(order >= 1, "--order: expected a positive number of states or auto, got '{}'", text);
+  return order;
+}
+
+// --orders A:B, 1 <= A < B.
+std::pair<Eigen::Index, Eigen::Index> orders_of(const std::string& text) {
+  const std::size_t colon = std::min(text.find(':'), text.size());
+  const Eigen::Index first = positive_integer(std::string_view(text).substr(0, colon));
+  const Eigen::Index last =
+      colon < text.size() ? positive_integer(std::string_view(text).substr(colon + 1)) : 0;
+  require(first >= 1 && last > first, "--orders: expected MIN:MAX with 1 <= MIN < MAX, got '{}'",
+          text);
+  return {first, last};
+}
+
+void run_ident(const IdentCommandOptions& options) {
+  const TimeSeries record = read_time_series(options.data);
+  const Matrix u = columns_of(record, options.inputs, "--inputs", options.data);
+  const Matrix y = columns_of(record, options.outputs, "--outputs", options.data);
+  N4sidOptions settings;
+  settings.method = method_of(options.method);
+  settings.order = order_of(options.order);
+  settings.block_rows = options.block_rows;
+  const IdentifiedModel r = n4sid(u, y, sample_time(record, options.data), settings);
+  report(r.model, r.singular_values, r.order, options.output, options.json);
+}
+
+nlohmann::json mode_json(const IdentifiedMode& mode) {
+  return {{"frequency_hz", json_number(mode.frequency_hz)},
+          {"frequency", json_number(mode.frequency)},
+          {"damping", json_number(mode.damping)}};
+}
+
+// The diagram as JSON: per order its poles and their stability, then the selected modes with
+// their shapes at the outputs.
+nlohmann::json diagram_json(const StabilizationDiagram& diagram) {
+  nlohmann::json orders = nlohmann::json::array(), selected = nlohmann::json::array();
+  for (const StabilizationOrder& order : diagram.orders) {
+    nlohmann::json poles = nlohmann::json::array();
+    for (const StabilizationPole& pole : order.poles) {
+      nlohmann::json entry = mode_json(pole.mode);
+      entry["stable_frequency"] = pole.stable_frequency;
+      entry["stable_damping"] = pole.stable_damping;
+      entry["stable_shape"] = pole.stable_shape;
+      entry["stable"] = pole.stable();
+      poles.push_back(entry);
+    }
+    orders.push_back({{"order", order.order}, {"poles", poles}});
+  }
+  for (const SelectedMode& mode : diagram.selected) {
+    nlohmann::json entry = mode_json(mode.mode);
+    entry["stable_orders"] = mode.stable_orders;
+    entry["shape"] = json_complex(mode.mode.shape);
+    selected.push_back(entry);
+  }
+  return {{"block_rows", diagram.block_rows}, {"orders", orders}, {"selected", selected}};
+}
+
+void run_modes(const ModesCommandOptions& options) {
+  const auto [first, last] = orders_of(options.orders);
+  const TimeSeries record = read_time_series(options.data);
+  const Matrix u = columns_of(record, options.inputs, "--inputs", options.data);
+  const Matrix y = columns_of(record, options.outputs, "--outputs", options.data);
+  const StabilizationDiagram diagram = stabilization_diagram(
+      u, y, sample_time(record, options.data), first, last,
+      {.method = method_of(options.method), .block_rows = options.block_rows});
+  if (options.json) return print_json(diagram_json(diagram));
+  fmt::print(
+      "stabilization over orders {}..{} ({} block rows); f d s: stable in frequency, "
+      "damping, shape\n",
+      first, last, diagram.block_rows);
+  for (const StabilizationOrder& order : diagram.orders) {
+    fmt::print("{:>4}", order.order);
+    for (const StabilizationPole& pole : order.poles)
+      fmt::print("  {:.5g} Hz {}{}{}", pole.mode.frequency_hz, pole.stable_frequency ? 'f' : '.',
+                 pole.stable_damping ? 'd' : '.', pole.stable_shape ? 's' : '.');
+    fmt::print("\n");
+  }
+  fmt::print("selected modes:\n");
+  for (const SelectedMode& mode : diagram.selected)
+    fmt::print("{:>14.6g} Hz  damping {:.6g}  stable at {} orders\n", mode.mode.frequency_hz,
+               mode.mode.damping, mode.stable_orders);
 }
 
 constexpr const char* kReportJson =
@@ -151,6 +290,57 @@ void add_n4sid_command(CLI::App& app) {
   command->add_option("-o,--output", options->output, "identified model file (.mat or .json)");
   command->add_flag("--json", options->json, kReportJson);
   command->callback([options] { run_n4sid(*options); });
+}
+
+void add_ident_commands(CLI::App& app) {
+  auto options = std::make_shared<IdentCommandOptions>();
+  CLI::App* command = app.add_subcommand(
+      "ident", "subspace identification: a discrete model from named columns of one record");
+  command->add_option("DATA", options->data, "time series: t, then named input and output columns")
+      ->required();
+  command->add_option("--inputs", options->inputs, "input columns, comma-separated")
+      ->delimiter(',')
+      ->required();
+  command->add_option("--outputs", options->outputs, "output columns, comma-separated")
+      ->delimiter(',')
+      ->required();
+  command->add_option("--order", options->order,
+                      "states, or auto (default: the largest gap of the singular values)");
+  command->add_option("--method", options->method, "n4sid (default) or moesp")
+      ->check(CLI::IsMember({"n4sid", "moesp"}));
+  command
+      ->add_option("--block-rows", options->block_rows,
+                   "block rows s of the Hankel matrices (default: 15, or max(2 order, 10))")
+      ->check(CLI::NonNegativeNumber);
+  command->add_option("-o,--output", options->output, "identified model file (.mat or .json)");
+  command->add_flag("--json", options->json, kReportJson);
+  command->callback([options] { run_ident(*options); });
+
+  auto modes = std::make_shared<ModesCommandOptions>();
+  CLI::App* diagram = app.add_subcommand(
+      "modes", "modal parameters: a stabilization diagram over model orders and its stable modes");
+  diagram->add_option("DATA", modes->data, "time series: t, then named input and output columns")
+      ->required();
+  diagram->add_option("--inputs", modes->inputs, "input columns, comma-separated")
+      ->delimiter(',')
+      ->required();
+  diagram->add_option("--outputs", modes->outputs, "output columns, comma-separated")
+      ->delimiter(',')
+      ->required();
+  diagram->add_option("--orders", modes->orders, "model orders MIN:MAX (default 2:30)");
+  diagram->add_option("--method", modes->method, "n4sid (default) or moesp")
+      ->check(CLI::IsMember({"n4sid", "moesp"}));
+  diagram
+      ->add_option("--block-rows", modes->block_rows,
+                   "block rows s of the Hankel matrices (default: those of order MAX)")
+      ->check(CLI::NonNegativeNumber);
+  diagram->add_flag(
+      "--json", modes->json,
+      "print {\"block_rows\", \"orders\": [{\"order\", \"poles\": [{\"frequency_hz\", "
+      "\"frequency\", \"damping\", \"stable_frequency\", \"stable_damping\", "
+      "\"stable_shape\", \"stable\"}]}], \"selected\": [{..., \"stable_orders\", "
+      "\"shape\"}]}");
+  diagram->callback([modes] { run_modes(*modes); });
 }
 
 }  // namespace quell::cli

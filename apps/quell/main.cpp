@@ -71,6 +71,7 @@ constexpr std::array kFamilies{
     CommandFamily{"n4sid", quell::cli::add_n4sid_command},
     CommandFamily{"mussv robstab", quell::cli::add_robust_commands},
     CommandFamily{"update", quell::cli::add_update_command},
+    CommandFamily{"ident modes", quell::cli::add_ident_commands},
 };
 
 std::vector<std::string> split_names(std::string_view names) {

@@ -5,4 +5,6 @@ quell_module(identification
   SOURCES
     era.cpp
     n4sid.cpp
-  DEPENDS quell::lti)
+    modal_parameters.cpp
+    stabilization_diagram.cpp
+  DEPENDS quell::lti quell::modal)

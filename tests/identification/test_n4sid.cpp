@@ -69,7 +69,7 @@ TEST(N4sid, IdentifiesTheSystemOfNoiseFreeRecordsByBothMethods) {
 
 // Oracle: the contract in n4sid.hpp and subspace_identification.hpp.
 TEST(N4sid, BadInputNamesWhatIsWrong) {
-  const Matrix u = Matrix::Ones(30, 1), y = Matrix::Ones(30, 1);
+  const Matrix u = Vector::LinSpaced(30, 0.0, 1.0), y = Matrix::Ones(30, 1);
   EXPECT_THAT([&] { n4sid(u, y, 0.0); }, ThrowsMessage<InvalidArgument>(HasSubstr("Ts")));
   EXPECT_THAT(
       [&] { n4sid(u, y, 0.1, {.block_rows = 10}); },
@@ -78,6 +78,19 @@ TEST(N4sid, BadInputNamesWhatIsWrong) {
               ThrowsMessage<InvalidArgument>(HasSubstr("u has 30 samples and y 29")));
   EXPECT_THAT([&] { n4sid(u, y, 0.1, {.order = 3, .block_rows = 3}); },
               ThrowsMessage<InvalidArgument>(HasSubstr("order must be in 0..2")));
+  // 30 samples of 1 input and 1 output: (30 + 1)/(2·3) = 5 block rows, 4 states; order 5 needs
+  // 2·3·6 − 1 = 35 samples.
+  EXPECT_THAT([&] { n4sid(u, y, 0.1, {.order = 5}); },
+              ThrowsMessage<InvalidArgument>(
+                  HasSubstr("order 5 is larger than the data allow: 30 samples of 1 inputs and 1 "
+                            "outputs give at most 5 block rows, so at most 4 states (an order n "
+                            "needs 35 samples)")));
+  Matrix dc(30, 2);
+  dc << u, Matrix::Constant(30, 1, 0.5);
+  EXPECT_THAT([&] { n4sid(dc, y, 0.1); },
+              ThrowsMessage<InvalidArgument>(
+                  HasSubstr("input 2 is constant (0.5) over the 30 samples: it is not "
+                            "persistently exciting")));
 }
 
 }  // namespace

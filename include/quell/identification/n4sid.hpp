@@ -21,9 +21,19 @@ struct IdentifiedModel {
   Eigen::Index order = 0;
 };
 
+// The block rows s that n4sid uses for `samples` samples of m inputs and l outputs: the options'
+// block_rows, or max(2·order, 10) (15 for an automatic order) capped by the samples, at least 2.
+// Throws InvalidArgument for block_rows < 0 and for an order the automatic rows cannot reach
+// ("order N is larger than the data allow: ... at most K states", K = s − 1 with s =
+// (samples + 1)/(2(m + l + 1))).
+Eigen::Index n4sid_block_rows(const N4sidOptions& options, Eigen::Index samples, Eigen::Index m,
+                              Eigen::Index l);
+
 // u (samples × m) and y (samples × l) sampled together at Ts. Throws InvalidArgument for Ts ≤ 0,
-// records too short for the block rows (samples ≥ 2(m + l + 1)s − 1; the message names the
-// minimum), or the errors of subspace_identification; NumericalError as it.
+// a constant input column ("input J is constant (...): it is not persistently exciting"), the
+// errors of n4sid_block_rows, records too short for the block rows
+// (samples ≥ 2(m + l + 1)s − 1; the message names the minimum), or the errors of
+// subspace_identification; NumericalError as it.
 IdentifiedModel n4sid(const Matrix& u, const Matrix& y, double Ts,
                       const N4sidOptions& options = {});
 
