@@ -60,7 +60,8 @@ TEST(StabilizationDiagram, SelectsTheThreeModesAndNoNoisePoleWithOnePercentNoise
   const Matrix y = with_noise(three.record(20000, u).y, 0.01);
   const StabilizationDiagram diagram = stabilization_diagram(u, y, three.Ts, 2, 20);
   // 1 % output noise over 20000 samples: the frequencies to 0.1 %, the damping ratios (the
-  // ratios of small numbers) to 5 %, the shapes to 1 % (measured below a third of these).
+  // ratios of small numbers) to 5 %, the shapes to 1 % (measured: frequencies 3.5e-5 relative,
+  // damping 4.6e-3 relative, at worst, the 13 Hz mode).
   constexpr double kFrequencyTol = 1e-3, kDampingTol = 0.05, kShapeTol = 0.01;
   expect_selected(diagram, three, kFrequencyTol, kDampingTol, kShapeTol);
 }
