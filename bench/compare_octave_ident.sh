@@ -1,0 +1,100 @@
+#!/usr/bin/env bash
+# Side by side with GNU Octave's control package (issue 22): subspace identification by N4SID and
+# MOESP, both on SLICOT IB01AD/IB01BD (Van Overschee & De Moor 1994; Verhaegen & Dewilde 1992),
+# on the same record. The record (made by Octave, seeded): 5 sampled modes (10 states; 8, 14,
+# .., 32 Hz, ζ = 0.01) at Ts = 0.002 s, 2 white-noise inputs, 3 outputs, 1e5 samples, output
+# noise 1e-3 of each output's RMS (noise-free, Octave's n4sid fails in its Kalman gain, IB01BD info 7);
+# order 10 with 20 block rows on both sides. quell is timed as a whole CLI process (`quell ident
+# data.csv ... -o m.json`: start, reading the 6 × 1e5 CSV, identifying, writing the model),
+# Octave inside one running Octave on data in memory (median of 3; its n4sid/moesp also compute
+# the Kalman gain and the initial state, IB01CD, which quell ident does not). The poles: the
+# largest distance between Octave's and quell's (matched nearest first) and each side's largest
+# distance to the true poles.
+# Octave's moesp stops in IB01BD (XERBLA: parameter 30, its workspace) on this record: its line
+# then shows "failed" and quell's alone.
+# Prints one line per method: name, Octave s, quell s, ratio (Octave / quell, > 1: quell
+# faster), |quell − Octave|, |Octave − true|, |quell − true|.
+# Usage: bench/compare_octave_ident.sh [BUILD_DIR]   (not part of `make test`; ~1 minute)
+set -euo pipefail
+root="$(cd "$(dirname "$0")/.." && pwd)"
+build="$(cd "${1:-$root/build/release}" && pwd)"
+command -v octave >/dev/null || "$root/scripts/install-deps.sh" octave octave-control
+quell="$build/apps/quell/quell"
+work="$(mktemp -d)"
+trap 'rm -rf "$work"' EXIT
+cp "$root/bench/octave_common.m" "$work/"
+cd "$work"
+
+cat > make_record.m <<'OCTAVE'
+pkg load control
+source("octave_common.m");
+randn("seed", 22);
+Ts = 0.002; modes = 5; A = zeros(2 * modes);
+for k = 1:modes
+  w = 2 * pi * (8 + 6 * (k - 1)); zeta = 0.01;
+  r = exp(-zeta * w * Ts); phi = w * sqrt(1 - zeta^2) * Ts;
+  A(2*k-1:2*k, 2*k-1:2*k) = r * [cos(phi), sin(phi); -sin(phi), cos(phi)];
+end
+sys = ss(A, randn(10, 2), randn(3, 10), zeros(3, 2), Ts);
+N = 1e5; t = (0:N-1)' * Ts; u = randn(N, 2);
+y = lsim(sys, u, t);
+y = y + 1e-3 * std(y) .* randn(N, 3);  % noise-free, Octave's Kalman gain (IB01BD) fails
+f = fopen("data.csv", "w"); fprintf(f, "t,u1,u2,y1,y2,y3\n");
+fprintf(f, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", [t, u, y]'); fclose(f);
+save("-mat7-binary", "record.mat", "u", "y", "Ts", "A");
+OCTAVE
+
+cat > identify.m <<'OCTAVE'
+pkg load control
+source("octave_common.m");
+load record.mat
+dat = iddata(y, u, Ts);
+truth = eig(A);
+for method = {"n4sid", "moesp"}
+  f = str2func(method{1});
+  try
+    t = median_time(@() f(dat, 10, "s", 20), 3);
+    identified = f(dat, 10, "s", 20);
+    p = eig(identified.a);
+    printf("%s %.6g", method{1}, t); printf(" %.17g %.17g", [real(p), imag(p)]'); printf("\n");
+  catch failure
+    fprintf(stderr, "octave %s failed: %s\n", method{1}, failure.message);
+  end
+end
+printf("true"); printf(" %.17g %.17g", [real(truth), imag(truth)]'); printf("\n");
+OCTAVE
+
+octave --no-gui --quiet make_record.m
+octave --no-gui --quiet identify.m > octave.txt
+for method in n4sid moesp; do
+  start=$(date +%s.%N)
+  "$quell" ident data.csv --inputs u1,u2 --outputs y1,y2,y3 --order 10 --block-rows 20 \
+    --method "$method" -o "$method.json" >/dev/null
+  end=$(date +%s.%N)
+  echo "$method $(echo "$end - $start" | bc -l) $("$quell" poles "$method.json" --json)" >> quell.txt
+done
+
+python3 - <<'PYTHON'
+import json
+octave = {line.split()[0]: line.split()[1:] for line in open("octave.txt")}
+def poles(numbers):
+    values = [float(x) for x in numbers]
+    return [complex(values[i], values[i + 1]) for i in range(0, len(values), 2)]
+def distance(a, b):  # the largest distance of a pole of a to its nearest unmatched pole of b
+    b = list(b); worst = 0.0
+    for p in a:
+        q = min(b, key=lambda q: abs(p - q)); b.remove(q); worst = max(worst, abs(p - q))
+    return worst
+truth = poles(octave["true"])
+print(f"{'method':8} {'octave s':>9} {'quell s':>9} {'ratio':>7} {'|q-o|':>9} {'|o-true|':>9} {'|q-true|':>9}")
+for line in open("quell.txt"):
+    method, seconds, rest = line.split(" ", 2)
+    q = [complex(re, im) for re, im in json.loads(rest)["poles"]]
+    if method not in octave:
+        print(f"{method:8} {'failed':>9} {float(seconds):9.4f} {'':>7} {'':>9} {'':>9} "
+              f"{distance(q, truth):9.2e}")
+        continue
+    o_seconds, o = float(octave[method][0]), poles(octave[method][1:])
+    print(f"{method:8} {o_seconds:9.4f} {float(seconds):9.4f} {o_seconds / float(seconds):7.2f} "
+          f"{distance(q, o):9.2e} {distance(o, truth):9.2e} {distance(q, truth):9.2e}")
+PYTHON
