@@ -47,7 +47,9 @@ void BM_EraHammerRecord(benchmark::State& state) {
 }
 BENCHMARK(BM_EraHammerRecord)->Arg(200)->Arg(800)->Unit(benchmark::kMillisecond);
 
-// Five sampled modes (10 states), 2 inputs, 3 outputs driven by seeded white noise.
+// Five sampled modes (10 states), 2 inputs, 3 outputs driven by seeded white noise, with output
+// noise of 1e-3. Noise-free the same record took 2.8 s instead of 0.08 s at 1e5 samples (not
+// traced; likely IB01AD leaving its fast Cholesky path for QR on a singular correlation matrix).
 struct SubspaceRecord {
   quell::Matrix u, y;
 };
@@ -63,7 +65,8 @@ SubspaceRecord subspace_record(Eigen::Index samples) {
   SubspaceRecord record{random(samples, 2), {}};
   record.y = quell::lsim(sys, record.u,
                          quell::Vector::LinSpaced(samples, 0.0, 0.002 * double(samples - 1)))
-                 .y;
+                 .y +
+             1e-3 * random(samples, 3);
   return record;
 }
 
