@@ -13,6 +13,7 @@
 #include "quell/base/error.hpp"
 #include "quell/fem/fe_model.hpp"
 #include "quell/fem/matrix_market.hpp"
+#include "quell/fem/pose.hpp"
 #include "quell/fem/structure.hpp"
 #include "quell/io/atomic_file.hpp"
 #include "quell/io/json_value.hpp"
@@ -20,7 +21,6 @@
 #include "quell/modal/modal_analysis.hpp"
 #include "quell/modal/modal_import.hpp"
 #include "quell/modal/mode_classification.hpp"
-#include "quell/fem/pose.hpp"
 #include "quell/modal/mode_tracking.hpp"
 #include "quell/study/model_spec.hpp"
 
