@@ -46,9 +46,9 @@ inline std::vector<std::string_view> lines(std::string_view text) {
   return result;
 }
 
-// The number of line breaks ('\n') in `text`, by memchr from line to line (glibc's is vectorized:
-// std::count took about 4.6 instructions a byte on a 77 MB CSV file, this about 0.5 for its
-// 80-byte rows).
+// The number of line breaks ('\n') in `text`, by memchr from line to line (glibc's is vectorized;
+// std::count took 4.6 instructions a byte: `quell sim` of a 2·10⁵-row, 15 MB CSV file runs 58M
+// fewer instructions with this, callgrind).
 inline std::size_t count_line_breaks(std::string_view text) {
   std::size_t count = 0;
   const char* p = text.data();
