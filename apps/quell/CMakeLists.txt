@@ -1,4 +1,5 @@
-add_executable(quell
+# The command line's objects, compiled once for the two executables below.
+add_library(quell_cli OBJECT
   main.cpp
   cmd_info.cpp
   cmd_poles.cpp
@@ -34,12 +35,33 @@ add_executable(quell
   uncertain_plant_input.cpp
 
   interrupt_cleanup.cpp)
-target_link_libraries(quell PRIVATE quell::analysis quell::simulation quell::io quell::modal quell::reduction quell::control quell::vibration quell::hardware quell::codegen quell::yaml
-                                    quell::signal quell::study quell::report quell::identification quell::robust quell::sweep CLI11::CLI11
-                                    quell_warnings)
+set(quell_cli_libraries quell::analysis quell::simulation quell::io quell::modal quell::reduction
+    quell::control quell::vibration quell::hardware quell::codegen quell::yaml quell::signal
+    quell::study quell::report quell::identification quell::robust quell::sweep quell::updating
+    CLI11::CLI11)
+target_link_libraries(quell_cli PRIVATE ${quell_cli_libraries} quell_warnings)
 # A position-dependent executable, though the libraries are PIC for the Python extension: a PIE
 # start spends ~6 ms more in relocations (15 against 9 ms for `quell --version`). Its third-party
 # libraries come from their static archives (cmake/quellDependencies.cmake).
-set_target_properties(quell PROPERTIES POSITION_INDEPENDENT_CODE OFF QUELL_STATIC_DEPENDENCIES ON)
-target_link_options(quell PRIVATE -no-pie)
-target_link_libraries(quell PRIVATE quell::updating)
+set_target_properties(quell_cli PROPERTIES POSITION_INDEPENDENT_CODE OFF)
+# `quell` has no MPI in its process; under an MPI launcher `quell sweep` replaces itself with
+# `quell-mpi` beside it, the same objects on OpenMPI (src/sweep/CMakeLists.txt says why).
+add_executable(quell $<TARGET_OBJECTS:quell_cli>)
+target_link_libraries(quell PRIVATE ${quell_cli_libraries} quell_sweep_without_mpi)
+set(quell_executables quell)
+if(TARGET quell_sweep_mpi)
+  add_executable(quell-mpi $<TARGET_OBJECTS:quell_cli>)
+  target_link_libraries(quell-mpi PRIVATE ${quell_cli_libraries} quell_sweep_mpi)
+  add_dependencies(quell quell-mpi)
+  list(APPEND quell_executables quell-mpi)
+endif()
+# SLICOT and then LAPACK last: with the MPI archives after the modules, CMake's order of the static
+# archives put OpenBLAS before SLICOT, whose LAPACK calls were then unresolved.
+foreach(executable IN LISTS quell_executables)
+  target_link_libraries(${executable} PRIVATE slicot::slicot quell_lapack)
+endforeach()
+set_target_properties(${quell_executables} PROPERTIES POSITION_INDEPENDENT_CODE OFF
+                                                      QUELL_STATIC_DEPENDENCIES ON)
+foreach(executable IN LISTS quell_executables)
+  target_link_options(${executable} PRIVATE -no-pie)
+endforeach()

@@ -4,12 +4,16 @@
 // a sweep killed at any moment (Ctrl-C, SIGKILL, a node lost) is continued with --resume;
 // `quell sweep export` writes the store as CSV, `quell sweep merge` joins the stores of shards.
 #include <fmt/format.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <iterator>
 #include <memory>
 #include <optional>
@@ -249,6 +253,30 @@ int run_mpi(const SweepCommandOptions& options) {
   return 0;
 }
 
+// Under an MPI launcher, `quell` (without MPI in its process: src/sweep/CMakeLists.txt) becomes
+// `quell-mpi` beside it with the same arguments and environment — execv keeps the process and its
+// launcher's variables, by which MPI_Init finds the rank (the wrapper-script pattern of mpirun).
+// Returns when there is no quell-mpi; throws FileError when it cannot be started.
+void become_quell_mpi() {
+  std::error_code error;
+  const fs::path mpi = fs::read_symlink("/proc/self/exe", error).parent_path() / "quell-mpi";
+  if (error || !fs::exists(mpi, error)) return;
+  std::ifstream in("/proc/self/cmdline", std::ios::binary);  // size 0 to stat: read to the end
+  const std::string command_line{std::istreambuf_iterator<char>(in), {}};
+  std::vector<std::string> arguments;
+  for (std::size_t start = 0; start < command_line.size();) {
+    const std::size_t end = std::min(command_line.find('\0', start), command_line.size());
+    arguments.emplace_back(command_line.substr(start, end - start));
+    start = end + 1;
+  }
+  std::vector<char*> argv;
+  for (std::string& argument : arguments) argv.push_back(argument.data());
+  argv.push_back(nullptr);
+  ::execv(mpi.c_str(), argv.data());
+  throw FileError(fmt::format("{}: cannot start it under the MPI launcher ({})", mpi.string(),
+                              std::strerror(errno)));
+}
+
 void run(const SweepCommandOptions& options) {
   // One BLAS thread per worker: the pool or the ranks are the parallelism, and the records are
   // then the same bits however the sweep runs (quell/linalg/blas_threads.hpp).
@@ -257,6 +285,7 @@ void run(const SweepCommandOptions& options) {
     run_threads(options);
     return;
   }
+  if (!sweep::mpi_available()) become_quell_mpi();
   require(sweep::mpi_available(),
           "quell was built without MPI: run the sweep without mpirun, or split it with --shard "
           "i/N and quell sweep merge");

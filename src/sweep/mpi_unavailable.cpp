@@ -1,6 +1,8 @@
-// The MPI interface of the sweep module in a build without MPI (CMake found no MPI): a sweep
-// started by an MPI launcher is refused with this message (each rank would otherwise run the
-// whole grid into one store), and --shard is the way to split a sweep.
+// The MPI interface of the sweep module without MPI: linked by the `quell` executable (which
+// replaces itself with `quell-mpi` under an MPI launcher, src/sweep/CMakeLists.txt) and by every
+// executable of a build where CMake found no MPI. A sweep started by an MPI launcher is then
+// refused with this message (each rank would otherwise run the whole grid into one store), and
+// --shard is the way to split a sweep.
 #include <cstdlib>
 
 #include "quell/base/error.hpp"

@@ -40,5 +40,5 @@ if(TARGET MPI::MPI_CXX AND MPIEXEC_EXECUTABLE)
   target_compile_definitions(test_cli_sweep_mpi PRIVATE QUELL_EXE="$<TARGET_FILE:quell>"
                                                        QUELL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                        MPIEXEC="${MPIEXEC_EXECUTABLE}")
-  add_dependencies(test_cli_sweep_mpi quell)
+  add_dependencies(test_cli_sweep_mpi quell quell-mpi)
 endif()

@@ -1,8 +1,10 @@
 // A sweep distributed over MPI ranks (docs/sweep.md, `mpirun -n N quell sweep …`): rank 0 is the
 // dispatcher and the only writer, ranks 1 … N−1 are workers that ask for a point, run it and
 // send its record back with the next request (dynamic self-scheduling: a slow point holds up
-// only its rank). Built on OpenMPI when CMake finds MPI (mpi_available()); otherwise every
-// function here but the first two throws InvalidArgument "quell was built without MPI".
+// only its rank). Implemented by one of two archives an executable links
+// (src/sweep/CMakeLists.txt): quell_sweep_mpi on OpenMPI (mpi_available()), or
+// quell_sweep_without_mpi, where every function here but the first two throws InvalidArgument
+// "quell was built without MPI".
 #pragma once
 
 #include <cstdint>
