@@ -18,7 +18,7 @@ kMinimumCallSeconds = 0.2
 kLongestGapFraction = 0.5
 
 
-def long_simulation():
+def simulation(samples):
     n = 60
     rng = np.random.default_rng(1)
     omega = np.logspace(1, 3, n // 2)
@@ -26,10 +26,21 @@ def long_simulation():
     for k, w in enumerate(omega):
         A[2 * k:2 * k + 2, 2 * k:2 * k + 2] = [[0, 1], [-w * w, -0.01 * w]]
     sys_ = quell.ss(A, rng.standard_normal((n, 1)), rng.standard_normal((1, n)), 0)
-    samples = 2_000_000  # >= 0.2 s even on an idle machine (0.12 s measured for 400 000)
     T = np.arange(samples) * 1e-4
     U = rng.standard_normal((samples, 1))
     return lambda: quell.lsim(sys_, U, T)
+
+
+def long_simulation():
+    """A simulation sized from a timed short one to last about 2.5 x kMinimumCallSeconds on this
+    machine (lsim's speed changes with its threads and with quell's versions)."""
+    probe_samples = 200_000
+    probe = simulation(probe_samples)
+    start = time.perf_counter()
+    probe()
+    seconds = max(time.perf_counter() - start, 1e-3)
+    scale = 2.5 * kMinimumCallSeconds / seconds
+    return simulation(int(probe_samples * min(max(scale, 1.0), 200.0)))
 
 
 def test_another_thread_runs_while_quell_computes():
