@@ -99,6 +99,41 @@ from ._quell import (
     zero,
     zeros,
 )
+# Robust analysis (issue 19) and identification (issue 22): python/src/robust.cpp,
+# identification.cpp, with MATLAB's names.
+from ._quell import (
+    AffineParameter,
+    EraResult,
+    IdentifiedMode,
+    IdentifiedModel,
+    MussvFrequencyResult,
+    MussvResult,
+    PhysicalRobustStability,
+    RobustStabilityMargin,
+    SelectedMode,
+    StabilizationDiagram,
+    StabilizationOrder,
+    StabilizationPole,
+    UncertainModel,
+    UncertainParameter,
+    WorstCaseGain,
+    era,
+    instantiate,
+    lumped_mass,
+    modal_parameters,
+    mussv,
+    mussv_frequency,
+    n4sid,
+    robstab,
+    robstab_plant,
+    spring,
+    stabilization_diagram,
+    uncertain_second_order,
+    ureal,
+    ureal_percent,
+    usample,
+    wcgain,
+)
 from . import fem, modal, study
 from . import codegen, hardware
 
@@ -119,6 +154,15 @@ __all__ += [
     "UnstableBalred", "WeightedBalred", "allmargin", "balred_unstable", "ctrb", "d2c", "d2d",
     "damp", "diskmargin", "dlyap", "dss", "h2syn", "initial_response", "lyap", "margin", "minreal",
     "obsv", "place", "thiran", "weighted_balred", "zero", "zeros",
+]
+__all__ += [
+    "AffineParameter", "EraResult", "IdentifiedMode", "IdentifiedModel", "MussvFrequencyResult",
+    "MussvResult", "PhysicalRobustStability", "RobustStabilityMargin", "SelectedMode",
+    "StabilizationDiagram", "StabilizationOrder", "StabilizationPole", "UncertainModel",
+    "UncertainParameter", "WorstCaseGain", "era", "instantiate", "lumped_mass",
+    "modal_parameters", "mussv", "mussv_frequency", "n4sid", "robstab", "robstab_plant", "spring",
+    "stabilization_diagram", "uncertain_second_order", "ureal", "ureal_percent", "usample",
+    "wcgain",
 ]
 
 

@@ -12,10 +12,12 @@ from __future__ import annotations
 import numpy as _np
 
 from . import _quell
-from ._quell import ModalModel, ModalPlant, ModalSolution, read_modal_table
+from ._quell import (ModalModel, ModalPlant, ModalSolution, ModeTracking, TrackedPose,
+                     read_modal_table, track_modes)
 from ._quell import modal_model as _modal_model
 
-__all__ = ["ModalModel", "ModalPlant", "ModalSolution", "analysis", "model", "read_table",
+__all__ = ["ModalModel", "ModalPlant", "ModalSolution", "ModeTracking", "TrackedPose", "analysis",
+           "model", "read_table", "track_modes",
            "state_space"]
 
 

@@ -78,5 +78,9 @@ ModredMethod parse_balred_method(std::string_view method);
 void bind_hardware(nb::module_& m);
 // Controller code: realize_controller, emit_c99, float32_error_bound.
 void bind_codegen(nb::module_& m);
+// Robust analysis: mussv, robstab, uncertain second-order plants, wcgain.
+void bind_robust(nb::module_& m);
+// Identification: n4sid, era, modal_parameters, stabilization_diagram.
+void bind_identification(nb::module_& m);
 
 }  // namespace quell::python

@@ -22,4 +22,6 @@ NB_MODULE(_quell, m) {
   quell::python::bind_toolbox_control(m);
   quell::python::bind_hardware(m);
   quell::python::bind_codegen(m);
+  quell::python::bind_robust(m);
+  quell::python::bind_identification(m);
 }

@@ -1,6 +1,8 @@
 // Structures and their modal models: structure files and assembly (include/quell/fem/), modal
 // analysis of K z = w^2 M z, modal tables, and the modal state-space model of thesis eqs. 3-32 to
-// 3-35 (include/quell/modal/). The package exposes them as quell.fem and quell.modal.
+// 3-35 (include/quell/modal/); configuration-dependent structures placed at a pose by forward
+// kinematics (fem/forward_kinematics.hpp) and their modes tracked across poses by MAC
+// (modal/mode_tracking.hpp). The package exposes them as quell.fem and quell.modal.
 #include <nanobind/eigen/dense.h>
 #include <nanobind/eigen/sparse.h>
 #include <nanobind/stl/filesystem.h>
@@ -14,12 +16,15 @@
 #include "bindings.hpp"
 #include "quell/base/error.hpp"
 #include "quell/fem/fe_model.hpp"
+#include "quell/fem/forward_kinematics.hpp"
+#include "quell/fem/pose.hpp"
 #include "quell/fem/structure.hpp"
 #include "quell/modal/modal_analysis.hpp"
 #include "quell/modal/modal_damping.hpp"
 #include "quell/modal/modal_import.hpp"
 #include "quell/modal/modal_model.hpp"
 #include "quell/modal/modal_state_space.hpp"
+#include "quell/modal/mode_tracking.hpp"
 #include "quell/modal/plant_spec.hpp"
 
 namespace quell::python {
@@ -56,6 +61,57 @@ std::vector<std::string> names_of_nodes(const fem::Structure& s) {
   return names;
 }
 
+// The joint variables' names of a structure, in declaration order.
+std::vector<std::string> joint_variable_names(const fem::Structure& s) {
+  std::vector<std::string> names;
+  for (const fem::JointVariable& variable : s.joint_variables) names.push_back(variable.name);
+  return names;
+}
+
+void bind_poses(nb::module_& m) {
+  nb::class_<fem::Pose>(m, "Pose", "Joint variable values: angles [rad], extensions [m].")
+      .def_ro("values", &fem::Pose::values);
+  m.def("parse_pose", &fem::parse_pose, "structure"_a, "text"_a,
+        "A pose of the structure's joint variables from 'q2=30deg,q4=0.25' (angles with a deg "
+        "suffix or in radians, extensions in metres; unnamed variables at 0). Raises "
+        "InvalidArgument for an unknown name or a value outside the variable's range.");
+  m.def("parse_pose_sweep", &fem::parse_pose_sweep, "structure"_a, "text"_a, "base"_a = fem::Pose{},
+        "The poses of 'q3=0:15:90deg' (first:step:last) or 'q3=0,30deg' from the base pose.");
+  m.def(
+      "at_pose",
+      [](const fem::Structure& s, const fem::Pose& pose) {
+        return fem::structure_at_pose(s, pose);
+      },
+      "structure"_a, "pose"_a, nb::call_guard<nb::gil_scoped_release>(),
+      "The structure with its nodes placed at the pose by forward kinematics (assemble it for "
+      "K and M there).");
+  m.def(
+      "at_pose",
+      [](const fem::Structure& s, std::string_view text) {
+        return fem::structure_at_pose(s, fem::parse_pose(s, text));
+      },
+      "structure"_a, "pose"_a, nb::call_guard<nb::gil_scoped_release>(),
+      "The structure at the pose 'q2=30deg,q4=0.25'.");
+
+  nb::class_<TrackedPose>(m, "TrackedPose", "The tracked modes at one pose.")
+      .def_ro("pose", &TrackedPose::pose)
+      .def_ro("frequencies_hz", &TrackedPose::frequencies_hz, "tracked order")
+      .def_ro("mac", &TrackedPose::mac, "with the same mode at the previous pose")
+      .def_ro("order", &TrackedPose::order, "0-based place of each among this pose's modes");
+  nb::class_<ModeTracking>(m, "ModeTracking", "Modes followed across poses by MAC.")
+      .def_ro("rigid_modes", &ModeTracking::rigid_modes)
+      .def_ro("poses", &ModeTracking::poses);
+  m.def(
+      "track_modes",
+      [](const fem::Structure& s, const std::vector<fem::Pose>& poses, Eigen::Index modes) {
+        return track_modes(s, poses, {.modes = modes});
+      },
+      "structure"_a, "poses"_a, "modes"_a = 10, nb::call_guard<nb::gil_scoped_release>(),
+      "The lowest `modes` modes at each pose, each flexible mode paired with the mode of the "
+      "next pose of largest MAC. Raises NumericalError naming the mode and the poses when a "
+      "pairing falls below MAC 0.5 (take smaller steps).");
+}
+
 }  // namespace
 
 void bind_structures(nb::module_& m) {
@@ -67,7 +123,9 @@ void bind_structures(nb::module_& m) {
                    [](const fem::Structure& s) {
                      return s.dimension == fem::Dimension::plane ? "plane" : "space";
                    })
-      .def_ro("mechanisms", &fem::Structure::mechanisms, "declared rigid-body modes");
+      .def_ro("mechanisms", &fem::Structure::mechanisms, "declared rigid-body modes")
+      .def_prop_ro("joint_variables", &joint_variable_names,
+                   "names of the joint variables (a pose gives their values)");
   m.def("read_structure", &fem::read_structure, "path"_a, nb::call_guard<nb::gil_scoped_release>(),
         "Reads and validates a structure file. Raises FileError 'FILE:LINE:COLUMN: FIELD: what "
         "is wrong' (a YAML error, a missing or unknown key or name, a zero-length link, ...).");
@@ -151,6 +209,7 @@ void bind_structures(nb::module_& m) {
       "The modal state-space model of thesis eqs. 3-32 to 3-35: inputs like 'u=tip:uy', "
       "'tau=torque(a:rz,b:rz)', 'base(uy):disturbance'; outputs like 'y=tip:uy:acc'; zeta one "
       "damping ratio for all modes or one per mode. Raises InvalidArgument naming the spec.");
+  bind_poses(m);
 }
 
 }  // namespace quell::python

@@ -1,0 +1,226 @@
+// Robust analysis (include/quell/robust/): the structured singular value of a matrix and over
+// frequency (mussv.hpp, mussv_frequency.hpp: SLICOT AB13MD and quell's D/G scaling for the upper
+// bound, the Packard–Doyle power iteration for the lower), robust stability of an M–Δ loop or of
+// an uncertain plant under a controller (robstab.hpp), and the worst-case gain (wcgain.hpp). The
+// uncertain plants are second-order models M q'' + C q' + K q = F u with springs and lumped masses
+// as uncertain parameters (uncertain_model.hpp: the exact LFT, one real block per parameter).
+#include <nanobind/eigen/dense.h>
+#include <nanobind/eigen/sparse.h>
+#include <nanobind/stl/optional.h>
+#include <nanobind/stl/string.h>
+#include <nanobind/stl/string_view.h>
+#include <nanobind/stl/vector.h>
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "bindings.hpp"
+#include "quell/lti/second_order_system.hpp"
+#include "quell/lti/state_space.hpp"
+#include "quell/robust/block_structure.hpp"
+#include "quell/robust/mussv.hpp"
+#include "quell/robust/mussv_frequency.hpp"
+#include "quell/robust/robstab.hpp"
+#include "quell/robust/uncertain_model.hpp"
+#include "quell/robust/uncertain_parameter.hpp"
+#include "quell/robust/wcgain.hpp"
+
+namespace quell::python {
+
+using namespace nb::literals;
+
+namespace {
+
+MussvOptions mussv_options(int restarts, std::uint64_t seed) {
+  return {.restarts = restarts, .seed = seed};
+}
+
+void bind_mussv(nb::module_& m) {
+  nb::class_<MussvResult>(m, "MussvResult",
+                          "Bounds of the structured singular value: lower <= mu <= upper.")
+      .def_ro("upper", &MussvResult::upper)
+      .def_ro("lower", &MussvResult::lower, "1/sigma_max(Delta) of the perturbation found")
+      .def_ro("Delta", &MussvResult::Delta,
+              "a worst perturbation, block diagonal, det(I - M Delta) = 0 (zero if lower = 0)")
+      .def_ro("D", &MussvResult::D, "the scalings certifying the upper bound, one per block")
+      .def_ro("G", &MussvResult::G);
+  m.def(
+      "mussv",
+      [](const ComplexMatrix& M, std::string_view blocks, int restarts, std::uint64_t seed) {
+        const BlockStructure structure = parse_block_structure(blocks);
+        return without_gil([&] { return mussv(M, structure, mussv_options(restarts, seed)); });
+      },
+      "M"_a, "blocks"_a, "restarts"_a = 4, "seed"_a = 1,
+      "MATLAB mussv of a constant complex matrix M for the block structure in mussv notation, "
+      "one block per ';'-separated row: 'n,m' a full complex n x m block, 'n,0' a repeated "
+      "complex scalar, '-n,0' a repeated real scalar (e.g. '1,1;-2,0'). Seeded: the same inputs "
+      "give the same bounds. Raises InvalidArgument naming the structure or the size that "
+      "disagrees.");
+
+  nb::class_<MussvFrequencyResult>(m, "MussvFrequencyResult",
+                                   "mu bounds over frequency and their peaks (rad/s).")
+      .def_ro("frequency", &MussvFrequencyResult::frequency)
+      .def_ro("upper", &MussvFrequencyResult::upper)
+      .def_ro("lower", &MussvFrequencyResult::lower)
+      .def_ro("peak_upper", &MussvFrequencyResult::peak_upper)
+      .def_ro("peak_upper_frequency", &MussvFrequencyResult::peak_upper_frequency)
+      .def_ro("peak_lower", &MussvFrequencyResult::peak_lower)
+      .def_ro("peak_lower_frequency", &MussvFrequencyResult::peak_lower_frequency)
+      .def_ro("worst", &MussvFrequencyResult::worst)
+      .def_prop_ro("gap", &MussvFrequencyResult::gap, "peak_upper / peak_lower");
+  m.def(
+      "mussv_frequency",
+      [](const StateSpace& M, std::string_view blocks, const Vector& w) {
+        const BlockStructure structure = parse_block_structure(blocks);
+        return without_gil([&] { return mussv_frequency(M, structure, w); });
+      },
+      "M"_a, "blocks"_a, "w"_a,
+      "mussv of M(jw) (discrete: M(e^{jwTs})) at the frequencies w (rad/s, ascending), refined "
+      "by golden-section search around the largest peaks of the upper bound.");
+}
+
+void bind_robstab(nb::module_& m) {
+  nb::class_<RobustStabilityMargin>(
+      m, "RobustStabilityMargin",
+      "MATLAB robstab: stable for every ||Delta|| < lower; a Delta of norm upper destabilizes.")
+      .def_ro("lower", &RobustStabilityMargin::lower)
+      .def_ro("upper", &RobustStabilityMargin::upper, "inf if no destabilizing Delta was found")
+      .def_ro("critical_frequency", &RobustStabilityMargin::critical_frequency, "rad/s")
+      .def_ro("Delta", &RobustStabilityMargin::Delta)
+      .def_ro("mu", &RobustStabilityMargin::mu);
+  nb::class_<PhysicalRobustStability>(
+      m, "PhysicalRobustStability",
+      "robstab of an uncertain plant under a controller, the worst case in physical values.")
+      .def_ro("margin", &PhysicalRobustStability::margin,
+              "for each parameter normalized to [-1, 1] over its range")
+      .def_ro("destabilizing", &PhysicalRobustStability::destabilizing,
+              "the parameter values of margin.Delta (empty if none was found)")
+      .def_ro("poles", &PhysicalRobustStability::poles,
+              "of the closed loop with the plant at those values")
+      .def_ro("critical_pole", &PhysicalRobustStability::critical_pole)
+      .def_ro("axis_distance", &PhysicalRobustStability::axis_distance);
+  m.def(
+      "robstab",
+      [](const StateSpace& M, std::string_view blocks) {
+        const BlockStructure structure = parse_block_structure(blocks);
+        return without_gil([&] { return robstab(M, structure); });
+      },
+      "M"_a, "blocks"_a,
+      "Robust stability margin of the loop M - Delta (M stable, Delta in the block structure, "
+      "mussv notation): 1 / peak mu over frequency, lower and upper bound.");
+}
+
+void bind_uncertain_models(nb::module_& m) {
+  nb::class_<UncertainParameter>(m, "UncertainParameter",
+                                 "A real parameter: nominal value in [lower, upper].")
+      .def_ro("name", &UncertainParameter::name)
+      .def_ro("nominal", &UncertainParameter::nominal)
+      .def_ro("lower", &UncertainParameter::lower)
+      .def_ro("upper", &UncertainParameter::upper);
+  m.def("ureal", &uncertain_range, "name"_a, "nominal"_a, "lower"_a, "upper"_a,
+        "MATLAB ureal with a 'Range'. Raises InvalidArgument for an empty or inverted range or a "
+        "nominal value outside it.");
+  m.def("ureal_percent", &uncertain_percent, "name"_a, "nominal"_a, "percent"_a,
+        "MATLAB ureal with 'Percentage': nominal +- percent %.");
+
+  nb::class_<AffineParameter>(m, "AffineParameter",
+                              "An uncertain parameter and where it enters M or K.")
+      .def_ro("parameter", &AffineParameter::parameter)
+      .def_ro("pattern", &AffineParameter::pattern);
+  m.def("lumped_mass", &lumped_mass, "parameter"_a, "dofs"_a, "n"_a,
+        "A lumped mass on the DOFs (0-based) of an n-DOF model: M + m * sum e_i e_i^T.");
+  m.def("spring", &spring, "parameter"_a, "a"_a, "b"_a, "n"_a,
+        "A spring between DOFs a and b (0-based; b = -1: to ground) of an n-DOF model.");
+
+  nb::class_<UncertainModel>(
+      m, "UncertainModel",
+      "The exact LFT of a second-order model with affine uncertain parameters: P with the "
+      "perturbation channels first (one real repeated block per parameter).")
+      .def_ro("P", &UncertainModel::P)
+      .def_ro("parameters", &UncertainModel::parameters)
+      .def_ro("repetitions", &UncertainModel::repetitions)
+      .def_prop_ro("blocks", [](const UncertainModel& u) { return to_string(u.blocks()); });
+  m.def(
+      "uncertain_second_order",
+      [](const Eigen::SparseMatrix<double>& M, const Eigen::SparseMatrix<double>& C,
+         const Eigen::SparseMatrix<double>& K, const Matrix& F, const Matrix& Cd,
+         const std::vector<AffineParameter>& parameters, const std::optional<Matrix>& Cv,
+         const std::optional<Matrix>& Ca) {
+        const Matrix zero = Matrix::Zero(Cd.rows(), Cd.cols());
+        const Matrix no_base = Matrix::Zero(Cd.rows(), F.cols());
+        const SecondOrderSystem system{.M = M,
+                                       .C = C,
+                                       .K = K,
+                                       .F = F,
+                                       .Cd = Cd,
+                                       .Cv = Cv.value_or(zero),
+                                       .Ca = Ca.value_or(zero),
+                                       .base_displacement = no_base,
+                                       .base_velocity = no_base,
+                                       .base_acceleration = no_base,
+                                       .input_names = numbered_names("u", F.cols()),
+                                       .output_names = numbered_names("y", Cd.rows())};
+        return without_gil([&] { return uncertain_second_order(system, parameters); });
+      },
+      "M"_a, "C"_a, "K"_a, "F"_a, "Cd"_a, "parameters"_a, "Cv"_a = nb::none(), "Ca"_a = nb::none(),
+      "M q'' + C q' + K q = F u, y = Cd q + Cv q' + Ca q'' (M, C, K scipy.sparse; Cv, Ca zero "
+      "when None) with the uncertain springs and masses: the uncertain plant that "
+      "robstab_plant, wcgain and usample take. Raises InvalidArgument naming the matrix whose "
+      "size disagrees.");
+  m.def(
+      "instantiate",
+      [](const UncertainModel& model, const std::vector<double>& values) {
+        return without_gil([&] { return instantiate(model, values); });
+      },
+      "model"_a, "values"_a, "The plant at the parameter values (physical units, one each).");
+  m.def("usample", &usample, "model"_a, "count"_a, "seed"_a = 1,
+        nb::call_guard<nb::gil_scoped_release>(),
+        "count seeded samples of the parameters, uniform in their ranges (MATLAB usample).");
+  m.def(
+      "robstab_plant",
+      [](const UncertainModel& plant, const StateSpace& K) {
+        return without_gil([&] { return robstab(plant, K); });
+      },
+      "plant"_a, "K"_a,
+      "Robust stability of the uncertain plant in negative feedback with the controller K, the "
+      "destabilizing parameter values and the closed-loop poles at them.");
+}
+
+void bind_wcgain(nb::module_& m) {
+  nb::class_<WorstCaseGain>(m, "WorstCaseGain",
+                            "MATLAB wcgain: lower <= worst-case H-infinity gain <= upper.")
+      .def_ro("lower", &WorstCaseGain::lower, "the gain of the loop at `worst`")
+      .def_ro("upper", &WorstCaseGain::upper)
+      .def_ro("lower_frequency", &WorstCaseGain::lower_frequency)
+      .def_ro("upper_frequency", &WorstCaseGain::upper_frequency)
+      .def_ro("worst", &WorstCaseGain::worst, "the parameter values, physical units")
+      .def_ro("nominal", &WorstCaseGain::nominal)
+      .def_ro("nominal_frequency", &WorstCaseGain::nominal_frequency)
+      .def_ro("frequency", &WorstCaseGain::frequency)
+      .def_ro("nominal_sigma", &WorstCaseGain::nominal_sigma)
+      .def_ro("worst_sigma", &WorstCaseGain::worst_sigma)
+      .def_ro("upper_sigma", &WorstCaseGain::upper_sigma)
+      .def_prop_ro("gap", &WorstCaseGain::gap);
+  m.def(
+      "wcgain",
+      [](const UncertainModel& plant, const StateSpace& K) {
+        return without_gil([&] { return wcgain(plant, K); });
+      },
+      "plant"_a, "K"_a,
+      "Worst-case gain of the channel d -> e of the uncertain plant's loop with the controller "
+      "K (u = -K y; y the plant's last K.nu() outputs, u its last K.ny() inputs; d and e the "
+      "others) over the parameter ranges, with the worst parameter values.");
+}
+
+}  // namespace
+
+void bind_robust(nb::module_& m) {
+  bind_mussv(m);
+  bind_robstab(m);
+  bind_uncertain_models(m);
+  bind_wcgain(m);
+}
+
+}  // namespace quell::python

@@ -1,0 +1,192 @@
+"""Robust analysis, identification and poses from Python (issues 19, 20, 22) against closed forms
+and against the CLI of the same build on the same data."""
+
+import json
+
+import numpy as np
+import pytest
+import scipy.sparse as sp
+
+import quell
+
+# The lower bound's power iteration and AB13MD's upper bound meet on these small problems to
+# AB13MD's accuracy; the closed forms below are exact.
+kMu = 1e-6
+# Identification from noise-free records of a system of the identified order: exact to rounding
+# (tests/identification use 1e-8 relative as well).
+kIdentified = 1e-8
+# Frequencies of two paths through the same library (at_pose + modal analysis in Python, `quell
+# modal --pose` in the CLI): the same arithmetic, printed with 17 digits.
+kSamePath = 1e-12
+
+
+def test_mussv_of_a_full_block_is_the_largest_singular_value():
+    rng = np.random.default_rng(3)
+    M = rng.standard_normal((3, 3)) + 1j * rng.standard_normal((3, 3))
+    r = quell.mussv(M, "3,3")
+    sigma = np.linalg.svd(M, compute_uv=False)[0]
+    assert r.upper == pytest.approx(sigma, rel=kMu)
+    assert r.lower == pytest.approx(sigma, rel=kMu)
+    # Its worst perturbation makes I - M Delta singular, at norm 1/mu.
+    assert abs(np.linalg.det(np.eye(3) - M @ r.Delta)) < 1e-9
+    assert np.linalg.svd(r.Delta, compute_uv=False)[0] == pytest.approx(1 / r.lower, rel=1e-9)
+
+
+def test_mussv_of_a_diagonal_matrix_with_scalar_blocks_is_its_largest_entry(cli):
+    M = np.diag([2.0, 3.0j])
+    r = quell.mussv(M, "1,1;1,1")
+    assert r.upper == pytest.approx(3.0, rel=kMu)
+    assert r.lower == pytest.approx(3.0, rel=kMu)
+    (cli.cwd / "M.json").write_text(json.dumps({"re": [[2, 0], [0, 0]], "im": [[0, 0], [0, 3]]}))
+    theirs = cli.json("mussv", "M.json", "--blocks", "1,1;1,1")
+    assert theirs["upper"] == pytest.approx(r.upper, rel=1e-14)
+    assert theirs["lower"] == pytest.approx(r.lower, rel=1e-14)
+
+
+def test_robstab_of_a_real_scalar_loop_is_one_over_its_dc_gain():
+    # M(s) = 2/(s + 1) with a real delta: mu(M(jw)) = |M(jw)| where M(jw) is real, i.e. at w = 0.
+    M = quell.ss([[-1.0]], [[1.0]], [[2.0]], 0)
+    r = quell.robstab(M, "-1,0")
+    assert r.lower == pytest.approx(0.5, rel=kMu)
+    assert r.upper == pytest.approx(0.5, rel=kMu)
+    assert r.critical_frequency == pytest.approx(0.0, abs=1e-9)
+
+
+def two_resonators():
+    # tests/cli/test_cli_wcgain.cpp: two unit masses on springs 100 and k2 in [60, 160], c = 0.1,
+    # one force on both, e = y = v1 + v2; under u = -0.2 y the worst case is k2 = 100, gain 4 at
+    # 10 rad/s (2/(c + 2 g)).
+    M = sp.identity(2, format="csc")
+    C = sp.csc_matrix(np.diag([0.1, 0.1]))
+    K = sp.csc_matrix(np.diag([100.0, 80.0]))
+    F = np.ones((2, 2))
+    Cd = np.zeros((2, 2))
+    Cv = np.ones((2, 2))
+    k2 = quell.spring(quell.ureal("k2", 80, 60, 160), 1, -1, 2)
+    return quell.uncertain_second_order(M, C, K, F, Cd, [k2], Cv=Cv)
+
+
+def test_wcgain_of_two_resonators_is_their_coincidence(cli):
+    plant = two_resonators()
+    assert plant.blocks == "-1,0"
+    K = quell.gain(np.array([[0.2]]))
+    r = quell.wcgain(plant, K)
+    assert r.lower == pytest.approx(4.0, rel=1e-8)
+    assert r.worst[0] == pytest.approx(100.0, rel=1e-4)
+    assert r.lower <= r.upper <= 1.05 * r.lower
+    # The same through the CLI on the same data.
+    (cli.cwd / "plant.json").write_text(json.dumps({
+        "M": [[1, 0], [0, 1]], "C": [[0.1, 0], [0, 0.1]], "K": [[100, 0], [0, 80]],
+        "F": [[1, 1], [1, 1]], "Cd": [[0, 0], [0, 0]], "Cv": [[1, 1], [1, 1]]}))
+    quell.save_model(K, cli.cwd / "K.mat")
+    theirs = cli.json("wcgain", "plant.json", "--controller", "K.mat", "--param",
+                      "spring,k2,80,60,160,1,-1")
+    assert theirs["lower"] == pytest.approx(r.lower, rel=1e-12)
+    assert theirs["upper"] == pytest.approx(r.upper, rel=1e-12)
+
+
+def test_an_instantiated_plant_has_the_poles_of_its_parameter_values():
+    plant = two_resonators()
+    sys = quell.instantiate(plant, [120.0])
+    # Open loop: each mass on its own spring, s^2 + 0.1 s + k = 0.
+    expected = np.concatenate([np.roots([1, 0.1, 100.0]), np.roots([1, 0.1, 120.0])])
+    assert np.sort_complex(sys.poles()) == pytest.approx(np.sort_complex(expected), rel=1e-12)
+    samples = quell.usample(plant, 50, seed=7)
+    assert len(samples) == 50 and all(60 <= s[0] <= 160 for s in samples)
+    assert quell.usample(plant, 50, seed=7) == samples
+
+
+def mode_system(Ts):
+    """A discrete model of two modes (2 and 5 Hz, damping 0.02 and 0.05), one input, two
+    outputs: the poles exp(s Ts) are known in closed form."""
+    modes = [(2 * np.pi * 2, 0.02), (2 * np.pi * 5, 0.05)]
+    A = np.zeros((4, 4))
+    for k, (w, z) in enumerate(modes):
+        A[2 * k:2 * k + 2, 2 * k:2 * k + 2] = [[0, 1], [-w * w, -2 * z * w]]
+    continuous = quell.ss(A, [[0], [1], [0], [1]], [[1, 0, 1, 0], [0, 1, 0, -1]], 0)
+    return quell.c2d(continuous, Ts), modes
+
+
+def discrete_poles(modes, Ts):
+    poles = []
+    for w, z in modes:
+        s = -z * w + 1j * w * np.sqrt(1 - z * z)
+        poles += [np.exp(s * Ts), np.exp(np.conj(s) * Ts)]
+    return np.sort_complex(np.array(poles))
+
+
+@pytest.mark.parametrize("method", ["n4sid", "moesp"])
+def test_n4sid_recovers_the_poles_of_noise_free_records(method):
+    Ts = 0.01
+    sys, modes = mode_system(Ts)
+    rng = np.random.default_rng(11)
+    u = rng.standard_normal((2000, 1))
+    y = quell.lsim(sys, u, np.arange(2000) * Ts).y
+    r = quell.n4sid(u, y, Ts, order=4, method=method)
+    assert r.order == 4
+    assert r.model.dt == pytest.approx(Ts)
+    assert np.sort_complex(r.model.poles()) == pytest.approx(discrete_poles(modes, Ts),
+                                                             rel=kIdentified)
+    identified = quell.modal_parameters(r.model)
+    assert [m.frequency for m in identified] == pytest.approx([w for w, _ in modes], rel=1e-7)
+    assert [m.damping for m in identified] == pytest.approx([z for _, z in modes], rel=1e-6)
+
+
+def test_era_realizes_the_impulse_response():
+    Ts = 0.01
+    sys, modes = mode_system(Ts)
+    # Markov parameters h0 = D, hk = C A^(k-1) B.
+    markov = [sys.D] + [sys.C @ np.linalg.matrix_power(sys.A, k - 1) @ sys.B for k in range(1, 60)]
+    r = quell.era(markov, Ts, order=4)
+    assert np.sort_complex(r.model.poles()) == pytest.approx(discrete_poles(modes, Ts),
+                                                             rel=kIdentified)
+
+
+def test_the_stabilization_diagram_selects_the_true_modes():
+    Ts = 0.01
+    sys, modes = mode_system(Ts)
+    rng = np.random.default_rng(5)
+    u = rng.standard_normal((3000, 1))
+    y = quell.lsim(sys, u, np.arange(3000) * Ts).y
+    # 0.1 % output noise: the orders above the true one then fit noise modes, not rounding.
+    y += 1e-3 * np.std(y, axis=0) * rng.standard_normal(y.shape)
+    d = quell.stabilization_diagram(u, y, Ts, 2, 8)
+    assert [o.order for o in d.orders] == list(range(2, 9))
+    # Within the stability criterion's 1 % frequency tolerance of the true modes.
+    assert [s.mode.frequency for s in d.selected] == pytest.approx([w for w, _ in modes],
+                                                                   rel=1e-2)
+
+
+def test_a_structure_at_a_pose_has_the_clis_frequencies(cli, example):
+    path = example("two_link/structure.yaml")
+    s = quell.fem.read_structure(path)
+    assert s.joint_variables == ["q2"]
+    pose = quell.fem.parse_pose(s, "q2=30deg")
+    assert pose.values["q2"] == pytest.approx(np.pi / 6, rel=1e-15)
+    ours = quell.modal.analysis(quell.fem.at_pose(s, "q2=30deg"), modes=8).omega / (2 * np.pi)
+    theirs = cli.json("modal", path, "--modes", "8", "--pose", "q2=30deg")["frequencies_hz"]
+    assert ours == pytest.approx(theirs, rel=kSamePath, abs=1e-9)
+
+
+def test_tracked_modes_at_each_pose_are_that_poses_modes(example):
+    s = quell.fem.read_structure(example("two_link/structure.yaml"))
+    poses = quell.fem.parse_pose_sweep(s, "q2=0:30:90deg")
+    tracking = quell.modal.track_modes(s, poses, modes=6)
+    assert len(tracking.poses) == 4
+    for tracked in tracking.poses:
+        alone = quell.modal.analysis(quell.fem.at_pose(s, tracked.pose), modes=10).omega
+        alone_hz = alone / (2 * np.pi)
+        assert tracked.frequencies_hz == pytest.approx(alone_hz[tracked.order], rel=1e-10,
+                                                       abs=1e-9)
+
+
+def test_bad_input_names_what_is_wrong(example):
+    with pytest.raises(quell.InvalidArgument, match="'1,1;1,1'|block"):
+        quell.mussv(np.eye(3), "1,1;1,1")
+    with pytest.raises(quell.InvalidArgument, match="inverted"):
+        quell.ureal("k", 80, 160, 60)
+    with pytest.raises(quell.InvalidArgument, match="method"):
+        quell.n4sid(np.zeros((10, 1)), np.zeros((10, 1)), 0.1, method="ssest")
+    s = quell.fem.read_structure(example("two_link/structure.yaml"))
+    with pytest.raises(quell.InvalidArgument, match="q3"):
+        quell.fem.parse_pose(s, "q3=1")
