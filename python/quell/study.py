@@ -50,3 +50,36 @@ def run(case: "os.PathLike[str] | str", out: "Optional[os.PathLike[str] | str]" 
     if out is not None:
         result.write_report(out)
     return result
+
+
+class SweepResult:
+    """The records of a sweep, one dict per point in point order (the columns of `quell sweep
+    export`, docs/sweep-store.md: point, swept {path: value}, the scalar columns (None where the
+    case does not compute them), frequencies_hz, hsv, error, seconds); `column(name)` one scalar
+    column as a numpy array (NaN for None)."""
+
+    def __init__(self, description: str, records: list) -> None:
+        self.description = description
+        self.records = records
+
+    def __len__(self) -> int:
+        return len(self.records)
+
+    def column(self, name: str):
+        import numpy as np
+
+        if self.records and name not in self.records[0]:
+            raise KeyError(f"sweep: no column '{name}' (columns: {', '.join(self.records[0])})")
+        return np.array([np.nan if r[name] is None else r[name] for r in self.records], dtype=float)
+
+
+def sweep(case: "os.PathLike[str] | str", over, samples: int = 0, seed: int = 1,
+          threads: int = 1, progress: Optional[Callable[[int, int], None]] = None) -> SweepResult:
+    """Runs the study of the case file at every point of the grid of `over` (a list of
+    'PATH=a:step:b' or 'PATH=v1,v2,...', dotted case-file paths, as `quell sweep --over`), or at
+    `samples` seeded random points in the ranges, on `threads` threads; the values per point are
+    those `quell sweep` stores. `progress(done, total)` after each point. Raises
+    quell.InvalidArgument / quell.FileError for a bad variable or value before any point runs."""
+    description, records = _quell._sweep(os.fspath(case), list(over), samples, seed, threads,
+                                         progress)
+    return SweepResult(description, records)

@@ -82,5 +82,7 @@ void bind_codegen(nb::module_& m);
 void bind_robust(nb::module_& m);
 // Identification: n4sid, era, modal_parameters, stabilization_diagram.
 void bind_identification(nb::module_& m);
+// Sweeps of a case file's study over a grid (_sweep; quell.study.sweep).
+void bind_sweep(nb::module_& m);
 
 }  // namespace quell::python

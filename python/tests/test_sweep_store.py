@@ -62,3 +62,46 @@ def test_store_reads_from_sqlite3(cli, example, tmp_path):
         assert float(line["model.zeta"]) == zeta
         assert [float(line[f"frequencies_hz[{i + 1}]"]) for i in range(20)] == f_hz
         assert [float(line[f"hsv[{i + 1}]"]) for i in range(len(doubles(hsv)))] == doubles(hsv)
+
+
+def test_python_sweep_gives_the_values_of_the_clis_store(cli, example, tmp_path):
+    """quell.study.sweep on 2 threads against `quell sweep` on 1 and its CSV export: the same
+    points, swept values and scalar columns (the export prints the shortest form that reads back
+    as the same double; its rows are sorted by the swept values, which here is point order)."""
+    import quell
+
+    (tmp_path / "small.yaml").write_text(small_case(example))
+    over = ["model.zeta=0.01,0.03", "controller.r=1,10"]
+    args = [a for v in over for a in ("--over", v)]
+    status, _, err = cli("sweep", "small.yaml", *args, "-o", "s.db", "--threads", "1")
+    assert status == 0, err
+    status, _, err = cli("sweep", "export", "s.db", "--csv", "s.csv")
+    assert status == 0, err
+    with open(tmp_path / "s.csv", newline="") as f:
+        exported = list(csv.DictReader(f))
+
+    seen = []
+    result = quell.study.sweep(tmp_path / "small.yaml", over, threads=2,
+                               progress=lambda done, total: seen.append((done, total)))
+    assert len(result) == len(exported) == 4
+    assert seen[-1] == (4, 4)
+    assert [r["point"] for r in result.records] == [0, 1, 2, 3]
+    for ours, theirs in zip(result.records, exported):
+        for path in ("model.zeta", "controller.r"):
+            assert ours["swept"][path] == float(theirs[path])
+        for name in ("modes", "reduced_states", "stable_on_full", "gamma", "rms_closed",
+                     "peak_effort"):
+            if theirs[name] == "":
+                assert ours[name] is None
+            else:
+                assert ours[name] == float(theirs[name])
+    assert list(result.column("rms_closed")) == [r["rms_closed"] for r in result.records]
+
+
+def test_python_sweep_names_a_bad_variable(example, tmp_path):
+    import pytest
+    import quell
+
+    (tmp_path / "small.yaml").write_text(small_case(example))
+    with pytest.raises(quell.InvalidArgument, match="model.nothing"):
+        quell.study.sweep(tmp_path / "small.yaml", ["model.nothing=1,2"])
