@@ -3,10 +3,14 @@ configuration-dependent ones (docs/joint-coordinates.md) placed at a pose:
 
     s = quell.fem.read_structure("examples/two_link/structure.yaml")
     bent = quell.fem.at_pose(s, "q2=30deg")
+
+and updated to measured frequencies (docs/update-targets.md):
+
+    fit = quell.fem.update(s, "targets.yaml", [("materials.aluminium.E", 5e10, 9e10)])
 """
 
-from ._quell import (FeModel, Pose, Structure, assemble, at_pose, parse_pose, parse_pose_sweep,
-                     read_structure)
+from ._quell import (FeModel, ParameterFit, Pose, Structure, TargetFit, UpdateResult, assemble,
+                     at_pose, parse_pose, parse_pose_sweep, read_structure, update)
 
-__all__ = ["FeModel", "Pose", "Structure", "assemble", "at_pose", "parse_pose",
-           "parse_pose_sweep", "read_structure"]
+__all__ = ["FeModel", "ParameterFit", "Pose", "Structure", "TargetFit", "UpdateResult", "assemble",
+           "at_pose", "parse_pose", "parse_pose_sweep", "read_structure", "update"]

@@ -84,5 +84,7 @@ void bind_robust(nb::module_& m);
 void bind_identification(nb::module_& m);
 // Sweeps of a case file's study over a grid (_sweep; quell.study.sweep).
 void bind_sweep(nb::module_& m);
+// FE model updating (update, UpdateResult; quell.fem.update).
+void bind_updating(nb::module_& m);
 
 }  // namespace quell::python

@@ -25,4 +25,5 @@ NB_MODULE(_quell, m) {
   quell::python::bind_robust(m);
   quell::python::bind_identification(m);
   quell::python::bind_sweep(m);
+  quell::python::bind_updating(m);
 }

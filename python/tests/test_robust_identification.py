@@ -190,3 +190,25 @@ def test_bad_input_names_what_is_wrong(example):
     s = quell.fem.read_structure(example("two_link/structure.yaml"))
     with pytest.raises(quell.InvalidArgument, match="q3"):
         quell.fem.parse_pose(s, "q3=1")
+
+
+def test_update_of_the_two_link_example_gives_the_clis_fit(cli, example):
+    """quell.fem.update against `quell update` on examples/two_link (README: Model updating): the
+    same fitted parameters and frequencies, and thesis Table 3.3 met to 0.1 %."""
+    structure = example("two_link/structure_update.yaml")
+    targets = example("two_link/update_targets.yaml")
+    parameters = [("materials.steel.E", 1.5e11, 2.5e11), ("masses[0].mass", 0.0, 0.1),
+                  ("masses[1].mass", 0.0, 0.1)]
+    fit = quell.fem.update(quell.fem.read_structure(structure), targets, parameters)
+    theirs = cli.json("update", structure, "--targets", targets, "--parameters",
+                      ",".join(f"{p}[{lo:g}:{hi:g}]" for p, lo, hi in parameters), "-o",
+                      "updated.yaml")
+    assert [p.path for p in fit.parameters] == [p["path"] for p in theirs["parameters"]]
+    for ours, other in zip(fit.parameters, theirs["parameters"]):
+        assert ours.fitted == pytest.approx(other["fitted"], rel=1e-12, abs=1e-15)
+    assert fit.converged
+    assert max(abs(t.error) for t in fit.targets) < 1e-3
+    assert len(fit.singular_values) == 3
+    with pytest.raises(quell.InvalidArgument, match="stel"):
+        quell.fem.update(quell.fem.read_structure(structure), targets,
+                         [("materials.stel.E", 1e11, 3e11)])
