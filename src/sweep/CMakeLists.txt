@@ -13,6 +13,8 @@ quell_module(sweep
     csv_export.cpp
     merge_stores.cpp
     mpi_launcher.cpp
+    pose_variables.cpp
+    pose_tracking.cpp
   DEPENDS quell::study
   PRIVATE quell::yaml quell::io quell_sqlite3)
 

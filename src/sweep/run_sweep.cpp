@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <iterator>
 #include <mutex>
 
 #include "quell/base/error.hpp"
@@ -16,12 +17,21 @@
 #include "quell/study/case_reader.hpp"
 #include "quell/study/run_study.hpp"
 #include "quell/sweep/case_override.hpp"
+#include "quell/sweep/pose_tracking.hpp"
+#include "quell/sweep/pose_variables.hpp"
 
 namespace quell::sweep {
 namespace {
 
 double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// The tracked modes into the record's arrays after frequencies_hz and hsv (kArrayColumns).
+void record_tracking(PointModeTracking tracking, PointRecord& record) {
+  record.arrays[2] = std::move(tracking.frequencies_hz);
+  record.arrays[3] = std::move(tracking.order);
+  record.arrays[4] = std::move(tracking.mac);
 }
 
 }  // namespace
@@ -40,14 +50,24 @@ std::string case_hash(const SweepCase& sweep_case) {
 study::StudySpec point_spec(const SweepCase& sweep_case, const SweepGrid& grid, Eigen::Index k) {
   require(k >= 0 && k < grid.values.rows(), "point {}: the grid has points 0 to {}", k,
           grid.values.rows() - 1);
-  const Eigen::RowVectorXd row = grid.values.row(k);
-  const std::vector<double> values(row.data(), row.data() + row.size());
-  return study::parse_case(override_fields(sweep_case.text, sweep_case.source, grid.paths, values),
-                           sweep_case.source);
+  std::vector<std::string> fields, joints;
+  std::vector<double> field_values, joint_values;
+  for (std::size_t j = 0; j < grid.paths.size(); ++j) {
+    const bool joint = is_pose_variable(grid.paths[j]);
+    (joint ? joints : fields).push_back(grid.paths[j]);
+    (joint ? joint_values : field_values).push_back(grid.values(k, Eigen::Index(j)));
+  }
+  study::StudySpec spec = study::parse_case(
+      override_fields(sweep_case.text, sweep_case.source, fields, field_values), sweep_case.source);
+  if (!joints.empty()) spec.model.pose = pose_with_values(spec.model.pose, joints, joint_values);
+  return spec;
 }
 
 void check_points(const SweepCase& sweep_case, const SweepGrid& grid) {
-  for (Eigen::Index k = 0; k < grid.values.rows(); ++k) (void)point_spec(sweep_case, grid, k);
+  std::vector<std::string> joints;
+  std::copy_if(grid.paths.begin(), grid.paths.end(), std::back_inserter(joints), is_pose_variable);
+  for (Eigen::Index k = 0; k < grid.values.rows(); ++k)
+    check_pose_variables(point_spec(sweep_case, grid, k).model, joints, sweep_case.source);
 }
 
 PointRecord run_point(const SweepCase& sweep_case, const SweepGrid& grid, Eigen::Index k) {
@@ -55,9 +75,15 @@ PointRecord run_point(const SweepCase& sweep_case, const SweepGrid& grid, Eigen:
   const study::StudySpec spec = point_spec(sweep_case, grid, k);
   PointRecord record;
   try {
-    record = record_study(study::run_study(spec));
+    const study::StudyResult result = study::run_study(spec);
+    record = record_study(result);
+    if (std::any_of(grid.paths.begin(), grid.paths.end(), is_pose_variable))
+      record_tracking(track_point_modes(point_spec(sweep_case, grid, 0).model, spec.model,
+                                        result.model.modes.modes()),
+                      record);
   } catch (const Error& e) {
-    record.error = e.what();
+    // a failed tracking keeps the study's record (its arrays stay empty)
+    record.error = fmt::format("{}{}", record.scalars[0] ? "mode tracking: " : "", e.what());
   }
   record.point = k;
   const Eigen::RowVectorXd row = grid.values.row(k);

@@ -4,6 +4,7 @@
 // in its middle continued with --resume to the same export as an uninterrupted run. Oracle: the
 // uninterrupted single-thread export, and the store's content before and after a refusal.
 #include <fcntl.h>
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <spawn.h>
@@ -12,7 +13,9 @@
 #include <algorithm>
 #include <chrono>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
+#include <numbers>
 #include <sstream>
 #include <thread>
 
@@ -160,6 +163,96 @@ TEST_F(CliSweepTest, SummaryAsJson) {
   EXPECT_NE(run.err.find(" points/s, ETA 0 s\n"), std::string::npos) << run.err;
   const CliResult exported = quell("sweep export s.db --csv s.csv --json");
   EXPECT_EQ(exported.out, "{\"csv\":\"s.csv\",\"missing\":0,\"points\":2,\"rows\":2}\n");
+}
+
+// The 2L2JM (examples/two_link/structure.yaml, joint 2 the pose variable q2) as a case: its
+// modal model only, 8 modes.
+std::string two_link_case_text() {
+  return "title: 2L2JM over poses\nmodel:\n  source: '" + kSource +
+         "/examples/two_link/structure.yaml'\n  modes: 8\n  inputs: [tau=joint1:rz]\n  "
+         "outputs: [tip:uy]\n";
+}
+
+// The rows of a CSV export (fields split at commas: the export's numbers hold none) by column
+// name.
+std::vector<std::map<std::string, std::string>> csv_rows(const std::string& text) {
+  std::vector<std::vector<std::string>> lines;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) {
+    std::vector<std::string> fields;
+    std::istringstream items(line);
+    for (std::string field; std::getline(items, field, ',');) fields.push_back(field);
+    if (!line.empty() && line.back() == ',') fields.emplace_back();
+    lines.push_back(std::move(fields));
+  }
+  std::vector<std::map<std::string, std::string>> rows;
+  for (std::size_t r = 1; r < lines.size(); ++r) {
+    std::map<std::string, std::string> row;
+    for (std::size_t c = 0; c < lines[0].size() && c < lines[r].size(); ++c)
+      row[lines[0][c]] = lines[r][c];
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+// Oracle: `quell modal --pose q2=θ` (the structure placed at the pose by the modal command) at
+// each point of a sweep over q2, and `quell modal --poses q2=0:30:90deg` (the modes tracked in
+// steps of 30°, not the sweep's 10° path from the first point) for the tracked columns.
+TEST_F(CliSweepTest, PoseVariableGivesTheModesOfModalAtEachPose) {
+  // the same modal analysis of the same structure at the same pose: the eigensolver's rounding
+  constexpr double kSameModes = 1e-9;
+  file("arm.yaml", two_link_case_text());
+  const CliResult run = quell("sweep arm.yaml --over q2=0:30:90deg -o pose.db --threads 2");
+  ASSERT_EQ(run.status, 0) << run.err;
+  ASSERT_EQ(quell("sweep export pose.db --csv pose.csv").status, 0);
+  const auto rows = csv_rows(file_bytes(dir_ / "pose.csv"));
+  ASSERT_EQ(rows.size(), 4u);
+  const CliResult tracked =
+      quell("modal '" + kSource + "/examples/two_link/structure.yaml' --modes 8 --json --poses " +
+            "q2=0:30:90deg");
+  ASSERT_EQ(tracked.status, 0) << tracked.err;
+  const nlohmann::json poses = nlohmann::json::parse(tracked.out)["poses"];
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    const double degrees = 30.0 * double(k);
+    EXPECT_NEAR(std::stod(rows[k].at("q2")), degrees * std::numbers::pi / 180.0, 1e-15);
+    const CliResult modal =
+        quell("modal '" + kSource + "/examples/two_link/structure.yaml' --modes 8 --json --pose " +
+              fmt::format("q2={}deg", degrees));
+    ASSERT_EQ(modal.status, 0) << modal.err;
+    const nlohmann::json f = nlohmann::json::parse(modal.out)["frequencies_hz"];
+    ASSERT_EQ(f.size(), 8u);
+    for (std::size_t j = 0; j < f.size(); ++j) {
+      const std::string column = fmt::format("[{}]", j + 1);
+      const double expected = f[j].get<double>();
+      EXPECT_NEAR(std::stod(rows[k].at("frequencies_hz" + column)), expected,
+                  kSameModes * std::max(1.0, expected))
+          << degrees << " deg, mode " << j + 1;
+      const double followed = poses[k]["frequencies_hz"][j].get<double>();
+      EXPECT_NEAR(std::stod(rows[k].at("tracked_frequencies_hz" + column)), followed,
+                  kSameModes * std::max(1.0, followed))
+          << degrees << " deg, tracked mode " << j + 1;
+      EXPECT_EQ(std::stoi(rows[k].at("tracked_order" + column)), poses[k]["order"][j].get<int>())
+          << degrees << " deg, tracked mode " << j + 1;
+      EXPECT_GE(std::stod(rows[k].at("tracked_mac" + column)), 0.5);
+    }
+  }
+}
+
+TEST_F(CliSweepTest, APoseVariableTheCaseDoesNotHaveIsOneLineAndExit2) {
+  file("arm.yaml", two_link_case_text());
+  for (const auto& [args, message] : std::vector<std::pair<std::string, std::string>>{
+           {"sweep arm.yaml --over q3=0,1 -o x.db", "--over q3: pose: "},
+           {"sweep arm.yaml --over q2=0:90:270deg -o x.db", "--over q2: pose: q2 = 270 deg"},
+           {"sweep small.yaml --over q2=0,1 -o x.db",
+            "--over q2: small.yaml's model is " +
+                testing::example("cantilever/cantilever_modes.csv").string() +
+                ", not a structure"}}) {
+    const CliResult refused = quell(args);
+    EXPECT_EQ(refused.status, 2) << args;
+    EXPECT_EQ(refused.err.rfind("quell: error: " + message, 0), 0u) << refused.err;
+    EXPECT_EQ(std::count(refused.err.begin(), refused.err.end(), '\n'), 1) << refused.err;
+  }
+  EXPECT_FALSE(fs::exists(dir_ / "x.db"));
 }
 
 TEST_F(CliSweepTest, BadInputIsOneLineAndExit2) {

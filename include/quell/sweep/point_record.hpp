@@ -46,8 +46,12 @@ inline constexpr std::array<std::string_view, 18> kScalarColumns{"modes",
                                                                  "hardware_diverged"};
 
 // The array columns: frequencies_hz (every mode of the model, ascending) and hsv (the Hankel
-// singular values of the oscillatory part, balanced reductions).
-inline constexpr std::array<std::string_view, 2> kArrayColumns{"frequencies_hz", "hsv"};
+// singular values of the oscillatory part, balanced reductions); with pose variables
+// (pose_tracking.hpp) tracked_frequencies_hz (the model's modes in the ascending order of the
+// grid's first point, each tracked there by MAC), tracked_order (each one's 1-based number in
+// ascending order at the point) and tracked_mac (each one's smallest MAC along its path).
+inline constexpr std::array<std::string_view, 5> kArrayColumns{
+    "frequencies_hz", "hsv", "tracked_frequencies_hz", "tracked_order", "tracked_mac"};
 
 struct PointRecord {
   std::int64_t point = 0;     // row of the grid

@@ -24,8 +24,9 @@ struct sqlite3;  // SQLite's connection (sqlite3.h is included by the implementa
 
 namespace quell::sweep {
 
-// The format of the store, kept in sweep.format (a store of another format is refused).
-inline constexpr std::string_view kStoreFormat = "quell sweep store 1";
+// The format of the store, kept in sweep.format (a store of another format is refused). Format 2
+// added the tracked-mode arrays.
+inline constexpr std::string_view kStoreFormat = "quell sweep store 2";
 
 struct StoreIdentity {
   std::string case_file;               // as given to the sweep (not compared)
