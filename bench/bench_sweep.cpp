@@ -2,14 +2,23 @@
 // cantilever case of quell_test/sweep_case.hpp, 8 points) on 1 and 2 threads, and the result
 // store's overhead per point — one transaction in SQLite's write-ahead log, synchronous NORMAL
 // (quell/sweep/result_store.hpp), on the file system of the temporary directory — against the
-// point's study time.
+// point's study time. Issue 21's pose sweeps and gain scheduling: a point of the 2L2JM swept over
+// its pose variable q2 (its structure placed at the pose, 8 modes tracked by MAC from the first
+// point: 10 modal analyses at 90°), the schedule's LQG designs at 4 poses on the aligned modal
+// basis, and the scheduled controller at a pose between two designs (the interpolation).
 // Run with QUELL_SOURCE_DIR set or from the repository root (quell_test/example_paths.hpp).
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
+#include <numbers>
 
+#include "quell/fem/structure.hpp"
+#include "quell/schedule/aligned_modal_plants.hpp"
+#include "quell/schedule/schedule_lqg.hpp"
+#include "quell/schedule/scheduled_controller.hpp"
 #include "quell/sweep/result_store.hpp"
 #include "quell/sweep/run_sweep.hpp"
+#include "quell_test/example_paths.hpp"
 #include "quell_test/sweep_case.hpp"
 #include "quell_test/temp_dir.hpp"
 
@@ -60,5 +69,62 @@ void BM_StoreWritePoint(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 BENCHMARK(BM_StoreWritePoint)->Unit(benchmark::kMicrosecond)->UseRealTime();
+
+// The 2L2JM's point at q2 = 90° of a sweep over q2=0:30:90deg: the modal study at the pose and the
+// tracking of its 8 modes from 0°.
+void BM_PoseSweepPoint(benchmark::State& state) {
+  const SweepCase arm{.text = "model:\n  source: '" +
+                              quell::testing::example("two_link/structure.yaml").string() +
+                              "'\n  modes: 8\n  inputs: [tau=joint1:rz]\n  outputs: [tip:uy]\n",
+                      .source = "arm.yaml"};
+  const SweepGrid grid = cartesian_grid({parse_sweep_variable("q2=0:30:90deg")});
+  for (auto _ : state) benchmark::DoNotOptimize(run_point(arm, grid, 3));
+}
+BENCHMARK(BM_PoseSweepPoint)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The 2L2JM's aligned modal plants (6 modes) at q2 = 0, 30, 60, 90° and one LQG design each.
+struct TwoLinkSchedule {
+  quell::fem::Structure structure =
+      quell::fem::read_structure(quell::testing::example("two_link/structure.yaml"));
+  std::vector<quell::InputSpec> inputs{
+      quell::parse_input_spec("tau1=joint1:rz"),
+      quell::parse_input_spec("tau2=torque(link2@0:rz,joint2:rz)")};
+  std::vector<quell::OutputSpec> outputs{quell::parse_output_spec("tip:uy"),
+                                         quell::parse_output_spec("joint1:rz"),
+                                         quell::parse_output_spec("link2@0:rz")};
+
+  quell::ScheduledController design() const {
+    std::vector<quell::fem::Pose> poses;
+    for (const double degrees : {0.0, 30.0, 60.0, 90.0})
+      poses.push_back({{{"q2", degrees * std::numbers::pi / 180.0}}});
+    std::vector<double> grid;
+    std::vector<quell::StateSpace> plants;
+    for (quell::AlignedModalPlant& p :
+         quell::aligned_modal_plants(structure, poses, inputs, outputs,
+                                     quell::ModalDamping::uniform(0.005), {.modes = 6})) {
+      grid.push_back(p.pose.values.at("q2"));
+      plants.push_back(std::move(p.sys));
+    }
+    return quell::schedule_lqg("q2", grid, plants,
+                               {.Qy = quell::Vector::Constant(3, 1e4).asDiagonal(),
+                                .R = quell::Matrix::Identity(2, 2),
+                                .Qn = quell::Matrix::Identity(2, 2),
+                                .Rn = 1e-6 * quell::Matrix::Identity(3, 3)});
+  }
+};
+
+void BM_ScheduleDesign(benchmark::State& state) {
+  const TwoLinkSchedule arm;
+  for (auto _ : state) benchmark::DoNotOptimize(arm.design());
+}
+BENCHMARK(BM_ScheduleDesign)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The scheduled controller at q2 = 45° (between the designs at 30° and 60°).
+void BM_ScheduledControllerAt(benchmark::State& state) {
+  const quell::ScheduledController schedule = TwoLinkSchedule().design();
+  for (auto _ : state)
+    benchmark::DoNotOptimize(quell::scheduled_controller_at(schedule, std::numbers::pi / 4));
+}
+BENCHMARK(BM_ScheduledControllerAt)->Unit(benchmark::kMicrosecond)->UseRealTime();
 
 }  // namespace

@@ -27,6 +27,7 @@ add_subdirectory(robust)
 add_subdirectory(identification)
 add_subdirectory(updating)
 add_subdirectory(sweep)
+add_subdirectory(schedule)
 
 # The module graph as the targets link it (scripts/check_layering.py compares it with the table of
 # docs/architecture.md); the check runs with every build and as a test.

@@ -34,11 +34,12 @@ add_library(quell_cli OBJECT
   cmd_sweep.cpp
   uncertain_plant_input.cpp
 
-  interrupt_cleanup.cpp)
+  interrupt_cleanup.cpp
+  cmd_schedule.cpp)
 set(quell_cli_libraries quell::analysis quell::simulation quell::io quell::modal quell::reduction
     quell::control quell::vibration quell::hardware quell::codegen quell::yaml quell::signal
     quell::study quell::report quell::identification quell::robust quell::sweep quell::updating
-    CLI11::CLI11)
+    quell::schedule CLI11::CLI11)
 target_link_libraries(quell_cli PRIVATE ${quell_cli_libraries} quell_warnings)
 # A position-dependent executable, though the libraries are PIC for the Python extension: a PIE
 # start spends ~6 ms more in relocations (15 against 9 ms for `quell --version`). Its third-party

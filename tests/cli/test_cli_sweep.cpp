@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <chrono>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <numbers>
@@ -253,6 +254,37 @@ TEST_F(CliSweepTest, APoseVariableTheCaseDoesNotHaveIsOneLineAndExit2) {
     EXPECT_EQ(std::count(refused.err.begin(), refused.err.end(), '\n'), 1) << refused.err;
   }
   EXPECT_FALSE(fs::exists(dir_ / "x.db"));
+}
+
+// `quell schedule` (docs/schedule.md) on the 2L2JM over q2: the designs at 0, 30, 60, 90° and
+// the frozen loops between them with the plant of the design's 6 modes built as `quell ss` builds
+// it (ascending modes, not the aligned basis). Oracles: the grid in radians, the count
+// of loops (4 grid poses + 3 intervals × 5), the worst loop the largest of the loops' margins.
+TEST_F(CliSweepTest, ScheduleOverAPoseIsStableBetweenItsDesigns) {
+  const std::string arm = "schedule '" + kSource +
+                          "/examples/two_link/structure.yaml' --inputs tau1=joint1:rz "
+                          "'tau2=torque(link2@0:rz,joint2:rz)' --outputs tip:uy joint1:rz "
+                          "link2@0:rz --zeta 0.005 --modes 6 --q-output 1e4 --rn 1e-6 "
+                          "--between 5";
+  const CliResult run = quell(arm + " --poses q2=0:30:90deg --json");
+  ASSERT_EQ(run.status, 0) << run.err;
+  const nlohmann::json result = nlohmann::json::parse(run.out);
+  ASSERT_EQ(result["grid"].size(), 4u);
+  for (std::size_t k = 0; k < 4; ++k)
+    EXPECT_NEAR(result["grid"][k].get<double>(), double(k) * std::numbers::pi / 6, 1e-12);
+  EXPECT_EQ(result["controller_states"], 12);
+  ASSERT_EQ(result["loops"].size(), 19u);
+  double worst = -std::numeric_limits<double>::infinity();
+  for (const auto& loop : result["loops"]) {
+    EXPECT_TRUE(loop["stable"].get<bool>()) << loop.dump();
+    worst = std::max(worst, loop["worst_pole_margin"].get<double>());
+  }
+  EXPECT_TRUE(result["stable"].get<bool>());
+  EXPECT_EQ(result["worst"]["worst_pole_margin"].get<double>(), worst);
+  const CliResult refused = quell(arm + " --poses q3=0:30:90deg");
+  EXPECT_EQ(refused.status, 2);
+  EXPECT_EQ(refused.err.rfind("quell: error: ", 0), 0u) << refused.err;
+  EXPECT_EQ(std::count(refused.err.begin(), refused.err.end(), '\n'), 1) << refused.err;
 }
 
 TEST_F(CliSweepTest, BadInputIsOneLineAndExit2) {
