@@ -5,7 +5,9 @@
 // point's study time. Issue 21's pose sweeps and gain scheduling: a point of the 2L2JM swept over
 // its pose variable q2 (its structure placed at the pose, 8 modes tracked by MAC from the first
 // point: 10 modal analyses at 90°), the schedule's LQG designs at 4 poses on the aligned modal
-// basis, and the scheduled controller at a pose between two designs (the interpolation).
+// basis, the scheduled controller at a pose between two designs (the interpolation), and the
+// moving arm's closed loop (q2 from 0 to 90° in 1.5 s, 2 s at 0.1 ms: the controller rebuilt at
+// 3 poses per step).
 // Run with QUELL_SOURCE_DIR set or from the repository root (quell_test/example_paths.hpp).
 #include <benchmark/benchmark.h>
 
@@ -14,6 +16,7 @@
 
 #include "quell/fem/structure.hpp"
 #include "quell/schedule/aligned_modal_plants.hpp"
+#include "quell/schedule/moving_loop.hpp"
 #include "quell/schedule/schedule_lqg.hpp"
 #include "quell/schedule/scheduled_controller.hpp"
 #include "quell/sweep/result_store.hpp"
@@ -126,5 +129,32 @@ void BM_ScheduledControllerAt(benchmark::State& state) {
     benchmark::DoNotOptimize(quell::scheduled_controller_at(schedule, std::numbers::pi / 4));
 }
 BENCHMARK(BM_ScheduledControllerAt)->Unit(benchmark::kMicrosecond)->UseRealTime();
+
+// 2 s of the moving 2L2JM (20000 RK4 steps) with the scheduled controller, a force of 1 N on
+// link 1.
+void BM_MovingLoop(benchmark::State& state) {
+  const TwoLinkSchedule arm;
+  const quell::ScheduledController schedule = arm.design();
+  std::vector<quell::fem::Pose> poses;
+  for (int degrees = 0; degrees <= 90; degrees += 10)
+    poses.push_back({{{"q2", degrees * std::numbers::pi / 180.0}}});
+  std::vector<quell::InputSpec> inputs = arm.inputs;
+  inputs.push_back(quell::parse_input_spec("d=disturbance:uy:disturbance"));
+  std::vector<double> grid;
+  std::vector<quell::StateSpace> plants;
+  for (quell::AlignedModalPlant& p :
+       quell::aligned_modal_plants(arm.structure, poses, inputs, arm.outputs,
+                                   quell::ModalDamping::uniform(0.005), {.modes = 6})) {
+    grid.push_back(p.pose.values.at("q2"));
+    plants.push_back(std::move(p.sys));
+  }
+  const quell::Matrix force = quell::Matrix::Ones(20000, 1);
+  for (auto _ : state)
+    benchmark::DoNotOptimize(quell::simulate_moving_loop(
+        grid, plants, 2, [&](double q2) { return quell::scheduled_controller_at(schedule, q2); },
+        {.from = 0.0, .to = std::numbers::pi / 2, .duration = 1.5}, force, 1e-4));
+  state.SetItemsProcessed(state.iterations() * force.rows());
+}
+BENCHMARK(BM_MovingLoop)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace

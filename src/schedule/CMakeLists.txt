@@ -8,4 +8,5 @@ quell_module(schedule
     scheduled_controller.cpp
     schedule_lqg.cpp
     frozen_pose_stability.cpp
+    moving_loop.cpp
   DEPENDS quell::modal quell::control)
