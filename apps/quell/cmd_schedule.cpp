@@ -1,12 +1,15 @@
 // quell schedule STRUCTURE.yaml --poses q2=0:30:90deg --inputs SPEC... --outputs SPEC...: a
 // gain-scheduled LQG controller over one pose variable (docs/schedule.md) — the point designs on
-// one consistent modal basis, the scheduled controller interpolated between them, and its
-// frozen-pose closed loops on the plant at the grid values and between them.
+// one consistent modal basis, the scheduled controller interpolated between them, its frozen-pose
+// closed loops on the plant at the grid values and between them, and (--move-time) the arm moving
+// across the grid under ISO 8608 terrain at its base, scheduled against the design at the start.
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
 #include <algorithm>
+#include <cmath>
 #include <memory>
+#include <optional>
 
 #include "commands.hpp"
 #include "plant_source.hpp"
@@ -15,10 +18,13 @@
 #include "quell/fem/forward_kinematics.hpp"
 #include "quell/fem/pose.hpp"
 #include "quell/fem/structure.hpp"
+#include "quell/io/json_value.hpp"
 #include "quell/modal/modal_state_space.hpp"
 #include "quell/schedule/aligned_modal_plants.hpp"
 #include "quell/schedule/frozen_pose_stability.hpp"
+#include "quell/schedule/moving_loop.hpp"
 #include "quell/schedule/schedule_lqg.hpp"
+#include "quell/vibration/iso8608.hpp"
 
 namespace quell::cli {
 namespace {
@@ -30,8 +36,53 @@ struct ScheduleOptions {
   std::vector<double> q_output{1.0};
   double r = 1.0, qn = 1.0, rn = 1e-10;
   int between = 9;
+  // the moving arm (--move-time > 0)
+  double move_time = 0.0;
+  std::string terrain_input = "base(uy)";
+  std::string road_class = "C";
+  double speed = 10.0, dt = 1e-4, settle = 0.5;
+  std::uint64_t seed = default_excitation_seed;
   bool json = false;
 };
+
+// The structure, the grid and the specs of a schedule.
+struct ScheduleProblem {
+  fem::Structure structure;
+  fem::Pose base;  // --pose: the other joint variables
+  std::string variable;
+  std::vector<fem::Pose> poses;
+  PlantSpecs specs;
+  ModalDamping damping;
+
+  fem::Pose at(double value) const {
+    fem::Pose pose = base;
+    pose.values[variable] = value;
+    return pose;
+  }
+  std::string shown(double value) const {
+    const auto& v =
+        *std::find_if(structure.joint_variables.begin(), structure.joint_variables.end(),
+                      [&](const fem::JointVariable& j) { return j.name == variable; });
+    return fem::format_joint_value(v.type, value);
+  }
+};
+
+ScheduleProblem read_problem(const ScheduleOptions& options) {
+  require(is_structure(options.plant), "{}: quell schedule needs a structure (.yaml)",
+          options.plant.source);
+  study::ModelSpec drawn = options.plant;
+  drawn.pose.clear();
+  fem::Structure structure = model_structure(drawn);
+  fem::Pose base =
+      options.plant.pose.empty() ? fem::Pose{} : fem::parse_pose(structure, options.plant.pose);
+  std::vector<fem::Pose> poses = fem::parse_pose_sweep(structure, options.poses, base);
+  return {.structure = std::move(structure),
+          .base = std::move(base),
+          .variable = options.poses.substr(0, options.poses.find('=')),
+          .poses = std::move(poses),
+          .specs = plant_specs(options.plant),
+          .damping = modal_damping(options.plant)};
+}
 
 // One weight per output, or one for all.
 Matrix output_weight(const std::vector<double>& q, std::size_t outputs) {
@@ -42,77 +93,142 @@ Matrix output_weight(const std::vector<double>& q, std::size_t outputs) {
   return d.asDiagonal();
 }
 
-fem::Pose with_value(fem::Pose pose, const std::string& variable, double value) {
-  pose.values[variable] = value;
-  return pose;
-}
-
-void run_schedule(const ScheduleOptions& options) {
-  require(is_structure(options.plant), "{}: quell schedule needs a structure (.yaml)",
-          options.plant.source);
-  const PlantSpecs specs = plant_specs(options.plant);
-  study::ModelSpec drawn = options.plant;
-  drawn.pose.clear();
-  const fem::Structure structure = model_structure(drawn);
-  const fem::Pose base =
-      options.plant.pose.empty() ? fem::Pose{} : fem::parse_pose(structure, options.plant.pose);
-  const std::vector<fem::Pose> poses = fem::parse_pose_sweep(structure, options.poses, base);
-  const std::string variable = options.poses.substr(0, options.poses.find('='));
-  const ModalDamping damping = modal_damping(options.plant);
+ScheduledController design(const ScheduleProblem& problem, const ScheduleOptions& options) {
   std::vector<double> grid;
   std::vector<StateSpace> plants;
-  for (AlignedModalPlant& p : aligned_modal_plants(structure, poses, specs.inputs, specs.outputs,
-                                                   damping, {.modes = options.design_modes})) {
-    grid.push_back(p.pose.values.at(variable));
+  for (AlignedModalPlant& p : aligned_modal_plants(
+           problem.structure, problem.poses, problem.specs.inputs, problem.specs.outputs,
+           problem.damping, {.modes = options.design_modes})) {
+    grid.push_back(p.pose.values.at(problem.variable));
     plants.push_back(std::move(p.sys));
   }
   const Eigen::Index m = plants.front().nu(), p = plants.front().ny();
-  const ScheduledController schedule =
-      schedule_lqg(variable, grid, plants,
-                   {.Qy = output_weight(options.q_output, std::size_t(p)),
-                    .R = options.r * Matrix::Identity(m, m),
-                    .Qn = options.qn * Matrix::Identity(m, m),
-                    .Rn = options.rn * Matrix::Identity(p, p)});
-  // the plant at a frozen pose as `quell ss --pose` builds it (--modes, 20 by default)
-  Eigen::Index check_modes = 0;
-  const FrozenStability frozen = frozen_pose_stability(
-      schedule,
-      [&](double value) {
-        const fem::FeModel fe =
-            fem::assemble(fem::structure_at_pose(structure, with_value(base, variable, value)));
-        const ModalModel modes = structure_modes(fe, options.plant, specs);
-        check_modes = modes.modes();
-        return modal_state_space(modes, specs.inputs, specs.outputs, damping).sys;
-      },
-      options.between);
-  const auto& joint =
-      *std::find_if(structure.joint_variables.begin(), structure.joint_variables.end(),
-                    [&](const fem::JointVariable& v) { return v.name == variable; });
-  const auto shown = [&](double value) { return fem::format_joint_value(joint.type, value); };
-  if (options.json) {
+  return schedule_lqg(problem.variable, grid, plants,
+                      {.Qy = output_weight(options.q_output, std::size_t(p)),
+                       .R = options.r * Matrix::Identity(m, m),
+                       .Qn = options.qn * Matrix::Identity(m, m),
+                       .Rn = options.rn * Matrix::Identity(p, p)});
+}
+
+// The plant at a frozen pose as `quell ss --pose` builds it (--modes, 20 by default).
+ModalPlant frozen_plant(const ScheduleProblem& problem, const ScheduleOptions& options,
+                        double value) {
+  const fem::FeModel fe =
+      fem::assemble(fem::structure_at_pose(problem.structure, problem.at(value)));
+  return modal_state_space(structure_modes(fe, options.plant, problem.specs), problem.specs.inputs,
+                           problem.specs.outputs, problem.damping);
+}
+
+struct MovingRuns {
+  MovingLoop scheduled, fixed;
+};
+
+// The arm moving from the grid's first pose to its last in --move-time s, then --settle s at
+// rest, ISO 8608 terrain's acceleration at --terrain-input; the plant of the frozen check's
+// `modes` tabulated on its poses, the scheduled controller against the design at the first pose.
+MovingRuns moving_runs(const ScheduleProblem& problem, const ScheduleOptions& options,
+                       const ScheduledController& schedule, const FrozenStability& frozen,
+                       Eigen::Index modes) {
+  std::vector<InputSpec> inputs = problem.specs.inputs;
+  inputs.push_back(parse_input_spec(options.terrain_input));
+  std::vector<fem::Pose> poses;
+  for (const FrozenLoop& loop : frozen.loops) poses.push_back(problem.at(loop.value));
+  std::vector<double> grid;
+  std::vector<StateSpace> plants;
+  for (AlignedModalPlant& p :
+       aligned_modal_plants(problem.structure, poses, inputs, problem.specs.outputs,
+                            problem.damping, {.modes = modes})) {
+    grid.push_back(p.pose.values.at(problem.variable));
+    plants.push_back(std::move(p.sys));
+  }
+  // the profile over long enough a record for the band's lowest frequency v·n_min (twice what
+  // iso8608_profile needs), its first samples the run's
+  const Iso8608Options road{.road_class = parse_road_class(options.road_class),
+                            .speed = options.speed,
+                            .derivatives = true};
+  const double run = options.move_time + options.settle;
+  const TimeSeries terrain =
+      iso8608_profile(road,
+                      {.fs = 1.0 / options.dt,
+                       .duration = std::max(run, 1.0 / (road.speed * road.n_min)),
+                       .name = "zb"},
+                      options.seed);
+  const Eigen::Index samples = Eigen::Index(std::llround(run / options.dt)) + 1;
+  const Matrix acceleration = terrain.values().col(terrain.channel("zb_acc")).head(samples);
+  const JointMove move{
+      .from = schedule.grid.front(), .to = schedule.grid.back(), .duration = options.move_time};
+  const Eigen::Index controls = Eigen::Index(problem.specs.inputs.size());
+  const StateSpace at_start = scheduled_controller_at(schedule, schedule.grid.front());
+  return {simulate_moving_loop(
+              grid, plants, controls,
+              [&](double value) { return scheduled_controller_at(schedule, value); }, move,
+              acceleration, options.dt),
+          simulate_moving_loop(
+              grid, plants, controls, [&](double) { return at_start; }, move, acceleration,
+              options.dt)};
+}
+
+nlohmann::json moving_json(const MovingLoop& run) {
+  return {{"rms", json_vector(run.rms)},
+          {"peak_controls", json_vector(run.peak_u)},
+          {"diverged", run.diverged}};
+}
+
+void print_result(const ScheduleProblem& problem, const ScheduledController& schedule,
+                  const FrozenStability& frozen, Eigen::Index check_modes,
+                  const std::optional<MovingRuns>& moving, bool json) {
+  if (json) {
     nlohmann::json loops = nlohmann::json::array();
     for (const FrozenLoop& loop : frozen.loops)
       loops.push_back({{"value", loop.value},
                        {"grid_point", loop.grid_point},
                        {"stable", loop.stable},
                        {"worst_pole_margin", loop.worst_pole_margin}});
-    return print_json(
-        {{"variable", variable},
-         {"grid", grid},
-         {"controller_states", plants.front().nx()},
-         {"check_modes", check_modes},
-         {"stable", frozen.stable},
-         {"worst",
-          {{"value", frozen.worst.value}, {"worst_pole_margin", frozen.worst.worst_pole_margin}}},
-         {"loops", loops}});
+    nlohmann::json result{
+        {"variable", problem.variable},
+        {"grid", schedule.grid},
+        {"controller_states", schedule.plants.front().nx()},
+        {"check_modes", check_modes},
+        {"stable", frozen.stable},
+        {"worst",
+         {{"value", frozen.worst.value}, {"worst_pole_margin", frozen.worst.worst_pole_margin}}},
+        {"loops", loops}};
+    if (moving)
+      result["moving"] = {{"scheduled", moving_json(moving->scheduled)},
+                          {"fixed", moving_json(moving->fixed)}};
+    return print_json(result);
   }
   std::vector<std::string> values;
-  for (const double value : grid) values.push_back(shown(value));
-  fmt::print("schedule {}: {} LQG designs of {} states at {}\n", variable, grid.size(),
-             plants.front().nx(), fmt::join(values, ", "));
+  for (const double value : schedule.grid) values.push_back(problem.shown(value));
+  fmt::print("schedule {}: {} LQG designs of {} states at {}\n", problem.variable,
+             schedule.grid.size(), schedule.plants.front().nx(), fmt::join(values, ", "));
   fmt::print("frozen loops on the {}-mode plant: {} poses, {}; worst max Re = {:.6g} at {} = {}\n",
              check_modes, frozen.loops.size(), frozen.stable ? "all stable" : "NOT all stable",
-             frozen.worst.worst_pole_margin, variable, shown(frozen.worst.value));
+             frozen.worst.worst_pole_margin, problem.variable, problem.shown(frozen.worst.value));
+  if (moving)
+    for (const auto& [name, run] : {std::pair{"scheduled", &moving->scheduled},
+                                    std::pair{"fixed at the start", &moving->fixed}})
+      fmt::print("moving, {}: output RMS {:.6g}, peak controls {:.6g}{}\n", name,
+                 fmt::join(run->rms, ", "), fmt::join(run->peak_u, ", "),
+                 run->diverged ? " (diverged)" : "");
+}
+
+void run_schedule(const ScheduleOptions& options) {
+  const ScheduleProblem problem = read_problem(options);
+  const ScheduledController schedule = design(problem, options);
+  Eigen::Index check_modes = 0;
+  const FrozenStability frozen = frozen_pose_stability(
+      schedule,
+      [&](double value) {
+        ModalPlant plant = frozen_plant(problem, options, value);
+        check_modes = (plant.sys.nx() - plant.base_states) / 2;
+        return std::move(plant.sys);
+      },
+      options.between);
+  std::optional<MovingRuns> moving;
+  if (options.move_time > 0.0)
+    moving = moving_runs(problem, options, schedule, frozen, check_modes);
+  print_result(problem, schedule, frozen, check_modes, moving, options.json);
 }
 
 }  // namespace
@@ -139,6 +255,20 @@ void add_schedule_command(CLI::App& app) {
   command->add_option("--between", options->between, "frozen loops checked inside each interval")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
+  command
+      ->add_option("--move-time", options->move_time,
+                   "s: also run the arm moving across the grid in this time (0: no run)")
+      ->check(CLI::NonNegativeNumber);
+  command
+      ->add_option("--terrain-input", options->terrain_input, "the base input the terrain drives")
+      ->capture_default_str();
+  command->add_option("--road-class", options->road_class, "ISO 8608 class A-H")
+      ->capture_default_str();
+  command->add_option("--speed", options->speed, "m/s over the terrain")->capture_default_str();
+  command->add_option("--dt", options->dt, "s: the step of the moving run")->capture_default_str();
+  command->add_option("--settle", options->settle, "s at rest after the move")
+      ->capture_default_str();
+  command->add_option("--seed", options->seed, "seed of the terrain")->capture_default_str();
   command->add_flag("--json", options->json, "print the result as one JSON object");
   command->callback([options] { run_schedule(*options); });
 }

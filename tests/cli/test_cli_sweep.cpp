@@ -281,10 +281,38 @@ TEST_F(CliSweepTest, ScheduleOverAPoseIsStableBetweenItsDesigns) {
   }
   EXPECT_TRUE(result["stable"].get<bool>());
   EXPECT_EQ(result["worst"]["worst_pole_margin"].get<double>(), worst);
-  const CliResult refused = quell(arm + " --poses q3=0:30:90deg");
-  EXPECT_EQ(refused.status, 2);
-  EXPECT_EQ(refused.err.rfind("quell: error: ", 0), 0u) << refused.err;
-  EXPECT_EQ(std::count(refused.err.begin(), refused.err.end(), '\n'), 1) << refused.err;
+  for (const std::string bad : {" --poses q3=0:30:90deg",
+                                " --poses q2=0:30:90deg --move-time 1 "
+                                "--road-class Z"}) {
+    const CliResult refused = quell(arm + bad);
+    EXPECT_EQ(refused.status, 2) << bad;
+    EXPECT_EQ(refused.err.rfind("quell: error: ", 0), 0u) << refused.err;
+    EXPECT_EQ(std::count(refused.err.begin(), refused.err.end(), '\n'), 1) << refused.err;
+  }
+}
+
+// The arm moving across the grid, q2 from 0 to 90° in 1.5 s, under ISO 8608 class C terrain at
+// 10 m/s at its base (the pin's uy): the scheduled controller against the design at 0°. Oracle:
+// the run of simulate_moving_loop (tests/schedule) through the command, its records' shapes, and
+// the measured ordering (seeded): tip RMS 12.6 mm against 15.9 mm, peak torques 3.4 / 1.7 N·m
+// against 25 / 11 N·m.
+TEST_F(CliSweepTest, ScheduleRunsTheMovingArmOverTerrain) {
+  const CliResult run = quell("schedule '" + kSource +
+                              "/examples/two_link/structure.yaml' --inputs tau1=joint1:rz "
+                              "'tau2=torque(link2@0:rz,joint2:rz)' --outputs tip:uy joint1:rz "
+                              "link2@0:rz --zeta 0.005 --modes 6 --q-output 1e4 --rn 1e-6 "
+                              "--poses q2=0:30:90deg --move-time 1.5 --json");
+  ASSERT_EQ(run.status, 0) << run.err;
+  const nlohmann::json moving = nlohmann::json::parse(run.out)["moving"];
+  const nlohmann::json& scheduled = moving["scheduled"];
+  const nlohmann::json& fixed = moving["fixed"];
+  EXPECT_FALSE(scheduled["diverged"].get<bool>());
+  ASSERT_EQ(scheduled["rms"].size(), 3u);
+  ASSERT_EQ(scheduled["peak_controls"].size(), 2u);
+  EXPECT_GT(scheduled["rms"][0].get<double>(), 0.0);
+  EXPECT_LT(scheduled["rms"][0].get<double>(), fixed["rms"][0].get<double>());
+  for (std::size_t j = 0; j < 2; ++j)
+    EXPECT_LT(scheduled["peak_controls"][j].get<double>(), fixed["peak_controls"][j].get<double>());
 }
 
 TEST_F(CliSweepTest, BadInputIsOneLineAndExit2) {
