@@ -29,18 +29,22 @@ struct SweepCase {
 // the case's identity in a result store and across MPI ranks (not a cryptographic hash).
 std::string case_hash(const SweepCase& sweep_case);
 
-// The spec of point k: the case read with the grid's values set. Throws InvalidArgument for a
-// path the case does not have or that is not a number (override_fields), FileError "SOURCE:LINE:
-// COLUMN: FIELD: message" for a value the case reader refuses (parse_case), InvalidArgument for
-// k outside the grid.
+// The spec of point k: the case read with the grid's values set — fields in the text, pose
+// variables (pose_variables.hpp) into model.pose. Throws InvalidArgument for a path the case does
+// not have or that is not a number (override_fields), FileError "SOURCE:LINE:COLUMN: FIELD:
+// message" for a value the case reader refuses (parse_case), InvalidArgument for k outside the
+// grid.
 study::StudySpec point_spec(const SweepCase& sweep_case, const SweepGrid& grid, Eigen::Index k);
 
-// Checks every point's spec (point_spec) before anything runs, so that a bad value stops the
-// sweep with the reader's message at once. Throws as point_spec, for the first bad point.
+// Checks every point's spec (point_spec, and check_pose_variables for its pose) before anything
+// runs, so that a bad value stops the sweep with the reader's message at once. Throws as
+// point_spec and check_pose_variables, for the first bad point.
 void check_points(const SweepCase& sweep_case, const SweepGrid& grid);
 
-// The study at point k recorded: its record_study with point, swept and seconds set, or, when
-// the study fails (a quell::Error: no stabilizing controller, …), its message in `error`.
+// The study at point k recorded: its record_study with point, swept and seconds set and, with
+// pose variables, the modes tracked from point 0 (track_point_modes); when the study fails (a
+// quell::Error: no stabilizing controller, …) its message in `error`, when the tracking fails
+// "mode tracking: " and its message (the study's record kept).
 // Throws as point_spec.
 PointRecord run_point(const SweepCase& sweep_case, const SweepGrid& grid, Eigen::Index k);
 
