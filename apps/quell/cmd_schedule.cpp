@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <memory>
 #include <optional>
 
@@ -121,11 +122,14 @@ ModalPlant frozen_plant(const ScheduleProblem& problem, const ScheduleOptions& o
 
 struct MovingRuns {
   MovingLoop scheduled, fixed;
+  MovingLoop dense;  // the designs at every pose of the frozen check (the frozen-pose designs)
 };
 
 // The arm moving from the grid's first pose to its last in --move-time s, then --settle s at
 // rest, ISO 8608 terrain's acceleration at --terrain-input; the plant of the frozen check's
-// `modes` tabulated on its poses, the scheduled controller against the design at the first pose.
+// `modes` tabulated on its poses; the scheduled controller against the design at the first pose
+// and against the designs at every pose of the frozen check, interpolated (the frozen-pose
+// designs, as close as that grid).
 MovingRuns moving_runs(const ScheduleProblem& problem, const ScheduleOptions& options,
                        const ScheduledController& schedule, const FrozenStability& frozen,
                        Eigen::Index modes) {
@@ -159,13 +163,16 @@ MovingRuns moving_runs(const ScheduleProblem& problem, const ScheduleOptions& op
       .from = schedule.grid.front(), .to = schedule.grid.back(), .duration = options.move_time};
   const Eigen::Index controls = Eigen::Index(problem.specs.inputs.size());
   const StateSpace at_start = scheduled_controller_at(schedule, schedule.grid.front());
-  return {simulate_moving_loop(
-              grid, plants, controls,
-              [&](double value) { return scheduled_controller_at(schedule, value); }, move,
-              acceleration, options.dt),
-          simulate_moving_loop(
-              grid, plants, controls, [&](double) { return at_start; }, move, acceleration,
-              options.dt)};
+  ScheduleProblem every_pose = problem;
+  every_pose.poses = poses;
+  const ScheduledController dense = design(every_pose, options);
+  const auto simulate = [&](const std::function<StateSpace(double)>& controller) {
+    return simulate_moving_loop(grid, plants, controls, controller, move, acceleration, options.dt);
+  };
+  return {
+      .scheduled = simulate([&](double value) { return scheduled_controller_at(schedule, value); }),
+      .fixed = simulate([&](double) { return at_start; }),
+      .dense = simulate([&](double value) { return scheduled_controller_at(dense, value); })};
 }
 
 nlohmann::json moving_json(const MovingLoop& run) {
@@ -195,7 +202,8 @@ void print_result(const ScheduleProblem& problem, const ScheduledController& sch
         {"loops", loops}};
     if (moving)
       result["moving"] = {{"scheduled", moving_json(moving->scheduled)},
-                          {"fixed", moving_json(moving->fixed)}};
+                          {"fixed", moving_json(moving->fixed)},
+                          {"frozen_designs", moving_json(moving->dense)}};
     return print_json(result);
   }
   std::vector<std::string> values;
@@ -207,7 +215,8 @@ void print_result(const ScheduleProblem& problem, const ScheduledController& sch
              frozen.worst.worst_pole_margin, problem.variable, problem.shown(frozen.worst.value));
   if (moving)
     for (const auto& [name, run] : {std::pair{"scheduled", &moving->scheduled},
-                                    std::pair{"fixed at the start", &moving->fixed}})
+                                    std::pair{"fixed at the start", &moving->fixed},
+                                    std::pair{"frozen-pose designs", &moving->dense}})
       fmt::print("moving, {}: output RMS {:.6g}, peak controls {:.6g}{}\n", name,
                  fmt::join(run->rms, ", "), fmt::join(run->peak_u, ", "),
                  run->diverged ? " (diverged)" : "");

@@ -295,7 +295,7 @@ TEST_F(CliSweepTest, ScheduleOverAPoseIsStableBetweenItsDesigns) {
 // 10 m/s at its base (the pin's uy): the scheduled controller against the design at 0°. Oracle:
 // the run of simulate_moving_loop (tests/schedule) through the command, its records' shapes, and
 // the measured ordering (seeded): tip RMS 12.6 mm against 15.9 mm, peak torques 3.4 / 1.7 N·m
-// against 25 / 11 N·m.
+// against 25 / 11 N·m; and the designs at every pose of the frozen check (3° apart).
 TEST_F(CliSweepTest, ScheduleRunsTheMovingArmOverTerrain) {
   const CliResult run = quell("schedule '" + kSource +
                               "/examples/two_link/structure.yaml' --inputs tau1=joint1:rz "
@@ -313,6 +313,11 @@ TEST_F(CliSweepTest, ScheduleRunsTheMovingArmOverTerrain) {
   EXPECT_LT(scheduled["rms"][0].get<double>(), fixed["rms"][0].get<double>());
   for (std::size_t j = 0; j < 2; ++j)
     EXPECT_LT(scheduled["peak_controls"][j].get<double>(), fixed["peak_controls"][j].get<double>());
+  // the designs at every 3° of the frozen check: the 30° schedule's tip RMS within 2% of theirs
+  // (measured 0.3%)
+  const nlohmann::json& dense = moving["frozen_designs"];
+  EXPECT_FALSE(dense["diverged"].get<bool>());
+  EXPECT_NEAR(scheduled["rms"][0].get<double>() / dense["rms"][0].get<double>(), 1.0, 0.02);
 }
 
 TEST_F(CliSweepTest, BadInputIsOneLineAndExit2) {
