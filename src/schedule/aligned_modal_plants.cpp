@@ -60,16 +60,24 @@ struct AlignedShapes {
   std::vector<Eigen::Index> order;
 };
 
-AlignedShapes align(const ModalSolution& at, const Matrix& previous, Eigen::Index r,
-                    double threshold, const std::string& from, const std::string& to) {
+// √diag(M): the DOFs' weights of the mass-scaled MAC. The MAC over raw DOFs mixes metres and
+// radians, and the rotations of bending dominate it: the 2L2JM's first axial mode (631 Hz at the
+// straight pose) keeps a raw MAC of only 0.01 with itself 3° away. Scaled by √Mᵢᵢ (the lumped
+// approximation of the cross-orthogonality φ_prevᵀ M φ, Allemang 2003 §"weighted MAC"), every
+// DOF counts by its inertia.
+Vector mass_weights(const fem::FeModel& fe) { return Vector(fe.M.diagonal()).cwiseSqrt(); }
+
+AlignedShapes align(const ModalSolution& at, const Matrix& previous, const Vector& weights,
+                    Eigen::Index r, double threshold, const std::string& from,
+                    const std::string& to) {
   const Eigen::Index modes = previous.cols(), candidates = at.omega.size() - r;
   AlignedShapes aligned{Matrix(previous.rows(), modes), {}};
   if (r > 0)
     aligned.Z.leftCols(r) =
         at.Z.leftCols(r) * procrustes_rotation(at.Z.leftCols(r), previous.leftCols(r));
   for (Eigen::Index j = 0; j < r; ++j) aligned.order.push_back(j);
-  const Matrix mac = modal_assurance(Matrix(previous.rightCols(modes - r)),
-                                     Matrix(at.Z.middleCols(r, candidates)));
+  const Matrix mac = modal_assurance(Matrix(weights.asDiagonal() * previous.rightCols(modes - r)),
+                                     Matrix(weights.asDiagonal() * at.Z.middleCols(r, candidates)));
   const std::vector<int> pairs = pair_modes(mac, threshold);
   for (Eigen::Index j = r; j < modes; ++j) {
     const int paired = pairs[std::size_t(j - r)];
@@ -79,7 +87,8 @@ AlignedShapes align(const ModalSolution& at, const Matrix& previous, Eigen::Inde
           "take smaller steps between the poses",
           j + 1, from, threshold, to, mac.row(j - r).maxCoeff()));
     const Eigen::Index i = r + paired;
-    const double sign = previous.col(j).dot(at.Z.col(i)) < 0.0 ? -1.0 : 1.0;
+    const double sign =
+        previous.col(j).dot(weights.cwiseAbs2().asDiagonal() * at.Z.col(i)) < 0.0 ? -1.0 : 1.0;
     aligned.Z.col(j) = sign * at.Z.col(i);
     aligned.order.push_back(i);
   }
@@ -153,7 +162,7 @@ std::vector<AlignedModalPlant> aligned_modal_plants(const fem::Structure& struct
               fem::format_pose(structure, poses[k]), fem::format_pose(structure, poses.front()),
               at.fe.dofs.size(), at.solution.rigid_modes, first.fe.dofs.size(), r);
       aligned =
-          align(at.solution, aligned.Z, r, options.threshold,
+          align(at.solution, aligned.Z, mass_weights(at.fe), r, options.threshold,
                 fem::format_pose(structure, poses[k - 1]), fem::format_pose(structure, poses[k]));
     }
     Vector omega(modes);

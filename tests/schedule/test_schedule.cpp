@@ -133,6 +133,20 @@ TEST(AlignedModalPlants, KeepTheSignsOfTheRowsBetweenSmallSteps) {
     }
 }
 
+TEST(AlignedModalPlants, FollowTheAxialModeThatTheRawMacLoses) {
+  // Oracle: quell::track_modes (the raw MAC over all DOFs) loses the 2L2JM's 12th mode, its first
+  // axial mode (631 Hz straight), within 1° of q2 = 0; scaled by √Mᵢᵢ the pairing follows it in
+  // 3° steps, and its frequency moves continuously (by less than 1% a step).
+  const TwoLink arm;
+  std::vector<double> degrees;
+  for (int d = 0; d <= 30; d += 3) degrees.push_back(d);
+  const std::vector<AlignedModalPlant> plants = arm.plants(degrees, 20);
+  ASSERT_EQ(plants.size(), degrees.size());
+  EXPECT_NEAR(plants.front().omega(11) / (2 * std::numbers::pi), 630.952, 1e-3);
+  for (std::size_t k = 1; k < plants.size(); ++k)
+    EXPECT_NEAR(plants[k].omega(11) / plants[k - 1].omega(11), 1.0, 0.01) << degrees[k] << " deg";
+}
+
 TEST(ScheduleLqg, AtAGridValueIsThePointDesign) {
   const TwoLink arm;
   const ScheduledController c = two_link_schedule(arm, {0, 30, 60, 90});
