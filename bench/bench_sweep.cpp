@@ -4,7 +4,7 @@
 // (quell/sweep/result_store.hpp), on the file system of the temporary directory — against the
 // point's study time. Issue 21's pose sweeps and gain scheduling: a point of the 2L2JM swept over
 // its pose variable q2 (its structure placed at the pose, 8 modes tracked by MAC from the first
-// point: 10 modal analyses at 90°), the schedule's LQG designs at 4 poses on the aligned modal
+// point: 19 modal analyses at 90°), the schedule's LQG designs at 4 poses on the aligned modal
 // basis, the scheduled controller at a pose between two designs (the interpolation), and the
 // moving arm's closed loop (q2 from 0 to 90° in 1.5 s, 2 s at 0.1 ms: the controller rebuilt at
 // 3 poses per step).

@@ -20,14 +20,18 @@ namespace {
 struct PoseModes {
   ModalSolution solution;
   std::vector<std::string> dofs;
+  Vector scaling;  // mass_scaling of the pose's model
 };
 
 PoseModes modes_at(const fem::Structure& structure, const fem::Pose& pose, Eigen::Index modes) {
   const fem::FeModel fe = fem::assemble(fem::structure_at_pose(structure, pose));
-  return {modal_analysis(fe, {.modes = std::min(modes, fe.dofs.size())}), fe.dofs.names()};
+  return {modal_analysis(fe, {.modes = std::min(modes, fe.dofs.size())}), fe.dofs.names(),
+          mass_scaling(fe)};
 }
 
 }  // namespace
+
+Vector mass_scaling(const fem::FeModel& fe) { return Vector(fe.M.diagonal()).cwiseSqrt(); }
 
 ModeTracking track_modes(const fem::Structure& structure, const std::vector<fem::Pose>& poses,
                          const ModeTrackingOptions& options) {
@@ -54,8 +58,11 @@ ModeTracking track_modes(const fem::Structure& structure, const std::vector<fem:
             fem::format_pose(structure, poses[k]), fem::format_pose(structure, poses.front()),
             next.dofs.size(), next.solution.rigid_modes, first.dofs.size(), r);
     const Eigen::Index candidates = next.solution.omega.size() - r;
-    const Matrix mac = modal_assurance(Matrix(tracked.rightCols(modes - r)),
-                                       Matrix(next.solution.Z.rightCols(candidates)));
+    const Vector weights =
+        options.mass_scaled ? next.scaling : Vector(Vector::Ones(next.scaling.size()));
+    const Matrix mac =
+        modal_assurance(Matrix(weights.asDiagonal() * tracked.rightCols(modes - r)),
+                        Matrix(weights.asDiagonal() * next.solution.Z.rightCols(candidates)));
     const std::vector<int> pairs = pair_modes(mac, options.threshold);
     TrackedPose at{poses[k], Vector(modes), Vector::Ones(modes), order};
     for (Eigen::Index j = 0; j < modes; ++j) {

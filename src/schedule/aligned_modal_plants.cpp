@@ -1,5 +1,6 @@
-// Modal plants on one modal basis across poses: the flexible modes paired pose to pose by MAC
-// (Allemang & Brown 1982; Kuhn 1955, pair_modes) with their signs matched, the rigid-body basis
+// Modal plants on one modal basis across poses: the flexible modes paired pose to pose by the
+// mass-scaled MAC (Allemang & Brown 1982; Kuhn 1955, pair_modes; mass_scaling) with their signs
+// matched, the rigid-body basis
 // rotated onto the previous pose's by orthogonal Procrustes (Schönemann 1966).
 #include "quell/schedule/aligned_modal_plants.hpp"
 
@@ -15,6 +16,7 @@
 #include "quell/modal/modal_analysis.hpp"
 #include "quell/modal/modal_assurance.hpp"
 #include "quell/modal/modal_state_space.hpp"
+#include "quell/modal/mode_tracking.hpp"
 #include "quell/modal/participation.hpp"
 
 namespace quell {
@@ -59,13 +61,6 @@ struct AlignedShapes {
   Matrix Z;
   std::vector<Eigen::Index> order;
 };
-
-// √diag(M): the DOFs' weights of the mass-scaled MAC. The MAC over raw DOFs mixes metres and
-// radians, and the rotations of bending dominate it: the 2L2JM's first axial mode (631 Hz at the
-// straight pose) keeps a raw MAC of only 0.01 with itself 3° away. Scaled by √Mᵢᵢ (the lumped
-// approximation of the cross-orthogonality φ_prevᵀ M φ, Allemang 2003 §"weighted MAC"), every
-// DOF counts by its inertia.
-Vector mass_weights(const fem::FeModel& fe) { return Vector(fe.M.diagonal()).cwiseSqrt(); }
 
 AlignedShapes align(const ModalSolution& at, const Matrix& previous, const Vector& weights,
                     Eigen::Index r, double threshold, const std::string& from,
@@ -162,7 +157,7 @@ std::vector<AlignedModalPlant> aligned_modal_plants(const fem::Structure& struct
               fem::format_pose(structure, poses[k]), fem::format_pose(structure, poses.front()),
               at.fe.dofs.size(), at.solution.rigid_modes, first.fe.dofs.size(), r);
       aligned =
-          align(at.solution, aligned.Z, mass_weights(at.fe), r, options.threshold,
+          align(at.solution, aligned.Z, mass_scaling(at.fe), r, options.threshold,
                 fem::format_pose(structure, poses[k - 1]), fem::format_pose(structure, poses[k]));
     }
     Vector omega(modes);

@@ -11,7 +11,7 @@
 namespace quell::sweep {
 namespace {
 
-// A step count that a rounding error of the quotient does not raise by one (10° / 10° is 1).
+// A step count that a rounding error of the quotient does not raise by one (5° / 5° is 1).
 constexpr double kStepSlack = 1e-9;
 
 }  // namespace
@@ -53,7 +53,7 @@ PointModeTracking track_point_modes(const study::ModelSpec& first, const study::
   const fem::Structure structure = study::model_structure(drawn);
   const std::vector<fem::Pose> path = tracking_path(
       structure, fem::parse_pose(structure, first.pose), fem::parse_pose(structure, point.pose));
-  const ModeTracking tracking = track_modes(structure, path, {.modes = modes});
+  const ModeTracking tracking = track_modes(structure, path, {.modes = modes, .mass_scaled = true});
   const TrackedPose& at = tracking.poses.back();
   PointModeTracking result{
       .frequencies_hz = std::vector<double>(at.frequencies_hz.begin(), at.frequencies_hz.end())};

@@ -198,7 +198,7 @@ std::vector<std::map<std::string, std::string>> csv_rows(const std::string& text
 
 // Oracle: `quell modal --pose q2=θ` (the structure placed at the pose by the modal command) at
 // each point of a sweep over q2, and `quell modal --poses q2=0:30:90deg` (the modes tracked in
-// steps of 30°, not the sweep's 10° path from the first point) for the tracked columns.
+// steps of 30°, not the sweep's 5° path from the first point) for the tracked columns.
 TEST_F(CliSweepTest, PoseVariableGivesTheModesOfModalAtEachPose) {
   // the same modal analysis of the same structure at the same pose: the eigensolver's rounding
   constexpr double kSameModes = 1e-9;

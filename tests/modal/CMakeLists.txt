@@ -7,4 +7,4 @@ quell_test(test_modal SOURCES test_cantilever.cpp test_two_link.cpp test_frame3d
 quell_test(test_joint_coordinate SOURCES ../fem/test_joint_coordinate.cpp
            DEPENDS quell::modal quell_test_support)
 # Mode tracking across poses by MAC (issue 20).
-quell_test(test_mode_tracking SOURCES test_mode_tracking.cpp DEPENDS quell::modal)
+quell_test(test_mode_tracking SOURCES test_mode_tracking.cpp DEPENDS quell::modal quell_test_support)

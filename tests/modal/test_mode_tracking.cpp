@@ -11,6 +11,7 @@
 #include "quell/fem/pose.hpp"
 #include "quell/fem/structure.hpp"
 #include "quell/modal/mode_tracking.hpp"
+#include "quell_test/example_paths.hpp"
 
 namespace quell {
 namespace {
@@ -95,6 +96,24 @@ TEST(ModeTracking, BadInput) {
   } catch (const NumericalError& e) {
     EXPECT_THAT(e.what(), AllOf(HasSubstr("has no mode with MAC >= 0.9999"), HasSubstr("q=-0.3 m"),
                                 HasSubstr("q=0.6 m")));
+  }
+}
+
+// Oracle: the raw MAC and the mass-scaled one on the same poses. The 2L2JM's 12th mode, its first
+// axial mode (631 Hz straight), picks up link 2's bending rotations as joint 2 bends: over the
+// raw DOFs (metres and radians) its MAC with itself 5° away is lost; scaled by √diag(M) every DOF
+// counts by its inertia and the mode is followed, its frequency moving by less than 1% a step.
+TEST(ModeTracking, MassScaledMacFollowsTheAxialModeOfTheBendingArm) {
+  const fem::Structure arm = fem::read_structure(testing::example("two_link/structure.yaml"));
+  const std::vector<fem::Pose> poses = fem::parse_pose_sweep(arm, "q2=0:5:30deg");
+  EXPECT_THROW((void)track_modes(arm, poses, {.modes = 20}), NumericalError);
+  const ModeTracking scaled = track_modes(arm, poses, {.modes = 20, .mass_scaled = true});
+  ASSERT_EQ(scaled.poses.size(), 7u);
+  EXPECT_NEAR(scaled.poses.front().frequencies_hz(11), 630.952, 1e-3);
+  for (std::size_t k = 1; k < scaled.poses.size(); ++k) {
+    EXPECT_NEAR(scaled.poses[k].frequencies_hz(11) / scaled.poses[k - 1].frequencies_hz(11), 1.0,
+                0.01);
+    EXPECT_GE(scaled.poses[k].mac.minCoeff(), 0.5);
   }
 }
 

@@ -2,7 +2,7 @@
 // swept pose, and its modes tracked by MAC from the grid's first point. Oracles: the pose text
 // written by hand, the step counts of the tracking path by arithmetic, the modal analysis of the
 // structure placed at the pose directly (fem::structure_at_pose, a second path to the model), and
-// track_modes over the grid's poses (30° steps, not the sweep's 10° path).
+// track_modes over the grid's poses (30° steps, not the sweep's 5° path).
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -53,18 +53,18 @@ TEST(PoseVariables, ReplaceTheCasesValuesAndKeepItsOthers) {
             "model.pose 'q2': the entry 'q2' has no '='");
 }
 
-TEST(TrackingPath, TakesTheFewestEqualStepsOfAtMostTenDegrees) {
+TEST(TrackingPath, TakesTheFewestEqualStepsOfAtMostFiveDegrees) {
   const fem::Structure s = fem::read_structure(two_link());
   const auto at = [](double degrees) {
     return fem::Pose{{{"q2", degrees * std::numbers::pi / 180.0}}};
   };
   EXPECT_EQ(tracking_path(s, at(0), at(0)).size(), 1u);
-  EXPECT_EQ(tracking_path(s, at(0), at(10)).size(), 2u);                 // 10° is one step
-  EXPECT_EQ(tracking_path(s, at(0), at(90)).size(), 10u);                // 9 steps of 10°
-  const std::vector<fem::Pose> down = tracking_path(s, at(30), at(-5));  // 35°: 4 steps of 8.75°
-  ASSERT_EQ(down.size(), 5u);
-  EXPECT_NEAR(down[1].values.at("q2"), 21.25 * std::numbers::pi / 180.0, 1e-15);
-  EXPECT_EQ(down.back().values.at("q2"), at(-5).values.at("q2"));
+  EXPECT_EQ(tracking_path(s, at(0), at(5)).size(), 2u);                  // 5° is one step
+  EXPECT_EQ(tracking_path(s, at(0), at(90)).size(), 19u);                // 18 steps of 5°
+  const std::vector<fem::Pose> down = tracking_path(s, at(30), at(-3));  // 33°: 7 steps of 33/7°
+  ASSERT_EQ(down.size(), 8u);
+  EXPECT_NEAR(down[1].values.at("q2"), (30.0 - 33.0 / 7.0) * std::numbers::pi / 180.0, 1e-15);
+  EXPECT_EQ(down.back().values.at("q2"), at(-3).values.at("q2"));
 }
 
 TEST(PoseSweep, EachPointIsTheStructurePlacedAtItsPose) {

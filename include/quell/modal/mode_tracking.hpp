@@ -13,6 +13,7 @@
 
 #include <vector>
 
+#include "quell/fem/fe_model.hpp"
 #include "quell/fem/pose.hpp"
 #include "quell/fem/structure.hpp"
 #include "quell/linalg/types.hpp"
@@ -25,7 +26,16 @@ struct ModeTrackingOptions {
   // modes that were above it).
   Eigen::Index extra_modes = 4;
   double threshold = 0.5;  // a pairing below this MAC loses the mode (an error: smaller steps)
+  // The MAC over the DOFs scaled by mass_scaling (the next pose's): DOFs of mixed units (m, rad)
+  // counted by their inertia instead of their numbers.
+  bool mass_scaled = false;
 };
+
+// √diag(M) of an FE model: DOF weights for a mass-scaled MAC, the lumped form of the
+// cross-orthogonality φᵃᵀMφᵇ (Allemang, Sound and Vibration 37(8), 2003, on weighted MAC). Over
+// the raw DOFs, which mix metres and radians, the rotations of bending dominate a MAC: the
+// 2L2JM's first axial mode (631 Hz straight) keeps a raw MAC of 0.01 with itself 3° away.
+Vector mass_scaling(const fem::FeModel& fe);
 
 // One pose of a tracking: the tracked modes' frequencies, the MAC of each with its mode at the
 // previous pose (1 at the first pose), and each one's place in ascending order at this pose.
@@ -43,11 +53,12 @@ struct ModeTracking {
 
 // The lowest options.modes modes of `structure` at each of `poses` (structure_at_pose, assemble,
 // modal_analysis), the flexible ones paired pose to pose by MAC of the mass-normalized shapes
-// over all DOFs. The poses must give the same DOFs (joint variables move nodes; they do not
-// change meshes or supports). Throws InvalidArgument for an empty pose list, options out of
-// range (modes < 1, extra_modes < 0, threshold outside [0, 1]), a bad pose (check_pose), a pose
-// with a different DOF map or rigid-mode count; NumericalError naming the mode and the two poses
-// when a mode's best pairing is below the threshold (steps too large for its shape to follow).
+// over all DOFs (scaled by mass_scaling with options.mass_scaled). The poses must give the same
+// DOFs (joint variables move nodes; they do not change meshes or supports). Throws InvalidArgument
+// for an empty pose list, options out of range (modes < 1, extra_modes < 0, threshold outside [0,
+// 1]), a bad pose (check_pose), a pose with a different DOF map or rigid-mode count; NumericalError
+// naming the mode and the two poses when a mode's best pairing is below the threshold (steps too
+// large for its shape to follow).
 ModeTracking track_modes(const fem::Structure& structure, const std::vector<fem::Pose>& poses,
                          const ModeTrackingOptions& options = {});
 

@@ -2,7 +2,8 @@
 // from the pose of the grid's first point to the point's pose along the straight line in joint
 // space, in steps of at most kTrackingStepAngle per angle and kTrackingStepExtension per
 // extension, each step's modes paired with the previous step's by the modal assurance criterion
-// (quell/modal/mode_tracking.hpp: Allemang & Brown 1982, Kuhn's assignment). Each point is
+// (quell/modal/mode_tracking.hpp: Allemang & Brown 1982, Kuhn's assignment), over the DOFs
+// scaled by √diag(M) (mass_scaling). Each point is
 // tracked on its own from the first point, so its record depends on nothing that another thread,
 // shard or MPI rank computes: "mode 3" is the same mode shape family at every point.
 //
@@ -20,10 +21,10 @@
 
 namespace quell::sweep {
 
-// The largest step of a revolute variable along a tracking path [rad]: 10°, within which the
-// 2L2JM's lowest 11 modes keep a MAC ≥ 0.90 with themselves from q2 = 0 to 180° (measured; its
-// 12th, the first axial mode of the straight arm, loses it within 1°: docs/sweep.md).
-inline constexpr double kTrackingStepAngle = 10.0 * std::numbers::pi / 180.0;
+// The largest step of a revolute variable along a tracking path [rad]: 5°, within which the
+// 2L2JM's lowest 20 modes keep a mass-scaled MAC ≥ 0.52 with themselves from q2 = 0 to 180°
+// (measured; at 6° its 12th, the first axial mode of the straight arm, falls to 0.43).
+inline constexpr double kTrackingStepAngle = 5.0 * std::numbers::pi / 180.0;
 // The largest step of a prismatic variable [m].
 inline constexpr double kTrackingStepExtension = 0.02;
 
