@@ -4,6 +4,7 @@
 // in its middle continued with --resume to the same export as an uninterrupted run. Oracle: the
 // uninterrupted single-thread export, and the store's content before and after a refusal.
 #include <fcntl.h>
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <spawn.h>
@@ -12,7 +13,10 @@
 #include <algorithm>
 #include <chrono>
 #include <fstream>
+#include <limits>
+#include <map>
 #include <nlohmann/json.hpp>
+#include <numbers>
 #include <sstream>
 #include <thread>
 
@@ -160,6 +164,160 @@ TEST_F(CliSweepTest, SummaryAsJson) {
   EXPECT_NE(run.err.find(" points/s, ETA 0 s\n"), std::string::npos) << run.err;
   const CliResult exported = quell("sweep export s.db --csv s.csv --json");
   EXPECT_EQ(exported.out, "{\"csv\":\"s.csv\",\"missing\":0,\"points\":2,\"rows\":2}\n");
+}
+
+// The 2L2JM (examples/two_link/structure.yaml, joint 2 the pose variable q2) as a case: its
+// modal model only, 8 modes.
+std::string two_link_case_text() {
+  return "title: 2L2JM over poses\nmodel:\n  source: '" + kSource +
+         "/examples/two_link/structure.yaml'\n  modes: 8\n  inputs: [tau=joint1:rz]\n  "
+         "outputs: [tip:uy]\n";
+}
+
+// The rows of a CSV export (fields split at commas: the export's numbers hold none) by column
+// name.
+std::vector<std::map<std::string, std::string>> csv_rows(const std::string& text) {
+  std::vector<std::vector<std::string>> lines;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) {
+    std::vector<std::string> fields;
+    std::istringstream items(line);
+    for (std::string field; std::getline(items, field, ',');) fields.push_back(field);
+    if (!line.empty() && line.back() == ',') fields.emplace_back();
+    lines.push_back(std::move(fields));
+  }
+  std::vector<std::map<std::string, std::string>> rows;
+  for (std::size_t r = 1; r < lines.size(); ++r) {
+    std::map<std::string, std::string> row;
+    for (std::size_t c = 0; c < lines[0].size() && c < lines[r].size(); ++c)
+      row[lines[0][c]] = lines[r][c];
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+// Oracle: `quell modal --pose q2=θ` (the structure placed at the pose by the modal command) at
+// each point of a sweep over q2, and `quell modal --poses q2=0:30:90deg` (the modes tracked in
+// steps of 30°, not the sweep's 5° path from the first point) for the tracked columns.
+TEST_F(CliSweepTest, PoseVariableGivesTheModesOfModalAtEachPose) {
+  // the same modal analysis of the same structure at the same pose: the eigensolver's rounding
+  constexpr double kSameModes = 1e-9;
+  file("arm.yaml", two_link_case_text());
+  const CliResult run = quell("sweep arm.yaml --over q2=0:30:90deg -o pose.db --threads 2");
+  ASSERT_EQ(run.status, 0) << run.err;
+  ASSERT_EQ(quell("sweep export pose.db --csv pose.csv").status, 0);
+  const auto rows = csv_rows(file_bytes(dir_ / "pose.csv"));
+  ASSERT_EQ(rows.size(), 4u);
+  const CliResult tracked =
+      quell("modal '" + kSource + "/examples/two_link/structure.yaml' --modes 8 --json --poses " +
+            "q2=0:30:90deg");
+  ASSERT_EQ(tracked.status, 0) << tracked.err;
+  const nlohmann::json poses = nlohmann::json::parse(tracked.out)["poses"];
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    const double degrees = 30.0 * double(k);
+    EXPECT_NEAR(std::stod(rows[k].at("q2")), degrees * std::numbers::pi / 180.0, 1e-15);
+    const CliResult modal =
+        quell("modal '" + kSource + "/examples/two_link/structure.yaml' --modes 8 --json --pose " +
+              fmt::format("q2={}deg", degrees));
+    ASSERT_EQ(modal.status, 0) << modal.err;
+    const nlohmann::json f = nlohmann::json::parse(modal.out)["frequencies_hz"];
+    ASSERT_EQ(f.size(), 8u);
+    for (std::size_t j = 0; j < f.size(); ++j) {
+      const std::string column = fmt::format("[{}]", j + 1);
+      const double expected = f[j].get<double>();
+      EXPECT_NEAR(std::stod(rows[k].at("frequencies_hz" + column)), expected,
+                  kSameModes * std::max(1.0, expected))
+          << degrees << " deg, mode " << j + 1;
+      const double followed = poses[k]["frequencies_hz"][j].get<double>();
+      EXPECT_NEAR(std::stod(rows[k].at("tracked_frequencies_hz" + column)), followed,
+                  kSameModes * std::max(1.0, followed))
+          << degrees << " deg, tracked mode " << j + 1;
+      EXPECT_EQ(std::stoi(rows[k].at("tracked_order" + column)), poses[k]["order"][j].get<int>())
+          << degrees << " deg, tracked mode " << j + 1;
+      EXPECT_GE(std::stod(rows[k].at("tracked_mac" + column)), 0.5);
+    }
+  }
+}
+
+TEST_F(CliSweepTest, APoseVariableTheCaseDoesNotHaveIsOneLineAndExit2) {
+  file("arm.yaml", two_link_case_text());
+  for (const auto& [args, message] : std::vector<std::pair<std::string, std::string>>{
+           {"sweep arm.yaml --over q3=0,1 -o x.db", "--over q3: pose: "},
+           {"sweep arm.yaml --over q2=0:90:270deg -o x.db", "--over q2: pose: q2 = 270 deg"},
+           {"sweep small.yaml --over q2=0,1 -o x.db",
+            "--over q2: small.yaml's model is " +
+                testing::example("cantilever/cantilever_modes.csv").string() +
+                ", not a structure"}}) {
+    const CliResult refused = quell(args);
+    EXPECT_EQ(refused.status, 2) << args;
+    EXPECT_EQ(refused.err.rfind("quell: error: " + message, 0), 0u) << refused.err;
+    EXPECT_EQ(std::count(refused.err.begin(), refused.err.end(), '\n'), 1) << refused.err;
+  }
+  EXPECT_FALSE(fs::exists(dir_ / "x.db"));
+}
+
+// `quell schedule` (docs/schedule.md) on the 2L2JM over q2: the designs at 0, 30, 60, 90° and
+// the frozen loops between them with the plant of the design's 6 modes built as `quell ss` builds
+// it (ascending modes, not the aligned basis). Oracles: the grid in radians, the count
+// of loops (4 grid poses + 3 intervals × 5), the worst loop the largest of the loops' margins.
+TEST_F(CliSweepTest, ScheduleOverAPoseIsStableBetweenItsDesigns) {
+  const std::string arm = "schedule '" + kSource +
+                          "/examples/two_link/structure.yaml' --inputs tau1=joint1:rz "
+                          "'tau2=torque(link2@0:rz,joint2:rz)' --outputs tip:uy joint1:rz "
+                          "link2@0:rz --zeta 0.005 --modes 6 --q-output 1e4 --rn 1e-6 "
+                          "--between 5";
+  const CliResult run = quell(arm + " --poses q2=0:30:90deg --json");
+  ASSERT_EQ(run.status, 0) << run.err;
+  const nlohmann::json result = nlohmann::json::parse(run.out);
+  ASSERT_EQ(result["grid"].size(), 4u);
+  for (std::size_t k = 0; k < 4; ++k)
+    EXPECT_NEAR(result["grid"][k].get<double>(), double(k) * std::numbers::pi / 6, 1e-12);
+  EXPECT_EQ(result["controller_states"], 12);
+  ASSERT_EQ(result["loops"].size(), 19u);
+  double worst = -std::numeric_limits<double>::infinity();
+  for (const auto& loop : result["loops"]) {
+    EXPECT_TRUE(loop["stable"].get<bool>()) << loop.dump();
+    worst = std::max(worst, loop["worst_pole_margin"].get<double>());
+  }
+  EXPECT_TRUE(result["stable"].get<bool>());
+  EXPECT_EQ(result["worst"]["worst_pole_margin"].get<double>(), worst);
+  for (const std::string bad : {" --poses q3=0:30:90deg",
+                                " --poses q2=0:30:90deg --move-time 1 "
+                                "--road-class Z"}) {
+    const CliResult refused = quell(arm + bad);
+    EXPECT_EQ(refused.status, 2) << bad;
+    EXPECT_EQ(refused.err.rfind("quell: error: ", 0), 0u) << refused.err;
+    EXPECT_EQ(std::count(refused.err.begin(), refused.err.end(), '\n'), 1) << refused.err;
+  }
+}
+
+// The arm moving across the grid, q2 from 0 to 90° in 1.5 s, under ISO 8608 class C terrain at
+// 10 m/s at its base (the pin's uy): the scheduled controller against the design at 0°. Oracle:
+// the run of simulate_moving_loop (tests/schedule) through the command, its records' shapes, and
+// the measured ordering (seeded): tip RMS 12.6 mm against 15.9 mm, peak torques 3.4 / 1.7 N·m
+// against 25 / 11 N·m; and the designs at every pose of the frozen check (3° apart).
+TEST_F(CliSweepTest, ScheduleRunsTheMovingArmOverTerrain) {
+  const CliResult run = quell("schedule '" + kSource +
+                              "/examples/two_link/structure.yaml' --inputs tau1=joint1:rz "
+                              "'tau2=torque(link2@0:rz,joint2:rz)' --outputs tip:uy joint1:rz "
+                              "link2@0:rz --zeta 0.005 --modes 6 --q-output 1e4 --rn 1e-6 "
+                              "--poses q2=0:30:90deg --move-time 1.5 --json");
+  ASSERT_EQ(run.status, 0) << run.err;
+  const nlohmann::json moving = nlohmann::json::parse(run.out)["moving"];
+  const nlohmann::json& scheduled = moving["scheduled"];
+  const nlohmann::json& fixed = moving["fixed"];
+  EXPECT_FALSE(scheduled["diverged"].get<bool>());
+  ASSERT_EQ(scheduled["rms"].size(), 3u);
+  ASSERT_EQ(scheduled["peak_controls"].size(), 2u);
+  EXPECT_GT(scheduled["rms"][0].get<double>(), 0.0);
+  EXPECT_LT(scheduled["rms"][0].get<double>(), fixed["rms"][0].get<double>());
+  for (std::size_t j = 0; j < 2; ++j)
+    EXPECT_LT(scheduled["peak_controls"][j].get<double>(), fixed["peak_controls"][j].get<double>());
+  // the designs at every 3° of the frozen check: the 30° schedule's tip RMS within 2% of theirs
+  // (measured 0.3%)
+  const nlohmann::json& dense = moving["frozen_designs"];
+  EXPECT_FALSE(dense["diverged"].get<bool>());
+  EXPECT_NEAR(scheduled["rms"][0].get<double>() / dense["rms"][0].get<double>(), 1.0, 0.02);
 }
 
 TEST_F(CliSweepTest, BadInputIsOneLineAndExit2) {
