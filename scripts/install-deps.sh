@@ -15,6 +15,7 @@ packages=(
   libceres-dev
   clang libclang-rt-dev ccache python3-dev python3-venv
   libsqlite3-dev libopenmpi-dev openmpi-bin
+  simavr gcc-avr avr-libc qemu-system-arm
   "$@"
 )
 

@@ -34,7 +34,8 @@ add_library(quell_cli OBJECT
   cmd_sweep.cpp
   uncertain_plant_input.cpp
 
-  interrupt_cleanup.cpp)
+  interrupt_cleanup.cpp
+  cmd_pil.cpp)
 set(quell_cli_libraries quell::analysis quell::simulation quell::io quell::modal quell::reduction
     quell::control quell::vibration quell::hardware quell::codegen quell::yaml quell::signal
     quell::study quell::report quell::identification quell::robust quell::sweep quell::updating

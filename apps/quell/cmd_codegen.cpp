@@ -22,6 +22,8 @@
 #include "quell/codegen/compiled_controller.hpp"
 #include "quell/codegen/float32_error_bound.hpp"
 #include "quell/codegen/host_in_the_loop.hpp"
+#include "quell/codegen/pil_target.hpp"
+#include "quell/codegen/processor_in_the_loop.hpp"
 #include "quell/codegen/teensy_sketch.hpp"
 #include "quell/hardware/actuator_file.hpp"
 #include "quell/hardware/motor_file.hpp"
@@ -40,10 +42,11 @@ using Names = std::vector<std::string>;
 constexpr const char* kManifest = "quell_codegen.json";  // what hil needs to rebuild the design
 constexpr double kHilTarget = 0.01;                      // issue 8: ≤ 1% of the peak tip
 constexpr double kDefaultHorizon = 1.0;                  // s of the float32 bound
+constexpr Eigen::Index kBoardCheckSamples = 20;          // emulated steps of the board check
 
 struct CodegenOptions {
   std::string controller, output, target = "c99", method = "tustin", realization = "modal";
-  std::string prefix = "quell_controller", motor, sensor, delay_rounding = "exact";
+  std::string prefix = "quell_controller", motor, sensor, delay_rounding = "exact", board;
   std::optional<double> Ts, delay, horizon;
   double prewarp = 0.0;
   std::vector<double> saturation;
@@ -102,6 +105,31 @@ void cross_compile(const fs::path& source, nlohmann::json& report) {
   report["ram_bytes"] = b.size->ram();
 }
 
+// The emulated board of quell pil (--board, or the Cortex-M7 for teensy41 when arm-none-eabi-gcc
+// and qemu-system-arm are installed): {"board", "board_min_ts_s"} for the code, and the warning
+// when Ts is shorter than that (empty without a board).
+struct BoardCheck {
+  nlohmann::json report = nlohmann::json::object();
+  std::optional<std::string> warning;
+};
+
+BoardCheck check_board(const CodegenOptions& o, const codegen::GeneratedCode& code) {
+  std::string board = o.board;
+  if (board.empty() && o.target == "teensy41" && codegen::program_available("arm-none-eabi-gcc") &&
+      codegen::program_available("qemu-system-arm"))
+    board = "cortex-m7";
+  if (board.empty()) return {};
+  const codegen::PilTarget target = codegen::parse_pil_target(board);
+  const codegen::TargetProfile profile = codegen::target_profile(target);
+  const codegen::PilRun run = codegen::processor_in_the_loop(
+      code, target, codegen::pil_test_sequence(code.measurements, kBoardCheckSamples));
+  const double count = double(run.max_count);
+  return {.report = {{"board", codegen::to_string(target)},
+                     {"board_min_ts_s",
+                      json_number(codegen::min_sample_time(profile, count, code.measurements))}},
+          .warning = codegen::sample_time_shortfall(profile, count, code.measurements, code.Ts)};
+}
+
 void run_codegen(const CodegenOptions& o) {
   require(o.target == "c99" || o.target == "teensy41",
           "codegen: --target must be c99 or teensy41, found '{}'", o.target);
@@ -121,6 +149,9 @@ void run_codegen(const CodegenOptions& o) {
       {"controller", o.controller},        {"prefix", code.prefix},
       {"Ts", json_number(code.Ts)},        {"method", o.method},
       {"prewarp", json_number(o.prewarp)}, {"realization", o.realization}};
+  std::vector<std::string> warnings = code.warnings;
+  const BoardCheck board = check_board(o, code);
+  if (board.warning) warnings.push_back(*board.warning);
   fs::create_directories(o.output);
   Names written;
   for (const auto& [name, text] : files) {
@@ -128,7 +159,7 @@ void run_codegen(const CodegenOptions& o) {
     written.push_back((fs::path(o.output) / name).string());
   }
   write_text_atomically(fs::path(o.output) / kManifest, manifest.dump(2) + "\n");
-  for (const std::string& w : code.warnings) fmt::print(stderr, "codegen: warning: {}\n", w);
+  for (const std::string& w : warnings) fmt::print(stderr, "codegen: warning: {}\n", w);
   nlohmann::json report = {{"files", written},
                            {"realization", to_string(r.form)},
                            {"states", code.states},
@@ -138,8 +169,9 @@ void run_codegen(const CodegenOptions& o) {
                            {"flops_per_step", code.flops},
                            {"multiply_adds_per_step", code.multiply_adds},
                            {"multiply_adds_needed", code.multiply_adds_needed},
-                           {"warnings", code.warnings}};
+                           {"warnings", warnings}};
   cross_compile(fs::path(o.output) / code.source_name, report);
+  report.update(board.report);
   if (o.json) return print_json(report);
   fmt::print(stderr,
              "codegen: {} ({} states, {}), {} multiply-adds per step (dense {}), float32 "
@@ -257,6 +289,9 @@ void add_codegen(CLI::App& app) {
   c->add_option("--delay-rounding", o->delay_rounding, "exact (default) or up");
   c->add_option("--prefix", o->prefix, "C prefix of the files and names (quell_controller)");
   c->add_option("--horizon", o->horizon, "s over which the float32 bound holds (default 1)");
+  c->add_option("--board", o->board,
+                "atmega2560 or cortex-m7: warn when Ts is shorter than the emulated board "
+                "supports (quell pil's cost model; teensy41: cortex-m7 when QEMU is installed)");
   c->add_option("-o,--output", o->output, "output directory")->required();
   c->add_flag("--json", o->json,
               "print {\"files\", \"float32_error_bound\", \"flops_per_step\", "

@@ -5,48 +5,19 @@
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
-#include <sys/wait.h>
 
-#include <array>
-#include <cstdio>
 #include <sstream>
 
+#include "codegen/shell_command.hpp"
 #include "quell/base/error.hpp"
 
 namespace quell::codegen {
-namespace {
-
-// A single-quoted shell word ('it'\''s').
-std::string quoted(const std::string& word) {
-  std::string result = "'";
-  for (const char c : word) result += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return result + "'";
-}
-
-struct CommandOutput {
-  int exit_code = 0;
-  std::string output;
-};
-
-CommandOutput run(const std::string& command) {
-  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
-  if (!pipe) throw FileError(fmt::format("cannot start '{}'", command));
-  CommandOutput r;
-  std::array<char, 4096> buffer{};
-  std::size_t read = 0;
-  while ((read = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0)
-    r.output.append(buffer.data(), read);
-  const int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
-
-constexpr int kCommandNotFound = 127;  // the shell's status for a program it cannot find
-
-}  // namespace
+using detail::CommandOutput;
+using detail::quoted;
+using detail::run_shell;
 
 bool program_available(const std::string& program) {
-  return run(fmt::format("command -v {} >/dev/null", quoted(program))).exit_code == 0;
+  return run_shell(fmt::format("command -v {} >/dev/null", quoted(program))).exit_code == 0;
 }
 
 CompileResult compile_c(const CompilerCommand& command,
@@ -56,10 +27,11 @@ CompileResult compile_c(const CompilerCommand& command,
   std::vector<std::string> words{quoted(command.compiler)};
   for (const std::string& flag : command.flags) words.push_back(quoted(flag));
   for (const auto& source : sources) words.push_back(quoted(source.string()));
+  for (const std::string& library : command.libraries) words.push_back(quoted(library));
   words.insert(words.end(), {"-o", quoted(output.string())});
   r.command = fmt::format("{}", fmt::join(words, " "));
-  const CommandOutput out = run(r.command);
-  if (out.exit_code == kCommandNotFound && !program_available(command.compiler))
+  const CommandOutput out = run_shell(r.command);
+  if (out.exit_code == detail::kCommandNotFound && !program_available(command.compiler))
     throw FileError(
         fmt::format("C compiler '{}' not found (install gcc, or give another "
                     "compiler)",
@@ -81,6 +53,17 @@ std::vector<std::string> cortex_m7_flags() {
   return flags;
 }
 
+ObjectSize object_size(const std::string& size_tool, const std::filesystem::path& file) {
+  const CommandOutput size = run_shell(quoted(size_tool) + " " + quoted(file.string()));
+  std::istringstream lines(size.output);
+  std::string header;
+  std::getline(lines, header);
+  ObjectSize s;
+  require<FileError>(size.exit_code == 0 && bool(lines >> s.text >> s.data >> s.bss),
+                     "{} {}: unexpected output '{}'", size_tool, file.string(), size.output);
+  return s;
+}
+
 CrossBuild cross_compile_cortex_m7(const std::filesystem::path& source,
                                    const std::filesystem::path& object) {
   for (const char* tool : {"arm-none-eabi-gcc", "arm-none-eabi-size"})
@@ -91,15 +74,7 @@ CrossBuild cross_compile_cortex_m7(const std::filesystem::path& source,
   CrossBuild build{
       compile_c({.compiler = "arm-none-eabi-gcc", .flags = cortex_m7_flags()}, {source}, object),
       std::nullopt};
-  if (!build.compile.ok) return build;
-  const CommandOutput size = run("arm-none-eabi-size " + quoted(object.string()));
-  std::istringstream lines(size.output);
-  std::string header;
-  std::getline(lines, header);
-  ObjectSize s;
-  if (size.exit_code == 0 && (lines >> s.text >> s.data >> s.bss)) build.size = s;
-  require<FileError>(build.size.has_value(), "arm-none-eabi-size {}: unexpected output '{}'",
-                     object.string(), size.output);
+  if (build.compile.ok) build.size = object_size("arm-none-eabi-size", object);
   return build;
 }
 

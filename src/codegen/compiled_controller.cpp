@@ -5,13 +5,13 @@
 
 #include <dlfcn.h>
 #include <fmt/format.h>
-#include <stdlib.h>
 
 #include <cmath>
 #include <fstream>
 #include <limits>
 #include <vector>
 
+#include "codegen/temporary_directory.hpp"
 #include "quell/base/error.hpp"
 #include "quell/codegen/c_compiler.hpp"
 
@@ -32,23 +32,6 @@ std::string probe_source(const std::string& p) {
       "  return ((const {p}_state*)s)->saturated_steps;\n}}\n",
       fmt::arg("p", p), fmt::arg("P", P));
 }
-
-// A fresh directory under $TMPDIR (or /tmp), removed with its content on destruction.
-struct TemporaryDirectory {
-  std::filesystem::path path;
-  TemporaryDirectory() {
-    std::string pattern = (std::filesystem::temp_directory_path() / "quell-hil-XXXXXX").string();
-    require<FileError>(mkdtemp(pattern.data()) != nullptr, "cannot create a temporary directory {}",
-                       pattern);
-    path = pattern;
-  }
-  ~TemporaryDirectory() {
-    std::error_code ignored;
-    std::filesystem::remove_all(path, ignored);
-  }
-  TemporaryDirectory(const TemporaryDirectory&) = delete;
-  TemporaryDirectory& operator=(const TemporaryDirectory&) = delete;
-};
 
 template <class Function>
 Function symbol(void* handle, const std::string& name, const std::filesystem::path& library) {
@@ -85,7 +68,7 @@ CompiledController::CompiledController(const std::filesystem::path& directory,
   const std::filesystem::path source = directory / (prefix + ".c");
   require<FileError>(std::filesystem::exists(source), "{}: generated source not found",
                      source.string());
-  const TemporaryDirectory build;
+  const detail::TemporaryDirectory build("quell-hil");
   const std::filesystem::path probe = build.path / "quell_probe.c", library = build.path / "k.so";
   std::ofstream(probe) << probe_source(prefix);
   CompilerCommand cc{

@@ -13,6 +13,27 @@ double ratio(double deviation, double peak) { return peak > 0.0 ? deviation / pe
 
 }  // namespace
 
+Matrix controller_commands(SampledController& controller, const Matrix& y) {
+  require(y.cols() == controller.measurements(),
+          "controller_commands: a controller of {} measurements on {} columns",
+          controller.measurements(), y.cols());
+  controller.reset();
+  Matrix u(y.rows(), controller.commands());
+  Vector uk;
+  for (Eigen::Index k = 0; k < y.rows(); ++k) {
+    controller.step(y.row(k).transpose(), uk);
+    u.row(k) = uk.transpose();
+  }
+  return u;
+}
+
+ControllerDeviation command_deviation(const Matrix& u_a, const Matrix& u_b, const Matrix& y) {
+  require(u_a.rows() == u_b.rows() && u_a.cols() == u_b.cols() && y.rows() == u_a.rows(),
+          "command_deviation: records of {}×{} and {}×{} commands on {} samples", u_a.rows(),
+          u_a.cols(), u_b.rows(), u_b.cols(), y.rows());
+  return {.max_command_deviation = max_abs(u_a - u_b), .max_measurement = max_abs(y)};
+}
+
 ControllerDeviation controller_deviation(SampledController& a, SampledController& b,
                                          const Matrix& y) {
   require(a.measurements() == b.measurements() && a.commands() == b.commands() &&
@@ -20,18 +41,7 @@ ControllerDeviation controller_deviation(SampledController& a, SampledController
           "controller_deviation: controllers of {}→{} and {}→{} signals on {} measurement "
           "columns",
           a.measurements(), a.commands(), b.measurements(), b.commands(), y.cols());
-  a.reset();
-  b.reset();
-  ControllerDeviation r;
-  Vector ua, ub;
-  for (Eigen::Index k = 0; k < y.rows(); ++k) {
-    const Vector yk = y.row(k).transpose();
-    a.step(yk, ua);
-    b.step(yk, ub);
-    r.max_command_deviation = std::max(r.max_command_deviation, (ua - ub).cwiseAbs().maxCoeff());
-    r.max_measurement = std::max(r.max_measurement, yk.cwiseAbs().maxCoeff());
-  }
-  return r;
+  return command_deviation(controller_commands(a, y), controller_commands(b, y), y);
 }
 
 HilComparison host_in_the_loop(const hardware::HardwareLoop& loop, SampledController& design,

@@ -42,3 +42,9 @@ if(TARGET MPI::MPI_CXX AND MPIEXEC_EXECUTABLE)
                                                        MPIEXEC="${MPIEXEC_EXECUTABLE}")
   add_dependencies(test_cli_sweep_mpi quell quell-mpi)
 endif()
+
+# quell pil (issue 23): runs avr-gcc/simavr and arm-none-eabi-gcc/qemu-system-arm when installed.
+quell_test(test_cli_pil SOURCES test_cli_pil.cpp DEPENDS quell::io)
+target_compile_definitions(test_cli_pil PRIVATE QUELL_EXE="$<TARGET_FILE:quell>"
+                                               QUELL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(test_cli_pil quell)

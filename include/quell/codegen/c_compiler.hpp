@@ -16,8 +16,9 @@
 namespace quell::codegen {
 
 struct CompilerCommand {
-  std::string compiler = "cc";     // a program on PATH or a path
-  std::vector<std::string> flags;  // e.g. {"-std=c99", "-O2", "-c"}
+  std::string compiler = "cc";         // a program on PATH or a path
+  std::vector<std::string> flags;      // e.g. {"-std=c99", "-O2", "-c"}
+  std::vector<std::string> libraries;  // after the sources (link order), e.g. {"-lm"}
 };
 
 struct CompileResult {
@@ -30,8 +31,8 @@ struct CompileResult {
 // Whether `program` can be run (found on PATH, or an executable path).
 bool program_available(const std::string& program);
 
-// compiler flags sources -o output. Never throws for a failing build (ok = false, the output
-// says why); throws FileError when the compiler cannot be started at all.
+// compiler flags sources libraries -o output. Never throws for a failing build (ok = false, the
+// output says why); throws FileError when the compiler cannot be started at all.
 CompileResult compile_c(const CompilerCommand& command,
                         const std::vector<std::filesystem::path>& sources,
                         const std::filesystem::path& output);
@@ -48,6 +49,11 @@ struct ObjectSize {
   long long flash() const { return text + data; }  // code + initialized data
   long long ram() const { return data + bss; }
 };
+
+// text, data and bss of an object or executable, read from a Berkeley-format size tool
+// (`avr-size`, `arm-none-eabi-size`). Throws FileError when the tool fails or prints something
+// else.
+ObjectSize object_size(const std::string& size_tool, const std::filesystem::path& file);
 
 struct CrossBuild {
   CompileResult compile;

@@ -24,6 +24,15 @@ struct ControllerDeviation {
 ControllerDeviation controller_deviation(SampledController& a, SampledController& b,
                                          const Matrix& y);
 
+// The commands (samples × commands) of `controller`, reset, then stepped through the rows of y.
+// Throws InvalidArgument when y's columns are not its measurements.
+Matrix controller_commands(SampledController& controller, const Matrix& y);
+
+// The deviation of two command records (samples × commands, e.g. a controller's and an emulated
+// processor's) on the measurements y they were computed from. Throws InvalidArgument for records
+// of different sizes or a y with another number of rows.
+ControllerDeviation command_deviation(const Matrix& u_a, const Matrix& u_b, const Matrix& y);
+
 struct HilComparison {
   hardware::HardwareLoopResult design, generated;  // the two runs
   double max_output_deviation = 0.0;     // max over samples of |z_gen − z_design|, performance 0

@@ -1,0 +1,110 @@
+// quell pil K --target atmega2560|cortex-m7 --ts T: processor-in-the-loop (issue 23). The
+// controller's generated C99 (as quell codegen generates it) cross-compiled for the board's
+// processor and run in its emulator on quell's standard test sequence; the emulated commands
+// against the design in double precision, the cost of the slowest step, the shortest sample
+// period it allows and the flash and RAM the controller takes.
+#include <fmt/format.h>
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+
+#include "commands.hpp"
+#include "quell/base/error.hpp"
+#include "quell/codegen/c99_emitter.hpp"
+#include "quell/codegen/float32_error_bound.hpp"
+#include "quell/codegen/host_in_the_loop.hpp"
+#include "quell/codegen/pil_target.hpp"
+#include "quell/codegen/processor_in_the_loop.hpp"
+#include "quell/io/json_value.hpp"
+#include "quell/io/model_file.hpp"
+
+namespace quell::cli {
+namespace {
+
+struct PilCliOptions {
+  std::string controller, target, method = "tustin", realization = "modal", compiler, emulator;
+  std::optional<double> Ts;
+  Eigen::Index samples = 200;
+  std::uint64_t seed = default_excitation_seed;
+  double timeout = 120.0;
+  bool json = false;
+};
+
+codegen::ControllerRealization realization(const PilCliOptions& o, const StateSpace& K) {
+  require(K.is_discrete() || o.Ts.has_value(),
+          "pil: {} is continuous: give --ts (the loop's sample time)", o.controller);
+  return codegen::realize_controller(K,
+                                     {.Ts = o.Ts.value_or(0.0),
+                                      .discretization = {.method = parse_discretization(o.method)},
+                                      .form = codegen::parse_realization_form(o.realization)});
+}
+
+void run_pil(const PilCliOptions& o) {
+  const codegen::PilTarget target = codegen::parse_pil_target(o.target);
+  const codegen::TargetProfile board = codegen::target_profile(target);
+  const StateSpace K = read_model(o.controller);
+  const codegen::ControllerRealization r = realization(o, K);
+  const codegen::GeneratedCode code =
+      codegen::emit_c99(r, {.prefix = "quell_controller", .description = o.controller});
+  const Matrix y = codegen::pil_test_sequence(code.measurements, o.samples, o.seed);
+  const codegen::PilRun run = codegen::processor_in_the_loop(
+      code, target, y, {.compiler = o.compiler, .emulator = o.emulator, .timeout_s = o.timeout});
+  StateSpaceController design(r.controller);
+  const codegen::ControllerDeviation deviation =
+      codegen::command_deviation(run.commands, codegen::controller_commands(design, y), y);
+  const double bound = codegen::float32_error_bound(r, y.rows()).bound * deviation.max_measurement;
+  const double min_ts = codegen::min_sample_time(board, double(run.max_count), code.measurements);
+  if (const auto shortfall =
+          codegen::sample_time_shortfall(board, double(run.max_count), code.measurements, code.Ts))
+    throw InvalidArgument("pil: " + *shortfall);
+  const nlohmann::json report = {
+      {target == codegen::PilTarget::atmega2560 ? "cycles_per_step" : "instructions_per_step",
+       run.max_count},
+      {"mean_per_step", json_number(run.mean_count)},
+      {"min_ts_s", json_number(min_ts)},
+      {"flash_bytes", run.flash_bytes},
+      {"ram_bytes", run.ram_bytes},
+      {"max_abs_deviation", json_number(deviation.max_command_deviation)},
+      {"float32_error_bound", json_number(bound)},
+      {"firmware_flash_bytes", run.firmware_flash_bytes},
+      {"firmware_ram_bytes", run.firmware_ram_bytes},
+      {"target", codegen::to_string(target)},
+      {"board", board.board},
+      {"states", code.states},
+      {"samples", y.rows()},
+      {"Ts", json_number(code.Ts)}};
+  if (o.json) return print_json(report);
+  fmt::print(stderr,
+             "pil: {} on the {}: {} {} per step (mean {:.0f}), Ts >= {:.3g} s; flash {} B, RAM "
+             "{} B; max deviation from the double design {:.3g} (float32 bound {:.3g})\n",
+             o.controller, board.board, run.max_count, board.count_unit, run.mean_count, min_ts,
+             run.flash_bytes, run.ram_bytes, deviation.max_command_deviation, bound);
+}
+
+}  // namespace
+
+void add_pil_command(CLI::App& app) {
+  auto o = std::make_shared<PilCliOptions>();
+  CLI::App* c = app.add_subcommand(
+      "pil",
+      "processor-in-the-loop: the generated controller on an emulated ATmega2560 or "
+      "Cortex-M7");
+  c->add_option("K", o->controller, "controller model file (.mat or .json)")->required();
+  c->add_option("--target", o->target, "atmega2560 (simavr) or cortex-m7 (qemu-system-arm)")
+      ->required();
+  c->add_option("--ts", o->Ts, "sample time, s (a continuous K is discretized)");
+  c->add_option("--method", o->method, "tustin (default) or zoh");
+  c->add_option("--realization", o->realization, "modal (default) or balanced");
+  c->add_option("--samples", o->samples, "steps of the test sequence (default 200)");
+  c->add_option("--seed", o->seed, "seed of the test sequence (default 5489)");
+  c->add_option("--cc", o->compiler, "cross compiler (default avr-gcc / arm-none-eabi-gcc)");
+  c->add_option("--emulator", o->emulator, "emulator (default simavr / qemu-system-arm)");
+  c->add_option("--timeout", o->timeout, "s the emulator may run (default 120)");
+  c->add_flag("--json", o->json,
+              "print {\"cycles_per_step\" | \"instructions_per_step\", \"min_ts_s\", "
+              "\"flash_bytes\", \"ram_bytes\", \"max_abs_deviation\", ...}");
+  c->callback([o] { run_pil(*o); });
+}
+
+}  // namespace quell::cli

@@ -1,0 +1,295 @@
+// Processor-in-the-loop (processor_in_the_loop.hpp): the firmware of pil_harness built in a fresh
+// directory, sized (Berkeley `size`; the AVR's .rodata from `size -A`), checked against the
+// board, run in its emulator under coreutils `timeout -s KILL`, and its lines read back: the
+// commands from the bits of each float, the counts from the harness (simavr: Timer1) or from
+// QEMU's execution trace (one line per instruction with -singlestep: the lines between the
+// calls of quell_pil_begin and quell_pil_end).
+#include "quell/codegen/processor_in_the_loop.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <algorithm>
+#include <bit>
+#include <cctype>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <numeric>
+#include <optional>
+#include <sstream>
+
+#include "codegen/pil_harness.hpp"
+#include "codegen/shell_command.hpp"
+#include "codegen/temporary_directory.hpp"
+#include "quell/base/error.hpp"
+#include "quell/codegen/c_compiler.hpp"
+
+namespace quell::codegen {
+namespace {
+
+namespace fs = std::filesystem;
+using detail::quoted;
+
+constexpr Eigen::Index kAvrTableBytes = 32 * 1024;  // PROGMEM read by near pointers (< 64 KiB)
+constexpr Eigen::Index kTraceSteps = 1000;          // trace lines: ~ 100 bytes per instruction
+constexpr int kKilled = 128 + 9;                    // timeout -s KILL: the shell's 128 + SIGKILL
+
+struct Toolchain {
+  std::string compiler, size, emulator;
+  const char* packages;  // Debian packages that install them
+  std::vector<std::string> flags, libraries;
+};
+
+Toolchain toolchain(PilTarget target, const PilOptions& o) {
+  if (target == PilTarget::atmega2560) {
+    std::vector<std::string> flags{"-mmcu=atmega2560", "-Os"};
+    for (std::string& flag : strict_c99_flags()) flags.push_back(std::move(flag));
+    return {o.compiler.empty() ? "avr-gcc" : o.compiler,
+            "avr-size",
+            o.emulator.empty() ? "simavr" : o.emulator,
+            "gcc-avr avr-libc simavr",
+            flags,
+            {"-lm"}};
+  }
+  std::vector<std::string> flags = cortex_m7_flags();
+  flags.pop_back();  // "-c": the harness links
+  return {o.compiler.empty() ? "arm-none-eabi-gcc" : o.compiler,
+          "arm-none-eabi-size",
+          o.emulator.empty() ? "qemu-system-arm" : o.emulator,
+          "gcc-arm-none-eabi libnewlib-arm-none-eabi qemu-system-arm",
+          flags,
+          {}};
+}
+
+void require_tools(const Toolchain& t) {
+  for (const std::string& tool : {t.compiler, t.size, t.emulator})
+    require<FileError>(program_available(tool),
+                       "pil: {} not found: install {} (scripts/install-deps.sh)", tool, t.packages);
+  require<FileError>(program_available("timeout"), "pil: timeout not found: install coreutils");
+}
+
+void require_measurements(const GeneratedCode& code, PilTarget target, const Matrix& y) {
+  require(!code.prefix.starts_with("quell_pil"),
+          "pil: the prefix '{}' is reserved for the harness (quell_pil_*): choose another",
+          code.prefix);
+  require(y.rows() >= 1 && y.cols() == code.measurements,
+          "pil: the measurement sequence is {}×{}, expected samples × {} (the controller's "
+          "measurements)",
+          y.rows(), y.cols(), code.measurements);
+  require((y.array().abs() <= double(std::numeric_limits<float>::max())).all(),
+          "pil: a measurement is not a finite float");
+  if (target == PilTarget::atmega2560)
+    require(y.size() * Eigen::Index(sizeof(float)) <= kAvrTableBytes,
+            "pil: {} samples × {} measurements need {} bytes of table, the ATmega2560 harness "
+            "holds {}",
+            y.rows(), y.cols(), y.size() * Eigen::Index(sizeof(float)), kAvrTableBytes);
+  else
+    require(y.rows() <= kTraceSteps, "pil: {} samples on the Cortex-M7, at most {} are traced",
+            y.rows(), kTraceSteps);
+}
+
+// The sum of the sections whose names start with ".rodata" in `size -A` (SysV) output.
+long long rodata_bytes(const std::string& size_tool, const fs::path& object) {
+  const detail::CommandOutput out =
+      detail::run_shell(quoted(size_tool) + " -A " + quoted(object.string()));
+  require<FileError>(out.exit_code == 0, "{} -A {}: {}", size_tool, object.string(), out.output);
+  std::istringstream lines(out.output);
+  long long total = 0;
+  std::string name;
+  long long bytes = 0;
+  for (std::string line; std::getline(lines, line);) {
+    std::istringstream words(line);
+    if ((words >> name >> bytes) && name.starts_with(".rodata")) total += bytes;
+  }
+  return total;
+}
+
+void require_fits(const GeneratedCode& code, const TargetProfile& board, const ObjectSize& fw) {
+  require(fw.flash() <= board.flash_bytes,
+          "pil: {} does not fit the {}'s flash: the firmware needs {} bytes, the board has {} "
+          "({} too many)",
+          code.prefix, board.board, fw.flash(), board.flash_bytes, fw.flash() - board.flash_bytes);
+  const long long ram = fw.ram() + board.stack_reserve_bytes;
+  require(ram <= board.ram_bytes,
+          "pil: {} does not fit the {}'s RAM: the firmware needs {} bytes (.data + .bss) + {} for "
+          "the stack = {}, the board has {} ({} too many)",
+          code.prefix, board.board, fw.ram(), board.stack_reserve_bytes, ram, board.ram_bytes,
+          ram - board.ram_bytes);
+}
+
+std::string emulator_command(PilTarget target, const Toolchain& t, const fs::path& dir,
+                             const PilOptions& o) {
+  const std::string limit = fmt::format("timeout -s KILL {:g} ", o.timeout_s);
+  const std::string elf = quoted((dir / "pil.elf").string());
+  if (target == PilTarget::atmega2560)
+    return limit + quoted(t.emulator) + " -m atmega2560 -f 16000000 " + elf;
+  return limit + quoted(t.emulator) +
+         " -M mps2-an500 -nographic -monitor none -serial none"
+         " -semihosting-config enable=on,target=native -singlestep -d exec,nochain -D " +
+         quoted((dir / "trace.txt").string()) + " -kernel " + elf;
+}
+
+// A harness line without the ANSI colour escapes simavr puts around its UART lines.
+std::string without_escapes(std::string line) {
+  for (std::size_t escape; (escape = line.find('\033')) != std::string::npos;)
+    line.erase(escape, line.find('m', escape) - escape + 1);
+  return line;
+}
+
+// The hexadecimal words of a harness line "TAG W1 W2 ... E" (simavr may append a '.' to the
+// line): nullopt for another line.
+std::optional<std::vector<std::uint32_t>> harness_words(const std::string& line, char tag) {
+  std::istringstream words(without_escapes(line));
+  std::string word;
+  if (!(words >> word) || word != std::string(1, tag)) return std::nullopt;
+  std::vector<std::uint32_t> values;
+  while (words >> word && word[0] != 'E') {
+    require<FileError>(
+        word.size() == 8 &&
+            std::all_of(word.begin(), word.end(), [](unsigned char c) { return std::isxdigit(c); }),
+        "pil: unexpected harness word '{}' in '{}'", word, line);
+    values.push_back(std::uint32_t(std::stoul(word, nullptr, 16)));
+  }
+  if (word.empty() || word[0] != 'E') return std::nullopt;
+  return values;
+}
+
+struct HarnessOutput {
+  Matrix commands;
+  std::vector<long long> counts;  // atmega2560: the raw Timer1 counts per step
+  long long empty = 0;            // atmega2560: the empty measurement
+};
+
+HarnessOutput read_harness(PilTarget target, const GeneratedCode& code, Eigen::Index samples,
+                           const std::string& output) {
+  HarnessOutput h{.commands = Matrix(samples, code.commands)};
+  const std::size_t counted = target == PilTarget::atmega2560 ? 1 : 0;
+  Eigen::Index k = 0;
+  bool done = false;
+  std::istringstream lines(output);
+  for (std::string line; std::getline(lines, line);) {
+    if (const auto c = harness_words(line, 'C'); c && c->size() == 1) h.empty = (*c)[0];
+    const std::string text = without_escapes(line);
+    done = done || text == "D" || text == "D.";
+    const auto s = harness_words(line, 'S');
+    if (!s) continue;
+    require<FileError>(k < samples && s->size() == counted + std::size_t(code.commands),
+                       "pil: unexpected harness line '{}'", line);
+    if (counted) h.counts.push_back((*s)[0]);
+    for (Eigen::Index i = 0; i < code.commands; ++i)
+      h.commands(k, i) = double(std::bit_cast<float>((*s)[counted + std::size_t(i)]));
+    ++k;
+  }
+  require<FileError>(k == samples && done,
+                     "pil: the emulator reported {} of {} steps; its output:\n{}", k, samples,
+                     output.substr(0, 2000));
+  return h;
+}
+
+// Instructions between each quell_pil_begin and the next quell_pil_end in QEMU's trace
+// ("Trace N: HOST [flags/pc/flags/flags] SYMBOL", one line per instruction); the first pair is
+// the empty one.
+std::vector<long long> traced_counts(const fs::path& trace) {
+  std::ifstream in(trace);
+  require<FileError>(bool(in), "pil: {}: no execution trace", trace.string());
+  std::vector<long long> counts;
+  long long n = 0;
+  bool counting = false;
+  for (std::string line; std::getline(in, line);) {
+    const std::string_view symbol = std::string_view(line).substr(line.rfind(' ') + 1);
+    if (symbol == "quell_pil_begin") {
+      counting = true;
+      n = 0;
+    } else if (symbol == "quell_pil_end" && counting) {
+      counts.push_back(n);
+      counting = false;
+    } else if (counting) {
+      ++n;
+    }
+  }
+  return counts;
+}
+
+}  // namespace
+
+Matrix pil_test_sequence(Eigen::Index measurements, Eigen::Index samples, std::uint64_t seed) {
+  require(measurements >= 1 && samples >= 1,
+          "pil_test_sequence: {} measurements and {} samples (expected ≥ 1)", measurements,
+          samples);
+  Matrix y(samples, measurements);
+  for (Eigen::Index j = 0; j < measurements; ++j)
+    y.col(j) =
+        uniform_noise(1.0, {.fs = 1.0, .duration = double(samples - 1)}, seed + std::uint64_t(j))
+            .values()
+            .col(0);
+  return y;
+}
+
+PilRun processor_in_the_loop(const GeneratedCode& code, PilTarget target, const Matrix& y,
+                             const PilOptions& options) {
+  require_measurements(code, target, y);
+  require(options.timeout_s > 0.0, "pil: the timeout must be > 0 s, found {}", options.timeout_s);
+  const Toolchain tools = toolchain(target, options);
+  require_tools(tools);
+  const detail::TemporaryDirectory dir("quell-pil");
+  const detail::PilFirmwareSource firmware = detail::pil_harness(target, code, y);
+  std::ofstream(dir.path / code.header_name) << code.header;
+  std::ofstream(dir.path / code.source_name) << code.source;
+  std::ofstream(dir.path / "pil_main.c") << firmware.main_source;
+  std::vector<std::string> link = tools.flags;
+  // avr-ld's own check of the 8 KiB data region would only say "not within region `data'":
+  // widened to the address space, so that require_fits can say by how much.
+  if (target == PilTarget::atmega2560) link.push_back("-Wl,--defsym=__DATA_REGION_LENGTH__=0xfe00");
+  if (target == PilTarget::cortex_m7) {
+    std::ofstream(dir.path / "pil.ld") << firmware.linker_script;
+    link.insert(link.end(),
+                {"--specs=nano.specs", "-nostartfiles", "-T", (dir.path / "pil.ld").string()});
+  }
+  std::vector<std::string> object_flags = tools.flags;
+  object_flags.push_back("-c");
+  const fs::path object = dir.path / "controller.o", elf = dir.path / "pil.elf";
+  const auto build = [&](const std::vector<std::string>& flags,
+                         const std::vector<fs::path>& sources, const fs::path& output) {
+    const CompileResult built =
+        compile_c({.compiler = tools.compiler, .flags = flags, .libraries = tools.libraries},
+                  sources, output);
+    require<FileError>(built.ok, "pil: the {} build failed ({}):\n{}", to_string(target),
+                       built.command, built.output);
+  };
+  build(object_flags, {dir.path / code.source_name}, object);
+  build(link, {dir.path / "pil_main.c", dir.path / code.source_name}, elf);
+  PilRun run{.target = target};
+  const ObjectSize controller = object_size(tools.size, object), fw = object_size(tools.size, elf);
+  const long long state = 4 * code.states + 8;  // float x[NX]; uint32_t saturated_steps, faults
+  run.flash_bytes = controller.flash();
+  run.ram_bytes = controller.ram() + state +
+                  (target == PilTarget::atmega2560 ? rodata_bytes(tools.size, object) : 0);
+  run.firmware_flash_bytes = fw.flash();
+  run.firmware_ram_bytes = fw.ram();
+  require_fits(code, target_profile(target), fw);
+  run.emulator_command = emulator_command(target, tools, dir.path, options);
+  const detail::CommandOutput out = detail::run_shell(run.emulator_command);
+  require<FileError>(out.exit_code != kKilled, "pil: {} did not finish within {:g} s",
+                     tools.emulator, options.timeout_s);
+  require<FileError>(out.exit_code == 0, "pil: {} failed (exit {}): {}", run.emulator_command,
+                     out.exit_code, out.output.substr(0, 2000));
+  HarnessOutput h = read_harness(target, code, y.rows(), out.output);
+  run.commands = std::move(h.commands);
+  if (target == PilTarget::atmega2560) {
+    for (const long long c : h.counts) run.counts.push_back(c - h.empty);
+  } else {
+    const std::vector<long long> traced = traced_counts(dir.path / "trace.txt");
+    require<FileError>(traced.size() == std::size_t(y.rows()) + 1,
+                       "pil: the trace holds {} measured steps, expected {}", traced.size(),
+                       y.rows() + 1);
+    for (std::size_t k = 1; k < traced.size(); ++k) run.counts.push_back(traced[k] - traced[0]);
+  }
+  run.max_count = *std::max_element(run.counts.begin(), run.counts.end());
+  run.mean_count = double(std::accumulate(run.counts.begin(), run.counts.end(), 0LL)) /
+                   double(run.counts.size());
+  run.build_command = fmt::format("{} {} ... -o pil.elf", tools.compiler, fmt::join(link, " "));
+  return run;
+}
+
+}  // namespace quell::codegen

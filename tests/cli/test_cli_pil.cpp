@@ -1,0 +1,93 @@
+// End-to-end tests of `quell pil` (issue 23) on a one-state damping controller: the JSON of the
+// issue's interface on both emulated targets, and the bad input (exit 2, one line): a sample time
+// the board cannot meet, a missing cross compiler, an unknown target.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "cli_fixture.hpp"
+#include "one_line_errors.hpp"
+
+namespace quell {
+namespace {
+
+// u = −5·p·(y − p·x) with x' = −p x + y, p = 100 (as test_cli_codegen.cpp).
+constexpr const char* kDampingController = R"({"A": -100, "B": 1, "C": 50000, "D": -500,
+  "InputName": ["tip"], "OutputName": ["u"]})";
+
+// Whether every program of the space-separated list is on PATH.
+bool installed(const std::string& tools) {
+  const std::string line = "for t in " + tools + "; do command -v $t >/dev/null || exit 1; done";
+  return std::system(line.c_str()) == 0;
+}
+
+// Oracle: the cost model of docs/codegen.md recomputed from the reported count, (N/f + t_adc)
+// (1 + 25%) with f = 16 MHz and t_adc = 104 µs (ATmega2560) or f = 600 MHz and 5 µs (Teensy
+// 4.1); the deviation from the double design within the float32 bound, and not zero.
+TEST_F(CliTest, PilReportsTheCostAndTheDeviationOnBothTargets) {
+  file("K.json", kDampingController);
+  struct Target {
+    const char* name;
+    const char* tools;
+    const char* count;
+    double clock_hz, adc_s;
+  };
+  for (const Target& t : {Target{"atmega2560", "avr-gcc simavr", "cycles_per_step", 16e6, 104e-6},
+                          Target{"cortex-m7", "arm-none-eabi-gcc qemu-system-arm",
+                                 "instructions_per_step", 600e6, 5e-6}}) {
+    if (!installed(t.tools)) {
+      std::cout << t.tools << " not installed: " << t.name << " skipped\n";
+      continue;
+    }
+    const CliResult run = quell(std::string("pil K.json --target ") + t.name + " --ts 0.01 --json");
+    ASSERT_EQ(run.status, 0) << run.err;
+    const auto r = nlohmann::json::parse(run.out);
+    const double count = r[t.count].get<double>();
+    EXPECT_GT(count, 0.0) << t.name;
+    EXPECT_NEAR(r["min_ts_s"].get<double>(), (count / t.clock_hz + t.adc_s) * 1.25, 1e-15);
+    EXPECT_GT(r["flash_bytes"].get<int>(), 0);
+    EXPECT_GT(r["ram_bytes"].get<int>(), 0);
+    EXPECT_GT(r["max_abs_deviation"].get<double>(), 0.0);
+    EXPECT_LE(r["max_abs_deviation"].get<double>(), r["float32_error_bound"].get<double>());
+    EXPECT_EQ(r["samples"].get<int>(), 200);
+  }
+}
+
+TEST_F(CliTest, PilBadInputIsOneLine) {
+  file("K.json", kDampingController);
+  std::vector<BadInputCase> cases{
+      {"pil K.json --target pic16 --ts 0.01", "--target must be atmega2560 or cortex-m7"},
+      {"pil K.json --target atmega2560 --ts 0.01 --cc quell-no-such-gcc",
+       "quell-no-such-gcc not found: install gcc-avr avr-libc simavr"},
+      {"pil K.json --target atmega2560", "is continuous: give --ts"}};
+  if (installed("avr-gcc simavr"))
+    cases.push_back({"pil K.json --target atmega2560 --ts 1e-4",
+                     "the Arduino MEGA 2560 (ATmega2560) cannot sample at Ts = 0.0001 s"});
+  for (const BadInputCase& c : cases)
+    expect_one_line_errors({c}, [&](const std::string& args) { return quell(args); });
+}
+
+// Oracle: the same cost model as quell pil: at Ts = 0.1 ms the ATmega2560's analogRead alone
+// (104 µs) with the 25% margin exceeds Ts, so codegen warns and still writes the code.
+TEST_F(CliTest, CodegenWarnsWhenTheBoardCannotMeetTs) {
+  if (!installed("avr-gcc simavr")) GTEST_SKIP() << "avr-gcc or simavr not installed";
+  file("K.json", kDampingController);
+  const CliResult run =
+      quell("codegen K.json --ts 1e-4 --target c99 --board atmega2560 -o gen --json");
+  ASSERT_EQ(run.status, 0) << run.err;
+  const auto r = nlohmann::json::parse(run.out);
+  EXPECT_GT(r["board_min_ts_s"].get<double>(), 1e-4);
+  ASSERT_EQ(r["warnings"].size(), 1u);
+  EXPECT_THAT(r["warnings"][0].get<std::string>(),
+              ::testing::HasSubstr("cannot sample at Ts = 0.0001 s"));
+  EXPECT_THAT(run.err, ::testing::HasSubstr("codegen: warning: the Arduino MEGA 2560"));
+  EXPECT_TRUE(fs::exists(dir_ / "gen" / "quell_controller.c"));
+}
+
+}  // namespace
+}  // namespace quell
