@@ -28,7 +28,7 @@ struct PilCliOptions {
   Eigen::Index samples = 200;
   std::uint64_t seed = default_excitation_seed;
   double timeout = 120.0;
-  bool json = false;
+  bool in_double = false, json = false;
 };
 
 codegen::ControllerRealization realization(const PilCliOptions& o, const StateSpace& K) {
@@ -45,8 +45,10 @@ void run_pil(const PilCliOptions& o) {
   const codegen::TargetProfile board = codegen::target_profile(target);
   const StateSpace K = read_model(o.controller);
   const codegen::ControllerRealization r = realization(o, K);
-  const codegen::GeneratedCode code =
-      codegen::emit_c99(r, {.prefix = "quell_controller", .description = o.controller});
+  const codegen::GeneratedCode code = codegen::emit_c99(
+      r, {.prefix = "quell_controller",
+          .description = o.controller,
+          .precision = o.in_double ? codegen::Precision::float64 : codegen::Precision::float32});
   const Matrix y = codegen::pil_test_sequence(code.measurements, o.samples, o.seed);
   const codegen::PilRun run = codegen::processor_in_the_loop(
       code, target, y, {.compiler = o.compiler, .emulator = o.emulator, .timeout_s = o.timeout});
@@ -70,6 +72,7 @@ void run_pil(const PilCliOptions& o) {
       {"firmware_flash_bytes", run.firmware_flash_bytes},
       {"firmware_ram_bytes", run.firmware_ram_bytes},
       {"target", codegen::to_string(target)},
+      {"precision", o.in_double ? "float64" : "float32"},
       {"board", board.board},
       {"states", code.states},
       {"samples", y.rows()},
@@ -101,6 +104,8 @@ void add_pil_command(CLI::App& app) {
   c->add_option("--cc", o->compiler, "cross compiler (default avr-gcc / arm-none-eabi-gcc)");
   c->add_option("--emulator", o->emulator, "emulator (default simavr / qemu-system-arm)");
   c->add_option("--timeout", o->timeout, "s the emulator may run (default 120)");
+  c->add_flag("--double", o->in_double,
+              "generate double-precision code (cortex-m7: the Teensy's FPU does double)");
   c->add_flag("--json", o->json,
               "print {\"cycles_per_step\" | \"instructions_per_step\", \"min_ts_s\", "
               "\"flash_bytes\", \"ram_bytes\", \"max_abs_deviation\", ...}");

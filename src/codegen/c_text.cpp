@@ -1,5 +1,5 @@
 // C source text for the emitters: "%.9g" float literals (9 significant digits identify a
-// binary32 uniquely, IEEE 754-2008 §5.12.2), identifiers, initializers.
+// binary32 uniquely, IEEE 754-2008 §5.12.2; 17 a binary64), identifiers, initializers.
 #include "codegen/c_text.hpp"
 
 #include <fmt/format.h>
@@ -21,6 +21,12 @@ std::string float_literal(double value, std::string_view what) {
   return text + "f";
 }
 
+std::string double_literal(double value) {
+  std::string text = fmt::format("{:.17g}", value);
+  if (text.find_first_of(".e") == std::string::npos) text += ".0";
+  return text;
+}
+
 std::string upper(std::string_view text) {
   std::string result(text);
   for (char& c : result) c = char(std::toupper(static_cast<unsigned char>(c)));
@@ -34,13 +40,14 @@ bool is_identifier(std::string_view name) {
   });
 }
 
-std::string initializer(const Matrix& M, std::string_view what, bool as_rows) {
+std::string initializer(const Matrix& M, std::string_view what, bool as_rows, bool in_double) {
   std::string text = "{";
   for (Eigen::Index i = 0; i < M.rows(); ++i) {
     if (as_rows) text += i ? ",\n  {" : "\n  {";
     for (Eigen::Index j = 0; j < M.cols(); ++j) {
       if (j) text += ", ";
-      text += float_literal(M(i, j), fmt::format("{}({},{})", what, i, j));
+      text += in_double ? double_literal(M(i, j))
+                        : float_literal(M(i, j), fmt::format("{}({},{})", what, i, j));
     }
     if (as_rows) text += "}";
   }

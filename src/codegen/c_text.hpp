@@ -13,8 +13,13 @@ namespace quell::codegen::detail {
 // IEEE 754-2008 §5.12.2). Throws InvalidArgument naming `what` when |value| overflows float.
 std::string float_literal(double value, std::string_view what);
 
-// "{a, b, ...}" (as_rows = false, M's entries row by row) or "{\n  {...},\n  {...}\n}".
-std::string initializer(const Matrix& M, std::string_view what, bool as_rows);
+// A double literal that reads back as `value` ("%.17g" round-trips a binary64).
+std::string double_literal(double value);
+
+// "{a, b, ...}" (as_rows = false, M's entries row by row) or "{\n  {...},\n  {...}\n}", of
+// float literals (or double literals for `in_double`).
+std::string initializer(const Matrix& M, std::string_view what, bool as_rows,
+                        bool in_double = false);
 
 // Letters, digits and '_', not starting with a digit.
 bool is_identifier(std::string_view name);

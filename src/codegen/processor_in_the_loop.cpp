@@ -77,6 +77,9 @@ void require_measurements(const GeneratedCode& code, PilTarget target, const Mat
           "pil: the measurement sequence is {}×{}, expected samples × {} (the controller's "
           "measurements)",
           y.rows(), y.cols(), code.measurements);
+  require(target == PilTarget::cortex_m7 || code.precision == Precision::float32,
+          "pil: double precision needs a double FPU: avr-gcc's double is 32-bit on the "
+          "ATmega2560 (use float32, or --target cortex-m7)");
   require((y.array().abs() <= double(std::numeric_limits<float>::max())).all(),
           "pil: a measurement is not a finite float");
   if (target == PilTarget::atmega2560)
@@ -137,22 +140,28 @@ std::string without_escapes(std::string line) {
   return line;
 }
 
-// The hexadecimal words of a harness line "TAG W1 W2 ... E" (simavr may append a '.' to the
-// line): nullopt for another line.
-std::optional<std::vector<std::uint32_t>> harness_words(const std::string& line, char tag) {
+// The hexadecimal words (8 or 16 digits) of a harness line "TAG W1 W2 ... E" (simavr may append
+// a '.' to the line): nullopt for another line.
+std::optional<std::vector<std::uint64_t>> harness_words(const std::string& line, char tag) {
   std::istringstream words(without_escapes(line));
   std::string word;
   if (!(words >> word) || word != std::string(1, tag)) return std::nullopt;
-  std::vector<std::uint32_t> values;
+  std::vector<std::uint64_t> values;
   while (words >> word && word[0] != 'E') {
     require<FileError>(
-        word.size() == 8 &&
+        (word.size() == 8 || word.size() == 16) &&
             std::all_of(word.begin(), word.end(), [](unsigned char c) { return std::isxdigit(c); }),
         "pil: unexpected harness word '{}' in '{}'", word, line);
-    values.push_back(std::uint32_t(std::stoul(word, nullptr, 16)));
+    values.push_back(std::stoull(word, nullptr, 16));
   }
   if (word.empty() || word[0] != 'E') return std::nullopt;
   return values;
+}
+
+// A command from its bits: a float (the low 32 bits) or a double.
+double command_value(std::uint64_t bits, Precision precision) {
+  return precision == Precision::float64 ? std::bit_cast<double>(bits)
+                                         : double(std::bit_cast<float>(std::uint32_t(bits)));
 }
 
 struct HarnessOutput {
@@ -178,7 +187,7 @@ HarnessOutput read_harness(PilTarget target, const GeneratedCode& code, Eigen::I
                        "pil: unexpected harness line '{}'", line);
     if (counted) h.counts.push_back((*s)[0]);
     for (Eigen::Index i = 0; i < code.commands; ++i)
-      h.commands(k, i) = double(std::bit_cast<float>((*s)[counted + std::size_t(i)]));
+      h.commands(k, i) = command_value((*s)[counted + std::size_t(i)], code.precision);
     ++k;
   }
   require<FileError>(k == samples && done,
@@ -261,7 +270,8 @@ PilRun processor_in_the_loop(const GeneratedCode& code, PilTarget target, const 
   build(link, {dir.path / "pil_main.c", dir.path / code.source_name}, elf);
   PilRun run{.target = target};
   const ObjectSize controller = object_size(tools.size, object), fw = object_size(tools.size, elf);
-  const long long state = 4 * code.states + 8;  // float x[NX]; uint32_t saturated_steps, faults
+  // real x[NX]; uint32_t saturated_steps, faults
+  const long long state = (code.precision == Precision::float64 ? 8 : 4) * code.states + 8;
   run.flash_bytes = controller.flash();
   run.ram_bytes = controller.ram() + state +
                   (target == PilTarget::atmega2560 ? rodata_bytes(tools.size, object) : 0);

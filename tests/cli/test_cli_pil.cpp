@@ -4,6 +4,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -64,12 +65,26 @@ TEST_F(CliTest, PilBadInputIsOneLine) {
       {"pil K.json --target pic16 --ts 0.01", "--target must be atmega2560 or cortex-m7"},
       {"pil K.json --target atmega2560 --ts 0.01 --cc quell-no-such-gcc",
        "quell-no-such-gcc not found: install gcc-avr avr-libc simavr"},
-      {"pil K.json --target atmega2560", "is continuous: give --ts"}};
+      {"pil K.json --target atmega2560", "is continuous: give --ts"},
+      {"pil K.json --target atmega2560 --ts 0.01 --double", "avr-gcc's double is 32-bit"}};
   if (installed("avr-gcc simavr"))
     cases.push_back({"pil K.json --target atmega2560 --ts 1e-4",
                      "the Arduino MEGA 2560 (ATmega2560) cannot sample at Ts = 0.0001 s"});
   for (const BadInputCase& c : cases)
     expect_one_line_errors({c}, [&](const std::string& args) { return quell(args); });
+}
+
+// Oracle: the first-order rounding bound is linear in the unit roundoff: in double (2⁻⁵³ for
+// float's 2⁻²⁴) it is the float32 bound × 2⁻²⁹.
+TEST_F(CliTest, PilDoubleOnTheCortexM7IsWithinTheScaledBound) {
+  if (!installed("arm-none-eabi-gcc qemu-system-arm")) GTEST_SKIP() << "QEMU not installed";
+  file("K.json", kDampingController);
+  const CliResult run = quell("pil K.json --target cortex-m7 --ts 0.01 --double --json");
+  ASSERT_EQ(run.status, 0) << run.err;
+  const auto r = nlohmann::json::parse(run.out);
+  EXPECT_EQ(r["precision"], "float64");
+  EXPECT_LE(r["max_abs_deviation"].get<double>(),
+            r["float32_error_bound"].get<double>() * std::ldexp(1.0, -29));
 }
 
 // Oracle: the same cost model as quell pil: at Ts = 0.1 ms the ATmega2560's analogRead alone

@@ -10,6 +10,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <iostream>
 
 #include "codegen/codegen_fixture.hpp"
@@ -144,6 +145,39 @@ INSTANTIATE_TEST_SUITE_P(Targets, ProcessorInTheLoop,
                            return target.param == PilTarget::atmega2560 ? "atmega2560"
                                                                         : "cortex_m7";
                          });
+
+// Oracle: the first-order bound of float32_error_bound.hpp is linear in the unit roundoff, so in
+// double precision (u = 2⁻⁵³ instead of 2⁻²⁴) it is the float32 bound × 2⁻²⁹.
+TEST(ProcessorInTheLoopDouble, CortexM7DoubleCodeMatchesTheDoubleDesignWithinTheScaledBound) {
+  SKIP_WITHOUT_TOOLS(PilTarget::cortex_m7);
+  const codegen::ControllerRealization r = seeded_realization(11);
+  const codegen::GeneratedCode code =
+      codegen::emit_c99(r, {.prefix = "k", .precision = codegen::Precision::float64});
+  EXPECT_THAT(code.header, HasSubstr("double x[6];"));
+  const Matrix y = codegen::pil_test_sequence(1, kPilSamples);
+  const codegen::PilRun run = codegen::processor_in_the_loop(code, PilTarget::cortex_m7, y);
+  StateSpaceController design(r.controller);
+  const double deviation =
+      codegen::command_deviation(run.commands, codegen::controller_commands(design, y), y)
+          .max_command_deviation;
+  const double bound = codegen::float32_error_bound(r, kPilSamples).bound *
+                       y.cwiseAbs().maxCoeff() * std::ldexp(1.0, -29);
+  std::cout << "cortex-m7 double: deviation " << deviation << ", bound " << bound << ", "
+            << run.max_count << " instructions per step, flash " << run.flash_bytes << " B\n";
+  EXPECT_LE(deviation, bound);
+}
+
+TEST(ProcessorInTheLoopDouble, AtmegaRefusesDoubleItsDoubleIsFloat) {
+  const codegen::GeneratedCode code = codegen::emit_c99(
+      seeded_realization(3), {.prefix = "k", .precision = codegen::Precision::float64});
+  try {
+    (void)codegen::processor_in_the_loop(code, PilTarget::atmega2560,
+                                         codegen::pil_test_sequence(1, 2));
+    FAIL() << "expected InvalidArgument";
+  } catch (const InvalidArgument& e) {
+    EXPECT_THAT(e.what(), HasSubstr("avr-gcc's double is 32-bit"));
+  }
+}
 
 // A balanced 80-state controller (dense 80×80 Ã: 25.6 kB of float coefficients, which avr-gcc
 // places in SRAM) cannot fit the ATmega2560's 8 KiB: the message says by how much.

@@ -1,7 +1,8 @@
 // Portable C99 for a discrete controller realization: a header and a source with fixed
 // dimensions (#define), `static const float` coefficients printed exactly ("%.9g" round-trips a
 // float), a state struct, PREFIX_init / PREFIX_reset / PREFIX_step, no dynamic memory and no
-// header beyond <stdint.h> and <math.h>. One step, in float32:
+// header beyond <stdint.h> and <math.h>. One step, in float32 (or, with Precision::float64,
+// `double` throughout with "%.17g" coefficients, for a target with a double FPU):
 //   u = C x + D y                  (clamped to ±u_max per command when saturation is given)
 //   d = Ã x + B y,  Ã = A − I      (the increment form: Ã keeps the digits A ≈ I would lose;
 //                                   Middleton & Goodwin, Digital Control and Estimation: A
@@ -27,6 +28,10 @@
 
 namespace quell::codegen {
 
+// The arithmetic of the generated code: float32 (every target; the float32 error bound applies)
+// or float64 (targets with a double FPU, e.g. the Teensy 4.1's Cortex-M7: `double` throughout).
+enum class Precision { float32, float64 };
+
 struct C99Options {
   // A C identifier (letters, digits, '_', not starting with a digit): the file names PREFIX.h,
   // PREFIX.c and every public name start with it.
@@ -34,12 +39,14 @@ struct C99Options {
   // |u_i| ≤ saturation[i] (> 0), one per command; nullopt: no clamp and no anti-windup.
   std::optional<Vector> saturation;
   std::string description;  // one line for the file comments (e.g. the source model)
+  Precision precision = Precision::float32;
 };
 
 struct GeneratedCode {
   std::string prefix;
   Eigen::Index states = 0, measurements = 0, commands = 0;  // n, p (y), m (u)
   double Ts = 0.0;                                          // s
+  Precision precision = Precision::float32;                 // the C type of y, u, x: float | double
   std::string header_name, header;                          // PREFIX.h
   std::string source_name, source;                          // PREFIX.c
   Eigen::Index multiply_adds = 0;         // emitted per step: m(n+p) + nnz(Ã blocks) + n·p
