@@ -1,7 +1,8 @@
 // Processor-in-the-loop (processor_in_the_loop.hpp): the firmware of pil_harness built in a fresh
 // directory, sized (Berkeley `size`; the AVR's .rodata from `size -A`), checked against the
 // board, run in its emulator under coreutils `timeout -s KILL`, and its lines read back: the
-// commands from the bits of each float, the counts from the harness (simavr: Timer1) or from
+// commands from the bits of each float, the counts from the harness (simavr: Timer1, less the
+// empty measurement and the cycles of its overflow interrupts) or from
 // QEMU's execution trace (one line per instruction with -singlestep: the lines between the
 // calls of quell_pil_begin and quell_pil_end).
 #include "quell/codegen/processor_in_the_loop.hpp"
@@ -168,6 +169,7 @@ struct HarnessOutput {
   Matrix commands;
   std::vector<long long> counts;  // atmega2560: the raw Timer1 counts per step
   long long empty = 0;            // atmega2560: the empty measurement
+  long long overflow = 0;         // atmega2560: one overflow interrupt
 };
 
 HarnessOutput read_harness(PilTarget target, const GeneratedCode& code, Eigen::Index samples,
@@ -178,7 +180,10 @@ HarnessOutput read_harness(PilTarget target, const GeneratedCode& code, Eigen::I
   bool done = false;
   std::istringstream lines(output);
   for (std::string line; std::getline(lines, line);) {
-    if (const auto c = harness_words(line, 'C'); c && c->size() == 1) h.empty = (*c)[0];
+    if (const auto c = harness_words(line, 'C'); c && c->size() == 2) {
+      h.empty = static_cast<long long>((*c)[0]);
+      h.overflow = static_cast<long long>((*c)[1]);
+    }
     const std::string text = without_escapes(line);
     done = done || text == "D" || text == "D.";
     const auto s = harness_words(line, 'S');
@@ -287,7 +292,7 @@ PilRun processor_in_the_loop(const GeneratedCode& code, PilTarget target, const 
   HarnessOutput h = read_harness(target, code, y.rows(), out.output);
   run.commands = std::move(h.commands);
   if (target == PilTarget::atmega2560) {
-    for (const long long c : h.counts) run.counts.push_back(c - h.empty);
+    for (const long long c : h.counts) run.counts.push_back(c - h.empty - (c >> 16) * h.overflow);
   } else {
     const std::vector<long long> traced = traced_counts(dir.path / "trace.txt");
     require<FileError>(traced.size() == std::size_t(y.rows()) + 1,

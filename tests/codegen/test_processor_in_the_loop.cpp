@@ -7,6 +7,7 @@
 // instruction set manual; a Thumb-2 `subs`/`bne` loop of 2 instructions per iteration); the
 // closed form of the cost model; the board's RAM for a controller that cannot fit.
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -98,7 +99,7 @@ TEST_P(ProcessorInTheLoop, CountsAreReproducibleRunToRun) {
 // A "controller" whose step is a counted loop of `iterations` (2 states, 1 in, 1 out): the
 // emulator must see exactly the loop's cost difference between two iteration counts, since the
 // call around it is the same.
-codegen::GeneratedCode counted_kernel(PilTarget target, int iterations) {
+codegen::GeneratedCode kernel_code(const std::string& assembly) {
   codegen::GeneratedCode code{.prefix = "kern", .states = 2, .measurements = 1, .commands = 1};
   code.header_name = "kern.h";
   code.source_name = "kern.c";
@@ -107,16 +108,19 @@ codegen::GeneratedCode counted_kernel(PilTarget target, int iterations) {
       "typedef struct { float x[KERN_NX]; uint32_t saturated_steps, faults; } kern_state;\n"
       "void kern_init(kern_state* s);\n"
       "void kern_step(kern_state* s, const float y[KERN_NY], float u[KERN_NU]);\n";
-  const std::string loop =
-      target == PilTarget::atmega2560
-          ? fmt::format(R"("ldi r18, {}\n1: dec r18\n brne 1b" ::: "r18")", iterations)
-          : fmt::format(R"("movs r3, #{}\n1: subs r3, #1\n bne 1b" ::: "r3", "cc")", iterations);
   code.source =
       "#include \"kern.h\"\nvoid kern_init(kern_state* s) { s->x[0] = 0.0f; }\n"
       "void kern_step(kern_state* s, const float y[KERN_NY], float u[KERN_NU]) {\n"
       "  (void)s;\n  __asm__ volatile(" +
-      loop + ");\n  u[0] = y[0];\n}\n";
+      assembly + ");\n  u[0] = y[0];\n}\n";
   return code;
+}
+
+codegen::GeneratedCode counted_kernel(PilTarget target, int iterations) {
+  return kernel_code(
+      target == PilTarget::atmega2560
+          ? fmt::format(R"("ldi r18, {}\n1: dec r18\n brne 1b" ::: "r18")", iterations)
+          : fmt::format(R"("movs r3, #{}\n1: subs r3, #1\n bne 1b" ::: "r3", "cc")", iterations));
 }
 
 TEST_P(ProcessorInTheLoop, CountsTheHandCountedKernelExactly) {
@@ -137,6 +141,26 @@ TEST_P(ProcessorInTheLoop, CountsTheHandCountedKernelExactly) {
     EXPECT_EQ(short_loop.counts[std::size_t(k)], short_loop.counts[0]);  // no data dependence
     EXPECT_EQ(float(long_loop.commands(k, 0)), float(y(k, 0)));          // u = y, bit for bit
   }
+}
+
+// Steps longer than Timer1's 2¹⁶ cycles: a 16-bit loop (ldi, ldi, N·(sbiw 2 + brne 2) − 1 =
+// 4N + 1 cycles) of 10⁴..4·10⁴ iterations, 40 000..160 000 cycles, across 0, 1, 1 and 2
+// overflows: the harness subtracts its overflow interrupt, so they differ by exactly 4ΔN.
+TEST(ProcessorInTheLoopAtmega, CountsAcrossTimerOverflowsExactly) {
+  SKIP_WITHOUT_TOOLS(PilTarget::atmega2560);
+  const Matrix y = codegen::pil_test_sequence(1, 2);
+  std::vector<long long> cycles;
+  for (const int n : {10000, 20000, 30000, 40000})
+    cycles.push_back(
+        codegen::processor_in_the_loop(
+            kernel_code(fmt::format(R"("ldi r24, lo8({0})\n ldi r25, hi8({0})\n1: sbiw r24, 1\n)"
+                                    R"( brne 1b" ::: "r24", "r25")",
+                                    n)),
+            PilTarget::atmega2560, y)
+            .max_count);
+  std::cout << "atmega2560: 16-bit loops " << fmt::format("{}", fmt::join(cycles, ", "))
+            << " cycles\n";
+  for (std::size_t k = 1; k < cycles.size(); ++k) EXPECT_EQ(cycles[k] - cycles[k - 1], 40000) << k;
 }
 
 INSTANTIATE_TEST_SUITE_P(Targets, ProcessorInTheLoop,

@@ -8,7 +8,9 @@
 //               qemu-system-arm -M mps2-an500 -semihosting, instructions per step from its
 //               one-instruction-per-block execution trace (-singlestep -d exec,nochain)
 // A step's cost is the call as the caller sees it (argument set-up, call, body, return), the
-// cost of the empty measurement subtracted. The host compares the commands with the design's.
+// cost of the empty measurement subtracted (and on the ATmega2560 the cycles of Timer1's overflow
+// interrupts, measured by the harness: steps of more than 2¹⁶ cycles count exactly too). The host
+// compares the commands with the design's.
 //
 //   const GeneratedCode code = emit_c99(realize_controller(K, {.Ts = 1e-3}), {.prefix = "k"});
 //   const Matrix y = pil_test_sequence(code.measurements, 200);
