@@ -8,7 +8,6 @@
 #include "quell/codegen/processor_in_the_loop.hpp"
 
 #include <fmt/format.h>
-#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <bit>
@@ -54,7 +53,7 @@ Toolchain toolchain(PilTarget target, const PilOptions& o) {
             {"-lm"}};
   }
   std::vector<std::string> flags = cortex_m7_flags();
-  flags.pop_back();  // "-c": the harness links
+  std::erase(flags, std::string("-c"));  // the harness links
   return {o.compiler.empty() ? "arm-none-eabi-gcc" : o.compiler,
           "arm-none-eabi-size",
           o.emulator.empty() ? "qemu-system-arm" : o.emulator,
@@ -225,6 +224,68 @@ std::vector<long long> traced_counts(const fs::path& trace) {
   return counts;
 }
 
+struct Firmware {
+  fs::path elf;
+  std::string link_command;
+  ObjectSize controller, whole;  // the controller's object, the linked firmware
+  long long controller_rodata = 0;
+};
+
+// The controller's object and the firmware with the harness, built in `dir` and sized.
+Firmware build_firmware(const GeneratedCode& code, PilTarget target, const Toolchain& tools,
+                        const fs::path& dir, const Matrix& y) {
+  const detail::PilFirmwareSource harness = detail::pil_harness(target, code, y);
+  std::ofstream(dir / code.header_name) << code.header;
+  std::ofstream(dir / code.source_name) << code.source;
+  std::ofstream(dir / "pil_main.c") << harness.main_source;
+  std::vector<std::string> link = tools.flags;
+  // avr-ld's own check of the 8 KiB data region would only say "not within region `data'":
+  // widened to the address space, so that require_fits can say by how much.
+  if (target == PilTarget::atmega2560) link.push_back("-Wl,--defsym=__DATA_REGION_LENGTH__=0xfe00");
+  if (target == PilTarget::cortex_m7) {
+    std::ofstream(dir / "pil.ld") << harness.linker_script;
+    link.insert(link.end(),
+                {"--specs=nano.specs", "-nostartfiles", "-T", (dir / "pil.ld").string()});
+  }
+  std::vector<std::string> object_flags = tools.flags;
+  object_flags.push_back("-c");
+  const fs::path object = dir / "controller.o";
+  Firmware fw{.elf = dir / "pil.elf"};
+  const auto build = [&](const std::vector<std::string>& flags,
+                         const std::vector<fs::path>& sources, const fs::path& output) {
+    const CompileResult built =
+        compile_c({.compiler = tools.compiler, .flags = flags, .libraries = tools.libraries},
+                  sources, output);
+    require<FileError>(built.ok, "pil: the {} build failed ({}):\n{}", to_string(target),
+                       built.command, built.output);
+    return built.command;
+  };
+  build(object_flags, {dir / code.source_name}, object);
+  fw.link_command = build(link, {dir / "pil_main.c", dir / code.source_name}, fw.elf);
+  fw.controller = object_size(tools.size, object);
+  fw.whole = object_size(tools.size, fw.elf);
+  if (target == PilTarget::atmega2560) fw.controller_rodata = rodata_bytes(tools.size, object);
+  return fw;
+}
+
+// The cost of each step: the harness's Timer1 counts less the empty measurement and the
+// overflow interrupts (each count's upper 16 bits are its overflows), or the traced
+// instructions less the empty pair's.
+std::vector<long long> step_counts(PilTarget target, const HarnessOutput& h, const fs::path& trace,
+                                   Eigen::Index samples) {
+  std::vector<long long> counts;
+  if (target == PilTarget::atmega2560) {
+    for (const long long c : h.counts) counts.push_back(c - h.empty - (c >> 16) * h.overflow);
+    return counts;
+  }
+  const std::vector<long long> traced = traced_counts(trace);
+  require<FileError>(traced.size() == std::size_t(samples) + 1,
+                     "pil: the trace holds {} measured steps, expected {}", traced.size(),
+                     samples + 1);
+  for (std::size_t k = 1; k < traced.size(); ++k) counts.push_back(traced[k] - traced[0]);
+  return counts;
+}
+
 }  // namespace
 
 Matrix pil_test_sequence(Eigen::Index measurements, Eigen::Index samples, std::uint64_t seed) {
@@ -247,42 +308,16 @@ PilRun processor_in_the_loop(const GeneratedCode& code, PilTarget target, const 
   const Toolchain tools = toolchain(target, options);
   require_tools(tools);
   const detail::TemporaryDirectory dir("quell-pil");
-  const detail::PilFirmwareSource firmware = detail::pil_harness(target, code, y);
-  std::ofstream(dir.path / code.header_name) << code.header;
-  std::ofstream(dir.path / code.source_name) << code.source;
-  std::ofstream(dir.path / "pil_main.c") << firmware.main_source;
-  std::vector<std::string> link = tools.flags;
-  // avr-ld's own check of the 8 KiB data region would only say "not within region `data'":
-  // widened to the address space, so that require_fits can say by how much.
-  if (target == PilTarget::atmega2560) link.push_back("-Wl,--defsym=__DATA_REGION_LENGTH__=0xfe00");
-  if (target == PilTarget::cortex_m7) {
-    std::ofstream(dir.path / "pil.ld") << firmware.linker_script;
-    link.insert(link.end(),
-                {"--specs=nano.specs", "-nostartfiles", "-T", (dir.path / "pil.ld").string()});
-  }
-  std::vector<std::string> object_flags = tools.flags;
-  object_flags.push_back("-c");
-  const fs::path object = dir.path / "controller.o", elf = dir.path / "pil.elf";
-  const auto build = [&](const std::vector<std::string>& flags,
-                         const std::vector<fs::path>& sources, const fs::path& output) {
-    const CompileResult built =
-        compile_c({.compiler = tools.compiler, .flags = flags, .libraries = tools.libraries},
-                  sources, output);
-    require<FileError>(built.ok, "pil: the {} build failed ({}):\n{}", to_string(target),
-                       built.command, built.output);
-  };
-  build(object_flags, {dir.path / code.source_name}, object);
-  build(link, {dir.path / "pil_main.c", dir.path / code.source_name}, elf);
+  const Firmware fw = build_firmware(code, target, tools, dir.path, y);
+  require_fits(code, target_profile(target), fw.whole);
   PilRun run{.target = target};
-  const ObjectSize controller = object_size(tools.size, object), fw = object_size(tools.size, elf);
-  // real x[NX]; uint32_t saturated_steps, faults
+  // the state struct: real x[NX]; uint32_t saturated_steps, faults
   const long long state = (code.precision == Precision::float64 ? 8 : 4) * code.states + 8;
-  run.flash_bytes = controller.flash();
-  run.ram_bytes = controller.ram() + state +
-                  (target == PilTarget::atmega2560 ? rodata_bytes(tools.size, object) : 0);
-  run.firmware_flash_bytes = fw.flash();
-  run.firmware_ram_bytes = fw.ram();
-  require_fits(code, target_profile(target), fw);
+  run.flash_bytes = fw.controller.flash();
+  run.ram_bytes = fw.controller.ram() + fw.controller_rodata + state;
+  run.firmware_flash_bytes = fw.whole.flash();
+  run.firmware_ram_bytes = fw.whole.ram();
+  run.build_command = fw.link_command;
   run.emulator_command = emulator_command(target, tools, dir.path, options);
   const detail::CommandOutput out = detail::run_shell(run.emulator_command);
   require<FileError>(out.exit_code != kKilled, "pil: {} did not finish within {:g} s",
@@ -291,19 +326,10 @@ PilRun processor_in_the_loop(const GeneratedCode& code, PilTarget target, const 
                      out.exit_code, out.output.substr(0, 2000));
   HarnessOutput h = read_harness(target, code, y.rows(), out.output);
   run.commands = std::move(h.commands);
-  if (target == PilTarget::atmega2560) {
-    for (const long long c : h.counts) run.counts.push_back(c - h.empty - (c >> 16) * h.overflow);
-  } else {
-    const std::vector<long long> traced = traced_counts(dir.path / "trace.txt");
-    require<FileError>(traced.size() == std::size_t(y.rows()) + 1,
-                       "pil: the trace holds {} measured steps, expected {}", traced.size(),
-                       y.rows() + 1);
-    for (std::size_t k = 1; k < traced.size(); ++k) run.counts.push_back(traced[k] - traced[0]);
-  }
+  run.counts = step_counts(target, h, dir.path / "trace.txt", y.rows());
   run.max_count = *std::max_element(run.counts.begin(), run.counts.end());
   run.mean_count = double(std::accumulate(run.counts.begin(), run.counts.end(), 0LL)) /
                    double(run.counts.size());
-  run.build_command = fmt::format("{} {} ... -o pil.elf", tools.compiler, fmt::join(link, " "));
   return run;
 }
 
