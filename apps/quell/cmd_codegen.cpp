@@ -1,9 +1,9 @@
-// quell codegen K --ts T --target c99|teensy41 -o DIR: the controller as portable C99 (and a
-// Teensy 4.1 sketch around it), in a float32-friendly realization, with the float32 error bound
-// and the cost of one step; cross-compiled for the Cortex-M7 when arm-none-eabi-gcc is
-// installed (flash and RAM). quell hil K PLANT --generated DIR --disturbance d.csv: the
-// generated code compiled on the host and run in the sampled-data loop with the plant, against
-// the design controller in double precision (issue 8).
+// quell codegen K --ts T --target c99|teensy41|mega2560 -o DIR: the controller as portable C99
+// (and a Teensy 4.1 or Arduino MEGA 2560 sketch around it), in a float32-friendly realization,
+// with the float32 error bound and the cost of one step; cross-compiled for the Cortex-M7 when
+// arm-none-eabi-gcc is installed (flash and RAM). quell hil K PLANT --generated DIR
+// --disturbance d.csv: the generated code compiled on the host and run in the sampled-data loop
+// with the plant, against the design controller in double precision (issue 8).
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
@@ -77,12 +77,14 @@ std::optional<Vector> saturation(const CodegenOptions& o, const StateSpace& K) {
   return s;
 }
 
+// The Arduino sketch of --target teensy41 | mega2560.
 codegen::TeensySketch sketch(const CodegenOptions& o, const codegen::GeneratedCode& code) {
   require(!o.motor.empty() && !o.sensor.empty(),
-          "codegen --target teensy41: give --motor M.yaml and --sensor S.yaml");
+          "codegen --target {}: give --motor M.yaml and --sensor S.yaml", o.target);
   const Eigen::Index delay = o.delay ? loop_delay_samples(*o.delay, code.Ts, o.delay_rounding) : 0;
-  return codegen::teensy41_sketch(code, hardware::read_stepper_motor(o.motor),
-                                  hardware::read_sensor_chain(o.sensor), {.delay_samples = delay});
+  const auto make = o.target == "teensy41" ? codegen::teensy41_sketch : codegen::mega2560_sketch;
+  return make(code, hardware::read_stepper_motor(o.motor), hardware::read_sensor_chain(o.sensor),
+              {.delay_samples = delay});
 }
 
 // flash and RAM of the controller's object for the Cortex-M7, when the cross compiler is there.
@@ -106,8 +108,9 @@ void cross_compile(const fs::path& source, nlohmann::json& report) {
 }
 
 // The emulated board of quell pil (--board, or the Cortex-M7 for teensy41 when arm-none-eabi-gcc
-// and qemu-system-arm are installed): {"board", "board_min_ts_s"} for the code, and the warning
-// when Ts is shorter than that (empty without a board).
+// and qemu-system-arm are installed, the ATmega2560 for mega2560 when avr-gcc and simavr are):
+// {"board", "board_min_ts_s"} for the code, and the warning when Ts is shorter than that (empty
+// without a board).
 struct BoardCheck {
   nlohmann::json report = nlohmann::json::object();
   std::optional<std::string> warning;
@@ -118,6 +121,9 @@ BoardCheck check_board(const CodegenOptions& o, const codegen::GeneratedCode& co
   if (board.empty() && o.target == "teensy41" && codegen::program_available("arm-none-eabi-gcc") &&
       codegen::program_available("qemu-system-arm"))
     board = "cortex-m7";
+  if (board.empty() && o.target == "mega2560" && codegen::program_available("avr-gcc") &&
+      codegen::program_available("simavr"))
+    board = "atmega2560";
   if (board.empty()) return {};
   const codegen::PilTarget target = codegen::parse_pil_target(board);
   const codegen::TargetProfile profile = codegen::target_profile(target);
@@ -131,8 +137,8 @@ BoardCheck check_board(const CodegenOptions& o, const codegen::GeneratedCode& co
 }
 
 void run_codegen(const CodegenOptions& o) {
-  require(o.target == "c99" || o.target == "teensy41",
-          "codegen: --target must be c99 or teensy41, found '{}'", o.target);
+  require(o.target == "c99" || o.target == "teensy41" || o.target == "mega2560",
+          "codegen: --target must be c99, teensy41 or mega2560, found '{}'", o.target);
   const StateSpace K = read_model(o.controller);
   const codegen::ControllerRealization r =
       codegen::realize_controller(K, realization_options(o, K));
@@ -143,7 +149,7 @@ void run_codegen(const CodegenOptions& o) {
       codegen::float32_error_bound(r, std::max<Eigen::Index>(horizon, 1));
   std::vector<std::pair<std::string, std::string>> files{{code.header_name, code.header},
                                                          {code.source_name, code.source}};
-  if (o.target == "teensy41")
+  if (o.target != "c99")
     for (auto& file : sketch(o, code).files) files.push_back(std::move(file));
   const nlohmann::json manifest = {
       {"controller", o.controller},        {"prefix", code.prefix},
@@ -282,9 +288,10 @@ void add_codegen(CLI::App& app) {
   c->add_option("--saturation", o->saturation,
                 "|u| limits, one per command (or one for all): clamp with conditional "
                 "integration");
-  c->add_option("--target", o->target, "c99 (default) or teensy41")->required();
-  c->add_option("--motor", o->motor, "stepper motor file (.yaml), teensy41");
-  c->add_option("--sensor", o->sensor, "sensor-chain file (.yaml), teensy41");
+  c->add_option("--target", o->target, "c99 (default), teensy41 or mega2560 (Arduino sketches)")
+      ->required();
+  c->add_option("--motor", o->motor, "stepper motor file (.yaml), teensy41 / mega2560");
+  c->add_option("--sensor", o->sensor, "sensor-chain file (.yaml), teensy41 / mega2560");
   c->add_option("--delay", o->delay, "loop delay in the sketch, s (a whole number of Ts)");
   c->add_option("--delay-rounding", o->delay_rounding, "exact (default) or up");
   c->add_option("--prefix", o->prefix, "C prefix of the files and names (quell_controller)");

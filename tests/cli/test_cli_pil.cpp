@@ -6,7 +6,9 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <fstream>
 #include <iostream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -102,6 +104,28 @@ TEST_F(CliTest, CodegenWarnsWhenTheBoardCannotMeetTs) {
               ::testing::HasSubstr("cannot sample at Ts = 0.0001 s"));
   EXPECT_THAT(run.err, ::testing::HasSubstr("codegen: warning: the Arduino MEGA 2560"));
   EXPECT_TRUE(fs::exists(dir_ / "gen" / "quell_controller.c"));
+}
+
+// Oracle: Timer1's closed form at 1 kHz (OCR1A + 1 = 16 MHz · 1 ms, prescaler 1) and the board
+// check of the MEGA target on simavr (Ts = 1 ms > the damping controller's Ts_min).
+TEST_F(CliTest, CodegenMega2560TargetWritesTheSketchAndChecksTheBoard) {
+  file("K.json", kDampingController);
+  const CliResult run =
+      quell("codegen K.json --ts 0.001 --target mega2560 --delay 0.002 -o gen --json --motor '" +
+            kSource + "/examples/motors/mst342c02.yaml' --sensor '" + kSource +
+            "/examples/sensors/bk4370_arduino.yaml'");
+  ASSERT_EQ(run.status, 0) << run.err;
+  const auto r = nlohmann::json::parse(run.out);
+  ASSERT_EQ(r["files"].size(), 4u);
+  std::ifstream ino(dir_ / "gen" / "quell_loop.ino");
+  const std::string text{std::istreambuf_iterator<char>(ino), {}};
+  EXPECT_THAT(text, ::testing::HasSubstr("OCR1A = 15999;"));
+  EXPECT_THAT(text, ::testing::HasSubstr("#define LOOP_DELAY_SAMPLES 2"));
+  if (installed("avr-gcc simavr")) {
+    EXPECT_EQ(r["board"], "atmega2560");
+    EXPECT_LT(r["board_min_ts_s"].get<double>(), 1e-3);
+    EXPECT_TRUE(r["warnings"].empty());
+  }
 }
 
 }  // namespace

@@ -30,6 +30,8 @@
 namespace quell {
 namespace {
 
+using ::testing::HasSubstr;
+
 constexpr Eigen::Index kDelay = 2;  // samples of loop delay in the sketch
 constexpr int kStepsPerRev = 2000;  // the sketch's default
 // The table look-up in float: relative rounding of a few float ulps (6e-8 each).
@@ -54,7 +56,17 @@ codegen::CompileResult build(const std::string& compiler, std::vector<std::strin
   return codegen::compile_c({.compiler = compiler, .flags = all}, sources, output);
 }
 
-TEST(TeensySketch, CompilesOnTheHostMockAndCommandsTheMotors) {
+// The two boards' sketches: the Teensy 4.1's (IntervalTimer) and the MEGA 2560's (Timer1 CTC
+// interrupt; examples/codegen/mock/avr: OCR1A records the period, ISR registers the tick).
+struct Board {
+  const char* name;
+  codegen::TeensySketch (*make)(const codegen::GeneratedCode&, const hardware::StepperMotor&,
+                                const hardware::SensorChain&, const codegen::TeensySketchOptions&);
+};
+
+class ArduinoSketch : public ::testing::TestWithParam<Board> {};
+
+TEST_P(ArduinoSketch, CompilesOnTheHostMockAndCommandsTheMotors) {
   const testing::TempDir dir;
   const testing::ThesisDesign design = testing::five_dof_hinf();
   const auto r = codegen::realize_controller(design.controller, {.Ts = design.Ts});
@@ -67,7 +79,7 @@ TEST(TeensySketch, CompilesOnTheHostMockAndCommandsTheMotors) {
   const hardware::SensorChain sensor =
       hardware::read_sensor_chain(testing::example("sensors/bk4370_arduino.yaml").string());
   const codegen::TeensySketch sketch =
-      codegen::teensy41_sketch(code, motor, sensor, {.delay_samples = kDelay});
+      GetParam().make(code, motor, sensor, {.delay_samples = kDelay});
   testing::write_code(code, dir.path());
   for (const auto& [name, text] : sketch.files) std::ofstream(dir.path() / name) << text;
   const std::string mock = fmt::format("-I{}", testing::example("codegen/mock").string());
@@ -136,6 +148,45 @@ TEST(TeensySketch, CompilesOnTheHostMockAndCommandsTheMotors) {
   EXPECT_GT(stops, 0);  // the full-scale readings ask for more than the motor has
 }
 
+INSTANTIATE_TEST_SUITE_P(Boards, ArduinoSketch,
+                         ::testing::Values(Board{"teensy41", codegen::teensy41_sketch},
+                                           Board{"mega2560", codegen::mega2560_sketch}),
+                         [](const ::testing::TestParamInfo<Board>& board) {
+                           return std::string(board.param.name);
+                         });
+
+// Closed form of Timer1 in CTC mode: OCR1A + 1 = 16 MHz · Ts / N for the first prescaler N whose
+// count fits 16 bits: 1 kHz → N = 1, 16000; 148 Hz → N = 8, round(13513.5) = 13514 (6.757 ms).
+TEST(Mega2560Sketch, Timer1CompareValueAndPrescaler) {
+  const hardware::StepperMotor motor =
+      hardware::read_stepper_motor(testing::example("motors/mst342c02.yaml").string());
+  const hardware::SensorChain sensor =
+      hardware::read_sensor_chain(testing::example("sensors/bk4370_arduino.yaml").string());
+  codegen::GeneratedCode code{.prefix = "k", .measurements = 1, .commands = 2, .Ts = 1e-3};
+  const auto ino = [&] { return codegen::mega2560_sketch(code, motor, sensor).files[0].second; };
+  EXPECT_THAT(ino(), HasSubstr("TCCR1B = (1 << WGM12) | (1 << CS10);  // CTC, prescaler 1"));
+  EXPECT_THAT(ino(), HasSubstr("OCR1A = 15999;"));
+  EXPECT_THAT(ino(), HasSubstr("ISR(TIMER1_COMPA_vect) { control_tick(); }"));
+  EXPECT_THAT(ino(), ::testing::Not(HasSubstr("analogReadResolution")));
+  code.Ts = 1.0 / 148.0;
+  EXPECT_THAT(ino(), HasSubstr("(1 << CS11);  // CTC, prescaler 8"));
+  EXPECT_THAT(ino(), HasSubstr("OCR1A = 13513;"));
+  code.Ts = 5.0;
+  EXPECT_THAT([&] { (void)ino(); },
+              ::testing::ThrowsMessage<InvalidArgument>(HasSubstr("longer than Timer1's")));
+}
+
+TEST(Mega2560Sketch, RejectsASensorChainThatIsNotTenBit) {
+  const hardware::StepperMotor motor =
+      hardware::read_stepper_motor(testing::example("motors/mst342c02.yaml").string());
+  hardware::SensorChainSpec spec =
+      hardware::read_sensor_chain(testing::example("sensors/bk4370_arduino.yaml").string()).spec();
+  spec.adc_bits = 12;
+  const codegen::GeneratedCode code{.prefix = "k", .measurements = 1, .commands = 2, .Ts = 1e-3};
+  EXPECT_THAT([&] { (void)codegen::mega2560_sketch(code, motor, hardware::SensorChain(spec)); },
+              ::testing::ThrowsMessage<InvalidArgument>(HasSubstr("ADC has 10 bits")));
+}
+
 TEST(TeensySketch, RejectsAControllerWithTwoMeasurements) {
   codegen::GeneratedCode code;
   code.measurements = 2;
@@ -144,9 +195,9 @@ TEST(TeensySketch, RejectsAControllerWithTwoMeasurements) {
       hardware::read_stepper_motor(testing::example("motors/mst342c02.yaml").string());
   const hardware::SensorChain sensor =
       hardware::read_sensor_chain(testing::example("sensors/bk4370_arduino.yaml").string());
-  EXPECT_THAT([&] { (void)codegen::teensy41_sketch(code, motor, sensor); },
-              ::testing::ThrowsMessage<InvalidArgument>(
-                  ::testing::HasSubstr("1 measurement (the tip), found 2")));
+  EXPECT_THAT(
+      [&] { (void)codegen::teensy41_sketch(code, motor, sensor); },
+      ::testing::ThrowsMessage<InvalidArgument>(HasSubstr("1 measurement (the tip), found 2")));
 }
 
 }  // namespace

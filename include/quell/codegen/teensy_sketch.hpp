@@ -15,6 +15,7 @@
 //
 //   const TeensySketch s = teensy41_sketch(code, motor, sensor, {.delay_samples = 2});
 //   s.files   // {"quell_loop.ino", code.prefix + "_hardware.h"}: beside PREFIX.h / PREFIX.c
+//   mega2560_sketch(code, motor, sensor, {.delay_samples = 2})   // the MEGA 2560's
 #pragma once
 
 #include <string>
@@ -46,6 +47,16 @@ struct TeensySketch {
 // a negative delay, a sketch name that is not a C identifier, an analog input outside A0..A17,
 // steps_per_rev < 1.
 TeensySketch teensy41_sketch(const GeneratedCode& controller, const hardware::StepperMotor& motor,
+                             const hardware::SensorChain& sensor,
+                             const TeensySketchOptions& options = {});
+
+// The same sketch for the lab's Arduino MEGA 2560 (thesis §5.1): Timer1 in CTC mode at 1/Ts
+// (ISR(TIMER1_COMPA_vect); the first prescaler 1, 8, 64, 256, 1024 whose compare value fits 16
+// bits) instead of the IntervalTimer, the 10-bit ADC as it is (no analogReadResolution), the same
+// sensor inverse, delay line, controller step and command policy. Throws as teensy41_sketch
+// (analog inputs A0..A15), and InvalidArgument for a sensor chain whose ADC is not 10-bit, a Ts
+// that Timer1 cannot make within 1e-4 (or above 4.19 s).
+TeensySketch mega2560_sketch(const GeneratedCode& controller, const hardware::StepperMotor& motor,
                              const hardware::SensorChain& sensor,
                              const TeensySketchOptions& options = {});
 
