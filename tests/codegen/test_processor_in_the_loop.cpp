@@ -265,7 +265,8 @@ TEST(ProcessorInTheLoopThesis, DesignsOnBothTargetsStayWithinTheFloat32Bound) {
   SKIP_WITHOUT_TOOLS(PilTarget::atmega2560);
   SKIP_WITHOUT_TOOLS(PilTarget::cortex_m7);
   for (const testing::ThesisDesign& design :
-       {testing::cantilever_lqg(), testing::two_link_hinf(), testing::five_dof_hinf()}) {
+       {testing::cantilever_lqg(), testing::two_link_hinf(), testing::five_dof_hinf(),
+        testing::five_dof_hinf(false)}) {
     const auto r = codegen::realize_controller(design.controller, {.Ts = design.Ts});
     const codegen::GeneratedCode code = codegen::emit_c99(r, {.prefix = design.name});
     const Matrix y = codegen::pil_test_sequence(code.measurements, 100);

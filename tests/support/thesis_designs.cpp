@@ -82,7 +82,7 @@ ThesisDesign two_link_hinf() {
           .d = held_uniform_disturbance(10.0, 0.01, Ts, kDuration).d};
 }
 
-ThesisDesign five_dof_hinf() {
+ThesisDesign five_dof_hinf(bool reduced) {
   const ModalModel modes = read_modal_table(example("five_dof/fivedof_modes.csv"));
   const StateSpace absolute =
       modal_state_space(modes, inputs({"d=dof1:disturbance", "m2=dof6", "m3=dof7"}),
@@ -100,9 +100,9 @@ ThesisDesign five_dof_hinf() {
       makeweight_geometric_mean(1e-5, 150.0, 1.0));
   const HinfResult h =
       mixed_sensitivity(P, weight_gain(2e4), makeweight_geometric_mean(0.01, 70.0, 1000.0, 2));
-  const StateSpace K = reduce_controller(h.K, {.order = kFiveDofOrder}).controller;
+  const StateSpace K = reduced ? reduce_controller(h.K, {.order = kFiveDofOrder}).controller : h.K;
   const double Ts = 1e-3;
-  return {.name = "five_dof_hinf",
+  return {.name = reduced ? "five_dof_hinf" : "five_dof_hinf_full",
           .plant = plant,
           .signals = {.disturbances = {0}, .controls = {1, 2}, .measured = {0}, .performance = {0}},
           .controller = K,

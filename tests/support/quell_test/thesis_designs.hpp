@@ -27,6 +27,8 @@ ThesisDesign cantilever_lqg();
 ThesisDesign two_link_hinf();
 // The 5-DOF arm, relative tip (58 states), the roll-off H∞ controller of the 10-state BMDC
 // model reduced by reduce_controller; ±2 kN on the base held 10 ms.
-ThesisDesign five_dof_hinf();
+// reduced = false: the full-order controller (15 states: 10 plant + 5 weight),
+// "five_dof_hinf_full".
+ThesisDesign five_dof_hinf(bool reduced = true);
 
 }  // namespace quell::testing
