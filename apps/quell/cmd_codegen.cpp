@@ -224,16 +224,10 @@ void run_hil(const HilOptions& o) {
       d.samples() < 2 || (d.is_uniform() && std::abs(d.sample_time() - Kd.Ts()) <= 1e-6 * Kd.Ts()),
       "{}: the disturbance must be sampled every Ts = {} s of the generated code", o.disturbance,
       Kd.Ts());
-  hardware::HardwareSetup setup{.sensor_seed = o.sensor_seed};
-  if (!o.actuators.empty()) {
-    setup.actuators = hardware::read_actuators(o.actuators);
-    Names controls;
-    for (const Eigen::Index i : signals.controls)
-      controls.push_back(plant.input_names()[std::size_t(i)]);
-    check_actuator_names(o.actuators, setup.actuators, plant, controls);
-  }
-  if (!o.sensor.empty()) setup.sensor = hardware::read_sensor_chain(o.sensor);
-  if (o.delay) setup.delay_samples = loop_delay_samples(*o.delay, Kd.Ts(), o.delay_rounding);
+  Names controls;
+  for (const Eigen::Index i : signals.controls)
+    controls.push_back(plant.input_names()[std::size_t(i)]);
+  const hardware::HardwareSetup setup = hardware_setup(o, plant, controls, Kd.Ts());
   const hardware::HardwareLoop loop(plant, signals, Kd.Ts(), setup);
   StateSpaceController design(Kd);
   codegen::CompiledController generated(o.generated, m.at("prefix").get<std::string>(), Kd.Ts(),

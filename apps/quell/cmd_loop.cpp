@@ -76,18 +76,6 @@ StateSpace sampled_controller(const LoopOptions& o, const StateSpace& K) {
   return K;
 }
 
-hardware::HardwareSetup hardware_setup(const LoopOptions& o, const StateSpace& plant,
-                                       const Names& controls, double Ts) {
-  hardware::HardwareSetup setup{.sensor_seed = o.sensor_seed};
-  if (!o.actuators.empty()) {
-    setup.actuators = hardware::read_actuators(o.actuators);
-    check_actuator_names(o.actuators, setup.actuators, plant, controls);
-  }
-  if (!o.sensor.empty()) setup.sensor = hardware::read_sensor_chain(o.sensor);
-  if (o.delay) setup.delay_samples = loop_delay_samples(*o.delay, Ts, o.delay_rounding);
-  return setup;
-}
-
 void run_sampled_loop(const LoopOptions& o, const StateSpace& plant, const StateSpace& K,
                       const Names& controls, const LoopSignals& signals, const TimeSeries& d) {
   const StateSpace Kd = sampled_controller(o, K);

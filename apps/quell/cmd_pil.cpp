@@ -5,11 +5,13 @@
 // period it allows and the flash and RAM the controller takes.
 #include <fmt/format.h>
 
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <optional>
 
 #include "commands.hpp"
+#include "hardware_loop_cli.hpp"
 #include "quell/base/error.hpp"
 #include "quell/codegen/c99_emitter.hpp"
 #include "quell/codegen/float32_error_bound.hpp"
@@ -22,8 +24,9 @@
 namespace quell::cli {
 namespace {
 
-struct PilCliOptions {
-  std::string controller, target, method = "tustin", realization = "modal", compiler, emulator;
+struct PilCliOptions : HardwareLoopOptions {
+  std::string controller, plant, target, method = "tustin", realization = "modal", compiler,
+                                         emulator;
   std::optional<double> Ts;
   Eigen::Index samples = 200;
   std::uint64_t seed = default_excitation_seed;
@@ -38,6 +41,39 @@ codegen::ControllerRealization realization(const PilCliOptions& o, const StateSp
                                      {.Ts = o.Ts.value_or(0.0),
                                       .discretization = {.method = parse_discretization(o.method)},
                                       .form = codegen::parse_realization_form(o.realization)});
+}
+
+// The loop with PLANT on the host (quell hil's, then the emulated processor on the measurements
+// the host code received): {"loop": {...}} as quell hil reports it, with whether the emulated
+// commands equal the host build's bit for bit (then the emulated loop is the host loop).
+nlohmann::json closed_loop(const PilCliOptions& o, const StateSpace& K, const StateSpace& Kd,
+                           const codegen::GeneratedCode& code, codegen::PilTarget target) {
+  require(!o.disturbance.empty(), "pil {}: give --disturbance d.csv for the loop", o.plant);
+  const StateSpace plant = read_model(o.plant);
+  const LoopSignalNames names = loop_signal_names("pil", o, o.plant, plant, K);
+  const LoopSignals signals =
+      loop_signals(plant, names.disturbances, names.controls, names.measured,
+                   o.performance.empty() ? names.measured : o.performance);
+  const TimeSeries d = read_csv(o.disturbance);
+  require(
+      d.samples() < 2 || (d.is_uniform() && std::abs(d.sample_time() - Kd.Ts()) <= 1e-6 * Kd.Ts()),
+      "{}: the disturbance must be sampled every Ts = {} s", o.disturbance, Kd.Ts());
+  const hardware::HardwareLoop loop(plant, signals, Kd.Ts(),
+                                    hardware_setup(o, plant, names.controls, Kd.Ts()));
+  StateSpaceController design(Kd);
+  const codegen::PilLoop c = codegen::processor_in_the_loop(
+      loop, design, code, target, d.values(),
+      {.compiler = o.compiler, .emulator = o.emulator, .timeout_s = o.timeout});
+  return {{"max_output_deviation", json_number(c.hil.max_output_deviation)},
+          {"peak_output", json_number(c.hil.peak_output)},
+          {"relative_to_peak", json_number(c.hil.relative_to_peak)},
+          {"max_effort_deviation", json_number(c.hil.max_effort_deviation)},
+          {"peak_effort", json_number(c.hil.peak_effort)},
+          {"effort_relative_to_peak", json_number(c.hil.effort_relative_to_peak)},
+          {"emulated_equals_host", c.identical},
+          {"max_command_difference_host", json_number(c.max_command_difference)},
+          {"max_count", c.run.max_count},
+          {"samples", c.hil.generated.t.size()}};
 }
 
 void run_pil(const PilCliOptions& o) {
@@ -60,7 +96,7 @@ void run_pil(const PilCliOptions& o) {
   if (const auto shortfall =
           codegen::sample_time_shortfall(board, double(run.max_count), code.measurements, code.Ts))
     throw InvalidArgument("pil: " + *shortfall);
-  const nlohmann::json report = {
+  nlohmann::json report = {
       {target == codegen::PilTarget::atmega2560 ? "cycles_per_step" : "instructions_per_step",
        run.max_count},
       {"mean_per_step", json_number(run.mean_count)},
@@ -77,6 +113,7 @@ void run_pil(const PilCliOptions& o) {
       {"states", code.states},
       {"samples", y.rows()},
       {"Ts", json_number(code.Ts)}};
+  if (!o.plant.empty()) report["loop"] = closed_loop(o, K, design.model(), code, target);
   if (o.json) return print_json(report);
   fmt::print(stderr,
              "pil: {} on the {}: {} {} per step (mean {:.0f}), Ts >= {:.3g} s; flash {} B, RAM "
@@ -94,6 +131,14 @@ void add_pil_command(CLI::App& app) {
       "processor-in-the-loop: the generated controller on an emulated ATmega2560 or "
       "Cortex-M7");
   c->add_option("K", o->controller, "controller model file (.mat or .json)")->required();
+  c->add_option(
+      "PLANT", o->plant,
+      "plant model file: also close the loop on the host (quell hil's) with --disturbance");
+  add_hardware_loop_options(*c, *o,
+                            {.disturbances = kControllerLoopDefaults.disturbances,
+                             .controls = kControllerLoopDefaults.controls,
+                             .measured = kControllerLoopDefaults.measured,
+                             .performance = "the measured outputs"});
   c->add_option("--target", o->target, "atmega2560 (simavr) or cortex-m7 (qemu-system-arm)")
       ->required();
   c->add_option("--ts", o->Ts, "sample time, s (a continuous K is discretized)");

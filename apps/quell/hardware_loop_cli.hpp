@@ -22,7 +22,9 @@
 
 #include "quell/base/error.hpp"
 #include "quell/hardware/actuator_check.hpp"
+#include "quell/hardware/actuator_file.hpp"
 #include "quell/hardware/hardware_loop.hpp"
+#include "quell/hardware/sensor_file.hpp"
 #include "quell/io/atomic_file.hpp"
 #include "quell/io/csv.hpp"
 #include "quell/io/json_value.hpp"
@@ -148,6 +150,20 @@ inline Eigen::Index loop_delay_samples(double T, double Ts, const std::string& r
   } catch (const InvalidArgument& e) {
     throw InvalidArgument(fmt::format("--delay {}: {}", T, e.what()));
   }
+}
+
+// The loop's hardware from the options: the actuator file (its controls checked against
+// `controls`), the sensor chain, the delay in samples of Ts, the sensor seed.
+inline hardware::HardwareSetup hardware_setup(const HardwareLoopOptions& o, const StateSpace& plant,
+                                              const std::vector<std::string>& controls, double Ts) {
+  hardware::HardwareSetup setup{.sensor_seed = o.sensor_seed};
+  if (!o.actuators.empty()) {
+    setup.actuators = hardware::read_actuators(o.actuators);
+    hardware::check_actuator_names(o.actuators, setup.actuators, plant, controls);
+  }
+  if (!o.sensor.empty()) setup.sensor = hardware::read_sensor_chain(o.sensor);
+  if (o.delay) setup.delay_samples = loop_delay_samples(*o.delay, Ts, o.delay_rounding);
+  return setup;
 }
 
 // check_actuator_names (quell/hardware/actuator_check.hpp) and the loop's JSON

@@ -24,6 +24,7 @@
 #include "codegen/temporary_directory.hpp"
 #include "quell/base/error.hpp"
 #include "quell/codegen/c_compiler.hpp"
+#include "quell/codegen/compiled_controller.hpp"
 
 namespace quell::codegen {
 namespace {
@@ -32,7 +33,7 @@ namespace fs = std::filesystem;
 using detail::quoted;
 
 constexpr Eigen::Index kAvrTableBytes = 32 * 1024;  // PROGMEM read by near pointers (< 64 KiB)
-constexpr Eigen::Index kTraceSteps = 1000;          // trace lines: ~ 100 bytes per instruction
+constexpr Eigen::Index kTraceSteps = 2000;          // trace lines: ~ 100 bytes per instruction
 constexpr int kKilled = 128 + 9;                    // timeout -s KILL: the shell's 128 + SIGKILL
 
 struct Toolchain {
@@ -331,6 +332,23 @@ PilRun processor_in_the_loop(const GeneratedCode& code, PilTarget target, const 
   run.mean_count = double(std::accumulate(run.counts.begin(), run.counts.end(), 0LL)) /
                    double(run.counts.size());
   return run;
+}
+
+PilLoop processor_in_the_loop(const hardware::HardwareLoop& loop, SampledController& design,
+                              const GeneratedCode& code, PilTarget target, const Matrix& d,
+                              const PilOptions& options) {
+  require(code.precision == Precision::float32,
+          "pil: the loop compares with the host build, which is float32: generate float32 code");
+  const detail::TemporaryDirectory dir("quell-pil-host");
+  std::ofstream(dir.path / code.header_name) << code.header;
+  std::ofstream(dir.path / code.source_name) << code.source;
+  CompiledController host(dir.path, code.prefix, code.Ts, code.measurements, code.commands);
+  PilLoop r{.hil = host_in_the_loop(loop, design, host, d)};
+  r.run = processor_in_the_loop(code, target, r.hil.generated.measured, options);
+  const Matrix& u_host = r.hil.generated.requested;
+  r.max_command_difference = (r.run.commands - u_host).cwiseAbs().maxCoeff();
+  r.identical = (r.run.commands.array() == u_host.array()).all();
+  return r;
 }
 
 }  // namespace quell::codegen

@@ -1,6 +1,7 @@
 // End-to-end tests of `quell pil` (issue 23) on a one-state damping controller: the JSON of the
 // issue's interface on both emulated targets, and the bad input (exit 2, one line): a sample time
 // the board cannot meet, a missing cross compiler, an unknown target.
+#include <fmt/format.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -10,6 +11,7 @@
 #include <iostream>
 #include <iterator>
 #include <nlohmann/json.hpp>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -22,6 +24,25 @@ namespace {
 // u = −5·p·(y − p·x) with x' = −p x + y, p = 100 (as test_cli_codegen.cpp).
 constexpr const char* kDampingController = R"({"A": -100, "B": 1, "C": 50000, "D": -500,
   "InputName": ["tip"], "OutputName": ["u"]})";
+
+// One mode, ω = 10 rad/s, ζ = 0.02, inputs d and u at the same point, output tip (as
+// test_cli_codegen.cpp).
+constexpr const char* kOneModePlant = R"({"A": [[0, 1], [-100, -0.4]], "B": [[0, 0], [1, 1]],
+  "C": [[1, 0]], "D": [[0, 0]], "InputName": ["d", "u"], "OutputName": ["tip"],
+  "InputGroup": {"disturbance": [1], "control": [2]}})";
+
+// A seeded uniform force in [−1, 1] held 10 samples, 1 s at 1 kHz (1001 samples).
+std::string held_force_csv() {
+  std::mt19937 generator(2026);
+  std::uniform_real_distribution<double> force(-1.0, 1.0);
+  std::string csv = "t,d\n";
+  double value = 0.0;
+  for (int k = 0; k <= 1000; ++k) {
+    if (k % 10 == 0) value = force(generator);
+    csv += fmt::format("{:.17g},{:.17g}\n", k * 1e-3, value);
+  }
+  return csv;
+}
 
 // Whether every program of the space-separated list is on PATH.
 bool installed(const std::string& tools) {
@@ -87,6 +108,29 @@ TEST_F(CliTest, PilDoubleOnTheCortexM7IsWithinTheScaledBound) {
   EXPECT_EQ(r["precision"], "float64");
   EXPECT_LE(r["max_abs_deviation"].get<double>(),
             r["float32_error_bound"].get<double>() * std::ldexp(1.0, -29));
+}
+
+// Oracle: the double design in the same sampled loop (quell hil's comparison): the emulated
+// processor, fed the measurements of the host float32 loop, gives the host's commands (bit for
+// bit on both targets here), so its loop is within issue 8's 1% of the design's peak tip.
+TEST_F(CliTest, PilClosesTheLoopWithThePlantOnTheHost) {
+  file("K.json", kDampingController);
+  file("plant.json", kOneModePlant);
+  file("d.csv", held_force_csv());
+  for (const auto& [target, tools] :
+       {std::pair{"atmega2560", "avr-gcc simavr"},
+        std::pair{"cortex-m7", "arm-none-eabi-gcc qemu-system-arm"}}) {
+    if (!installed(tools)) continue;
+    const CliResult run = quell(std::string("pil K.json plant.json --disturbance d.csv --target ") +
+                                target + " --ts 0.001 --delay 0.001 --json");
+    ASSERT_EQ(run.status, 0) << run.err;
+    const auto loop = nlohmann::json::parse(run.out)["loop"];
+    EXPECT_EQ(loop["samples"].get<int>(), 1001) << target;
+    EXPECT_TRUE(loop["emulated_equals_host"].get<bool>()) << target;
+    EXPECT_EQ(loop["max_command_difference_host"].get<double>(), 0.0) << target;
+    EXPECT_LE(loop["relative_to_peak"].get<double>(), 0.01) << target;
+    EXPECT_GT(loop["peak_output"].get<double>(), 0.0) << target;
+  }
 }
 
 // Oracle: the same cost model as quell pil: at Ts = 0.1 ms the ATmega2560's analogRead alone

@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "quell/codegen/c99_emitter.hpp"
+#include "quell/codegen/host_in_the_loop.hpp"
 #include "quell/codegen/pil_target.hpp"
 #include "quell/vibration/excitation.hpp"
 
@@ -57,12 +58,30 @@ struct PilRun {
 
 // Throws InvalidArgument for a prefix starting with quell_pil (the harness's names), a y of the
 // wrong width, empty, with an entry that is not a finite
-// float, a table too large for the harness (atmega2560: 32 KiB of near flash; cortex-m7: 1000
+// float, a table too large for the harness (atmega2560: 32 KiB of near flash; cortex-m7: 2000
 // steps of trace), a firmware whose flash or RAM (with the stack reserve) exceeds the board's
 // (by how many bytes); FileError when a compiler, size tool, the emulator or `timeout` is missing
 // (naming the Debian package), when the build fails (with the compiler's output), the emulator
 // fails or times out, or its output is not the harness's.
 PilRun processor_in_the_loop(const GeneratedCode& code, PilTarget target, const Matrix& y,
                              const PilOptions& options = {});
+
+// The sampled loop with the plant on the host: quell hil's comparison (host_in_the_loop) of the
+// design with the float32 code built for the host, then the emulated processor fed the
+// measurements that code received in the loop. Commands equal bit for bit make the emulated loop
+// the host loop (the plant sees the same inputs at every sample, by induction), so its deviation
+// from the design is the HIL one; otherwise the largest difference says how far that holds.
+struct PilLoop {
+  HilComparison hil;                    // design vs the host float32 build, in the loop
+  PilRun run;                           // the emulated processor on hil.generated.measured
+  double max_command_difference = 0.0;  // max |u_emulated − u_host| on those measurements
+  bool identical = false;               // every command bit for bit
+};
+
+// Throws as host_in_the_loop and processor_in_the_loop, and InvalidArgument for double code (the
+// host build is float32).
+PilLoop processor_in_the_loop(const hardware::HardwareLoop& loop, SampledController& design,
+                              const GeneratedCode& code, PilTarget target, const Matrix& d,
+                              const PilOptions& options = {});
 
 }  // namespace quell::codegen
