@@ -1,9 +1,9 @@
-// quell codegen K --ts T --target c99|teensy41 -o DIR: the controller as portable C99 (and a
-// Teensy 4.1 sketch around it), in a float32-friendly realization, with the float32 error bound
-// and the cost of one step; cross-compiled for the Cortex-M7 when arm-none-eabi-gcc is
-// installed (flash and RAM). quell hil K PLANT --generated DIR --disturbance d.csv: the
-// generated code compiled on the host and run in the sampled-data loop with the plant, against
-// the design controller in double precision (issue 8).
+// quell codegen K --ts T --target c99|teensy41|mega2560 -o DIR: the controller as portable C99
+// (and a Teensy 4.1 or Arduino MEGA 2560 sketch around it), in a float32-friendly realization,
+// with the float32 error bound and the cost of one step; cross-compiled for the Cortex-M7 when
+// arm-none-eabi-gcc is installed (flash and RAM). quell hil K PLANT --generated DIR
+// --disturbance d.csv: the generated code compiled on the host and run in the sampled-data loop
+// with the plant, against the design controller in double precision (issue 8).
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
@@ -22,6 +22,8 @@
 #include "quell/codegen/compiled_controller.hpp"
 #include "quell/codegen/float32_error_bound.hpp"
 #include "quell/codegen/host_in_the_loop.hpp"
+#include "quell/codegen/pil_target.hpp"
+#include "quell/codegen/processor_in_the_loop.hpp"
 #include "quell/codegen/teensy_sketch.hpp"
 #include "quell/hardware/actuator_file.hpp"
 #include "quell/hardware/motor_file.hpp"
@@ -40,10 +42,11 @@ using Names = std::vector<std::string>;
 constexpr const char* kManifest = "quell_codegen.json";  // what hil needs to rebuild the design
 constexpr double kHilTarget = 0.01;                      // issue 8: ≤ 1% of the peak tip
 constexpr double kDefaultHorizon = 1.0;                  // s of the float32 bound
+constexpr Eigen::Index kBoardCheckSamples = 20;          // emulated steps of the board check
 
 struct CodegenOptions {
   std::string controller, output, target = "c99", method = "tustin", realization = "modal";
-  std::string prefix = "quell_controller", motor, sensor, delay_rounding = "exact";
+  std::string prefix = "quell_controller", motor, sensor, delay_rounding = "exact", board;
   std::optional<double> Ts, delay, horizon;
   double prewarp = 0.0;
   std::vector<double> saturation;
@@ -74,12 +77,14 @@ std::optional<Vector> saturation(const CodegenOptions& o, const StateSpace& K) {
   return s;
 }
 
+// The Arduino sketch of --target teensy41 | mega2560.
 codegen::TeensySketch sketch(const CodegenOptions& o, const codegen::GeneratedCode& code) {
   require(!o.motor.empty() && !o.sensor.empty(),
-          "codegen --target teensy41: give --motor M.yaml and --sensor S.yaml");
+          "codegen --target {}: give --motor M.yaml and --sensor S.yaml", o.target);
   const Eigen::Index delay = o.delay ? loop_delay_samples(*o.delay, code.Ts, o.delay_rounding) : 0;
-  return codegen::teensy41_sketch(code, hardware::read_stepper_motor(o.motor),
-                                  hardware::read_sensor_chain(o.sensor), {.delay_samples = delay});
+  const auto make = o.target == "teensy41" ? codegen::teensy41_sketch : codegen::mega2560_sketch;
+  return make(code, hardware::read_stepper_motor(o.motor), hardware::read_sensor_chain(o.sensor),
+              {.delay_samples = delay});
 }
 
 // flash and RAM of the controller's object for the Cortex-M7, when the cross compiler is there.
@@ -102,9 +107,38 @@ void cross_compile(const fs::path& source, nlohmann::json& report) {
   report["ram_bytes"] = b.size->ram();
 }
 
+// The emulated board of quell pil (--board, or the Cortex-M7 for teensy41 when arm-none-eabi-gcc
+// and qemu-system-arm are installed, the ATmega2560 for mega2560 when avr-gcc and simavr are):
+// {"board", "board_min_ts_s"} for the code, and the warning when Ts is shorter than that (empty
+// without a board).
+struct BoardCheck {
+  nlohmann::json report = nlohmann::json::object();
+  std::optional<std::string> warning;
+};
+
+BoardCheck check_board(const CodegenOptions& o, const codegen::GeneratedCode& code) {
+  std::string board = o.board;
+  if (board.empty() && o.target == "teensy41" && codegen::program_available("arm-none-eabi-gcc") &&
+      codegen::program_available("qemu-system-arm"))
+    board = "cortex-m7";
+  if (board.empty() && o.target == "mega2560" && codegen::program_available("avr-gcc") &&
+      codegen::program_available("simavr"))
+    board = "atmega2560";
+  if (board.empty()) return {};
+  const codegen::PilTarget target = codegen::parse_pil_target(board);
+  const codegen::TargetProfile profile = codegen::target_profile(target);
+  const codegen::PilRun run = codegen::processor_in_the_loop(
+      code, target, codegen::pil_test_sequence(code.measurements, kBoardCheckSamples));
+  const double count = double(run.max_count);
+  return {.report = {{"board", codegen::to_string(target)},
+                     {"board_min_ts_s",
+                      json_number(codegen::min_sample_time(profile, count, code.measurements))}},
+          .warning = codegen::sample_time_shortfall(profile, count, code.measurements, code.Ts)};
+}
+
 void run_codegen(const CodegenOptions& o) {
-  require(o.target == "c99" || o.target == "teensy41",
-          "codegen: --target must be c99 or teensy41, found '{}'", o.target);
+  require(o.target == "c99" || o.target == "teensy41" || o.target == "mega2560",
+          "codegen: --target must be c99, teensy41 or mega2560, found '{}'", o.target);
   const StateSpace K = read_model(o.controller);
   const codegen::ControllerRealization r =
       codegen::realize_controller(K, realization_options(o, K));
@@ -115,12 +149,15 @@ void run_codegen(const CodegenOptions& o) {
       codegen::float32_error_bound(r, std::max<Eigen::Index>(horizon, 1));
   std::vector<std::pair<std::string, std::string>> files{{code.header_name, code.header},
                                                          {code.source_name, code.source}};
-  if (o.target == "teensy41")
+  if (o.target != "c99")
     for (auto& file : sketch(o, code).files) files.push_back(std::move(file));
   const nlohmann::json manifest = {
       {"controller", o.controller},        {"prefix", code.prefix},
       {"Ts", json_number(code.Ts)},        {"method", o.method},
       {"prewarp", json_number(o.prewarp)}, {"realization", o.realization}};
+  std::vector<std::string> warnings = code.warnings;
+  const BoardCheck board = check_board(o, code);
+  if (board.warning) warnings.push_back(*board.warning);
   fs::create_directories(o.output);
   Names written;
   for (const auto& [name, text] : files) {
@@ -128,7 +165,7 @@ void run_codegen(const CodegenOptions& o) {
     written.push_back((fs::path(o.output) / name).string());
   }
   write_text_atomically(fs::path(o.output) / kManifest, manifest.dump(2) + "\n");
-  for (const std::string& w : code.warnings) fmt::print(stderr, "codegen: warning: {}\n", w);
+  for (const std::string& w : warnings) fmt::print(stderr, "codegen: warning: {}\n", w);
   nlohmann::json report = {{"files", written},
                            {"realization", to_string(r.form)},
                            {"states", code.states},
@@ -138,8 +175,9 @@ void run_codegen(const CodegenOptions& o) {
                            {"flops_per_step", code.flops},
                            {"multiply_adds_per_step", code.multiply_adds},
                            {"multiply_adds_needed", code.multiply_adds_needed},
-                           {"warnings", code.warnings}};
+                           {"warnings", warnings}};
   cross_compile(fs::path(o.output) / code.source_name, report);
+  report.update(board.report);
   if (o.json) return print_json(report);
   fmt::print(stderr,
              "codegen: {} ({} states, {}), {} multiply-adds per step (dense {}), float32 "
@@ -186,16 +224,10 @@ void run_hil(const HilOptions& o) {
       d.samples() < 2 || (d.is_uniform() && std::abs(d.sample_time() - Kd.Ts()) <= 1e-6 * Kd.Ts()),
       "{}: the disturbance must be sampled every Ts = {} s of the generated code", o.disturbance,
       Kd.Ts());
-  hardware::HardwareSetup setup{.sensor_seed = o.sensor_seed};
-  if (!o.actuators.empty()) {
-    setup.actuators = hardware::read_actuators(o.actuators);
-    Names controls;
-    for (const Eigen::Index i : signals.controls)
-      controls.push_back(plant.input_names()[std::size_t(i)]);
-    check_actuator_names(o.actuators, setup.actuators, plant, controls);
-  }
-  if (!o.sensor.empty()) setup.sensor = hardware::read_sensor_chain(o.sensor);
-  if (o.delay) setup.delay_samples = loop_delay_samples(*o.delay, Kd.Ts(), o.delay_rounding);
+  Names controls;
+  for (const Eigen::Index i : signals.controls)
+    controls.push_back(plant.input_names()[std::size_t(i)]);
+  const hardware::HardwareSetup setup = hardware_setup(o, plant, controls, Kd.Ts());
   const hardware::HardwareLoop loop(plant, signals, Kd.Ts(), setup);
   StateSpaceController design(Kd);
   codegen::CompiledController generated(o.generated, m.at("prefix").get<std::string>(), Kd.Ts(),
@@ -250,13 +282,17 @@ void add_codegen(CLI::App& app) {
   c->add_option("--saturation", o->saturation,
                 "|u| limits, one per command (or one for all): clamp with conditional "
                 "integration");
-  c->add_option("--target", o->target, "c99 (default) or teensy41")->required();
-  c->add_option("--motor", o->motor, "stepper motor file (.yaml), teensy41");
-  c->add_option("--sensor", o->sensor, "sensor-chain file (.yaml), teensy41");
+  c->add_option("--target", o->target, "c99 (default), teensy41 or mega2560 (Arduino sketches)")
+      ->required();
+  c->add_option("--motor", o->motor, "stepper motor file (.yaml), teensy41 / mega2560");
+  c->add_option("--sensor", o->sensor, "sensor-chain file (.yaml), teensy41 / mega2560");
   c->add_option("--delay", o->delay, "loop delay in the sketch, s (a whole number of Ts)");
   c->add_option("--delay-rounding", o->delay_rounding, "exact (default) or up");
   c->add_option("--prefix", o->prefix, "C prefix of the files and names (quell_controller)");
   c->add_option("--horizon", o->horizon, "s over which the float32 bound holds (default 1)");
+  c->add_option("--board", o->board,
+                "atmega2560 or cortex-m7: warn when Ts is shorter than the emulated board "
+                "supports (quell pil's cost model; teensy41: cortex-m7 when QEMU is installed)");
   c->add_option("-o,--output", o->output, "output directory")->required();
   c->add_flag("--json", o->json,
               "print {\"files\", \"float32_error_bound\", \"flops_per_step\", "

@@ -74,6 +74,7 @@ constexpr std::array kFamilies{
     CommandFamily{"sweep", quell::cli::add_sweep_command},
     CommandFamily{"ident modes", quell::cli::add_ident_commands},
     CommandFamily{"schedule", quell::cli::add_schedule_command},
+    CommandFamily{"pil", quell::cli::add_pil_command},
 };
 
 std::vector<std::string> split_names(std::string_view names) {

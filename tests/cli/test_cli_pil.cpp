@@ -1,0 +1,176 @@
+// End-to-end tests of `quell pil` (issue 23) on a one-state damping controller: the JSON of the
+// issue's interface on both emulated targets, and the bad input (exit 2, one line): a sample time
+// the board cannot meet, a missing cross compiler, an unknown target.
+#include <fmt/format.h>
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <iterator>
+#include <nlohmann/json.hpp>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "cli_fixture.hpp"
+#include "one_line_errors.hpp"
+
+namespace quell {
+namespace {
+
+// u = −5·p·(y − p·x) with x' = −p x + y, p = 100 (as test_cli_codegen.cpp).
+constexpr const char* kDampingController = R"({"A": -100, "B": 1, "C": 50000, "D": -500,
+  "InputName": ["tip"], "OutputName": ["u"]})";
+
+// One mode, ω = 10 rad/s, ζ = 0.02, inputs d and u at the same point, output tip (as
+// test_cli_codegen.cpp).
+constexpr const char* kOneModePlant = R"({"A": [[0, 1], [-100, -0.4]], "B": [[0, 0], [1, 1]],
+  "C": [[1, 0]], "D": [[0, 0]], "InputName": ["d", "u"], "OutputName": ["tip"],
+  "InputGroup": {"disturbance": [1], "control": [2]}})";
+
+// A seeded uniform force in [−1, 1] held 10 samples, 1 s at 1 kHz (1001 samples).
+std::string held_force_csv() {
+  std::mt19937 generator(2026);
+  std::uniform_real_distribution<double> force(-1.0, 1.0);
+  std::string csv = "t,d\n";
+  double value = 0.0;
+  for (int k = 0; k <= 1000; ++k) {
+    if (k % 10 == 0) value = force(generator);
+    csv += fmt::format("{:.17g},{:.17g}\n", k * 1e-3, value);
+  }
+  return csv;
+}
+
+// Whether every program of the space-separated list is on PATH.
+bool installed(const std::string& tools) {
+  const std::string line = "for t in " + tools + "; do command -v $t >/dev/null || exit 1; done";
+  return std::system(line.c_str()) == 0;
+}
+
+// Oracle: the cost model of docs/codegen.md recomputed from the reported count, (N/f + t_adc)
+// (1 + 25%) with f = 16 MHz and t_adc = 104 µs (ATmega2560) or f = 600 MHz and 5 µs (Teensy
+// 4.1); the deviation from the double design within the float32 bound, and not zero.
+TEST_F(CliTest, PilReportsTheCostAndTheDeviationOnBothTargets) {
+  file("K.json", kDampingController);
+  struct Target {
+    const char* name;
+    const char* tools;
+    const char* count;
+    double clock_hz, adc_s;
+  };
+  for (const Target& t : {Target{"atmega2560", "avr-gcc simavr", "cycles_per_step", 16e6, 104e-6},
+                          Target{"cortex-m7", "arm-none-eabi-gcc qemu-system-arm",
+                                 "instructions_per_step", 600e6, 5e-6}}) {
+    if (!installed(t.tools)) {
+      std::cout << t.tools << " not installed: " << t.name << " skipped\n";
+      continue;
+    }
+    const CliResult run = quell(std::string("pil K.json --target ") + t.name + " --ts 0.01 --json");
+    ASSERT_EQ(run.status, 0) << run.err;
+    const auto r = nlohmann::json::parse(run.out);
+    const double count = r[t.count].get<double>();
+    EXPECT_GT(count, 0.0) << t.name;
+    EXPECT_NEAR(r["min_ts_s"].get<double>(), (count / t.clock_hz + t.adc_s) * 1.25, 1e-15);
+    EXPECT_GT(r["flash_bytes"].get<int>(), 0);
+    EXPECT_GT(r["ram_bytes"].get<int>(), 0);
+    EXPECT_GT(r["max_abs_deviation"].get<double>(), 0.0);
+    EXPECT_LE(r["max_abs_deviation"].get<double>(), r["float32_error_bound"].get<double>());
+    EXPECT_EQ(r["samples"].get<int>(), 200);
+  }
+}
+
+TEST_F(CliTest, PilBadInputIsOneLine) {
+  file("K.json", kDampingController);
+  std::vector<BadInputCase> cases{
+      {"pil K.json --target pic16 --ts 0.01", "--target must be atmega2560 or cortex-m7"},
+      {"pil K.json --target atmega2560 --ts 0.01 --cc quell-no-such-gcc",
+       "quell-no-such-gcc not found: install gcc-avr avr-libc simavr"},
+      {"pil K.json --target atmega2560", "is continuous: give --ts"},
+      {"pil K.json --target atmega2560 --ts 0.01 --double", "avr-gcc's double is 32-bit"}};
+  if (installed("avr-gcc simavr"))
+    cases.push_back({"pil K.json --target atmega2560 --ts 1e-4",
+                     "the Arduino MEGA 2560 (ATmega2560) cannot sample at Ts = 0.0001 s"});
+  for (const BadInputCase& c : cases)
+    expect_one_line_errors({c}, [&](const std::string& args) { return quell(args); });
+}
+
+// Oracle: the first-order rounding bound is linear in the unit roundoff: in double (2⁻⁵³ for
+// float's 2⁻²⁴) it is the float32 bound × 2⁻²⁹.
+TEST_F(CliTest, PilDoubleOnTheCortexM7IsWithinTheScaledBound) {
+  if (!installed("arm-none-eabi-gcc qemu-system-arm")) GTEST_SKIP() << "QEMU not installed";
+  file("K.json", kDampingController);
+  const CliResult run = quell("pil K.json --target cortex-m7 --ts 0.01 --double --json");
+  ASSERT_EQ(run.status, 0) << run.err;
+  const auto r = nlohmann::json::parse(run.out);
+  EXPECT_EQ(r["precision"], "float64");
+  EXPECT_LE(r["max_abs_deviation"].get<double>(),
+            r["float32_error_bound"].get<double>() * std::ldexp(1.0, -29));
+}
+
+// Oracle: the double design in the same sampled loop (quell hil's comparison): the emulated
+// processor, fed the measurements of the host float32 loop, gives the host's commands (bit for
+// bit on both targets here), so its loop is within issue 8's 1% of the design's peak tip.
+TEST_F(CliTest, PilClosesTheLoopWithThePlantOnTheHost) {
+  file("K.json", kDampingController);
+  file("plant.json", kOneModePlant);
+  file("d.csv", held_force_csv());
+  for (const auto& [target, tools] :
+       {std::pair{"atmega2560", "avr-gcc simavr"},
+        std::pair{"cortex-m7", "arm-none-eabi-gcc qemu-system-arm"}}) {
+    if (!installed(tools)) continue;
+    const CliResult run = quell(std::string("pil K.json plant.json --disturbance d.csv --target ") +
+                                target + " --ts 0.001 --delay 0.001 --json");
+    ASSERT_EQ(run.status, 0) << run.err;
+    const auto loop = nlohmann::json::parse(run.out)["loop"];
+    EXPECT_EQ(loop["samples"].get<int>(), 1001) << target;
+    EXPECT_TRUE(loop["emulated_equals_host"].get<bool>()) << target;
+    EXPECT_EQ(loop["max_command_difference_host"].get<double>(), 0.0) << target;
+    EXPECT_LE(loop["relative_to_peak"].get<double>(), 0.01) << target;
+    EXPECT_GT(loop["peak_output"].get<double>(), 0.0) << target;
+  }
+}
+
+// Oracle: the same cost model as quell pil: at Ts = 0.1 ms the ATmega2560's analogRead alone
+// (104 µs) with the 25% margin exceeds Ts, so codegen warns and still writes the code.
+TEST_F(CliTest, CodegenWarnsWhenTheBoardCannotMeetTs) {
+  if (!installed("avr-gcc simavr")) GTEST_SKIP() << "avr-gcc or simavr not installed";
+  file("K.json", kDampingController);
+  const CliResult run =
+      quell("codegen K.json --ts 1e-4 --target c99 --board atmega2560 -o gen --json");
+  ASSERT_EQ(run.status, 0) << run.err;
+  const auto r = nlohmann::json::parse(run.out);
+  EXPECT_GT(r["board_min_ts_s"].get<double>(), 1e-4);
+  ASSERT_EQ(r["warnings"].size(), 1u);
+  EXPECT_THAT(r["warnings"][0].get<std::string>(),
+              ::testing::HasSubstr("cannot sample at Ts = 0.0001 s"));
+  EXPECT_THAT(run.err, ::testing::HasSubstr("codegen: warning: the Arduino MEGA 2560"));
+  EXPECT_TRUE(fs::exists(dir_ / "gen" / "quell_controller.c"));
+}
+
+// Oracle: Timer1's closed form at 1 kHz (OCR1A + 1 = 16 MHz · 1 ms, prescaler 1) and the board
+// check of the MEGA target on simavr (Ts = 1 ms > the damping controller's Ts_min).
+TEST_F(CliTest, CodegenMega2560TargetWritesTheSketchAndChecksTheBoard) {
+  file("K.json", kDampingController);
+  const CliResult run =
+      quell("codegen K.json --ts 0.001 --target mega2560 --delay 0.002 -o gen --json --motor '" +
+            kSource + "/examples/motors/mst342c02.yaml' --sensor '" + kSource +
+            "/examples/sensors/bk4370_arduino.yaml'");
+  ASSERT_EQ(run.status, 0) << run.err;
+  const auto r = nlohmann::json::parse(run.out);
+  ASSERT_EQ(r["files"].size(), 4u);
+  std::ifstream ino(dir_ / "gen" / "quell_loop.ino");
+  const std::string text{std::istreambuf_iterator<char>(ino), {}};
+  EXPECT_THAT(text, ::testing::HasSubstr("OCR1A = 15999;"));
+  EXPECT_THAT(text, ::testing::HasSubstr("#define LOOP_DELAY_SAMPLES 2"));
+  if (installed("avr-gcc simavr")) {
+    EXPECT_EQ(r["board"], "atmega2560");
+    EXPECT_LT(r["board_min_ts_s"].get<double>(), 1e-3);
+    EXPECT_TRUE(r["warnings"].empty());
+  }
+}
+
+}  // namespace
+}  // namespace quell
