@@ -161,9 +161,10 @@ void run_modal(const ModalCommandOptions& options) {
   const ModalSolution solution = modal_analysis(fe, {.modes = modes});
   const ModalModel model =
       modal_model(solution, fe.dofs, options.dofs.empty() ? default_dofs(structure) : options.dofs);
+  const std::vector<ModeClass> classes =
+      classify_modes(fe, solution, vertical_axis(structure.dimension));
   std::vector<std::string_view> kinds;
-  for (const ModeClass& c : classify_modes(fe, solution, vertical_axis(structure.dimension)))
-    kinds.push_back(mode_kind_name(c.kind));
+  for (const ModeClass& c : classes) kinds.push_back(mode_kind_name(c));
   report_modes(model, kinds, options.json);
 }
 

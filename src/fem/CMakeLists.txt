@@ -16,6 +16,7 @@ quell_module(fem
     structure_parameter_text.cpp
     pose.cpp
     forward_kinematics.cpp
+    prismatic_joint.cpp
     joint_state.cpp
   DEPENDS quell::base
   PRIVATE quell::yaml SuiteSparse::SPQR)

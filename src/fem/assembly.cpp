@@ -1,8 +1,8 @@
 // Nodal assembly of a frame structure: element matrices rotated to global axes (Tᵀ·k·T, block
 // by block), gathered through each element end's DOF functionals (a double node at revolute
-// joints), plus lumped masses, springs, and joint springs/dampers; rigid-body motions from the
-// kinematics. Cook, Malkus, Plesha and Witt, "Concepts and Applications of Finite Element
-// Analysis", 4th ed., §2.5 (assembly) and §9.2 (constraints by transformation).
+// joints), plus lumped masses, springs, joint springs/dampers and prismatic joints' bearings;
+// rigid-body motions from the kinematics. Cook, Malkus, Plesha and Witt, "Concepts and Applications
+// of Finite Element Analysis", 4th ed., §2.5 (assembly) and §9.2 (constraints by transformation).
 #include <fmt/format.h>
 
 #include <Eigen/Geometry>
@@ -14,6 +14,7 @@
 
 #include "fem/clique_assembly.hpp"
 #include "fem/mesh.hpp"
+#include "fem/prismatic_joint.hpp"
 #include "fem/rigid_body_modes.hpp"
 #include "quell/base/error.hpp"
 #include "quell/base/run_tasks.hpp"
@@ -24,20 +25,6 @@ namespace {
 
 using Triplets = std::vector<Eigen::Triplet<double>>;
 using RawFunctional = DofMap::RawFunctional;
-
-// Local axes of a link: rows x (along the member), y, z (z from `up`; in a plane z = global z).
-Eigen::Matrix3d link_frame(const Structure& s, const Link& link) {
-  const Eigen::Vector3d x =
-      (s.nodes[std::size_t(link.to)].position - s.nodes[std::size_t(link.from)].position)
-          .normalized();
-  const Eigen::Vector3d up = s.dimension == Dimension::plane ? Eigen::Vector3d::UnitZ() : link.up;
-  const Eigen::Vector3d z = (up - up.dot(x) * x).normalized();
-  Eigen::Matrix3d R;
-  R.row(0) = x;
-  R.row(1) = z.cross(x);
-  R.row(2) = z;
-  return R;
-}
 
 RawFunctional difference(RawFunctional a, const RawFunctional& b) {
   for (const auto& [r, c] : b) a.emplace_back(r, -c);
@@ -282,6 +269,9 @@ void check_connected(const Structure& s) {
   for (const Link& l : s.links) parent[std::size_t(root(l.from))] = root(l.to);
   for (const Spring& sp : s.springs)
     if (sp.b) parent[std::size_t(root(node_of(sp.a.at)))] = root(node_of(sp.b->at));
+  for (const PrismaticJoint& j : s.prismatic_joints)
+    parent[std::size_t(root(s.links[std::size_t(j.outer)].from))] =
+        root(s.links[std::size_t(j.inner)].from);
   for (std::size_t n = 1; n < s.nodes.size(); ++n)
     if (root(int(n)) != root(0)) {
       const Node& node = s.nodes[n];
@@ -362,6 +352,10 @@ FeModel assemble(const Structure& s, const AssemblyOptions& options) {
     if (sp.b) f = difference(f, mesh.dofs.raw_functional(sp.b->at, sp.b->component));
     outers.push_back(free_outer(mesh.dofs, f, sp.stiffness, false));
     held.push_back(f);
+  }
+  for (BearingSpring& b : bearing_springs(s, mesh.dofs)) {
+    outers.push_back(free_outer(mesh.dofs, b.f, b.stiffness, false));
+    held.push_back(std::move(b.f));
   }
   Triplets C;
   for (const auto& [joint, f] : hinge_rotations(s, mesh.dofs)) {

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <string>
 
+#include "fem/prismatic_joint.hpp"
 #include "quell/base/error.hpp"
 
 namespace quell::fem {
@@ -73,6 +74,8 @@ Structure structure_at_pose(const Structure& structure, const Pose& pose) {
             "link '{}': its up vector is parallel to it at {}", link.name,
             pose_text(structure, pose));
   }
+  for (const PrismaticJoint& joint : s.prismatic_joints)
+    prismatic_geometry(s, joint, " at " + pose_text(structure, pose));
   return s;
 }
 

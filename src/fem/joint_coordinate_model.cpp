@@ -147,6 +147,9 @@ const Joint* root_joint(const Structure& s, std::size_t j) {
 void check_chain(const Structure& s) {
   require(s.dimension == Dimension::plane, "joint-coordinate model: expected a plane structure");
   require(!s.links.empty(), "joint-coordinate model: expected at least one link");
+  require(s.prismatic_joints.empty(),
+          "joint-coordinate model: prismatic joints are not supported (joint '{}')",
+          s.prismatic_joints.empty() ? "" : s.prismatic_joints[0].name);
   require(s.masses.empty() && s.springs.empty(),
           "joint-coordinate model: lumped masses and springs are not supported (found {} and {})",
           s.masses.size(), s.springs.size());

@@ -5,11 +5,13 @@
 
 #include <fmt/format.h>
 
+#include <Eigen/Geometry>
 #include <array>
 #include <charconv>
 #include <cmath>
 #include <string_view>
 
+#include "fem/prismatic_joint.hpp"
 #include "quell/base/run_tasks.hpp"
 
 namespace quell::fem {
@@ -38,6 +40,19 @@ std::string station_name(std::string_view link, double fraction) {
 
 }  // namespace
 
+Eigen::Matrix3d link_frame(const Structure& s, const Link& link) {
+  const Eigen::Vector3d x =
+      (s.nodes[std::size_t(link.to)].position - s.nodes[std::size_t(link.from)].position)
+          .normalized();
+  const Eigen::Vector3d up = s.dimension == Dimension::plane ? Eigen::Vector3d::UnitZ() : link.up;
+  const Eigen::Vector3d z = (up - up.dot(x) * x).normalized();
+  Eigen::Matrix3d R;
+  R.row(0) = x;
+  R.row(1) = z.cross(x);
+  R.row(2) = z;
+  return R;
+}
+
 int component_slot(Dimension d, Component c) {
   if (d == Dimension::space) return int(c);
   switch (c) {
@@ -57,7 +72,8 @@ Mesh MeshBuilder::build(const Structure& s, int threads) {
   DofMap& map = mesh.dofs;
   map.structure_ = s;
   map.node_dofs_ = s.dimension == Dimension::plane ? 3 : 6;
-  for (const Link& link : s.links) map.link_fractions_.push_back(link_mesh(link));
+  for (std::size_t l = 0; l < s.links.size(); ++l)
+    map.link_fractions_.push_back(link_mesh_with_bearings(s, int(l)));
   std::size_t mesh_nodes = s.nodes.size();
   for (const std::vector<double>& f : map.link_fractions_) mesh_nodes += f.size() - 2;
   mesh.position.reserve(mesh_nodes);

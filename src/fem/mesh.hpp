@@ -21,6 +21,10 @@ struct Mesh {
 // the dimension has no such component.
 int component_slot(Dimension d, Component c);
 
+// Local axes of a link at its nodes' positions: rows x (along the member), y, z (z from `up`; in
+// a plane z = global z).
+Eigen::Matrix3d link_frame(const Structure& s, const Link& link);
+
 class MeshBuilder {
  public:
   // The mesh and DOF map of s; `threads` (≥ 1) threads format the DOF names.

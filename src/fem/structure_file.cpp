@@ -12,6 +12,7 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include "fem/prismatic_joint.hpp"
 #include "quell/base/error.hpp"
 #include "quell/fem/forward_kinematics.hpp"
 #include "quell/fem/pose.hpp"
@@ -260,7 +261,8 @@ NodeTable node_table(const Structure& s, const std::vector<Eigen::Isometry3d>& f
 Link read_link(const YamlReader& r, const Structure& s, const NodeTable& nodes,
                const std::string& name, const YAML::Node& n, const std::string& field,
                SourceLocation where) {
-  r.only_keys(n, field, {"from", "to", "material", "section", "elements", "up", "theory", "mass"});
+  r.only_keys(n, field,
+              {"from", "to", "material", "section", "elements", "up", "theory", "mass", "part"});
   Link l;
   l.name = name;
   l.where = where;
@@ -296,6 +298,12 @@ Link read_link(const YamlReader& r, const Structure& s, const NodeTable& nodes,
       r.fail(n["theory"], field + ".theory",
              fmt::format("unknown theory '{}'{}", t,
                          suggestion(t, {"euler_bernoulli", "timoshenko"})));
+  }
+  if (n["part"]) {
+    l.part = r.scalar(n["part"], field + ".part");
+    if (l.part.empty() || l.part.find_first_of("@: ") != std::string::npos)
+      r.fail(n["part"], field + ".part",
+             "a part's name must be non-empty without '@', ':' or spaces");
   }
   if (n["mass"]) {
     const std::string m = r.scalar(n["mass"], field + ".mass");
@@ -363,7 +371,8 @@ Joint read_joint(const YamlReader& r, Structure& s, const std::string& name, con
   const std::string type = r.scalar(r.required(n, "type", field), field + ".type");
   if (type != "rigid" && type != "revolute")
     r.fail(n["type"], field + ".type",
-           fmt::format("unknown joint type '{}'{}", type, suggestion(type, {"rigid", "revolute"})));
+           fmt::format("unknown joint type '{}'{}", type,
+                       suggestion(type, {"rigid", "revolute", "prismatic"})));
   j.revolute = type == "revolute";
   std::vector<int> at_node;
   for (std::size_t l = 0; l < s.links.size(); ++l)
@@ -402,6 +411,34 @@ Joint read_joint(const YamlReader& r, Structure& s, const std::string& name, con
   }
   if (n["stiffness"]) j.stiffness = r.non_negative(n["stiffness"], field + ".stiffness");
   if (n["damping"]) j.damping = r.non_negative(n["damping"], field + ".damping");
+  return j;
+}
+
+// A prismatic joint `{type: prismatic, outer: LINK, inner: LINK, translation, rotation, torsion,
+// drive}`, checked at the file's pose.
+PrismaticJoint read_prismatic_joint(const YamlReader& r, const Structure& s,
+                                    const std::string& name, const YAML::Node& n,
+                                    const std::string& field, SourceLocation where) {
+  r.only_keys(n, field, {"type", "outer", "inner", "translation", "rotation", "torsion", "drive"});
+  PrismaticJoint j;
+  j.name = name;
+  j.where = where;
+  j.outer = lookup(r, s.links, r.required(n, "outer", field), field + ".outer", "link");
+  j.inner = lookup(r, s.links, r.required(n, "inner", field), field + ".inner", "link");
+  if (j.outer == j.inner) r.fail(n["inner"], field + ".inner", "must differ from the outer link");
+  j.translation = r.positive(r.required(n, "translation", field), field + ".translation");
+  if (n["rotation"]) j.rotation = r.non_negative(n["rotation"], field + ".rotation");
+  if (n["torsion"]) {
+    if (s.dimension == Dimension::plane)
+      r.fail(n["torsion"], field + ".torsion", "a plane structure has no torsion");
+    j.torsion = r.non_negative(n["torsion"], field + ".torsion");
+  }
+  if (n["drive"]) j.drive = r.non_negative(n["drive"], field + ".drive");
+  try {
+    prismatic_geometry(s, j);
+  } catch (const InvalidArgument& e) {
+    r.fail(n, field, e.what());
+  }
   return j;
 }
 
@@ -575,7 +612,10 @@ Structure read_root(const YamlReader& r, const YAML::Node& root, std::string fil
     s.points.push_back({name, read_point(r, s, n, field), where});
   });
   for_each_entry(r, root, "joints", [&](auto& name, auto& n, auto& field, auto where) {
-    s.joints.push_back(read_joint(r, s, name, n, field, where));
+    if (n.IsMap() && n["type"] && n["type"].IsScalar() && n["type"].Scalar() == "prismatic")
+      s.prismatic_joints.push_back(read_prismatic_joint(r, s, name, n, field, where));
+    else
+      s.joints.push_back(read_joint(r, s, name, n, field, where));
   });
   check_point_names_unique(r, s);
   for (std::size_t v = 0; v < s.joint_variables.size(); ++v)

@@ -1,8 +1,10 @@
 // Mode classification by element kinetic-energy fractions in local DOF families (the local
 // frame element's mass matrix is block diagonal in axial, torsion and the two bending planes, so
-// the families' energies add up to the element's).
+// the families' energies add up to the element's); the elements' totals summed per part of the
+// structure.
 #include "quell/modal/mode_classification.hpp"
 
+#include <algorithm>
 #include <array>
 
 #include "quell/base/error.hpp"
@@ -20,10 +22,10 @@ std::vector<Family> families(fem::Dimension d) {
   return {{{0, 6}, 0}, {{3, 9}, 1}, {{1, 5, 7, 11}, 2}, {{2, 4, 8, 10}, 3}};
 }
 
-// Adds the element's kinetic energy of every mode, by family, to `energy` (modes × 4:
-// vertical, lateral, axial, torsional).
+// Adds the element's kinetic energy of every mode, by family, to `energy` (modes × (4 + parts):
+// vertical, lateral, axial, torsional, then per part), its total to column 4 + part (part ≥ 0).
 void add_element_energy(const fem::FeModel& fe, const fem::FeElement& e, const Eigen::MatrixXd& Z,
-                        const Eigen::Vector3d& up, Eigen::MatrixXd& energy) {
+                        const Eigen::Vector3d& up, int part, Eigen::MatrixXd& energy) {
   Eigen::MatrixXd z(Eigen::Index(e.dofs.size()), Z.cols());
   for (std::size_t i = 0; i < e.dofs.size(); ++i) z.row(Eigen::Index(i)) = Z.row(e.dofs[i]);
   const Eigen::MatrixXd u = fem::element_rotation(e, fe.dimension) * e.gather * z;
@@ -37,6 +39,7 @@ void add_element_energy(const fem::FeModel& fe, const fem::FeElement& e, const E
         Mf(Eigen::Index(i), Eigen::Index(j)) = M(f.dofs[i], f.dofs[j]);
     }
     const Eigen::VectorXd t = (uf.array() * (Mf * uf).array()).colwise().sum().transpose();
+    if (part >= 0) energy.col(4 + part) += t;
     if (f.kind < 2) {
       energy.col(2 + f.kind) += t;
       continue;
@@ -58,24 +61,44 @@ std::vector<ModeClass> classify_modes(const fem::FeModel& fe, const ModalSolutio
           solution.Z.rows(), solution.omega.size(), solution.Z.cols(), fe.dofs.size());
   require(vertical.norm() > 0.0, "classify_modes: the vertical direction must be non-zero");
   const Eigen::Vector3d up = vertical.normalized();
-  Eigen::MatrixXd energy = Eigen::MatrixXd::Zero(solution.Z.cols(), 4);
-  for (const fem::FeElement& e : fe.elements) add_element_energy(fe, e, solution.Z, up, energy);
+  std::vector<std::string> parts;  // the distinct parts, in link order
+  std::vector<int> link_part;      // per link: its index in parts (−1: none)
+  for (const fem::Link& link : fe.dofs.structure().links) {
+    const auto it = std::find(parts.begin(), parts.end(), link.part);
+    link_part.push_back(link.part.empty() ? -1 : int(it - parts.begin()));
+    if (!link.part.empty() && it == parts.end()) parts.push_back(link.part);
+  }
+  Eigen::MatrixXd energy = Eigen::MatrixXd::Zero(solution.Z.cols(), 4 + Eigen::Index(parts.size()));
+  for (const fem::FeElement& e : fe.elements)
+    add_element_energy(fe, e, solution.Z, up, link_part[std::size_t(e.link)], energy);
   std::vector<ModeClass> out(std::size_t(solution.Z.cols()));
   for (Eigen::Index k = 0; k < energy.rows(); ++k) {
-    const Eigen::RowVector4d f = energy.row(k) / energy.row(k).sum();
+    const double total = energy.row(k).head<4>().sum();
+    const Eigen::RowVector4d f = energy.row(k).head<4>() / total;
     ModeClass& c = out[std::size_t(k)];
     c.energy = {f[0], f[1], f[2], f[3]};
     Eigen::Index largest = 0;
     f.maxCoeff(&largest);
-    c.kind = solution.omega[k] == 0.0 ? ModeKind::rigid : ModeKind(1 + largest);
+    c.kind = ModeKind(1 + largest);
+    if (!parts.empty()) {
+      Eigen::Index p = 0;
+      c.part_share = energy.row(k).tail(Eigen::Index(parts.size())).maxCoeff(&p) / total;
+      c.part = parts[std::size_t(p)];
+      if (c.part_share > kPartEnergyShare) c.kind = ModeKind::part;
+    }
+    if (solution.omega[k] == 0.0) c.kind = ModeKind::rigid;
   }
   return out;
 }
 
 std::string_view mode_kind_name(ModeKind kind) {
-  static constexpr std::array<std::string_view, 5> names{"rigid", "vertical", "lateral", "axial",
-                                                         "torsional"};
+  static constexpr std::array<std::string_view, 6> names{"rigid", "vertical",  "lateral",
+                                                         "axial", "torsional", "part"};
   return names[std::size_t(kind)];
+}
+
+std::string_view mode_kind_name(const ModeClass& c) {
+  return c.kind == ModeKind::part ? std::string_view(c.part) : mode_kind_name(c.kind);
 }
 
 }  // namespace quell

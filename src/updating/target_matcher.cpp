@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <array>
+#include <map>
 
 #include "quell/base/error.hpp"
 #include "quell/modal/modal_assurance.hpp"
@@ -84,15 +85,15 @@ TargetPairs TargetMatcher::pair(const fem::FeModel& fe, const ModalSolution& sol
     case TargetPairing::kind: {
       const std::vector<ModeClass> classes =
           classify_modes(fe, solution, vertical_direction(fe.dimension));
-      std::array<int, 5> from{};  // per ModeKind: the next mode to take
-      from.fill(rigid);
+      std::map<std::string_view, int> from;  // per kind (or part): the next mode to take
       for (std::size_t i = 0; i < targets.size(); ++i) {
-        int& k = from[std::size_t(targets[i].kind)];
-        while (k < modes && classes[std::size_t(k)].kind != targets[i].kind) ++k;
+        const std::string_view kind = target_kind_name(targets[i]);
+        int& k = from.try_emplace(kind, rigid).first->second;
+        while (k < modes && mode_kind_name(classes[std::size_t(k)]) != kind) ++k;
         if (k == modes)
           no_mode(i, targets[i],
                   fmt::format("fewer {} modes among the {} computed than targets of that kind",
-                              mode_kind_name(targets[i].kind), modes));
+                              kind, modes));
         pairs.modes[i] = k++;
       }
       break;

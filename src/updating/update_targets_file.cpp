@@ -31,14 +31,25 @@ std::string_view pairing_name(TargetPairing p) {
                                     : "mac";
 }
 
-ModeKind read_kind(const YamlReader& r, const YAML::Node& n, const std::string& field) {
+// One of kKinds, or the name of a structure's part (ModeKind::part, `ball_screw`) unless it is
+// near one of kKinds' names (a misspelt kind).
+void read_kind(const YamlReader& r, const YAML::Node& n, const std::string& field,
+               FrequencyTarget& target) {
   const std::string name = r.scalar(n, field);
   std::vector<std::string> names;
   for (ModeKind k : kKinds) {
-    if (mode_kind_name(k) == name) return k;
+    if (mode_kind_name(k) == name) {
+      target.kind = k;
+      return;
+    }
     names.emplace_back(mode_kind_name(k));
   }
-  r.fail(n, field, fmt::format("unknown kind '{}'{}", name, suggestion(name, names)));
+  if (const std::string near = suggestion(name, names);
+      !near.empty() || name == "rigid" || name.find_first_of("@: ") != name.npos)
+    r.fail(n, field,
+           fmt::format("unknown kind '{}'{} (or the name of a part of the structure)", name, near));
+  target.kind = ModeKind::part;
+  target.part = name;
 }
 
 FrequencyTarget read_target(const YamlReader& r, const YAML::Node& n, const std::string& field,
@@ -57,7 +68,7 @@ FrequencyTarget read_target(const YamlReader& r, const YAML::Node& n, const std:
   if (t.pairing == TargetPairing::mode)
     target.mode = r.count(r.required(n, "mode", field), field + ".mode");
   if (t.pairing == TargetPairing::kind)
-    target.kind = read_kind(r, r.required(n, "kind", field), field + ".kind");
+    read_kind(r, r.required(n, "kind", field), field + ".kind", target);
   if (t.pairing == TargetPairing::mac) {
     const YAML::Node shape = r.required(n, "shape", field);
     const std::vector<double> values = r.numbers(shape, field + ".shape");
@@ -73,6 +84,11 @@ FrequencyTarget read_target(const YamlReader& r, const YAML::Node& n, const std:
 }
 
 }  // namespace
+
+std::string_view target_kind_name(const FrequencyTarget& target) {
+  return target.kind == ModeKind::part ? std::string_view(target.part)
+                                       : mode_kind_name(target.kind);
+}
 
 UpdateTargets parse_update_targets(std::string_view text, std::string_view file) {
   const YamlReader r{std::string(file)};

@@ -6,3 +6,5 @@ quell_test(test_structure_parameter SOURCES test_structure_parameter.cpp
            DEPENDS quell::fem quell_test_support)
 # Joint variables, poses and forward kinematics (issue 20).
 quell_test(test_pose SOURCES test_forward_kinematics.cpp DEPENDS quell::fem quell_test_support)
+# The prismatic (telescopic) joint (issue 20).
+quell_test(test_prismatic_joint SOURCES test_prismatic_joint.cpp DEPENDS quell::fem)

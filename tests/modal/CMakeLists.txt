@@ -8,3 +8,5 @@ quell_test(test_joint_coordinate SOURCES ../fem/test_joint_coordinate.cpp
            DEPENDS quell::modal quell_test_support)
 # Mode tracking across poses by MAC (issue 20).
 quell_test(test_mode_tracking SOURCES test_mode_tracking.cpp DEPENDS quell::modal)
+# Mode kinds by part: the 5-DOF arm's ball screw modes (issue 20).
+quell_test(test_mode_parts SOURCES test_mode_parts.cpp DEPENDS quell::modal)

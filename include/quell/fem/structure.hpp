@@ -71,6 +71,9 @@ struct Link {
   // 3D: `up` in the frame of the `to` node (its Node::frame; global axes when −1), so that the
   // section turns with the frame at another pose (forward_kinematics.hpp).
   Eigen::Vector3d local_up = Eigen::Vector3d::UnitZ();
+  // The part of the structure the link belongs to ("" for none): a mode with most of its kinetic
+  // energy in one part's links is of that part's kind (quell/modal/mode_classification.hpp).
+  std::string part;
 };
 
 // A point of the structure: a node, or a station along a link (fraction of its length).
@@ -151,6 +154,24 @@ struct JointVariable {
   SourceLocation where;
 };
 
+// A prismatic (telescopic) joint: link `inner` slides inside link `outer` along their common
+// axis (both drawn from their root to their tip, coaxial, the same direction). They overlap from
+// the inner's root to the outer's tip, over a length that follows the extension, and are coupled
+// at two bearings: the front one at the outer's tip, the rear one at the inner's root (each
+// couples the point of one member to the coincident point of the other: the mesh gets a node
+// there, at every pose). Per bearing: `translation` across the axis, `rotation` (tilt) about the
+// two transverse axes, `torsion` about the axis (3D); the axial motion is free (a mechanism) or
+// held at the rear bearing by the `drive` stiffness (a ball screw and its nut).
+struct PrismaticJoint {
+  std::string name;
+  int outer = -1, inner = -1;  // indices into Structure::links
+  double translation = 0.0;    // [N/m], > 0, each transverse direction, each bearing
+  double rotation = 0.0;       // [N·m/rad], ≥ 0, tilt, each bearing
+  double torsion = 0.0;        // [N·m/rad], ≥ 0, twist about the axis, each bearing (3D)
+  double drive = 0.0;          // [N/m], ≥ 0, axial, at the rear bearing; 0: free (a mechanism)
+  SourceLocation where;
+};
+
 struct Structure {
   std::string file;  // the file it was read from (for messages)
   Dimension dimension = Dimension::plane;
@@ -166,6 +187,7 @@ struct Structure {
   int mechanisms = 0;              // declared number of rigid-body modes
   SourceLocation mechanisms_where;
   std::vector<JointVariable> joint_variables;  // the kinematic chain, parents first
+  std::vector<PrismaticJoint> prismatic_joints;
 };
 
 // Reads and validates a structure file. Throws quell::FileError with one message

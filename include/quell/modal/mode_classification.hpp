@@ -2,12 +2,16 @@
 // eye): per element, the kinetic energy ½·u̇ᵀM u̇ of each local DOF family — axial, torsion,
 // bending with deflection along local y, along local z — the bending shares split between
 // "vertical" and "lateral" by the squared direction cosine of the deflection with `vertical`.
+// A mode with more than half of its kinetic energy in the links of one `part` (a link's `part:`
+// in the structure file, e.g. `ball_screw`) is of that part's kind: "ball screw vertical mode"
+// and "ball screw lateral mode" of the thesis's Table 2.2 are both `ball_screw`.
 //
 //   const auto classes = classify_modes(fe, modal_analysis(fe, {.modes = 10}));
 //   classes[3].kind == ModeKind::torsional; classes[3].energy.torsional  // ≈ 1
 #pragma once
 
 #include <Eigen/Core>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -16,7 +20,10 @@
 
 namespace quell {
 
-enum class ModeKind { rigid, vertical, lateral, axial, torsional };
+enum class ModeKind { rigid, vertical, lateral, axial, torsional, part };
+
+// A mode is of a part's kind when more than this fraction of its kinetic energy is in that part.
+inline constexpr double kPartEnergyShare = 0.5;
 
 // Fractions of a mode's kinetic energy in the elements (they sum to 1; lumped masses are not
 // counted).
@@ -28,8 +35,12 @@ struct ModeEnergy {
 };
 
 struct ModeClass {
-  ModeKind kind = ModeKind::rigid;  // rigid for ω = 0, otherwise the largest fraction
+  // rigid for ω = 0; part when more than kPartEnergyShare of the energy is in one part; otherwise
+  // the largest fraction of `energy`
+  ModeKind kind = ModeKind::rigid;
   ModeEnergy energy;
+  std::string part;         // the part holding the largest share of the energy ("" for none)
+  double part_share = 0.0;  // that share of the kinetic energy
 };
 
 // One class per mode of `solution` (which must come from `fe`: Z has fe.dofs.size() rows).
@@ -38,7 +49,10 @@ struct ModeClass {
 std::vector<ModeClass> classify_modes(const fem::FeModel& fe, const ModalSolution& solution,
                                       const Eigen::Vector3d& vertical = Eigen::Vector3d::UnitZ());
 
-// "rigid", "vertical", "lateral", "axial", "torsional".
+// "rigid", "vertical", "lateral", "axial", "torsional", "part".
 std::string_view mode_kind_name(ModeKind kind);
+// The kind of a classified mode as quell modal prints it: its part's name for ModeKind::part
+// (`ball_screw`), mode_kind_name otherwise. A view into `c`.
+std::string_view mode_kind_name(const ModeClass& c);
 
 }  // namespace quell

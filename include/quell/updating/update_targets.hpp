@@ -30,6 +30,7 @@ struct FrequencyTarget {
   double weight = 1.0;                 // of its residual, > 0
   int mode = 0;                        // pairing mode: 1-based mode number
   ModeKind kind = ModeKind::vertical;  // pairing kind (not rigid)
+  std::string part;                    // pairing kind, kind part: the part's name (`ball_screw`)
   Vector shape;                        // pairing mac: the mode row at UpdateTargets::dofs
 };
 
@@ -45,6 +46,9 @@ struct UpdateTargets {
 // other than order/mode/kind/mac, a target without the entry its pairing needs (mode, kind,
 // shape), a shape whose length differs from `dofs`, an all-zero shape, or no targets.
 UpdateTargets read_update_targets(const std::filesystem::path& file);
+
+// A target's kind as classify_modes names a mode's (mode_kind_name): its part for ModeKind::part.
+std::string_view target_kind_name(const FrequencyTarget& target);
 // The same from text; `file` names the source in messages.
 UpdateTargets parse_update_targets(std::string_view text, std::string_view file = "<string>");
 
