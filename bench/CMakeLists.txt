@@ -10,7 +10,7 @@ quell_bench(bench_linalg SOURCES bench_linalg.cpp DEPENDS quell::linalg)
 quell_bench(bench_analysis SOURCES bench_analysis.cpp DEPENDS quell::analysis quell_test_support)
 quell_bench(bench_simulation SOURCES bench_simulation.cpp DEPENDS quell::simulation)
 quell_bench(bench_io SOURCES bench_io.cpp DEPENDS quell::io quell_test_support)  # TempDir
-quell_bench(bench_fem SOURCES bench_fem.cpp DEPENDS quell::modal)
+quell_bench(bench_fem SOURCES bench_fem.cpp DEPENDS quell::modal quell_test_support)
 quell_bench(bench_reduction SOURCES bench_reduction.cpp DEPENDS quell::reduction quell_test_support)
 quell_bench(bench_control SOURCES bench_control.cpp DEPENDS quell::control quell_test_support)
 quell_bench(bench_newmark SOURCES bench_newmark.cpp DEPENDS quell::simulation)

@@ -1,5 +1,5 @@
 // Benchmarks of the fem and modal modules: a pose change and the lowest modes of a 3D arm
-// (issue 20), assembly (about 1e4, 1e5, 1e6 DOFs, 1 and 2 threads;
+// and of quell's own 5-DOF arm (issue 20), assembly (about 1e4, 1e5, 1e6 DOFs, 1 and 2 threads;
 // the lattice at 1e6) and the lowest 30 modes (sparse shift-invert Lanczos, 1e4 and 1e5 DOFs) of
 // the 3D frames of grillage.hpp — a square grillage of m × m nodes 1 m apart in the x–y plane,
 // steel tube links meshed into e elements each, clamped at the four corners.
@@ -16,6 +16,8 @@
 #include "quell/fem/structure.hpp"
 #include "quell/modal/modal_analysis.hpp"
 #include "quell/modal/modal_assurance.hpp"
+#include "quell/modal/mode_classification.hpp"
+#include "quell_test/example_paths.hpp"
 
 namespace {
 
@@ -132,5 +134,26 @@ void BM_PoseChangeAndModes(benchmark::State& state) {
   state.counters["dofs"] = double(dofs);
 }
 BENCHMARK(BM_PoseChangeAndModes)->Arg(3000)->Arg(10000)->Unit(benchmark::kMillisecond);
+
+// quell's own 5-DOF arm (examples/five_dof_arm/arm.yaml, its telescope a prismatic joint whose
+// bearing stations move with q4): a pose change of q3 and q4, the assembly, the lowest 10 modes
+// and their kinds. Run with QUELL_SOURCE_DIR set or from the repository root.
+void BM_FiveDofArmPoseChangeAndModes(benchmark::State& state) {
+  const quell::fem::Structure s =
+      quell::fem::read_structure(quell::testing::example("five_dof_arm/arm.yaml"));
+  quell::fem::Pose pose;
+  Eigen::Index dofs = 0;
+  int k = 0;
+  for (auto _ : state) {
+    pose.values["q3"] = 0.1 * (k % 5 - 2);
+    pose.values["q4"] = 0.1 * (k++ % 7 - 4);
+    const quell::fem::FeModel fe = quell::fem::assemble(quell::fem::structure_at_pose(s, pose));
+    const quell::ModalSolution modes = quell::modal_analysis(fe, {.modes = 10});
+    benchmark::DoNotOptimize(quell::classify_modes(fe, modes));
+    dofs = fe.dofs.size();
+  }
+  state.counters["dofs"] = double(dofs);
+}
+BENCHMARK(BM_FiveDofArmPoseChangeAndModes)->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -572,7 +572,7 @@ Structure read_root(const YamlReader& r, const YAML::Node& root, std::string fil
   s.file = std::move(file);
   r.only_keys(root, "structure",
               {"dimension", "mechanisms", "materials", "sections", "nodes", "links", "joints",
-               "supports", "masses", "springs", "points", "joint_variables"});
+               "supports", "masses", "springs", "points", "joint_variables", "lateral_axis"});
   if (root["dimension"]) {
     const std::string d = r.scalar(root["dimension"], "dimension");
     if (d == "3d")
@@ -589,6 +589,11 @@ Structure read_root(const YamlReader& r, const YAML::Node& root, std::string fil
       r.fail(root["mechanisms"], "mechanisms",
              fmt::format("expected a whole number >= 0, found {}", m));
     s.mechanisms = int(m);
+  }
+  if (root["lateral_axis"]) {
+    if (s.dimension == Dimension::plane)
+      r.fail(root["lateral_axis"], "lateral_axis", "a plane structure has no lateral axis");
+    s.lateral_axis = unit_vector(r, root["lateral_axis"], "lateral_axis", 3);
   }
   for_each_entry(r, root, "materials", [&](auto& name, auto& n, auto& field, auto where) {
     s.materials.push_back(read_material(r, name, n, field, where));

@@ -32,6 +32,10 @@ constexpr FieldName kSectionFields[] = {{"A", ParameterField::A},
                                         {"kappa_y", ParameterField::kappa_y},
                                         {"kappa_z", ParameterField::kappa_z}};
 constexpr FieldName kJointFields[] = {{"stiffness", ParameterField::joint_stiffness}};
+constexpr FieldName kPrismaticFields[] = {{"translation", ParameterField::bearing_translation},
+                                          {"rotation", ParameterField::bearing_rotation},
+                                          {"torsion", ParameterField::bearing_torsion},
+                                          {"drive", ParameterField::drive_stiffness}};
 constexpr FieldName kSpringFields[] = {{"stiffness", ParameterField::spring_stiffness}};
 constexpr FieldName kMassFields[] = {{"mass", ParameterField::mass},
                                      {"inertia", ParameterField::inertia_z},
@@ -113,6 +117,8 @@ std::string_view canonical_name(ParameterField f) {
     if (n.field == f) return n.name;  // Iy before I
   for (const FieldName& n : kMaterialFields)
     if (n.field == f) return n.name;
+  for (const FieldName& n : kPrismaticFields)
+    if (n.field == f) return n.name;
   return f == ParameterField::mass        ? "mass"
          : f == ParameterField::inertia_x ? "inertia_x"
          : f == ParameterField::inertia_y ? "inertia_y"
@@ -157,6 +163,14 @@ auto& value_slot(S& s, const StructureParameter& p) {
       return in(s.masses, "masses").inertia.x();
     case ParameterField::inertia_y:
       return in(s.masses, "masses").inertia.y();
+    case ParameterField::bearing_translation:
+      return in(s.prismatic_joints, "prismatic joints").translation;
+    case ParameterField::bearing_rotation:
+      return in(s.prismatic_joints, "prismatic joints").rotation;
+    case ParameterField::bearing_torsion:
+      return in(s.prismatic_joints, "prismatic joints").torsion;
+    case ParameterField::drive_stiffness:
+      return in(s.prismatic_joints, "prismatic joints").drive;
     case ParameterField::inertia_z:
       break;
   }
@@ -185,6 +199,12 @@ StructureParameter parse_structure_parameter(const Structure& s, std::string_vie
     } else if (kind == "sections") {
       p.index = named_index(path, s.sections, name, "section");
       p.field = field_of(path, field, "section", kSectionFields);
+    } else if (const auto prismatic =
+                   std::find_if(s.prismatic_joints.begin(), s.prismatic_joints.end(),
+                                [&](const PrismaticJoint& j) { return j.name == name; });
+               prismatic != s.prismatic_joints.end()) {
+      p.index = int(prismatic - s.prismatic_joints.begin());
+      p.field = field_of(path, field, "prismatic joint", kPrismaticFields);
     } else {
       p.index = named_index(path, s.joints, name, "joint");
       p.field = field_of(path, field, "joint", kJointFields);

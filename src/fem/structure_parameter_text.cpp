@@ -96,6 +96,14 @@ std::string structure_text_with_values(std::string_view text, const Structure& s
         entry(root, "joints", s.joints.at(i).name, s, p)["stiffness"] =
             decimal(s.joints[i].stiffness);
         break;
+      case ParameterField::bearing_translation:
+      case ParameterField::bearing_rotation:
+      case ParameterField::bearing_torsion:
+      case ParameterField::drive_stiffness:
+        entry(root, "joints", s.prismatic_joints.at(i).name, s,
+              p)[std::string(p.path.substr(p.path.rfind('.') + 1))] =
+            decimal(parameter_value(s, p));
+        break;
       case ParameterField::spring_stiffness:
         item(root, "springs", p.index, s, p)["stiffness"] = decimal(s.springs.at(i).stiffness);
         break;

@@ -22,14 +22,21 @@ std::vector<Family> families(fem::Dimension d) {
   return {{{0, 6}, 0}, {{3, 9}, 1}, {{1, 5, 7, 11}, 2}, {{2, 4, 8, 10}, 3}};
 }
 
-// Adds the element's kinetic energy of every mode, by family, to `energy` (modes × (4 + parts):
-// vertical, lateral, axial, torsional, then per part), its total to column 4 + part (part ≥ 0).
+// Columns of the energy table (modes × (kPartColumn + parts)): the families' vertical, lateral,
+// axial, torsional energies (0–3), the energy along and across the structure's lateral axis (by
+// the plane of motion), then the energy in each part.
+constexpr Eigen::Index kAlongLateral = 4, kAcrossLateral = 5, kPartColumn = 6;
+
+// Adds the element's kinetic energy of every mode to `energy`, its total to the column of `part`
+// (part ≥ 0). `lateral` is the structure's lateral axis (zero: none).
 void add_element_energy(const fem::FeModel& fe, const fem::FeElement& e, const Eigen::MatrixXd& Z,
-                        const Eigen::Vector3d& up, int part, Eigen::MatrixXd& energy) {
+                        const Eigen::Vector3d& up, const Eigen::Vector3d& lateral, int part,
+                        Eigen::MatrixXd& energy) {
   Eigen::MatrixXd z(Eigen::Index(e.dofs.size()), Z.cols());
   for (std::size_t i = 0; i < e.dofs.size(); ++i) z.row(Eigen::Index(i)) = Z.row(e.dofs[i]);
   const Eigen::MatrixXd u = fem::element_rotation(e, fe.dimension) * e.gather * z;
   const Eigen::MatrixXd M = fem::local_element_matrices(e, fe.dimension).M;
+  const Eigen::Vector3d x = e.frame.row(0).transpose();
   for (const Family& f : families(fe.dimension)) {
     Eigen::MatrixXd Mf(Eigen::Index(f.dofs.size()), Eigen::Index(f.dofs.size()));
     Eigen::MatrixXd uf(Eigen::Index(f.dofs.size()), u.cols());
@@ -39,7 +46,14 @@ void add_element_energy(const fem::FeModel& fe, const fem::FeElement& e, const E
         Mf(Eigen::Index(i), Eigen::Index(j)) = M(f.dofs[i], f.dofs[j]);
     }
     const Eigen::VectorXd t = (uf.array() * (Mf * uf).array()).colwise().sum().transpose();
-    if (part >= 0) energy.col(4 + part) += t;
+    if (part >= 0) energy.col(kPartColumn + part) += t;
+    // The family's motion: axial along x, bending along its deflection (local y or z); torsion
+    // moves the section's points across x, half along each transverse axis.
+    const double c = f.kind == 1
+                         ? 0.5 * (1.0 - std::pow(x.dot(lateral), 2))
+                         : std::pow(e.frame.row(f.kind == 0 ? 0 : f.kind - 1).dot(lateral), 2);
+    energy.col(kAlongLateral) += c * t;
+    energy.col(kAcrossLateral) += (1.0 - c) * t;
     if (f.kind < 2) {
       energy.col(2 + f.kind) += t;
       continue;
@@ -68,9 +82,11 @@ std::vector<ModeClass> classify_modes(const fem::FeModel& fe, const ModalSolutio
     link_part.push_back(link.part.empty() ? -1 : int(it - parts.begin()));
     if (!link.part.empty() && it == parts.end()) parts.push_back(link.part);
   }
-  Eigen::MatrixXd energy = Eigen::MatrixXd::Zero(solution.Z.cols(), 4 + Eigen::Index(parts.size()));
+  const Eigen::Vector3d lateral = fe.dofs.structure().lateral_axis;
+  Eigen::MatrixXd energy =
+      Eigen::MatrixXd::Zero(solution.Z.cols(), kPartColumn + Eigen::Index(parts.size()));
   for (const fem::FeElement& e : fe.elements)
-    add_element_energy(fe, e, solution.Z, up, link_part[std::size_t(e.link)], energy);
+    add_element_energy(fe, e, solution.Z, up, lateral, link_part[std::size_t(e.link)], energy);
   std::vector<ModeClass> out(std::size_t(solution.Z.cols()));
   for (Eigen::Index k = 0; k < energy.rows(); ++k) {
     const double total = energy.row(k).head<4>().sum();
@@ -80,9 +96,14 @@ std::vector<ModeClass> classify_modes(const fem::FeModel& fe, const ModalSolutio
     Eigen::Index largest = 0;
     f.maxCoeff(&largest);
     c.kind = ModeKind(1 + largest);
+    if (lateral.squaredNorm() > 0.0)
+      c.kind = energy(k, kAlongLateral) > energy(k, kAcrossLateral) ? ModeKind::lateral
+                                                                    : ModeKind::vertical;
     if (!parts.empty()) {
+      // The share of the mode's whole kinetic energy, lumped masses included.
+      const double whole = solution.Z.col(k).dot(fe.M * solution.Z.col(k));
       Eigen::Index p = 0;
-      c.part_share = energy.row(k).tail(Eigen::Index(parts.size())).maxCoeff(&p) / total;
+      c.part_share = energy.row(k).tail(Eigen::Index(parts.size())).maxCoeff(&p) / whole;
       c.part = parts[std::size_t(p)];
       if (c.part_share > kPartEnergyShare) c.kind = ModeKind::part;
     }

@@ -44,8 +44,10 @@ void read_kind(const YamlReader& r, const YAML::Node& n, const std::string& fiel
     }
     names.emplace_back(mode_kind_name(k));
   }
-  if (const std::string near = suggestion(name, names);
-      !near.empty() || name == "rigid" || name.find_first_of("@: ") != name.npos)
+  // A misspelt kind is "did you mean" (suggestion's closeness: edit distance ≤ max(2, n/3)).
+  if (const std::string near = suggestion(name, names); near.starts_with(" (did you mean") ||
+                                                        name == "rigid" ||
+                                                        name.find_first_of("@: ") != name.npos)
     r.fail(n, field,
            fmt::format("unknown kind '{}'{} (or the name of a part of the structure)", name, near));
   target.kind = ModeKind::part;

@@ -42,3 +42,8 @@ if(TARGET MPI::MPI_CXX AND MPIEXEC_EXECUTABLE)
                                                        MPIEXEC="${MPIEXEC_EXECUTABLE}")
   add_dependencies(test_cli_sweep_mpi quell quell-mpi)
 endif()
+# quell's own 5-DOF arm (issue 20): Table 2.2 through `quell modal`.
+quell_test(test_cli_five_dof_arm SOURCES test_cli_five_dof_arm.cpp DEPENDS quell::io)
+target_compile_definitions(test_cli_five_dof_arm PRIVATE QUELL_EXE="$<TARGET_FILE:quell>"
+                                                        QUELL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(test_cli_five_dof_arm quell)

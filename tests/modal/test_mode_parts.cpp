@@ -68,5 +68,41 @@ TEST(ModeClassification, ModesOfAPartAreOfItsKind) {
   }
 }
 
+// Oracle: the families of a clamped cantilever along x are pure (tests/modal/test_frame3d.cpp), so
+// with lateral_axis y its deflection along y is lateral and everything in the x–z plane — the
+// deflection along z and the axial mode along x — is vertical, as thesis Table 2.2 calls an arm's
+// in-plane modes.
+TEST(ModeClassification, KindsByThePlaneOfMotion) {
+  const std::string yaml = R"(
+dimension: 3d
+lateral_axis: [0, 1, 0]
+materials: {steel: {E: 2.0e11, rho: 7850, nu: 0.3}}
+sections: {bar: {shape: rectangle, width: 0.01, height: 0.02}}
+nodes: {base: [0, 0, 0], tip: [1, 0, 0]}
+links: {beam: {from: base, to: tip, material: steel, section: bar, elements: 20}}
+supports: {base: fixed}
+)";
+  const fem::FeModel fe = fem::assemble(fem::parse_structure(yaml));
+  const ModalSolution s = modal_analysis(fe, {.modes = 14});
+  const std::vector<ModeClass> c = classify_modes(fe, s);
+  int axial = 0;
+  for (std::size_t k = 0; k < c.size(); ++k) {
+    ASSERT_TRUE(c[k].kind == ModeKind::lateral || c[k].kind == ModeKind::vertical) << k;
+    if (c[k].energy.lateral > 0.999) {
+      EXPECT_EQ(c[k].kind, ModeKind::lateral) << k;
+    }
+    if (c[k].energy.vertical > 0.999) {
+      EXPECT_EQ(c[k].kind, ModeKind::vertical) << k;
+    }
+    if (c[k].energy.axial > 0.999) {
+      EXPECT_EQ(c[k].kind, ModeKind::vertical) << k;
+      ++axial;
+    }
+  }
+  EXPECT_EQ(c[0].kind, ModeKind::lateral);  // the softest bending, along y (width 0.01)
+  EXPECT_EQ(c[1].kind, ModeKind::vertical);
+  EXPECT_EQ(axial, 1);  // at 1.26 kHz (c/4L), below the 14th mode
+}
+
 }  // namespace
 }  // namespace quell

@@ -39,10 +39,15 @@ targets:
 
   const UpdateTargets kind = parse_update_targets(R"(
 pairing: kind
-targets: [{frequency: 8.312, kind: lateral}, {frequency: 9.797, kind: vertical}]
+targets: [{frequency: 8.312, kind: lateral}, {frequency: 9.797, kind: vertical},
+          {frequency: 60.11, kind: ball_screw}]
 )");
   EXPECT_EQ(kind.targets[0].kind, ModeKind::lateral);
   EXPECT_EQ(kind.targets[1].kind, ModeKind::vertical);
+  EXPECT_EQ(kind.targets[2].kind, ModeKind::part);  // a part of the structure (Table 2.2)
+  EXPECT_EQ(kind.targets[2].part, "ball_screw");
+  EXPECT_EQ(target_kind_name(kind.targets[2]), "ball_screw");
+  EXPECT_EQ(target_kind_name(kind.targets[0]), "lateral");
 
   const UpdateTargets mode =
       parse_update_targets("pairing: mode\ntargets: [{frequency: 3, mode: 4}]");
@@ -65,6 +70,8 @@ TEST(UpdateTargets, BadFilesNameThePlace) {
               HasSubstr("targets[0]: missing"));
   EXPECT_THAT(message("pairing: kind\ntargets: [{frequency: 3, kind: rigid}]"),
               HasSubstr("unknown kind 'rigid'"));
+  EXPECT_THAT(message("pairing: kind\ntargets: [{frequency: 3, kind: vertcal}]"),
+              HasSubstr("unknown kind 'vertcal' (did you mean 'vertical'?)"));
   EXPECT_THAT(message("pairing: mac\ndofs: [a:uy, b:uy]\ntargets: [{frequency: 3, shape: [1]}]"),
               HasSubstr("targets[0].shape: expected 2 values (one per entry of dofs), found 1"));
   EXPECT_THAT(message("pairing: mac\ndofs: [a:uy]\ntargets: [{frequency: 3, shape: [0]}]"),

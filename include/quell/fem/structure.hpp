@@ -188,6 +188,10 @@ struct Structure {
   SourceLocation mechanisms_where;
   std::vector<JointVariable> joint_variables;  // the kinematic chain, parents first
   std::vector<PrismaticJoint> prismatic_joints;
+  // 3D, `lateral_axis`: the global direction out of the structure's plane of motion (an arm's
+  // vertical plane); modes are then `lateral` or `vertical` by the share of their kinetic energy
+  // along it (quell/modal/mode_classification.hpp). Zero when not given.
+  Eigen::Vector3d lateral_axis = Eigen::Vector3d::Zero();
 };
 
 // Reads and validates a structure file. Throws quell::FileError with one message

@@ -24,21 +24,25 @@
 namespace quell::fem {
 
 enum class ParameterField {
-  E,                 // materials.NAME.E [Pa]
-  rho,               // materials.NAME.rho [kg/m³]
-  G,                 // materials.NAME.G [Pa] (independent of E once read: fitting E keeps G)
-  A,                 // sections.NAME.A [m²]
-  Iy,                // sections.NAME.Iy (or .I in 2d) [m⁴]
-  Iz,                // sections.NAME.Iz [m⁴]
-  J,                 // sections.NAME.J [m⁴]
-  kappa_y,           // sections.NAME.kappa_y
-  kappa_z,           // sections.NAME.kappa_z
-  joint_stiffness,   // joints.NAME.stiffness [N·m/rad]
-  spring_stiffness,  // springs[i].stiffness [N/m or N·m/rad]
-  mass,              // masses[i].mass or masses.POINT.mass [kg]
-  inertia_x,         // masses[i].inertia_x [kg·m²] (3d)
-  inertia_y,         // masses[i].inertia_y [kg·m²] (3d)
-  inertia_z,         // masses[i].inertia_z, in 2d also masses[i].inertia [kg·m²]
+  E,                    // materials.NAME.E [Pa]
+  rho,                  // materials.NAME.rho [kg/m³]
+  G,                    // materials.NAME.G [Pa] (independent of E once read: fitting E keeps G)
+  A,                    // sections.NAME.A [m²]
+  Iy,                   // sections.NAME.Iy (or .I in 2d) [m⁴]
+  Iz,                   // sections.NAME.Iz [m⁴]
+  J,                    // sections.NAME.J [m⁴]
+  kappa_y,              // sections.NAME.kappa_y
+  kappa_z,              // sections.NAME.kappa_z
+  joint_stiffness,      // joints.NAME.stiffness [N·m/rad]
+  spring_stiffness,     // springs[i].stiffness [N/m or N·m/rad]
+  mass,                 // masses[i].mass or masses.POINT.mass [kg]
+  inertia_x,            // masses[i].inertia_x [kg·m²] (3d)
+  inertia_y,            // masses[i].inertia_y [kg·m²] (3d)
+  inertia_z,            // masses[i].inertia_z, in 2d also masses[i].inertia [kg·m²]
+  bearing_translation,  // joints.NAME.translation of a prismatic joint [N/m]
+  bearing_rotation,     // joints.NAME.rotation [N·m/rad]
+  bearing_torsion,      // joints.NAME.torsion [N·m/rad]
+  drive_stiffness,      // joints.NAME.drive [N/m]
 };
 
 struct StructureParameter {
@@ -46,7 +50,9 @@ struct StructureParameter {
   // joints.NAME.stiffness, springs[i].stiffness, masses[i].FIELD (a point resolved to the index).
   std::string path;
   ParameterField field = ParameterField::E;
-  int index = -1;  // into Structure::materials, sections, joints, springs or masses
+  // into Structure::materials, sections, joints (prismatic_joints for the bearing and drive
+  // fields), springs or masses
+  int index = -1;
 };
 
 // Parses a parameter path. Lists are indexed from 0 in file order (`springs[0]` is the first

@@ -2,9 +2,14 @@
 // eye): per element, the kinetic energy ½·u̇ᵀM u̇ of each local DOF family — axial, torsion,
 // bending with deflection along local y, along local z — the bending shares split between
 // "vertical" and "lateral" by the squared direction cosine of the deflection with `vertical`.
-// A mode with more than half of its kinetic energy in the links of one `part` (a link's `part:`
+// A mode with more than half of its whole kinetic energy (lumped masses included) in the links of
+// one `part` (a link's `part:`
 // in the structure file, e.g. `ball_screw`) is of that part's kind: "ball screw vertical mode"
-// and "ball screw lateral mode" of the thesis's Table 2.2 are both `ball_screw`.
+// and "ball screw lateral mode" of the thesis's Table 2.2 are both `ball_screw`. A structure
+// with a `lateral_axis` (an arm moving in a vertical plane) classifies the other modes by that
+// plane, as Table 2.2 does: `lateral` when more of the elements' energy goes along the axis than
+// across it (each family's motion: axial along the element, bending along its deflection,
+// torsion half along each transverse axis), `vertical` (in the plane) otherwise.
 //
 //   const auto classes = classify_modes(fe, modal_analysis(fe, {.modes = 10}));
 //   classes[3].kind == ModeKind::torsional; classes[3].energy.torsional  // ≈ 1
@@ -36,7 +41,7 @@ struct ModeEnergy {
 
 struct ModeClass {
   // rigid for ω = 0; part when more than kPartEnergyShare of the energy is in one part; otherwise
-  // the largest fraction of `energy`
+  // by the plane of motion (a structure with a lateral axis) or the largest fraction of `energy`
   ModeKind kind = ModeKind::rigid;
   ModeEnergy energy;
   std::string part;         // the part holding the largest share of the energy ("" for none)

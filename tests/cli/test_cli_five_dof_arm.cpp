@@ -1,0 +1,67 @@
+// quell's own 5-DOF arm (examples/five_dof_arm, issue 20): the interface the checks use —
+// `quell modal arm.yaml --modes 10 --json` is the fixed-base, fixed-joint case of thesis Table 2.2,
+// each mode with its kind — and the bad extensions' one-line messages.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "cli_fixture.hpp"
+
+namespace quell {
+namespace {
+
+using ::testing::AllOf;
+using ::testing::HasSubstr;
+
+const std::string kArmFile = kSource + "/examples/five_dof_arm/arm.yaml";
+const std::string kArm = "'" + kArmFile + "'";
+
+// Issue 20's acceptance: every frequency within 1 % of the table.
+constexpr double kCalibrated = 0.01;
+
+// Oracle: thesis Table 2.2 (ANSYS, fixed base and joints), frequencies and mode characteristics.
+TEST_F(CliTest, FiveDofArmIsTable22) {
+  const std::vector<double> table{8.312, 9.797, 22.02, 27.11, 35.96,
+                                  47.68, 51.31, 60.11, 62.36, 64.95};
+  const std::vector<std::string> kinds{"lateral",    "vertical", "lateral",  "vertical",
+                                       "vertical",   "lateral",  "vertical", "ball_screw",
+                                       "ball_screw", "lateral"};
+  const CliResult r = quell("modal " + kArm + " --modes 10 --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json modes = nlohmann::json::parse(r.out)["modes"];
+  ASSERT_EQ(modes.size(), table.size());
+  for (std::size_t k = 0; k < table.size(); ++k) {
+    EXPECT_NEAR(modes[k]["f_hz"].get<double>() / table[k], 1.0, kCalibrated) << "mode " << k + 1;
+    EXPECT_EQ(modes[k]["kind"], kinds[k]) << "mode " << k + 1;
+  }
+}
+
+// Bad input: an extension outside q4's range, and (with a range that allows it) one at which the
+// telescope's overlap vanishes: exit 2, one line naming the joint and the pose.
+TEST_F(CliTest, FiveDofArmBadExtensions) {
+  const CliResult range = quell("modal " + kArm + " --pose q4=0.6");
+  EXPECT_EQ(range.status, 2);
+  EXPECT_THAT(range.err, AllOf(HasSubstr("q4 = 0.6 m"), HasSubstr("outside its range")));
+  EXPECT_EQ(std::count(range.err.begin(), range.err.end(), '\n'), 1) << range.err;
+  std::stringstream text;
+  text << std::ifstream(kArmFile).rdbuf();
+  std::string yaml = text.str();
+  const std::string from = "range: [-0.9, 0.4]";
+  ASSERT_NE(yaml.find(from), std::string::npos);
+  yaml.replace(yaml.find(from), from.size(), "range: [-0.9, 0.6]");
+  file("long_stroke.yaml", yaml);
+  const CliResult overlap = quell("modal long_stroke.yaml --pose q4=0.55");
+  EXPECT_EQ(overlap.status, 2);
+  EXPECT_THAT(overlap.err,
+              AllOf(HasSubstr("joint 'telescope'"), HasSubstr("vanishes"), HasSubstr("q4=0.55 m")));
+  EXPECT_EQ(std::count(overlap.err.begin(), overlap.err.end(), '\n'), 1) << overlap.err;
+}
+
+}  // namespace
+}  // namespace quell
