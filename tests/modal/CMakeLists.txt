@@ -10,3 +10,6 @@ quell_test(test_joint_coordinate SOURCES ../fem/test_joint_coordinate.cpp
 quell_test(test_mode_tracking SOURCES test_mode_tracking.cpp DEPENDS quell::modal)
 # Mode kinds by part: the 5-DOF arm's ball screw modes (issue 20).
 quell_test(test_mode_parts SOURCES test_mode_parts.cpp DEPENDS quell::modal)
+# quell's own 5-DOF arm predicting thesis Appendix J.3 without refitting (issue 20).
+quell_test(test_five_dof_arm_prediction SOURCES test_five_dof_arm_prediction.cpp
+           DEPENDS quell::modal quell_test_support)

@@ -1,0 +1,104 @@
+// quell's own 5-DOF arm (examples/five_dof_arm/arm.yaml), calibrated to thesis Table 2.2 (fixed
+// base and joints), predicts without refitting the thesis's other analysis of the same arm:
+// section 3.5 / Appendix J.3, the base free to move vertically and joints 2 and 3 free (ANSYS
+// MPC184 revolute joints of zero stiffness). The agreement it has today is pinned here, as it is,
+// against Table J.3 (examples/five_dof/fivedof_modes.csv): the frequencies of the modes paired by
+// MAC at the DOFs whose meaning the data give — DOF 1 base vertical, DOF 3 end-effector vertical,
+// DOF 6 and DOF 7 the rotations of joints 2 and 3 (the actuated joints: Appendix M's B columns).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "quell/fem/fe_model.hpp"
+#include "quell/fem/structure.hpp"
+#include "quell/modal/modal_analysis.hpp"
+#include "quell/modal/modal_assurance.hpp"
+#include "quell/modal/modal_import.hpp"
+#include "quell/modal/mode_classification.hpp"
+#include "quell_test/example_paths.hpp"
+
+namespace quell {
+namespace {
+
+// Section 3.5's analysis of the arm of Table 2.2: the base guided (free only in uz), hinges 2 and
+// 3 free (no stiffness): three rigid-body modes.
+fem::Structure free_base_free_joints(fem::Structure s) {
+  for (fem::Support& support : s.supports) {
+    support.fixed.fill(true);
+    support.fixed[std::size_t(fem::Component::uz)] = false;
+  }
+  for (fem::Joint& j : s.joints)
+    if (j.name == "hinge2" || j.name == "hinge3") j.stiffness = 0.0;
+  s.mechanisms = 3;
+  return s;
+}
+
+// The rows of the modes at the four DOFs of Table J.3 with a known meaning: base:uz, ee:uz and the
+// relative rotations of joints 2 and 3 about y (the released swing arm's own rotation against the
+// node's at the shoulder; the elbow's against the swing arm's at the elbow).
+Matrix thesis_dof_rows(const fem::FeModel& fe, const Matrix& Z) {
+  auto row = [&](const std::string& a, const std::string& b = "") {
+    Eigen::VectorXd f = Eigen::VectorXd(fe.dofs.functional(a));
+    if (!b.empty()) f -= Eigen::VectorXd(fe.dofs.functional(b));
+    return Eigen::RowVectorXd(f.transpose() * Z);
+  };
+  Matrix rows(4, Z.cols());
+  rows.row(0) = row("base:uz");
+  rows.row(1) = row("ee:uz");
+  rows.row(2) = row("swing@0:ry", "shoulder:ry");
+  rows.row(3) = row("elbow:ry", "swing@L:ry");
+  return rows;
+}
+
+double hz(double omega) { return omega / (2 * std::numbers::pi); }
+
+// Oracle: Table J.3 (thesis Appendix J, the ANSYS modes of section 3.5). Today's agreement:
+// - rigid-body modes: 3 (base vertical, joints 2 and 3); the thesis has 2 (0 and 0.126 Hz) and
+//   a 9.445 Hz mode 4 it calls its 3rd rigid mode (Appendix B);
+// - out of the plane: the four lateral modes, which the freed motions (uz, rotations about y)
+//   do not reach, against the thesis's modes 3, 5, 8, 12 (rows at the four in-plane DOFs
+//   ≤ 0.13; the continuation of Table 2.2's lateral ones): within 0.2 % (measured +0.08, +0.07,
+//   +0.18, +0.09 %);
+// - in the plane: quell's first three vertical modes (21.8, 35.3, 111.8 Hz; an in-plane ball-screw
+//   mode at 59.8 Hz between them) against the thesis's in-plane modes 6, 7, 9 (24.7, 35.9,
+//   53.6 Hz; its mode 4 has no counterpart): −11.6 %, −1.6 %, +108.7 %, and the shapes do not agree
+//   (MAC at the four DOFs 0.05, 0.34, 0.12): the thesis's joint-2 rotation is large in its
+//   flexible modes, quell's small — the model's free joints are not those of the ANSYS assembly.
+TEST(FiveDofArm, PredictsTheFreeBaseFreeJointsCase) {
+  const fem::Structure s =
+      free_base_free_joints(fem::read_structure(testing::example("five_dof_arm/arm.yaml")));
+  const fem::FeModel fe = fem::assemble(s);
+  const ModalSolution modes = modal_analysis(fe, {.modes = 16});
+  EXPECT_EQ(modes.rigid_modes, 3);
+  const ModalModel thesis = read_modal_table(
+      testing::example("five_dof/fivedof_modes.csv"),
+      {.dofs = {{"dof1", "dof1"}, {"dof3", "dof3"}, {"dof6", "dof6"}, {"dof7", "dof7"}}});
+  const std::vector<ModeClass> kinds = classify_modes(fe, modes);
+  std::vector<Eigen::Index> lateral, vertical;
+  for (Eigen::Index k = modes.rigid_modes; k < modes.omega.size(); ++k) {
+    if (kinds[std::size_t(k)].kind == ModeKind::lateral) lateral.push_back(k);
+    if (kinds[std::size_t(k)].kind == ModeKind::vertical) vertical.push_back(k);
+  }
+  const std::vector<Eigen::Index> thesis_lateral{2, 4, 7, 11}, thesis_in_plane{5, 6, 8};
+  ASSERT_GE(lateral.size(), 4u);
+  ASSERT_GE(vertical.size(), 3u);
+  for (std::size_t i = 0; i < thesis_lateral.size(); ++i)
+    EXPECT_NEAR(modes.omega(lateral[i]) / thesis.omega()(thesis_lateral[i]), 1.0, 2e-3)
+        << "lateral " << i + 1 << ": " << hz(modes.omega(lateral[i])) << " Hz";
+  const std::vector<double> in_plane_error{-0.116, -0.016, 1.087}, in_plane_mac{0.05, 0.34, 0.12};
+  for (std::size_t i = 0; i < thesis_in_plane.size(); ++i) {
+    const Eigen::Index ours = vertical[i], theirs = thesis_in_plane[i];
+    EXPECT_NEAR(modes.omega(ours) / thesis.omega()(theirs) - 1.0, in_plane_error[i], 5e-3)
+        << "in-plane " << i + 1 << ": " << hz(modes.omega(ours)) << " Hz against "
+        << hz(thesis.omega()(theirs)) << " Hz";
+    const Matrix mac =
+        modal_assurance(Matrix(thesis.rows().col(theirs)), thesis_dof_rows(fe, modes.Z.col(ours)));
+    EXPECT_NEAR(mac(0, 0), in_plane_mac[i], 0.01) << "in-plane " << i + 1;
+  }
+}
+
+}  // namespace
+}  // namespace quell
