@@ -7,6 +7,8 @@
 
 #include <algorithm>
 #include <numbers>
+#include <string_view>
+#include <unordered_map>
 
 #include "quell/base/error.hpp"
 #include "quell/fem/fe_model.hpp"
@@ -27,6 +29,24 @@ PoseModes modes_at(const fem::Structure& structure, const fem::Pose& pose, Eigen
   return {modal_analysis(fe, {.modes = std::min(modes, fe.dofs.size())}), fe.dofs.names()};
 }
 
+// The DOFs two poses share by name (every DOF of a structure whose meshes do not follow the pose;
+// without the stations a prismatic joint re-places): their rows in a and in b, in a's order.
+struct CommonDofs {
+  std::vector<Eigen::Index> a, b;
+};
+
+CommonDofs common_dofs(const std::vector<std::string>& a, const std::vector<std::string>& b) {
+  std::unordered_map<std::string_view, Eigen::Index> in_b;
+  for (std::size_t i = 0; i < b.size(); ++i) in_b.emplace(b[i], Eigen::Index(i));
+  CommonDofs common;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (const auto it = in_b.find(a[i]); it != in_b.end()) {
+      common.a.push_back(Eigen::Index(i));
+      common.b.push_back(it->second);
+    }
+  return common;
+}
+
 }  // namespace
 
 ModeTracking track_modes(const fem::Structure& structure, const std::vector<fem::Pose>& poses,
@@ -45,19 +65,23 @@ ModeTracking track_modes(const fem::Structure& structure, const std::vector<fem:
   for (int j = 0; j < int(modes); ++j) order.push_back(j);
   tracking.poses.push_back(
       {poses.front(), first.solution.omega * to_hz, Vector::Ones(modes), order});
-  Matrix tracked = first.solution.Z;  // n × modes, tracked order
+  Matrix tracked = first.solution.Z;  // n × modes, tracked order, over tracked_dofs
+  std::vector<std::string> tracked_dofs = first.dofs;
   for (std::size_t k = 1; k < poses.size(); ++k) {
     const PoseModes next = modes_at(structure, poses[k], modes + options.extra_modes);
-    require(next.dofs == first.dofs && next.solution.rigid_modes == r,
-            "track_modes: pose {} gives other DOFs or rigid modes than pose {} ({} DOFs, {} "
-            "rigid; expected {}, {})",
-            fem::format_pose(structure, poses[k]), fem::format_pose(structure, poses.front()),
-            next.dofs.size(), next.solution.rigid_modes, first.dofs.size(), r);
+    const CommonDofs common = common_dofs(tracked_dofs, next.dofs);
+    require(!common.a.empty() && next.solution.rigid_modes == r,
+            "track_modes: pose {} gives other rigid modes or no DOF in common with pose {} ({} "
+            "rigid, {} common DOFs; expected {} rigid)",
+            fem::format_pose(structure, poses[k]), fem::format_pose(structure, poses[k - 1]),
+            next.solution.rigid_modes, common.a.size(), r);
     const Eigen::Index candidates = next.solution.omega.size() - r;
-    const Matrix mac = modal_assurance(Matrix(tracked.rightCols(modes - r)),
-                                       Matrix(next.solution.Z.rightCols(candidates)));
+    const Matrix mac = modal_assurance(
+        Matrix(tracked.rightCols(modes - r)(common.a, Eigen::all)),
+        Matrix(next.solution.Z.rightCols(candidates)(common.b, Eigen::all)));
     const std::vector<int> pairs = pair_modes(mac, options.threshold);
     TrackedPose at{poses[k], Vector(modes), Vector::Ones(modes), order};
+    Matrix shapes(next.solution.Z.rows(), modes);
     for (Eigen::Index j = 0; j < modes; ++j) {
       const Eigen::Index i =
           j < r ? j : (pairs[std::size_t(j - r)] < 0 ? -1 : r + pairs[std::size_t(j - r)]);
@@ -71,9 +95,11 @@ ModeTracking track_modes(const fem::Structure& structure, const std::vector<fem:
       at.frequencies_hz(j) = next.solution.omega(i) * to_hz;
       at.order[std::size_t(j)] = int(i);
       if (j >= r) at.mac(j) = mac(j - r, i - r);
-      tracked.col(j) = next.solution.Z.col(i);
+      shapes.col(j) = next.solution.Z.col(i);
     }
     tracking.poses.push_back(std::move(at));
+    tracked = std::move(shapes);
+    tracked_dofs = next.dofs;
   }
   return tracking;
 }

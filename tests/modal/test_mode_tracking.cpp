@@ -1,15 +1,20 @@
 // Mode tracking across poses (quell/modal/mode_tracking.hpp): a cantilever whose length is a
-// prismatic joint variable, where the first axial mode crosses bending modes as it lengthens.
+// prismatic joint variable, where the first axial mode crosses bending modes as it lengthens, and
+// a telescope whose mesh follows its extension.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <string>
 
 #include "quell/base/error.hpp"
+#include "quell/fem/fe_model.hpp"
+#include "quell/fem/forward_kinematics.hpp"
 #include "quell/fem/pose.hpp"
 #include "quell/fem/structure.hpp"
+#include "quell/modal/modal_analysis.hpp"
 #include "quell/modal/mode_tracking.hpp"
 
 namespace quell {
@@ -68,6 +73,48 @@ TEST(ModeTracking, AxialModeKeepsItsIdentityAcrossBendingModes) {
 
 // Oracle: the contract — a step too large for the shapes to follow is a NumericalError naming
 // the mode and the poses; bad sweeps and options are InvalidArgument.
+// A telescope (docs/structure-format.md, prismatic joints): its bearing stations move with q, so
+// the poses' meshes differ and the shapes are compared on the DOFs they share by name.
+const std::string kTelescope = R"(
+materials: {steel: {E: 2.0e11, rho: 7850}, aluminium: {E: 7.1e10, rho: 2770}}
+sections:
+  outer: {shape: rectangle, width: 0.02, height: 0.02}
+  inner: {shape: rectangle, width: 0.015, height: 0.015}
+joint_variables:
+  q: {type: prismatic, axis: [1, 0], range: [0, 0.9]}
+nodes: {root: [0, 0], tip: [1, 0], inner_root: {frame: q, at: [0, 0]}, inner_tip: {frame: q, at: [1, 0]}}
+links:
+  outer: {from: root, to: tip, material: steel, section: outer, elements: 10}
+  inner: {from: inner_root, to: inner_tip, material: aluminium, section: inner, elements: 10}
+joints:
+  telescope: {type: prismatic, outer: outer, inner: inner, translation: 1e7, rotation: 1e4, drive: 1e6}
+supports: {root: fixed}
+)";
+
+// Oracle: each tracked frequency at each pose is one of a modal analysis of the structure placed
+// there (a second, direct computation of the modes the tracking chooses among: the lowest
+// modes + extra_modes), each taken once.
+TEST(ModeTracking, FollowsATelescopeWhoseMeshMoves) {
+  const fem::Structure s = fem::parse_structure(kTelescope);
+  const std::vector<fem::Pose> poses = fem::parse_pose_sweep(s, "q=0.2:0.05:0.4");
+  const ModeTrackingOptions options{.modes = 6};
+  const ModeTracking tracking = track_modes(s, poses, options);
+  ASSERT_EQ(tracking.poses.size(), poses.size());
+  for (std::size_t k = 0; k < poses.size(); ++k) {
+    const ModalSolution direct = modal_analysis(fem::assemble(fem::structure_at_pose(s, poses[k])),
+                                                {.modes = options.modes + options.extra_modes});
+    std::vector<int> used;
+    for (Eigen::Index j = 0; j < options.modes; ++j) {
+      const int i = tracking.poses[k].order[std::size_t(j)];
+      EXPECT_EQ(std::count(used.begin(), used.end(), i), 0) << "pose " << k << " mode " << j;
+      used.push_back(i);
+      EXPECT_NEAR(tracking.poses[k].frequencies_hz(j) * 2 * std::numbers::pi / direct.omega(i), 1.0,
+                  1e-12)
+          << "pose " << k << " mode " << j;
+    }
+  }
+}
+
 TEST(ModeTracking, BadInput) {
   const fem::Structure s = fem::parse_structure(kTelescopicCantilever);
   EXPECT_THROW((void)track_modes(s, {}), InvalidArgument);

@@ -43,10 +43,11 @@ struct ModeTracking {
 
 // The lowest options.modes modes of `structure` at each of `poses` (structure_at_pose, assemble,
 // modal_analysis), the flexible ones paired pose to pose by MAC of the mass-normalized shapes
-// over all DOFs. The poses must give the same DOFs (joint variables move nodes; they do not
-// change meshes or supports). Throws InvalidArgument for an empty pose list, options out of
-// range (modes < 1, extra_modes < 0, threshold outside [0, 1]), a bad pose (check_pose), a pose
-// with a different DOF map or rigid-mode count; NumericalError naming the mode and the two poses
+// over the DOFs the two poses share by name (all of them, unless a prismatic joint's re-placed
+// bearing stations change the mesh: then the structure's nodes and the unmoved mesh nodes).
+// Throws InvalidArgument for an empty pose list, options out of range (modes < 1, extra_modes
+// < 0, threshold outside [0, 1]), a bad pose (check_pose), a pose with another rigid-mode count
+// or no DOF in common with the one before; NumericalError naming the mode and the two poses
 // when a mode's best pairing is below the threshold (steps too large for its shape to follow).
 ModeTracking track_modes(const fem::Structure& structure, const std::vector<fem::Pose>& poses,
                          const ModeTrackingOptions& options = {});
