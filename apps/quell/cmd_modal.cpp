@@ -3,9 +3,11 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <numbers>
 #include <sstream>
 #include <vector>
 
@@ -22,6 +24,7 @@
 #include "quell/modal/modal_import.hpp"
 #include "quell/modal/mode_classification.hpp"
 #include "quell/modal/mode_tracking.hpp"
+#include "quell/report/plots.hpp"
 #include "quell/study/model_spec.hpp"
 
 namespace quell::cli {
@@ -35,6 +38,7 @@ struct ModalCommandOptions {
   std::string pose;
   std::string poses;        // NAME=START:STEP:STOP: mode tracking across the sweep
   std::string free_joints;  // as study::ModelSpec::free_joints
+  std::string plot;         // --poses: the modal map as an SVG (and its CSV beside it)
   bool json = false;
 };
 
@@ -113,6 +117,36 @@ void report_modes(const ModalModel& model, const std::vector<std::string_view>& 
               {"modes", list}});
 }
 
+// The modal map of a sweep: each tracked flexible mode's frequency against the swept variable
+// (degrees for an angle), as an SVG with its CSV beside it (report::line_figure).
+void plot_tracking(const fem::Structure& structure, const ModeTracking& tracking,
+                   const std::string& sweep, const std::filesystem::path& svg) {
+  const std::string name = sweep.substr(0, sweep.find('='));
+  const auto variable =
+      std::find_if(structure.joint_variables.begin(), structure.joint_variables.end(),
+                   [&](const fem::JointVariable& v) { return v.name == name; });
+  const bool angle = variable->type == fem::JointVariableType::revolute;
+  Vector x(Eigen::Index(tracking.poses.size()));
+  for (std::size_t k = 0; k < tracking.poses.size(); ++k)
+    x(Eigen::Index(k)) =
+        tracking.poses[k].pose.values.at(name) * (angle ? 180.0 / std::numbers::pi : 1.0);
+  std::vector<report::Curve> curves;
+  for (Eigen::Index j = tracking.rigid_modes; j < tracking.poses.front().frequencies_hz.size();
+       ++j) {
+    Vector f(x.size());
+    for (std::size_t k = 0; k < tracking.poses.size(); ++k)
+      f(Eigen::Index(k)) = tracking.poses[k].frequencies_hz(j);
+    curves.push_back({fmt::format("mode {}", j + 1), f});
+  }
+  std::filesystem::path csv = svg;
+  csv.replace_extension(".csv");
+  report::line_figure(x, curves,
+                      {.x = fmt::format("{} [{}]", name, angle ? "deg" : "m"),
+                       .y = "f [Hz] (modes tracked by MAC)",
+                       .style = "linespoints"},
+                      csv, svg);
+}
+
 // The modes tracked by MAC across a sweep of one joint variable: per pose the tracked modes'
 // frequencies, the MAC of each pairing and each mode's place in ascending order (1-based).
 void run_tracking(const fem::Structure& structure, const ModalCommandOptions& options) {
@@ -120,6 +154,7 @@ void run_tracking(const fem::Structure& structure, const ModalCommandOptions& op
       options.pose.empty() ? fem::Pose{} : fem::parse_pose(structure, options.pose);
   const ModeTracking tracking = track_modes(
       structure, fem::parse_pose_sweep(structure, options.poses, base), {.modes = options.modes});
+  if (!options.plot.empty()) plot_tracking(structure, tracking, options.poses, options.plot);
   if (options.json) {
     nlohmann::json poses = nlohmann::json::array();
     for (const TrackedPose& p : tracking.poses) {
@@ -237,6 +272,11 @@ void add_modal_commands(CLI::App& app) {
                    "NAME=START:STEP:STOP, e.g. q3=0:15:90deg: the modes tracked by MAC across the "
                    "poses (the others at --pose)")
       ->excludes("--convergence");
+  modal
+      ->add_option("--plot", options->plot,
+                   "with --poses: the modal map (frequency against the swept variable) as an SVG, "
+                   "its data as a CSV beside it")
+      ->needs("--poses");
   modal->add_flag("--json", options->json, "print the result as one JSON object");
   auto import_options = std::make_shared<ImportOptions>();
   CLI::App* import = modal->add_subcommand(

@@ -63,5 +63,33 @@ TEST_F(CliTest, FiveDofArmBadExtensions) {
   EXPECT_EQ(std::count(overlap.err.begin(), overlap.err.end(), '\n'), 1) << overlap.err;
 }
 
+// The modal map of a sweep (`--poses ... --plot`): the SVG, and beside it the CSV whose rows are
+// the poses (q4 in metres) and whose columns are the tracked frequencies the JSON gives.
+TEST_F(CliTest, FiveDofArmModalMap) {
+  const CliResult r =
+      quell("modal " + kArm + " --poses q4=-0.3:0.1:0 --modes 4 --plot map.svg --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::stringstream svg, csv;
+  svg << std::ifstream(dir_ / "map.svg").rdbuf();
+  csv << std::ifstream(dir_ / "map.csv").rdbuf();
+  EXPECT_THAT(svg.str(), HasSubstr("<svg"));
+  const nlohmann::json poses = nlohmann::json::parse(r.out)["poses"];
+  ASSERT_EQ(poses.size(), 4u);
+  std::string line;
+  std::getline(csv, line);  // header: the variable, then the modes
+  EXPECT_THAT(line, AllOf(HasSubstr("q4 [m]"), HasSubstr("mode 4")));
+  for (std::size_t k = 0; k < poses.size(); ++k) {
+    ASSERT_TRUE(std::getline(csv, line)) << "row " << k;
+    std::stringstream row(line);
+    std::string cell;
+    std::vector<double> values;
+    while (std::getline(row, cell, ',')) values.push_back(std::stod(cell));
+    ASSERT_EQ(values.size(), 5u) << line;
+    EXPECT_NEAR(values[0], -0.3 + 0.1 * double(k), 1e-12);
+    for (std::size_t j = 0; j < 4; ++j)
+      EXPECT_NEAR(values[j + 1] / poses[k]["frequencies_hz"][j].get<double>(), 1.0, 1e-9) << line;
+  }
+}
+
 }  // namespace
 }  // namespace quell
