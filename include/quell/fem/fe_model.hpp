@@ -116,7 +116,8 @@ struct AssemblyOptions {
 };
 
 // Assembles K, M, C of a structure: frame elements per link (thesis eqs. 3-6, 3-12 in a plane),
-// a double node at each revolute joint, supports, lumped masses, springs. K and M share one
+// a double node at each revolute joint, supports, lumped masses, springs, the bearing and drive
+// springs of prismatic joints (at stations placed from the nodes' positions). K and M share one
 // sparsity pattern (the union of the elements', masses' and springs' entries, explicit zeros
 // included) and are exactly symmetric. Linear time and memory in the number of elements.
 // Throws FileError (file:line:column: field: message) when the structure is disconnected, or
