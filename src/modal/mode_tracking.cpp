@@ -76,9 +76,9 @@ ModeTracking track_modes(const fem::Structure& structure, const std::vector<fem:
             fem::format_pose(structure, poses[k]), fem::format_pose(structure, poses[k - 1]),
             next.solution.rigid_modes, common.a.size(), r);
     const Eigen::Index candidates = next.solution.omega.size() - r;
-    const Matrix mac = modal_assurance(
-        Matrix(tracked.rightCols(modes - r)(common.a, Eigen::all)),
-        Matrix(next.solution.Z.rightCols(candidates)(common.b, Eigen::all)));
+    const Matrix mac =
+        modal_assurance(Matrix(tracked.rightCols(modes - r)(common.a, Eigen::all)),
+                        Matrix(next.solution.Z.rightCols(candidates)(common.b, Eigen::all)));
     const std::vector<int> pairs = pair_modes(mac, options.threshold);
     TrackedPose at{poses[k], Vector(modes), Vector::Ones(modes), order};
     Matrix shapes(next.solution.Z.rows(), modes);
