@@ -80,8 +80,9 @@ ModeTracking track_modes(const fem::Structure& structure, const std::vector<fem:
             fem::format_pose(structure, poses[k]), fem::format_pose(structure, poses[k - 1]),
             next.solution.rigid_modes, common.a.size(), r);
     const Eigen::Index candidates = next.solution.omega.size() - r;
-    const Vector weights = options.mass_scaled ? Vector(next.scaling(common.b))
-                                               : Vector(Vector::Ones(Eigen::Index(common.b.size())));
+    const Vector weights = options.mass_scaled
+                               ? Vector(next.scaling(common.b))
+                               : Vector(Vector::Ones(Eigen::Index(common.b.size())));
     const Matrix mac = modal_assurance(
         Matrix(weights.asDiagonal() * tracked.rightCols(modes - r)(common.a, Eigen::all)),
         Matrix(weights.asDiagonal() * next.solution.Z.rightCols(candidates)(common.b, Eigen::all)));
