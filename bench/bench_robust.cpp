@@ -3,7 +3,9 @@
 // scalars (AB13MD with G, the lower bound's real sweeps), and repeated scalars (quell's own D/G
 // minimization) — and mussv of one constant matrix per structure. Target (issue 19): < 1 s for
 // the 200 frequencies. wcgain of an n-mass chain (a spring and a lumped mass uncertain, position
-// feedback) on its default grid.
+// feedback) on its default grid. musyn (D–K iteration) of the 2L2JM's first four modes with an
+// uncertain tip payload (0–0.2 kg) and mode-2 (hinge-2) stiffness ±50 %, tip and joint angles
+// measured: issue 19's target is under 60 s.
 #include <benchmark/benchmark.h>
 
 #include <random>
@@ -11,9 +13,12 @@
 #include "quell/analysis/freqresp.hpp"
 #include "quell/robust/mussv.hpp"
 #include "quell/robust/mussv_frequency.hpp"
+#include "quell/robust/musyn.hpp"
 #include "quell/robust/uncertain_model.hpp"
 #include "quell/robust/wcgain.hpp"
 #include "quell_test/modal_models.hpp"
+#include "quell_test/robust_performance_plant.hpp"
+#include "quell_test/thesis_models.hpp"
 
 namespace {
 
@@ -86,5 +91,39 @@ void BM_WcgainChain(benchmark::State& state) {
   state.counters["gap"] = gap;
 }
 BENCHMARK(BM_WcgainChain)->Arg(3)->Arg(10)->Unit(benchmark::kMillisecond);
+
+// The 2L2JM design model (4 modes, 8 states) with the payload at the tip (pattern φ_tip φ_tipᵀ in
+// modal coordinates, mass-normalized modes) and mode 2's stiffness ω₂² = 1 ± 50 % uncertain, for
+// Δ = diag(δ_payload, δ_k2, Δp): Δp [d̃; n] ← [250·tip; 0.5·τ] (4 mm of tip per 10 N; 2 N·m),
+// noise 10 µm on the tip and 1e-4 rad on the angles.
+void BM_MusynTwoLink(benchmark::State& state) {
+  const quell::SecondOrderSystem arm = quell::testing::two_link_second_order(
+      4, {"e=tip_disp", "tip=tip_disp", "theta1=hinge_rot", "theta2=middle_rot"});
+  const quell::Matrix tip = arm.Cd.row(0);
+  const quell::UncertainModel plant = quell::uncertain_second_order(
+      arm, {{.parameter = quell::uncertain_range("payload", 0.0, 0.0, 0.2),
+             .target = quell::AffineTarget::mass,
+             .pattern = tip.transpose() * tip},
+            {.parameter = quell::uncertain_range("k2", 1.0, 0.5, 1.5),
+             .target = quell::AffineTarget::stiffness,
+             .pattern = quell::Matrix(quell::Vector::Unit(arm.n(), 1) *
+                                      quell::Vector::Unit(arm.n(), 1).transpose())}});
+  const quell::StateSpace P = quell::testing::robust_performance_plant(
+      plant, 1, 1,
+      {.We = quell::Vector::Constant(1, 250.0),
+       .Wu = quell::Vector::Constant(2, 0.5),
+       .Wn = (quell::Vector(3) << 1e-5, 1e-4, 1e-4).finished(),
+       .disturbance_scale = 10.0});
+  const BlockStructure blocks = quell::parse_block_structure("-1,0;-1,0;4,3");
+  for (auto _ : state) {
+    const quell::MusynResult r = quell::musyn(P, blocks, 3, 2);
+    benchmark::DoNotOptimize(r.peak_mu);
+    state.counters["iterations"] = double(r.history.size());
+    state.counters["mu_first"] = r.history.front().peak_mu;
+    state.counters["mu_best"] = r.peak_mu;
+    state.counters["gamma_first"] = r.history.front().gamma;
+  }
+}
+BENCHMARK(BM_MusynTwoLink)->Unit(benchmark::kSecond)->Iterations(1);
 
 }  // namespace

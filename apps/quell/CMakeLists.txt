@@ -33,6 +33,7 @@ add_library(quell_cli OBJECT
   cmd_update.cpp
   cmd_sweep.cpp
   uncertain_plant_input.cpp
+  cmd_musyn.cpp
 
   interrupt_cleanup.cpp)
 set(quell_cli_libraries quell::analysis quell::simulation quell::io quell::modal quell::reduction

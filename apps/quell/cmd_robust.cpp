@@ -4,9 +4,11 @@
 // of a model M(s) over frequency; `quell robstab SYS.mat --blocks BLK` the robust stability
 // margin of the loop M–Δ, `quell robstab PLANT --controller K --param ...` that of an uncertain
 // second-order plant under K; `quell wcgain PLANT --controller K --param ...` the worst-case
-// gain of the loop's channel d → e over the parameters.
+// gain of the loop's channel d → e over the parameters; `--samples N` adds robstab's Monte-Carlo
+// check (quell::monte_carlo).
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <memory>
 #include <vector>
 
@@ -16,6 +18,7 @@
 #include "quell/io/json_value.hpp"
 #include "quell/io/matrix_file.hpp"
 #include "quell/io/model_file.hpp"
+#include "quell/robust/monte_carlo.hpp"
 #include "quell/robust/mussv.hpp"
 #include "quell/robust/mussv_frequency.hpp"
 #include "quell/robust/robstab.hpp"
@@ -36,6 +39,9 @@ struct MussvCliOptions {
   // An uncertain plant under a controller (robstab, wcgain): the controller file and --param.
   std::string controller;
   std::vector<std::string> params;
+  // robstab's Monte-Carlo check: samples (0: none) in the ranges scaled by sample_scale.
+  int samples = 0;
+  double sample_scale = 1.0;
 };
 
 // M from "re" and the optional "im" of a .json or .mat file, of one size.
@@ -137,26 +143,68 @@ void print_margin(const RobustStabilityMargin& m) {
              m.upper, m.critical_frequency);
 }
 
+nlohmann::json json_distribution(const GainDistribution& d) {
+  return {{"min", json_number(d.min)},
+          {"median", json_number(d.median)},
+          {"p95", json_number(d.p95)},
+          {"max", json_number(d.max)},
+          {"mean", json_number(d.mean)}};
+}
+
+// The Monte-Carlo check as `quell robstab --samples --json` prints it: the counts, the
+// distributions of the channel's gains and the first unstable sample (null if none).
+nlohmann::json json_monte_carlo(const UncertainModel& plant, const MonteCarloResult& r,
+                                const MussvCliOptions& options) {
+  nlohmann::json out = {{"samples", options.samples},
+                        {"seed", options.seed},
+                        {"scale", json_number(options.sample_scale)},
+                        {"stable", r.stable_count},
+                        {"stable_fraction", json_number(r.stable_fraction())},
+                        {"first_unstable", nullptr}};
+  if (r.hinf.size() > 0) {
+    out["hinf"] = json_distribution(r.hinf_distribution);
+    out["h2"] = json_distribution(r.h2_distribution);
+  }
+  const auto unstable = std::find(r.stable.begin(), r.stable.end(), false);
+  if (unstable != r.stable.end())
+    out["first_unstable"] = json_parameters(plant, r.values[unstable - r.stable.begin()]);
+  return out;
+}
+
+MonteCarloResult run_monte_carlo(const UncertainModel& plant, const StateSpace& K,
+                                 const MussvCliOptions& options) {
+  return monte_carlo(
+      plant, K, {.samples = options.samples, .seed = options.seed, .scale = options.sample_scale});
+}
+
 void run_physical_robstab(const MussvCliOptions& options) {
   require(options.blocks.empty(),
           "robstab: --blocks is for a loop M; with --controller the structure comes from --param");
   const UncertainModel plant = read_uncertain_plant(options.input, options.params);
   const StateSpace K = read_model(options.controller);
   const PhysicalRobustStability r = robstab(plant, K, robstab_settings(options));
+  const MonteCarloResult samples =
+      options.samples > 0 ? run_monte_carlo(plant, K, options) : MonteCarloResult{};
   if (options.json) {
     nlohmann::json out = json_margin(r.margin, plant.blocks());
     out["destabilizing"] = json_parameters(plant, r.destabilizing);
     out["critical_pole"] = json_complex(ComplexVector::Constant(1, r.critical_pole));
     out["axis_distance"] = json_number(r.axis_distance);
+    if (options.samples > 0) out["monte_carlo"] = json_monte_carlo(plant, samples, options);
     return print_json(out);
   }
   print_margin(r.margin);
   for (std::size_t i = 0; i < r.destabilizing.size(); ++i)
     fmt::print("  {} = {:.10g}\n", plant.parameters[i].name, r.destabilizing[i]);
+  if (options.samples > 0)
+    fmt::print("monte carlo: {} of {} samples stable (ranges scaled by {:.6g})\n",
+               samples.stable_count, options.samples, options.sample_scale);
 }
 
 void run_robstab(const MussvCliOptions& options) {
   if (!options.controller.empty()) return run_physical_robstab(options);
+  require(options.samples == 0,
+          "robstab: --samples needs an uncertain plant (--controller K --param ...), not a loop M");
   require(!options.blocks.empty(),
           "robstab: --blocks is required for a loop M (or --controller K --param ... for an "
           "uncertain plant)");
@@ -287,11 +335,22 @@ void add_robust_commands(CLI::App& app) {
                             "C, K, F, Cd, Cv, Ca) with --controller and --param",
        .json = "print {\"lower\": k1, \"upper\": k2, \"critical_frequency\": w, "
                "\"peak_mu_upper\", \"peak_mu_upper_frequency\", \"blocks\", \"delta\"}; with "
-               "--controller also \"destabilizing\", \"critical_pole\", \"axis_distance\"",
+               "--controller also \"destabilizing\", \"critical_pole\", \"axis_distance\"; "
+               "with --samples \"monte_carlo\": {\"samples\", \"seed\", \"scale\", "
+               "\"stable\", \"stable_fraction\", \"first_unstable\", \"hinf\", \"h2\"}",
        .run = run_robstab});
   add_blocks_option(*robstab, *robstab_options);
   add_plant_options(*robstab, *robstab_options, false);
   add_common_options(*robstab, *robstab_options);
+  robstab
+      ->add_option("--samples", robstab_options->samples,
+                   "Monte-Carlo check: this many plants drawn (seeded by --seed) uniformly in "
+                   "the ranges, each loop's stability and its channel's H-inf and H2 norms")
+      ->check(CLI::NonNegativeNumber);
+  robstab
+      ->add_option("--sample-scale", robstab_options->sample_scale,
+                   "draw the samples in centre ± scale·half range (default 1: the ranges)")
+      ->check(CLI::PositiveNumber);
 
   auto wcgain_options = std::make_shared<MussvCliOptions>();
   CLI::App* wcgain = add_robust_command(

@@ -40,6 +40,7 @@ void add_ident_commands(CLI::App& app);   // ident, modes
 void add_robust_commands(CLI::App& app);  // mussv, robstab, wcgain
 void add_update_command(CLI::App& app);
 void add_sweep_command(CLI::App& app);  // sweep (export, merge)
+void add_musyn_command(CLI::App& app);
 
 // Prints one JSON object on stdout (the --json result of a subcommand).
 void print_json(const nlohmann::json& result);

@@ -73,6 +73,7 @@ constexpr std::array kFamilies{
     CommandFamily{"update", quell::cli::add_update_command},
     CommandFamily{"sweep", quell::cli::add_sweep_command},
     CommandFamily{"ident modes", quell::cli::add_ident_commands},
+    CommandFamily{"musyn", quell::cli::add_musyn_command},
 };
 
 std::vector<std::string> split_names(std::string_view names) {

@@ -14,4 +14,6 @@ quell_module(robust
     skewed_mu_gain.cpp
     worst_parameters.cpp
     wcgain.cpp
-  DEPENDS quell::analysis)
+    musyn.cpp
+    monte_carlo.cpp
+  DEPENDS quell::analysis quell::control)

@@ -55,5 +55,8 @@ void mu_lower_bound_power(const ComplexMatrix& M, const BlockStructure& blocks,
 // μ's upper bound alone, as mussv computes it (AB13MD where it accepts the structure, the D/G
 // minimization otherwise), for M fitting the structure (not checked): 0 for M = 0.
 double mu_upper_bound(const ComplexMatrix& M, const BlockStructure& blocks);
+// The same bound with the scalings that certify it: upper, D, G and method filled in (D = I,
+// G = 0 for M = 0), no lower bound.
+MussvResult mu_upper_bound_scalings(const ComplexMatrix& M, const BlockStructure& blocks);
 
 }  // namespace quell::robust_detail

@@ -63,16 +63,12 @@ MussvResult mussv(const ComplexMatrix& M, const BlockStructure& blocks,
   check_block_structure(blocks, M.rows(), M.cols(), "mussv: M");
   require(M.allFinite(), "mussv: M has non-finite entries (NaN or Inf)");
   require(options.restarts >= 0, "mussv: restarts is {} (expected ≥ 0)", options.restarts);
-  MussvResult result;
   if (M.isZero(0.0)) {
-    for (const UncertaintyBlock& block : blocks) {
-      const Eigen::Index n = block.kind == BlockKind::full_complex ? 1 : block.rows;
-      result.D.push_back(ComplexMatrix::Identity(n, n));
-      result.G.push_back(ComplexMatrix::Zero(n, n));
-    }
+    MussvResult result = robust_detail::mu_upper_bound_scalings(M, blocks);
     result.Delta = ComplexMatrix::Zero(M.cols(), M.rows());
     return result;
   }
+  MussvResult result;
   // Each bound stops early when it meets the other: AB13MD's first, else the lower bound first.
   if (ab13md_accepts(blocks)) {
     upper_bound_ab13md(M, blocks, result);
@@ -89,13 +85,26 @@ MussvResult mussv(const ComplexMatrix& M, const BlockStructure& blocks,
 namespace robust_detail {
 
 double mu_upper_bound(const ComplexMatrix& M, const BlockStructure& blocks) {
-  if (M.isZero(0.0)) return 0.0;
+  return mu_upper_bound_scalings(M, blocks).upper;
+}
+
+MussvResult mu_upper_bound_scalings(const ComplexMatrix& M, const BlockStructure& blocks) {
   MussvResult result;
-  if (ab13md_accepts(blocks))
+  if (M.isZero(0.0)) {
+    for (const UncertaintyBlock& block : blocks) {
+      const Eigen::Index n = block.kind == BlockKind::full_complex ? 1 : block.rows;
+      result.D.push_back(ComplexMatrix::Identity(n, n));
+      result.G.push_back(ComplexMatrix::Zero(n, n));
+    }
+    return result;
+  }
+  if (ab13md_accepts(blocks)) {
     upper_bound_ab13md(M, blocks, result);
-  else
+  } else {
     mu_upper_bound_dg(M, blocks, 0.0, result);
-  return result.upper;
+    result.method = MuUpperMethod::dg_scaling;
+  }
+  return result;
 }
 
 }  // namespace robust_detail

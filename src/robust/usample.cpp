@@ -9,22 +9,33 @@
 
 namespace quell {
 
-StateSpace instantiate(const UncertainModel& model, const std::vector<double>& values) {
+Matrix perturbation(const UncertainModel& model, const std::vector<double>& values) {
   require(values.size() == model.parameters.size(),
-          "instantiate: {} values for {} uncertain parameters", values.size(),
+          "perturbation: {} values for {} uncertain parameters", values.size(),
           model.parameters.size());
   const Eigen::Index R = model.perturbation_size();
   Matrix Delta = Matrix::Zero(R, R);
   Eigen::Index at = 0;
   for (std::size_t i = 0; i < values.size(); ++i) {
+    Delta.diagonal()
+        .segment(at, model.repetitions[i])
+        .setConstant(model.parameters[i].normalized(values[i]));
+    at += model.repetitions[i];
+  }
+  return Delta;
+}
+
+StateSpace instantiate(const UncertainModel& model, const std::vector<double>& values) {
+  require(values.size() == model.parameters.size(),
+          "instantiate: {} values for {} uncertain parameters", values.size(),
+          model.parameters.size());
+  for (std::size_t i = 0; i < values.size(); ++i) {
     const UncertainParameter& p = model.parameters[i];
     require(p.lower <= values[i] && values[i] <= p.upper,
             "instantiate: '{}' = {} is outside its range [{}, {}]", p.name, values[i], p.lower,
             p.upper);
-    Delta.diagonal().segment(at, model.repetitions[i]).setConstant(p.normalized(values[i]));
-    at += model.repetitions[i];
   }
-  return upper_lft(model.P, Delta);
+  return upper_lft(model.P, perturbation(model, values));
 }
 
 std::vector<std::vector<double>> usample(const UncertainModel& model, int count,

@@ -6,4 +6,7 @@ quell_test(test_robust
     test_uncertain_model.cpp
     test_robstab.cpp
     test_wcgain.cpp
-  DEPENDS quell::robust)
+    test_musyn.cpp
+    test_monte_carlo.cpp
+    test_two_link_robust.cpp
+  DEPENDS quell::robust quell_test_support)

@@ -34,4 +34,17 @@ inline SecondOrderSystem series_spring_chain(double k0) {
   return s;
 }
 
+// The same chain with the force at m₂ and its position twice: inputs [d; u], outputs [e; y] (a
+// channel d → e beside the loop u ← y).
+inline SecondOrderSystem series_spring_chain_with_channel(double k0) {
+  SecondOrderSystem s = series_spring_chain(k0);
+  s.F = Matrix(s.F.replicate(1, 2));
+  s.Cd = Matrix(s.Cd.replicate(2, 1));
+  s.Cv = s.Ca = Matrix::Zero(2, 3);
+  s.base_displacement = s.base_velocity = s.base_acceleration = Matrix::Zero(2, 2);
+  s.input_names = {"d", "u"};
+  s.output_names = {"e", "y"};
+  return s;
+}
+
 }  // namespace quell::testing

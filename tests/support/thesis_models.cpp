@@ -6,6 +6,7 @@
 #include "quell/io/model_file.hpp"
 #include "quell/modal/modal_import.hpp"
 #include "quell/modal/modal_state_space.hpp"
+#include "quell/modal/second_order_model.hpp"
 #include "quell_test/example_paths.hpp"
 #include "quell_test/spec_lists.hpp"
 
@@ -33,6 +34,15 @@ StateSpace two_link() {
                            inputs({"hinge_rot", "L6_disp:disturbance", "middle_rot"}),
                            outputs({"tip_disp"}), ModalDamping::uniform(kThesisZeta))
       .sys;
+}
+
+SecondOrderSystem two_link_second_order(Eigen::Index modes,
+                                        const std::vector<std::string>& output_specs) {
+  const ModalModel all = read_modal_table(example("two_link/twolink_modes.csv"));
+  const ModalModel first(all.omega().head(modes), all.dofs(), all.rows().leftCols(modes));
+  return second_order_model(first,
+                            inputs({"d=L6_disp:disturbance", "tau1=hinge_rot", "tau2=middle_rot"}),
+                            outputs(output_specs), ModalDamping::uniform(kThesisZeta));
 }
 
 StateSpace five_dof() {

@@ -57,6 +57,11 @@ UncertainModel uncertain_second_order(const SecondOrderSystem& system,
 // Throws InvalidArgument for a wrong count or a value outside its range (naming it).
 StateSpace instantiate(const UncertainModel& model, const std::vector<double>& values);
 
+// Δ = diag(δᵢ I_rᵢ), δᵢ = parameters[i].normalized(values[i]), for any values (outside the
+// ranges too, δ beyond [−1, 1]): Fu(P, Δ) is the plant at those values. Throws InvalidArgument
+// for a wrong count.
+Matrix perturbation(const UncertainModel& model, const std::vector<double>& values);
+
 // `count` sets of values drawn uniformly in the ranges from a generator seeded with `seed`
 // (MATLAB usample): instantiate() of each is a plant of the family.
 std::vector<std::vector<double>> usample(const UncertainModel& model, int count,
