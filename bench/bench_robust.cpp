@@ -121,7 +121,9 @@ void BM_MusynTwoLink(benchmark::State& state) {
     state.counters["iterations"] = double(r.history.size());
     state.counters["mu_first"] = r.history.front().peak_mu;
     state.counters["mu_best"] = r.peak_mu;
+    state.counters["mu_last"] = r.history.back().peak_mu;
     state.counters["gamma_first"] = r.history.front().gamma;
+    state.SetLabel(std::string(quell::to_string(r.stop)) + " " + r.stop_message);
   }
 }
 BENCHMARK(BM_MusynTwoLink)->Unit(benchmark::kSecond)->Iterations(1);

@@ -12,6 +12,7 @@
 
 #include "quell/analysis/freqresp.hpp"
 #include "quell/base/error.hpp"
+#include "quell/linalg/eigenvalues.hpp"
 #include "quell/linalg/minimum_phase_fit.hpp"
 #include "quell/lti/interconnect.hpp"
 #include "robust/mu_bounds.hpp"
@@ -102,14 +103,29 @@ struct Scale {
   StateSpace d, inverse;
 };
 
+// A fitted scale's poles and zeros must decay at least as fast as a tenth of the grid's lowest
+// positive frequency (the default grid starts two decades below the plant's slowest pole): slower
+// ones are not in the data, and one near the origin (a scale rising like 1/ω toward DC, as a
+// rigid mode's channel gives) becomes unstable, hence unstabilizable from u, under hinfsyn's
+// shift of the axis (measured on the 2L2JM, bench_robust.cpp: a pole at ~0 and the shift 2e-5).
+// Such a fit is repeated with the order lowered, down to a constant.
+constexpr double kSlowestScaleDecay = 0.1;
+
+bool decays_fast_enough(const Matrix& A, double rate) {
+  return A.size() == 0 || (-eigenvalues(A).real().array()).minCoeff() >= rate;
+}
+
 Scale fitted_scale(const Vector& w, const Vector& magnitude, int order) {
-  const MinimumPhaseFit f = fit_minimum_phase(w, magnitude, order);
-  require<NumericalError>(f.D != 0.0 && std::isfinite(f.D),
-                          "musyn: the fitted D scale has a zero feedthrough (not invertible)");
-  const Matrix B = f.B, C = f.C.transpose();
-  return {.d = StateSpace(f.A, B, C, Matrix::Constant(1, 1, f.D)),
-          .inverse =
-              StateSpace(f.A - B * C / f.D, B / f.D, -C / f.D, Matrix::Constant(1, 1, 1.0 / f.D))};
+  const double rate = kSlowestScaleDecay * (w(0) > 0.0 ? w(0) : w(1));
+  for (int n = order;; --n) {
+    const MinimumPhaseFit f = fit_minimum_phase(w, magnitude, n);
+    require<NumericalError>(f.D != 0.0 && std::isfinite(f.D),
+                            "musyn: the fitted D scale has a zero feedthrough (not invertible)");
+    const Matrix B = f.B, C = f.C.transpose(), Az = f.A - B * C / f.D;
+    if (n > 0 && !(decays_fast_enough(f.A, rate) && decays_fast_enough(Az, rate))) continue;
+    return {.d = StateSpace(f.A, B, C, Matrix::Constant(1, 1, f.D)),
+            .inverse = StateSpace(Az, B / f.D, -C / f.D, Matrix::Constant(1, 1, 1.0 / f.D))};
+  }
 }
 
 // diag(s[channel[0]], s[channel[1]], …, I_extra).
@@ -167,6 +183,23 @@ Design design(const StateSpace& P, const StateSpace& scaled, const BlockStructur
   return {.hinf = std::move(hinf), .mu = std::move(mu)};
 }
 
+// The D step from the last loop's μ and the K step on the scaled plant. A K step that fails on
+// scales of the chosen order is repeated with lower orders, down to constant scales (measured on
+// the 2L2JM: order-2 scales with a pole at −8.8e-4 rad/s, next to the rigid mode, left
+// hinfsyn's PBH test of that mode at 5e-11, below its 1e-10); the last failure is thrown.
+Design scaled_design(const StateSpace& P, const BlockStructure& blocks, const ScaleChannels& c,
+                     const LoopMu& mu, const Vector& w, Index nmeas, Index ncon,
+                     const MusynOptions& o) {
+  for (int order = o.order;; --order) {
+    try {
+      const StateSpace scaled = scaled_plant(P, c, mu, w, order, nmeas, ncon);
+      return design(P, scaled, blocks, w, c.count, nmeas, ncon, o.hinf);
+    } catch (const Error&) {
+      if (order == 0) throw;
+    }
+  }
+}
+
 MusynIteration iteration(const Design& d) {
   return {.gamma = d.hinf.gamma,
           .peak_mu = d.mu.peak,
@@ -179,8 +212,8 @@ MusynIteration iteration(const Design& d) {
 MusynResult musyn(const StateSpace& P, const BlockStructure& blocks, Index nmeas, Index ncon,
                   const MusynOptions& options) {
   require_inputs(P, blocks, nmeas, ncon, options);
-  const Vector w =
-      options.frequencies.size() > 0 ? options.frequencies : default_frequencies(P, kMusynGridPoints);
+  const Vector w = options.frequencies.size() > 0 ? options.frequencies
+                                                  : default_frequencies(P, kMusynGridPoints);
   const ScaleChannels channels = scale_channels(blocks);
   Design best = design(P, P, blocks, w, channels.count, nmeas, ncon, options.hinf);
   std::vector<MusynIteration> history = {iteration(best)};
@@ -189,8 +222,7 @@ MusynResult musyn(const StateSpace& P, const BlockStructure& blocks, Index nmeas
   std::string message;
   for (int k = 1; k < options.max_iterations && stop == MusynStop::max_iterations; ++k) {
     try {
-      const StateSpace scaled = scaled_plant(P, channels, best.mu, w, options.order, nmeas, ncon);
-      Design next = design(P, scaled, blocks, w, channels.count, nmeas, ncon, options.hinf);
+      Design next = scaled_design(P, blocks, channels, best.mu, w, nmeas, ncon, options);
       history.push_back(iteration(next));
       // Stalled: the peak fell by less than the tolerance (that iterate is kept if it fell).
       if (next.mu.peak >= (1.0 - options.tolerance) * best.mu.peak) stop = MusynStop::stalled;
