@@ -17,8 +17,7 @@
 #include "quell/robust/uncertain_model.hpp"
 #include "quell/robust/wcgain.hpp"
 #include "quell_test/modal_models.hpp"
-#include "quell_test/robust_performance_plant.hpp"
-#include "quell_test/thesis_models.hpp"
+#include "quell_test/two_link_uncertain.hpp"
 
 namespace {
 
@@ -92,31 +91,15 @@ void BM_WcgainChain(benchmark::State& state) {
 }
 BENCHMARK(BM_WcgainChain)->Arg(3)->Arg(10)->Unit(benchmark::kMillisecond);
 
-// The 2L2JM design model (4 modes, 8 states) with the payload at the tip (pattern φ_tip φ_tipᵀ in
-// modal coordinates, mass-normalized modes) and mode 2's stiffness ω₂² = 1 ± 50 % uncertain, for
-// Δ = diag(δ_payload, δ_k2, Δp): Δp [d̃; n] ← [250·tip; 0.5·τ] (4 mm of tip per 10 N; 2 N·m),
-// noise 10 µm on the tip and 1e-4 rad on the angles.
+// The 2L2JM design model (4 modes, 8 states) of quell_test/two_link_uncertain.hpp, D scales of
+// order 4 fitted on 0.1–1e4 rad/s (the default grid, from 1e-3 rad/s, leaves only constant
+// scales: docs/robust.md).
 void BM_MusynTwoLink(benchmark::State& state) {
-  const quell::SecondOrderSystem arm = quell::testing::two_link_second_order(
-      4, {"e=tip_disp", "tip=tip_disp", "theta1=hinge_rot", "theta2=middle_rot"});
-  const quell::Matrix tip = arm.Cd.row(0);
-  const quell::UncertainModel plant = quell::uncertain_second_order(
-      arm, {{.parameter = quell::uncertain_range("payload", 0.0, 0.0, 0.2),
-             .target = quell::AffineTarget::mass,
-             .pattern = tip.transpose() * tip},
-            {.parameter = quell::uncertain_range("k2", 1.0, 0.5, 1.5),
-             .target = quell::AffineTarget::stiffness,
-             .pattern = quell::Matrix(quell::Vector::Unit(arm.n(), 1) *
-                                      quell::Vector::Unit(arm.n(), 1).transpose())}});
-  const quell::StateSpace P = quell::testing::robust_performance_plant(
-      plant, 1, 1,
-      {.We = quell::Vector::Constant(1, 250.0),
-       .Wu = quell::Vector::Constant(2, 0.5),
-       .Wn = (quell::Vector(3) << 1e-5, 1e-4, 1e-4).finished(),
-       .disturbance_scale = 10.0});
-  const BlockStructure blocks = quell::parse_block_structure("-1,0;-1,0;4,3");
+  const quell::StateSpace P = quell::testing::two_link_performance_plant(4);
+  const BlockStructure blocks = quell::parse_block_structure(quell::testing::kTwoLinkBlocks);
   for (auto _ : state) {
-    const quell::MusynResult r = quell::musyn(P, blocks, 3, 2);
+    const quell::MusynResult r = quell::musyn(
+        P, blocks, 3, 2, {.frequencies = quell::logspace_frequencies(0.1, 1e4, 100), .order = 4});
     benchmark::DoNotOptimize(r.peak_mu);
     state.counters["iterations"] = double(r.history.size());
     state.counters["mu_first"] = r.history.front().peak_mu;

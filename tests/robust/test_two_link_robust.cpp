@@ -13,12 +13,15 @@
 
 #include "quell/analysis/freqresp.hpp"
 #include "quell/analysis/poles.hpp"
+#include "quell/control/hinfsyn.hpp"
 #include "quell/lti/interconnect.hpp"
 #include "quell/robust/monte_carlo.hpp"
+#include "quell/robust/musyn.hpp"
 #include "quell/robust/robstab.hpp"
 #include "quell/robust/wcgain.hpp"
 #include "quell_test/thesis_designs.hpp"
 #include "quell_test/thesis_models.hpp"
+#include "quell_test/two_link_uncertain.hpp"
 
 namespace quell {
 namespace {
@@ -26,17 +29,6 @@ namespace {
 constexpr Eigen::Index kModes = 20;  // the full-order 40-state plant
 // The LFT is exact: its response agrees with the rebuilt model to rounding.
 constexpr double kLftExact = 1e-9;
-
-UncertainModel uncertain_two_link(const SecondOrderSystem& arm) {
-  const Matrix tip = arm.Cd.row(0);
-  const Vector mode2 = Vector::Unit(arm.n(), 1);
-  return uncertain_second_order(arm, {{.parameter = uncertain_range("payload", 0.0, 0.0, 0.2),
-                                       .target = AffineTarget::mass,
-                                       .pattern = tip.transpose() * tip},
-                                      {.parameter = uncertain_range("k2", 1.0, 0.5, 1.5),
-                                       .target = AffineTarget::stiffness,
-                                       .pattern = mode2 * mode2.transpose()}});
-}
 
 // M q̈ + C q̇ + K q = F u, y = Cd q as [q; q̇] by hand.
 StateSpace first_order(const Matrix& M, const Matrix& C, const Matrix& K, const Matrix& F,
@@ -55,7 +47,7 @@ StateSpace first_order(const Matrix& M, const Matrix& C, const Matrix& K, const 
 
 TEST(TwoLinkRobust, PayloadLftEqualsTheRebuiltModalModel) {
   const SecondOrderSystem arm = testing::two_link_second_order(kModes, {"tip=tip_disp"});
-  const UncertainModel plant = uncertain_two_link(arm);
+  const UncertainModel plant = testing::uncertain_two_link(arm);
   const Vector w = logspace_frequencies(0.1, 1e4, 60);
   for (const std::vector<double>& p : usample(plant, 5, 11)) {
     const Matrix tip = arm.Cd.row(0);
@@ -86,8 +78,8 @@ double destabilizing_value(Loop loop, double stable, double unstable) {
 
 TEST(TwoLinkRobust, TodaysRollOffDesignIsNotRobustToThePayload) {
   const testing::ThesisDesign design = testing::two_link_hinf();
-  const UncertainModel plant =
-      uncertain_two_link(testing::two_link_second_order(kModes, {"e=tip_disp", "tip=tip_disp"}));
+  const UncertainModel plant = testing::uncertain_two_link(
+      testing::two_link_second_order(kModes, {"e=tip_disp", "tip=tip_disp"}));
   const StateSpace& K = design.controller;  // u = K y; monte_carlo takes u = −K y
   const auto loop = [&](double payload, double k2) {
     return lft(subsystem(instantiate(plant, {payload, k2}), {1}, {1, 2}), K);
@@ -112,6 +104,29 @@ TEST(TwoLinkRobust, TodaysRollOffDesignIsNotRobustToThePayload) {
   // uniform samples is near their product, within 4 standard deviations of a binomial.
   const double p = (payload / 0.2) * (k2 - 0.5);
   EXPECT_NEAR(ranges.stable_fraction(), p, 4.0 * std::sqrt(p * (1 - p) / 200));
+}
+
+// The D–K design on the 4-mode model (two_link_performance_plant), D scales of order 4 on
+// 0.1–1e4 rad/s, against the H∞ design of the same weights: robstab of both loops (its own grid,
+// refined peaks) confirms the lower peak μ; both are then closed around the 20-mode plant.
+TEST(TwoLinkRobust, MusynLowersPeakMuOfTheDesignModel) {
+  const StateSpace P = testing::two_link_performance_plant(4);
+  const BlockStructure blocks = parse_block_structure(testing::kTwoLinkBlocks);
+  const MusynResult r =
+      musyn(P, blocks, 3, 2, {.frequencies = logspace_frequencies(0.1, 1e4, 100), .order = 4});
+  for (const MusynIteration& it : r.history)
+    std::cout << "2L2JM D-K: gamma " << it.gamma << ", peak mu " << it.peak_mu << " at "
+              << it.peak_frequency << " rad/s, " << it.controller_states << " states\n";
+  ASSERT_GE(r.best, 1u);
+  const StateSpace K0 = hinfsyn(P, 3, 2).K;
+  const RobustStabilityMargin nominal = robstab(lft(P, K0), blocks);
+  const RobustStabilityMargin dk = robstab(lft(P, r.K), blocks);
+  std::cout << "2L2JM robust-performance margin: H-inf " << nominal.lower << ", D-K " << dk.lower
+            << "\n";
+  EXPECT_GT(dk.lower, nominal.lower);
+  const StateSpace full = testing::two_link_performance_plant(kModes);
+  std::cout << "on the 20-mode plant: H-inf loop " << to_string(stability(lft(full, K0)))
+            << ", D-K loop " << to_string(stability(lft(full, r.K))) << "\n";
 }
 
 }  // namespace
