@@ -3,7 +3,9 @@
 // scalars (AB13MD with G, the lower bound's real sweeps), and repeated scalars (quell's own D/G
 // minimization) — and mussv of one constant matrix per structure. Target (issue 19): < 1 s for
 // the 200 frequencies. wcgain of an n-mass chain (a spring and a lumped mass uncertain, position
-// feedback) on its default grid.
+// feedback) on its default grid. musyn (D–K iteration) of the 2L2JM's first four modes with an
+// uncertain tip payload (0–0.2 kg) and mode-2 (hinge-2) stiffness ±50 %, tip and joint angles
+// measured: issue 19's target is under 60 s.
 #include <benchmark/benchmark.h>
 
 #include <random>
@@ -11,9 +13,11 @@
 #include "quell/analysis/freqresp.hpp"
 #include "quell/robust/mussv.hpp"
 #include "quell/robust/mussv_frequency.hpp"
+#include "quell/robust/musyn.hpp"
 #include "quell/robust/uncertain_model.hpp"
 #include "quell/robust/wcgain.hpp"
 #include "quell_test/modal_models.hpp"
+#include "quell_test/two_link_uncertain.hpp"
 
 namespace {
 
@@ -86,5 +90,25 @@ void BM_WcgainChain(benchmark::State& state) {
   state.counters["gap"] = gap;
 }
 BENCHMARK(BM_WcgainChain)->Arg(3)->Arg(10)->Unit(benchmark::kMillisecond);
+
+// The 2L2JM design model (4 modes, 8 states) of quell_test/two_link_uncertain.hpp, D scales of
+// order 4 fitted on 0.1–1e4 rad/s (the default grid, from 1e-3 rad/s, leaves only constant
+// scales: docs/robust.md).
+void BM_MusynTwoLink(benchmark::State& state) {
+  const quell::StateSpace P = quell::testing::two_link_performance_plant(4);
+  const BlockStructure blocks = quell::parse_block_structure(quell::testing::kTwoLinkBlocks);
+  for (auto _ : state) {
+    const quell::MusynResult r = quell::musyn(
+        P, blocks, 3, 2, {.frequencies = quell::logspace_frequencies(0.1, 1e4, 100), .order = 4});
+    benchmark::DoNotOptimize(r.peak_mu);
+    state.counters["iterations"] = double(r.history.size());
+    state.counters["mu_first"] = r.history.front().peak_mu;
+    state.counters["mu_best"] = r.peak_mu;
+    state.counters["mu_last"] = r.history.back().peak_mu;
+    state.counters["gamma_first"] = r.history.front().gamma;
+    state.SetLabel(std::string(quell::to_string(r.stop)) + " " + r.stop_message);
+  }
+}
+BENCHMARK(BM_MusynTwoLink)->Unit(benchmark::kSecond)->Iterations(1);
 
 }  // namespace

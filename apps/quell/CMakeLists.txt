@@ -33,6 +33,7 @@ add_library(quell_cli OBJECT
   cmd_update.cpp
   cmd_sweep.cpp
   uncertain_plant_input.cpp
+  cmd_musyn.cpp
 
   interrupt_cleanup.cpp
   cmd_schedule.cpp

@@ -75,6 +75,7 @@ constexpr std::array kFamilies{
     CommandFamily{"ident modes", quell::cli::add_ident_commands},
     CommandFamily{"schedule", quell::cli::add_schedule_command},
     CommandFamily{"pil", quell::cli::add_pil_command},
+    CommandFamily{"musyn", quell::cli::add_musyn_command},
 };
 
 std::vector<std::string> split_names(std::string_view names) {
