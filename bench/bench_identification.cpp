@@ -1,15 +1,22 @@
 // Benchmarks of the identification module: the eigensystem realization of a hammer-test-like
 // record (10 lightly damped modes, 1 input, 3 sensors); n4sid of issue 22's speed target (10
-// states from 1e5 samples of 2 inputs and 3 outputs, < 1 s) and the stabilization diagram of it.
+// states from 1e5 samples of 2 inputs and 3 outputs, < 1 s), of the same record as two
+// experiments, and the stabilization diagram of it; vector fitting of a measured FRF; the data
+// handling before identification (decimation, clipping and outlier checks).
 #include <benchmark/benchmark.h>
 
+#include <Eigen/LU>
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <vector>
 
 #include "quell/identification/era.hpp"
 #include "quell/identification/n4sid.hpp"
 #include "quell/identification/stabilization_diagram.hpp"
+#include "quell/identification/vector_fitting.hpp"
+#include "quell/signal/decimate.hpp"
+#include "quell/signal/sample_checks.hpp"
 #include "quell/simulation/time_response.hpp"
 
 namespace {
@@ -85,5 +92,70 @@ void BM_StabilizationDiagram(benchmark::State& state) {
     benchmark::DoNotOptimize(quell::stabilization_diagram(r.u, r.y, 0.002, 2, state.range(0)));
 }
 BENCHMARK(BM_StabilizationDiagram)->Arg(16)->Unit(benchmark::kMillisecond);
+
+// The noise-free record (IB01AD's Cholesky factorization fails on it and QR is used: the slow
+// case of issue 22, 19 s for orders 2..16 when each order compressed the data again).
+void BM_StabilizationDiagramNoiseFree(benchmark::State& state) {
+  SubspaceRecord r = subspace_record(20000);
+  std::mt19937 rng(2);
+  std::normal_distribution<double> normal;
+  const quell::StateSpace sys(sampled_modes(5),
+                              quell::Matrix::NullaryExpr(10, 2, [&] { return normal(rng); }),
+                              quell::Matrix::NullaryExpr(3, 10, [&] { return normal(rng); }),
+                              quell::Matrix::Zero(3, 2), 0.002);
+  r.y = quell::lsim(sys, r.u, quell::Vector::LinSpaced(20000, 0.0, 0.002 * 19999.0)).y;
+  for (auto _ : state)
+    benchmark::DoNotOptimize(quell::stabilization_diagram(r.u, r.y, 0.002, 2, 16));
+}
+BENCHMARK(BM_StabilizationDiagramNoiseFree)->Unit(benchmark::kMillisecond);
+
+// The 1e5-sample record as two experiments of 5e4 (IB01AD's sequential batches).
+void BM_N4sidTwoExperiments(benchmark::State& state) {
+  const SubspaceRecord r = subspace_record(100000);
+  const std::vector<quell::Matrix> u{r.u.topRows(50000), r.u.bottomRows(50000)};
+  const std::vector<quell::Matrix> y{r.y.topRows(50000), r.y.bottomRows(50000)};
+  for (auto _ : state) benchmark::DoNotOptimize(quell::n4sid(u, y, 0.002, {.order = 10}));
+}
+BENCHMARK(BM_N4sidTwoExperiments)->Unit(benchmark::kMillisecond);
+
+// A measured FRF's size: 10 modes (20 poles) at 2049 frequencies to the Nyquist frequency of
+// 500 Hz, 3 sensors (the hammer record's system), fitted in the z-domain.
+void BM_VectorFitting(benchmark::State& state) {
+  std::mt19937 rng(1);
+  std::normal_distribution<double> normal;
+  const quell::Matrix A = sampled_modes(10);
+  const quell::Matrix B = quell::Matrix::NullaryExpr(20, 1, [&] { return normal(rng); });
+  const quell::Matrix C = quell::Matrix::NullaryExpr(3, 20, [&] { return normal(rng); });
+  const quell::Vector w = std::numbers::pi / 0.002 * quell::Vector::LinSpaced(2049, 0.0, 1.0);
+  std::vector<quell::ComplexMatrix> response;
+  for (const double wk : w) {
+    const quell::Complex z = std::polar(1.0, wk * 0.002);
+    const quell::ComplexMatrix resolvent =
+        (z * quell::ComplexMatrix::Identity(20, 20) - A.cast<quell::Complex>()).inverse();
+    response.push_back(C.cast<quell::Complex>() * resolvent * B.cast<quell::Complex>());
+  }
+  for (auto _ : state)
+    benchmark::DoNotOptimize(quell::vector_fitting(w, response, {.order = 20, .Ts = 0.002}));
+}
+BENCHMARK(BM_VectorFitting)->Unit(benchmark::kMillisecond);
+
+// 1e5 samples of 3 channels: decimation by 4, the clipping and the outlier checks.
+void BM_DataHandling(benchmark::State& state) {
+  const SubspaceRecord r = subspace_record(100000);
+  for (auto _ : state) {
+    switch (state.range(0)) {
+      case 0:
+        benchmark::DoNotOptimize(quell::decimate(r.y, 4));
+        break;
+      case 1:
+        benchmark::DoNotOptimize(quell::find_clipping(r.y));
+        break;
+      default:
+        benchmark::DoNotOptimize(quell::find_outliers(r.y));
+        break;
+    }
+  }
+}
+BENCHMARK(BM_DataHandling)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
 
 }  // namespace

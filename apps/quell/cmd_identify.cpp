@@ -3,13 +3,17 @@
 // records by subspace identification; quell ident DATA --inputs ... --outputs ...: the same from
 // named columns of one record (issue 22's contract). All print the singular values that show the
 // order and the modal frequencies and damping of the identified model. quell modes DATA ...
-// --orders A:B: the stabilization diagram over those orders and the modes it selects.
+// --orders A:B: the stabilization diagram over those orders and the modes it selects. Both take
+// several records (experiments), check the samples for clipping and outliers (a warning), and
+// resample, detrend and decimate them on request. quell fitfrf FRF: a rational model fitted to a
+// frequency response table (tfestimate's) by vector fitting.
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <numbers>
 
@@ -19,9 +23,14 @@
 #include "quell/identification/era.hpp"
 #include "quell/identification/n4sid.hpp"
 #include "quell/identification/stabilization_diagram.hpp"
+#include "quell/identification/vector_fitting.hpp"
+#include "quell/io/csv.hpp"
 #include "quell/io/json_value.hpp"
 #include "quell/io/model_file.hpp"
 #include "quell/io/time_series_file.hpp"
+#include "quell/signal/decimate.hpp"
+#include "quell/signal/detrend.hpp"
+#include "quell/signal/sample_checks.hpp"
 
 namespace quell::cli {
 namespace {
@@ -34,9 +43,18 @@ struct N4sidCommandOptions {
   bool json = false;
 };
 
-struct IdentCommandOptions {
-  std::string data;
+// The records of ident and modes and their handling, applied in this order: the checks of the
+// raw samples, --resample, --detrend, --decimate.
+struct RecordOptions {
+  std::vector<std::string> data;  // one file per experiment
   std::vector<std::string> inputs, outputs;
+  double resample = 0.0;  // Hz; 0: the samples must be uniform
+  std::string detrend;    // "", mean or linear
+  Eigen::Index decimate = 1;
+};
+
+struct IdentCommandOptions {
+  RecordOptions records;
   std::string order = "auto";
   std::string method = "n4sid";
   Eigen::Index block_rows = 0;
@@ -45,11 +63,21 @@ struct IdentCommandOptions {
 };
 
 struct ModesCommandOptions {
-  std::string data;
-  std::vector<std::string> inputs, outputs;
+  RecordOptions records;
   std::string orders = "2:30";
   std::string method = "n4sid";
   Eigen::Index block_rows = 0;
+  bool json = false;
+};
+
+struct FitFrfCommandOptions {
+  std::string frf;
+  std::vector<std::string> outputs;
+  VectorFittingOptions fit;
+  double fs = 0.0;
+  double fmin = 0.0, fmax = std::numeric_limits<double>::infinity();  // Hz
+  std::string weight = "uniform";
+  std::string output;
   bool json = false;
 };
 
@@ -169,16 +197,138 @@ std::pair<Eigen::Index, Eigen::Index> orders_of(const std::string& text) {
   return {first, last};
 }
 
+// "sample 28" or "samples 28, 29, 30, ... (47 in all)": 1-based rows of the record.
+std::string sample_list(const std::vector<Eigen::Index>& samples) {
+  constexpr std::size_t kShown = 5;
+  std::vector<Eigen::Index> shown;
+  for (std::size_t k = 0; k < std::min(samples.size(), kShown); ++k)
+    shown.push_back(samples[k] + 1);
+  if (samples.size() == 1) return fmt::format("sample {}", shown[0]);
+  return fmt::format(
+      "samples {}{}", fmt::join(shown, ", "),
+      samples.size() > kShown ? fmt::format(", ... ({} in all)", samples.size()) : std::string());
+}
+
+// Warnings on stderr for clipped samples of the used columns and outliers of the outputs (an
+// input may be a hammer's impulse, an outlier by design).
+void warn_about_samples(const TimeSeries& record, const RecordOptions& options,
+                        const std::string& path) {
+  for (const auto& [names, flag] :
+       {std::pair{&options.inputs, "--inputs"}, std::pair{&options.outputs, "--outputs"}})
+    for (const ClippedSamples& c : find_clipping(columns_of(record, *names, flag, path)))
+      fmt::print(stderr,
+                 "quell: warning: {}: column '{}' sits at its extreme value {} for {} in runs of "
+                 "{} or more: clipped? a model identified from it may be wrong\n",
+                 path, (*names)[std::size_t(c.column)], c.level, sample_list(c.samples),
+                 kClippingRun);
+  const Matrix outputs = columns_of(record, options.outputs, "--outputs", path);
+  const HampelOptions hampel;
+  for (const Outliers& o : find_outliers(outputs, hampel))
+    fmt::print(stderr,
+               "quell: warning: {}: column '{}' has {} outlier(s), more than {} scales (1.4826 "
+               "MAD) from the median of the {} samples around: {}\n",
+               path, options.outputs[std::size_t(o.column)], o.samples.size(), hampel.threshold,
+               2 * hampel.half_window + 1, sample_list(o.samples));
+}
+
+struct Experiments {
+  std::vector<Matrix> u, y;
+  double Ts = 0.0;
+};
+
+// Each record read, checked and handled; the experiments must share their sample time.
+Experiments experiments_of(const RecordOptions& options) {
+  Experiments experiments;
+  for (const std::string& path : options.data) {
+    TimeSeries record = read_time_series(path);
+    warn_about_samples(record, options, path);
+    if (options.resample > 0.0) record = resample_uniform(record, options.resample);
+    double Ts = sample_time(record, path);
+    Matrix u = columns_of(record, options.inputs, "--inputs", path);
+    Matrix y = columns_of(record, options.outputs, "--outputs", path);
+    if (!options.detrend.empty()) {
+      const Trend trend = parse_trend(options.detrend);
+      u = detrend(u, trend);
+      y = detrend(y, trend);
+    }
+    if (options.decimate > 1) {
+      u = decimate(u, options.decimate);
+      y = decimate(y, options.decimate);
+      Ts *= double(options.decimate);
+    }
+    require(experiments.u.empty() || std::abs(Ts - experiments.Ts) <= 1e-6 * experiments.Ts,
+            "{}: sample time {} s, but {} has {} s: the experiments must share one", path, Ts,
+            options.data[0], experiments.Ts);
+    experiments.Ts = Ts;
+    experiments.u.push_back(std::move(u));
+    experiments.y.push_back(std::move(y));
+  }
+  return experiments;
+}
+
 void run_ident(const IdentCommandOptions& options) {
-  const TimeSeries record = read_time_series(options.data);
-  const Matrix u = columns_of(record, options.inputs, "--inputs", options.data);
-  const Matrix y = columns_of(record, options.outputs, "--outputs", options.data);
+  const Experiments data = experiments_of(options.records);
   N4sidOptions settings;
   settings.method = method_of(options.method);
   settings.order = order_of(options.order);
   settings.block_rows = options.block_rows;
-  const IdentifiedModel r = n4sid(u, y, sample_time(record, options.data), settings);
+  const IdentifiedModel r = n4sid(data.u, data.y, data.Ts, settings);
   report(r.model, r.singular_values, r.order, options.output, options.json);
+}
+
+// The frequency response table: f (Hz), then NAME_re, NAME_im (and tfestimate's NAME_coherence)
+// per output; `outputs` picks names (default: every NAME with both parts).
+void run_fitfrf(const FitFrfCommandOptions& options) {
+  const TimeSeries table = read_csv(options.frf, "f");
+  std::vector<std::string> outputs = options.outputs;
+  if (outputs.empty())
+    for (const std::string& name : table.names())
+      if (name.size() > 3 && name.ends_with("_re"))
+        outputs.push_back(name.substr(0, name.size() - 3));
+  require(!outputs.empty(), "{}: no NAME_re, NAME_im columns (the columns are: f, {})", options.frf,
+          fmt::join(table.names(), ", "));
+  require(options.fmin < options.fmax, "--fmin {} Hz must be below --fmax {} Hz", options.fmin,
+          options.fmax);
+  std::vector<ComplexMatrix> response;
+  std::vector<double> f;
+  for (std::size_t i = 0; i < outputs.size(); ++i) {
+    const Matrix parts =
+        columns_of(table, {outputs[i] + "_re", outputs[i] + "_im"}, "--outputs", options.frf);
+    for (Eigen::Index k = 0, row = 0; k < table.samples(); ++k) {
+      if (table.t()(k) < options.fmin || table.t()(k) > options.fmax) continue;
+      if (i == 0) {
+        f.push_back(table.t()(k));
+        response.emplace_back(Eigen::Index(outputs.size()), 1);
+      }
+      response[std::size_t(row++)](Eigen::Index(i)) = Complex(parts(k, 0), parts(k, 1));
+    }
+  }
+  VectorFittingOptions fit = options.fit;
+  fit.Ts = options.fs > 0.0 ? 1.0 / options.fs : 0.0;
+  fit.weight = options.weight == "relative" ? VectorFittingWeight::inverse_magnitude
+                                            : VectorFittingWeight::uniform;
+  const VectorFittingResult r = vector_fitting(
+      2 * std::numbers::pi * Eigen::Map<const Vector>(f.data(), Eigen::Index(f.size())), response,
+      fit);
+  if (!options.output.empty()) write_model(r.model, options.output);
+  nlohmann::json modes = nlohmann::json::array();
+  for (const PoleDamping& p : damp(r.model))
+    if (p.pole.imag() >= 0.0)
+      modes.push_back({{"frequency_hz", json_number(p.natural_frequency / (2 * std::numbers::pi))},
+                       {"damping", json_number(p.damping)}});
+  if (options.json)
+    return print_json({{"order", fit.order},
+                       {"Ts", fit.Ts},
+                       {"iterations", r.iterations},
+                       {"converged", r.converged},
+                       {"rms_error", json_number(r.rms_error)},
+                       {"relative_error", json_number(r.relative_error)},
+                       {"modes", modes}});
+  fmt::print("vector fitting: {} poles, {} iterations ({}), relative error {:.3g}\n", fit.order,
+             r.iterations, r.converged ? "converged" : "NOT converged", r.relative_error);
+  for (const auto& mode : modes)
+    fmt::print("{:>14.6g} Hz  damping {:.6g}\n", mode["frequency_hz"].get<double>(),
+               mode["damping"].get<double>());
 }
 
 nlohmann::json mode_json(const IdentifiedMode& mode) {
@@ -214,11 +364,9 @@ nlohmann::json diagram_json(const StabilizationDiagram& diagram) {
 
 void run_modes(const ModesCommandOptions& options) {
   const auto [first, last] = orders_of(options.orders);
-  const TimeSeries record = read_time_series(options.data);
-  const Matrix u = columns_of(record, options.inputs, "--inputs", options.data);
-  const Matrix y = columns_of(record, options.outputs, "--outputs", options.data);
+  const Experiments data = experiments_of(options.records);
   const StabilizationDiagram diagram = stabilization_diagram(
-      u, y, sample_time(record, options.data), first, last,
+      data.u, data.y, data.Ts, first, last,
       {.method = method_of(options.method), .block_rows = options.block_rows});
   if (options.json) return print_json(diagram_json(diagram));
   fmt::print(
@@ -241,6 +389,32 @@ void run_modes(const ModesCommandOptions& options) {
 constexpr const char* kReportJson =
     "print {\"order\", \"Ts\", \"singular_values\", \"modes\": [{\"frequency_hz\", "
     "\"damping\"}]}";
+
+// DATA... and the data handling options of ident and modes.
+void add_record_options(CLI::App& command, RecordOptions& records) {
+  command
+      .add_option("DATA", records.data,
+                  "time series: t, then named input and output columns; several files are "
+                  "experiments of one model")
+      ->required();
+  command.add_option("--inputs", records.inputs, "input columns, comma-separated")
+      ->delimiter(',')
+      ->required();
+  command.add_option("--outputs", records.outputs, "output columns, comma-separated")
+      ->delimiter(',')
+      ->required();
+  command
+      .add_option("--resample", records.resample,
+                  "resample uneven samples onto a uniform grid at this rate, Hz (linear "
+                  "interpolation)")
+      ->check(CLI::PositiveNumber);
+  command.add_option("--detrend", records.detrend, "remove each column's mean or linear trend")
+      ->check(CLI::IsMember({"mean", "linear"}));
+  command
+      .add_option("--decimate", records.decimate,
+                  "keep every R-th sample after a zero-phase anti-alias FIR (fir1(30, 1/R))")
+      ->check(CLI::PositiveNumber);
+}
 
 }  // namespace
 
@@ -295,15 +469,8 @@ void add_n4sid_command(CLI::App& app) {
 void add_ident_commands(CLI::App& app) {
   auto options = std::make_shared<IdentCommandOptions>();
   CLI::App* command = app.add_subcommand(
-      "ident", "subspace identification: a discrete model from named columns of one record");
-  command->add_option("DATA", options->data, "time series: t, then named input and output columns")
-      ->required();
-  command->add_option("--inputs", options->inputs, "input columns, comma-separated")
-      ->delimiter(',')
-      ->required();
-  command->add_option("--outputs", options->outputs, "output columns, comma-separated")
-      ->delimiter(',')
-      ->required();
+      "ident", "subspace identification: a discrete model from named columns of records");
+  add_record_options(*command, options->records);
   command->add_option("--order", options->order,
                       "states, or auto (default: the largest gap of the singular values)");
   command->add_option("--method", options->method, "n4sid (default) or moesp")
@@ -319,14 +486,7 @@ void add_ident_commands(CLI::App& app) {
   auto modes = std::make_shared<ModesCommandOptions>();
   CLI::App* diagram = app.add_subcommand(
       "modes", "modal parameters: a stabilization diagram over model orders and its stable modes");
-  diagram->add_option("DATA", modes->data, "time series: t, then named input and output columns")
-      ->required();
-  diagram->add_option("--inputs", modes->inputs, "input columns, comma-separated")
-      ->delimiter(',')
-      ->required();
-  diagram->add_option("--outputs", modes->outputs, "output columns, comma-separated")
-      ->delimiter(',')
-      ->required();
+  add_record_options(*diagram, modes->records);
   diagram->add_option("--orders", modes->orders, "model orders MIN:MAX (default 2:30)");
   diagram->add_option("--method", modes->method, "n4sid (default) or moesp")
       ->check(CLI::IsMember({"n4sid", "moesp"}));
@@ -341,6 +501,38 @@ void add_ident_commands(CLI::App& app) {
       "\"stable_shape\", \"stable\"}]}], \"selected\": [{..., \"stable_orders\", "
       "\"shape\"}]}");
   diagram->callback([modes] { run_modes(*modes); });
+
+  auto fit = std::make_shared<FitFrfCommandOptions>();
+  CLI::App* frf = app.add_subcommand(
+      "fitfrf", "vector fitting: a rational state-space model of a frequency response table");
+  frf->add_option("FRF", fit->frf,
+                  "CSV: f (Hz), then NAME_re, NAME_im per output (quell tfestimate -o)")
+      ->required();
+  frf->add_option("--order", fit->fit.order, "poles of the model (the states per input)")
+      ->required()
+      ->check(CLI::PositiveNumber);
+  frf->add_option("--outputs", fit->outputs,
+                  "output names (NAME for NAME_re, NAME_im), comma-separated (default: all)")
+      ->delimiter(',');
+  frf->add_option("--fs", fit->fs,
+                  "sample rate of the measured data, Hz: a discrete model at Ts = 1/fs "
+                  "(default: continuous)")
+      ->check(CLI::PositiveNumber);
+  frf->add_option("--fmin", fit->fmin, "fit the frequencies from this one, Hz (default: all)");
+  frf->add_option("--fmax", fit->fmax, "fit the frequencies up to this one, Hz (default: all)");
+  frf->add_option("--weight", fit->weight,
+                  "uniform (absolute error, default) or relative (1/|H|: low peaks count alike)")
+      ->check(CLI::IsMember({"uniform", "relative"}));
+  frf->add_option("--iterations", fit->fit.max_iterations, "pole relocations at most (50)")
+      ->check(CLI::PositiveNumber);
+  frf->add_flag(
+      "--no-feedthrough", [fit](std::int64_t) { fit->fit.feedthrough = false; },
+      "fit a strictly proper model (D = 0)");
+  frf->add_option("-o,--output", fit->output, "fitted model file (.mat or .json)");
+  frf->add_flag("--json", fit->json,
+                "print {\"order\", \"Ts\", \"iterations\", \"converged\", \"rms_error\", "
+                "\"relative_error\", \"modes\": [{\"frequency_hz\", \"damping\"}]}");
+  frf->callback([fit] { run_fitfrf(*fit); });
 }
 
 }  // namespace quell::cli

@@ -36,7 +36,7 @@ void add_d2c_commands(CLI::App& app);      // d2c, d2d
 void add_dss_command(CLI::App& app);
 void add_era_command(CLI::App& app);
 void add_n4sid_command(CLI::App& app);
-void add_ident_commands(CLI::App& app);   // ident, modes
+void add_ident_commands(CLI::App& app);   // ident, modes, fitfrf
 void add_robust_commands(CLI::App& app);  // mussv, robstab, wcgain
 void add_update_command(CLI::App& app);
 void add_sweep_command(CLI::App& app);  // sweep (export, merge)

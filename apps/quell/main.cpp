@@ -72,7 +72,7 @@ constexpr std::array kFamilies{
     CommandFamily{"mussv robstab wcgain", quell::cli::add_robust_commands},
     CommandFamily{"update", quell::cli::add_update_command},
     CommandFamily{"sweep", quell::cli::add_sweep_command},
-    CommandFamily{"ident modes", quell::cli::add_ident_commands},
+    CommandFamily{"ident modes fitfrf", quell::cli::add_ident_commands},
 };
 
 std::vector<std::string> split_names(std::string_view names) {

@@ -1,10 +1,11 @@
 # The identification module (issue 22): models from measurements — the eigensystem realization
 # algorithm from Markov parameters, subspace identification (N4SID, MOESP) from input-output
-# records.
+# records, vector fitting of frequency responses.
 quell_module(identification
   SOURCES
     era.cpp
     n4sid.cpp
     modal_parameters.cpp
     stabilization_diagram.cpp
+    vector_fitting.cpp
   DEPENDS quell::lti quell::modal)

@@ -1,7 +1,7 @@
 // Stabilization diagram and the selection of the physical modes (Peeters & De Roeck, J. Dyn.
-// Sys. Meas. Control 123, 2001, §5): n4sid at each order, each pole compared with the nearest
-// pole (in frequency) of the previous order; the stable poles grouped by frequency over the
-// orders, a group stable at most orders a physical mode.
+// Sys. Meas. Control 123, 2001, §5): n4sid at each order (one compression of the data), each pole
+// compared with the nearest pole (in frequency) of the previous order; the stable poles grouped by
+// frequency over the orders, a group stable at most orders a physical mode.
 #include "quell/identification/stabilization_diagram.hpp"
 
 #include <algorithm>
@@ -95,22 +95,30 @@ StabilizationDiagram stabilization_diagram(const Matrix& u, const Matrix& y, dou
                                            Index min_order, Index max_order,
                                            const N4sidOptions& options,
                                            const StabilizationCriteria& criteria) {
+  return stabilization_diagram(std::span<const Matrix>(&u, 1), std::span<const Matrix>(&y, 1), Ts,
+                               min_order, max_order, options, criteria);
+}
+
+StabilizationDiagram stabilization_diagram(std::span<const Matrix> u, std::span<const Matrix> y,
+                                           double Ts, Index min_order, Index max_order,
+                                           const N4sidOptions& options,
+                                           const StabilizationCriteria& criteria) {
   require(min_order >= 1 && min_order < max_order,
           "stabilization_diagram: expected orders 1 <= min < max, got {}..{}", min_order,
           max_order);
   require_criteria(criteria);
-  N4sidOptions settings = options;
-  settings.order = max_order;
-  settings.block_rows = n4sid_block_rows(settings, y.rows(), u.cols(), y.cols());
   StabilizationDiagram diagram;
-  diagram.block_rows = settings.block_rows;
   std::vector<IdentifiedMode> previous;
-  for (Index order = min_order; order <= max_order; ++order) {
-    settings.order = order;
-    std::vector<IdentifiedMode> modes = modal_parameters(n4sid(u, y, Ts, settings).model);
-    diagram.orders.push_back({order, classify(modes, previous, criteria)});
+  for (const IdentifiedModel& identified : n4sid_orders(u, y, Ts, min_order, max_order, options)) {
+    std::vector<IdentifiedMode> modes = modal_parameters(identified.model);
+    diagram.orders.push_back({identified.order, classify(modes, previous, criteria)});
     previous = std::move(modes);
   }
+  Index samples = 0;
+  for (const Matrix& record : y) samples += record.rows();
+  diagram.block_rows = n4sid_block_rows(
+      {.method = options.method, .order = max_order, .block_rows = options.block_rows}, samples,
+      u[0].cols(), y[0].cols());
   diagram.selected = select_modes(diagram.orders, criteria);
   return diagram;
 }

@@ -86,11 +86,12 @@ std::optional<double> number(std::string_view field) {
   throw FileError(fmt::format("{}:{}: cannot parse the row", io::display(path), line));
 }
 
-std::vector<std::string> header_names(const fs::path& path, std::string_view header) {
+std::vector<std::string> header_names(const fs::path& path, std::string_view header,
+                                      std::string_view first_column) {
   std::vector<std::string> names;
   for (const auto field : split(header, ',')) names.emplace_back(trimmed(field));
-  require<FileError>(names[0] == "t", "{}:1: first column must be 't', got '{}'", io::display(path),
-                     names[0]);
+  require<FileError>(names[0] == first_column, "{}:1: first column must be '{}', got '{}'",
+                     io::display(path), first_column, names[0]);
   for (std::size_t j = 1; j < names.size(); ++j)
     require<FileError>(!names[j].empty(), "{}:1: column {} has an empty name", io::display(path),
                        j + 1);
@@ -227,7 +228,7 @@ void write_csv_atomically(const fs::path& path, const std::vector<std::string>& 
 
 }  // namespace
 
-TimeSeries read_csv(const fs::path& path) {
+TimeSeries read_csv(const fs::path& path, std::string_view first_column) {
   const io::MappedFile file(path);
   const std::string_view text = file.bytes();
   const char* const begin = text.data();
@@ -239,8 +240,8 @@ TimeSeries read_csv(const fs::path& path) {
                      "one row per sample)",
                      io::display(path));
   const char* header_end = std::find(begin, end, '\n');
-  const std::vector<std::string> names =
-      header_names(path, std::string_view(begin, static_cast<std::size_t>(header_end - begin)));
+  const std::vector<std::string> names = header_names(
+      path, std::string_view(begin, static_cast<std::size_t>(header_end - begin)), first_column);
   require<FileError>(header_end != end, "{}: no data rows after the header", io::display(path));
   const char* const data = header_end + 1;
   const auto samples = static_cast<Eigen::Index>(text::count_line_breaks({data, end})) + 1;

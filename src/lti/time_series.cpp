@@ -76,4 +76,15 @@ TimeSeries resample(const TimeSeries& series, const Vector& t) {
   return TimeSeries(t, std::move(values), series.names());
 }
 
+TimeSeries resample_uniform(const TimeSeries& series, double fs) {
+  require(std::isfinite(fs) && fs > 0.0, "resample: the rate fs must be positive, got {}", fs);
+  require(series.samples() >= 2, "resample: a series of {} sample has no span to resample",
+          series.samples());
+  const double first = series.t()(0), span = series.t()(series.samples() - 1) - first;
+  const Eigen::Index samples = Eigen::Index(std::floor(span * fs + 1e-9)) + 1;
+  const Vector grid =
+      (Vector::LinSpaced(samples, 0.0, double(samples - 1)).array() / fs + first).matrix();
+  return resample(series, grid);
+}
+
 }  // namespace quell

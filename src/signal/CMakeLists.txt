@@ -12,5 +12,9 @@ quell_module(signal
     fir_frequency_sampling.cpp
     filter.cpp
     filtfilt.cpp
+    detrend.cpp
+    decimate.cpp
+    find_clipping.cpp
+    find_outliers.cpp
   DEPENDS quell::base
   PRIVATE quell_fftw3)

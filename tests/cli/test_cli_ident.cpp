@@ -173,6 +173,128 @@ TEST_F(CliTest, ModesSelectsTheModesOfTheSimulatedModel) {
   }
 }
 
+// Several records are experiments of one model. Oracle: the poles of the simulated model, from
+// the two halves of its record given as two files.
+TEST_F(IdentTest, TwoHalvesOfTheRecordAsTwoExperimentsGiveThePoles) {
+  ASSERT_EQ(shell_command("head -n 501 data.csv > a.csv && { head -n 1 data.csv; tail -n 500 "
+                          "data.csv; } > b.csv")
+                .status,
+            0);
+  const auto exact = sorted_poles(quell("poles model.json --json"));
+  for (const char* command : {"ident a.csv b.csv --inputs u1,u2 --outputs y1,y2 --order 4 "
+                              "-o found.json --json",
+                              "modes a.csv b.csv --inputs u1,u2 --outputs y1,y2 --orders 2:6"}) {
+    const CliResult run = quell(command);
+    ASSERT_EQ(run.status, 0) << run.err;
+    EXPECT_EQ(run.err, "");
+  }
+  const auto found = sorted_poles(quell("poles found.json --json"));
+  ASSERT_EQ(found.size(), exact.size());
+  for (std::size_t k = 0; k < exact.size(); ++k)
+    EXPECT_LT(std::abs(found[k] - exact[k]), 1e-8 * std::abs(exact[k])) << k;
+  ASSERT_EQ(shell_command("awk -F, -v OFS=, 'NR > 1 { $1 = $1 * 2 } 1' b.csv > slow.csv").status,
+            0);
+  expect_refused(quell("ident a.csv slow.csv --inputs u1,u2 --outputs y1,y2 --order 4"),
+                 "the experiments must share one");
+}
+
+// Oracle: an invariant — an offset added to the columns is what --detrend mean removes, so the
+// model is that of the record without it.
+TEST_F(IdentTest, DetrendRemovesAnOffsetExactly) {
+  ASSERT_EQ(shell_command("awk -F, -v OFS=, -v OFMT=%.17g -v CONVFMT=%.17g 'NR > 1 { $2 += 5; "
+                          "$4 -= 3 } 1' data.csv > offset.csv")
+                .status,
+            0);
+  const std::string ident = " --inputs u1,u2 --outputs y1,y2 --order 4 --detrend mean -o ";
+  ASSERT_EQ(quell("ident data.csv" + ident + "plain.json").status, 0);
+  ASSERT_EQ(quell("ident offset.csv" + ident + "offset.json").status, 0);
+  const auto plain = sorted_poles(quell("poles plain.json --json"));
+  const auto offset = sorted_poles(quell("poles offset.json --json"));
+  ASSERT_EQ(plain.size(), 4u);
+  ASSERT_EQ(offset.size(), 4u);
+  for (std::size_t k = 0; k < 4; ++k) EXPECT_LT(std::abs(plain[k] - offset[k]), 1e-9) << k;
+}
+
+// Oracle: the modes of a record decimated by R are the system's, z → z^R (the anti-alias filter
+// acts on input and output alike). fir1(30, 1/R) is −6 dB at the new Nyquist frequency, so the
+// white input's band edge aliases and the 4-state model is close, not exact: measured 3.8e-3
+// (the pair at 1 rad/sample after decimation).
+TEST_F(IdentTest, DecimatedRecordHasThePolesToThePowerR) {
+  const CliResult run = quell(
+      "ident data.csv --inputs u1,u2 --outputs y1,y2 --order 4 --decimate 2 -o half.json --json");
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_DOUBLE_EQ(nlohmann::json::parse(run.out)["Ts"].get<double>(), 0.02);
+  std::vector<std::complex<double>> squared;
+  for (const auto& z : sorted_poles(quell("poles model.json --json"))) squared.push_back(z * z);
+  std::sort(squared.begin(), squared.end(), [](auto a, auto b) {
+    return a.imag() != b.imag() ? a.imag() < b.imag() : a.real() < b.real();
+  });
+  const auto found = sorted_poles(quell("poles half.json --json"));
+  ASSERT_EQ(found.size(), 4u);
+  for (std::size_t k = 0; k < 4; ++k) EXPECT_LT(std::abs(found[k] - squared[k]), 1e-2) << k;
+}
+
+TEST_F(IdentTest, ResampleMakesJitteryTimestampsUniform) {
+  // The same samples with t moved by up to ±2e-4 s (2 % of a step): not uniform.
+  ASSERT_EQ(shell_command("awk -F, -v OFS=, -v OFMT=%.17g -v CONVFMT=%.17g 'NR > 2 { $1 += "
+                          "2e-4 * ((NR * 7919) % 11 - 5) / 5 } 1' data.csv > jitter.csv")
+                .status,
+            0);
+  expect_refused(quell("ident jitter.csv --inputs u1,u2 --outputs y1,y2 --order 4"),
+                 "jitter.csv: expected uniform samples");
+  const CliResult run =
+      quell("ident jitter.csv --inputs u1,u2 --outputs y1,y2 --order 4 --resample 100 --json");
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_DOUBLE_EQ(nlohmann::json::parse(run.out)["Ts"].get<double>(), 0.01);
+}
+
+TEST_F(IdentTest, WarnsAboutClippedSamplesAndOutliers) {
+  // y1 held at 0.5 wherever it exceeds it (a sensor at its rail), y2 with one spike.
+  ASSERT_EQ(shell_command("awk -F, -v OFS=, -v OFMT=%.17g -v CONVFMT=%.17g 'NR > 1 { if ($4 > "
+                          "0.5) $4 = 0.5 } NR == 601 { $5 += 1e3 } 1' data.csv > bad.csv")
+                .status,
+            0);
+  const CliResult run = quell("ident bad.csv --inputs u1,u2 --outputs y1,y2 --order 4");
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_NE(run.err.find("quell: warning: bad.csv: column 'y1' sits at its extreme value 0.5 for "
+                         "samples "),
+            std::string::npos)
+      << run.err;
+  EXPECT_NE(run.err.find("quell: warning: bad.csv: column 'y2' has 1 outlier(s), more than 6 "
+                         "scales (1.4826 MAD) from the median of the 101 samples around: sample "
+                         "600"),
+            std::string::npos)
+      << run.err;
+}
+
+// quell fitfrf of quell tfestimate's table. Oracle: `quell damp` of the continuous model whose
+// record was estimated; the discrete fit (--fs) of the band to 40 Hz in relative error has its
+// modes within the H1 estimate's leakage bias (as in tests/identification: τ/T of a few %).
+TEST_F(CliTest, FitfrfOfATfestimateTableGivesTheModes) {
+  file("three.json", three_modes_json());
+  ASSERT_EQ(quell("excite white --fs 200 --duration 600 --seed 3 -o u.csv").status, 0);
+  ASSERT_EQ(quell("sim three.json --input u.csv -o y.csv").status, 0);
+  ASSERT_EQ(quell("tfestimate u.csv y.csv --fs 200 --nperseg 8192 -o frf.csv").status, 0);
+  const CliResult run =
+      quell("fitfrf frf.csv --order 6 --fs 200 --fmax 40 --weight relative -o fit.json --json");
+  ASSERT_EQ(run.status, 0) << run.err;
+  const auto found = nlohmann::json::parse(run.out);
+  EXPECT_TRUE(found["converged"].get<bool>());
+  const auto exact = nlohmann::json::parse(quell("damp three.json --json").out)["poles"];
+  ASSERT_EQ(found["modes"].size(), 3u);
+  for (std::size_t k = 0; k < 3; ++k) {
+    const double f = exact[2 * k]["frequency"].get<double>() / (2 * std::numbers::pi);
+    const double zeta = exact[2 * k]["damping"].get<double>();
+    EXPECT_NEAR(found["modes"][k]["frequency_hz"].get<double>(), f, 1e-3 * f);
+    EXPECT_NEAR(found["modes"][k]["damping"].get<double>(), zeta, 0.1 * zeta);
+  }
+  EXPECT_EQ(quell("poles fit.json").status, 0);
+  const CliResult bad = quell("fitfrf u.csv --order 2");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("u.csv:1: first column must be 'f', got 't'"), std::string::npos)
+      << bad.err;
+}
+
 TEST_F(CliTest, ModesRefusesOrdersThatAreNotARange) {
   file("d.csv", "t,u1,y1\n0,1,0\n0.01,2,1\n0.02,1,0\n");
   const CliResult run = quell("modes d.csv --inputs u1 --outputs y1 --orders 5:3");

@@ -93,5 +93,76 @@ TEST(N4sid, BadInputNamesWhatIsWrong) {
                             "persistently exciting")));
 }
 
+// Several experiments (IB01AD's sequential batches). Oracle: the model of the whole record — the
+// two halves of one noise-free record as two experiments give its poles and its frequency
+// response; and a design no single experiment identifies (each input excited in one experiment
+// only) gives the system.
+TEST(N4sid, TwoHalvesOfARecordAsTwoExperimentsGiveTheModelOfTheWhole) {
+  const StateSpace sys = known_system();
+  const Eigen::Index samples = 2000;
+  std::mt19937 rng(17);
+  std::normal_distribution<double> normal;
+  const Matrix u = Matrix::NullaryExpr(samples, 2, [&] { return normal(rng); });
+  const Matrix y = lsim(sys, u, Vector::LinSpaced(samples, 0.0, 0.01 * double(samples - 1))).y;
+  const std::vector<Matrix> us{u.topRows(1000), u.bottomRows(1000)};
+  const std::vector<Matrix> ys{y.topRows(1000), y.bottomRows(1000)};
+  Vector w(3);
+  w << 1.0, 30.0, 110.0;
+  // Measured: the halves' poles within 9e-16 of the whole's; the tolerance as the test above.
+  constexpr double kNoiseFreeTol = 1e-10;
+  for (const SubspaceMethod method : {SubspaceMethod::n4sid, SubspaceMethod::moesp}) {
+    SCOPED_TRACE(method == SubspaceMethod::n4sid ? "n4sid" : "moesp");
+    const IdentifiedModel whole = n4sid(u, y, 0.01, {.method = method, .order = 5});
+    const IdentifiedModel halves = n4sid(us, ys, 0.01, {.method = method, .order = 5});
+    const std::vector<Complex> a = testing::sorted_complex(poles(whole.model));
+    const std::vector<Complex> b = testing::sorted_complex(poles(halves.model));
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t k = 0; k < a.size(); ++k)
+      EXPECT_LT(std::abs(a[k] - b[k]), kNoiseFreeTol) << "pole " << k;
+    const FrequencyResponse g = freqresp(whole.model, w), h = freqresp(halves.model, w);
+    for (std::size_t k = 0; k < 3; ++k)
+      EXPECT_LT((g.response[k] - h.response[k]).norm(), kNoiseFreeTol * g.response[k].norm());
+  }
+}
+
+TEST(N4sid, OneInputExcitedPerExperimentIdentifiesTheSystemTogether) {
+  const StateSpace sys = known_system();
+  const Eigen::Index samples = 1500;
+  std::mt19937 rng(23);
+  std::normal_distribution<double> normal;
+  const Vector t = Vector::LinSpaced(samples, 0.0, 0.01 * double(samples - 1));
+  std::vector<Matrix> us, ys;
+  for (Eigen::Index excited = 0; excited < 2; ++excited) {
+    Matrix u = Matrix::Zero(samples, 2);
+    u.col(excited) = Vector::NullaryExpr(samples, [&] { return normal(rng); });
+    ys.push_back(lsim(sys, u, t).y);
+    us.push_back(std::move(u));
+  }
+  EXPECT_THROW(n4sid(us[0], ys[0], 0.01, {.order = 5}), InvalidArgument);  // input 2 is 0
+  const IdentifiedModel id = n4sid(us, ys, 0.01, {.order = 5});
+  const std::vector<Complex> exact = testing::sorted_complex(poles(sys));
+  const std::vector<Complex> found = testing::sorted_complex(poles(id.model));
+  ASSERT_EQ(found.size(), exact.size());
+  // Exact data: measured 6e-16; the tolerance is the noise-free 1e-8.
+  for (std::size_t k = 0; k < found.size(); ++k)
+    EXPECT_LT(std::abs(found[k] - exact[k]), 1e-8) << "pole " << k;
+}
+
+// Oracle: the contract in n4sid.hpp and subspace_identification.hpp.
+TEST(N4sid, BadExperimentsNameWhatIsWrong) {
+  const Matrix u = Vector::LinSpaced(40, 0.0, 1.0), y = Vector::LinSpaced(40, 1.0, 2.0);
+  const std::vector<Matrix> us{u, u}, ys{y, Matrix(Matrix::Ones(40, 2))};
+  EXPECT_THAT([&] { n4sid(us, ys, 0.1); },
+              ThrowsMessage<InvalidArgument>(
+                  HasSubstr("experiment 2 has 1 inputs and 2 outputs, expected 1 and 1")));
+  const std::vector<Matrix> short_u{u, u.topRows(5)}, short_y{y, y.topRows(5)};
+  EXPECT_THAT([&] { n4sid(short_u, short_y, 0.1, {.block_rows = 4}); },
+              ThrowsMessage<InvalidArgument>(
+                  HasSubstr("experiment 2 has 5 samples, expected at least 2s = 8")));
+  const std::vector<Matrix> one{u};
+  EXPECT_THAT([&] { n4sid(one, ys, 0.1); },
+              ThrowsMessage<InvalidArgument>(HasSubstr("got 1 and 2")));
+}
+
 }  // namespace
 }  // namespace quell

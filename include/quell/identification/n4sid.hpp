@@ -3,6 +3,9 @@
 // Dewilde, Int. J. Control 56, 1992), through SLICOT IB01AD/IB01BD.
 #pragma once
 
+#include <span>
+#include <vector>
+
 #include "quell/linalg/subspace_identification.hpp"
 #include "quell/lti/state_space.hpp"
 
@@ -36,5 +39,22 @@ Eigen::Index n4sid_block_rows(const N4sidOptions& options, Eigen::Index samples,
 // subspace_identification; NumericalError as it.
 IdentifiedModel n4sid(const Matrix& u, const Matrix& y, double Ts,
                       const N4sidOptions& options = {});
+
+// Several experiments: u[e] (samples_e × m) and y[e] (samples_e × l) sampled together at Ts in
+// each, the experiments not connected in time (SLICOT IB01AD's sequential data batches): one
+// model of them all; an input may be constant in some experiments (one shaker at a time), not in
+// all. The block rows follow from the total samples; each experiment needs at least 2s. Throws
+// as n4sid of one record, and InvalidArgument for experiments of different column counts or
+// too short ("experiment E has N samples, expected at least 2s = ...").
+IdentifiedModel n4sid(std::span<const Matrix> u, std::span<const Matrix> y, double Ts,
+                      const N4sidOptions& options = {});
+
+// The models of orders min_order..max_order (1 ≤ min_order ≤ max_order) from one compression of
+// the data (IB01AD once, IB01BD per order), all with the block rows of max_order: what a
+// stabilization diagram needs. Throws as n4sid (for max_order), and InvalidArgument for orders
+// outside these bounds.
+std::vector<IdentifiedModel> n4sid_orders(std::span<const Matrix> u, std::span<const Matrix> y,
+                                          double Ts, Eigen::Index min_order, Eigen::Index max_order,
+                                          const N4sidOptions& options = {});
 
 }  // namespace quell

@@ -5,6 +5,7 @@
 // physical modes selected as the poles stable over most orders.
 #pragma once
 
+#include <span>
 #include <vector>
 
 #include "quell/identification/modal_parameters.hpp"
@@ -60,6 +61,13 @@ struct StabilizationDiagram {
 StabilizationDiagram stabilization_diagram(const Matrix& u, const Matrix& y, double Ts,
                                            Eigen::Index min_order, Eigen::Index max_order,
                                            const N4sidOptions& options = {},
+                                           const StabilizationCriteria& criteria = {});
+
+// The same from several experiments (n4sid of experiments), the data compressed once for all
+// orders (n4sid_orders).
+StabilizationDiagram stabilization_diagram(std::span<const Matrix> u, std::span<const Matrix> y,
+                                           double Ts, Eigen::Index min_order,
+                                           Eigen::Index max_order, const N4sidOptions& options = {},
                                            const StabilizationCriteria& criteria = {});
 
 }  // namespace quell

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "quell/lti/time_series.hpp"
@@ -17,8 +18,9 @@ namespace quell {
 // data rows" (empty file or header only), "FILE:1: first column must be 't', got 'x'",
 // "FILE:LINE: expected N fields, got M", "FILE:LINE: column 'y': '1.5x' is not a number" (or
 // "is not a finite number"), and the TimeSeries checks (t must increase strictly) as
-// "FILE: time series: ...".
-TimeSeries read_csv(const std::filesystem::path& path);
+// "FILE: time series: ...". `first_column` names the abscissa the header must start with: t, or
+// f for a table over frequency (tfestimate's), held in the series' t.
+TimeSeries read_csv(const std::filesystem::path& path, std::string_view first_column = "t");
 
 // Writes atomically, each number in its shortest exact form (std::to_chars: the fewest digits
 // that read back to the same double, so read_csv gives back the same doubles). The text is
