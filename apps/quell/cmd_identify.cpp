@@ -226,7 +226,7 @@ void warn_about_samples(const TimeSeries& record, const RecordOptions& options,
   for (const Outliers& o : find_outliers(outputs, hampel))
     fmt::print(stderr,
                "quell: warning: {}: column '{}' has {} outlier(s), more than {} scales (1.4826 "
-               "MAD) from the median of the {} samples around: {}\n",
+               "MAD) from the median of its block of {} samples: {}\n",
                path, options.outputs[std::size_t(o.column)], o.samples.size(), hampel.threshold,
                2 * hampel.half_window + 1, sample_list(o.samples));
 }

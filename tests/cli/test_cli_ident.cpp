@@ -261,8 +261,8 @@ TEST_F(IdentTest, WarnsAboutClippedSamplesAndOutliers) {
             std::string::npos)
       << run.err;
   EXPECT_NE(run.err.find("quell: warning: bad.csv: column 'y2' has 1 outlier(s), more than 6 "
-                         "scales (1.4826 MAD) from the median of the 101 samples around: sample "
-                         "600"),
+                         "scales (1.4826 MAD) from the median of its block of 101 samples: "
+                         "sample 600"),
             std::string::npos)
       << run.err;
 }

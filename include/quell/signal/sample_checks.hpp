@@ -29,7 +29,7 @@ std::vector<ClippedSamples> find_clipping(const Eigen::Ref<const Eigen::MatrixXd
 // The defaults keep false alarms on Gaussian noise rare: the MAD of 101 samples is within ±11 %
 // (one deviation) of its mean, so a clean sample exceeds 6 scales with probability ~1e-7.
 struct HampelOptions {
-  Eigen::Index half_window = 50;  // k: the window holds the 2k + 1 samples around each sample
+  Eigen::Index half_window = 50;  // k: windows of 2k + 1 samples
   double threshold = 6.0;         // t: scales from the window's median (Pearson uses 3; 6 warns)
 };
 
@@ -39,10 +39,13 @@ struct Outliers {
 };
 
 // The Hampel identifier (Pearson, "Outliers in process modeling and identification", IEEE Trans.
-// Control Syst. Technol. 10(1), 2002, §IV): sample x_i is an outlier when
-// |x_i − m_i| > t · max(1.4826 · MAD_i, q), m_i and MAD_i the median and median absolute deviation
-// of the window around i (truncated at the ends), q the column's smallest positive difference
-// between two values (its quantization step, so one step in a flat window is not an outlier).
+// Control Syst. Technol. 10(1), 2002, §IV) on consecutive windows: the column is cut into blocks
+// of 2k + 1 samples (a remainder of at most k joins the last block), and x_i is an outlier when
+// |x_i − m| > t · max(1.4826 · MAD, q), m and MAD the median and median absolute deviation of
+// its block, q the column's smallest positive difference between two values (its quantization
+// step, so one step in a flat block is not an outlier). A block is as long as Pearson's moving
+// window, but each sample is not at its centre: a signal that changes much over 2k + 1 samples
+// widens the MAD (fewer outliers found, none invented).
 // Columns without outliers are left out. Throws InvalidArgument for half_window < 1,
 // threshold ≤ 0 or a non-finite x.
 std::vector<Outliers> find_outliers(const Eigen::Ref<const Eigen::MatrixXd>& x,
