@@ -84,14 +84,16 @@ struct FitFrfCommandOptions {
 struct EraCommandOptions {
   std::string response;
   Eigen::Index inputs = 1;
+  bool free_decay = false;  // row k is y_k = C A^k x0 (h_{k+1} with B = x0), not h_k
   EraOptions era;
   std::string output;
   bool json = false;
 };
 
 // The record's samples as Markov parameters: row k is h_k, its columns the outputs for input 1,
-// then for input 2, and so on.
-std::vector<Matrix> markov_of(const TimeSeries& record, Eigen::Index inputs,
+// then for input 2, and so on. A free decay y_k = C A^k x0 (one group of columns per initial
+// state) is h_{k+1} = C A^k B with B = x0: its rows follow h_0 = 0.
+std::vector<Matrix> markov_of(const TimeSeries& record, Eigen::Index inputs, bool free_decay,
                               const std::string& path) {
   const Eigen::Index columns = record.values().cols();
   require(columns % inputs == 0,
@@ -99,6 +101,7 @@ std::vector<Matrix> markov_of(const TimeSeries& record, Eigen::Index inputs,
           path, columns, inputs);
   const Eigen::Index outputs = columns / inputs;
   std::vector<Matrix> markov;
+  if (free_decay) markov.push_back(Matrix::Zero(outputs, inputs));
   for (Eigen::Index k = 0; k < record.values().rows(); ++k)
     markov.push_back(record.values().row(k).reshaped(outputs, inputs));
   return markov;
@@ -138,7 +141,7 @@ SubspaceMethod method_of(const std::string& name) {
 
 void run_era(const EraCommandOptions& options) {
   const TimeSeries record = read_time_series(options.response);
-  const EraResult r = era(markov_of(record, options.inputs, options.response),
+  const EraResult r = era(markov_of(record, options.inputs, options.free_decay, options.response),
                           sample_time(record, options.response), options.era);
   report(r.model, r.singular_values, r.order, options.output, options.json);
 }
@@ -428,6 +431,9 @@ void add_era_command(CLI::App& app) {
       ->required();
   command->add_option("--inputs", options->inputs, "inputs the record's columns are grouped by")
       ->check(CLI::PositiveNumber);
+  command->add_flag("--free-decay", options->free_decay,
+                    "the record is a free decay y_k = C A^k x0 (one column group per initial "
+                    "state), not an impulse response: B is x0, D is 0");
   command->add_option("--order", options->era.order, "states (default: from --rtol)")
       ->check(CLI::NonNegativeNumber);
   command->add_option("--rtol", options->era.rtol,

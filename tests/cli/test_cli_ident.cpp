@@ -295,6 +295,19 @@ TEST_F(CliTest, FitfrfOfATfestimateTableGivesTheModes) {
       << bad.err;
 }
 
+// ERA of a free decay. Oracle: `quell poles` of the model whose `quell initial` response from
+// x0 is the record: y_k = C A^k x0 are the Markov parameters of (A, x0, C), noise-free.
+TEST_F(IdentTest, EraOfAFreeDecayHasThePolesOfTheModel) {
+  ASSERT_EQ(quell("initial model.json --x0 1,0.5,-0.3,0.8 --tfinal 3 -o decay.csv").status, 0);
+  const CliResult run = quell("era decay.csv --free-decay --order 4 -o decay_model.json --json");
+  ASSERT_EQ(run.status, 0) << run.err;
+  const auto exact = sorted_poles(quell("poles model.json --json"));
+  const auto found = sorted_poles(quell("poles decay_model.json --json"));
+  ASSERT_EQ(found.size(), exact.size());
+  for (std::size_t k = 0; k < exact.size(); ++k)
+    EXPECT_LT(std::abs(found[k] - exact[k]), 1e-8 * std::abs(exact[k])) << k;
+}
+
 TEST_F(CliTest, ModesRefusesOrdersThatAreNotARange) {
   file("d.csv", "t,u1,y1\n0,1,0\n0.01,2,1\n0.02,1,0\n");
   const CliResult run = quell("modes d.csv --inputs u1 --outputs y1 --orders 5:3");
