@@ -148,6 +148,30 @@ TEST(N4sid, OneInputExcitedPerExperimentIdentifiesTheSystemTogether) {
     EXPECT_LT(std::abs(found[k] - exact[k]), 1e-8) << "pole " << k;
 }
 
+// Oracle: a second method — n4sid of each order on its own, with the same block rows, compresses
+// the data again each time; one compression for all orders gives the same models.
+TEST(N4sid, ModelsOfSeveralOrdersFromOneCompressionAreThoseOfEachOrder) {
+  const StateSpace sys = known_system();
+  std::mt19937 rng(29);
+  std::normal_distribution<double> normal;
+  const Matrix u = Matrix::NullaryExpr(1500, 2, [&] { return normal(rng); });
+  const Matrix y = lsim(sys, u, Vector::LinSpaced(1500, 0.0, 0.01 * 1499.0)).y +
+                   1e-3 * Matrix::NullaryExpr(1500, 2, [&] { return normal(rng); });
+  const std::vector<Matrix> us{u}, ys{y};
+  const std::vector<IdentifiedModel> models = n4sid_orders(us, ys, 0.01, 2, 7);
+  ASSERT_EQ(models.size(), 6u);
+  for (Eigen::Index order = 2; order <= 7; ++order) {
+    const IdentifiedModel alone = n4sid(u, y, 0.01, {.order = order, .block_rows = 14});
+    const IdentifiedModel& shared = models[std::size_t(order - 2)];
+    EXPECT_EQ(shared.order, order);
+    const std::vector<Complex> a = testing::sorted_complex(poles(alone.model));
+    const std::vector<Complex> b = testing::sorted_complex(poles(shared.model));
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t k = 0; k < a.size(); ++k)
+      EXPECT_LT(std::abs(a[k] - b[k]), 1e-12) << "order " << order << " pole " << k;
+  }
+}
+
 // Oracle: the contract in n4sid.hpp and subspace_identification.hpp.
 TEST(N4sid, BadExperimentsNameWhatIsWrong) {
   const Matrix u = Vector::LinSpaced(40, 0.0, 1.0), y = Vector::LinSpaced(40, 1.0, 2.0);
