@@ -55,13 +55,14 @@ void BM_EraHammerRecord(benchmark::State& state) {
 BENCHMARK(BM_EraHammerRecord)->Arg(200)->Arg(800)->Unit(benchmark::kMillisecond);
 
 // Five sampled modes (10 states), 2 inputs, 3 outputs driven by seeded white noise, with output
-// noise of 1e-3. Noise-free the same record took 2.8 s instead of 0.08 s at 1e5 samples (not
-// traced; likely IB01AD leaving its fast Cholesky path for QR on a singular correlation matrix).
+// noise of 1e-3 (or none: BM_N4sidTenStatesNoiseFree, where IB01AD leaves its Cholesky path for
+// QR: 1.35 s with the fast paths' workspace, 0.50 s with subspace_factor's larger one for QR,
+// measured side by side on the shared machine).
 struct SubspaceRecord {
   quell::Matrix u, y;
 };
 
-SubspaceRecord subspace_record(Eigen::Index samples) {
+SubspaceRecord subspace_record(Eigen::Index samples, double noise = 1e-3) {
   std::mt19937 rng(2);
   std::normal_distribution<double> normal;
   const auto random = [&](Eigen::Index rows, Eigen::Index cols) {
@@ -73,7 +74,7 @@ SubspaceRecord subspace_record(Eigen::Index samples) {
   record.y = quell::lsim(sys, record.u,
                          quell::Vector::LinSpaced(samples, 0.0, 0.002 * double(samples - 1)))
                  .y +
-             1e-3 * random(samples, 3);
+             noise * random(samples, 3);
   return record;
 }
 
@@ -86,6 +87,14 @@ void BM_N4sidTenStates(benchmark::State& state) {
 }
 BENCHMARK(BM_N4sidTenStates)->Args({100000, 0})->Args({100000, 1})->Unit(benchmark::kMillisecond);
 
+// The same record without output noise: IB01AD's Cholesky factorization fails and it falls back
+// to QR, with the workspace subspace_factor gives it ((NS + 2)·2(m + l)s, NS capped at 4096).
+void BM_N4sidTenStatesNoiseFree(benchmark::State& state) {
+  const SubspaceRecord r = subspace_record(100000, 0.0);
+  for (auto _ : state) benchmark::DoNotOptimize(quell::n4sid(r.u, r.y, 0.002, {.order = 10}));
+}
+BENCHMARK(BM_N4sidTenStatesNoiseFree)->Unit(benchmark::kMillisecond);
+
 void BM_StabilizationDiagram(benchmark::State& state) {
   const SubspaceRecord r = subspace_record(20000);
   for (auto _ : state)
@@ -96,14 +105,7 @@ BENCHMARK(BM_StabilizationDiagram)->Arg(16)->Unit(benchmark::kMillisecond);
 // The noise-free record (IB01AD's Cholesky factorization fails on it and QR is used: the slow
 // case of issue 22, 19 s for orders 2..16 when each order compressed the data again).
 void BM_StabilizationDiagramNoiseFree(benchmark::State& state) {
-  SubspaceRecord r = subspace_record(20000);
-  std::mt19937 rng(2);
-  std::normal_distribution<double> normal;
-  const quell::StateSpace sys(sampled_modes(5),
-                              quell::Matrix::NullaryExpr(10, 2, [&] { return normal(rng); }),
-                              quell::Matrix::NullaryExpr(3, 10, [&] { return normal(rng); }),
-                              quell::Matrix::Zero(3, 2), 0.002);
-  r.y = quell::lsim(sys, r.u, quell::Vector::LinSpaced(20000, 0.0, 0.002 * 19999.0)).y;
+  const SubspaceRecord r = subspace_record(20000, 0.0);
   for (auto _ : state)
     benchmark::DoNotOptimize(quell::stabilization_diagram(r.u, r.y, 0.002, 2, 16));
 }
