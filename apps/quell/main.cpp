@@ -72,7 +72,7 @@ constexpr std::array kFamilies{
     CommandFamily{"mussv robstab wcgain", quell::cli::add_robust_commands},
     CommandFamily{"update", quell::cli::add_update_command},
     CommandFamily{"sweep", quell::cli::add_sweep_command},
-    CommandFamily{"ident modes", quell::cli::add_ident_commands},
+    CommandFamily{"ident modes fitfrf", quell::cli::add_ident_commands},
     CommandFamily{"schedule", quell::cli::add_schedule_command},
     CommandFamily{"pil", quell::cli::add_pil_command},
     CommandFamily{"musyn", quell::cli::add_musyn_command},
