@@ -104,8 +104,12 @@ from ._quell import (
 from ._quell import (
     AffineParameter,
     EraResult,
+    GainDistribution,
     IdentifiedMode,
     IdentifiedModel,
+    MonteCarloResult,
+    MusynIteration,
+    MusynResult,
     MussvFrequencyResult,
     MussvResult,
     PhysicalRobustStability,
@@ -116,11 +120,14 @@ from ._quell import (
     StabilizationPole,
     UncertainModel,
     UncertainParameter,
+    VectorFittingResult,
     WorstCaseGain,
     era,
     instantiate,
     lumped_mass,
     modal_parameters,
+    monte_carlo,
+    musyn,
     mussv,
     mussv_frequency,
     n4sid,
@@ -156,14 +163,30 @@ __all__ += [
     "obsv", "place", "thiran", "weighted_balred", "zero", "zeros",
 ]
 __all__ += [
-    "AffineParameter", "EraResult", "IdentifiedMode", "IdentifiedModel", "MussvFrequencyResult",
-    "MussvResult", "PhysicalRobustStability", "RobustStabilityMargin", "SelectedMode",
-    "StabilizationDiagram", "StabilizationOrder", "StabilizationPole", "UncertainModel",
-    "UncertainParameter", "WorstCaseGain", "era", "instantiate", "lumped_mass",
-    "modal_parameters", "mussv", "mussv_frequency", "n4sid", "robstab", "robstab_plant", "spring",
-    "stabilization_diagram", "uncertain_second_order", "ureal", "ureal_percent", "usample",
-    "wcgain",
+    "AffineParameter", "EraResult", "GainDistribution", "IdentifiedMode", "IdentifiedModel",
+    "MonteCarloResult", "MusynIteration", "MusynResult", "MussvFrequencyResult", "MussvResult",
+    "PhysicalRobustStability", "RobustStabilityMargin", "SelectedMode", "StabilizationDiagram",
+    "StabilizationOrder", "StabilizationPole", "UncertainModel", "UncertainParameter",
+    "VectorFittingResult", "WorstCaseGain", "era", "instantiate", "lumped_mass",
+    "modal_parameters", "monte_carlo", "musyn", "mussv", "mussv_frequency", "n4sid", "robstab",
+    "robstab_plant", "spring", "stabilization_diagram", "uncertain_second_order", "ureal",
+    "ureal_percent", "usample", "vector_fitting", "wcgain",
 ]
+
+
+def vector_fitting(w, H, order: int, Ts: float = 0.0, feedthrough: bool = True,
+                   weight: str = "uniform", max_iterations: int = 50) -> VectorFittingResult:
+    """A rational model of the frequency response H at w [rad/s] by vector fitting (Gustavsen &
+    Semlyen 1999, relaxed; as `quell fitfrf`): H an N x p x m complex array (or N values for a
+    SISO response), `order` common poles, continuous (Ts = 0) or discrete (x = exp(j w Ts));
+    weight 'uniform' (absolute error) or 'relative' (1/|H|). Unstable poles are reflected."""
+    h = _np.asarray(H, dtype=complex)
+    if h.ndim == 1:
+        h = h.reshape(-1, 1, 1)
+    if h.ndim != 3:
+        raise InvalidArgument(f"vector_fitting: H must be N or N x p x m, got {h.ndim}-D")
+    return _quell._vector_fitting(_np.asarray(w, dtype=float), list(h), order, Ts, feedthrough,
+                                  weight, max_iterations)
 
 
 def _matrix(value, rows: int | None, cols: int | None, name: str) -> _np.ndarray:

@@ -1,8 +1,9 @@
 // System identification (include/quell/identification/): subspace identification from input and
 // output records (n4sid.hpp: N4SID and MOESP through SLICOT IB01AD/IB01BD), the eigensystem
 // realization algorithm from Markov parameters (era.hpp, Juang & Pappa 1985), the modal
-// parameters of an identified model (modal_parameters.hpp) and the stabilization diagram over
-// model orders (stabilization_diagram.hpp), with MATLAB's names.
+// parameters of an identified model (modal_parameters.hpp), the stabilization diagram over
+// model orders (stabilization_diagram.hpp) and rational fits of measured frequency responses by
+// vector fitting (vector_fitting.hpp, Gustavsen & Semlyen 1999), with MATLAB's names.
 #include <nanobind/eigen/dense.h>
 #include <nanobind/stl/complex.h>
 #include <nanobind/stl/string_view.h>
@@ -17,6 +18,7 @@
 #include "quell/identification/modal_parameters.hpp"
 #include "quell/identification/n4sid.hpp"
 #include "quell/identification/stabilization_diagram.hpp"
+#include "quell/identification/vector_fitting.hpp"
 
 namespace quell::python {
 
@@ -53,6 +55,17 @@ void bind_subspace(nb::module_& m) {
       "y (samples x outputs) at Ts; method 'n4sid' or 'moesp'. Raises InvalidArgument for "
       "records of different lengths, non-finite samples, an input that is not persistently "
       "exciting or an order larger than the data allow.");
+
+  m.def(
+      "n4sid",
+      [](const std::vector<Matrix>& u, const std::vector<Matrix>& y, double Ts, Eigen::Index order,
+         std::string_view method, Eigen::Index block_rows) {
+        const N4sidOptions options = n4sid_options(method, order, block_rows);
+        return without_gil([&] { return n4sid(u, y, Ts, options); });
+      },
+      "u"_a, "y"_a, "Ts"_a, "order"_a = 0, "method"_a = "n4sid", "block_rows"_a = 0,
+      "n4sid of several experiments (lists of records, not connected in time; SLICOT IB01AD's "
+      "sequential batches): one model of them all.");
 
   nb::class_<EraResult>(m, "EraResult", "A balanced realization of Markov parameters.")
       .def_ro("model", &EraResult::model)
@@ -113,10 +126,42 @@ void bind_modes(nb::module_& m) {
       "order; the modes stable at more than half the orders are selected.");
 }
 
+VectorFittingWeight parse_weight(std::string_view weight) {
+  if (weight == "uniform") return VectorFittingWeight::uniform;
+  if (weight == "relative") return VectorFittingWeight::inverse_magnitude;
+  throw InvalidArgument(
+      fmt::format("vector_fitting: weight must be 'uniform' or 'relative', got '{}'", weight));
+}
+
+void bind_vector_fitting(nb::module_& m) {
+  nb::class_<VectorFittingResult>(m, "VectorFittingResult", "A rational fit of an FRF.")
+      .def_ro("model", &VectorFittingResult::model, "N states per input, block diagonal")
+      .def_ro("poles", &VectorFittingResult::poles, "the N common poles, stable")
+      .def_ro("rms_error", &VectorFittingResult::rms_error)
+      .def_ro("relative_error", &VectorFittingResult::relative_error)
+      .def_ro("iterations", &VectorFittingResult::iterations)
+      .def_ro("converged", &VectorFittingResult::converged);
+  m.def(
+      "_vector_fitting",
+      [](const Vector& w, const std::vector<ComplexMatrix>& response, Eigen::Index order, double Ts,
+         bool feedthrough, std::string_view weight, int max_iterations) {
+        const VectorFittingOptions options{.order = order,
+                                           .Ts = Ts,
+                                           .feedthrough = feedthrough,
+                                           .max_iterations = max_iterations,
+                                           .weight = parse_weight(weight)};
+        return without_gil([&] { return vector_fitting(w, response, options); });
+      },
+      "w"_a, "response"_a, "order"_a, "Ts"_a = 0.0, "feedthrough"_a = true, "weight"_a = "uniform",
+      "max_iterations"_a = 50,
+      "Vector fitting of the responses (one p x m matrix per frequency w, rad/s).");
+}
+
 }  // namespace
 
 void bind_identification(nb::module_& m) {
   bind_subspace(m);
+  bind_vector_fitting(m);
   bind_modes(m);
 }
 

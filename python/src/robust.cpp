@@ -3,7 +3,9 @@
 // bound, the Packard–Doyle power iteration for the lower), robust stability of an M–Δ loop or of
 // an uncertain plant under a controller (robstab.hpp), and the worst-case gain (wcgain.hpp). The
 // uncertain plants are second-order models M q'' + C q' + K q = F u with springs and lumped masses
-// as uncertain parameters (uncertain_model.hpp: the exact LFT, one real block per parameter).
+// as uncertain parameters (uncertain_model.hpp: the exact LFT, one real block per parameter), with
+// the Monte-Carlo check of a controller on them (monte_carlo.hpp) and μ-synthesis by D–K
+// iteration (musyn.hpp).
 #include <nanobind/eigen/dense.h>
 #include <nanobind/eigen/sparse.h>
 #include <nanobind/stl/optional.h>
@@ -20,8 +22,10 @@
 #include "quell/lti/second_order_system.hpp"
 #include "quell/lti/state_space.hpp"
 #include "quell/robust/block_structure.hpp"
+#include "quell/robust/monte_carlo.hpp"
 #include "quell/robust/mussv.hpp"
 #include "quell/robust/mussv_frequency.hpp"
+#include "quell/robust/musyn.hpp"
 #include "quell/robust/robstab.hpp"
 #include "quell/robust/uncertain_model.hpp"
 #include "quell/robust/uncertain_parameter.hpp"
@@ -214,9 +218,77 @@ void bind_wcgain(nb::module_& m) {
       "others) over the parameter ranges, with the worst parameter values.");
 }
 
+void bind_monte_carlo(nb::module_& m) {
+  nb::class_<GainDistribution>(m, "GainDistribution", "Over the stable samples.")
+      .def_ro("min", &GainDistribution::min)
+      .def_ro("median", &GainDistribution::median)
+      .def_ro("p95", &GainDistribution::p95)
+      .def_ro("max", &GainDistribution::max)
+      .def_ro("mean", &GainDistribution::mean);
+  nb::class_<MonteCarloResult>(m, "MonteCarloResult", "Seeded random plants under a controller.")
+      .def_ro("values", &MonteCarloResult::values, "per sample the parameter values")
+      .def_ro("stable", &MonteCarloResult::stable, "per sample: the loop is stable")
+      .def_ro("hinf", &MonteCarloResult::hinf, "per sample the channel's H-infinity norm")
+      .def_ro("h2", &MonteCarloResult::h2)
+      .def_ro("stable_count", &MonteCarloResult::stable_count)
+      .def_ro("hinf_distribution", &MonteCarloResult::hinf_distribution)
+      .def_ro("h2_distribution", &MonteCarloResult::h2_distribution)
+      .def_prop_ro("stable_fraction", &MonteCarloResult::stable_fraction);
+  m.def(
+      "monte_carlo",
+      [](const UncertainModel& plant, const StateSpace& K, int samples, std::uint64_t seed,
+         double scale) {
+        return without_gil([&] {
+          return monte_carlo(plant, K, {.samples = samples, .seed = seed, .scale = scale});
+        });
+      },
+      "plant"_a, "K"_a, "samples"_a = 1000, "seed"_a = 1, "scale"_a = 1.0,
+      "`samples` seeded plants with each parameter uniform in centre +- scale * half range, "
+      "closed with K (u = -K y, as wcgain): stability and the d -> e channel's norms per "
+      "sample, as `quell robstab --samples`.");
+}
+
+void bind_musyn(nb::module_& m) {
+  nb::class_<MusynIteration>(m, "MusynIteration", "One D-K iteration.")
+      .def_ro("gamma", &MusynIteration::gamma, "hinfsyn's gamma on the scaled plant")
+      .def_ro("peak_mu", &MusynIteration::peak_mu)
+      .def_ro("peak_frequency", &MusynIteration::peak_frequency)
+      .def_ro("controller_states", &MusynIteration::controller_states);
+  nb::class_<MusynResult>(m, "MusynResult", "MATLAB musyn: the controller of least peak mu.")
+      .def_ro("K", &MusynResult::K)
+      .def_ro("gamma", &MusynResult::gamma)
+      .def_ro("peak_mu", &MusynResult::peak_mu, "never above the first iteration's")
+      .def_ro("best", &MusynResult::best, "the iteration K comes from")
+      .def_ro("history", &MusynResult::history)
+      .def_prop_ro("stop", [](const MusynResult& r) { return std::string(to_string(r.stop)); })
+      .def_ro("stop_message", &MusynResult::stop_message)
+      .def_ro("frequency", &MusynResult::frequency)
+      .def_ro("mu_upper", &MusynResult::mu_upper, "of the returned loop on the grid");
+  m.def(
+      "musyn",
+      [](const StateSpace& P, std::string_view blocks, Eigen::Index nmeas, Eigen::Index ncon,
+         int order, int max_iterations, const Vector& w) {
+        const BlockStructure structure = parse_block_structure(blocks);
+        MusynOptions options;
+        options.order = order;
+        options.max_iterations = max_iterations;
+        options.frequencies = w;
+        return without_gil([&] { return musyn(P, structure, nmeas, ncon, options); });
+      },
+      "P"_a, "blocks"_a, "nmeas"_a, "ncon"_a, "order"_a = 2, "max_iterations"_a = 10,
+      "w"_a = Vector(),
+      "mu-synthesis by D-K iteration (MATLAB musyn): hinfsyn on the D-scaled plant, the scales "
+      "of mu's upper bound fitted by stable minimum-phase functions of `order` (SLICOT SB10YD), "
+      "while the peak of mu falls by 1 %. P's inputs [w; u], outputs [z; y] (the last nmeas "
+      "outputs measured, the last ncon inputs controlled); blocks covers w <- z (mussv "
+      "notation, a full performance block last). w: the grid (empty: the default).");
+}
+
 }  // namespace
 
 void bind_robust(nb::module_& m) {
+  bind_monte_carlo(m);
+  bind_musyn(m);
   bind_mussv(m);
   bind_robstab(m);
   bind_uncertain_models(m);

@@ -43,3 +43,21 @@ def cli(tmp_path: Path) -> Cli:
 def example():
     """The path of a file under examples/."""
     return lambda relative: SOURCE_DIR / "examples" / relative
+
+
+# The 2L2JM's mixed-sensitivity weights and plant channels of tests/cli/test_cli_hinf.cpp.
+WEIGHTS = ["--ws", "1000,10,0.1", "--wu", "0.01", "--noise", "1e-3"]
+TWO_LINK_INPUTS = ["--inputs", "tau1=hinge_rot", "d=L6_disp:disturbance", "tau2=middle_rot",
+                   "--outputs", "tip=tip_disp"]
+
+
+@pytest.fixture
+def two_link_plant(cli, example):
+    """G.mat (the 40-state 2L2JM with a rigid mode, as tests/cli/test_cli_hinf.cpp) and P.mat
+    (its augw plant: 1 measurement, 2 controls), in the CLI's directory."""
+    table = example("two_link/twolink_modes.csv")
+    status, _, err = cli("ss", table, *TWO_LINK_INPUTS, "-o", "G.mat")
+    assert status == 0, err
+    status, _, err = cli("augw", "G.mat", *WEIGHTS, "-o", "P.mat")
+    assert status == 0, err
+    return cli.cwd

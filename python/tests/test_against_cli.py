@@ -11,21 +11,6 @@ import quell
 # list in the test (not in quell) can differ in the last bit.
 kSameRelative = 1e-14
 
-WEIGHTS = ["--ws", "1000,10,0.1", "--wu", "0.01", "--noise", "1e-3"]
-TWO_LINK_INPUTS = ["--inputs", "tau1=hinge_rot", "d=L6_disp:disturbance", "tau2=middle_rot",
-                   "--outputs", "tip=tip_disp"]
-
-
-@pytest.fixture
-def two_link_plant(cli, example):
-    """G.mat (the 40-state 2L2JM with a rigid mode, as tests/cli/test_cli_hinf.cpp) and P.mat."""
-    table = example("two_link/twolink_modes.csv")
-    status, _, err = cli("ss", table, *TWO_LINK_INPUTS, "-o", "G.mat")
-    assert status == 0, err
-    status, _, err = cli("augw", "G.mat", *WEIGHTS, "-o", "P.mat")
-    assert status == 0, err
-    return cli.cwd
-
 
 def test_modal_state_space_equals_quell_ss(cli, two_link_plant, example):
     table = quell.modal.read_table(example("two_link/twolink_modes.csv"))

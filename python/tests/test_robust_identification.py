@@ -212,3 +212,63 @@ def test_update_of_the_two_link_example_gives_the_clis_fit(cli, example):
     with pytest.raises(quell.InvalidArgument, match="stel"):
         quell.fem.update(quell.fem.read_structure(structure), targets,
                          [("materials.stel.E", 1e11, 3e11)])
+
+
+def test_monte_carlo_of_two_resonators_stays_under_the_worst_case():
+    """Every k2 in [60, 160] gives a stable loop under u = -0.2 y (each mode damped by the
+    feedback), and no sample's gain exceeds wcgain's worst case, 4 at k2 = 100."""
+    plant = two_resonators()
+    K = quell.gain(np.array([[0.2]]))
+    r = quell.monte_carlo(plant, K, samples=300, seed=3)
+    assert r.stable_count == 300 and r.stable_fraction == 1.0
+    assert len(r.values) == 300 and all(60 <= v[0] <= 160 for v in r.values)
+    assert r.hinf_distribution.max <= 4.0 * (1 + 1e-8)
+    assert r.hinf_distribution.min <= r.hinf_distribution.median <= r.hinf_distribution.max
+    # A second method: the norm of one sample's loop (u = -K y: Fl(P, -K)), rebuilt from its
+    # parameter value.
+    k = 17
+    loop = quell.lft(quell.instantiate(plant, r.values[k]), quell.gain(np.array([[-0.2]])))
+    assert quell.norm(loop, "inf") == pytest.approx(r.hinf[k], rel=1e-8)
+
+
+def test_musyn_with_one_full_block_is_the_hinf_design(cli, two_link_plant):
+    """With one full complex block the D scale is a scalar that cancels: D-K is hinfsyn (the
+    2L2JM mixed-sensitivity plant of test_against_cli.py: 1 measurement, 2 controls)."""
+    P = quell.load_model(two_link_plant / "P.mat")
+    nz, nw = P.noutputs - 1, P.ninputs - 2
+    r = quell.musyn(P, f"{nw},{nz}", 1, 2)
+    assert r.stop == "no_scales" and len(r.history) == 1
+    assert r.gamma == pytest.approx(quell.hinfsyn(P, 1, 2).gamma, rel=1e-12)
+    assert r.peak_mu <= r.history[0].peak_mu
+
+
+def test_n4sid_of_two_experiments_equals_the_whole_record():
+    """Two halves of one record as two experiments: the same poles as the whole (IB01AD's
+    sequential batches; noise-free, the system's own order)."""
+    Ts = 0.01
+    sys, modes = mode_system(Ts)
+    rng = np.random.default_rng(13)
+    u = rng.standard_normal((4000, 1))
+    y = quell.lsim(sys, u, np.arange(4000) * Ts).y
+    both = quell.n4sid([u[:2000], u[2000:]], [y[:2000], y[2000:]], Ts, order=4)
+    assert np.sort_complex(both.model.poles()) == pytest.approx(discrete_poles(modes, Ts),
+                                                                rel=kIdentified)
+
+
+def test_vector_fitting_recovers_the_poles_of_a_sampled_response():
+    """The FRF of two known modes sampled at 400 frequencies, fitted with 4 poles: the poles
+    s = -zeta w +- j w sqrt(1 - zeta^2) to 1e-8 (noise-free)."""
+    modes = [(2 * np.pi * 2, 0.02), (2 * np.pi * 5, 0.001)]
+    A = np.zeros((4, 4))
+    for k, (w, z) in enumerate(modes):
+        A[2 * k:2 * k + 2, 2 * k:2 * k + 2] = [[0, 1], [-w * w, -2 * z * w]]
+    sys = quell.ss(A, [[0], [1], [0], [1]], [[1, 0, 1, 0]], 0)
+    w = np.linspace(1, 60, 400)
+    r = quell.vector_fitting(w, quell.freqresp(sys, w), order=4)
+    expected = np.sort_complex(np.array([p for w0, z in modes for p in (
+        complex(-z * w0, w0 * np.sqrt(1 - z * z)), complex(-z * w0, -w0 * np.sqrt(1 - z * z)))]))
+    assert r.converged
+    assert np.sort_complex(np.asarray(r.poles)) == pytest.approx(expected, rel=kIdentified)
+    assert r.relative_error < 1e-10
+    with pytest.raises(quell.InvalidArgument, match="weight"):
+        quell.vector_fitting(w, quell.freqresp(sys, w), order=4, weight="log")
