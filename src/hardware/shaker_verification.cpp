@@ -41,10 +41,13 @@ void check_test(const ShakerTest& t, double chain_rate) {
             "shaker test: frequency {} Hz must lie in ({}, {}) Hz (band ± {} Hz inside the "
             "chain's Nyquist frequency)",
             f, w, chain_rate / 2 - w, w);
-    require(i == 0 || f - w > t.frequencies_hz[i - 1] + w,
-            "shaker test: frequencies must ascend with non-overlapping ±{} Hz bands, found {} "
-            "after {}",
-            w, f, t.frequencies_hz[i - 1]);
+    // The message's arguments are evaluated even when the condition holds: no [i − 1] at i = 0
+    // (found by libstdc++'s assertions in `make sanitize`).
+    if (i > 0)
+      require(f - w > t.frequencies_hz[i - 1] + w,
+              "shaker test: frequencies must ascend with non-overlapping ±{} Hz bands, found {} "
+              "after {}",
+              w, f, t.frequencies_hz[i - 1]);
   }
 }
 

@@ -38,6 +38,14 @@ std::vector<Index> all_channels(Index count) {
   return channels;
 }
 
+// L⁻¹ X; an X without columns (a static gain has no states) or rows gives the empty result
+// directly: Eigen's triangular solve binds a reference to X(0, 0), undefined for an empty X
+// (UndefinedBehaviorSanitizer: "reference binding to null pointer" in PartialPivLU::solve).
+Matrix solved(const Eigen::PartialPivLU<Matrix>& L, const Matrix& X) {
+  if (X.size() == 0) return Matrix(X.rows(), X.cols());
+  return L.solve(X);
+}
+
 }  // namespace
 
 StateSpace feedback(const StateSpace& sys1, const StateSpace& sys2,
@@ -61,7 +69,7 @@ StateSpace feedback(const StateSpace& sys1, const StateSpace& sys2,
       L.rcond(), kLoopRcond);
   Matrix C_loop(p1, n);
   C_loop << sys1.C(), s * sys1.D() * E * sys2.C();
-  const Matrix Cy = L.solve(C_loop), Dy = L.solve(sys1.D());
+  const Matrix Cy = solved(L, C_loop), Dy = solved(L, sys1.D());
   Matrix C2_padded = Matrix::Zero(sys2.ny(), n);
   C2_padded.rightCols(n2) = sys2.C();
   const Matrix Cu = s * E * (C2_padded + sys2.D() * F * Cy);

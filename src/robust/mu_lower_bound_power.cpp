@@ -77,19 +77,17 @@ void align(const BlockStructure& blocks, const std::vector<BlockOffset>& offsets
     auto Qi = Q.block(offsets[i].r, offsets[i].c, block.rows, block.cols);
     const double size = ui.norm() * xi.norm();
     if (size == 0.0) continue;
-    const Complex s = eta * ui.dot(xi);  // η uᵢᴴ xᵢ
-    switch (block.kind) {
-      case BlockKind::full_complex:
-        Qi = std::conj(unit_phase(eta)) * ui * xi.adjoint() / size;
-        break;
-      case BlockKind::repeated_complex:
-        Qi = std::conj(unit_phase(s)) * ComplexMatrix::Identity(block.rows, block.rows);
-        break;
-      case BlockKind::repeated_real:
-        if (s.real() != 0.0)
-          Qi = (s.real() > 0.0 ? 1.0 : -1.0) * ComplexMatrix::Identity(block.rows, block.rows);
-        break;
+    if (block.kind == BlockKind::full_complex) {
+      Qi = std::conj(unit_phase(eta)) * ui * xi.adjoint() / size;
+      continue;
     }
+    // A repeated scalar's block is square: uᵢ and xᵢ have the same length (a full block's need
+    // not, so the product is formed only here).
+    const Complex s = eta * ui.dot(xi);  // η uᵢᴴ xᵢ
+    if (block.kind == BlockKind::repeated_complex)
+      Qi = std::conj(unit_phase(s)) * ComplexMatrix::Identity(block.rows, block.rows);
+    else if (s.real() != 0.0)
+      Qi = (s.real() > 0.0 ? 1.0 : -1.0) * ComplexMatrix::Identity(block.rows, block.rows);
   }
 }
 
