@@ -2,7 +2,10 @@
 // --oversubscribe` byte-identical to the single-thread sweep's (the oracle), and ranks that
 // disagree on the case file (MPMD: rank 1 given another file) stopped before any point with one
 // message, exit 2, no store created. The mpirun is the one CMake found (MPIEXEC_EXECUTABLE); run
-// as root, OpenMPI needs OMPI_ALLOW_RUN_AS_ROOT and its confirmation, set here.
+// as root, OpenMPI needs OMPI_ALLOW_RUN_AS_ROOT and its confirmation, set here. Under
+// AddressSanitizer (`make sanitize`) the ranks run without LeakSanitizer: OpenMPI's own
+// allocations at MPI_Init (ompi_op_base_op_select, its dlopen'ed components) are never freed
+// and made every rank exit 1; ASan's memory-error checks stay on.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -20,7 +23,7 @@ class CliSweepMpiTest : public CliSweepFixture {
   CliResult mpirun(const std::string& args) const {
     const std::string root =
         ::geteuid() == 0 ? "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 " : "";
-    return shell_command(root + MPIEXEC " " + args);
+    return shell_command(root + "ASAN_OPTIONS=detect_leaks=0 " MPIEXEC " " + args);
   }
 
   static constexpr const char* kGrid = "--over model.zeta=0.01:0.01:0.03 --over controller.r=1,10";
