@@ -8,10 +8,10 @@
 
 #include <cmath>
 #include <nlohmann/json.hpp>
-#include <random>
 #include <string>
 
 #include "cli_fixture.hpp"
+#include "held_force.hpp"
 #include "quell/io/matrix_file.hpp"
 
 namespace quell {
@@ -30,19 +30,6 @@ constexpr const char* kOneModePlant = R"({"A": [[0, 1], [-100, -0.4]], "B": [[0,
 constexpr const char* kDampingController = R"({"A": -100, "B": 1, "C": 50000, "D": -500,
   "InputName": ["tip"], "OutputName": ["u"]})";
 constexpr double kCodegenTs = 1e-3;  // s
-
-// A seeded uniform force in [−1, 1] held 10 samples, 2 s on the Ts grid.
-std::string held_force_csv() {
-  std::mt19937 generator(2026);
-  std::uniform_real_distribution<double> force(-1.0, 1.0);
-  std::string csv = "t,d\n";
-  double value = 0.0;
-  for (int k = 0; k <= 2000; ++k) {
-    if (k % 10 == 0) value = force(generator);
-    csv += fmt::format("{:.17g},{:.17g}\n", k * kCodegenTs, value);
-  }
-  return csv;
-}
 
 // Oracle: the report's own invariants: the files exist, the step's multiply-adds are at most the
 // dense count n² + n(p+m) + pm = 1 + 2 + 1 for n = p = m = 1, flops = 2·multiply-adds + n, and
@@ -71,7 +58,7 @@ TEST_F(CliTest, CodegenWritesTheFilesAndReportsTheCost) {
 TEST_F(CliTest, HilMatchesTheDesignLoop) {
   file("K.json", kDampingController);
   file("plant.json", kOneModePlant);
-  file("d.csv", held_force_csv());
+  file("d.csv", testing::held_force_csv(2001, kCodegenTs));
   ASSERT_EQ(quell("codegen K.json --ts 0.001 --target c99 -o gen").status, 0);
   const CliResult run =
       quell("hil K.json plant.json --generated gen --disturbance d.csv --delay 0.001 --json");

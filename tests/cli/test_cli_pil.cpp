@@ -11,11 +11,11 @@
 #include <iostream>
 #include <iterator>
 #include <nlohmann/json.hpp>
-#include <random>
 #include <string>
 #include <vector>
 
 #include "cli_fixture.hpp"
+#include "held_force.hpp"
 #include "one_line_errors.hpp"
 
 namespace quell {
@@ -30,19 +30,6 @@ constexpr const char* kDampingController = R"({"A": -100, "B": 1, "C": 50000, "D
 constexpr const char* kOneModePlant = R"({"A": [[0, 1], [-100, -0.4]], "B": [[0, 0], [1, 1]],
   "C": [[1, 0]], "D": [[0, 0]], "InputName": ["d", "u"], "OutputName": ["tip"],
   "InputGroup": {"disturbance": [1], "control": [2]}})";
-
-// A seeded uniform force in [−1, 1] held 10 samples, 1 s at 1 kHz (1001 samples).
-std::string held_force_csv() {
-  std::mt19937 generator(2026);
-  std::uniform_real_distribution<double> force(-1.0, 1.0);
-  std::string csv = "t,d\n";
-  double value = 0.0;
-  for (int k = 0; k <= 1000; ++k) {
-    if (k % 10 == 0) value = force(generator);
-    csv += fmt::format("{:.17g},{:.17g}\n", k * 1e-3, value);
-  }
-  return csv;
-}
 
 // Whether every program of the space-separated list is on PATH.
 bool installed(const std::string& tools) {
@@ -116,7 +103,7 @@ TEST_F(CliTest, PilDoubleOnTheCortexM7IsWithinTheScaledBound) {
 TEST_F(CliTest, PilClosesTheLoopWithThePlantOnTheHost) {
   file("K.json", kDampingController);
   file("plant.json", kOneModePlant);
-  file("d.csv", held_force_csv());
+  file("d.csv", testing::held_force_csv(1001, 1e-3));
   for (const auto& [target, tools] :
        {std::pair{"atmega2560", "avr-gcc simavr"},
         std::pair{"cortex-m7", "arm-none-eabi-gcc qemu-system-arm"}}) {
