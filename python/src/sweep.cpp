@@ -27,6 +27,23 @@ using namespace nb::literals;
 
 namespace {
 
+// OpenBLAS on one thread for the lifetime of the object, the count before restored after (also
+// when the sweep throws).
+class BlasThreads {
+ public:
+  BlasThreads() : before_(blas_threads()) {
+    if (before_ > 0) (void)set_blas_threads(1);
+  }
+  ~BlasThreads() {
+    if (before_ > 0) (void)set_blas_threads(before_);
+  }
+  BlasThreads(const BlasThreads&) = delete;
+  BlasThreads& operator=(const BlasThreads&) = delete;
+
+ private:
+  int before_;
+};
+
 // A finished sweep: the grid's variables and one record per point, in point order.
 struct SweepRun {
   std::vector<std::string> variables;
@@ -51,8 +68,9 @@ SweepRun run(const std::string& path, const std::vector<std::string>& over, std:
   sweep::check_points(sweep_case, grid);
   std::vector<std::int64_t> points(static_cast<std::size_t>(grid.values.rows()));
   for (std::size_t k = 0; k < points.size(); ++k) points[k] = static_cast<std::int64_t>(k);
-  // As `quell sweep`: OpenBLAS on one thread, so a point's values do not depend on the pool.
-  (void)set_blas_threads(1);
+  // As `quell sweep`: OpenBLAS on one thread while the points run, so a point's values do not
+  // depend on the pool (and equal the CLI's); the process's own count is given back after.
+  const BlasThreads one_thread;
   SweepRun result{.variables = grid.paths, .description = grid.description, .records = {}};
   std::function<void(const sweep::SweepProgress&)> report;
   if (progress)

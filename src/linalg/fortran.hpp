@@ -507,10 +507,12 @@ void dtrsyl_(const char* trana, const char* tranb, const quell::fortran::fint* i
              double* c, const quell::fortran::fint* ldc, double* scale, quell::fortran::fint* info,
              quell::fortran::fchar_len, quell::fortran::fchar_len);
 
-// For quell::set_blas_threads (src/linalg/blas_threads.cpp): OpenBLAS's C extension that sets
-// the size of its own thread pool (OpenBLAS FAQ, "How can I use OpenBLAS in multi-threaded
-// applications?"). Weak: with a BLAS that does not have it, the address is null.
+// For quell::set_blas_threads and blas_threads (src/linalg/blas_threads.cpp): OpenBLAS's C
+// extensions that set and read the size of its own thread pool (OpenBLAS FAQ, "How can I use
+// OpenBLAS in multi-threaded applications?"). Weak: with a BLAS that does not have them, the
+// addresses are null.
 __attribute__((weak)) void openblas_set_num_threads(int num_threads);
+__attribute__((weak)) int openblas_get_num_threads();
 
 // For μ-synthesis's D scales (src/linalg/minimum_phase_fit.cpp): SB10YD (SLICOT) fits frequency
 // data (RFRDAT + j IFRDAT at OMEGA, LENDAT ≥ 2 points, ascending, ≥ 0) by a stable minimum-phase

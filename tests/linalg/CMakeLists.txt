@@ -17,4 +17,5 @@ quell_test(test_linalg
     test_block_diagonalization.cpp
     test_hinf_central_controller.cpp
     test_frequency_weighted_reduction.cpp
+    test_blas_threads.cpp
   DEPENDS quell::linalg)

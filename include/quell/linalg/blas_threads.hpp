@@ -13,4 +13,9 @@ namespace quell {
 // threads < 1.
 bool set_blas_threads(int threads);
 
+// OpenBLAS's thread count now (openblas_get_num_threads); 0 when the BLAS linked is not OpenBLAS.
+// With set_blas_threads, a caller that needs one count for a while (a sweep run from Python) can
+// give the process its own count back afterwards.
+int blas_threads();
+
 }  // namespace quell
