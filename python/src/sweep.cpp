@@ -2,14 +2,12 @@
 // sweep` runs them on a thread pool, with the records returned instead of written to a result
 // store: the same points (Cartesian, or seeded Monte Carlo), the same values per point.
 #include <nanobind/stl/function.h>
-#include <nanobind/stl/optional.h>
 #include <nanobind/stl/string.h>
 #include <nanobind/stl/vector.h>
 
 #include <algorithm>
 #include <cstdint>
 #include <functional>
-#include <mutex>
 #include <string>
 #include <vector>
 
