@@ -9,6 +9,7 @@
 #include <Eigen/SVD>
 #include <algorithm>
 #include <numeric>
+#include <optional>
 
 #include "quell/base/error.hpp"
 #include "quell/fem/fe_model.hpp"
@@ -148,8 +149,9 @@ std::vector<AlignedModalPlant> aligned_modal_plants(const fem::Structure& struct
   for (Eigen::Index j = 0; j < modes; ++j) aligned.order.push_back(j);
   std::vector<AlignedModalPlant> plants;
   for (std::size_t k = 0; k < poses.size(); ++k) {
-    const PoseModes at =
-        k == 0 ? first : modes_at(structure, poses[k], modes + options.extra_modes);
+    std::optional<PoseModes> later;  // the first pose's model is used as it is, not copied
+    const PoseModes& at =
+        k == 0 ? first : later.emplace(modes_at(structure, poses[k], modes + options.extra_modes));
     if (k > 0) {
       require(at.fe.dofs.names() == first.fe.dofs.names() && at.solution.rigid_modes == r,
               "aligned_modal_plants: pose {} gives other DOFs or rigid modes than pose {} ({} "

@@ -11,7 +11,7 @@
 #include <string>
 
 #include "cli_fixture.hpp"
-#include "held_force.hpp"
+#include "hardware_loop_inputs.hpp"
 #include "quell/io/matrix_file.hpp"
 
 namespace quell {
@@ -21,21 +21,13 @@ using ::testing::HasSubstr;
 
 const std::string kCodegenSource = QUELL_SOURCE_DIR;
 
-// One mode, ω = 10 rad/s, ζ = 0.02: x = [q, q'], inputs d and u at the same point, output tip.
-constexpr const char* kOneModePlant = R"({"A": [[0, 1], [-100, -0.4]], "B": [[0, 0], [1, 1]],
-  "C": [[1, 0]], "D": [[0, 0]], "InputName": ["d", "u"], "OutputName": ["tip"],
-  "InputGroup": {"disturbance": [1], "control": [2]}})";
-// u = −5·p·(y − p·x) with x' = −p x + y, p = 100: a filtered velocity feedback (pole −100 rad/s:
-// π/100 = 0.0314 s is the largest admissible Ts).
-constexpr const char* kDampingController = R"({"A": -100, "B": 1, "C": 50000, "D": -500,
-  "InputName": ["tip"], "OutputName": ["u"]})";
 constexpr double kCodegenTs = 1e-3;  // s
 
 // Oracle: the report's own invariants: the files exist, the step's multiply-adds are at most the
 // dense count n² + n(p+m) + pm = 1 + 2 + 1 for n = p = m = 1, flops = 2·multiply-adds + n, and
 // the float32 bound is positive and small.
 TEST_F(CliTest, CodegenWritesTheFilesAndReportsTheCost) {
-  file("K.json", kDampingController);
+  file("K.json", testing::kDampingController);
   const CliResult run = quell("codegen K.json --ts 0.001 --target c99 --prefix damp -o gen --json");
   ASSERT_EQ(run.status, 0) << run.err;
   const auto r = nlohmann::json::parse(run.out);
@@ -56,8 +48,8 @@ TEST_F(CliTest, CodegenWritesTheFilesAndReportsTheCost) {
 // generated float32 code is within the issue's 1% of the peak tip, and its open-loop deviation
 // within the float32 bound.
 TEST_F(CliTest, HilMatchesTheDesignLoop) {
-  file("K.json", kDampingController);
-  file("plant.json", kOneModePlant);
+  file("K.json", testing::kDampingController);
+  file("plant.json", testing::kOneModePlant);
   file("d.csv", testing::held_force_csv(2001, kCodegenTs));
   ASSERT_EQ(quell("codegen K.json --ts 0.001 --target c99 -o gen").status, 0);
   const CliResult run =
@@ -75,7 +67,7 @@ TEST_F(CliTest, HilMatchesTheDesignLoop) {
 // Oracle: the files of the Teensy target (the sketch compiles against the host mocks in
 // test_codegen).
 TEST_F(CliTest, CodegenTeensyTargetWritesTheSketch) {
-  file("K.json", kDampingController);
+  file("K.json", testing::kDampingController);
   const CliResult run = quell(
       "codegen K.json --ts 0.001 --target teensy41 --delay 0.002 --saturation 200 -o gen --json "
       "--motor '" +
@@ -92,7 +84,7 @@ TEST_F(CliTest, CodegenTeensyTargetWritesTheSketch) {
 
 // Oracle: the Nyquist rule of docs/codegen.md, Ts < π/|λ|max = π/100 s.
 TEST_F(CliTest, CodegenRejectsATsAboveNyquistWithTheMaximum) {
-  file("K.json", kDampingController);
+  file("K.json", testing::kDampingController);
   const CliResult run = quell("codegen K.json --ts 0.05 --target c99 -o gen");
   EXPECT_EQ(run.status, 2);
   EXPECT_THAT(run.err, HasSubstr(fmt::format("Ts must be < pi/|lambda| = {:.6g} s",

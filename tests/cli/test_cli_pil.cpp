@@ -15,21 +15,11 @@
 #include <vector>
 
 #include "cli_fixture.hpp"
-#include "held_force.hpp"
+#include "hardware_loop_inputs.hpp"
 #include "one_line_errors.hpp"
 
 namespace quell {
 namespace {
-
-// u = −5·p·(y − p·x) with x' = −p x + y, p = 100 (as test_cli_codegen.cpp).
-constexpr const char* kDampingController = R"({"A": -100, "B": 1, "C": 50000, "D": -500,
-  "InputName": ["tip"], "OutputName": ["u"]})";
-
-// One mode, ω = 10 rad/s, ζ = 0.02, inputs d and u at the same point, output tip (as
-// test_cli_codegen.cpp).
-constexpr const char* kOneModePlant = R"({"A": [[0, 1], [-100, -0.4]], "B": [[0, 0], [1, 1]],
-  "C": [[1, 0]], "D": [[0, 0]], "InputName": ["d", "u"], "OutputName": ["tip"],
-  "InputGroup": {"disturbance": [1], "control": [2]}})";
 
 // Whether every program of the space-separated list is on PATH.
 bool installed(const std::string& tools) {
@@ -41,7 +31,7 @@ bool installed(const std::string& tools) {
 // (1 + 25%) with f = 16 MHz and t_adc = 104 µs (ATmega2560) or f = 600 MHz and 5 µs (Teensy
 // 4.1); the deviation from the double design within the float32 bound, and not zero.
 TEST_F(CliTest, PilReportsTheCostAndTheDeviationOnBothTargets) {
-  file("K.json", kDampingController);
+  file("K.json", testing::kDampingController);
   struct Target {
     const char* name;
     const char* tools;
@@ -70,7 +60,7 @@ TEST_F(CliTest, PilReportsTheCostAndTheDeviationOnBothTargets) {
 }
 
 TEST_F(CliTest, PilBadInputIsOneLine) {
-  file("K.json", kDampingController);
+  file("K.json", testing::kDampingController);
   std::vector<BadInputCase> cases{
       {"pil K.json --target pic16 --ts 0.01", "--target must be atmega2560 or cortex-m7"},
       {"pil K.json --target atmega2560 --ts 0.01 --cc quell-no-such-gcc",
@@ -88,7 +78,7 @@ TEST_F(CliTest, PilBadInputIsOneLine) {
 // float's 2⁻²⁴) it is the float32 bound × 2⁻²⁹.
 TEST_F(CliTest, PilDoubleOnTheCortexM7IsWithinTheScaledBound) {
   if (!installed("arm-none-eabi-gcc qemu-system-arm")) GTEST_SKIP() << "QEMU not installed";
-  file("K.json", kDampingController);
+  file("K.json", testing::kDampingController);
   const CliResult run = quell("pil K.json --target cortex-m7 --ts 0.01 --double --json");
   ASSERT_EQ(run.status, 0) << run.err;
   const auto r = nlohmann::json::parse(run.out);
@@ -101,8 +91,8 @@ TEST_F(CliTest, PilDoubleOnTheCortexM7IsWithinTheScaledBound) {
 // processor, fed the measurements of the host float32 loop, gives the host's commands (bit for
 // bit on both targets here), so its loop is within issue 8's 1% of the design's peak tip.
 TEST_F(CliTest, PilClosesTheLoopWithThePlantOnTheHost) {
-  file("K.json", kDampingController);
-  file("plant.json", kOneModePlant);
+  file("K.json", testing::kDampingController);
+  file("plant.json", testing::kOneModePlant);
   file("d.csv", testing::held_force_csv(1001, 1e-3));
   for (const auto& [target, tools] :
        {std::pair{"atmega2560", "avr-gcc simavr"},
@@ -124,7 +114,7 @@ TEST_F(CliTest, PilClosesTheLoopWithThePlantOnTheHost) {
 // (104 µs) with the 25% margin exceeds Ts, so codegen warns and still writes the code.
 TEST_F(CliTest, CodegenWarnsWhenTheBoardCannotMeetTs) {
   if (!installed("avr-gcc simavr")) GTEST_SKIP() << "avr-gcc or simavr not installed";
-  file("K.json", kDampingController);
+  file("K.json", testing::kDampingController);
   const CliResult run =
       quell("codegen K.json --ts 1e-4 --target c99 --board atmega2560 -o gen --json");
   ASSERT_EQ(run.status, 0) << run.err;
@@ -140,7 +130,7 @@ TEST_F(CliTest, CodegenWarnsWhenTheBoardCannotMeetTs) {
 // Oracle: Timer1's closed form at 1 kHz (OCR1A + 1 = 16 MHz · 1 ms, prescaler 1) and the board
 // check of the MEGA target on simavr (Ts = 1 ms > the damping controller's Ts_min).
 TEST_F(CliTest, CodegenMega2560TargetWritesTheSketchAndChecksTheBoard) {
-  file("K.json", kDampingController);
+  file("K.json", testing::kDampingController);
   const CliResult run =
       quell("codegen K.json --ts 0.001 --target mega2560 --delay 0.002 -o gen --json --motor '" +
             kSource + "/examples/motors/mst342c02.yaml' --sensor '" + kSource +

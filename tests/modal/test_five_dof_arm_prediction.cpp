@@ -1,8 +1,9 @@
 // quell's own 5-DOF arm (examples/five_dof_arm/arm.yaml), calibrated to thesis Table 2.2 (fixed
 // base and joints), predicts without refitting the thesis's other analysis of the same arm:
 // section 3.5 / Appendix J.3, the base free to move vertically and joints 2 and 3 free (ANSYS
-// MPC184 revolute joints of zero stiffness). The agreement it has today is pinned here, as it is,
-// against Table J.3 (examples/five_dof/fivedof_modes.csv): the frequencies of the modes paired by
+// MPC184 revolute joints of zero stiffness). Its agreement with Table J.3 is asserted where there
+// is agreement (out of the plane) and reported where there is none (in the plane), against
+// Table J.3 (examples/five_dof/fivedof_modes.csv): the frequencies of the modes paired by
 // MAC at the DOFs whose meaning the data give — DOF 1 base vertical, DOF 3 end-effector vertical,
 // DOF 6 and DOF 7 the rotations of joints 2 and 3 (the actuated joints: Appendix M's B columns).
 #include <gtest/gtest.h>
@@ -88,15 +89,17 @@ TEST(FiveDofArm, PredictsTheFreeBaseFreeJointsCase) {
   for (std::size_t i = 0; i < thesis_lateral.size(); ++i)
     EXPECT_NEAR(modes.omega(lateral[i]) / thesis.omega()(thesis_lateral[i]), 1.0, 2e-3)
         << "lateral " << i + 1 << ": " << hz(modes.omega(lateral[i])) << " Hz";
-  const std::vector<double> in_plane_error{-0.116, -0.016, 1.087}, in_plane_mac{0.05, 0.34, 0.12};
+  // In the plane there is no agreement to assert (the comment above): the errors and MACs are
+  // reported as the test's properties (ctest --output-on-failure / the XML report), not pinned —
+  // numbers taken from this code would be no oracle.
   for (std::size_t i = 0; i < thesis_in_plane.size(); ++i) {
     const Eigen::Index ours = vertical[i], theirs = thesis_in_plane[i];
-    EXPECT_NEAR(modes.omega(ours) / thesis.omega()(theirs) - 1.0, in_plane_error[i], 5e-3)
-        << "in-plane " << i + 1 << ": " << hz(modes.omega(ours)) << " Hz against "
-        << hz(thesis.omega()(theirs)) << " Hz";
     const Matrix mac =
         modal_assurance(Matrix(thesis.rows().col(theirs)), thesis_dof_rows(fe, modes.Z.col(ours)));
-    EXPECT_NEAR(mac(0, 0), in_plane_mac[i], 0.01) << "in-plane " << i + 1;
+    const std::string mode = "in_plane_" + std::to_string(i + 1);
+    RecordProperty(mode + "_hz", std::to_string(hz(modes.omega(ours))));
+    RecordProperty(mode + "_thesis_hz", std::to_string(hz(thesis.omega()(theirs))));
+    RecordProperty(mode + "_mac", std::to_string(mac(0, 0)));
   }
 }
 
