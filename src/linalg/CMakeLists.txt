@@ -19,6 +19,7 @@ quell_module(linalg
     hessenberg_frequency_response.cpp
     svd.cpp
     cholesky.cpp
+    symmetric_product.cpp
     eigenvalues.cpp
     diagonal_blocks.cpp
     coupled_groups.cpp

@@ -70,6 +70,19 @@ void dtrmm_(const char* side, const char* uplo, const char* transa, const char* 
             const quell::fortran::fint* ldb, quell::fortran::fchar_len, quell::fortran::fchar_len,
             quell::fortran::fchar_len, quell::fortran::fchar_len);
 
+// DSYMV (BLAS 2): y := alpha A x + beta y with A symmetric, only the UPLO triangle read.
+void dsymv_(const char* uplo, const quell::fortran::fint* n, const double* alpha, const double* a,
+            const quell::fortran::fint* lda, const double* x, const quell::fortran::fint* incx,
+            const double* beta, double* y, const quell::fortran::fint* incy,
+            quell::fortran::fchar_len);
+
+// DSYMM (BLAS 3): C := alpha A B + beta C (SIDE 'L') with A symmetric, only the UPLO triangle read.
+void dsymm_(const char* side, const char* uplo, const quell::fortran::fint* m,
+            const quell::fortran::fint* n, const double* alpha, const double* a,
+            const quell::fortran::fint* lda, const double* b, const quell::fortran::fint* ldb,
+            const double* beta, double* c, const quell::fortran::fint* ldc,
+            quell::fortran::fchar_len, quell::fortran::fchar_len);
+
 // DGEBRD (LAPACK): bidiagonal reduction A = Q B Pᵀ (B upper bidiagonal for M ≥ N), Q and P as
 // Householder reflectors in A, TAUQ, TAUP. LWORK = −1 is a workspace query.
 void dgebrd_(const quell::fortran::fint* m, const quell::fortran::fint* n, double* a,

@@ -15,6 +15,7 @@ void require_shape(const Matrix& M, const char* name, Eigen::Index rows, Eigen::
 }
 
 void require_finite(const Matrix& M, const char* name) {
+  if (M.allFinite()) return;  // vectorized; the entry is searched for only to name it
   for (Eigen::Index j = 0; j < M.cols(); ++j)
     for (Eigen::Index i = 0; i < M.rows(); ++i)
       require(std::isfinite(M(i, j)),

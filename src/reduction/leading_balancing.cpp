@@ -11,6 +11,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "quell/linalg/symmetric_product.hpp"
+
 namespace quell::detail {
 namespace {
 
@@ -33,11 +35,10 @@ struct ScaledGramians {
 
   // Q̂ X and P̂ X (X n×k).
   Matrix Q_times(const Matrix& X) const {
-    return d_inv.asDiagonal() *
-           Matrix(Wo.selfadjointView<Eigen::Lower>() * (d_inv.asDiagonal() * X));
+    return d_inv.asDiagonal() * symmetric_times(Wo, d_inv.asDiagonal() * X);
   }
   Matrix P_times(const Matrix& X) const {
-    return d.asDiagonal() * Matrix(Wc.selfadjointView<Eigen::Lower>() * (d.asDiagonal() * X));
+    return d.asDiagonal() * symmetric_times(Wc, d.asDiagonal() * X);
   }
 };
 
@@ -53,8 +54,8 @@ class ScaledGramianProduct {
     const Eigen::Map<const Vector> x(x_in, rows());
     Eigen::Map<Vector> y(y_out, rows());
     work_ = g_.d_inv.cwiseProduct(x);
-    work2_.noalias() = g_.Wo.selfadjointView<Eigen::Lower>() * work_;
-    y.noalias() = g_.Wc.selfadjointView<Eigen::Lower>() * work2_;
+    symmetric_times(g_.Wo, work_, work2_);
+    symmetric_times(g_.Wc, work2_, y);
     y.array() *= g_.d.array();
   }
 

@@ -18,4 +18,5 @@ quell_test(test_linalg
     test_hinf_central_controller.cpp
     test_frequency_weighted_reduction.cpp
     test_blas_threads.cpp
+    test_symmetric_product.cpp
   DEPENDS quell::linalg)
