@@ -12,6 +12,16 @@
 #include "quell/io/model_file.hpp"
 
 namespace quell::cli {
+
+nlohmann::json disk_json(const DiskMargin& d) {
+  return {{"DiskMargin", json_number(d.alpha)},
+          {"GainMargin", {json_number(d.gain_margin[0]), json_number(d.gain_margin[1])}},
+          {"PhaseMargin", {json_number(-d.phase_margin_deg), json_number(d.phase_margin_deg)}},
+          {"Frequency", json_number(d.frequency)},
+          {"LowerBound", json_number(d.alpha)},
+          {"Exact", !d.lower_bound}};
+}
+
 namespace {
 
 struct MarginOptions {
@@ -85,15 +95,6 @@ void run_margin(const MarginOptions& options) {
   fmt::print("Pm {:.6g} deg at Wcp {:.6g} rad/s\n", m.phase_margin_deg, m.pm_frequency);
   fmt::print("delay margin {:.6g} {}, closed loop {}\n", delay, L.is_discrete() ? "samples" : "s",
              m.stable ? "stable" : "unstable");
-}
-
-nlohmann::json disk_json(const DiskMargin& d) {
-  return {{"DiskMargin", json_number(d.alpha)},
-          {"GainMargin", {json_number(d.gain_margin[0]), json_number(d.gain_margin[1])}},
-          {"PhaseMargin", {json_number(-d.phase_margin_deg), json_number(d.phase_margin_deg)}},
-          {"Frequency", json_number(d.frequency)},
-          {"LowerBound", json_number(d.alpha)},
-          {"Exact", !d.lower_bound}};
 }
 
 void print_disk(const char* what, const DiskMargin& d) {

@@ -1,8 +1,10 @@
-// quell schedule STRUCTURE.yaml --poses q2=0:30:90deg --inputs SPEC... --outputs SPEC...: a
-// gain-scheduled LQG controller over one pose variable (docs/schedule.md) — the point designs on
-// one consistent modal basis, the scheduled controller interpolated between them, its frozen-pose
-// closed loops on the plant at the grid values and between them, and (--move-time) the arm moving
-// across the grid under ISO 8608 terrain at its base, scheduled against the design at the start.
+// quell schedule STRUCTURE.yaml --poses q2=0:30:90deg [--poses q3=…] --inputs SPEC... --outputs
+// SPEC...: a gain-scheduled LQG controller over one or more pose variables on a rectangular grid
+// (docs/schedule.md) — the point designs on one consistent modal basis, the scheduled controller
+// interpolated between them, its frozen-pose closed loops on the plant at the grid points and
+// between them in every direction (exit 1 when one is unstable), and (--move-time, one variable)
+// the arm moving across the grid under ISO 8608 terrain at its base, scheduled against the design
+// at the start.
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
@@ -22,6 +24,7 @@
 #include "quell/io/json_value.hpp"
 #include "quell/modal/modal_state_space.hpp"
 #include "quell/schedule/aligned_modal_plants.hpp"
+#include "quell/schedule/frozen_disk_margins.hpp"
 #include "quell/schedule/frozen_pose_stability.hpp"
 #include "quell/schedule/moving_loop.hpp"
 #include "quell/schedule/schedule_lqg.hpp"
@@ -32,7 +35,7 @@ namespace {
 
 struct ScheduleOptions {
   PlantSource plant;
-  std::string poses;
+  std::vector<std::string> poses;  // one NAME=START:STEP:STOP per scheduling variable
   Eigen::Index design_modes = 6;
   std::vector<double> q_output{1.0};
   double r = 1.0, qn = 1.0, rn = 1e-10;
@@ -43,6 +46,7 @@ struct ScheduleOptions {
   std::string road_class = "C";
   double speed = 10.0, dt = 1e-4, settle = 0.5;
   std::uint64_t seed = default_excitation_seed;
+  bool margins = false;  // the disk margins at the grid points
   bool json = false;
 };
 
@@ -50,23 +54,46 @@ struct ScheduleOptions {
 struct ScheduleProblem {
   fem::Structure structure;
   fem::Pose base;  // --pose: the other joint variables
-  std::string variable;
-  std::vector<fem::Pose> poses;
+  ScheduleGrid grid;
   PlantSpecs specs;
   ModalDamping damping;
 
-  fem::Pose at(double value) const {
+  fem::Pose at(const std::vector<double>& values) const {
     fem::Pose pose = base;
-    pose.values[variable] = value;
+    for (std::size_t k = 0; k < values.size(); ++k) pose.values[grid.variables[k]] = values[k];
     return pose;
   }
-  std::string shown(double value) const {
+  // "30 deg" of variable k
+  std::string shown(std::size_t k, double value) const {
     const auto& v =
         *std::find_if(structure.joint_variables.begin(), structure.joint_variables.end(),
-                      [&](const fem::JointVariable& j) { return j.name == variable; });
+                      [&](const fem::JointVariable& j) { return j.name == grid.variables[k]; });
     return fem::format_joint_value(v.type, value);
   }
+  // "q2 = 30 deg, q3 = 45 deg"
+  std::string shown(const std::vector<double>& values) const {
+    std::vector<std::string> items;
+    for (std::size_t k = 0; k < values.size(); ++k)
+      items.push_back(fmt::format("{} = {}", grid.variables[k], shown(k, values[k])));
+    return fmt::format("{}", fmt::join(items, ", "));
+  }
 };
+
+// Each --poses NAME=START:STEP:STOP as fem::parse_pose_sweep reads it, a variable once.
+ScheduleGrid parse_grid(const fem::Structure& structure, const std::vector<std::string>& poses) {
+  ScheduleGrid grid;
+  for (const std::string& text : poses) {
+    const std::vector<fem::Pose> sweep = fem::parse_pose_sweep(structure, text);
+    const std::string variable = sweep.front().values.begin()->first;  // its only variable
+    require(
+        std::find(grid.variables.begin(), grid.variables.end(), variable) == grid.variables.end(),
+        "--poses {}: {} is scheduled twice", text, variable);
+    std::vector<double>& values = grid.values.emplace_back();
+    for (const fem::Pose& pose : sweep) values.push_back(pose.values.begin()->second);
+    grid.variables.push_back(variable);
+  }
+  return grid;
+}
 
 ScheduleProblem read_problem(const ScheduleOptions& options) {
   require(is_structure(options.plant), "{}: quell schedule needs a structure (.yaml)",
@@ -76,11 +103,13 @@ ScheduleProblem read_problem(const ScheduleOptions& options) {
   fem::Structure structure = model_structure(drawn);
   fem::Pose base =
       options.plant.pose.empty() ? fem::Pose{} : fem::parse_pose(structure, options.plant.pose);
-  std::vector<fem::Pose> poses = fem::parse_pose_sweep(structure, options.poses, base);
+  ScheduleGrid grid = parse_grid(structure, options.poses);
+  require(options.move_time == 0.0 || grid.variables.size() == 1,
+          "--move-time: the moving arm runs over one scheduling variable, got {} ({})",
+          grid.variables.size(), grid_name(grid));
   return {.structure = std::move(structure),
           .base = std::move(base),
-          .variable = options.poses.substr(0, options.poses.find('=')),
-          .poses = std::move(poses),
+          .grid = std::move(grid),
           .specs = plant_specs(options.plant),
           .damping = modal_damping(options.plant)};
 }
@@ -95,16 +124,13 @@ Matrix output_weight(const std::vector<double>& q, std::size_t outputs) {
 }
 
 ScheduledController design(const ScheduleProblem& problem, const ScheduleOptions& options) {
-  std::vector<double> grid;
   std::vector<StateSpace> plants;
   for (AlignedModalPlant& p : aligned_modal_plants(
-           problem.structure, problem.poses, problem.specs.inputs, problem.specs.outputs,
-           problem.damping, {.modes = options.design_modes})) {
-    grid.push_back(p.pose.values.at(problem.variable));
+           problem.structure, problem.grid, problem.base, problem.specs.inputs,
+           problem.specs.outputs, problem.damping, {.modes = options.design_modes}))
     plants.push_back(std::move(p.sys));
-  }
   const Eigen::Index m = plants.front().nu(), p = plants.front().ny();
-  return schedule_lqg(problem.variable, grid, plants,
+  return schedule_lqg(problem.grid, plants,
                       {.Qy = output_weight(options.q_output, std::size_t(p)),
                        .R = options.r * Matrix::Identity(m, m),
                        .Qn = options.qn * Matrix::Identity(m, m),
@@ -113,9 +139,9 @@ ScheduledController design(const ScheduleProblem& problem, const ScheduleOptions
 
 // The plant at a frozen pose as `quell ss --pose` builds it (--modes, 20 by default).
 ModalPlant frozen_plant(const ScheduleProblem& problem, const ScheduleOptions& options,
-                        double value) {
+                        const std::vector<double>& values) {
   const fem::FeModel fe =
-      fem::assemble(fem::structure_at_pose(problem.structure, problem.at(value)));
+      fem::assemble(fem::structure_at_pose(problem.structure, problem.at(values)));
   return modal_state_space(structure_modes(fe, options.plant, problem.specs), problem.specs.inputs,
                            problem.specs.outputs, problem.damping);
 }
@@ -136,13 +162,14 @@ MovingRuns moving_runs(const ScheduleProblem& problem, const ScheduleOptions& op
   std::vector<InputSpec> inputs = problem.specs.inputs;
   inputs.push_back(parse_input_spec(options.terrain_input));
   std::vector<fem::Pose> poses;
-  for (const FrozenLoop& loop : frozen.loops) poses.push_back(problem.at(loop.value));
+  for (const FrozenLoop& loop : frozen.loops) poses.push_back(problem.at(loop.values));
+  const std::string& variable = problem.grid.variables.front();
   std::vector<double> grid;
   std::vector<StateSpace> plants;
   for (AlignedModalPlant& p :
        aligned_modal_plants(problem.structure, poses, inputs, problem.specs.outputs,
                             problem.damping, {.modes = modes})) {
-    grid.push_back(p.pose.values.at(problem.variable));
+    grid.push_back(p.pose.values.at(variable));
     plants.push_back(std::move(p.sys));
   }
   // the profile over long enough a record for the band's lowest frequency v·n_min (twice what
@@ -159,12 +186,11 @@ MovingRuns moving_runs(const ScheduleProblem& problem, const ScheduleOptions& op
                       options.seed);
   const Eigen::Index samples = Eigen::Index(std::llround(run / options.dt)) + 1;
   const Matrix acceleration = terrain.values().col(terrain.channel("zb_acc")).head(samples);
-  const JointMove move{
-      .from = schedule.grid.front(), .to = schedule.grid.back(), .duration = options.move_time};
+  const JointMove move{.from = grid.front(), .to = grid.back(), .duration = options.move_time};
   const Eigen::Index controls = Eigen::Index(problem.specs.inputs.size());
-  const StateSpace at_start = scheduled_controller_at(schedule, schedule.grid.front());
+  const StateSpace at_start = scheduled_controller_at(schedule, grid.front());
   ScheduleProblem every_pose = problem;
-  every_pose.poses = poses;
+  every_pose.grid.values.front() = grid;
   const ScheduledController dense = design(every_pose, options);
   const auto simulate = [&](const std::function<StateSpace(double)>& controller) {
     return simulate_moving_loop(grid, plants, controls, controller, move, acceleration, options.dt);
@@ -181,38 +207,71 @@ nlohmann::json moving_json(const MovingLoop& run) {
           {"diverged", run.diverged}};
 }
 
-void print_result(const ScheduleProblem& problem, const ScheduledController& schedule,
-                  const FrozenStability& frozen, Eigen::Index check_modes,
-                  const std::optional<MovingRuns>& moving, bool json) {
+struct ScheduleResult {
+  ScheduledController schedule;
+  FrozenStability frozen;
+  Eigen::Index check_modes = 0;  // of the frozen loops' plant
+  std::optional<MovingRuns> moving;
+  std::vector<FrozenMargin> margins;  // --margins: at the grid points
+};
+
+nlohmann::json margins_json(const std::vector<FrozenMargin>& margins) {
+  nlohmann::json all = nlohmann::json::array();
+  for (const FrozenMargin& m : margins) {
+    nlohmann::json j = disk_json(m.input);
+    j["values"] = m.values;
+    all.push_back(std::move(j));
+  }
+  return all;
+}
+
+void print_result(const ScheduleProblem& problem, const ScheduleResult& r, bool json) {
+  const ScheduledController& schedule = r.schedule;
+  const FrozenStability& frozen = r.frozen;
+  const std::optional<MovingRuns>& moving = r.moving;
   if (json) {
-    nlohmann::json loops = nlohmann::json::array();
-    for (const FrozenLoop& loop : frozen.loops)
-      loops.push_back({{"value", loop.value},
+    // one variable: also its name, its grid and each loop's value as plain numbers
+    const bool one = schedule.grid.variables.size() == 1;
+    const auto loop_json = [&](const FrozenLoop& loop) {
+      nlohmann::json j{{"values", loop.values},
                        {"grid_point", loop.grid_point},
                        {"stable", loop.stable},
-                       {"worst_pole_margin", loop.worst_pole_margin}});
-    nlohmann::json result{
-        {"variable", problem.variable},
-        {"grid", schedule.grid},
-        {"controller_states", schedule.plants.front().nx()},
-        {"check_modes", check_modes},
-        {"stable", frozen.stable},
-        {"worst",
-         {{"value", frozen.worst.value}, {"worst_pole_margin", frozen.worst.worst_pole_margin}}},
-        {"loops", loops}};
+                       {"worst_pole_margin", loop.worst_pole_margin}};
+      if (one) j["value"] = loop.values.front();
+      return j;
+    };
+    nlohmann::json loops = nlohmann::json::array();
+    for (const FrozenLoop& loop : frozen.loops) loops.push_back(loop_json(loop));
+    nlohmann::json worst = loop_json(frozen.worst);
+    nlohmann::json result{{"variables", schedule.grid.variables},
+                          {"grids", schedule.grid.values},
+                          {"controller_states", schedule.plants.front().nx()},
+                          {"check_modes", r.check_modes},
+                          {"stable", frozen.stable},
+                          {"worst", worst},
+                          {"loops", loops}};
+    if (one) {
+      result["variable"] = schedule.grid.variables.front();
+      result["grid"] = schedule.grid.values.front();
+    }
     if (moving)
       result["moving"] = {{"scheduled", moving_json(moving->scheduled)},
                           {"fixed", moving_json(moving->fixed)},
                           {"frozen_designs", moving_json(moving->dense)}};
+    if (!r.margins.empty()) result["margins"] = margins_json(r.margins);
     return print_json(result);
   }
-  std::vector<std::string> values;
-  for (const double value : schedule.grid) values.push_back(problem.shown(value));
-  fmt::print("schedule {}: {} LQG designs of {} states at {}\n", problem.variable,
-             schedule.grid.size(), schedule.plants.front().nx(), fmt::join(values, ", "));
-  fmt::print("frozen loops on the {}-mode plant: {} poses, {}; worst max Re = {:.6g} at {} = {}\n",
-             check_modes, frozen.loops.size(), frozen.stable ? "all stable" : "NOT all stable",
-             frozen.worst.worst_pole_margin, problem.variable, problem.shown(frozen.worst.value));
+  std::vector<std::string> axes;
+  for (std::size_t k = 0; k < schedule.grid.variables.size(); ++k) {
+    std::vector<std::string> values;
+    for (const double value : schedule.grid.values[k]) values.push_back(problem.shown(k, value));
+    axes.push_back(fmt::format("{} = {}", schedule.grid.variables[k], fmt::join(values, ", ")));
+  }
+  fmt::print("schedule {}: {} LQG designs of {} states at {}\n", grid_name(schedule.grid),
+             grid_points(schedule.grid), schedule.plants.front().nx(), fmt::join(axes, "; "));
+  fmt::print("frozen loops on the {}-mode plant: {} poses, {}; worst max Re = {:.6g} at {}\n",
+             r.check_modes, frozen.loops.size(), frozen.stable ? "all stable" : "NOT all stable",
+             frozen.worst.worst_pole_margin, problem.shown(frozen.worst.values));
   if (moving)
     for (const auto& [name, run] : {std::pair{"scheduled", &moving->scheduled},
                                     std::pair{"fixed at the start", &moving->fixed},
@@ -220,24 +279,43 @@ void print_result(const ScheduleProblem& problem, const ScheduledController& sch
       fmt::print("moving, {}: output RMS {:.6g}, peak controls {:.6g}{}\n", name,
                  fmt::join(run->rms, ", "), fmt::join(run->peak_u, ", "),
                  run->diverged ? " (diverged)" : "");
+  for (const FrozenMargin& m : r.margins)
+    fmt::print(
+        "disk margin at {} (multi-loop, plant input): {:.6g}, gain [{:.6g}, {:.6g}], "
+        "phase +-{:.6g} deg at {:.6g} rad/s\n",
+        problem.shown(m.values), m.input.alpha, m.input.gain_margin[0], m.input.gain_margin[1],
+        m.input.phase_margin_deg, m.input.frequency);
+}
+
+// "schedule q2: 3 of 19 frozen loops unstable: q2 = 0 deg (max Re λ = 12.3), …" (the first
+// five, then how many more).
+std::string unstable_loops(const ScheduleProblem& problem, const FrozenStability& frozen) {
+  constexpr std::size_t kListed = 5;
+  std::vector<std::string> unstable;
+  std::size_t count = 0;
+  for (const FrozenLoop& loop : frozen.loops)
+    if (!loop.stable && ++count <= kListed)
+      unstable.push_back(fmt::format("{} (max Re λ = {:.6g})", problem.shown(loop.values),
+                                     loop.worst_pole_margin));
+  return fmt::format("schedule {}: {} of {} frozen loops unstable: {}{}", grid_name(problem.grid),
+                     count, frozen.loops.size(), fmt::join(unstable, ", "),
+                     count > kListed ? fmt::format(" and {} more", count - kListed) : "");
 }
 
 void run_schedule(const ScheduleOptions& options) {
   const ScheduleProblem problem = read_problem(options);
-  const ScheduledController schedule = design(problem, options);
-  Eigen::Index check_modes = 0;
-  const FrozenStability frozen = frozen_pose_stability(
-      schedule,
-      [&](double value) {
-        ModalPlant plant = frozen_plant(problem, options, value);
-        check_modes = (plant.sys.nx() - plant.base_states) / 2;
-        return std::move(plant.sys);
-      },
-      options.between);
-  std::optional<MovingRuns> moving;
+  ScheduleResult r{.schedule = design(problem, options)};
+  const auto plant_at = [&](const std::vector<double>& values) {
+    ModalPlant plant = frozen_plant(problem, options, values);
+    r.check_modes = (plant.sys.nx() - plant.base_states) / 2;
+    return std::move(plant.sys);
+  };
+  r.frozen = frozen_pose_stability(r.schedule, plant_at, options.between);
   if (options.move_time > 0.0)
-    moving = moving_runs(problem, options, schedule, frozen, check_modes);
-  print_result(problem, schedule, frozen, check_modes, moving, options.json);
+    r.moving = moving_runs(problem, options, r.schedule, r.frozen, r.check_modes);
+  if (options.margins) r.margins = frozen_disk_margins(r.schedule, plant_at);
+  print_result(problem, r, options.json);
+  if (!r.frozen.stable) throw CheckFailed(unstable_loops(problem, r.frozen));
 }
 
 }  // namespace
@@ -245,11 +323,14 @@ void run_schedule(const ScheduleOptions& options) {
 void add_schedule_command(CLI::App& app) {
   auto options = std::make_shared<ScheduleOptions>();
   CLI::App* command = app.add_subcommand(
-      "schedule", "gain-scheduled LQG over a pose variable, its frozen-pose stability");
+      "schedule", "gain-scheduled LQG over pose variables, its frozen-pose stability");
   add_plant_source_options(*command, options->plant);
   command
-      ->add_option("--poses", options->poses, "the grid NAME=START:STEP:STOP, e.g. q2=0:30:90deg")
-      ->required();
+      ->add_option("--poses", options->poses,
+                   "a variable's grid NAME=START:STEP:STOP, e.g. q2=0:30:90deg; repeated for a "
+                   "rectangular grid over several (the first the slowest)")
+      ->required()
+      ->take_all();
   command
       ->add_option("--design-modes", options->design_modes,
                    "modes of the design plant (rigid included)")
@@ -278,6 +359,8 @@ void add_schedule_command(CLI::App& app) {
   command->add_option("--settle", options->settle, "s at rest after the move")
       ->capture_default_str();
   command->add_option("--seed", options->seed, "seed of the terrain")->capture_default_str();
+  command->add_flag("--margins", options->margins,
+                    "also the multi-loop disk margins of the frozen loops at the grid points");
   command->add_flag("--json", options->json, "print the result as one JSON object");
   command->callback([options] { run_schedule(*options); });
 }

@@ -4,7 +4,12 @@
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
+#include <stdexcept>
 #include <string>
+
+namespace quell {
+struct DiskMargin;
+}
 
 namespace quell::cli {
 
@@ -49,5 +54,14 @@ void print_json(const nlohmann::json& result);
 
 // Adds the SYS positional argument (a model file, .mat or .json) to a subcommand.
 CLI::Option* add_model_argument(CLI::App& command, std::string& path);
+
+// A disk margin as `quell diskmargin --json` prints it (MATLAB diskmargin's field names).
+nlohmann::json disk_json(const DiskMargin& d);
+
+// A check the command ran and that failed (quell schedule's unstable frozen loops): thrown after
+// the result is printed; main prints "quell: WHAT" on stderr and exits 1 (docs/cli.md).
+struct CheckFailed : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
 
 }  // namespace quell::cli

@@ -125,6 +125,7 @@ void add_commands(CLI::App& app, std::string_view command) {
 
 int main(int argc, char** argv) {
   quell::keep_freed_memory();
+  constexpr int kCheckFailed = 1;
   constexpr int kBadInput = 2;
   constexpr int kInternalError = 3;
   CLI::App app{"quell: active vibration control of flexible structures and manipulators"};
@@ -145,6 +146,9 @@ int main(int argc, char** argv) {
   } catch (const quell::Error& e) {
     fmt::print(stderr, "quell: error: {}\n", quell::valid_utf8(e.what()));
     return kBadInput;
+  } catch (const quell::cli::CheckFailed& e) {
+    fmt::print(stderr, "quell: {}\n", quell::valid_utf8(e.what()));
+    return kCheckFailed;
   } catch (const std::bad_alloc&) {
     // A request larger than the memory the process may have (not a bug: the input asked for it).
     fmt::print(stderr, "quell: error: out of memory (the inputs ask for more than is available)\n");

@@ -1,7 +1,7 @@
 // Modal plants on one modal basis across poses: the flexible modes paired pose to pose by the
 // mass-scaled MAC (Allemang & Brown 1982; Kuhn 1955, pair_modes; mass_scaling) with their signs
-// matched, the rigid-body basis
-// rotated onto the previous pose's by orthogonal Procrustes (Schönemann 1966).
+// matched, the rigid-body basis rotated onto the previous pose's by orthogonal Procrustes
+// (Schönemann 1966); over a grid, along a spanning tree of it, the other neighbours checked.
 #include "quell/schedule/aligned_modal_plants.hpp"
 
 #include <fmt/format.h>
@@ -129,6 +129,76 @@ StateSpace aligned_plant(const PoseModes& at, const AlignedShapes& aligned, Eige
       .with_state_names(std::move(names));
 }
 
+void check_options(const AlignedPlantOptions& options) {
+  require(options.modes >= 1, "aligned_modal_plants: modes must be >= 1, got {}", options.modes);
+  require(options.extra_modes >= 0, "aligned_modal_plants: extra_modes must be >= 0, got {}",
+          options.extra_modes);
+  require(options.threshold >= 0.0 && options.threshold <= 1.0,
+          "aligned_modal_plants: threshold must be in [0, 1], got {}", options.threshold);
+}
+
+// A pose's aligned shapes and the mass scaling of its DOFs (for the checks off the tree).
+struct AlignedPose {
+  Matrix Z;
+  Vector weights;
+};
+
+// The plants at `poses`, pose k > 0 aligned with pose parent[k] < k.
+std::vector<AlignedModalPlant> aligned_on_tree(
+    const fem::Structure& structure, const std::vector<fem::Pose>& poses,
+    const std::vector<std::size_t>& parent, const std::vector<InputSpec>& inputs,
+    const std::vector<OutputSpec>& outputs, const ModalDamping& damping,
+    const AlignedPlantOptions& options, std::vector<AlignedPose>& shapes) {
+  require(!poses.empty(), "aligned_modal_plants: expected at least one pose, got none");
+  check_options(options);
+  const PoseModes first = modes_at(structure, poses.front(), options.modes);
+  const Eigen::Index modes = first.solution.omega.size(), r = first.solution.rigid_modes;
+  std::vector<AlignedModalPlant> plants;
+  for (std::size_t k = 0; k < poses.size(); ++k) {
+    std::optional<PoseModes> later;  // the first pose's model is used as it is, not copied
+    const PoseModes& at =
+        k == 0 ? first : later.emplace(modes_at(structure, poses[k], modes + options.extra_modes));
+    require(at.fe.dofs.names() == first.fe.dofs.names() && at.solution.rigid_modes == r,
+            "aligned_modal_plants: pose {} gives other DOFs or rigid modes than pose {} ({} "
+            "DOFs, {} rigid; expected {}, {})",
+            fem::format_pose(structure, poses[k]), fem::format_pose(structure, poses.front()),
+            at.fe.dofs.size(), at.solution.rigid_modes, first.fe.dofs.size(), r);
+    AlignedShapes aligned =
+        k == 0 ? AlignedShapes{first.solution.Z, {}}
+               : align(at.solution, shapes[parent[k]].Z, mass_scaling(at.fe), r, options.threshold,
+                       fem::format_pose(structure, poses[parent[k]]),
+                       fem::format_pose(structure, poses[k]));
+    if (k == 0)
+      for (Eigen::Index j = 0; j < modes; ++j) aligned.order.push_back(j);
+    Vector omega(modes);
+    for (Eigen::Index j = 0; j < modes; ++j)
+      omega(j) = at.solution.omega(aligned.order[std::size_t(j)]);
+    plants.push_back(
+        {poses[k], aligned_plant(at, aligned, r, inputs, outputs, damping), std::move(omega), r});
+    shapes.push_back({std::move(aligned.Z), mass_scaling(at.fe)});
+  }
+  return plants;
+}
+
+// Throws NumericalError unless the aligned flexible modes of `a` and `b` pair one to one as they
+// are numbered (the mass-scaled MAC's assignment, above the threshold) with positive products.
+void check_same_basis(const AlignedPose& a, const AlignedPose& b, Eigen::Index r, double threshold,
+                      const std::string& from, const std::string& to) {
+  const Eigen::Index modes = a.Z.cols();
+  const Matrix mac = modal_assurance(Matrix(b.weights.asDiagonal() * a.Z.rightCols(modes - r)),
+                                     Matrix(b.weights.asDiagonal() * b.Z.rightCols(modes - r)));
+  const std::vector<int> pairs = pair_modes(mac, threshold);
+  for (Eigen::Index j = r; j < modes; ++j) {
+    const double product = a.Z.col(j).dot(b.weights.cwiseAbs2().asDiagonal() * b.Z.col(j));
+    if (pairs[std::size_t(j - r)] != int(j - r) || product <= 0.0)
+      throw NumericalError(
+          fmt::format("aligned_modal_plants: mode {} at {} and at {} (neighbours on the grid, "
+                      "aligned along different lines) are not the same shape (MAC {:.3g}, sign "
+                      "{}): take a finer grid",
+                      j + 1, from, to, mac(j - r, j - r), product > 0.0 ? "matched" : "opposite"));
+  }
+}
+
 }  // namespace
 
 std::vector<AlignedModalPlant> aligned_modal_plants(const fem::Structure& structure,
@@ -137,37 +207,46 @@ std::vector<AlignedModalPlant> aligned_modal_plants(const fem::Structure& struct
                                                     const std::vector<OutputSpec>& outputs,
                                                     const ModalDamping& damping,
                                                     const AlignedPlantOptions& options) {
-  require(!poses.empty(), "aligned_modal_plants: expected at least one pose, got none");
-  require(options.modes >= 1, "aligned_modal_plants: modes must be >= 1, got {}", options.modes);
-  require(options.extra_modes >= 0, "aligned_modal_plants: extra_modes must be >= 0, got {}",
-          options.extra_modes);
-  require(options.threshold >= 0.0 && options.threshold <= 1.0,
-          "aligned_modal_plants: threshold must be in [0, 1], got {}", options.threshold);
-  const PoseModes first = modes_at(structure, poses.front(), options.modes);
-  const Eigen::Index modes = first.solution.omega.size(), r = first.solution.rigid_modes;
-  AlignedShapes aligned{first.solution.Z, {}};
-  for (Eigen::Index j = 0; j < modes; ++j) aligned.order.push_back(j);
-  std::vector<AlignedModalPlant> plants;
-  for (std::size_t k = 0; k < poses.size(); ++k) {
-    std::optional<PoseModes> later;  // the first pose's model is used as it is, not copied
-    const PoseModes& at =
-        k == 0 ? first : later.emplace(modes_at(structure, poses[k], modes + options.extra_modes));
-    if (k > 0) {
-      require(at.fe.dofs.names() == first.fe.dofs.names() && at.solution.rigid_modes == r,
-              "aligned_modal_plants: pose {} gives other DOFs or rigid modes than pose {} ({} "
-              "DOFs, {} rigid; expected {}, {})",
-              fem::format_pose(structure, poses[k]), fem::format_pose(structure, poses.front()),
-              at.fe.dofs.size(), at.solution.rigid_modes, first.fe.dofs.size(), r);
-      aligned =
-          align(at.solution, aligned.Z, mass_scaling(at.fe), r, options.threshold,
-                fem::format_pose(structure, poses[k - 1]), fem::format_pose(structure, poses[k]));
-    }
-    Vector omega(modes);
-    for (Eigen::Index j = 0; j < modes; ++j)
-      omega(j) = at.solution.omega(aligned.order[std::size_t(j)]);
-    plants.push_back(
-        {poses[k], aligned_plant(at, aligned, r, inputs, outputs, damping), std::move(omega), r});
+  std::vector<std::size_t> previous(poses.size(), 0);
+  for (std::size_t k = 1; k < poses.size(); ++k) previous[k] = k - 1;
+  std::vector<AlignedPose> shapes;
+  return aligned_on_tree(structure, poses, previous, inputs, outputs, damping, options, shapes);
+}
+
+std::vector<AlignedModalPlant> aligned_modal_plants(const fem::Structure& structure,
+                                                    const ScheduleGrid& grid, const fem::Pose& base,
+                                                    const std::vector<InputSpec>& inputs,
+                                                    const std::vector<OutputSpec>& outputs,
+                                                    const ModalDamping& damping,
+                                                    const AlignedPlantOptions& options) {
+  check_grid(grid);
+  const std::size_t n = grid_points(grid), d = grid.variables.size();
+  // the stride of each variable's index in the point numbering (the last variable's is 1)
+  std::vector<std::size_t> stride(d, 1);
+  for (std::size_t k = d - 1; k-- > 0;) stride[k] = stride[k + 1] * grid.values[k + 1].size();
+  std::vector<fem::Pose> poses;
+  std::vector<std::size_t> parent(n, 0);
+  for (std::size_t p = 0; p < n; ++p) {
+    fem::Pose pose = base;
+    const std::vector<double> values = grid_point(grid, p);
+    for (std::size_t k = 0; k < d; ++k) pose.values[grid.variables[k]] = values[k];
+    poses.push_back(std::move(pose));
+    for (std::size_t k = d; k-- > 0;)
+      if ((p / stride[k]) % grid.values[k].size() > 0) {
+        parent[p] = p - stride[k];
+        break;
+      }
   }
+  std::vector<AlignedPose> shapes;
+  std::vector<AlignedModalPlant> plants =
+      aligned_on_tree(structure, poses, parent, inputs, outputs, damping, options, shapes);
+  const Eigen::Index r = plants.front().rigid_modes;
+  for (std::size_t p = 0; p < n; ++p)
+    for (std::size_t k = 0; k < d; ++k)
+      if ((p / stride[k]) % grid.values[k].size() > 0 && p - stride[k] != parent[p])
+        check_same_basis(shapes[p - stride[k]], shapes[p], r, options.threshold,
+                         fem::format_pose(structure, poses[p - stride[k]]),
+                         fem::format_pose(structure, poses[p]));
   return plants;
 }
 

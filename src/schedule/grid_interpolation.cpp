@@ -1,4 +1,5 @@
-// Linear interpolation over a scheduling grid (docs/schedule.md).
+// Linear interpolation over a scheduling grid, multilinear over a rectangular grid of several
+// variables (Numerical Recipes, 3rd ed., §3.6; docs/schedule.md).
 #include "quell/schedule/grid_interpolation.hpp"
 
 #include <algorithm>
@@ -32,6 +33,66 @@ StateSpace interpolate(const std::vector<StateSpace>& models, const GridInterval
   return StateSpace(interpolate(a.A(), b.A(), at.t), interpolate(a.B(), b.B(), at.t),
                     interpolate(a.C(), b.C(), at.t), interpolate(a.D(), b.D(), at.t), a.Ts())
       .with_signals_of(a);
+}
+
+std::vector<GridWeight> multilinear_weights(const ScheduleGrid& grid,
+                                            const std::vector<double>& values) {
+  check_grid(grid);
+  require(values.size() == grid.variables.size(),
+          "schedule {}: expected {} values (one per variable), got {}", grid_name(grid),
+          grid.variables.size(), values.size());
+  std::vector<GridWeight> corners{{.point = 0, .weight = 1.0}};
+  for (std::size_t k = 0; k < values.size(); ++k) {
+    const GridInterval at = grid_interval(grid.values[k], values[k], grid.variables[k]);
+    const std::size_t n = grid.values[k].size();
+    std::vector<GridWeight> next;
+    for (const GridWeight& c : corners) {
+      next.push_back({.point = c.point * n + at.i, .weight = c.weight * (1.0 - at.t)});
+      if (at.t > 0.0) next.push_back({.point = c.point * n + at.i + 1, .weight = c.weight * at.t});
+    }
+    corners = std::move(next);
+  }
+  return corners;
+}
+
+namespace {
+
+// Σ weight · part(point) over the corners; part(point) itself for one corner of weight 1.
+template <class Part>
+Matrix weighted_sum(const std::vector<GridWeight>& weights, const Part& part) {
+  if (weights.size() == 1 && weights.front().weight == 1.0) return part(weights.front().point);
+  const Matrix& first = part(weights.front().point);
+  Matrix sum = Matrix::Zero(first.rows(), first.cols());
+  for (const GridWeight& w : weights) sum += w.weight * part(w.point);
+  return sum;
+}
+
+void require_points(const std::vector<GridWeight>& weights, std::size_t tabulated) {
+  require(!weights.empty(), "interpolate: no grid point to interpolate");
+  for (const GridWeight& w : weights)
+    require(w.point < tabulated, "interpolate: grid point {} of {} tabulated values", w.point,
+            tabulated);
+}
+
+}  // namespace
+
+Matrix interpolate(const std::vector<Matrix>& tabulated, const std::vector<GridWeight>& weights) {
+  require_points(weights, tabulated.size());
+  return weighted_sum(weights, [&](std::size_t p) -> const Matrix& { return tabulated[p]; });
+}
+
+StateSpace interpolate(const std::vector<StateSpace>& models,
+                       const std::vector<GridWeight>& weights) {
+  require_points(weights, models.size());
+  const StateSpace& first = models[weights.front().point];
+  if (weights.size() == 1 && weights.front().weight == 1.0) return first;
+  return StateSpace(
+             weighted_sum(weights, [&](std::size_t p) -> const Matrix& { return models[p].A(); }),
+             weighted_sum(weights, [&](std::size_t p) -> const Matrix& { return models[p].B(); }),
+             weighted_sum(weights, [&](std::size_t p) -> const Matrix& { return models[p].C(); }),
+             weighted_sum(weights, [&](std::size_t p) -> const Matrix& { return models[p].D(); }),
+             first.Ts())
+      .with_signals_of(first);
 }
 
 }  // namespace quell

@@ -8,13 +8,9 @@
 
 namespace quell {
 
-ScheduledController schedule_lqg(std::string variable, std::vector<double> grid,
-                                 std::vector<StateSpace> plants, const ScheduleWeights& weights) {
-  ScheduledController c{.variable = std::move(variable),
-                        .grid = std::move(grid),
-                        .plants = std::move(plants),
-                        .K = {},
-                        .L = {}};
+ScheduledController schedule_lqg(ScheduleGrid grid, std::vector<StateSpace> plants,
+                                 const ScheduleWeights& weights) {
+  ScheduledController c{.grid = std::move(grid), .plants = std::move(plants), .K = {}, .L = {}};
   c.K.resize(c.plants.size());
   c.L.resize(c.plants.size());
   for (std::size_t i = 0; i < c.plants.size(); ++i) {
@@ -30,14 +26,22 @@ ScheduledController schedule_lqg(std::string variable, std::vector<double> grid,
       c.K[i] = lqr(p, w.Q, w.R, w.N).K;
       c.L[i] = lqe(p, p.B(), weights.Qn, weights.Rn).L;
     } catch (const InvalidArgument& e) {
-      throw InvalidArgument(
-          fmt::format("schedule {} at {} = {}: {}", c.variable, c.variable, c.grid[i], e.what()));
+      throw InvalidArgument(fmt::format("schedule {} at {}: {}", grid_name(c.grid),
+                                        format_grid_values(c.grid, grid_point(c.grid, i)),
+                                        e.what()));
     } catch (const NumericalError& e) {
-      throw NumericalError(
-          fmt::format("schedule {} at {} = {}: {}", c.variable, c.variable, c.grid[i], e.what()));
+      throw NumericalError(fmt::format("schedule {} at {}: {}", grid_name(c.grid),
+                                       format_grid_values(c.grid, grid_point(c.grid, i)),
+                                       e.what()));
     }
   }
   return c;
+}
+
+ScheduledController schedule_lqg(std::string variable, std::vector<double> grid,
+                                 std::vector<StateSpace> plants, const ScheduleWeights& weights) {
+  return schedule_lqg(ScheduleGrid{{std::move(variable)}, {std::move(grid)}}, std::move(plants),
+                      weights);
 }
 
 }  // namespace quell

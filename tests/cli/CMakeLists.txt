@@ -53,3 +53,8 @@ quell_test(test_cli_five_dof_arm SOURCES test_cli_five_dof_arm.cpp DEPENDS quell
 target_compile_definitions(test_cli_five_dof_arm PRIVATE QUELL_EXE="$<TARGET_FILE:quell>"
                                                         QUELL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_cli_five_dof_arm quell)
+# quell schedule (issue 21): gain scheduling over poses, its exit codes and its several variables.
+quell_test(test_cli_schedule SOURCES test_cli_schedule.cpp DEPENDS quell::io)
+target_compile_definitions(test_cli_schedule PRIVATE QUELL_EXE="$<TARGET_FILE:quell>"
+                                                    QUELL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(test_cli_schedule quell)

@@ -1,3 +1,3 @@
 # Unit tests of the schedule module (gain scheduling over a pose).
-quell_test(test_schedule SOURCES test_schedule.cpp test_moving_loop.cpp
+quell_test(test_schedule SOURCES test_schedule.cpp test_moving_loop.cpp test_schedule_grid.cpp
            DEPENDS quell::schedule quell::simulation quell::vibration quell_test_support)

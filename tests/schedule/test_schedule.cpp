@@ -75,8 +75,7 @@ TEST(ScheduledController, InterpolatesPlantAndGainsLinearly) {
   // a = −1.5, K = 2.5, L = 1.5, so the observer x̂' = (a − K − L) x̂ + L y = −5.5 x̂ + 1.5 y,
   // u = −2.5 x̂.
   const auto scalar = [](double v) { return Matrix::Constant(1, 1, v); };
-  const ScheduledController c{.variable = "theta",
-                              .grid = {0.0, 1.0},
+  const ScheduledController c{.grid = {{"theta"}, {{0.0, 1.0}}},
                               .plants = {StateSpace(scalar(-1), scalar(1), scalar(1)),
                                          StateSpace(scalar(-3), scalar(1), scalar(1))},
                               .K = {scalar(2), scalar(4)},
@@ -92,7 +91,7 @@ TEST(ScheduledController, InterpolatesPlantAndGainsLinearly) {
   EXPECT_EQ(thrown_message<InvalidArgument>([&] { (void)scheduled_controller_at(c, 1.5); }),
             "schedule theta: theta = 1.5 is outside the grid [0, 1]");
   ScheduledController descending = c;
-  descending.grid = {1.0, 0.0};
+  descending.grid.values = {{1.0, 0.0}};
   EXPECT_THAT(thrown_message<InvalidArgument>([&] { check_schedule(descending); }),
               HasSubstr("strictly increasing"));
 }
@@ -151,15 +150,16 @@ TEST(ScheduleLqg, AtAGridValueIsThePointDesign) {
   const TwoLink arm;
   const ScheduledController c = two_link_schedule(arm, {0, 30, 60, 90});
   const ScheduleWeights w = two_link_weights();
-  for (std::size_t i = 0; i < c.grid.size(); ++i) {
+  const std::vector<double>& grid = c.grid.values.front();
+  for (std::size_t i = 0; i < grid.size(); ++i) {
     const StateSpace& p = c.plants[i];
     const QuadraticWeights q = output_weights(p, w.Qy, w.R);
     const LqgDesign point =
         lqg(p, {.Q = q.Q, .R = q.R, .N = q.N, .G = p.B(), .Qn = w.Qn, .Rn = w.Rn, .Nn = {}});
-    const StateSpace k = scheduled_controller_at(c, c.grid[i]);
-    EXPECT_TRUE(matrices_near(k.A(), point.controller.A(), 0.0)) << c.grid[i];
-    EXPECT_TRUE(matrices_near(k.B(), point.controller.B(), 0.0)) << c.grid[i];
-    EXPECT_TRUE(matrices_near(k.C(), point.controller.C(), 0.0)) << c.grid[i];
+    const StateSpace k = scheduled_controller_at(c, grid[i]);
+    EXPECT_TRUE(matrices_near(k.A(), point.controller.A(), 0.0)) << grid[i];
+    EXPECT_TRUE(matrices_near(k.B(), point.controller.B(), 0.0)) << grid[i];
+    EXPECT_TRUE(matrices_near(k.C(), point.controller.C(), 0.0)) << grid[i];
   }
 }
 
@@ -169,10 +169,10 @@ TEST(FrozenPoseStability, TheScheduleKeepsTheTwoLinkStableBetweenItsPoints) {
   // the plant at every frozen pose with the design's 6 modes, built at that pose on its own
   // (one pose: no alignment; the closed loop's poles do not depend on the plant's basis)
   const FrozenStability s = frozen_pose_stability(
-      c, [&](double q2) { return arm.plants({q2 / kDegree}).front().sys; }, 5);
+      c, [&](const std::vector<double>& q) { return arm.plants({q[0] / kDegree}).front().sys; }, 5);
   ASSERT_EQ(s.loops.size(), 4u + 3u * 5u);
   for (const FrozenLoop& loop : s.loops)
-    EXPECT_TRUE(loop.stable) << "q2 = " << loop.value / kDegree << " deg, max Re "
+    EXPECT_TRUE(loop.stable) << "q2 = " << loop.values[0] / kDegree << " deg, max Re "
                              << loop.worst_pole_margin;
   EXPECT_TRUE(s.stable);
   EXPECT_LT(s.worst.worst_pole_margin, 0.0);
@@ -186,7 +186,8 @@ TEST(FrozenPoseStability, SeesTheSpilloverOfModesTheDesignLeftOut) {
   const TwoLink arm;
   const ScheduledController c = two_link_schedule(arm, {0, 30, 60, 90});
   const FrozenStability s = frozen_pose_stability(
-      c, [&](double q2) { return arm.plants({q2 / kDegree}, 12).front().sys; }, 0);
+      c, [&](const std::vector<double>& q) { return arm.plants({q[0] / kDegree}, 12).front().sys; },
+      0);
   EXPECT_FALSE(s.stable);
   EXPECT_GT(s.worst.worst_pole_margin, 0.0);
 }

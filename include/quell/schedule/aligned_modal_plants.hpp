@@ -7,7 +7,12 @@
 // picks freely, are rotated onto the previous pose's by the orthogonal Procrustes solution
 // Q = U Vᵀ of R_curᵀ R_prev = U Σ Vᵀ (Schönemann, Psychometrika 31(1), 1966). So modal state j
 // is the same shape family at every pose, with the same sign: without this, A(θ), B(θ), C(θ)
-// and the gains would jump where the ascending order or an eigenvector's sign changes.
+// and the gains would jump where the ascending order or an eigenvector's sign changes. On a
+// rectangular grid of several variables (schedule_grid.hpp) each grid point is aligned with its
+// neighbour one step back along its last variable not at its first value (a spanning tree: the
+// line of the first variable, then the lines of the next from it, …), and every other pair of
+// neighbours is checked to pair mode j with mode j with shapes pointing the same way, so the
+// basis is one over the whole grid, not only along the tree's lines.
 //
 //   const auto plants = aligned_modal_plants(arm, fem::parse_pose_sweep(arm, "q2=0:30:90deg"),
 //                                            inputs, outputs, ModalDamping::uniform(5e-5),
@@ -22,6 +27,7 @@
 #include "quell/lti/state_space.hpp"
 #include "quell/modal/modal_damping.hpp"
 #include "quell/modal/plant_spec.hpp"
+#include "quell/schedule/schedule_grid.hpp"
 
 namespace quell {
 
@@ -48,6 +54,17 @@ struct AlignedModalPlant {
 // pairing is below the threshold.
 std::vector<AlignedModalPlant> aligned_modal_plants(const fem::Structure& structure,
                                                     const std::vector<fem::Pose>& poses,
+                                                    const std::vector<InputSpec>& inputs,
+                                                    const std::vector<OutputSpec>& outputs,
+                                                    const ModalDamping& damping,
+                                                    const AlignedPlantOptions& options = {});
+
+// The same at the points of `grid` (grid_point's numbering), each the pose `base` with the
+// grid's variables (joint variables of `structure`) at the point's values. Throws as above, and
+// NumericalError naming the mode and the two poses when two neighbours off the tree do not pair
+// mode j with mode j (MAC below the threshold, another mode or the opposite sign): a finer grid.
+std::vector<AlignedModalPlant> aligned_modal_plants(const fem::Structure& structure,
+                                                    const ScheduleGrid& grid, const fem::Pose& base,
                                                     const std::vector<InputSpec>& inputs,
                                                     const std::vector<OutputSpec>& outputs,
                                                     const ModalDamping& damping,

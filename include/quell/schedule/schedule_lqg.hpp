@@ -24,10 +24,14 @@ struct ScheduleWeights {
   Matrix Rn;  // p×p
 };
 
-// One LQG design per grid value: K from lqr(Pᵢ, output_weights(Pᵢ, Qy, R)), L from lqe(Pᵢ, Bᵢ,
-// Qn, Rn). `plants` are the design plants (controls → measurements), one per grid value, on one
-// consistent basis. Throws InvalidArgument as check_schedule and as lqr / lqe (naming the grid
-// value), NumericalError as lqr / lqe (naming the grid value).
+// One LQG design per grid point: K from lqr(Pᵢ, output_weights(Pᵢ, Qy, R)), L from lqe(Pᵢ, Bᵢ,
+// Qn, Rn). `plants` are the design plants (controls → measurements), one per grid point
+// (grid_point's numbering), on one consistent basis. Throws InvalidArgument as check_schedule
+// and as lqr / lqe (naming the grid point), NumericalError as lqr / lqe (naming the grid point).
+ScheduledController schedule_lqg(ScheduleGrid grid, std::vector<StateSpace> plants,
+                                 const ScheduleWeights& weights);
+
+// The same over one variable and its grid values.
 ScheduledController schedule_lqg(std::string variable, std::vector<double> grid,
                                  std::vector<StateSpace> plants, const ScheduleWeights& weights);
 
