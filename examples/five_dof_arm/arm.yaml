@@ -5,7 +5,7 @@
 # Axes: z up, x along the upper arm at the pose of Table 2.2, y lateral.
 dimension: 3d
 mechanisms: 0
-lateral_axis: [0, 1, 0]  # out of the arm's vertical plane x–z: modes are lateral or vertical
+lateral_axis: {frame: q1, axis: [0, 1, 0]}  # out of the arm's vertical plane x–z, yawing with q1
 materials:
   steel: {E: 2.0e11, rho: 7850, nu: 0.3}        # Table 2.1, structural steel
   aluminium: {E: 7.1e10, rho: 2770, nu: 0.33}   # Table 2.1, aluminium alloy

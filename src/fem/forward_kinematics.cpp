@@ -55,6 +55,8 @@ Structure structure_at_pose(const Structure& structure, const Pose& pose) {
                         : Eigen::Matrix3d(frames[std::size_t(v.parent)].linear())) *
           v.axis;
   }
+  if (s.lateral_frame >= 0)
+    s.lateral_axis = frames[std::size_t(s.lateral_frame)].linear() * s.lateral_local;
   double size = 0.0;
   for (Node& node : s.nodes) {
     if (node.frame >= 0) node.position = frames[std::size_t(node.frame)] * node.local;

@@ -243,6 +243,24 @@ Node read_node(const YamlReader& r, const Structure& s,
   return node;
 }
 
+// `lateral_axis`: `[x, y, z]` in global axes (fixed) or `{frame: VARIABLE, axis: [x, y, z]}` in
+// the frame of a joint variable at the structure's pose (`frames`), turning with it.
+void read_lateral_axis(const YamlReader& r, const YAML::Node& n,
+                       const std::vector<Eigen::Isometry3d>& frames, Structure& s) {
+  const std::string field = "lateral_axis";
+  if (s.dimension == Dimension::plane) r.fail(n, field, "a plane structure has no lateral axis");
+  if (!n.IsMap()) {
+    s.lateral_axis = unit_vector(r, n, field, 3);
+    s.lateral_local = s.lateral_axis;
+    return;
+  }
+  r.only_keys(n, field, {"frame", "axis"});
+  s.lateral_frame = lookup(r, s.joint_variables, r.required(n, "frame", field), field + ".frame",
+                           "joint variable");
+  s.lateral_local = unit_vector(r, r.required(n, "axis", field), field + ".axis", 3);
+  s.lateral_axis = frames[std::size_t(s.lateral_frame)].linear() * s.lateral_local;
+}
+
 // What the links need of s.nodes, found once: their index by name, the structure's size and the
 // rotation of each joint variable's frame at the structure's pose.
 struct NodeTable {
@@ -590,11 +608,6 @@ Structure read_root(const YamlReader& r, const YAML::Node& root, std::string fil
              fmt::format("expected a whole number >= 0, found {}", m));
     s.mechanisms = int(m);
   }
-  if (root["lateral_axis"]) {
-    if (s.dimension == Dimension::plane)
-      r.fail(root["lateral_axis"], "lateral_axis", "a plane structure has no lateral axis");
-    s.lateral_axis = unit_vector(r, root["lateral_axis"], "lateral_axis", 3);
-  }
   for_each_entry(r, root, "materials", [&](auto& name, auto& n, auto& field, auto where) {
     s.materials.push_back(read_material(r, name, n, field, where));
   });
@@ -605,6 +618,7 @@ Structure read_root(const YamlReader& r, const YAML::Node& root, std::string fil
     s.joint_variables.push_back(read_joint_variable(r, s, name, n, field, where));
   });
   const std::vector<Eigen::Isometry3d> frames = joint_frames(s, {});
+  if (root["lateral_axis"]) read_lateral_axis(r, root["lateral_axis"], frames, s);
   for_each_entry(r, root, "nodes", [&](auto& name, auto& n, auto& field, auto where) {
     s.nodes.push_back(read_node(r, s, frames, name, n, field, where));
   });

@@ -101,6 +101,7 @@ links:
 joints:
   shoulder: {type: revolute, node: elbow, stiffness: 1.0e4}
 supports: {base: fixed}
+lateral_axis: {frame: q1, axis: [0, 1, 0]}
 )";
 
 // Oracle: positions, the arm's up vector and the shoulder's axis composed by hand.
@@ -120,6 +121,22 @@ TEST(ForwardKinematics, SpaceChainAtHandComputedPositions) {
   // the shoulder turns about Rz(90°) ŷ = −x̂
   EXPECT_LE((posed.joints[0].axis - Eigen::Vector3d(-1, 0, 0)).norm(), kPosition);
   EXPECT_NO_THROW((void)assemble(posed));
+}
+
+// Oracle: a lateral axis written in the frame of q1 turns with it, Rz(θ)ŷ = (−sin θ, cos θ, 0),
+// whatever the joints after q1 do; one in global axes stays.
+TEST(ForwardKinematics, LateralAxisTurnsWithItsFrame) {
+  const Structure s = parse_structure(kSpaceChain);
+  EXPECT_LE((s.lateral_axis - Eigen::Vector3d::UnitY()).norm(), kPosition);
+  const Structure posed = structure_at_pose(s, parse_pose(s, "q1=30deg,q2=0.5,q4=0.25"));
+  EXPECT_LE((posed.lateral_axis - Eigen::Vector3d(-std::sin(kPi / 6), std::cos(kPi / 6), 0)).norm(),
+            kPosition);
+  std::string text = kSpaceChain;
+  const std::string framed = "{frame: q1, axis: [0, 1, 0]}";
+  text.replace(text.find(framed), framed.size(), "[0, 1, 0]");
+  const Structure global = parse_structure(text);
+  EXPECT_EQ(structure_at_pose(global, parse_pose(global, "q1=30deg")).lateral_axis,
+            Eigen::Vector3d::UnitY());
 }
 
 std::string pose_error(const Structure& s, const std::string& text) {
@@ -191,6 +208,10 @@ TEST(ForwardKinematics, BadJointVariables) {
   EXPECT_THAT(
       read_error("origin: [0.2, 0, 0.3]", "origin: [0.2, 0, 0.4]"),
       AllOf(HasSubstr("joint_variables.q2.joint"), HasSubstr("not at the variable's origin")));
+  EXPECT_THAT(read_error("{frame: q1, axis", "{frame: q7, axis"),
+              AllOf(HasSubstr("lateral_axis.frame"), HasSubstr("unknown joint variable 'q7'")));
+  EXPECT_THAT(read_error("axis: [0, 1, 0]}", "axis: [0, 0, 0]}"),
+              AllOf(HasSubstr("lateral_axis.axis"), HasSubstr("must be non-zero")));
   EXPECT_THAT(read_error("stiffness: 1.0e4}", "stiffness: 1.0e4, axis: [0, 0, 1]}"),
               AllOf(HasSubstr("joints.shoulder.axis"), HasSubstr("differs from the axis")));
 }

@@ -12,4 +12,5 @@ quell_test(test_mode_tracking SOURCES test_mode_tracking.cpp DEPENDS quell::moda
 quell_test(test_mode_parts SOURCES test_mode_parts.cpp DEPENDS quell::modal)
 # quell's own 5-DOF arm predicting thesis Appendix J.3 without refitting (issue 20).
 quell_test(test_five_dof_arm_prediction SOURCES test_five_dof_arm_prediction.cpp
+           test_five_dof_arm_yaw.cpp
            DEPENDS quell::modal quell_test_support)

@@ -7,7 +7,8 @@
 //   T_i(q) = T_parent(i) · Trans(origin_i + q_i · axis_i)          (prismatic)
 //
 // A node given in frame i sits at T_i(q) · local; a link's `up` turns with its `to` node's frame;
-// a revolute variable's hinge gets the axis R_parent(i) · axis_i. Everything else (materials,
+// a revolute variable's hinge gets the axis R_parent(i) · axis_i; a `lateral_axis` written in
+// frame i turns to R_i(q) · axis. Everything else (materials,
 // sections, meshes, supports, masses, springs, stations as fractions of the links) is unchanged:
 // lumped rotary inertias stay about the global axes, supports fix global components.
 //

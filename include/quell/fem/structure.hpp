@@ -188,10 +188,14 @@ struct Structure {
   SourceLocation mechanisms_where;
   std::vector<JointVariable> joint_variables;  // the kinematic chain, parents first
   std::vector<PrismaticJoint> prismatic_joints;
-  // 3D, `lateral_axis`: the global direction out of the structure's plane of motion (an arm's
-  // vertical plane); modes are then `lateral` or `vertical` by the share of their kinetic energy
-  // along it (quell/modal/mode_classification.hpp). Zero when not given.
+  // 3D, `lateral_axis`: the direction out of the structure's plane of motion (an arm's vertical
+  // plane) in global axes at the structure's pose; modes are then `lateral` or `vertical` by the
+  // share of their kinetic energy along it (quell/modal/mode_classification.hpp). Zero when not
+  // given. Written in the frame of joint variable `lateral_frame` (−1: global axes, fixed), as
+  // `lateral_local`, it turns with that frame (an arm's plane yaws with its joint 1).
   Eigen::Vector3d lateral_axis = Eigen::Vector3d::Zero();
+  int lateral_frame = -1;
+  Eigen::Vector3d lateral_local = Eigen::Vector3d::Zero();
 };
 
 // Reads and validates a structure file. Throws quell::FileError with one message
