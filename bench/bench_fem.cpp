@@ -1,14 +1,16 @@
 // Benchmarks of the fem and modal modules: a pose change and the lowest modes of a 3D arm
-// and of quell's own 5-DOF arm (issue 20), assembly (about 1e4, 1e5, 1e6 DOFs, 1 and 2 threads;
-// the lattice at 1e6) and the lowest 30 modes (sparse shift-invert Lanczos, 1e4 and 1e5 DOFs) of
-// the 3D frames of grillage.hpp — a square grillage of m × m nodes 1 m apart in the x–y plane,
-// steel tube links meshed into e elements each, clamped at the four corners.
+// and of quell's own 5-DOF arm (issue 20), its modes tracked over q3, assembly (about 1e4, 1e5,
+// 1e6 DOFs, 1 and 2 threads; the lattice at 1e6) and the lowest 30 modes (sparse shift-invert
+// Lanczos, 1e4 and 1e5 DOFs) of the 3D frames of grillage.hpp — a square grillage of m × m nodes
+// 1 m apart in the x–y plane, steel tube links meshed into e elements each, clamped at the four
+// corners.
 // Peak memory of one assembly: /usr/bin/time -v build/release/bench/bench_fem
 //   --benchmark_filter='BM_Assemble3dFrame/1000000/2' (minus the ~0.1 GB of the parsed structure).
 #include <benchmark/benchmark.h>
 #include <fmt/format.h>
 
 #include <map>
+#include <vector>
 
 #include "grillage.hpp"
 #include "quell/fem/fe_model.hpp"
@@ -17,6 +19,7 @@
 #include "quell/modal/modal_analysis.hpp"
 #include "quell/modal/modal_assurance.hpp"
 #include "quell/modal/mode_classification.hpp"
+#include "quell/modal/mode_tracking.hpp"
 #include "quell_test/example_paths.hpp"
 
 namespace {
@@ -155,5 +158,16 @@ void BM_FiveDofArmPoseChangeAndModes(benchmark::State& state) {
   state.counters["dofs"] = double(dofs);
 }
 BENCHMARK(BM_FiveDofArmPoseChangeAndModes)->Unit(benchmark::kMillisecond);
+
+// The 5-DOF arm's lowest 10 modes tracked by MAC over q3 = −30…30°: in steps of 15° (Arg 15),
+// halved automatically where a pairing is ambiguous, against steps of 5° (Arg 5, none halved).
+void BM_FiveDofArmTrackingOverQ3(benchmark::State& state) {
+  const quell::fem::Structure s =
+      quell::fem::read_structure(quell::testing::example("five_dof_arm/arm.yaml"));
+  const std::vector<quell::fem::Pose> poses =
+      quell::fem::parse_pose_sweep(s, fmt::format("q3=-30:{}:30deg", state.range(0)));
+  for (auto _ : state) benchmark::DoNotOptimize(quell::track_modes(s, poses, {.modes = 10}));
+}
+BENCHMARK(BM_FiveDofArmTrackingOverQ3)->Arg(15)->Arg(5)->Unit(benchmark::kMillisecond);
 
 }  // namespace

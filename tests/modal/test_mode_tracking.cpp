@@ -121,6 +121,11 @@ TEST(ModeTracking, BadInput) {
   EXPECT_THROW((void)track_modes(s, {}), InvalidArgument);
   EXPECT_THROW((void)track_modes(s, fem::parse_pose_sweep(s, "q=0:0.1:0.2"), {.modes = 0}),
                InvalidArgument);
+  EXPECT_THROW((void)track_modes(s, fem::parse_pose_sweep(s, "q=0:0.1:0.2"), {.max_halvings = -1}),
+               InvalidArgument);
+  EXPECT_THROW(
+      (void)track_modes(s, fem::parse_pose_sweep(s, "q=0:0.1:0.2"), {.ambiguous_mac = 1.5}),
+      InvalidArgument);
   const auto sweep_error = [&](const std::string& text) {
     try {
       (void)fem::parse_pose_sweep(s, text);
@@ -135,14 +140,40 @@ TEST(ModeTracking, BadInput) {
               AllOf(HasSubstr("q = 0.7 m is outside its range"), HasSubstr("[-0.3 m, 0.6 m]")));
   EXPECT_THAT(sweep_error("r=0:0.1:0.2"), HasSubstr("unknown joint 'r'"));
   EXPECT_THAT(sweep_error("q=0:1:2deg"), HasSubstr("extension is in metres"));
-  // From L = 0.7 to L = 1.6 in one step the axial mode passes three bending modes with shapes
-  // that a MAC threshold of 0.999 does not accept.
+  // From L = 0.7 to L = 1.6 in one step (not halved) the axial mode passes three bending modes
+  // with shapes that a MAC threshold of 0.999 does not accept.
   try {
-    (void)track_modes(s, fem::parse_pose_sweep(s, "q=-0.3:0.9:0.6"), {.threshold = 0.9999});
+    (void)track_modes(s, fem::parse_pose_sweep(s, "q=-0.3:0.9:0.6"),
+                      {.threshold = 0.9999, .max_halvings = 0});
     ADD_FAILURE() << "no error";
   } catch (const NumericalError& e) {
     EXPECT_THAT(e.what(), AllOf(HasSubstr("has no mode with MAC >= 0.9999"), HasSubstr("q=-0.3 m"),
                                 HasSubstr("q=0.6 m")));
+  }
+}
+
+// Oracle: a second tracking of the same modes — quell's 5-DOF arm over q3 = −30…30° in steps of
+// 5° — at the poses of a tracking in steps of 15°, whose ball-screw modes near 62 Hz (modes 8, 9)
+// are lost unless the ambiguous steps are halved (best MAC 0.49 < 0.5). Halved, each 15° pose
+// gets the 5°-tracking's modes in the same order, and the frequencies to the eigensolver's
+// rounding.
+TEST(ModeTracking, HalvesAmbiguousStepsOfTheArm) {
+  const fem::Structure arm = fem::read_structure(testing::example("five_dof_arm/arm.yaml"));
+  const std::vector<fem::Pose> coarse = fem::parse_pose_sweep(arm, "q3=-30:15:30deg");
+  EXPECT_THROW((void)track_modes(arm, coarse, {.modes = 10, .max_halvings = 0}), NumericalError);
+  const ModeTracking halved = track_modes(arm, coarse, {.modes = 10});
+  const ModeTracking fine = track_modes(arm, fem::parse_pose_sweep(arm, "q3=-30:5:30deg"),
+                                        {.modes = 10, .max_halvings = 0});
+  ASSERT_EQ(halved.poses.size(), 5u);
+  ASSERT_EQ(fine.poses.size(), 13u);
+  for (std::size_t k = 0; k < halved.poses.size(); ++k) {
+    const TrackedPose& a = halved.poses[k];
+    const TrackedPose& b = fine.poses[3 * k];
+    EXPECT_EQ(a.order, b.order) << "pose " << k;
+    for (Eigen::Index j = 0; j < 10; ++j)
+      EXPECT_NEAR(a.frequencies_hz(j) / b.frequencies_hz(j), 1.0, 1e-9)
+          << "pose " << k << ", mode " << j + 1;
+    EXPECT_GE(a.mac.minCoeff(), 0.5) << "pose " << k;
   }
 }
 
@@ -153,7 +184,7 @@ TEST(ModeTracking, BadInput) {
 TEST(ModeTracking, MassScaledMacFollowsTheAxialModeOfTheBendingArm) {
   const fem::Structure arm = fem::read_structure(testing::example("two_link/structure.yaml"));
   const std::vector<fem::Pose> poses = fem::parse_pose_sweep(arm, "q2=0:5:30deg");
-  EXPECT_THROW((void)track_modes(arm, poses, {.modes = 20}), NumericalError);
+  EXPECT_THROW((void)track_modes(arm, poses, {.modes = 20, .max_halvings = 0}), NumericalError);
   const ModeTracking scaled = track_modes(arm, poses, {.modes = 20, .mass_scaled = true});
   ASSERT_EQ(scaled.poses.size(), 7u);
   EXPECT_NEAR(scaled.poses.front().frequencies_hz(11), 630.952, 1e-3);

@@ -29,6 +29,12 @@ struct ModeTrackingOptions {
   // The MAC over the DOFs scaled by mass_scaling (the next pose's): DOFs of mixed units (m, rad)
   // counted by their inertia instead of their numbers.
   bool mass_scaled = false;
+  // A step is ambiguous when a tracked mode's pairing has a MAC below max(ambiguous_mac,
+  // threshold): it is then halved (tracked through the midpoint of the two poses in joint
+  // space), each half again where it is ambiguous, at most max_halvings times (a 15° step down
+  // to 0.94° with 4). The midpoints are not reported.
+  double ambiguous_mac = 0.8;
+  int max_halvings = 4;
 };
 
 // √diag(M) of an FE model: DOF weights for a mass-scaled MAC, the lumped form of the
@@ -38,7 +44,8 @@ struct ModeTrackingOptions {
 Vector mass_scaling(const fem::FeModel& fe);
 
 // One pose of a tracking: the tracked modes' frequencies, the MAC of each with its mode at the
-// previous pose (1 at the first pose), and each one's place in ascending order at this pose.
+// previous pose (1 at the first pose; the smallest along a halved step), and each one's place in
+// ascending order at this pose.
 struct TrackedPose {
   fem::Pose pose;
   Vector frequencies_hz;   // modes, tracked order (the first pose's ascending order)
@@ -55,11 +62,12 @@ struct ModeTracking {
 // modal_analysis), the flexible ones paired pose to pose by MAC of the mass-normalized shapes
 // over the DOFs the two poses share by name (all of them, unless a prismatic joint's re-placed
 // bearing stations change the mesh: then the structure's nodes and the unmoved mesh nodes),
-// scaled by mass_scaling with options.mass_scaled. Throws InvalidArgument for an empty pose
-// list, options out of range (modes < 1, extra_modes < 0, threshold outside [0, 1]), a bad pose
-// (check_pose), a pose with another rigid-mode count or no DOF in common with the one before;
-// NumericalError naming the mode and the two poses when a mode's best pairing is below the
-// threshold (steps too large for its shape to follow).
+// scaled by mass_scaling with options.mass_scaled; ambiguous steps halved (options.ambiguous_mac,
+// max_halvings). Throws InvalidArgument for an empty pose list, options out of range (modes < 1,
+// extra_modes < 0, threshold or ambiguous_mac outside [0, 1], max_halvings outside [0, 20]), a
+// bad pose (check_pose), a pose with another rigid-mode count or no DOF in common with the one
+// before; NumericalError naming the mode and the two poses of the (halved) step when a mode's
+// best pairing is below the threshold (steps too large for its shape to follow).
 ModeTracking track_modes(const fem::Structure& structure, const std::vector<fem::Pose>& poses,
                          const ModeTrackingOptions& options = {});
 
