@@ -1,17 +1,21 @@
 // quell's own 5-DOF arm (examples/five_dof_arm, issue 20): the interface the checks use —
 // `quell modal arm.yaml --modes 10 --json` is the fixed-base, fixed-joint case of thesis Table 2.2,
-// each mode with its kind — and the bad extensions' one-line messages.
+// each mode with its kind —, the bad extensions' one-line messages, the modal map, and the
+// terrain case swept over the workspace against `quell run` at a pose.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <numbers>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "cli_fixture.hpp"
+#include "csv_rows.hpp"
 
 namespace quell {
 namespace {
@@ -89,6 +93,46 @@ TEST_F(CliTest, FiveDofArmModalMap) {
     for (std::size_t j = 0; j < 4; ++j)
       EXPECT_NEAR(values[j + 1] / poses[k]["frequencies_hz"][j].get<double>(), 1.0, 1e-9) << line;
   }
+}
+
+// The tip under terrain over the workspace (examples/five_dof_arm/case.yaml): `quell sweep` over
+// q3 × q4 (2 × 2) records at each point the tip RMS open and closed loop of the study at that
+// pose. Oracle: a second path, `quell run` of the case with the pose written into its
+// `model.pose` (the same study, built from the file instead of the sweep's pose variables).
+TEST_F(CliTest, FiveDofArmTerrainSweepIsTheRunAtItsPose) {
+  constexpr double kSameStudy = 1e-9;  // the same computation: rounding only
+  const std::string dir = kSource + "/examples/five_dof_arm/";
+  const CliResult sweep = quell("sweep '" + dir + "case.yaml' --over q3=0,15deg --over q4=0,0.2 " +
+                                "-o arm.db --threads 1");
+  ASSERT_EQ(sweep.status, 0) << sweep.err;
+  ASSERT_EQ(quell("sweep export arm.db --csv arm.csv").status, 0);
+  std::stringstream exported, text;
+  exported << std::ifstream(dir_ / "arm.csv").rdbuf();
+  const auto rows = csv_rows(exported.str());
+  ASSERT_EQ(rows.size(), 4u);
+  const auto& row = rows[3];  // the last point: q3 = 15°, q4 = 0.2 m
+  EXPECT_NEAR(std::stod(row.at("q3")), 15.0 * std::numbers::pi / 180.0, 1e-15);
+  EXPECT_EQ(std::stod(row.at("q4")), 0.2);
+  EXPECT_EQ(row.at("error"), "");
+  text << std::ifstream(dir + "case.yaml").rdbuf();
+  std::string yaml = text.str();
+  for (const auto& [from, to] : std::vector<std::pair<std::string, std::string>>{
+           {"pose: {q3: 0deg, q4: 0.0}", "pose: {q3: 15deg, q4: 0.2}"},
+           {"source: arm.yaml", "source: '" + dir + "arm.yaml'"},
+           {"file: terrain.csv", "file: '" + dir + "terrain.csv'"}}) {
+    ASSERT_NE(yaml.find(from), std::string::npos) << from;
+    yaml.replace(yaml.find(from), from.size(), to);
+  }
+  file("posed.yaml", yaml);
+  const CliResult run = quell("run posed.yaml -o out");
+  ASSERT_EQ(run.status, 0) << run.err;
+  std::stringstream results;
+  results << std::ifstream(dir_ / "out" / "results.json").rdbuf();
+  const nlohmann::json vibration = nlohmann::json::parse(results.str())["vibration"];
+  const double open = vibration["rms_open"].get<double>();
+  const double closed = vibration["rms_closed"].get<double>();
+  EXPECT_NEAR(std::stod(row.at("rms_open")) / open, 1.0, kSameStudy);
+  EXPECT_NEAR(std::stod(row.at("rms_closed")) / closed, 1.0, kSameStudy);
 }
 
 }  // namespace

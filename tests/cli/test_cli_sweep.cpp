@@ -20,6 +20,7 @@
 #include <sstream>
 #include <thread>
 
+#include "csv_rows.hpp"
 #include "sweep_fixture.hpp"
 
 extern char** environ;
@@ -172,28 +173,6 @@ std::string two_link_case_text() {
   return "title: 2L2JM over poses\nmodel:\n  source: '" + kSource +
          "/examples/two_link/structure.yaml'\n  modes: 8\n  inputs: [tau=joint1:rz]\n  "
          "outputs: [tip:uy]\n";
-}
-
-// The rows of a CSV export (fields split at commas: the export's numbers hold none) by column
-// name.
-std::vector<std::map<std::string, std::string>> csv_rows(const std::string& text) {
-  std::vector<std::vector<std::string>> lines;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) {
-    std::vector<std::string> fields;
-    std::istringstream items(line);
-    for (std::string field; std::getline(items, field, ',');) fields.push_back(field);
-    if (!line.empty() && line.back() == ',') fields.emplace_back();
-    lines.push_back(std::move(fields));
-  }
-  std::vector<std::map<std::string, std::string>> rows;
-  for (std::size_t r = 1; r < lines.size(); ++r) {
-    std::map<std::string, std::string> row;
-    for (std::size_t c = 0; c < lines[0].size() && c < lines[r].size(); ++c)
-      row[lines[0][c]] = lines[r][c];
-    rows.push_back(std::move(row));
-  }
-  return rows;
 }
 
 // Oracle: `quell modal --pose q2=θ` (the structure placed at the pose by the modal command) at
