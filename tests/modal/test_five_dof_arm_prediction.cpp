@@ -8,6 +8,7 @@
 // DOF 6 and DOF 7 the rotations of joints 2 and 3 (the actuated joints: Appendix M's B columns).
 #include <gtest/gtest.h>
 
+#include <Eigen/SVD>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -67,7 +68,8 @@ double hz(double omega) { return omega / (2 * std::numbers::pi); }
 //   mode at 59.8 Hz between them) against the thesis's in-plane modes 6, 7, 9 (24.7, 35.9,
 //   53.6 Hz; its mode 4 has no counterpart): −11.6 %, −1.6 %, +108.7 %, and the shapes do not agree
 //   (MAC at the four DOFs 0.05, 0.34, 0.12): the thesis's joint-2 rotation is large in its
-//   flexible modes, quell's small — the model's free joints are not those of the ANSYS assembly.
+//   flexible modes, quell's small — the model's free joints are not those of the ANSYS assembly
+//   (the next test, and examples/five_dof_arm/README.md).
 TEST(FiveDofArm, PredictsTheFreeBaseFreeJointsCase) {
   const fem::Structure s =
       free_base_free_joints(fem::read_structure(testing::example("five_dof_arm/arm.yaml")));
@@ -101,6 +103,40 @@ TEST(FiveDofArm, PredictsTheFreeBaseFreeJointsCase) {
     RecordProperty(mode + "_thesis_hz", std::to_string(hz(thesis.omega()(theirs))));
     RecordProperty(mode + "_mac", std::to_string(mac(0, 0)));
   }
+}
+
+// Why the in-plane modes differ. Oracle: Table J.3 and the kinematics of an open chain.
+// - Table J.3's mode 2 (0.126 Hz, the thesis's only joint mechanism) moves the mid upper arm and
+//   the end effector vertically by the same amount (DOF 2 = DOF 3 = 0.24) with every upper-arm
+//   rotation 0 (DOF 4, 6, 8) and unlike the base (DOF 1 = −0.06): the upper arm translates
+//   vertically without rotating, the coupler motion of a parallelogram (four-bar) linkage.
+// - quell's free-joint mechanisms (base uz, hinges 2 and 3 about y, an open chain whose swing arm
+//   stands vertical) cannot do that: to first order, a motion of theirs that does not rotate the
+//   upper arm turns hinges 2 and 3 by opposite angles, which moves the elbow horizontally only,
+//   so the end effector moves vertically with the base (ee:uz − base:uz = 0).
+TEST(FiveDofArm, TableJ3JointMechanismIsBeyondAnOpenChain) {
+  // the default DOF columns: dof1 … dof8, in file order
+  const ModalModel thesis = read_modal_table(testing::example("five_dof/fivedof_modes.csv"));
+  const Matrix& rows = thesis.rows();  // DOFs × modes
+  EXPECT_EQ(rows(1, 1), rows(2, 1));   // mode 2: mid upper arm = end effector
+  EXPECT_GT(rows(2, 1) - rows(0, 1), 0.25);
+  for (const Eigen::Index rotation : {3, 5, 7}) EXPECT_EQ(rows(rotation, 1), 0.0);
+  const fem::Structure s =
+      free_base_free_joints(fem::read_structure(testing::example("five_dof_arm/arm.yaml")));
+  const fem::FeModel fe = fem::assemble(s);
+  const ModalSolution modes = modal_analysis(fe, {.modes = 3});
+  ASSERT_EQ(modes.rigid_modes, 3);
+  const Matrix R = modes.Z.leftCols(3);  // the mechanisms, M-orthonormal
+  const auto row = [&](const std::string& address) {
+    return Eigen::RowVectorXd(Eigen::VectorXd(fe.dofs.functional(address)).transpose() * R);
+  };
+  const Eigen::RowVectorXd lift = row("ee:uz") - row("base:uz");
+  const Eigen::RowVectorXd tilt =
+      row("elbow:ry");  // the upper arm's rotation (hinge 3 frees the swing arm)
+  // the mechanisms that do not tilt the upper arm: the null space of `tilt` (2 of 3)
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(Eigen::MatrixXd(tilt), Eigen::ComputeFullV);
+  const Eigen::MatrixXd level = svd.matrixV().rightCols(2);
+  EXPECT_LT((lift * level).norm(), 1e-9 * lift.norm());
 }
 
 }  // namespace
