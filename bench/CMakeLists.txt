@@ -48,4 +48,5 @@ add_executable(compare_scipy_welch compare_scipy_welch.cpp)
 target_link_libraries(compare_scipy_welch PRIVATE quell::signal quell::io quell_warnings)
 quell_bench(bench_identification SOURCES bench_identification.cpp DEPENDS quell::identification quell::simulation quell::signal)
 quell_bench(bench_updating SOURCES bench_updating.cpp DEPENDS quell::updating)
-quell_bench(bench_sweep SOURCES bench_sweep.cpp DEPENDS quell::sweep quell::schedule quell_test_support)
+quell_bench(bench_sweep SOURCES bench_sweep.cpp DEPENDS quell::sweep quell::schedule quell_test_support
+            quell::report)

@@ -7,7 +7,10 @@
 // point: 19 modal analyses at 90°), the schedule's LQG designs at 4 poses on the aligned modal
 // basis, the scheduled controller at a pose between two designs (the interpolation), and the
 // moving arm's closed loop (q2 from 0 to 90° in 1.5 s, 2 s at 0.1 ms: the controller rebuilt at
-// 3 poses per step).
+// 3 poses per step). The store's outputs (issue 21's report and exports) on 32 records (an 8 × 4
+// grid over model.zeta and controller.r, each the record of the small case's study, scaled): the
+// CSV and HDF5 exports, and the sweep report (its default quantities: 4 gnuplot heat maps, γ a
+// warning for the LQG case, the modal map, results.json).
 // Run with QUELL_SOURCE_DIR set or from the repository root (quell_test/example_paths.hpp).
 #include <benchmark/benchmark.h>
 
@@ -15,10 +18,13 @@
 #include <numbers>
 
 #include "quell/fem/structure.hpp"
+#include "quell/report/sweep_report.hpp"
 #include "quell/schedule/aligned_modal_plants.hpp"
 #include "quell/schedule/moving_loop.hpp"
 #include "quell/schedule/schedule_lqg.hpp"
 #include "quell/schedule/scheduled_controller.hpp"
+#include "quell/sweep/csv_export.hpp"
+#include "quell/sweep/hdf5_export.hpp"
 #include "quell/sweep/result_store.hpp"
 #include "quell/sweep/run_sweep.hpp"
 #include "quell_test/example_paths.hpp"
@@ -156,5 +162,54 @@ void BM_MovingLoop(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * force.rows());
 }
 BENCHMARK(BM_MovingLoop)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The 32 points of an 8 × 4 grid with one study's record each (swept values set, the RMS scaled
+// by the point so that the heat maps are not flat), and the store identity of that grid.
+struct ThirtyTwoPoints {
+  SweepGrid grid = cartesian_grid({parse_sweep_variable("model.zeta=0.01:0.01:0.08"),
+                                   parse_sweep_variable("controller.r=1,10,100,1000")});
+  StoreIdentity identity{.case_hash = "0",
+                         .grid = grid.description,
+                         .variables = grid.paths,
+                         .points = grid.values.rows()};
+  std::vector<PointRecord> records;
+
+  ThirtyTwoPoints() {
+    const PointRecord record = run_point(quell::testing::small_case(), grid, 0);
+    for (Eigen::Index k = 0; k < grid.values.rows(); ++k) {
+      PointRecord r = record;
+      r.point = k;
+      r.swept = {grid.values(k, 0), grid.values(k, 1)};
+      for (auto& scalar : r.scalars)
+        if (scalar) *scalar *= 1.0 + 0.01 * double(k);
+      records.push_back(std::move(r));
+    }
+  }
+};
+
+void BM_ExportCsv32(benchmark::State& state) {
+  const ThirtyTwoPoints p;
+  for (auto _ : state) benchmark::DoNotOptimize(csv_table(p.identity.variables, p.records));
+  state.SetItemsProcessed(state.iterations() * 32);
+}
+BENCHMARK(BM_ExportCsv32)->Unit(benchmark::kMicrosecond)->UseRealTime();
+
+void BM_ExportHdf532(benchmark::State& state) {
+  const ThirtyTwoPoints p;
+  const quell::testing::TempDir dir;
+  for (auto _ : state) write_hdf5_export(dir / "bench.h5", p.identity, p.records);
+  state.SetItemsProcessed(state.iterations() * 32);
+}
+BENCHMARK(BM_ExportHdf532)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_SweepReport32(benchmark::State& state) {
+  const ThirtyTwoPoints p;
+  const quell::testing::TempDir dir;
+  for (auto _ : state)
+    benchmark::DoNotOptimize(
+        quell::report::write_sweep_report(p.identity, p.records, {}, dir.path()));
+  state.SetItemsProcessed(state.iterations() * 32);
+}
+BENCHMARK(BM_SweepReport32)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace

@@ -55,11 +55,16 @@ endif()
 find_path(MATIO_INCLUDE_DIR matio.h REQUIRED)
 find_library(MATIO_ARCHIVE NAMES libmatio.a REQUIRED)
 find_library(HDF5_ARCHIVE NAMES libhdf5_serial.a libhdf5.a REQUIRED)
+# The HDF5 C API is also called by quell::io itself (quell/io/hdf5_file.hpp: the sweep's HDF5
+# export), through the same archive.
+find_path(HDF5_INCLUDE_DIR hdf5.h PATH_SUFFIXES hdf5/serial REQUIRED)
+find_library(HDF5_SHARED NAMES libhdf5_serial.so libhdf5.so REQUIRED)
 find_library(SZIP_LIBRARY NAMES sz REQUIRED)
 find_package(ZLIB REQUIRED)
 if(NOT TARGET quell_matio)
   add_library(quell_matio INTERFACE IMPORTED)
-  target_include_directories(quell_matio SYSTEM INTERFACE "${MATIO_INCLUDE_DIR}")
+  target_include_directories(quell_matio SYSTEM INTERFACE "${MATIO_INCLUDE_DIR}"
+                                                          "${HDF5_INCLUDE_DIR}")
   # Debian's libmatio.a is not position independent: a shared module (the Python extension)
   # links the shared libmatio instead, which brings its HDF5.
   find_library(MATIO_SHARED NAMES libmatio.so REQUIRED)
@@ -69,6 +74,7 @@ if(NOT TARGET quell_matio)
                         "$<$<NOT:${quell_matio_in_module}>:${HDF5_ARCHIVE}>"
                         "$<$<NOT:${quell_matio_in_module}>:${SZIP_LIBRARY}>"
                         "$<${quell_matio_in_module}:${MATIO_SHARED}>"
+                        "$<${quell_matio_in_module}:${HDF5_SHARED}>"
                         ZLIB::ZLIB ${CMAKE_DL_LIBS} m)
 endif()
 find_package(yaml-cpp REQUIRED)

@@ -69,11 +69,6 @@ std::vector<std::string> default_dofs(const fem::Structure& structure) {
   return dofs;
 }
 
-// Vertical is y for a plane structure (drawn in x–y), z in space.
-Eigen::Vector3d vertical_axis(fem::Dimension dimension) {
-  return dimension == fem::Dimension::plane ? Eigen::Vector3d::UnitY() : Eigen::Vector3d::UnitZ();
-}
-
 void run_convergence(const fem::Structure& structure, const ModalCommandOptions& options) {
   const ConvergenceStudy study = convergence_study(structure, options.convergence, options.modes);
   if (!options.json) return fmt::print("{}", format_convergence_table(study));

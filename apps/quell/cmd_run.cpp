@@ -7,16 +7,10 @@
 // and the temporary directories that a killed run left (named with its process id) are removed
 // by the next run into the same OUT.
 #include <fmt/format.h>
-#include <signal.h>
-#include <unistd.h>
 
-#include <cerrno>
 #include <chrono>
-#include <cstdlib>
 #include <filesystem>
 #include <memory>
-#include <random>
-#include <system_error>
 
 #include "commands.hpp"
 #include "interrupt_cleanup.hpp"
@@ -25,6 +19,7 @@
 #include "quell/report/write_report.hpp"
 #include "quell/study/case_reader.hpp"
 #include "quell/study/run_study.hpp"
+#include "work_directory.hpp"
 
 namespace quell::cli {
 namespace {
@@ -35,43 +30,6 @@ struct RunOptions {
   std::string case_file;
   std::string output;
 };
-
-// The prefix of the temporary directories of runs into `out`: ".OUT.tmp-" (then PID-RANDOM).
-std::string temporary_prefix(const fs::path& out) {
-  return fmt::format(".{}.tmp-", out.filename().string());
-}
-
-// Removes the temporary directories of runs into `out` whose process no longer exists (a run
-// killed with SIGKILL, or a machine that stopped); a live process's are left alone.
-void remove_abandoned(const fs::path& parent, const fs::path& out) {
-  const std::string prefix = temporary_prefix(out);
-  std::error_code ec;
-  for (const auto& entry : fs::directory_iterator(parent, ec)) {
-    const std::string name = entry.path().filename().string();
-    if (!name.starts_with(prefix) || !entry.is_directory(ec)) continue;
-    const long pid = std::strtol(name.c_str() + prefix.size(), nullptr, 10);
-    if (pid > 0 && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH)
-      fs::remove_all(entry.path(), ec);
-  }
-}
-
-// A fresh sibling directory of `out` for the run.
-fs::path work_directory(const fs::path& out) {
-  require<FileError>(!fs::exists(out) || fs::is_directory(out),
-                     "{}: exists and is not a directory (the output directory)", out.string());
-  const fs::path parent = fs::absolute(out).parent_path();
-  require<FileError>(fs::is_directory(parent), "{}: the parent directory {} does not exist",
-                     out.string(), parent.string());
-  remove_abandoned(parent, out);
-  std::random_device device;
-  const fs::path dir =
-      parent / fmt::format("{}{}-{:08x}", temporary_prefix(out), ::getpid(), device());
-  std::error_code ec;
-  fs::create_directory(dir, ec);
-  require<FileError>(!ec, "{}: cannot write into {}: {}", out.string(), parent.string(),
-                     ec.message());
-  return dir;
-}
 
 void run(const RunOptions& options) {
   const auto start = std::chrono::steady_clock::now();

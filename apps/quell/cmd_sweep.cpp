@@ -2,8 +2,11 @@
 // module (quell/sweep/run_sweep.hpp) runs the points on a thread pool and the result store
 // (quell/sweep/result_store.hpp) keeps each finished point in its own SQLite transaction, so that
 // a sweep killed at any moment (Ctrl-C, SIGKILL, a node lost) is continued with --resume;
-// `quell sweep export` writes the store as CSV, `quell sweep merge` joins the stores of shards.
+// `quell sweep export` writes the store as CSV, `quell sweep merge` joins the stores of shards,
+// `quell sweep report` draws its heat maps, worst points and modal map
+// (quell/report/sweep_report.hpp).
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -20,16 +23,20 @@
 #include <thread>
 
 #include "commands.hpp"
+#include "interrupt_cleanup.hpp"
 #include "quell/base/error.hpp"
 #include "quell/base/text.hpp"
 #include "quell/io/atomic_file.hpp"
 #include "quell/linalg/blas_threads.hpp"
+#include "quell/report/sweep_report.hpp"
 #include "quell/sweep/csv_export.hpp"
+#include "quell/sweep/hdf5_export.hpp"
 #include "quell/sweep/merge_stores.hpp"
 #include "quell/sweep/mpi_sweep.hpp"
 #include "quell/sweep/result_store.hpp"
 #include "quell/sweep/run_sweep.hpp"
 #include "quell/sweep/shard.hpp"
+#include "work_directory.hpp"
 
 namespace quell::cli {
 namespace {
@@ -54,6 +61,15 @@ struct SweepCommandOptions {
 struct ExportOptions {
   std::string store;
   std::string csv;
+  std::string hdf5;
+  bool json = false;
+};
+
+struct ReportOptions {
+  std::string store;
+  std::string dir;
+  std::vector<std::string> quantities;
+  std::optional<double> effort_limit;
   bool json = false;
 };
 
@@ -293,18 +309,69 @@ void run(const SweepCommandOptions& options) {
 }
 
 void run_export(const ExportOptions& options) {
+  require(!options.csv.empty() || !options.hdf5.empty(),
+          "sweep export: give --csv FILE, --hdf5 FILE or both");
   const sweep::ResultStore store = sweep::ResultStore::open(options.store);
   const std::vector<sweep::PointRecord> records = store.records();
-  write_text_atomically(options.csv, sweep::csv_table(store.identity().variables, records));
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<std::string> files;
+  if (!options.csv.empty()) {
+    write_text_atomically(options.csv, sweep::csv_table(store.identity().variables, records));
+    files.push_back(options.csv);
+  }
+  if (!options.hdf5.empty()) {
+    sweep::write_hdf5_export(options.hdf5, store.identity(), records);
+    files.push_back(options.hdf5);
+  }
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const std::int64_t missing = store.identity().points - std::int64_t(records.size());
-  fmt::print(stderr, "sweep export: {} rows{} written to {}\n", records.size(),
+  fmt::print(stderr, "sweep export: {} rows{} written to {} in {:.3f} s\n", records.size(),
              missing > 0 ? fmt::format(" ({} points of the grid not run yet)", missing) : "",
-             options.csv);
+             fmt::join(files, " and "), seconds);
+  if (options.json) {
+    nlohmann::json summary{
+        {"rows", records.size()}, {"points", store.identity().points}, {"missing", missing}};
+    if (!options.csv.empty()) summary["csv"] = options.csv;
+    if (!options.hdf5.empty()) summary["hdf5"] = options.hdf5;
+    print_json(summary);
+  }
+}
+
+void run_report(const ReportOptions& options) {
+  const sweep::ResultStore store = sweep::ResultStore::open(options.store);
+  const std::vector<sweep::PointRecord> records = store.records();
+  const report::SweepReportOptions report_options{
+      .quantities = options.quantities, .quantity = {.effort_limit = options.effort_limit}};
+  for (const std::string& name : options.quantities)
+    (void)sweep::sweep_quantity(name, report_options.quantity);  // refused before DIR is made
+  const auto start = std::chrono::steady_clock::now();
+  // written beside DIR and moved into place whole, as quell run does (work_directory.hpp)
+  const fs::path out = options.dir;
+  const fs::path dir = work_directory(out);
+  InterruptCleanup interrupt(dir, out);
+  report::SweepReport r;
+  try {
+    r = report::write_sweep_report(store.identity(), records, report_options, dir);
+    interrupt.commit([&] { replace_directory(dir, out); });
+  } catch (...) {
+    std::error_code ignored;
+    fs::remove_all(dir, ignored);
+    throw;
+  }
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  for (const std::string& w : r.warnings) fmt::print(stderr, "sweep report: warning: {}\n", w);
+  for (const report::SweepFigure& f : r.figures)
+    if (f.worst) fmt::print(stderr, "sweep report: {}\n", f.worst_text);
+  fmt::print(stderr, "sweep report: {} figures of {} points in {:.2f} s into {}\n",
+             r.figures.size(), records.size(), seconds, options.dir);
   if (options.json)
-    print_json({{"csv", options.csv},
-                {"rows", records.size()},
-                {"points", store.identity().points},
-                {"missing", missing}});
+    print_json({{"dir", options.dir},
+                {"figures", r.figures.size()},
+                {"warnings", r.warnings},
+                {"points", records.size()},
+                {"seconds", seconds}});
 }
 
 void run_merge(const MergeOptions& options) {
@@ -349,9 +416,11 @@ void add_sweep_command(CLI::App& app) {
 
   auto export_options = std::make_shared<ExportOptions>();
   CLI::App* export_command =
-      command->add_subcommand("export", "write a result store as CSV, one row per point");
+      command->add_subcommand("export", "write a result store as CSV or HDF5, one row per point");
   export_command->add_option("STORE", export_options->store, "the result store (.db)")->required();
-  export_command->add_option("--csv", export_options->csv, "the CSV file to write")->required();
+  export_command->add_option("--csv", export_options->csv, "the CSV file to write");
+  export_command->add_option("--hdf5", export_options->hdf5,
+                             "the HDF5 file to write (docs/sweep-store.md)");
   export_command->add_flag("--json", export_options->json, "print the summary as one JSON object");
   export_command->callback([export_options] { run_export(*export_options); });
 
@@ -362,8 +431,29 @@ void add_sweep_command(CLI::App& app) {
   merge->add_flag("--json", merge_options->json, "print the summary as one JSON object");
   merge->callback([merge_options] { run_merge(*merge_options); });
 
-  command->callback([options, export_command, merge] {
-    if (export_command->parsed() || merge->parsed()) return;
+  auto report_options = std::make_shared<ReportOptions>();
+  CLI::App* report_command = command->add_subcommand(
+      "report", "draw a result store's heat maps, worst points and modal map (docs/sweep.md)");
+  report_command->add_option("STORE", report_options->store, "the result store (.db)")->required();
+  report_command->add_option("-o,--output", report_options->dir, "the report directory")
+      ->required();
+  report_command
+      ->add_option("--quantity", report_options->quantities,
+                   "a recorded scalar (rms_closed, gamma, …) or rms_reduction_db, effort_ratio; "
+                   "repeat (default: rms_reduction_db rms_closed peak_effort gamma "
+                   "worst_pole_margin, and effort_ratio with --effort-limit)")
+      ->expected(1)
+      ->take_all();
+  report_command
+      ->add_option("--effort-limit", report_options->effort_limit,
+                   "the largest |u| the motors give (N·m for a torque): draws effort_ratio, the "
+                   "feasibility")
+      ->check(CLI::PositiveNumber);
+  report_command->add_flag("--json", report_options->json, "print the summary as one JSON object");
+  report_command->callback([report_options] { run_report(*report_options); });
+
+  command->callback([options, export_command, merge, report_command] {
+    if (export_command->parsed() || merge->parsed() || report_command->parsed()) return;
     run(*options);
   });
 }

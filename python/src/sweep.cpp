@@ -85,7 +85,8 @@ SweepRun run(const std::string& path, const std::vector<std::string>& over, std:
 }
 
 // The record as a dict: point, swept (the values by path), every scalar and array column by name
-// (None where the study does not compute it), error ("" when the point ran) and seconds.
+// (None where the study does not compute it), tracked_kinds (a list of str), error ("" when the
+// point ran) and seconds.
 nb::dict record_dict(const sweep::PointRecord& record, const std::vector<std::string>& variables) {
   nb::dict d;
   d["point"] = record.point;
@@ -100,6 +101,7 @@ nb::dict record_dict(const sweep::PointRecord& record, const std::vector<std::st
     const std::string name(sweep::kArrayColumns[c]);
     d[name.c_str()] = nb::cast(record.arrays[c]);
   }
+  d["tracked_kinds"] = record.tracked_kinds;
   d["error"] = record.error;
   d["seconds"] = record.seconds;
   return d;

@@ -11,5 +11,6 @@ quell_module(io
     npy.cpp
     time_series_file.cpp
     text_file.cpp
+    hdf5_file.cpp
   DEPENDS quell::lti nlohmann_json::nlohmann_json
   PRIVATE quell_matio)

@@ -112,6 +112,10 @@ std::vector<ModeClass> classify_modes(const fem::FeModel& fe, const ModalSolutio
   return out;
 }
 
+Eigen::Vector3d vertical_axis(fem::Dimension dimension) {
+  return dimension == fem::Dimension::plane ? Eigen::Vector3d::UnitY() : Eigen::Vector3d::UnitZ();
+}
+
 std::string_view mode_kind_name(ModeKind kind) {
   static constexpr std::array<std::string_view, 6> names{"rigid", "vertical",  "lateral",
                                                          "axial", "torsional", "part"};

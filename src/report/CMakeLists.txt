@@ -10,5 +10,6 @@ quell_module(report
     results_json.cpp
     report_html.cpp
     write_report.cpp
-  DEPENDS quell::study quell::hardware nlohmann_json::nlohmann_json
+    sweep_report.cpp
+  DEPENDS quell::study quell::hardware quell::sweep nlohmann_json::nlohmann_json
   PRIVATE quell::io)

@@ -6,7 +6,11 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
+#include <set>
 
+#include "quell/base/error.hpp"
 #include "quell/io/csv.hpp"
 #include "quell/report/gnuplot.hpp"
 
@@ -22,7 +26,64 @@ std::string gnuplot_text(const std::string& text) {
   return quoted;
 }
 
+// The extent of each value's cell along one axis: half way to the nearest distinct values below
+// and above (as far on the open side of the first and last; ±0.5 for a single value).
+std::pair<Vector, Vector> cell_bounds(const Vector& v) {
+  const std::set<double> distinct(v.begin(), v.end());
+  const std::vector<double> sorted(distinct.begin(), distinct.end());
+  Vector low(v.size()), high(v.size());
+  for (Eigen::Index i = 0; i < v.size(); ++i) {
+    const auto at =
+        std::size_t(std::lower_bound(sorted.begin(), sorted.end(), v(i)) - sorted.begin());
+    const double below = at > 0 ? (sorted[at] - sorted[at - 1]) / 2 : -1.0;
+    const double above = at + 1 < sorted.size() ? (sorted[at + 1] - sorted[at]) / 2 : -1.0;
+    const double single = sorted.size() == 1 ? 0.5 : std::max(below, above);
+    low(i) = v(i) - (below > 0 ? below : single);
+    high(i) = v(i) + (above > 0 ? above : single);
+  }
+  return {low, high};
+}
+
 }  // namespace
+
+void heat_map_figure(const Vector& x, const Vector& y, const Vector& value, const HeatMapAxes& axes,
+                     const std::optional<std::pair<double, double>>& mark, const fs::path& csv,
+                     const fs::path& svg) {
+  require(x.size() > 0 && x.size() == y.size() && x.size() == value.size(),
+          "heat_map_figure: {} x, {} y and {} values (expected the same number, > 0)", x.size(),
+          y.size(), value.size());
+  const auto [x_low, x_high] = cell_bounds(x);
+  const auto [y_low, y_high] = cell_bounds(y);
+  Matrix columns(x.size(), 7);
+  columns << x, y, x_low, x_high, y_low, y_high, value.unaryExpr([](double v) {
+    return std::isfinite(v) ? v : std::numeric_limits<double>::quiet_NaN();
+  });
+  write_csv(csv, {axes.x, axes.y, "x_low", "x_high", "y_low", "y_high", axes.value}, columns);
+  const std::string data = gnuplot_text(csv.string());
+  const std::string plot = axes.cells
+                               ? fmt::format(
+                                     "plot '{}' every ::1 using 1:2:3:4:5:6:7 with boxxyerror fc "
+                                     "palette notitle\n",
+                                     data)
+                               : fmt::format(
+                                     "plot '{}' every ::1 using 1:2:7 with points pt 7 ps 1.5 lc "
+                                     "palette notitle\n",
+                                     data);
+  const std::string marked =
+      mark ? fmt::format(
+                 "set label 1 at {:.17g},{:.17g} point pt 6 ps 3 lw 2 lc rgb 'black' "
+                 "front\n",
+                 mark->first, mark->second)
+           : std::string();
+  run_gnuplot(svg_terminal() + fmt::format("set output '{}'\n", gnuplot_text(svg.string())) +
+              "set datafile separator ','\nset datafile missing 'nan'\nset palette rgbformulae "
+              "33,13,10\nset style fill solid 1.0 noborder\nset grid front\n" +
+              fmt::format("set xlabel '{}' noenhanced\nset ylabel '{}' noenhanced\nset cblabel "
+                          "'{}' noenhanced\nset title '{}' noenhanced\n",
+                          gnuplot_text(axes.x), gnuplot_text(axes.y), gnuplot_text(axes.value),
+                          gnuplot_text(axes.title)) +
+              marked + plot);
+}
 
 void line_figure(const Vector& x, const std::vector<Curve>& curves, const Axes& axes,
                  const fs::path& csv, const fs::path& svg) {

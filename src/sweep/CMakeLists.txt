@@ -15,6 +15,9 @@ quell_module(sweep
     mpi_launcher.cpp
     pose_variables.cpp
     pose_tracking.cpp
+    sweep_quantity.cpp
+    worst_point.cpp
+    hdf5_export.cpp
   DEPENDS quell::study
   PRIVATE quell::yaml quell::io quell_sqlite3)
 

@@ -32,17 +32,22 @@ void append_field(std::string& out, std::string_view text) {
 
 }  // namespace
 
+bool exported_before(const PointRecord& a, const PointRecord& b) {
+  return a.swept != b.swept ? a.swept < b.swept : a.point < b.point;
+}
+
 std::string csv_table(const std::vector<std::string>& variables, std::vector<PointRecord> records) {
   for (const PointRecord& r : records)
     require(r.swept.size() == variables.size(), "point {}: {} swept values for {} variables",
             r.point, r.swept.size(), variables.size());
-  std::sort(records.begin(), records.end(), [](const PointRecord& a, const PointRecord& b) {
-    return a.swept != b.swept ? a.swept < b.swept : a.point < b.point;
-  });
+  std::sort(records.begin(), records.end(), exported_before);
   std::array<std::size_t, kArrayColumns.size()> lengths{};
-  for (const PointRecord& r : records)
+  std::size_t kinds = 0;
+  for (const PointRecord& r : records) {
     for (std::size_t a = 0; a < lengths.size(); ++a)
       lengths[a] = std::max(lengths[a], r.arrays[a].size());
+    kinds = std::max(kinds, r.tracked_kinds.size());
+  }
 
   std::string out;
   std::vector<std::string> header(variables);
@@ -50,6 +55,8 @@ std::string csv_table(const std::vector<std::string>& variables, std::vector<Poi
   for (std::size_t a = 0; a < lengths.size(); ++a)
     for (std::size_t i = 1; i <= lengths[a]; ++i)
       header.push_back(std::string(kArrayColumns[a]) + "[" + std::to_string(i) + "]");
+  for (std::size_t i = 1; i <= kinds; ++i)
+    header.push_back("tracked_kinds[" + std::to_string(i) + "]");
   header.emplace_back("error");
   for (std::size_t c = 0; c < header.size(); ++c) {
     if (c > 0) out += ',';
@@ -70,6 +77,10 @@ std::string csv_table(const std::vector<std::string>& variables, std::vector<Poi
         out += ',';
         if (i < r.arrays[a].size()) append_number(out, r.arrays[a][i]);
       }
+    for (std::size_t i = 0; i < kinds; ++i) {
+      out += ',';
+      if (i < r.tracked_kinds.size()) append_field(out, r.tracked_kinds[i]);
+    }
     out += ',';
     append_field(out, r.error);
     out += '\n';

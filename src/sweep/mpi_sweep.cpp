@@ -90,6 +90,8 @@ std::string packed(const PointRecord& r) {
     p.put(scalar.value_or(0.0));
   }
   for (const auto& array : r.arrays) p.put_doubles(array);
+  p.put(std::uint64_t(r.tracked_kinds.size()));
+  for (const std::string& kind : r.tracked_kinds) p.put_text(kind);
   p.put_text(r.error);
   p.put(r.seconds);
   return p.data();
@@ -104,6 +106,8 @@ PointRecord unpacked(const std::vector<char>& data) {
     if (present) scalar = value;
   }
   for (auto& array : r.arrays) array = u.get_doubles();
+  r.tracked_kinds.resize(std::size_t(u.get<std::uint64_t>()));
+  for (std::string& kind : r.tracked_kinds) kind = u.get_text();
   r.error = u.get_text();
   r.seconds = u.get<double>();
   return r;

@@ -6,6 +6,8 @@
 #include <cmath>
 
 #include "quell/base/error.hpp"
+#include "quell/fem/forward_kinematics.hpp"
+#include "quell/modal/mode_classification.hpp"
 #include "quell/modal/mode_tracking.hpp"
 
 namespace quell::sweep {
@@ -13,6 +15,18 @@ namespace {
 
 // A step count that a rounding error of the quotient does not raise by one (5° / 5° is 1).
 constexpr double kStepSlack = 1e-9;
+
+// The kind of each of the lowest `modes` modes of the structure at `pose`, ascending
+// (classify_modes, with the structure's vertical: y in a plane, z in space).
+std::vector<std::string> kinds_at(const fem::Structure& structure, const fem::Pose& pose,
+                                  Eigen::Index modes) {
+  const fem::FeModel fe = fem::assemble(fem::structure_at_pose(structure, pose));
+  const ModalSolution solution = modal_analysis(fe, {.modes = std::min(modes, fe.dofs.size())});
+  std::vector<std::string> kinds;
+  for (const ModeClass& c : classify_modes(fe, solution, vertical_axis(fe.dimension)))
+    kinds.emplace_back(mode_kind_name(c));
+  return kinds;
+}
 
 }  // namespace
 
@@ -60,7 +74,11 @@ PointModeTracking track_point_modes(const study::ModelSpec& first, const study::
   Vector smallest = Vector::Ones(at.mac.size());
   for (const TrackedPose& step : tracking.poses) smallest = smallest.cwiseMin(step.mac);
   result.mac.assign(smallest.begin(), smallest.end());
-  for (const int k : at.order) result.order.push_back(double(k + 1));
+  const std::vector<std::string> kinds = kinds_at(structure, path.back(), modes);
+  for (const int k : at.order) {
+    result.order.push_back(double(k + 1));
+    result.kinds.push_back(kinds.at(std::size_t(k)));
+  }
   return result;
 }
 

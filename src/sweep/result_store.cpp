@@ -73,6 +73,17 @@ std::vector<double> doubles(const void* data, int size) {
   return values;
 }
 
+// The kinds "vertical,lateral,ball_screw" of the column tracked_kinds as a list ({} for "").
+std::vector<std::string> kinds(const std::string& text) {
+  std::vector<std::string> list;
+  for (std::size_t start = 0; start < text.size();) {
+    const std::size_t end = std::min(text.find(',', start), text.size());
+    list.push_back(text.substr(start, end - start));
+    start = end + 1;
+  }
+  return list;
+}
+
 std::string text_column(sqlite3_stmt* s, int column) {
   const unsigned char* text = sqlite3_column_text(s, column);
   return text != nullptr ? std::string(reinterpret_cast<const char*>(text)) : std::string();
@@ -83,6 +94,7 @@ std::vector<std::string> point_columns(const StoreIdentity& identity) {
   for (const std::string& path : identity.variables) columns.push_back(sql_identifier(path));
   for (const std::string_view name : kScalarColumns) columns.emplace_back(name);
   for (const std::string_view name : kArrayColumns) columns.emplace_back(name);
+  columns.emplace_back("tracked_kinds");
   columns.emplace_back("error");
   columns.emplace_back("seconds");
   return columns;
@@ -95,6 +107,7 @@ std::string schema(const StoreIdentity& identity) {
   for (const std::string_view name : kScalarColumns)
     columns.push_back(fmt::format("{} REAL", name));
   for (const std::string_view name : kArrayColumns) columns.push_back(fmt::format("{} BLOB", name));
+  columns.emplace_back("tracked_kinds TEXT");
   columns.emplace_back("error TEXT");
   columns.emplace_back("seconds REAL");
   return fmt::format(
@@ -249,6 +262,7 @@ std::vector<PointRecord> ResultStore::records() const {
       array = doubles(data, sqlite3_column_bytes(s.get(), c));
       ++c;
     }
+    r.tracked_kinds = kinds(text_column(s.get(), c++));
     r.error = text_column(s.get(), c++);
     r.seconds = sqlite3_column_double(s.get(), c);
     records.push_back(std::move(r));
@@ -289,6 +303,14 @@ void ResultStore::write(const std::vector<PointRecord>& records) {
         else
           sqlite3_bind_blob(s, c++, bytes.data(), int(bytes.size()), SQLITE_TRANSIENT);
       }
+      for (const std::string& kind : r.tracked_kinds)
+        require(!kind.empty() && kind.find(',') == std::string::npos,
+                "{}: point {}: tracked kind '{}': expected a name without a comma", path_.string(),
+                r.point, kind);
+      if (r.tracked_kinds.empty())
+        sqlite3_bind_null(s, c++);
+      else
+        bind_text(db, path_, s, c++, fmt::format("{}", fmt::join(r.tracked_kinds, ",")));
       if (r.error.empty())
         sqlite3_bind_null(s, c++);
       else

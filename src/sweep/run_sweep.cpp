@@ -32,6 +32,7 @@ void record_tracking(PointModeTracking tracking, PointRecord& record) {
   record.arrays[2] = std::move(tracking.frequencies_hz);
   record.arrays[3] = std::move(tracking.order);
   record.arrays[4] = std::move(tracking.mac);
+  record.tracked_kinds = std::move(tracking.kinds);
 }
 
 }  // namespace

@@ -16,11 +16,6 @@
 namespace quell::updating {
 namespace {
 
-// Vertical is y for a plane structure (drawn in x–y), z in space (as `quell modal` classifies).
-Eigen::Vector3d vertical_direction(fem::Dimension dimension) {
-  return dimension == fem::Dimension::plane ? Eigen::Vector3d::UnitY() : Eigen::Vector3d::UnitZ();
-}
-
 [[noreturn]] void no_mode(std::size_t i, const FrequencyTarget& t, std::string_view why) {
   throw NumericalError(fmt::format("target {} ({} Hz): {}", i + 1, t.frequency, why));
 }
@@ -84,7 +79,7 @@ TargetPairs TargetMatcher::pair(const fem::FeModel& fe, const ModalSolution& sol
       break;
     case TargetPairing::kind: {
       const std::vector<ModeClass> classes =
-          classify_modes(fe, solution, vertical_direction(fe.dimension));
+          classify_modes(fe, solution, vertical_axis(fe.dimension));
       std::map<std::string_view, int> from;  // per kind (or part): the next mode to take
       for (std::size_t i = 0; i < targets.size(); ++i) {
         const std::string_view kind = target_kind_name(targets[i]);

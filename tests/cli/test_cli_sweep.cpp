@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <fstream>
 #include <limits>
 #include <map>
@@ -196,9 +197,10 @@ std::vector<std::map<std::string, std::string>> csv_rows(const std::string& text
   return rows;
 }
 
-// Oracle: `quell modal --pose q2=θ` (the structure placed at the pose by the modal command) at
-// each point of a sweep over q2, and `quell modal --poses q2=0:30:90deg` (the modes tracked in
-// steps of 30°, not the sweep's 5° path from the first point) for the tracked columns.
+// Oracle: `quell modal --pose q2=θ` (the structure placed at the pose by the modal command, its
+// modes classified by kind) at each point of a sweep over q2, and `quell modal --poses
+// q2=0:30:90deg` (the modes tracked in steps of 30°, not the sweep's 5° path from the first point)
+// for the tracked columns.
 TEST_F(CliSweepTest, PoseVariableGivesTheModesOfModalAtEachPose) {
   // the same modal analysis of the same structure at the same pose: the eigensolver's rounding
   constexpr double kSameModes = 1e-9;
@@ -235,6 +237,11 @@ TEST_F(CliSweepTest, PoseVariableGivesTheModesOfModalAtEachPose) {
       EXPECT_EQ(std::stoi(rows[k].at("tracked_order" + column)), poses[k]["order"][j].get<int>())
           << degrees << " deg, tracked mode " << j + 1;
       EXPECT_GE(std::stod(rows[k].at("tracked_mac" + column)), 0.5);
+      // the tracked mode's kind is that of its mode at the pose as `quell modal` classifies it
+      const int at = std::stoi(rows[k].at("tracked_order" + column)) - 1;
+      EXPECT_EQ(rows[k].at("tracked_kinds" + column),
+                nlohmann::json::parse(modal.out)["modes"][std::size_t(at)]["kind"])
+          << degrees << " deg, tracked mode " << j + 1;
     }
   }
 }
@@ -364,6 +371,104 @@ TEST_F(CliSweepTest, SigintThenResumeGivesTheUninterruptedExport) {
 
 TEST_F(CliSweepTest, SigkillThenResumeGivesTheUninterruptedExport) {
   EXPECT_FALSE(interrupted_then_resumed(SIGKILL).empty());
+}
+
+// `quell sweep report` (docs/sweep.md "Report") over the 4 × 2 grid of the small case. Second
+// path: the CSV export of the same store, whose column's largest value (smallest for the RMS
+// reduction, computed here from rms_open and rms_closed) and its row must be the worst point
+// the report names. gamma (an LQG case has none) is a warning, not a failure.
+TEST_F(CliSweepTest, ReportNamesTheWorstPointOfTheExportedColumns) {
+  constexpr double kLimit = 2.5;  // N·m, the effort limit of the feasibility map
+  ASSERT_EQ(quell("sweep small.yaml " + std::string(kGrid) + " -o r.db").status, 0);
+  ASSERT_EQ(quell("sweep export r.db --csv r.csv").status, 0);
+  const CliResult report = quell(fmt::format("sweep report r.db -o rep --effort-limit {}", kLimit));
+  ASSERT_EQ(report.status, 0) << report.err;
+  EXPECT_NE(report.err.find("sweep report: warning: gamma: no point has a value (the case does "
+                            "not compute it): no figure\n"),
+            std::string::npos)
+      << report.err;
+  const nlohmann::json results = nlohmann::json::parse(file_bytes(dir_ / "rep/results.json"));
+  EXPECT_EQ(results["points"], 8);
+  EXPECT_EQ(results["stored"], 8);
+  EXPECT_EQ(results["warnings"].size(), 1u) << results["warnings"];
+  EXPECT_FALSE(fs::exists(dir_ / "rep/gamma.svg"));
+  const auto rows = csv_rows(file_bytes(dir_ / "r.csv"));
+  ASSERT_EQ(rows.size(), 8u);
+  const auto value = [](const std::map<std::string, std::string>& row, const std::string& q) {
+    if (q == "rms_reduction_db")
+      return -20.0 * std::log10(std::stod(row.at("rms_open")) / std::stod(row.at("rms_closed")));
+    if (q == "effort_ratio") return std::stod(row.at("peak_effort")) / kLimit;
+    return std::stod(row.at(q));
+  };  // larger is worse (the reduction negated)
+  std::map<std::string, nlohmann::json> figures;
+  for (const nlohmann::json& f : results["figures"]) figures[f["quantity"]] = f;
+  for (const std::string q :
+       {"rms_reduction_db", "rms_closed", "peak_effort", "effort_ratio", "worst_pole_margin"}) {
+    ASSERT_TRUE(figures.contains(q)) << q;
+    std::size_t worst = 0;
+    for (std::size_t k = 1; k < rows.size(); ++k)
+      if (value(rows[k], q) > value(rows[worst], q)) worst = k;
+    const nlohmann::json& w = figures[q]["worst"];
+    const double sign = q == "rms_reduction_db" ? -1.0 : 1.0;
+    EXPECT_NEAR(w["value"].get<double>(), sign * value(rows[worst], q),
+                1e-12 * std::abs(value(rows[worst], q)))
+        << q;
+    EXPECT_EQ(w["at"]["model.zeta"].get<double>(), std::stod(rows[worst].at("model.zeta"))) << q;
+    EXPECT_EQ(w["at"]["controller.r"].get<double>(), std::stod(rows[worst].at("controller.r")))
+        << q;
+    EXPECT_EQ(w["text"].get<std::string>().rfind("worst " + q + " = ", 0), 0u) << w["text"];
+    EXPECT_NE(report.err.find("sweep report: " + w["text"].get<std::string>() + "\n"),
+              std::string::npos);
+    EXPECT_NE(file_bytes(dir_ / "rep" / (q + ".svg")).find("</svg>"), std::string::npos) << q;
+  }
+  EXPECT_EQ(figures["modal_map"]["worst"], nullptr);
+}
+
+TEST_F(CliSweepTest, ReportOfAnUnknownQuantityIsOneLineAndExit2) {
+  ASSERT_EQ(quell("sweep small.yaml --over controller.r=1,10 -o s.db").status, 0);
+  expect_refused("sweep report s.db -o rep --quantity rms_closd",
+                 "rms_closd: not a recorded quantity (did you mean 'rms_closed'?)");
+  const CliResult missing = quell("sweep report missing.db -o rep");
+  EXPECT_EQ(missing.status, 2);
+  EXPECT_EQ(missing.err.rfind("quell: error: missing.db: ", 0), 0u) << missing.err;
+  EXPECT_EQ(std::count(missing.err.begin(), missing.err.end(), '\n'), 1) << missing.err;
+  EXPECT_FALSE(fs::exists(dir_ / "rep"));
+}
+
+// The modal map of a sweep over a pose variable given in degrees: its data are the tracked
+// frequencies of the CSV export (second path) against q2 in degrees; the case has no controller,
+// so every quantity is a warning.
+TEST_F(CliSweepTest, ReportDrawsTheTrackedModesAgainstThePoseInDegrees) {
+  file("arm.yaml", two_link_case_text());
+  ASSERT_EQ(quell("sweep arm.yaml --over q2=0:30:90deg -o pose.db").status, 0);
+  ASSERT_EQ(quell("sweep export pose.db --csv pose.csv").status, 0);
+  const CliResult report = quell("sweep report pose.db -o rep --quantity modes");
+  ASSERT_EQ(report.status, 0) << report.err;
+  const nlohmann::json results = nlohmann::json::parse(file_bytes(dir_ / "rep/results.json"));
+  EXPECT_EQ(results["variables"][0]["degrees"], true);
+  ASSERT_EQ(results["figures"].size(), 2u);
+  EXPECT_EQ(results["figures"][0]["worst"]["text"], "worst modes = 8 at q2 = 0°");
+  EXPECT_EQ(results["figures"][1]["file"], "modal_map.svg");
+  const auto rows = csv_rows(file_bytes(dir_ / "pose.csv"));
+  const auto map = csv_rows(file_bytes(dir_ / "rep/modal_map.csv"));
+  ASSERT_EQ(map.size(), rows.size());
+  // each curve named by its kind at q2 = 0: "mode 3 (2nd vertical)", the 2nd of the first three
+  // kinds there that is vertical
+  std::vector<std::string> names;
+  for (int m = 1; m <= 8; ++m) {
+    const std::string kind = rows[0].at(fmt::format("tracked_kinds[{}]", m));
+    int same = 0;
+    for (int i = 1; i <= m; ++i) same += rows[0].at(fmt::format("tracked_kinds[{}]", i)) == kind;
+    const char* suffix = same == 1 ? "st" : same == 2 ? "nd" : same == 3 ? "rd" : "th";
+    names.push_back(fmt::format("mode {} ({}{} {})", m, same, suffix, kind));
+  }
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    EXPECT_NEAR(std::stod(map[k].at("q2 [deg]")), 30.0 * double(k), 1e-12);
+    for (int m = 1; m <= 8; ++m)
+      EXPECT_EQ(std::stod(map[k].at(names[std::size_t(m - 1)])),
+                std::stod(rows[k].at(fmt::format("tracked_frequencies_hz[{}]", m))))
+          << k << ", mode " << m;
+  }
 }
 
 }  // namespace

@@ -131,6 +131,40 @@ TEST(ResultStore, RefusesWhatWouldMixTwoSweeps) {
             (dir / "none.db").string() + ": no such result store");
 }
 
+// The tracked modes' kinds (format 3): read back as written, exported as text columns after the
+// arrays (the CSV written out by hand), a kind with a comma refused and nothing written.
+TEST(ResultStore, TrackedKindsReadBackAndExportAsText) {
+  const testing::TempDir dir;
+  const auto path = dir / "out.db";
+  PointRecord a = sample_record(0), b = sample_record(1);
+  a.tracked_kinds = {"rigid", "vertical", "ball_screw"};
+  b.tracked_kinds = {"lateral"};
+  {
+    ResultStore store = ResultStore::create(path, store_identity());
+    store.write({a, b});
+    PointRecord bad = sample_record(2);
+    bad.tracked_kinds = {"a,b"};
+    EXPECT_EQ(thrown_message<InvalidArgument>([&] { store.write(bad); }),
+              path.string() + ": point 2: tracked kind 'a,b': expected a name without a comma");
+  }
+  const std::vector<PointRecord> records = ResultStore::open(path).records();
+  ASSERT_EQ(records.size(), 2u);
+  EXPECT_EQ(records[0].tracked_kinds, a.tracked_kinds);
+  EXPECT_EQ(records[1].tracked_kinds, b.tracked_kinds);
+  PointRecord c{.point = 0, .swept = {1.0}}, d{.point = 1, .swept = {2.0}};
+  c.tracked_kinds = {"vertical", "ball_screw"};
+  d.tracked_kinds = {"lateral"};
+  const std::string csv = csv_table({"q2"}, {c, d});
+  const std::string empty_scalars(kScalarColumns.size(), ',');
+  EXPECT_EQ(csv.substr(csv.find("hardware_diverged,")),
+            "hardware_diverged,tracked_kinds[1],tracked_kinds[2],error\n"
+            "1" +
+                empty_scalars +
+                ",vertical,ball_screw,\n"
+                "2" +
+                empty_scalars + ",lateral,,\n");
+}
+
 TEST(CsvExport, OneRowPerPointSortedBySweptValues) {
   PointRecord a{.point = 7, .swept = {0.5, 2}};
   a.scalars[0] = 3;

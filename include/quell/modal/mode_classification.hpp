@@ -54,6 +54,9 @@ struct ModeClass {
 std::vector<ModeClass> classify_modes(const fem::FeModel& fe, const ModalSolution& solution,
                                       const Eigen::Vector3d& vertical = Eigen::Vector3d::UnitZ());
 
+// The direction called vertical: y for a plane structure (drawn in x–y), z in space.
+Eigen::Vector3d vertical_axis(fem::Dimension dimension);
+
 // "rigid", "vertical", "lateral", "axial", "torsional", "part".
 std::string_view mode_kind_name(ModeKind kind);
 // The kind of a classified mode as quell modal prints it: its part's name for ModeKind::part

@@ -4,7 +4,9 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "quell/linalg/types.hpp"
@@ -28,6 +30,22 @@ struct Axes {
 // Throws FileError as write_csv and run_gnuplot.
 void line_figure(const Vector& x, const std::vector<Curve>& curves, const Axes& axes,
                  const std::filesystem::path& csv, const std::filesystem::path& svg);
+
+struct HeatMapAxes {
+  std::string x, y, value;  // labels, with units
+  // true: each point a rectangle reaching half way to the next x and y values of the points (a
+  // Cartesian grid, spacing uneven or not); false: a dot at each point (scattered points)
+  bool cells = true;
+  std::string title;
+};
+
+// A heat map of value(i) at (x(i), y(i)), coloured by a palette with its colour box; non-finite
+// values are left blank. `mark` circles one point (a sweep's worst). Writes the data as a CSV
+// (x, y, the cell's x_low, x_high, y_low, y_high, value). Throws InvalidArgument for vectors of
+// different sizes or none, FileError as write_csv and run_gnuplot.
+void heat_map_figure(const Vector& x, const Vector& y, const Vector& value, const HeatMapAxes& axes,
+                     const std::optional<std::pair<double, double>>& mark,
+                     const std::filesystem::path& csv, const std::filesystem::path& svg);
 
 // Bar chart of the Hankel singular values (log scale), the first `kept` marked as kept.
 void hsv_figure(const Vector& hsv, Eigen::Index kept, const std::filesystem::path& svg);

@@ -49,7 +49,8 @@ inline constexpr std::array<std::string_view, 18> kScalarColumns{"modes",
 // singular values of the oscillatory part, balanced reductions); with pose variables
 // (pose_tracking.hpp) tracked_frequencies_hz (the model's modes in the ascending order of the
 // grid's first point, each tracked there by MAC), tracked_order (each one's 1-based number in
-// ascending order at the point) and tracked_mac (each one's smallest MAC along its path).
+// ascending order at the point) and tracked_mac (each one's smallest MAC along its path); their
+// kinds are text (PointRecord::tracked_kinds).
 inline constexpr std::array<std::string_view, 5> kArrayColumns{
     "frequencies_hz", "hsv", "tracked_frequencies_hz", "tracked_order", "tracked_mac"};
 
@@ -58,6 +59,10 @@ struct PointRecord {
   std::vector<double> swept;  // the grid's values at the point, one per variable
   std::array<std::optional<double>, kScalarColumns.size()> scalars;
   std::array<std::vector<double>, kArrayColumns.size()> arrays;
+  // with pose variables: each tracked mode's kind at the point (the column tracked_kinds:
+  // PointModeTracking::kinds, `vertical`, `lateral`, `ball_screw`, …), in the order of
+  // tracked_frequencies_hz; empty otherwise
+  std::vector<std::string> tracked_kinds;
   std::string error;     // the study's failure at this point ("" when it ran)
   double seconds = 0.0;  // wall time of the point's study (not exported: not reproducible)
 };

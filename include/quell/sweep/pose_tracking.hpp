@@ -13,6 +13,7 @@
 #pragma once
 
 #include <numbers>
+#include <string>
 #include <vector>
 
 #include "quell/fem/pose.hpp"
@@ -39,6 +40,10 @@ struct PointModeTracking {
   std::vector<double> frequencies_hz;  // the model's modes in the first point's ascending order
   std::vector<double> order;           // each one's 1-based number in ascending order here
   std::vector<double> mac;             // each one's smallest MAC along the path (1: rigid)
+  // each one's kind at the point (quell::classify_modes of the point's model, mode_kind_name:
+  // rigid, vertical, lateral, axial, torsional, or the name of the part holding most of its
+  // kinetic energy, `ball_screw`)
+  std::vector<std::string> kinds;
 };
 
 // The lowest `modes` modes of `point`'s model (those of its study) tracked from `first`'s pose

@@ -2,12 +2,12 @@
 // what was swept (the case's hash, the grid, the shard), a table `variables` of the swept paths,
 // and a table `points` with one row per finished point: the swept values and the scalars of
 // kScalarColumns as REAL columns, the arrays of kArrayColumns as BLOBs of little-endian IEEE 754
-// doubles, the study's failure as TEXT. Each point is written in its own transaction, in
-// SQLite's write-ahead log with synchronous NORMAL: a commit is complete once it is in the log
-// (one write(2), ~0.1 ms), so a sweep killed at any instant leaves every point it committed and
-// none half-written; a power loss may lose the last commits but not the file's consistency
-// (https://www.sqlite.org/wal.html). The log (OUT.db-wal, OUT.db-shm) is folded into OUT.db when
-// the last connection closes.
+// doubles, the tracked modes' kinds as TEXT (comma separated), the study's failure as TEXT. Each
+// point is written in its own transaction, in SQLite's write-ahead log with synchronous NORMAL: a
+// commit is complete once it is in the log (one write(2), ~0.1 ms), so a sweep killed at any
+// instant leaves every point it committed and none half-written; a power loss may lose the last
+// commits but not the file's consistency (https://www.sqlite.org/wal.html). The log (OUT.db-wal,
+// OUT.db-shm) is folded into OUT.db when the last connection closes.
 //
 // One object is used by one thread at a time (the sweep's pool writes under its lock).
 #pragma once
@@ -25,8 +25,8 @@ struct sqlite3;  // SQLite's connection (sqlite3.h is included by the implementa
 namespace quell::sweep {
 
 // The format of the store, kept in sweep.format (a store of another format is refused). Format 2
-// added the tracked-mode arrays.
-inline constexpr std::string_view kStoreFormat = "quell sweep store 2";
+// added the tracked-mode arrays, format 3 their kinds (tracked_kinds).
+inline constexpr std::string_view kStoreFormat = "quell sweep store 3";
 
 struct StoreIdentity {
   std::string case_file;               // as given to the sweep (not compared)
@@ -59,8 +59,9 @@ class ResultStore {
   std::vector<PointRecord> records() const;
 
   // Writes one point, or several, in one transaction. Throws InvalidArgument when a record's
-  // swept values do not match the variables, FileError when the point is already stored or
-  // SQLite fails (disk full: nothing of the transaction is written).
+  // swept values do not match the variables or a tracked kind is empty or holds a comma, FileError
+  // when the point is already stored or SQLite fails (disk full: nothing of the transaction is
+  // written).
   void write(const PointRecord& record);
   void write(const std::vector<PointRecord>& records);
 

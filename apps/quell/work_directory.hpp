@@ -1,0 +1,16 @@
+// The temporary directory a command writes its output directory in (`quell run`, `quell sweep
+// report`): a sibling of OUT named ".OUT.tmp-PID-RANDOM", moved into place with
+// quell::replace_directory when complete, so OUT never holds a half-written output; those that a
+// killed process left are removed by the next command into the same OUT.
+#pragma once
+
+#include <filesystem>
+
+namespace quell::cli {
+
+// A fresh sibling directory of `out`, after removing those of processes that no longer exist.
+// Throws FileError when `out` exists and is not a directory, its parent does not exist or the
+// directory cannot be created.
+std::filesystem::path work_directory(const std::filesystem::path& out);
+
+}  // namespace quell::cli
