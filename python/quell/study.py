@@ -55,8 +55,8 @@ def run(case: "os.PathLike[str] | str", out: "Optional[os.PathLike[str] | str]" 
 class SweepResult:
     """The records of a sweep, one dict per point in point order (the columns of `quell sweep
     export`, docs/sweep-store.md: point, swept {path: value}, the scalar columns (None where the
-    case does not compute them), frequencies_hz, hsv, error, seconds); `column(name)` one scalar
-    column as a numpy array (NaN for None)."""
+    case does not compute them), the array columns, tracked_kinds (list of str), error, seconds);
+    `column(name)` one scalar column as a numpy array (NaN for None)."""
 
     def __init__(self, description: str, records: list) -> None:
         self.description = description

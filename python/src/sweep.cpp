@@ -101,7 +101,7 @@ nb::dict record_dict(const sweep::PointRecord& record, const std::vector<std::st
     const std::string name(sweep::kArrayColumns[c]);
     d[name.c_str()] = nb::cast(record.arrays[c]);
   }
-  d["tracked_kinds"] = record.tracked_kinds;
+  d["tracked_kinds"] = nb::cast(record.tracked_kinds);
   d["error"] = record.error;
   d["seconds"] = record.seconds;
   return d;

@@ -7,7 +7,6 @@
 #include <hdf5.h>
 
 #include <algorithm>
-#include <mutex>
 #include <set>
 
 #include "quell/base/error.hpp"
@@ -17,12 +16,6 @@ namespace quell {
 namespace {
 
 namespace fs = std::filesystem;
-
-// HDF5's serial library is not thread-safe (quell/io/hdf5_file.hpp).
-std::mutex& hdf5_lock() {
-  static std::mutex lock;
-  return lock;
-}
 
 // An HDF5 identifier closed by `close` when it goes out of scope.
 class Handle {
@@ -138,11 +131,20 @@ void write_contents(const fs::path& temporary, const fs::path& name, const Hdf5C
 
 void write_hdf5(const fs::path& path, const Hdf5Contents& contents) {
   check_contents(path, contents);
-  const std::lock_guard<std::mutex> lock(hdf5_lock());
-  // HDF5 prints its error stack to stderr by default; the failure is the FileError
+  // HDF5 prints its error stack to stderr by default; here the failure is the FileError (the
+  // earlier printer restored after)
+  H5E_auto2_t printer = nullptr;
+  void* data = nullptr;
+  H5Eget_auto2(H5E_DEFAULT, &printer, &data);
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-  write_atomically(path,
-                   [&](const fs::path& temporary) { write_contents(temporary, path, contents); });
+  try {
+    write_atomically(path,
+                     [&](const fs::path& temporary) { write_contents(temporary, path, contents); });
+  } catch (...) {
+    H5Eset_auto2(H5E_DEFAULT, printer, data);
+    throw;
+  }
+  H5Eset_auto2(H5E_DEFAULT, printer, data);
 }
 
 }  // namespace quell

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "quell/base/error.hpp"
 #include "quell/yaml/nearest_name.hpp"
@@ -50,6 +51,13 @@ std::optional<double> scalar(const PointRecord& r, std::string_view name) {
   return finite_or_inf(r.scalars[std::size_t(at - kScalarColumns.begin())]);
 }
 
+// Whether the controller does not stabilize the full plant at the point (stable_on_full = 0):
+// its disturbance run is not simulated, so the closed-loop RMS is recorded as none.
+bool unstable(const PointRecord& r) {
+  const std::optional<double> stable = scalar(r, "stable_on_full");
+  return stable && *stable == 0.0;
+}
+
 std::vector<std::string> quantity_names() {
   std::vector<std::string> names(kScalarColumns.begin(), kScalarColumns.end());
   names.insert(names.end(), kDerivedQuantities.begin(), kDerivedQuantities.end());
@@ -59,6 +67,9 @@ std::vector<std::string> quantity_names() {
 }  // namespace
 
 std::optional<double> SweepQuantity::value(const PointRecord& record) const {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  if ((name == "rms_closed" || name == "rms_reduction_db") && unstable(record))
+    return name == "rms_closed" ? kInf : -kInf;
   if (column) return finite_or_inf(record.scalars[*column]);
   if (name == "rms_reduction_db") {
     const auto open = scalar(record, "rms_open"), closed = scalar(record, "rms_closed");

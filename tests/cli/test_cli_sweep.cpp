@@ -424,6 +424,55 @@ TEST_F(CliSweepTest, ReportNamesTheWorstPointOfTheExportedColumns) {
   EXPECT_EQ(figures["modal_map"]["worst"], nullptr);
 }
 
+// Over three variables each heat-map cell (model.zeta, controller.r) holds the worst over the
+// third (controller.qn); Monte Carlo points are drawn one dot each. Second path: the CSV export.
+TEST_F(CliSweepTest, ReportCellsAreTheWorstOverTheOtherVariables) {
+  ASSERT_EQ(quell("sweep small.yaml --over model.zeta=0.01,0.03 --over controller.r=1,10 --over "
+                  "controller.qn=1,100 -o three.db")
+                .status,
+            0);
+  ASSERT_EQ(quell("sweep export three.db --csv three.csv").status, 0);
+  ASSERT_EQ(quell("sweep report three.db -o rep --quantity rms_closed").status, 0);
+  std::map<std::pair<std::string, std::string>, double> worst;
+  for (const auto& row : csv_rows(file_bytes(dir_ / "three.csv"))) {
+    // qn = 100 makes some loops unstable: no disturbance run, rms_closed empty, taken as inf
+    const double v = row.at("stable_on_full") == "0" ? std::numeric_limits<double>::infinity()
+                                                     : std::stod(row.at("rms_closed"));
+    const auto [at, fresh] = worst.try_emplace({row.at("model.zeta"), row.at("controller.r")}, v);
+    if (!fresh) at->second = std::max(at->second, v);
+  }
+  const auto cells = csv_rows(file_bytes(dir_ / "rep/rms_closed.csv"));
+  ASSERT_EQ(cells.size(), 4u);
+  int blank = 0;  // an infinite worst is drawn blank (nan in the figure's data)
+  for (const auto& cell : cells) {
+    const double expected = worst.at({cell.at("model.zeta"), cell.at("controller.r")});
+    const double drawn = std::stod(cell.at("closed-loop RMS output (tip RMS)"));
+    blank += std::isinf(expected);
+    if (std::isinf(expected))
+      EXPECT_TRUE(std::isnan(drawn)) << cell.at("model.zeta") << ", " << cell.at("controller.r");
+    else
+      EXPECT_EQ(drawn, expected) << cell.at("model.zeta") << ", " << cell.at("controller.r");
+  }
+  EXPECT_GT(blank, 0);  // the case has unstable points at qn = 100 (stable_on_full 0)
+  const nlohmann::json three = nlohmann::json::parse(file_bytes(dir_ / "rep/results.json"));
+  EXPECT_EQ(three["figures"][0]["worst"]["value"], "inf");
+  EXPECT_EQ(three["figures"][0]["worst"]["at"]["controller.qn"], 100.0);
+
+  ASSERT_EQ(quell("sweep small.yaml --over model.zeta=0.01:0.01:0.05 --over controller.r=1:1:10 "
+                  "--samples 5 -o mc.db")
+                .status,
+            0);
+  ASSERT_EQ(quell("sweep export mc.db --csv mc.csv").status, 0);
+  ASSERT_EQ(quell("sweep report mc.db -o mcrep --quantity rms_closed").status, 0);
+  double largest = 0.0;
+  for (const auto& row : csv_rows(file_bytes(dir_ / "mc.csv")))
+    if (!row.at("rms_closed").empty()) largest = std::max(largest, std::stod(row.at("rms_closed")));
+  const nlohmann::json results = nlohmann::json::parse(file_bytes(dir_ / "mcrep/results.json"));
+  EXPECT_EQ(results["figures"][0]["worst"]["value"].get<double>(), largest);
+  EXPECT_EQ(csv_rows(file_bytes(dir_ / "mcrep/rms_closed.csv")).size(), 5u);  // a dot per point
+  EXPECT_NE(file_bytes(dir_ / "mcrep/rms_closed.svg").find("</svg>"), std::string::npos);
+}
+
 TEST_F(CliSweepTest, ReportOfAnUnknownQuantityIsOneLineAndExit2) {
   ASSERT_EQ(quell("sweep small.yaml --over controller.r=1,10 -o s.db").status, 0);
   expect_refused("sweep report s.db -o rep --quantity rms_closd",

@@ -1,11 +1,11 @@
 // `mpirun -n N quell sweep` (docs/sweep.md): the exports of `mpirun -n 2` and `mpirun -n 4
 // --oversubscribe` byte-identical to the single-thread sweep's (the oracle), and ranks that
 // disagree on the case file (MPMD: rank 1 given another file) stopped before any point with one
-// message, exit 2, no store created. The mpirun is the one CMake found (MPIEXEC_EXECUTABLE); run
-// as root, OpenMPI needs OMPI_ALLOW_RUN_AS_ROOT and its confirmation, set here. Under
-// AddressSanitizer (`make sanitize`) the ranks run without LeakSanitizer: OpenMPI's own
-// allocations at MPI_Init (ompi_op_base_op_select, its dlopen'ed components) are never freed
-// and made every rank exit 1; ASan's memory-error checks stay on.
+// message, exit 2, no store created; a pose sweep's tracked kinds sent from the ranks. The mpirun
+// is the one CMake found (MPIEXEC_EXECUTABLE); run as root, OpenMPI needs OMPI_ALLOW_RUN_AS_ROOT
+// and its confirmation, set here. Under AddressSanitizer (`make sanitize`) the ranks run without
+// LeakSanitizer: OpenMPI's own allocations at MPI_Init (ompi_op_base_op_select, its dlopen'ed
+// components) are never freed and made every rank exit 1; ASan's memory-error checks stay on.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -50,6 +50,21 @@ TEST_F(CliSweepMpiTest, RanksExportTheSameBytesAsOneThread) {
     EXPECT_EQ(std::count(run.out.begin(), run.out.end(), '\n'), 1) << run.out;
     EXPECT_EQ(exported(store), expected) << ranks;
   }
+}
+
+// A pose sweep's records carry the tracked modes' arrays and kinds (text) from the ranks to the
+// writer: `mpirun -n 2` exports the single-thread bytes, kinds included.
+TEST_F(CliSweepMpiTest, RanksSendTheTrackedKindsOfAPoseSweep) {
+  file("arm.yaml", "title: 2L2JM over poses\nmodel:\n  source: '" + kSource +
+                       "/examples/two_link/structure.yaml'\n  modes: 8\n  inputs: "
+                       "[tau=joint1:rz]\n  outputs: [tip:uy]\n");
+  const std::string grid = " sweep arm.yaml --over q2=0:30:90deg -o ";
+  ASSERT_EQ(quell(grid.substr(1) + "one.db --threads 1").status, 0);
+  const std::string expected = exported("one.db");
+  EXPECT_NE(expected.find(",tracked_kinds[1],"), std::string::npos) << expected;
+  const CliResult run = mpirun("-n 2 " QUELL_EXE + grid + "two.db");
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_EQ(exported("two.db"), expected);
 }
 
 TEST_F(CliSweepMpiTest, RanksThatDisagreeOnTheCaseFileStopWithOneMessage) {

@@ -40,6 +40,17 @@ TEST(SweepQuantity, RmsReductionIsTwentyLogOfTheRmsRatio) {
   EXPECT_FALSE(q.value(r));
 }
 
+TEST(SweepQuantity, AnUnstableLoopsRmsIsInfinite) {
+  PointRecord r = record(0, {0.0});
+  r.scalars[column("rms_open")] = 1e-3;  // rms_closed none: the unstable loop was not simulated
+  r.scalars[column("stable_on_full")] = 0.0;
+  EXPECT_EQ(*sweep_quantity("rms_closed", {}).value(r), std::numeric_limits<double>::infinity());
+  EXPECT_EQ(*sweep_quantity("rms_reduction_db", {}).value(r),
+            -std::numeric_limits<double>::infinity());
+  r.scalars[column("stable_on_full")] = 1.0;
+  EXPECT_FALSE(sweep_quantity("rms_closed", {}).value(r));
+}
+
 TEST(SweepQuantity, EffortRatioIsThePeakEffortOverTheLimit) {
   PointRecord r = record(0, {0.0});
   r.scalars[column("peak_effort")] = 3.0;

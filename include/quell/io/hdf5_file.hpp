@@ -4,9 +4,8 @@
 // (`h5py.File(path)["scalars/gamma"][:]`) and MATLAB (`h5read(path, "/scalars/gamma")`; MATLAB
 // shows a rows × columns dataset transposed, as columns × rows).
 //
-// HDF5's serial library keeps process-wide state and is not thread-safe: write_hdf5 holds one
-// process-wide lock while it calls it (another thread's .mat v7.3 read through matio is not
-// covered).
+// Thread-safe: Debian's HDF5 is built thread-safe (its API takes a global lock,
+// docs/architecture.md "Threads"), and each call has its own file.
 #pragma once
 
 #include <cstddef>

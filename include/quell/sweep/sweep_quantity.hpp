@@ -40,7 +40,9 @@ struct SweepQuantity {
   std::optional<std::size_t> column;  // its index in kScalarColumns (none for a derived one)
   SweepQuantityOptions options;
 
-  // The quantity at the point (none where the case does not compute it). A NaN is none.
+  // The quantity at the point (none where the case does not compute it). A NaN is none. Where
+  // the loop is unstable (stable_on_full = 0: its disturbance run is not simulated, the record's
+  // rms_closed none) rms_closed is +inf and rms_reduction_db −inf, as the record's peaks are.
   std::optional<double> value(const PointRecord& record) const;
 };
 
