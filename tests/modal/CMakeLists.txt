@@ -3,6 +3,7 @@ quell_test(test_modal SOURCES test_cantilever.cpp test_two_link.cpp test_frame3d
            test_modal_model.cpp test_joints_masses.cpp
            test_modal_import.cpp test_plant_spec.cpp test_cholmod_factor.cpp
            test_modal_state_space.cpp test_second_order_model.cpp test_modal_assurance.cpp
+           test_four_bar.cpp
            DEPENDS quell::modal quell::io quell_test_support)
 quell_test(test_joint_coordinate SOURCES ../fem/test_joint_coordinate.cpp
            DEPENDS quell::modal quell_test_support)

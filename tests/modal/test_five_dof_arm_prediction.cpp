@@ -26,15 +26,15 @@ namespace quell {
 namespace {
 
 // Section 3.5's analysis of the arm of Table 2.2: the base guided (free only in uz), hinges 2 and
-// 3 free (no stiffness): three rigid-body modes.
-fem::Structure free_base_free_joints(fem::Structure s) {
+// 3 free (no stiffness): `mechanisms` rigid-body modes (the swing arm's open chain: 3).
+fem::Structure free_base_free_joints(fem::Structure s, int mechanisms = 3) {
   for (fem::Support& support : s.supports) {
     support.fixed.fill(true);
     support.fixed[std::size_t(fem::Component::uz)] = false;
   }
   for (fem::Joint& j : s.joints)
     if (j.name == "hinge2" || j.name == "hinge3") j.stiffness = 0.0;
-  s.mechanisms = 3;
+  s.mechanisms = mechanisms;
   return s;
 }
 
@@ -137,6 +137,43 @@ TEST(FiveDofArm, TableJ3JointMechanismIsBeyondAnOpenChain) {
   const Eigen::JacobiSVD<Eigen::MatrixXd> svd(Eigen::MatrixXd(tilt), Eigen::ComputeFullV);
   const Eigen::MatrixXd level = svd.matrixV().rightCols(2);
   EXPECT_LT((lift * level).norm(), 1e-9 * lift.norm());
+}
+
+// The parallelogram's mechanisms are Table J.3's. Oracle: Table J.3 and the kinematics of a
+// parallelogram linkage.
+// - Table J.3 has two zero modes (modes 1 and 2), both with every upper-arm rotation 0 (DOF 4, 6,
+//   8) and the mid upper arm moving with the end effector (DOF 2 = DOF 3), one of them lifting the
+//   end effector against the base (mode 2: DOF 3 − DOF 1 = 0.30).
+// - arm_parallelogram.yaml with the same free base and joints: the four-bar (column, swing arm,
+//   upper arm, rod) leaves one joint mechanism, so two zero modes; its coupler, the upper arm,
+//   translates without rotating, perpendicular to the swing arm (0.6, 0, 0.8): relative to the
+//   base, the elbow moves along (0.8, 0, −0.6), and the mid arm and the end effector as the elbow.
+TEST(FiveDofArm, ParallelogramHasTableJ3sMechanisms) {
+  const ModalModel thesis = read_modal_table(testing::example("five_dof/fivedof_modes.csv"));
+  const Matrix& rows = thesis.rows();  // DOFs × modes
+  for (const Eigen::Index mode : {0, 1}) {
+    EXPECT_EQ(rows(1, mode), rows(2, mode));
+    for (const Eigen::Index rotation : {3, 5, 7}) EXPECT_EQ(rows(rotation, mode), 0.0);
+  }
+  EXPECT_GT(thesis.omega()(2), 10.0 * thesis.omega()(1));  // mode 3 is flexible (52 vs 0.79 rad/s)
+  const fem::Structure s = free_base_free_joints(
+      fem::read_structure(testing::example("five_dof_arm/arm_parallelogram.yaml")), 2);
+  const fem::FeModel fe = fem::assemble(s);
+  const ModalSolution modes = modal_analysis(fe, {.modes = 3});
+  ASSERT_EQ(modes.rigid_modes, 2);
+  const Matrix R = modes.Z.leftCols(2);  // the mechanisms, M-orthonormal
+  const auto row = [&](const std::string& address) {
+    return Eigen::RowVectorXd(Eigen::VectorXd(fe.dofs.functional(address)).transpose() * R);
+  };
+  const double scale = row("ee:uz").norm();
+  EXPECT_LT(row("elbow:ry").norm(), 1e-9 * scale);  // the upper arm does not rotate
+  EXPECT_LT((row("mid_arm:uz") - row("ee:uz")).norm(), 1e-9 * scale);
+  const Eigen::RowVectorXd lift = row("ee:uz") - row("base:uz");
+  EXPECT_GT(lift.norm(), 0.1 * scale);
+  const Eigen::RowVectorXd dx = row("elbow:ux") - row("base:ux");
+  const Eigen::RowVectorXd dz = row("elbow:uz") - row("base:uz");
+  const Eigen::RowVectorXd along = 0.8 * dx - 0.6 * dz, across = 0.6 * dx + 0.8 * dz;
+  EXPECT_LT(across.norm(), 1e-9 * along.norm());
 }
 
 }  // namespace
