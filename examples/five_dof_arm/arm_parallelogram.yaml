@@ -1,9 +1,10 @@
 # quell's own 5-DOF arm (issue 20) with joint 2 as a parallelogram (four-bar) linkage: the swing
 # arm and a parallel rod, pinned at both ends, between the column and the upper arm, so that the
 # upper arm (the coupler) moves without rotating when joint 2 turns (thesis Table J.3, mode 2).
-# Otherwise the arm of arm.yaml, with its calibrated constants (not yet its own). Every dimension is
-# assumed: README.md. The loop's kinematics at other poses is not modelled (the joint variables
-# are a serial chain): q1, q2, q3 are held at the pose of Table 2.2 (range [0, 0]).
+# Otherwise the arm of arm.yaml, calibrated on its own by `quell update` to Table 2.2 (fixed base
+# and joints; the rod's pins stay free). Every dimension is assumed: README.md. The loop's
+# kinematics at other poses is not modelled (the joint variables are a serial chain): q1, q2, q3
+# are held at the pose of Table 2.2 (range [0, 0]).
 # Axes: z up, x along the upper arm at the pose of Table 2.2, y lateral.
 dimension: 3d
 mechanisms: 0
@@ -12,15 +13,15 @@ materials:
   steel: {E: 2.0e11, rho: 7850, nu: 0.3}        # Table 2.1, structural steel
   aluminium: {E: 7.1e10, rho: 2770, nu: 0.33}   # Table 2.1, aluminium alloy
 sections:
-  column: {A: 0.002736, Iy: 1e-06, Iz: 1.97e-06, J: 0.01}
-  swing: {A: 0.00096, Iy: 1.336e-07, Iz: 1.378e-05, J: 2.294e-06}
-  outer: {A: 0.001024, Iy: 4.502e-06, Iz: 2.378e-06, J: 0.0001}
-  inner: {A: 0.0008192, Iy: 1.21e-06, Iz: 2.428e-07, J: 4.479e-05}
-  screw: {A: 0.0002, Iy: 1.193e-08, Iz: 1.022e-08, J: 6.4e-09}
-  lever: {A: 0.0012, Iy: 1e-05, Iz: 1e-05, J: 1e-05}  # column stub and upper-arm tail of the loop
-  rod: {A: 0.0003, Iy: 1e-08, Iz: 1e-08, J: 1e-08}     # the parallel link, pinned at both ends
-  bracket: {A: 0.0012, Iy: 1e-05, Iz: 1.084e-08, J: 8e-07}
-  effector: {A: 0.0002249, Iy: 1.366e-09, Iz: 6.038e-09, J: 1.2e-08}
+  column: {A: 0.002736, Iy: 9.744e-07, Iz: 4.295e-06, J: 8.911e-06}
+  swing: {A: 0.00096, Iy: 1.592e-07, Iz: 5.152e-07, J: 2.083e-06}
+  outer: {A: 0.001038, Iy: 6.257e-06, Iz: 3.476e-06, J: 0.0008256}
+  inner: {A: 0.0008407, Iy: 2.015e-05, Iz: 2.162e-07, J: 5.926e-05}
+  screw: {A: 0.0002, Iy: 1.305e-08, Iz: 1.09e-08, J: 5.811e-09}
+  lever: {A: 0.0012, Iy: 1.38e-07, Iz: 2.411e-09, J: 1.801e-05}  # column stub, upper-arm tail
+  rod: {A: 0.0001568, Iy: 6.138e-09, Iz: 1.294e-10, J: 9.496e-09}  # the parallel link, pinned
+  bracket: {A: 0.0012, Iy: 1.124e-05, Iz: 7.949e-09, J: 0.0003374}
+  effector: {A: 3.665e-05, Iy: 1.219e-09, Iz: 8.667e-09, J: 1.51e-08}
 joint_variables:
   q1: {type: revolute, axis: [0, 0, 1], range: [0deg, 0deg]}
   q2: {type: revolute, parent: q1, origin: [0, 0, 0.6], axis: [0, 1, 0], range: [0deg, 0deg],
@@ -58,20 +59,20 @@ links:
           part: ball_screw}
   effector: {from: inner_tip, to: ee, material: aluminium, section: effector, elements: 3}
 joints:
-  hinge2: {type: revolute, node: shoulder, release: [swing], stiffness: 1.447e+10}
-  hinge3: {type: revolute, node: elbow, release: [swing], stiffness: 6.377e+05}
+  hinge2: {type: revolute, node: shoulder, release: [swing], stiffness: 1.424e+10}
+  hinge3: {type: revolute, node: elbow, release: [swing], stiffness: 9.416e+04}
   pin_low: {type: revolute, node: pivot_low, release: [rod], axis: [0, 1, 0]}
   pin_high: {type: revolute, node: pivot_high, release: [rod], axis: [0, 1, 0]}
-  hinge5: {type: revolute, node: inner_tip, release: [effector], stiffness: 6.922e+05}
-  telescope: {type: prismatic, outer: outer, inner: inner, translation: 2.819e+05, torsion: 1.0e4,
+  hinge5: {type: revolute, node: inner_tip, release: [effector], stiffness: 5.01e+09}
+  telescope: {type: prismatic, outer: outer, inner: inner, translation: 3.568e+05, torsion: 1.0e4,
               drive: 2.0e7}
 supports:
   base: fixed
 masses:
-  - {at: shoulder, mass: 1.329}     # joint-2 stepper motor and gearbox
-  - {at: elbow, mass: 0.3957}        # joint-3 stepper motor and gearbox
-  - {at: screw_root, mass: 0.0112}   # the ball screw's motor
-  - {at: inner_tip, mass: 0.6152}    # joint-5 motor
-  - {at: ee, mass: 0.3083}           # the sensor
+  - {at: shoulder, mass: 0}          # joint-2 stepper motor and gearbox
+  - {at: elbow, mass: 0.3946}        # joint-3 stepper motor and gearbox
+  - {at: screw_root, mass: 0.4239}   # the ball screw's motor
+  - {at: inner_tip, mass: 0.7198}    # joint-5 motor
+  - {at: ee, mass: 0.2706}           # the sensor
 points:
   mid_arm: outer@L/2

@@ -29,14 +29,14 @@ const std::string kArm = "'" + kArmFile + "'";
 // Issue 20's acceptance: every frequency within 1 % of the table.
 constexpr double kCalibrated = 0.01;
 
-// Oracle: thesis Table 2.2 (ANSYS, fixed base and joints), frequencies and mode characteristics.
-TEST_F(CliTest, FiveDofArmIsTable22) {
+// Oracle: thesis Table 2.2 (ANSYS, fixed base and joints), frequencies and mode characteristics,
+// of `quell modal FILE --modes 10 --json`.
+void expect_table_2_2(const CliResult& r) {
   const std::vector<double> table{8.312, 9.797, 22.02, 27.11, 35.96,
                                   47.68, 51.31, 60.11, 62.36, 64.95};
   const std::vector<std::string> kinds{"lateral",    "vertical", "lateral",  "vertical",
                                        "vertical",   "lateral",  "vertical", "ball_screw",
                                        "ball_screw", "lateral"};
-  const CliResult r = quell("modal " + kArm + " --modes 10 --json");
   ASSERT_EQ(r.status, 0) << r.err;
   const nlohmann::json modes = nlohmann::json::parse(r.out)["modes"];
   ASSERT_EQ(modes.size(), table.size());
@@ -44,6 +44,16 @@ TEST_F(CliTest, FiveDofArmIsTable22) {
     EXPECT_NEAR(modes[k]["f_hz"].get<double>() / table[k], 1.0, kCalibrated) << "mode " << k + 1;
     EXPECT_EQ(modes[k]["kind"], kinds[k]) << "mode " << k + 1;
   }
+}
+
+TEST_F(CliTest, FiveDofArmIsTable22) {
+  expect_table_2_2(quell("modal " + kArm + " --modes 10 --json"));
+}
+
+// The parallelogram variant (arm_parallelogram.yaml), calibrated to the same table.
+TEST_F(CliTest, FiveDofArmParallelogramIsTable22) {
+  expect_table_2_2(quell("modal '" + kSource +
+                         "/examples/five_dof_arm/arm_parallelogram.yaml' --modes 10 --json"));
 }
 
 // Bad input: an extension outside q4's range, and (with a range that allows it) one at which the

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/SVD>
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -70,38 +71,72 @@ double hz(double omega) { return omega / (2 * std::numbers::pi); }
 //   (MAC at the four DOFs 0.05, 0.34, 0.12): the thesis's joint-2 rotation is large in its
 //   flexible modes, quell's small — the model's free joints are not those of the ANSYS assembly
 //   (the next test, and examples/five_dof_arm/README.md).
-TEST(FiveDofArm, PredictsTheFreeBaseFreeJointsCase) {
+// The prediction of Table J.3 by `file` with the base and hinges 2, 3 freed (`mechanisms` zero
+// modes): the lateral modes asserted against the thesis's modes 3, 5, 8, 12 within 0.2 %, the
+// in-plane ones (quell's j-th vertical mode against the thesis's mode thesis_in_plane[j]) reported
+// as the test's properties NAME_in_plane_J_hz, _thesis_hz, _mac (ctest --output-on-failure / the
+// XML report), not pinned — numbers taken from this code would be no oracle. Returns quell's
+// kinds of its modes.
+std::vector<ModeKind> predict_table_j3(const std::string& name, const std::string& file,
+                                       int mechanisms,
+                                       const std::vector<Eigen::Index>& thesis_in_plane) {
   const fem::Structure s =
-      free_base_free_joints(fem::read_structure(testing::example("five_dof_arm/arm.yaml")));
+      free_base_free_joints(fem::read_structure(testing::example(file)), mechanisms);
   const fem::FeModel fe = fem::assemble(s);
   const ModalSolution modes = modal_analysis(fe, {.modes = 16});
-  EXPECT_EQ(modes.rigid_modes, 3);
+  EXPECT_EQ(modes.rigid_modes, mechanisms);
   const ModalModel thesis = read_modal_table(
       testing::example("five_dof/fivedof_modes.csv"),
       {.dofs = {{"dof1", "dof1"}, {"dof3", "dof3"}, {"dof6", "dof6"}, {"dof7", "dof7"}}});
-  const std::vector<ModeClass> kinds = classify_modes(fe, modes);
+  std::vector<ModeKind> kinds;
+  for (const ModeClass& c : classify_modes(fe, modes)) kinds.push_back(c.kind);
   std::vector<Eigen::Index> lateral, vertical;
   for (Eigen::Index k = modes.rigid_modes; k < modes.omega.size(); ++k) {
-    if (kinds[std::size_t(k)].kind == ModeKind::lateral) lateral.push_back(k);
-    if (kinds[std::size_t(k)].kind == ModeKind::vertical) vertical.push_back(k);
+    if (kinds[std::size_t(k)] == ModeKind::lateral) lateral.push_back(k);
+    if (kinds[std::size_t(k)] == ModeKind::vertical) vertical.push_back(k);
   }
-  const std::vector<Eigen::Index> thesis_lateral{2, 4, 7, 11}, thesis_in_plane{5, 6, 8};
-  ASSERT_GE(lateral.size(), 4u);
-  ASSERT_GE(vertical.size(), 3u);
+  const std::vector<Eigen::Index> thesis_lateral{2, 4, 7, 11};
+  EXPECT_GE(lateral.size(), 4u);
+  EXPECT_GE(vertical.size(), thesis_in_plane.size());
+  if (lateral.size() < 4u || vertical.size() < thesis_in_plane.size()) return kinds;
   for (std::size_t i = 0; i < thesis_lateral.size(); ++i)
     EXPECT_NEAR(modes.omega(lateral[i]) / thesis.omega()(thesis_lateral[i]), 1.0, 2e-3)
-        << "lateral " << i + 1 << ": " << hz(modes.omega(lateral[i])) << " Hz";
-  // In the plane there is no agreement to assert (the comment above): the errors and MACs are
-  // reported as the test's properties (ctest --output-on-failure / the XML report), not pinned —
-  // numbers taken from this code would be no oracle.
+        << name << " lateral " << i + 1 << ": " << hz(modes.omega(lateral[i])) << " Hz";
   for (std::size_t i = 0; i < thesis_in_plane.size(); ++i) {
     const Eigen::Index ours = vertical[i], theirs = thesis_in_plane[i];
     const Matrix mac =
         modal_assurance(Matrix(thesis.rows().col(theirs)), thesis_dof_rows(fe, modes.Z.col(ours)));
-    const std::string mode = "in_plane_" + std::to_string(i + 1);
-    RecordProperty(mode + "_hz", std::to_string(hz(modes.omega(ours))));
-    RecordProperty(mode + "_thesis_hz", std::to_string(hz(thesis.omega()(theirs))));
-    RecordProperty(mode + "_mac", std::to_string(mac(0, 0)));
+    const std::string mode = name + "_in_plane_" + std::to_string(i + 1);
+    ::testing::Test::RecordProperty(mode + "_hz", std::to_string(hz(modes.omega(ours))));
+    ::testing::Test::RecordProperty(mode + "_thesis_hz",
+                                    std::to_string(hz(thesis.omega()(theirs))));
+    ::testing::Test::RecordProperty(mode + "_mac", std::to_string(mac(0, 0)));
+  }
+  return kinds;
+}
+
+TEST(FiveDofArm, PredictsTheFreeBaseFreeJointsCase) {
+  predict_table_j3("swing_arm", "five_dof_arm/arm.yaml", 3, {5, 6, 8});
+}
+
+// Oracle: Table J.3, as above. The parallelogram (arm_parallelogram.yaml, calibrated to Table 2.2
+// alone) has J.3's two zero modes and a counterpart of its mode 4 (9.445 Hz, the upper arm turning
+// against the loop): the in-plane modes reported are quell's first four vertical ones against the
+// thesis's modes 4, 6, 7, 9. Asserted besides the lateral modes: the kinds of the first six
+// flexible modes in J.3's order, lateral L / in-plane V by the thesis's rows at DOF 1, 3, 6, 7
+// (in-plane modes reach 0.52 or more there, lateral ones at most 0.13): L V L V V L.
+TEST(FiveDofArm, ParallelogramPredictsTheFreeBaseFreeJointsCase) {
+  const std::vector<ModeKind> kinds =
+      predict_table_j3("parallelogram", "five_dof_arm/arm_parallelogram.yaml", 2, {3, 5, 6, 8});
+  const ModalModel thesis = read_modal_table(testing::example("five_dof/fivedof_modes.csv"));
+  for (Eigen::Index k = 2; k < 8; ++k) {
+    double in_plane = 0.0;
+    for (const Eigen::Index dof : {0, 2, 5, 6})
+      in_plane = std::max(in_plane, std::abs(thesis.rows()(dof, k)));
+    ASSERT_TRUE(in_plane > 0.5 || in_plane < 0.15) << "thesis mode " << k + 1;
+    ASSERT_GT(kinds.size(), std::size_t(k));
+    EXPECT_EQ(kinds[std::size_t(k)], in_plane > 0.5 ? ModeKind::vertical : ModeKind::lateral)
+        << "mode " << k + 1;
   }
 }
 
