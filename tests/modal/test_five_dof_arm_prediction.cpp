@@ -58,19 +58,6 @@ Matrix thesis_dof_rows(const fem::FeModel& fe, const Matrix& Z) {
 
 double hz(double omega) { return omega / (2 * std::numbers::pi); }
 
-// Oracle: Table J.3 (thesis Appendix J, the ANSYS modes of section 3.5). Today's agreement:
-// - rigid-body modes: 3 (base vertical, joints 2 and 3); the thesis has 2 (0 and 0.126 Hz) and
-//   a 9.445 Hz mode 4 it calls its 3rd rigid mode (Appendix B);
-// - out of the plane: the four lateral modes, which the freed motions (uz, rotations about y)
-//   do not reach, against the thesis's modes 3, 5, 8, 12 (rows at the four in-plane DOFs
-//   ≤ 0.13; the continuation of Table 2.2's lateral ones): within 0.2 % (measured +0.08, +0.07,
-//   +0.18, +0.09 %);
-// - in the plane: quell's first three vertical modes (21.8, 35.3, 111.8 Hz; an in-plane ball-screw
-//   mode at 59.8 Hz between them) against the thesis's in-plane modes 6, 7, 9 (24.7, 35.9,
-//   53.6 Hz; its mode 4 has no counterpart): −11.6 %, −1.6 %, +108.7 %, and the shapes do not agree
-//   (MAC at the four DOFs 0.05, 0.34, 0.12): the thesis's joint-2 rotation is large in its
-//   flexible modes, quell's small — the model's free joints are not those of the ANSYS assembly
-//   (the next test, and examples/five_dof_arm/README.md).
 // The prediction of Table J.3 by `file` with the base and hinges 2, 3 freed (`mechanisms` zero
 // modes): the lateral modes asserted against the thesis's modes 3, 5, 8, 12 within 0.2 %, the
 // in-plane ones (quell's j-th vertical mode against the thesis's mode thesis_in_plane[j]) reported
@@ -115,6 +102,20 @@ std::vector<ModeKind> predict_table_j3(const std::string& name, const std::strin
   return kinds;
 }
 
+// Oracle: Table J.3 (thesis Appendix J, the ANSYS modes of section 3.5). The swing arm's
+// (arm.yaml) agreement:
+// - rigid-body modes: 3 (base vertical, joints 2 and 3); the thesis has 2 (0 and 0.126 Hz) and
+//   a 9.445 Hz mode 4 it calls its 3rd rigid mode (Appendix B);
+// - out of the plane: the four lateral modes, which the freed motions (uz, rotations about y)
+//   do not reach, against the thesis's modes 3, 5, 8, 12 (rows at the four in-plane DOFs
+//   ≤ 0.13; the continuation of Table 2.2's lateral ones): within 0.2 % (measured +0.08, +0.07,
+//   +0.18, +0.09 %);
+// - in the plane: quell's first three vertical modes (21.8, 35.3, 111.8 Hz; an in-plane ball-screw
+//   mode at 59.8 Hz between them) against the thesis's in-plane modes 6, 7, 9 (24.7, 35.9,
+//   53.6 Hz; its mode 4 has no counterpart): −11.6 %, −1.6 %, +108.7 %, and the shapes do not agree
+//   (MAC at the four DOFs 0.05, 0.34, 0.12): the thesis's joint-2 rotation is large in its
+//   flexible modes, quell's small — the model's free joints are not those of the ANSYS assembly
+//   (the next test, and examples/five_dof_arm/README.md).
 TEST(FiveDofArm, PredictsTheFreeBaseFreeJointsCase) {
   predict_table_j3("swing_arm", "five_dof_arm/arm.yaml", 3, {5, 6, 8});
 }
