@@ -27,6 +27,7 @@
 #include "quell/schedule/frozen_disk_margins.hpp"
 #include "quell/schedule/frozen_pose_stability.hpp"
 #include "quell/schedule/moving_loop.hpp"
+#include "quell/schedule/schedule_file.hpp"
 #include "quell/schedule/schedule_lqg.hpp"
 #include "quell/vibration/iso8608.hpp"
 
@@ -48,6 +49,7 @@ struct ScheduleOptions {
   std::uint64_t seed = default_excitation_seed;
   bool margins = false;  // the disk margins at the grid points
   bool json = false;
+  std::string output;  // -o: the schedule file (docs/schedule.md "The schedule file")
 };
 
 // The structure, the grid and the specs of a schedule.
@@ -314,6 +316,7 @@ void run_schedule(const ScheduleOptions& options) {
   if (options.move_time > 0.0)
     r.moving = moving_runs(problem, options, r.schedule, r.frozen, r.check_modes);
   if (options.margins) r.margins = frozen_disk_margins(r.schedule, plant_at);
+  if (!options.output.empty()) write_schedule(r.schedule, options.output);
   print_result(problem, r, options.json);
   if (!r.frozen.stable) throw CheckFailed(unstable_loops(problem, r.frozen));
 }
@@ -362,6 +365,8 @@ void add_schedule_command(CLI::App& app) {
   command->add_flag("--margins", options->margins,
                     "also the multi-loop disk margins of the frozen loops at the grid points");
   command->add_flag("--json", options->json, "print the result as one JSON object");
+  command->add_option("-o,--output", options->output,
+                      "write the scheduled controller (grid, point plants and gains) to FILE.json");
   command->callback([options] { run_schedule(*options); });
 }
 

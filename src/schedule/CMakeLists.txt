@@ -11,4 +11,7 @@ quell_module(schedule
     frozen_pose_stability.cpp
     frozen_disk_margins.cpp
     moving_loop.cpp
-  DEPENDS quell::modal quell::control)
+    schedule_file.cpp
+    discrete_schedule.cpp
+  DEPENDS quell::modal quell::control
+  PRIVATE quell::io)
