@@ -14,5 +14,7 @@ quell_module(codegen
     pil_target.cpp
     pil_harness.cpp
     processor_in_the_loop.cpp
-  DEPENDS quell::hardware quell::control)
+    scheduled_c99_emitter.cpp
+    scheduled_float32_bound.cpp
+  DEPENDS quell::hardware quell::control quell::schedule)
 target_link_libraries(quell_codegen PRIVATE ${CMAKE_DL_LIBS})
