@@ -24,6 +24,8 @@
 #include "quell/codegen/host_in_the_loop.hpp"
 #include "quell/codegen/pil_target.hpp"
 #include "quell/codegen/processor_in_the_loop.hpp"
+#include "quell/codegen/scheduled_c99_emitter.hpp"
+#include "quell/codegen/scheduled_float32_bound.hpp"
 #include "quell/codegen/teensy_sketch.hpp"
 #include "quell/hardware/actuator_file.hpp"
 #include "quell/hardware/motor_file.hpp"
@@ -32,6 +34,7 @@
 #include "quell/io/csv.hpp"
 #include "quell/io/json_value.hpp"
 #include "quell/io/model_file.hpp"
+#include "quell/schedule/schedule_file.hpp"
 
 namespace quell::cli {
 namespace {
@@ -51,6 +54,7 @@ struct CodegenOptions {
   double prewarp = 0.0;
   std::vector<double> saturation;
   bool float32 = true, json = false;
+  bool schedule = false;  // K is a schedule file (quell schedule -o; docs/schedule.md)
 };
 
 struct HilOptions : HardwareLoopOptions {
@@ -136,7 +140,61 @@ BoardCheck check_board(const CodegenOptions& o, const codegen::GeneratedCode& co
           .warning = codegen::sample_time_shortfall(profile, count, code.measurements, code.Ts)};
 }
 
+// --schedule: the scheduled controller of a schedule file as C99 (tables and the multilinear
+// interpolation; docs/codegen.md "A scheduled controller"), its frozen-time float32 bound on the
+// grid refined by kScheduleBoundBetween values per interval, the Cortex-M7 object's size and,
+// with --board, the emulated board's cost.
+constexpr int kScheduleBoundBetween = 3;
+
+void run_schedule_codegen(const CodegenOptions& o) {
+  require(o.target == "c99",
+          "codegen: --schedule generates --target c99 only (the sketches read no scheduling "
+          "variables), found '{}'",
+          o.target);
+  require(o.Ts.has_value(), "codegen: {} is a continuous schedule: give --ts", o.controller);
+  require(o.saturation.empty(), "codegen: --schedule takes no --saturation");
+  const DiscreteSchedule d = discretize_schedule(read_schedule(o.controller), *o.Ts);
+  const codegen::GeneratedCode code =
+      codegen::emit_scheduled_c99(d, {.prefix = o.prefix, .description = o.controller});
+  const auto horizon = Eigen::Index(std::lround(o.horizon.value_or(kDefaultHorizon) / code.Ts));
+  const codegen::ScheduledFloat32Bound bound = codegen::scheduled_float32_error_bound(
+      d, kScheduleBoundBetween, std::max<Eigen::Index>(horizon, 1));
+  const BoardCheck board = check_board(o, code);
+  fs::create_directories(o.output);
+  Names written;
+  for (const auto& [name, text] :
+       {std::pair{code.header_name, code.header}, std::pair{code.source_name, code.source}}) {
+    write_text_atomically(fs::path(o.output) / name, text);
+    written.push_back((fs::path(o.output) / name).string());
+  }
+  if (board.warning) fmt::print(stderr, "codegen: warning: {}\n", *board.warning);
+  nlohmann::json report = {
+      {"files", written},
+      {"variables", d.grid.variables},
+      {"grid_points", d.controllers.size()},
+      {"states", code.states},
+      {"measurements", code.measurements - Eigen::Index(d.grid.variables.size())},
+      {"commands", code.commands},
+      {"Ts", json_number(code.Ts)},
+      {"float32_error_bound", json_number(bound.bound)},
+      {"float32_frozen_bound", json_number(bound.frozen)},
+      {"float32_bound_inflation", json_number(bound.inflation)},
+      {"float32_bound_poses", bound.poses},
+      {"flops_per_step", code.flops},
+      {"multiply_adds_per_step", code.multiply_adds},
+      {"coefficients", code.coefficients}};
+  cross_compile(fs::path(o.output) / code.source_name, report);
+  report.update(board.report);
+  if (o.json) return print_json(report);
+  fmt::print(stderr,
+             "codegen: {} (schedule {}, {} points, {} states), {} multiply-adds per step, float32 "
+             "bound {:.3g} per unit of y\n",
+             fmt::join(written, ", "), grid_name(d.grid), d.controllers.size(), code.states,
+             code.multiply_adds, bound.bound);
+}
+
 void run_codegen(const CodegenOptions& o) {
+  if (o.schedule) return run_schedule_codegen(o);
   require(o.target == "c99" || o.target == "teensy41" || o.target == "mega2560",
           "codegen: --target must be c99, teensy41 or mega2560, found '{}'", o.target);
   const StateSpace K = read_model(o.controller);
@@ -293,6 +351,9 @@ void add_codegen(CLI::App& app) {
   c->add_option("--board", o->board,
                 "atmega2560 or cortex-m7: warn when Ts is shorter than the emulated board "
                 "supports (quell pil's cost model; teensy41: cortex-m7 when QEMU is installed)");
+  c->add_flag("--schedule", o->schedule,
+              "K is a schedule file (quell schedule -o): the scheduled controller's tables and "
+              "interpolation, --target c99");
   c->add_option("-o,--output", o->output, "output directory")->required();
   c->add_flag("--json", o->json,
               "print {\"files\", \"float32_error_bound\", \"flops_per_step\", "

@@ -58,3 +58,9 @@ quell_test(test_cli_schedule SOURCES test_cli_schedule.cpp DEPENDS quell::io)
 target_compile_definitions(test_cli_schedule PRIVATE QUELL_EXE="$<TARGET_FILE:quell>"
                                                     QUELL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_cli_schedule quell)
+# quell schedule -o and quell codegen --schedule (issue 21): the schedule file and its generated C.
+quell_test(test_cli_schedule_codegen SOURCES test_cli_schedule_codegen.cpp
+           DEPENDS quell::schedule quell::codegen)
+target_compile_definitions(test_cli_schedule_codegen PRIVATE QUELL_EXE="$<TARGET_FILE:quell>"
+                                                             QUELL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(test_cli_schedule_codegen quell)
