@@ -49,4 +49,4 @@ target_link_libraries(compare_scipy_welch PRIVATE quell::signal quell::io quell_
 quell_bench(bench_identification SOURCES bench_identification.cpp DEPENDS quell::identification quell::simulation quell::signal)
 quell_bench(bench_updating SOURCES bench_updating.cpp DEPENDS quell::updating)
 quell_bench(bench_sweep SOURCES bench_sweep.cpp DEPENDS quell::sweep quell::schedule quell_test_support)
-quell_bench(bench_schedule SOURCES bench_schedule.cpp DEPENDS quell::schedule quell_test_support)
+quell_bench(bench_schedule SOURCES bench_schedule.cpp DEPENDS quell::schedule quell::codegen quell_test_support)

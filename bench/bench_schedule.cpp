@@ -3,14 +3,19 @@
 // modes (3 rigid): the aligned modal plants on the 6 grid points (one basis over the grid, the
 // edge off the spanning tree checked) and their LQG designs; the scheduled controller at the
 // centre of a cell (the bilinear interpolation of 4 corners and the observer); and the frozen
-// loops at and between the points (15: the grid refined by 1 value in each direction).
+// loops at and between the points (15: the grid refined by 1 value in each direction); the C99
+// of the schedule at 1 kHz (emit_scheduled_c99: tables of 6 point controllers and the
+// interpolation) and its frozen-time float32 bound on the grid refined by 3.
 // Run with QUELL_SOURCE_DIR set or from the repository root (quell_test/example_paths.hpp).
 #include <benchmark/benchmark.h>
 
 #include <numbers>
 
+#include "quell/codegen/scheduled_c99_emitter.hpp"
+#include "quell/codegen/scheduled_float32_bound.hpp"
 #include "quell/fem/structure.hpp"
 #include "quell/schedule/aligned_modal_plants.hpp"
+#include "quell/schedule/discrete_schedule.hpp"
 #include "quell/schedule/frozen_pose_stability.hpp"
 #include "quell/schedule/schedule_lqg.hpp"
 #include "quell/schedule/scheduled_controller.hpp"
@@ -75,5 +80,19 @@ void BM_FrozenLoopsTwoVariables(benchmark::State& state) {
         schedule, [&](const std::vector<double>& q) { return arm.plant_at(q); }, 1));
 }
 BENCHMARK(BM_FrozenLoopsTwoVariables)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_ScheduledC99Emitter(benchmark::State& state) {
+  const quell::DiscreteSchedule d = quell::discretize_schedule(ThreeLinkSchedule().design(), 1e-3);
+  for (auto _ : state)
+    benchmark::DoNotOptimize(quell::codegen::emit_scheduled_c99(d, {.prefix = "sched"}));
+}
+BENCHMARK(BM_ScheduledC99Emitter)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_ScheduledFloat32Bound(benchmark::State& state) {
+  const quell::DiscreteSchedule d = quell::discretize_schedule(ThreeLinkSchedule().design(), 1e-3);
+  for (auto _ : state)
+    benchmark::DoNotOptimize(quell::codegen::scheduled_float32_error_bound(d, 3, 1000));
+}
+BENCHMARK(BM_ScheduledFloat32Bound)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace

@@ -71,6 +71,18 @@ TEST(DiscreteSchedule, IsThePointDesignDiscretizedAtAGridPointAndClampedOutside)
     EXPECT_TRUE(matrices_near(k.B(), point.B(), 0.0)) << i;
     EXPECT_TRUE(matrices_near(k.C(), point.C(), 0.0)) << i;
   }
+  // between the points it interpolates the point controllers, not the plant and gains: at the
+  // cell's centre it differs from the library's continuous scheduled controller discretized there
+  // at second order in the step (the products B K, L C of interpolated factors)
+  const std::vector<double> centre{7.5 * kThreeLinkDegree, 7.5 * kThreeLinkDegree};
+  const StateSpace between = discrete_controller_at(d, centre);
+  const StateSpace continuous =
+      c2d(scheduled_controller_at(c, centre), kTs, {.method = Discretization::zoh});
+  const Matrix I = Matrix::Identity(between.nx(), between.nx());
+  const double relative = (between.A() - continuous.A()).norm() / (continuous.A() - I).norm();
+  std::cout << "at the cell centre: |A_interpolated - A_c2d| / |A_c2d - I| = " << relative << "\n";
+  EXPECT_GT(relative, 0.0);
+  EXPECT_LT(relative, 1e-2);
   const StateSpace beyond = discrete_controller_at(d, {40 * kThreeLinkDegree, -1.0});
   const StateSpace edge = discrete_controller_at(d, {30 * kThreeLinkDegree, 0.0});
   EXPECT_TRUE(matrices_near(beyond.A(), edge.A(), 0.0));
