@@ -162,7 +162,7 @@ std::string source_text(const DiscreteSchedule& d, const std::string& p, const s
 }  // namespace
 
 GeneratedCode emit_scheduled_c99(const DiscreteSchedule& d, const C99Options& o) {
-  const ScheduledSampledController checked(d);  // one controller per grid point, of one size
+  check_discrete_schedule(d);
   require(detail::is_identifier(o.prefix),
           "emit_scheduled_c99: prefix '{}' is not a C identifier (letters, digits, '_', not "
           "starting with a digit)",

@@ -11,7 +11,7 @@ namespace quell::codegen {
 
 ScheduledFloat32Bound scheduled_float32_error_bound(const DiscreteSchedule& schedule, int between,
                                                     Eigen::Index horizon) {
-  const ScheduledSampledController checked(schedule);
+  check_discrete_schedule(schedule);
   require(between >= 0, "scheduled_float32_error_bound: between must be >= 0, found {}", between);
   require(horizon >= 1, "scheduled_float32_error_bound: the horizon must be >= 1, found {}",
           horizon);

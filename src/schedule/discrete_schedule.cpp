@@ -13,6 +13,19 @@
 
 namespace quell {
 
+void check_discrete_schedule(const DiscreteSchedule& d) {
+  check_grid(d.grid);
+  require(d.controllers.size() == grid_points(d.grid),
+          "schedule {}: {} controllers for {} grid points", grid_name(d.grid), d.controllers.size(),
+          grid_points(d.grid));
+  const StateSpace& first = d.controllers.front();
+  for (const StateSpace& k : d.controllers)
+    require(k.is_discrete() && k.nx() == first.nx() && k.nu() == first.nu() &&
+                k.ny() == first.ny() && k.Ts() == first.Ts(),
+            "schedule {}: the point controllers are not all discrete of the first's sizes",
+            grid_name(d.grid));
+}
+
 DiscreteSchedule discretize_schedule(const ScheduledController& c, double Ts) {
   check_schedule(c);
   require(std::isfinite(Ts) && Ts > 0.0, "schedule {}: the sample time must be > 0, found {}",
@@ -40,16 +53,7 @@ StateSpace discrete_controller_at(const DiscreteSchedule& d, const std::vector<d
 }
 
 ScheduledSampledController::ScheduledSampledController(DiscreteSchedule d) : d_(std::move(d)) {
-  check_grid(d_.grid);
-  require(d_.controllers.size() == grid_points(d_.grid),
-          "schedule {}: {} controllers for {} grid points", grid_name(d_.grid),
-          d_.controllers.size(), grid_points(d_.grid));
-  const StateSpace& first = d_.controllers.front();
-  for (const StateSpace& k : d_.controllers)
-    require(k.is_discrete() && k.nx() == first.nx() && k.nu() == first.nu() &&
-                k.ny() == first.ny() && k.Ts() == first.Ts(),
-            "schedule {}: the point controllers are not all discrete of the first's sizes",
-            grid_name(d_.grid));
+  check_discrete_schedule(d_);
   reset();
 }
 

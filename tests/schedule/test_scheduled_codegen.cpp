@@ -12,6 +12,7 @@
 #include <fstream>
 
 #include "matrix_compare.hpp"
+#include "quell/base/error.hpp"
 #include "quell/codegen/c_compiler.hpp"
 #include "quell/codegen/compiled_controller.hpp"
 #include "quell/codegen/controller_realization.hpp"
@@ -24,13 +25,16 @@
 #include "quell/schedule/discrete_schedule.hpp"
 #include "quell_test/temp_dir.hpp"
 #include "three_link_schedule.hpp"
+#include "thrown_message.hpp"
 
 namespace quell {
 namespace {
 
+using ::testing::HasSubstr;
 using testing::kThreeLinkDegree;
 using testing::matrices_near;
 using testing::TempDir;
+using testing::thrown_message;
 
 constexpr double kTs = 1e-3;
 constexpr Eigen::Index kSamples = 2000;
@@ -119,6 +123,17 @@ TEST(ScheduledCodegen, CompiledScheduleFollowsTheDoubleOneAlongAPoseWithinItsFlo
   EXPECT_GT(dev.max_command_deviation, 0.0) << "float32 rounds";
   EXPECT_LE(dev.max_command_deviation, allowed);
   EXPECT_LE(allowed, 1e4 * dev.max_command_deviation) << "the bound is not vacuous";
+}
+
+TEST(ScheduledCodegen, RefusesAScheduleWithoutAControllerPerPointAndABadPrefix) {
+  DiscreteSchedule d = three_link_discrete();
+  EXPECT_THAT(thrown_message<InvalidArgument>(
+                  [&] { (void)codegen::emit_scheduled_c99(d, {.prefix = "2k"}); }),
+              HasSubstr("prefix '2k' is not a C identifier"));
+  d.controllers.pop_back();
+  EXPECT_THAT(thrown_message<InvalidArgument>(
+                  [&] { (void)codegen::emit_scheduled_c99(d, {.prefix = "k"}); }),
+              HasSubstr("schedule q2 × q3: 5 controllers for 6 grid points"));
 }
 
 TEST(ScheduledCodegen, RunsOnTheEmulatedBoardsAsOnTheHost) {

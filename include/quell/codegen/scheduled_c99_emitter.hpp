@@ -23,7 +23,7 @@ namespace quell::codegen {
 // code.measurements is p + v, code.multiply_adds the worst step's (2^v corners, each a dense
 // step and the weighting). Throws InvalidArgument as emit_c99 (prefix, a coefficient that
 // overflows float32), for a saturation or float64 precision (not supported here), and as
-// ScheduledSampledController for point controllers that are not one per grid point, of one size.
+// check_discrete_schedule.
 GeneratedCode emit_scheduled_c99(const DiscreteSchedule& schedule, const C99Options& options);
 
 }  // namespace quell::codegen

@@ -25,7 +25,7 @@ struct ScheduledFloat32Bound {
   Eigen::Index poses = 0;     // frozen controllers bounded
 };
 
-// Throws InvalidArgument for between < 0, horizon < 1, and as ScheduledSampledController.
+// Throws InvalidArgument for between < 0, horizon < 1, and as check_discrete_schedule.
 ScheduledFloat32Bound scheduled_float32_error_bound(const DiscreteSchedule& schedule, int between,
                                                     Eigen::Index horizon);
 

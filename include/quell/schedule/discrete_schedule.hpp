@@ -26,6 +26,10 @@ struct DiscreteSchedule {
   std::vector<StateSpace> controllers;
 };
 
+// Throws InvalidArgument "schedule NAME: …" for a grid check_grid refuses, not one controller
+// per grid point, a controller that is continuous or not of the first's sizes and Ts.
+void check_discrete_schedule(const DiscreteSchedule& d);
+
 // Throws InvalidArgument as check_schedule, for Ts not finite and > 0.
 DiscreteSchedule discretize_schedule(const ScheduledController& c, double Ts);
 
@@ -42,7 +46,7 @@ StateSpace discrete_controller_at(const DiscreteSchedule& d, const std::vector<d
 // the controller at the clamped θ, u = C(θ) x + D(θ) y, x ← A(θ) x + B(θ) y.
 class ScheduledSampledController final : public SampledController {
  public:
-  // Throws InvalidArgument when d's controllers are not one per grid point of equal sizes.
+  // Throws InvalidArgument as check_discrete_schedule.
   explicit ScheduledSampledController(DiscreteSchedule d);
 
   Eigen::Index measurements() const override;  // p + v
