@@ -21,10 +21,13 @@
 #include "quell/hardware/feasible_design.hpp"
 #include "quell/hardware/motor_file.hpp"
 #include "quell/hardware/sensor_file.hpp"
+#include "quell/io/csv.hpp"
 #include "quell/io/json_value.hpp"
 #include "quell/io/model_file.hpp"
+#include "quell/io/time_series_file.hpp"
 #include "quell/lti/interconnect.hpp"
 #include "quell/reduction/reduce.hpp"
+#include "quell/vibration/excitation.hpp"
 
 namespace quell::cli {
 namespace {
@@ -51,6 +54,8 @@ struct SensorOptions {
   std::string file;
   std::optional<double> displacement;
   std::optional<std::int64_t> counts;
+  std::string record, column, output;  // --record: a displacement column through the chain
+  std::uint64_t seed = default_excitation_seed;
   bool json = false;
 };
 
@@ -97,8 +102,27 @@ void run_actuator(const ActuatorOptions& o) {
   print_lookup(motor, *o.speed, *o.accel, o.json);
 }
 
+// The record as the chain's ADC sees it: sampled at the chain's rate (measure, with its seeded
+// noise), the column `o.column` (m) as ADC counts, the other columns interpolated onto the same
+// times (unchanged where the record is sampled at the chain's rate).
+void run_sensor_record(const SensorChain& chain, const SensorOptions& o) {
+  require(
+      !o.output.empty() && !o.column.empty(),
+      "sensor --record: give --column NAME (the displacement) and -o FILE (the sampled record)");
+  const TimeSeries record = read_time_series(o.record);
+  const Eigen::Index j = record.channel(o.column);
+  const SampledMeasurement m = measure(
+      chain, TimeSeries(record.t(), record.values().col(j), std::vector<std::string>{o.column}),
+      o.seed);
+  TimeSeries sampled = resample(record, m.counts.t());
+  Matrix values = sampled.values();
+  values.col(j) = m.counts.values().col(0);
+  write_csv(o.output, TimeSeries(m.counts.t(), values, record.names()));
+}
+
 void run_sensor(const SensorOptions& o) {
   const SensorChain chain = read_sensor_chain(o.file);
+  if (!o.record.empty()) return run_sensor_record(chain, o);
   require(o.displacement.has_value() != o.counts.has_value(),
           "sensor: give exactly one of --displacement and --counts");
   const double step = chain.quantization_step_m();
@@ -284,6 +308,14 @@ void add_sensor_command(CLI::App& app) {
   auto* d = command->add_option("--displacement", o->displacement, "tip displacement, m");
   auto* c = command->add_option("--counts", o->counts, "ADC counts");
   d->excludes(c);
+  auto* record =
+      command->add_option("--record", o->record,
+                          "a time series whose --column is a displacement (m): sampled by the "
+                          "chain (its rate, seeded noise, ADC counts) and written to -o");
+  record->excludes(d)->excludes(c);
+  command->add_option("--column", o->column, "the displacement column of --record")->needs(record);
+  command->add_option("--seed", o->seed, "seed of the chain's noise (--record)")->needs(record);
+  command->add_option("-o,--output", o->output, "the sampled record (.csv)")->needs(record);
   command->add_flag("--json", o->json, "print the result as JSON");
   command->callback([o] { run_sensor(*o); });
 }

@@ -4,9 +4,10 @@
 // named columns of one record (issue 22's contract). All print the singular values that show the
 // order and the modal frequencies and damping of the identified model. quell modes DATA ...
 // --orders A:B: the stabilization diagram over those orders and the modes it selects. Both take
-// several records (experiments), check the samples for clipping and outliers (a warning), and
-// resample, detrend and decimate them on request. quell fitfrf FRF: a rational model fitted to a
-// frequency response table (tfestimate's) by vector fitting.
+// several records (experiments), check the samples for clipping and outliers (a warning), read
+// ADC counts back through the sensor chain, and resample, detrend and decimate them on request.
+// quell fitfrf FRF: a rational model fitted to a frequency response table (tfestimate's) by
+// vector fitting.
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
@@ -16,11 +17,14 @@
 #include <limits>
 #include <memory>
 #include <numbers>
+#include <optional>
 
 #include "commands.hpp"
 #include "quell/analysis/damp.hpp"
 #include "quell/base/error.hpp"
+#include "quell/hardware/sensor_file.hpp"
 #include "quell/identification/era.hpp"
+#include "quell/identification/measured_experiments.hpp"
 #include "quell/identification/n4sid.hpp"
 #include "quell/identification/stabilization_diagram.hpp"
 #include "quell/identification/vector_fitting.hpp"
@@ -28,8 +32,7 @@
 #include "quell/io/json_value.hpp"
 #include "quell/io/model_file.hpp"
 #include "quell/io/time_series_file.hpp"
-#include "quell/signal/decimate.hpp"
-#include "quell/signal/detrend.hpp"
+#include "quell/report/identification_json.hpp"
 #include "quell/signal/sample_checks.hpp"
 
 namespace quell::cli {
@@ -51,6 +54,7 @@ struct RecordOptions {
   double resample = 0.0;  // Hz; 0: the samples must be uniform
   std::string detrend;    // "", mean or linear
   Eigen::Index decimate = 1;
+  std::string sensor_chain;  // a sensor-chain file: the outputs are its ADC counts
 };
 
 struct IdentCommandOptions {
@@ -159,21 +163,6 @@ void run_n4sid(const N4sidCommandOptions& options) {
   report(r.model, r.singular_values, r.order, options.output, options.json);
 }
 
-// The columns `names` of the record, side by side; a name the record lacks is refused with the
-// flag that gave it and the record's columns.
-Matrix columns_of(const TimeSeries& record, const std::vector<std::string>& names,
-                  const std::string& flag, const std::string& path) {
-  Matrix columns(record.samples(), Eigen::Index(names.size()));
-  for (std::size_t k = 0; k < names.size(); ++k) {
-    const auto& have = record.names();
-    const auto it = std::find(have.begin(), have.end(), names[k]);
-    require(it != have.end(), "{}: {} names '{}', which is not a column (the columns are: t, {})",
-            path, flag, names[k], fmt::join(have, ", "));
-    columns.col(Eigen::Index(k)) = record.values().col(it - have.begin());
-  }
-  return columns;
-}
-
 // The positive integer that is all of `text`, else 0.
 Eigen::Index positive_integer(std::string_view text) {
   Eigen::Index value = 0;
@@ -218,13 +207,13 @@ void warn_about_samples(const TimeSeries& record, const RecordOptions& options,
                         const std::string& path) {
   for (const auto& [names, flag] :
        {std::pair{&options.inputs, "--inputs"}, std::pair{&options.outputs, "--outputs"}})
-    for (const ClippedSamples& c : find_clipping(columns_of(record, *names, flag, path)))
+    for (const ClippedSamples& c : find_clipping(named_columns(record, *names, flag, path)))
       fmt::print(stderr,
                  "quell: warning: {}: column '{}' sits at its extreme value {} for {} in runs of "
                  "{} or more: clipped? a model identified from it may be wrong\n",
                  path, (*names)[std::size_t(c.column)], c.level, sample_list(c.samples),
                  kClippingRun);
-  const Matrix outputs = columns_of(record, options.outputs, "--outputs", path);
+  const Matrix outputs = named_columns(record, options.outputs, "--outputs", path);
   const HampelOptions hampel;
   for (const Outliers& o : find_outliers(outputs, hampel))
     fmt::print(stderr,
@@ -234,43 +223,40 @@ void warn_about_samples(const TimeSeries& record, const RecordOptions& options,
                2 * hampel.half_window + 1, sample_list(o.samples));
 }
 
-struct Experiments {
-  std::vector<Matrix> u, y;
-  double Ts = 0.0;
-};
-
-// Each record read, checked and handled; the experiments must share their sample time.
-Experiments experiments_of(const RecordOptions& options) {
-  Experiments experiments;
-  for (const std::string& path : options.data) {
-    TimeSeries record = read_time_series(path);
-    warn_about_samples(record, options, path);
-    if (options.resample > 0.0) record = resample_uniform(record, options.resample);
-    double Ts = sample_time(record, path);
-    Matrix u = columns_of(record, options.inputs, "--inputs", path);
-    Matrix y = columns_of(record, options.outputs, "--outputs", path);
-    if (!options.detrend.empty()) {
-      const Trend trend = parse_trend(options.detrend);
-      u = detrend(u, trend);
-      y = detrend(y, trend);
-    }
-    if (options.decimate > 1) {
-      u = decimate(u, options.decimate);
-      y = decimate(y, options.decimate);
-      Ts *= double(options.decimate);
-    }
-    require(experiments.u.empty() || std::abs(Ts - experiments.Ts) <= 1e-6 * experiments.Ts,
-            "{}: sample time {} s, but {} has {} s: the experiments must share one", path, Ts,
-            options.data[0], experiments.Ts);
-    experiments.Ts = Ts;
-    experiments.u.push_back(std::move(u));
-    experiments.y.push_back(std::move(y));
+// The record's output columns, ADC counts of the chain, as displacements (m).
+TimeSeries counts_to_displacement(const hardware::SensorChain& chain, const TimeSeries& record,
+                                  const RecordOptions& options, const std::string& path) {
+  try {
+    return hardware::displacement_of_counts(chain, record, options.outputs);
+  } catch (const InvalidArgument& e) {
+    throw InvalidArgument(
+        fmt::format("{}: --sensor-chain {}: {}", path, options.sensor_chain, e.what()));
   }
-  return experiments;
+}
+
+// Each record read, checked (warnings), its counts made displacements and handled; the experiments
+// must share their sample time.
+MeasuredExperiments experiments_of(const RecordOptions& options) {
+  std::optional<hardware::SensorChain> chain;
+  if (!options.sensor_chain.empty()) chain = hardware::read_sensor_chain(options.sensor_chain);
+  std::vector<TimeSeries> records;
+  for (const std::string& path : options.data) {
+    records.push_back(read_time_series(path));
+    warn_about_samples(records.back(), options, path);
+    if (chain) records.back() = counts_to_displacement(*chain, records.back(), options, path);
+  }
+  RecordHandling handling{.resample = options.resample, .decimate = options.decimate};
+  if (!options.detrend.empty()) handling.detrend = parse_trend(options.detrend);
+  return measured_experiments(records, options.data,
+                              {.inputs = options.inputs,
+                               .outputs = options.outputs,
+                               .inputs_field = "--inputs",
+                               .outputs_field = "--outputs"},
+                              handling);
 }
 
 void run_ident(const IdentCommandOptions& options) {
-  const Experiments data = experiments_of(options.records);
+  const MeasuredExperiments data = experiments_of(options.records);
   N4sidOptions settings;
   settings.method = method_of(options.method);
   settings.order = order_of(options.order);
@@ -296,7 +282,7 @@ void run_fitfrf(const FitFrfCommandOptions& options) {
   std::vector<double> f;
   for (std::size_t i = 0; i < outputs.size(); ++i) {
     const Matrix parts =
-        columns_of(table, {outputs[i] + "_re", outputs[i] + "_im"}, "--outputs", options.frf);
+        named_columns(table, {outputs[i] + "_re", outputs[i] + "_im"}, "--outputs", options.frf);
     for (Eigen::Index k = 0, row = 0; k < table.samples(); ++k) {
       if (table.t()(k) < options.fmin || table.t()(k) > options.fmax) continue;
       if (i == 0) {
@@ -334,44 +320,13 @@ void run_fitfrf(const FitFrfCommandOptions& options) {
                mode["damping"].get<double>());
 }
 
-nlohmann::json mode_json(const IdentifiedMode& mode) {
-  return {{"frequency_hz", json_number(mode.frequency_hz)},
-          {"frequency", json_number(mode.frequency)},
-          {"damping", json_number(mode.damping)}};
-}
-
-// The diagram as JSON: per order its poles and their stability, then the selected modes with
-// their shapes at the outputs.
-nlohmann::json diagram_json(const StabilizationDiagram& diagram) {
-  nlohmann::json orders = nlohmann::json::array(), selected = nlohmann::json::array();
-  for (const StabilizationOrder& order : diagram.orders) {
-    nlohmann::json poles = nlohmann::json::array();
-    for (const StabilizationPole& pole : order.poles) {
-      nlohmann::json entry = mode_json(pole.mode);
-      entry["stable_frequency"] = pole.stable_frequency;
-      entry["stable_damping"] = pole.stable_damping;
-      entry["stable_shape"] = pole.stable_shape;
-      entry["stable"] = pole.stable();
-      poles.push_back(entry);
-    }
-    orders.push_back({{"order", order.order}, {"poles", poles}});
-  }
-  for (const SelectedMode& mode : diagram.selected) {
-    nlohmann::json entry = mode_json(mode.mode);
-    entry["stable_orders"] = mode.stable_orders;
-    entry["shape"] = json_complex(mode.mode.shape);
-    selected.push_back(entry);
-  }
-  return {{"block_rows", diagram.block_rows}, {"orders", orders}, {"selected", selected}};
-}
-
 void run_modes(const ModesCommandOptions& options) {
   const auto [first, last] = orders_of(options.orders);
-  const Experiments data = experiments_of(options.records);
+  const MeasuredExperiments data = experiments_of(options.records);
   const StabilizationDiagram diagram = stabilization_diagram(
       data.u, data.y, data.Ts, first, last,
       {.method = method_of(options.method), .block_rows = options.block_rows});
-  if (options.json) return print_json(diagram_json(diagram));
+  if (options.json) return print_json(report::stabilization_diagram_json(diagram));
   fmt::print(
       "stabilization over orders {}..{} ({} block rows); f d s: stable in frequency, "
       "damping, shape\n",
@@ -417,6 +372,9 @@ void add_record_options(CLI::App& command, RecordOptions& records) {
       .add_option("--decimate", records.decimate,
                   "keep every R-th sample after a zero-phase anti-alias FIR (fir1(30, 1/R))")
       ->check(CLI::PositiveNumber);
+  command.add_option("--sensor-chain", records.sensor_chain,
+                     "sensor-chain file (docs/hardware.md): the output columns are its ADC "
+                     "counts, read back as displacements (m) before the other handling");
 }
 
 }  // namespace

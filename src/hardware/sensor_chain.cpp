@@ -79,6 +79,23 @@ double SensorChain::highest_displacement_m() const {
   return (spec_.adc_reference_v - map_.offset) / map_.gain / spec_.sensitivity_v_per_m;
 }
 
+TimeSeries displacement_of_counts(const SensorChain& chain, const TimeSeries& record,
+                                  const std::vector<std::string>& columns) {
+  const double largest = std::ldexp(1.0, chain.spec().adc_bits) - 1.0;
+  Matrix values = record.values();
+  for (const std::string& name : columns) {
+    const Eigen::Index j = record.channel(name);
+    for (Eigen::Index k = 0; k < values.rows(); ++k) {
+      const double c = record.values()(k, j);
+      require(c >= 0.0 && c <= largest && c == std::floor(c),
+              "column '{}', sample {}: expected ADC counts 0..{}, found {}", name, k + 1, largest,
+              c);
+      values(k, j) = chain.displacement(std::int64_t(c));
+    }
+  }
+  return TimeSeries(record.t(), std::move(values), record.names());
+}
+
 SampledMeasurement measure(const SensorChain& chain, const TimeSeries& displacement_m,
                            std::uint64_t seed) {
   require(displacement_m.channels() == 1,

@@ -8,4 +8,5 @@ quell_module(identification
     modal_parameters.cpp
     stabilization_diagram.cpp
     vector_fitting.cpp
-  DEPENDS quell::lti quell::modal)
+    measured_experiments.cpp
+  DEPENDS quell::lti quell::modal quell::signal)

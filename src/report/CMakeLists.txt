@@ -7,6 +7,7 @@ quell_module(report
     figure_list.cpp
     signal_labels.cpp
     hardware_loop_json.cpp
+    identification_json.cpp
     results_json.cpp
     report_html.cpp
     write_report.cpp

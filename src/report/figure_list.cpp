@@ -14,6 +14,21 @@ std::vector<Figure> figure_list(const study::StudyResult& r) {
        fmt::format("the first {} mode shapes at the master DOFs (rows of the modal matrix)",
                    std::min(kModeShapes, r.model.modes.modes())),
        "model"}};
+  if (const auto& id = r.identification) {
+    figures.push_back(
+        {"stabilization.svg",
+         fmt::format("stabilization diagram over model orders {}..{} ({} block rows): "
+                     "the poles of each order and the selected modes (dashed)",
+                     r.spec.identify->min_order, r.spec.identify->max_order,
+                     id->diagram.block_rows),
+         "identify"});
+    figures.push_back({"identify_frf.svg",
+                       fmt::format("frequency response {} → {}: measured (H1), the identified "
+                                   "model (order {}) and the case model",
+                                   r.spec.identify->inputs.front(),
+                                   r.spec.identify->outputs.front(), id->identified.order),
+                       "identify"});
+  }
   if (r.reduction && r.reduction->gramians) {
     figures.push_back(
         {"hsv.svg", "Hankel singular values of the oscillatory part (kept in blue)", "reduction"});

@@ -111,4 +111,35 @@ void hsv_figure(const Vector& hsv, Eigen::Index kept, const fs::path& svg) {
       data + "e\n");
 }
 
+void stabilization_figure(const StabilizationDiagram& diagram, const fs::path& csv,
+                          const fs::path& svg) {
+  Eigen::Index poles = 0;
+  for (const StabilizationOrder& order : diagram.orders) poles += Eigen::Index(order.poles.size());
+  Matrix rows(poles, 5);
+  Eigen::Index k = 0;
+  for (const StabilizationOrder& order : diagram.orders)
+    for (const StabilizationPole& pole : order.poles)
+      rows.row(k++) << double(order.order), pole.mode.frequency_hz, pole.mode.damping,
+          double(pole.stable_frequency), double(pole.stable());
+  write_csv(csv, {"order", "frequency_hz", "damping", "stable_frequency", "stable"}, rows);
+  std::string arrows;
+  for (const SelectedMode& mode : diagram.selected)
+    arrows += fmt::format(
+        "set arrow from {0:.17g}, graph 0 to {0:.17g}, graph 1 nohead lc rgb "
+        "'#999999' dt 2\n",
+        mode.mode.frequency_hz);
+  const std::string file = gnuplot_text(csv.string());
+  run_gnuplot(
+      svg_terminal() + fmt::format("set output '{}'\n", gnuplot_text(svg.string())) +
+      "set datafile separator ','\nset key outside bottom center horizontal\nset grid\n"
+      "set xlabel 'frequency [Hz]'\nset ylabel 'model order'\n" +
+      arrows +
+      fmt::format("plot '{0}' every ::1 using 2:($5 > 0 ? $1 : 1/0) with points pt 7 ps 0.8 lc "
+                  "rgb '#1f77b4' title 'stable (frequency, damping, shape)', '{0}' every ::1 "
+                  "using 2:($5 == 0 && $4 > 0 ? $1 : 1/0) with points pt 1 lc rgb '#ff7f0e' "
+                  "title 'stable frequency', '{0}' every ::1 using 2:($4 == 0 ? $1 : 1/0) with "
+                  "points pt 6 ps 0.5 lc rgb '#999999' title 'new or unstable'\n",
+                  file));
+}
+
 }  // namespace quell::report

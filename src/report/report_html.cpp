@@ -173,12 +173,14 @@ std::string summary_section(const StudyResult& r) {
   std::string links;
   for (const auto& [id, name] :
        std::vector<std::pair<std::string, std::string>>{{"model", "model"},
+                                                        {"identify", "identification"},
                                                         {"reduction", "reduction"},
                                                         {"comparison", "comparison"},
                                                         {"controller", "controller"},
                                                         {"vibration", "vibration"},
                                                         {"hardware", "hardware"}}) {
-    const bool present = id == "model" || (id == "reduction" && r.reduction) ||
+    const bool present = id == "model" || (id == "identify" && r.identification) ||
+                         (id == "reduction" && r.reduction) ||
                          (id == "comparison" && r.comparison) ||
                          (id == "controller" && r.controller) ||
                          (id == "vibration" && r.vibration) || (id == "hardware" && r.hardware);
@@ -194,6 +196,47 @@ std::string model_section(const StudyResult& r) {
   const Vector f = r.model.modes.frequencies_hz();
   for (Eigen::Index k = 0; k < f.size(); ++k)
     html += fmt::format("<tr><td>{}</td><td>{}</td></tr>\n", k + 1, number(f(k)));
+  return html + "</table>\n";
+}
+
+// The identified modes against the case model's (Ewins §7.2) and the MAC matrix.
+std::string identify_section(const StudyResult& r) {
+  const study::StudyIdentification& id = *r.identification;
+  const study::IdentifySpec& spec = *r.spec.identify;
+  std::string html = fmt::format(
+      "<h2 id=\"identify\">Identification of the measured records</h2>\n<p>{} of {} record(s) "
+      "({} samples at Ts = {} s; inputs {}; outputs {}): order {}; {} mode(s) selected by the "
+      "stabilization diagram.</p>\n",
+      spec.method == SubspaceMethod::moesp ? "MOESP" : "N4SID", spec.data.size(), id.samples,
+      number(id.Ts), joined(spec.inputs), joined(spec.outputs), id.identified.order,
+      id.diagram.selected.size());
+  html +=
+      "<table><tr><th>identified mode</th><th>frequency [Hz]</th><th>damping</th><th>model "
+      "mode</th><th>model frequency [Hz]</th><th>model damping</th><th>frequency "
+      "error</th><th>MAC</th></tr>\n";
+  for (const study::ModePairing& p : id.pairs) {
+    const IdentifiedMode& m = id.modes[std::size_t(p.identified)];
+    html += fmt::format(
+        "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{:.3g} "
+        "%</td><td>{:.3f}</td></tr>\n",
+        p.identified + 1, number(m.frequency_hz), number(m.damping),
+        id.model_modes[std::size_t(p.model)] + 1, number(id.model_frequencies_hz(p.model)),
+        number(id.model_damping(p.model)), 100.0 * p.frequency_error, p.mac);
+  }
+  html +=
+      "</table>\n<p>MAC matrix (rows: identified modes; columns: model "
+      "modes):</p>\n<table><tr><th></th>";
+  for (std::size_t j = 0; j < id.model_modes.size(); ++j)
+    html += fmt::format("<th>{} ({} Hz)</th>", id.model_modes[j] + 1,
+                        number(id.model_frequencies_hz(Eigen::Index(j))));
+  html += "</tr>\n";
+  for (Eigen::Index i = 0; i < id.mac.rows(); ++i) {
+    html += fmt::format("<tr><th>{} ({} Hz)</th>", i + 1,
+                        number(id.modes[std::size_t(i)].frequency_hz));
+    for (Eigen::Index j = 0; j < id.mac.cols(); ++j)
+      html += fmt::format("<td>{:.3f}</td>", id.mac(i, j));
+    html += "</tr>\n";
+  }
   return html + "</table>\n";
 }
 
@@ -356,6 +399,7 @@ std::string report_html(const StudyResult& r, const std::vector<Figure>& figures
       title, title);
   html += summary_section(r);
   html += model_section(r) + figures_of(figures, "model", dir);
+  if (r.identification) html += identify_section(r) + figures_of(figures, "identify", dir);
   if (r.reduction) html += reduction_section(r) + figures_of(figures, "reduction", dir);
   if (r.comparison) html += comparison_section(r) + figures_of(figures, "comparison", dir);
   if (r.controller) html += controller_section(r) + figures_of(figures, "controller", dir);

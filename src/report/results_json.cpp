@@ -5,6 +5,7 @@
 #include "quell/io/json_value.hpp"
 #include "quell/report/figure_list.hpp"
 #include "quell/report/hardware_loop_json.hpp"
+#include "quell/report/identification_json.hpp"
 
 namespace quell::report {
 namespace {
@@ -141,6 +142,8 @@ json results_json(const StudyResult& r) {
                {"title", r.spec.title},
                {"case_file", r.spec.file},
                {"model", model_json(r)}};
+  if (r.identification)
+    results["identify"] = identification_json(*r.identification, *r.spec.identify);
   if (r.reduction) results["reduction"] = reduction_json(*r.reduction);
   if (r.comparison) results["comparison"] = comparison_json(*r.comparison);
   if (r.controller) results["controller"] = controller_json(*r.controller);

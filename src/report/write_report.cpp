@@ -4,7 +4,9 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
 #include <limits>
+#include <map>
 
 #include "quell/io/atomic_file.hpp"
 #include "quell/io/csv.hpp"
@@ -171,11 +173,51 @@ void hardware_files(const StudyResult& r, const fs::path& dir) {
               dir / "hardware_output.csv", dir / "hardware_output.svg");
 }
 
+// The identified frequencies as the targets file of `quell update` (docs/update-targets.md),
+// each paired with its model mode by number (`pairing: mode`, rigid modes counted as `quell
+// modal` numbers them): every decaying identified mode, and of two paired with one model mode the
+// one nearer in frequency.
+std::string update_targets(const study::StudyIdentification& id, const std::string& case_file) {
+  std::map<Index, const study::ModePairing*> nearest;
+  for (const study::ModePairing& p : id.pairs) {
+    if (id.modes[std::size_t(p.identified)].damping <= 0.0) continue;
+    const auto [it, added] = nearest.emplace(p.model, &p);
+    if (!added && std::abs(p.frequency_error) < std::abs(it->second->frequency_error))
+      it->second = &p;
+  }
+  std::string text = fmt::format(
+      "# The frequencies identified by the identify: stage of quell run, case {},\n"
+      "# each paired with the case model's mode nearest in frequency (docs/update-targets.md):\n"
+      "#   quell update STRUCTURE --targets this-file --parameters ...\n"
+      "pairing: mode\ntargets:\n",
+      case_file);
+  for (const auto& [model, p] : nearest)
+    text += fmt::format("  - {{frequency: {:.10g}, mode: {}}}  # MAC {:.4f}\n",
+                        id.modes[std::size_t(p->identified)].frequency_hz,
+                        id.model_modes[std::size_t(model)] + 1, p->mac);
+  return text;
+}
+
+void identification_files(const StudyResult& r, const fs::path& dir) {
+  const study::StudyIdentification& id = *r.identification;
+  write_model(id.identified.model, dir / "identified.mat");
+  if (!id.pairs.empty())
+    write_text_atomically(dir / "update_targets.yaml", update_targets(id, r.spec.file));
+  stabilization_figure(id.diagram, dir / "stabilization.csv", dir / "stabilization.svg");
+  line_figure(id.f_hz,
+              {{"measured (H1)", id.measured_frf},
+               {"identified model", id.identified_frf},
+               {"case model", id.model_frf}},
+              {.x = "f [Hz]", .y = "|H| (output per input)", .log_y = true},
+              dir / "identify_frf.csv", dir / "identify_frf.svg");
+}
+
 }  // namespace
 
 void write_report(const StudyResult& r, const fs::path& dir) {
   write_model(r.model.full.sys, dir / "full.mat");
   mode_shape_figure(r.model.modes, kModeShapes, dir / "mode_shapes.csv", dir / "mode_shapes.svg");
+  if (r.identification) identification_files(r, dir);
   if (r.reduction) reduction_files(*r.reduction, dir);
   if (r.comparison) comparison_files(r, dir);
   if (r.controller) controller_files(r, dir);

@@ -1,6 +1,6 @@
 # The study module (issue 17): a case file read into a typed StudySpec and run stage by stage
-# (model, reduction, comparison, controller, vibration, hardware) into one StudyResult, without
-# writing files (the report module writes them).
+# (model, identification, reduction, comparison, controller, vibration, hardware) into one
+# StudyResult, without writing files (the report module writes them).
 quell_module(study
   SOURCES
     case_reader.cpp
@@ -14,7 +14,8 @@ quell_module(study
     controller_stage.cpp
     vibration_stage.cpp
     hardware_stage.cpp
+    identify_stage.cpp
     run_study.cpp
   DEPENDS quell::hardware quell::modal quell::reduction quell::control quell::vibration
-          quell::simulation quell::io
+          quell::simulation quell::io quell::identification
   PRIVATE quell::yaml)

@@ -5,6 +5,7 @@
 #include <fmt/ranges.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 
 #include "quell/base/error.hpp"
@@ -463,6 +464,72 @@ HardwareSpec read_hardware(const YamlReader& r, const YAML::Node& n, const fs::p
   return h;
 }
 
+// `data:` one record or a list of them (experiments), each resolved against the case file.
+std::vector<std::string> records(const YamlReader& r, const YAML::Node& n, const fs::path& base) {
+  if (n.IsScalar()) return {resolved(r, n, "identify.data", base)};
+  if (!n.IsSequence() || n.size() == 0)
+    r.fail(n, "identify.data", "expected a record file or a list of them (experiments)");
+  std::vector<std::string> files;
+  for (const auto& item : n) files.push_back(resolved(r, item, "identify.data", base));
+  return files;
+}
+
+void read_identify_orders(const YamlReader& r, const YAML::Node& n, IdentifySpec& id) {
+  if (const YAML::Node order = n["order"]; order && !(order.IsScalar() && order.Scalar() == "auto"))
+    id.order = whole(r, order, "identify.order");
+  if (const YAML::Node orders = n["orders"]) {
+    const std::vector<double> v = r.numbers(orders, "identify.orders");
+    if (v.size() != 2 || v[0] < 1 || v[1] <= v[0] || v[0] != std::floor(v[0]) ||
+        v[1] != std::floor(v[1]))
+      r.fail(orders, "identify.orders", "expected [MIN, MAX], whole numbers with 1 <= MIN < MAX");
+    id.min_order = Eigen::Index(v[0]);
+    id.max_order = Eigen::Index(v[1]);
+  }
+  if (n["block_rows"]) id.block_rows = whole(r, n["block_rows"], "identify.block_rows");
+}
+
+void read_identify_handling(const YamlReader& r, const YAML::Node& n, RecordHandling& h) {
+  if (n["resample"]) h.resample = r.positive(n["resample"], "identify.resample");
+  if (n["detrend"])
+    h.detrend =
+        parse_trend(one_of(r, n["detrend"], "identify.detrend", {"mean", "linear"}, "a trend"));
+  if (n["decimate"]) h.decimate = whole(r, n["decimate"], "identify.decimate");
+}
+
+IdentifySpec read_identify(const YamlReader& r, const YAML::Node& n, const fs::path& base,
+                           const StudySpec& c) {
+  r.only_keys(n, "identify",
+              {"data", "inputs", "outputs", "method", "order", "orders", "block_rows", "resample",
+               "detrend", "decimate", "sensor", "model_outputs", "model_input"});
+  IdentifySpec id{.data = records(r, r.required(n, "data", "identify"), base),
+                  .inputs = strings(r, r.required(n, "inputs", "identify"), "identify.inputs"),
+                  .outputs = strings(r, r.required(n, "outputs", "identify"), "identify.outputs")};
+  if (n["method"])
+    id.method = one_of(r, n["method"], "identify.method", {"n4sid", "moesp"},
+                       "an identification method") == "moesp"
+                    ? SubspaceMethod::moesp
+                    : SubspaceMethod::n4sid;
+  read_identify_orders(r, n, id);
+  read_identify_handling(r, n, id.handling);
+  if (n["sensor"]) id.sensor = resolved(r, n["sensor"], "identify.sensor", base);
+  if (n["model_outputs"]) (void)strings(r, n["model_outputs"], "identify.model_outputs");
+  const YAML::Node sensors = n["model_outputs"] ? n["model_outputs"] : n["outputs"];
+  for (std::size_t k = 0; k < sensors.size(); ++k) {
+    const std::string name = one_of(r, sensors[k], "identify.model_outputs", output_names(c),
+                                    "an output of the model (name the model output each "
+                                    "record output measures in identify.model_outputs)");
+    if (n["model_outputs"]) id.model_outputs.push_back(name);
+  }
+  if (id.model_outputs.size() > 0 && id.model_outputs.size() != id.outputs.size())
+    r.fail(n["model_outputs"], "identify.model_outputs",
+           fmt::format("expected one model output per record output ({}), got {}",
+                       id.outputs.size(), id.model_outputs.size()));
+  if (n["model_input"])
+    id.model_input = one_of(r, n["model_input"], "identify.model_input", input_names(c),
+                            "an input of the model");
+  return id;
+}
+
 }  // namespace
 
 StudySpec read_case_file(const std::string& path) {
@@ -475,7 +542,7 @@ StudySpec parse_case(std::string_view text, const std::string& source_name) {
   const YAML::Node root = parse_yaml(text, r);
   r.only_keys(root, "case",
               {"title", "model", "reduction", "excitation", "reference", "controller",
-               "disturbance", "vibration", "hardware"});
+               "disturbance", "vibration", "hardware", "identify"});
   const fs::path base = fs::path(path).parent_path();
   StudySpec c{.file = path, .title = fs::path(path).stem().string()};
   if (root["title"]) c.title = r.scalar(root["title"], "title");
@@ -505,6 +572,7 @@ StudySpec parse_case(std::string_view text, const std::string& source_name) {
       r.fail(root["hardware"], "hardware",
              "needs a controller and a disturbance (the loop runs at disturbance.dt)");
   }
+  if (root["identify"]) c.identify = read_identify(r, root["identify"], base, c);
   if (c.controller && !c.disturbance && !c.excitation)
     r.fail(root["controller"], "controller",
            "needs a disturbance (or an excitation) for the closed-loop runs");

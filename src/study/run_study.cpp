@@ -1,5 +1,6 @@
 // A study end to end (docs/case-file.md): the stages of quell/study in the order of the thesis —
-// model (chapter 3.2–3.4), reduction (3.5–3.9), comparison with the Newmark reference (eq.
+// model (chapter 3.2–3.4), the identification of measured records against it (chapter 5,
+// section 1.6), reduction (3.5–3.9), comparison with the Newmark reference (eq.
 // 3-47), controller verified on the full model (4.4–4.5), vibration evaluation (2.2), the sampled
 // loop with the hardware (chapter 5).
 #include "quell/study/run_study.hpp"
@@ -33,6 +34,10 @@ StudyResult run_stages(const StudySpec& spec, StageCounter& stages) {
   stages.start("model and modal state space");
   StudyResult r{.spec = spec, .model = model_stage(spec.model)};
   const StateSpace& full = r.model.full.sys;
+  if (spec.identify) {
+    stages.start("identification of the measured records");
+    r.identification = identify_stage(*spec.identify, r.model, spec.model);
+  }
   std::vector<NamedModel> models{{"full", full}};
   if (spec.reduction) {
     stages.start("model reduction");
@@ -67,7 +72,8 @@ StudyResult run_stages(const StudySpec& spec, StageCounter& stages) {
 
 int stage_count(const StudySpec& spec) {
   return 1 + int(spec.reduction.has_value()) + int(spec.excitation.has_value()) +
-         2 * int(spec.controller.has_value()) + int(spec.hardware.has_value());
+         2 * int(spec.controller.has_value()) + int(spec.hardware.has_value()) +
+         int(spec.identify.has_value());
 }
 
 StudyResult run_study(const StudySpec& spec, const Progress& progress) {

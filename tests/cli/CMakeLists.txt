@@ -5,6 +5,7 @@ quell_test(test_cli SOURCES cli_test.cpp test_cli_ss.cpp test_cli_reduce.cpp tes
            test_cli_time_series_files.cpp test_cli_norm.cpp test_cli_toolbox.cpp test_cli_toolbox2.cpp test_cli_identification.cpp test_cli_ident.cpp
            test_cli_run_joint_angles.cpp
            test_cli_pose.cpp
+           test_cli_run_identify.cpp
            DEPENDS quell::io quell_test_support)
 target_compile_definitions(test_cli PRIVATE QUELL_EXE="$<TARGET_FILE:quell>"
                                            QUELL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -11,6 +11,7 @@
 
 #include "quell/base/error.hpp"
 #include "quell/hardware/sensor_file.hpp"
+#include "thrown_message.hpp"
 
 namespace quell::hardware {
 namespace sensor_chain_test {
@@ -129,6 +130,38 @@ TEST(SensorChain, SeededNoiseHasTheStatedSpread) {
   EXPECT_NEAR(spread, expected, 0.05 * expected);
   EXPECT_EQ(measure(chain(), truth, 1).counts.values(), m.counts.values());
   EXPECT_NE(measure(chain(), truth, 2).counts.values(), m.counts.values());
+}
+
+// Oracle: the forward chain (measure) and its inverse over a record round-trip within half a
+// quantization step for a noise-free chain, at every frequency up to the record's Nyquist
+// frequency (the chain is static): a 0.5 Hz and a 70 Hz sine (148 Hz sampling) alike; the
+// inverse agrees with measure's own estimate; bad counts name their column and sample.
+TEST(SensorChain, InverseOfARecordRoundTripsWithinHalfAStepUpToNyquist) {
+  SensorChainSpec spec = chain().spec();
+  spec.noise_v = 0.0;
+  const SensorChain quiet(spec);
+  const double step = quiet.quantization_step_m();
+  for (const double f : {0.5, 70.0}) {
+    SCOPED_TRACE(f);
+    const Vector t = Vector::LinSpaced(1481, 0.0, 10.0);
+    const TimeSeries truth(t, Vector(0.004 * (2.0 * std::numbers::pi * f * t.array()).sin()), "x");
+    const SampledMeasurement m = measure(quiet, truth, 1);
+    const Matrix back = displacement_of_counts(quiet, m.counts, {"counts"}).values();
+    EXPECT_EQ(back, m.displacement.values());
+    const Vector samples = resample(truth, m.counts.t()).values().col(0);
+    EXPECT_LE((back.col(0) - samples).cwiseAbs().maxCoeff(), step / 2 + 1e-15);
+  }
+  Matrix bad = Matrix::Constant(20, 2, 512.0);
+  bad(16, 1) = 1024.5;
+  const TimeSeries record(Vector::LinSpaced(20, 0.0, 1.0), bad,
+                          std::vector<std::string>{"force", "tip"});
+  EXPECT_THAT(quell::testing::thrown_message<InvalidArgument>(
+                  [&] { (void)displacement_of_counts(chain(), record, {"tip"}); }),
+              HasSubstr("column 'tip', sample 17: expected ADC counts 0..1023, found 1024.5"));
+  // The other columns are left as they are (the force is not counts).
+  const TimeSeries force = displacement_of_counts(chain(), record, {});
+  EXPECT_EQ(force.values(), bad);
+  EXPECT_THROW((void)displacement_of_counts(chain(), record, {"nope"}), InvalidArgument);
 }
 
 // Oracle: the contract of sensor_file.hpp (file, line, field in the message).

@@ -4,11 +4,14 @@
 // the library (read_modal_table, modal_state_space, reduce, lqg, close_loop, norm_hinf: a second
 // path through the numbers) and against the figures tests/cli/test_cli_run.cpp expects of
 // `quell run`, the progress callback, and the control plant against a second construction.
+#include <fmt/format.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -17,17 +20,21 @@
 #include "quell/base/error.hpp"
 #include "quell/control/lqg.hpp"
 #include "quell/fem/structure.hpp"
+#include "quell/io/csv.hpp"
+#include "quell/lti/c2d.hpp"
 #include "quell/lti/interconnect.hpp"
 #include "quell/modal/modal_analysis.hpp"
 #include "quell/modal/modal_import.hpp"
 #include "quell/modal/modal_state_space.hpp"
 #include "quell/reduction/reduce.hpp"
+#include "quell/simulation/time_response.hpp"
 #include "quell/study/case_reader.hpp"
 #include "quell/study/control_plant.hpp"
 #include "quell/study/model_stage.hpp"
 #include "quell/study/run_study.hpp"
 #include "quell_test/example_paths.hpp"
 #include "quell_test/structures.hpp"
+#include "quell_test/temp_dir.hpp"
 
 namespace quell::study {
 namespace {
@@ -273,6 +280,132 @@ TEST(ControlPlant, WithoutUnseenModesDropsExactlyTheModesWithZeroOutputColumns) 
   EXPECT_EQ(kept.nx(), 2);
   EXPECT_LT(response_difference(kept, sys, logspace_frequencies(1.0, 100.0, 40)), kSameResponse);
   EXPECT_EQ(without_unseen_modes(kept, 1).nx(), 2);  // nothing more to remove
+}
+
+// The identify: stage. Oracle: the case model itself is the measured structure — the thesis
+// cantilever's first three modes (Table 3.2's modal table, ζ = 0.02), driven at rot_L6 by
+// seeded white noise (mt19937 seed 3) and read at tip_disp and rot_L6 without noise. A zoh
+// record of a continuous model is the exact record of its zoh discretization, so N4SID of
+// order 6 returns the model's poles to the rounding of the subspace algebra (issue 22:
+// noise-free, 1e-8 relative) and the shapes at the two sensors with MAC 1.
+class IdentifyStage : public ::testing::Test {
+ protected:
+  static constexpr double kTs = 0.002;            // 500 Hz, 3.5× the third mode (142.9 Hz)
+  static constexpr Eigen::Index kSamples = 4000;  // 8 s, 65 periods of the first mode
+  static constexpr double kNoiseFree = 1e-8;      // issue 22's tolerance for noise-free records
+  static constexpr double kSameShape = 1e-8;  // 1 − MAC of the same shape, to the same rounding
+  // A noise-free record leaves the orders above 6 without information (SLICOT fits rounding), so
+  // the stabilization diagram reads noisy.csv: the outputs (RMS ~1e-3) with a seeded uniform
+  // floor of ±1e-9, 1e-6 of their RMS, which moves the modes by about as much.
+  static constexpr double kNoiseFloor = 1e-9;
+  static constexpr double kFloorTol = 1e-6;
+
+  std::string model_text() const {
+    return fmt::format(
+        "model:\n  source: {}/cantilever_modes.csv\n  modes: 3\n  zeta: 0.02\n  inputs: "
+        "[u=rot_L6]\n  outputs: [y=tip_disp, r=rot_L6]\n",
+        cantilever_dir());
+  }
+
+  // record.csv: t, u, y, r of kSamples samples of the case model; noisy.csv: the same with the
+  // noise floor on y and r.
+  void SetUp() override {
+    const StudyModel model =
+        model_stage(parse_case(model_text(), (dir / "case.yaml").string()).model);
+    std::mt19937 rng(3);
+    std::normal_distribution<double> normal;
+    const Matrix u = Matrix::NullaryExpr(kSamples, 1, [&] { return normal(rng); });
+    const Vector t = Vector::LinSpaced(kSamples, 0.0, kTs * double(kSamples - 1));
+    const SimulationResult y = lsim(model.full.sys, u, t);
+    Matrix columns(kSamples, 3);
+    columns << u, y.y;
+    write_csv(dir / "record.csv", {"t", "u", "y", "r"},
+              (Matrix(kSamples, 4) << t, columns).finished());
+    std::mt19937 floor_rng(5);
+    std::uniform_real_distribution<double> noise(-kNoiseFloor, kNoiseFloor);
+    columns.rightCols(2) += Matrix::NullaryExpr(kSamples, 2, [&] { return noise(floor_rng); });
+    write_csv(dir / "noisy.csv", {"t", "u", "y", "r"},
+              (Matrix(kSamples, 4) << t, columns).finished());
+    truth = model.modes.frequencies_hz();
+    discrete = c2d(model.full.sys, kTs);
+  }
+
+  StudyResult run(const std::string& identify) const {
+    return run_study(parse_case(model_text() + identify, (dir / "case.yaml").string()));
+  }
+
+  quell::testing::TempDir dir;
+  Vector truth;  // Hz
+  StateSpace discrete = StateSpace::gain(Matrix::Zero(1, 1));
+};
+
+TEST_F(IdentifyStage, NoiseFreeRecordsGiveTheCaseModelsModesWithMacOne) {
+  const StudyResult r =
+      run("identify:\n  data: record.csv\n  inputs: [u]\n  outputs: [y, r]\n  order: 6\n"
+          "  orders: [2, 12]\n");
+  ASSERT_TRUE(r.identification);
+  const StudyIdentification& id = *r.identification;
+  EXPECT_DOUBLE_EQ(id.Ts, kTs);
+  EXPECT_EQ(id.samples, kSamples);
+  EXPECT_EQ(id.identified.order, 6);
+  ASSERT_EQ(id.modes.size(), 3u);
+  ASSERT_EQ(id.model_modes, (std::vector<Eigen::Index>{0, 1, 2}));
+  ASSERT_EQ(id.pairs.size(), 3u);
+  for (std::size_t k = 0; k < 3; ++k) {
+    SCOPED_TRACE(k);
+    EXPECT_NEAR(id.modes[k].frequency_hz, truth(Eigen::Index(k)),
+                kNoiseFree * truth(Eigen::Index(k)));
+    EXPECT_NEAR(id.modes[k].damping, 0.02, kNoiseFree);
+    EXPECT_DOUBLE_EQ(id.model_damping(Eigen::Index(k)), 0.02);
+    EXPECT_EQ(id.pairs[k].model, Eigen::Index(k));
+    EXPECT_LT(std::abs(id.pairs[k].frequency_error), kNoiseFree);
+    EXPECT_GT(id.pairs[k].mac, 1.0 - kSameShape);
+  }
+  // The identified model's frequency response is the zoh model's (the true one) at tip_disp.
+  const FrequencyResponse exact = freqresp(discrete, 2.0 * std::numbers::pi * id.f_hz);
+  ASSERT_GT(id.f_hz.size(), 100);
+  for (Eigen::Index k = 0; k < id.f_hz.size(); ++k) {
+    const double h = std::abs(exact.response[std::size_t(k)](0, 0));
+    ASSERT_NEAR(id.identified_frf(k), h, 1e-6 * h) << id.f_hz(k) << " Hz";
+  }
+}
+
+// Oracle: the stabilization diagram over orders 2..12 of the record with the noise floor selects
+// the case model's three modes (stable from order 6 on), each within the floor's 1e-6.
+TEST_F(IdentifyStage, StabilizationDiagramSelectsTheCaseModelsModes) {
+  const StudyResult r =
+      run("identify:\n  data: noisy.csv\n  inputs: [u]\n  outputs: [y, r]\n  order: 6\n"
+          "  orders: [2, 12]\n");
+  ASSERT_TRUE(r.identification);
+  const std::vector<SelectedMode>& selected = r.identification->diagram.selected;
+  ASSERT_EQ(selected.size(), 3u);
+  for (Eigen::Index k = 0; k < 3; ++k) {
+    EXPECT_NEAR(selected[std::size_t(k)].mode.frequency_hz, truth(k), kFloorTol * truth(k)) << k;
+    EXPECT_NEAR(selected[std::size_t(k)].mode.damping, 0.02, kFloorTol) << k;
+  }
+}
+
+// Oracle: the messages of bad input — a record too short for the order (n4sid's), a column the
+// record lacks (named with the field), an output the case model lacks (at its line and column).
+TEST_F(IdentifyStage, BadInputIsOneMessageNamingIt) {
+  EXPECT_THAT(file_error([&] {
+                run("identify:\n  data: record.csv\n  inputs: [u]\n  outputs: [y, nope]\n  "
+                    "model_outputs: [y, r]\n");
+              }),
+              HasSubstr("identification of the measured records: " + (dir / "record.csv").string() +
+                        ": identify.outputs names 'nope', which is not a column (the columns "
+                        "are: t, u, y, r)"));
+  EXPECT_THAT(
+      file_error([&] { run("identify:\n  data: record.csv\n  inputs: [u]\n  outputs: [y, q]\n"); }),
+      HasSubstr("case.yaml:10:16: identify.model_outputs: 'q' is not an output of the model"));
+  const Vector t = Vector::LinSpaced(40, 0.0, 39 * kTs);
+  Matrix rows = Matrix::Random(40, 4);
+  rows.col(0) = t;
+  write_csv(dir / "short.csv", {"t", "u", "y", "r"}, rows);
+  EXPECT_THAT(file_error([&] {
+                run("identify:\n  data: short.csv\n  inputs: [u]\n  outputs: [y, r]\n  order: 6\n");
+              }),
+              HasSubstr("larger than the data allow"));
 }
 
 }  // namespace

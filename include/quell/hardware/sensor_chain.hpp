@@ -11,6 +11,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "quell/hardware/resistor_network.hpp"
 #include "quell/lti/time_series.hpp"
@@ -75,5 +76,17 @@ struct SampledMeasurement {
 // on every platform). Throws InvalidArgument unless the series has one channel.
 SampledMeasurement measure(const SensorChain& chain, const TimeSeries& displacement_m,
                            std::uint64_t seed);
+
+// The chain's inverse over a record: the columns `columns` of `record` (ADC counts, each a whole
+// number 0..2^bits − 1) back to the displacement (m) at the middle of each count's voltage bin
+// (SensorChain::displacement: the amplifier's gain and offset and the network undone), the other
+// columns as they are. The chain has no dynamics (the amplifier's sensitivity is flat over its
+// band, the network is resistive), so the inverse holds at every frequency the record resolves,
+// up to its Nyquist frequency; what the chain loses (half a quantization step, the noise,
+// clipping) it cannot give back. Throws InvalidArgument naming the column and the 1-based sample
+// of a count that is not a whole number in range ("column 'tip', sample 17: expected ADC counts
+// 0..1023, found 1024.5"), and as TimeSeries::channel for a column the record lacks.
+TimeSeries displacement_of_counts(const SensorChain& chain, const TimeSeries& record,
+                                  const std::vector<std::string>& columns);
 
 }  // namespace quell::hardware

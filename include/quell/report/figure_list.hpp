@@ -10,8 +10,8 @@
 namespace quell::report {
 
 // A figure of the report: its SVG file (in the report directory), a caption, and the section of
-// the report it belongs to ("model", "reduction", "comparison", "controller", "vibration",
-// "hardware").
+// the report it belongs to ("model", "identify", "reduction", "comparison", "controller",
+// "vibration", "hardware").
 struct Figure {
   std::string file, caption, section;
 };

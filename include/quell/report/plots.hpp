@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "quell/identification/stabilization_diagram.hpp"
 #include "quell/linalg/types.hpp"
 #include "quell/modal/modal_model.hpp"
 
@@ -43,5 +44,12 @@ void gramian_figure(const Vector& wo_diagonal, const Vector& wc_diagonal,
 // to a largest entry of 1), one line per mode over the DOFs in table order.
 void mode_shape_figure(const ModalModel& modes, Eigen::Index count,
                        const std::filesystem::path& csv, const std::filesystem::path& svg);
+
+// The stabilization diagram (Peeters & De Roeck 2001, Fig. 3): every pole of every order at its
+// frequency, marked stable (frequency, damping and shape), stable in frequency only, or new; the
+// selected modes as vertical lines. The poles are written as a CSV (order, frequency_hz,
+// damping, stable_frequency, stable) beside the figure.
+void stabilization_figure(const StabilizationDiagram& diagram, const std::filesystem::path& csv,
+                          const std::filesystem::path& svg);
 
 }  // namespace quell::report

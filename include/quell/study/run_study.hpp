@@ -1,4 +1,5 @@
-// A whole study from its specification (docs/case-file.md): model → reduction → comparison with
+// A whole study from its specification (docs/case-file.md): model → identification of measured
+// records → reduction → comparison with
 // the Newmark reference → controller designed on the reduced model and verified on the full one
 // → vibration evaluation → sampled loop with the hardware, each stage when the case asks for it.
 // No file is written; quell/report writes the report from the result.
@@ -25,8 +26,8 @@ struct StageProgress {
 };
 using Progress = std::function<void(const StageProgress&)>;
 
-// The number of stages run_study runs for `spec` (1 + one per optional stage; the controller
-// counts two: design and vibration evaluation).
+// The number of stages run_study runs for `spec` (1 + one per optional stage, identify included;
+// the controller counts two: design and vibration evaluation).
 int stage_count(const StudySpec& spec);
 
 // Runs the stages, calling `progress` (when set) before each. A failure inside a stage is

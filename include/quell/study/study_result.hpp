@@ -8,6 +8,7 @@
 #include "quell/study/comparison_stage.hpp"
 #include "quell/study/controller_stage.hpp"
 #include "quell/study/hardware_stage.hpp"
+#include "quell/study/identify_stage.hpp"
 #include "quell/study/model_stage.hpp"
 #include "quell/study/reduction_stage.hpp"
 #include "quell/study/study_spec.hpp"
@@ -18,11 +19,12 @@ namespace quell::study {
 struct StudyResult {
   StudySpec spec;
   StudyModel model;
-  std::optional<StudyReduction> reduction;    // spec.reduction
-  std::optional<StudyComparison> comparison;  // spec.excitation
-  std::optional<StudyController> controller;  // spec.controller
-  std::optional<StudyVibration> vibration;    // spec.controller
-  std::optional<StudyHardware> hardware;      // spec.hardware
+  std::optional<StudyReduction> reduction;            // spec.reduction
+  std::optional<StudyComparison> comparison;          // spec.excitation
+  std::optional<StudyController> controller;          // spec.controller
+  std::optional<StudyVibration> vibration;            // spec.controller
+  std::optional<StudyHardware> hardware;              // spec.hardware
+  std::optional<StudyIdentification> identification;  // spec.identify
 };
 
 }  // namespace quell::study

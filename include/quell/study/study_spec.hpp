@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "quell/identification/measured_experiments.hpp"
+#include "quell/identification/n4sid.hpp"
 #include "quell/lti/c2d.hpp"
 #include "quell/reduction/modred.hpp"
 #include "quell/reduction/reduce.hpp"
@@ -126,6 +128,25 @@ struct HardwareSpec {
   std::vector<std::string> outputs;  // more plant outputs (the motors' rate, acceleration)
 };
 
+// The identification of the measured structure (docs/case-file.md `identify:`): a discrete model
+// of the records by subspace identification (quell ident), the stabilization diagram over model
+// orders (quell modes), and the identified modes against the case model's at the sensors.
+struct IdentifySpec {
+  std::vector<std::string> data;             // the records (CSV: t, named columns): experiments
+  std::vector<std::string> inputs, outputs;  // their input and output columns
+  SubspaceMethod method = SubspaceMethod::n4sid;
+  Eigen::Index order = 0;       // states of the model; 0: auto (the largest singular value gap)
+  Eigen::Index min_order = 2;   // the stabilization diagram's orders
+  Eigen::Index max_order = 20;  //
+  Eigen::Index block_rows = 0;  // 0: n4sid's default (those of max_order for the diagram)
+  RecordHandling handling;      // resample, detrend, decimate
+  std::string sensor;           // a sensor-chain file: the outputs are its ADC counts ("": none)
+  // The case model's outputs the record's outputs measure, in order (default: the same names)
+  // and its input the record's first input drives (default: the model's first input).
+  std::vector<std::string> model_outputs;
+  std::string model_input;
+};
+
 struct StudySpec {
   std::string file;  // the case file, as given (the source name of parse_case)
   std::string title;
@@ -138,6 +159,7 @@ struct StudySpec {
   std::optional<DisturbanceSpec> disturbance;
   VibrationSpec vibration;
   std::optional<HardwareSpec> hardware;
+  std::optional<IdentifySpec> identify;
 };
 
 }  // namespace quell::study

@@ -1,0 +1,53 @@
+// The identification stage of a study (docs/case-file.md `identify:`): the measured records
+// identified as `quell ident` does (N4SID or MOESP at an order or the automatic one), the
+// stabilization diagram as `quell modes` draws it, and the identified modes against the case
+// model's at the sensor DOFs — frequencies, damping, MAC — with the frequency responses of the
+// identified model, the case model and the measurement (H1) side by side.
+#pragma once
+
+#include <vector>
+
+#include "quell/identification/modal_parameters.hpp"
+#include "quell/identification/n4sid.hpp"
+#include "quell/identification/stabilization_diagram.hpp"
+#include "quell/study/model_stage.hpp"
+#include "quell/study/study_spec.hpp"
+
+namespace quell::study {
+
+// An identified mode and the case model's mode nearest to it in frequency among the compared ones.
+struct ModePairing {
+  Eigen::Index identified = 0;   // into StudyIdentification::modes
+  Eigen::Index model = 0;        // into StudyIdentification::model_modes
+  double frequency_error = 0.0;  // (f_identified − f_model) / f_model
+  double mac = 0.0;              // MAC of the two shapes at the sensors
+};
+
+struct StudyIdentification {
+  double Ts = 0.0;                    // s, the records' sample time after the handling
+  Eigen::Index samples = 0;           // over all experiments, after the handling
+  IdentifiedModel identified;         // quell ident's model, singular values and order
+  StabilizationDiagram diagram;       // quell modes's diagram over min_order..max_order
+  std::vector<IdentifiedMode> modes;  // modal_parameters of the identified model
+  // The case model's flexible modes below the records' Nyquist frequency that the sensors see:
+  // their indices into the model's modes, frequencies (Hz), damping ratios and shapes at the
+  // sensor DOFs (sensors × modes).
+  std::vector<Eigen::Index> model_modes;
+  Vector model_frequencies_hz, model_damping;
+  Matrix model_shapes;
+  Matrix mac;  // identified modes × compared model modes (modal_assurance of the shapes)
+  std::vector<ModePairing> pairs;  // one per identified mode (none without model modes)
+  // The frequency responses from the first input to the first output on the H1 estimate's grid
+  // (0 < f < the Nyquist frequency): measured (tfestimate of the first experiment), identified
+  // model, case model (its model_input to model_outputs[0]); magnitudes.
+  Vector f_hz, measured_frf, identified_frf, model_frf;
+};
+
+// Reads the records (FileError naming one) and identifies them. Throws InvalidArgument as
+// measured_experiments, n4sid and stabilization_diagram (a record too short for the order:
+// "order N is larger than the data allow"), and for a model_outputs entry or model_input that
+// is not a signal of the case model.
+StudyIdentification identify_stage(const IdentifySpec& spec, const StudyModel& model,
+                                   const ModelSpec& model_spec);
+
+}  // namespace quell::study

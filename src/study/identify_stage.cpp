@@ -1,0 +1,190 @@
+// The identification stage of a study: the records handled (quell::measured_experiments),
+// identified by subspace identification (N4SID: Van Overschee & De Moor, Automatica 30, 1994;
+// MOESP: Verhaegen & Dewilde, Int. J. Control 56, 1992) at one order and over the orders of a
+// stabilization diagram (Peeters & De Roeck, J. Dyn. Sys. Meas. Control 123, 2001), and
+// correlated with the case model at the sensors (MAC: Allemang & Brown, 1st IMAC, 1982; the
+// identified-vs-analytical comparison of Ewins, Modal Testing, 2nd ed., §7.2).
+#include "quell/study/identify_stage.hpp"
+
+#include <fmt/ranges.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "quell/analysis/freqresp.hpp"
+#include "quell/base/error.hpp"
+#include "quell/hardware/sensor_file.hpp"
+#include "quell/io/time_series_file.hpp"
+#include "quell/modal/modal_assurance.hpp"
+#include "quell/signal/welch.hpp"
+
+namespace quell::study {
+namespace {
+
+using Index = Eigen::Index;
+
+// A model mode counts as seen by the sensors when its shape there is at least this fraction of
+// the largest compared mode's (below it, e.g. an out-of-plane mode at in-plane sensors, the shape
+// is rounding noise and its MAC meaningless).
+constexpr double kSeenShape = 1e-6;
+
+// The position of `name` among `names`, or InvalidArgument "FIELD: 'X' is not WHAT (...)".
+Index position(const std::vector<std::string>& names, const std::string& name,
+               const std::string& field, const std::string& what) {
+  const auto it = std::find(names.begin(), names.end(), name);
+  require(it != names.end(), "{}: '{}' is not {} (they are: {})", field, name, what,
+          fmt::join(names, ", "));
+  return Index(it - names.begin());
+}
+
+// The DOFs of the case model's outputs the records' outputs measure.
+std::vector<std::string> sensor_dofs(const IdentifySpec& spec, const StudyModel& model) {
+  const std::vector<std::string>& names =
+      spec.model_outputs.empty() ? spec.outputs : spec.model_outputs;
+  require(names.size() == spec.outputs.size(),
+          "identify.model_outputs: expected one model output per record output ({}), got {}",
+          spec.outputs.size(), names.size());
+  std::vector<std::string> outputs, dofs;
+  for (const OutputSpec& o : model.specs.outputs) outputs.push_back(o.name);
+  for (const std::string& name : names)
+    dofs.push_back(model.specs
+                       .outputs[std::size_t(position(outputs, name, "identify.model_outputs",
+                                                     "an output of the model"))]
+                       .dof);
+  return dofs;
+}
+
+// The case model's flexible modes below the Nyquist frequency with a shape at the sensors.
+void model_modes(const IdentifySpec& spec, const StudyModel& model, const ModelSpec& model_spec,
+                 StudyIdentification& r) {
+  const ModalModel& modes = model.modes;
+  const std::vector<std::string> dofs = sensor_dofs(spec, model);
+  Matrix shapes(Index(dofs.size()), modes.modes());
+  for (std::size_t i = 0; i < dofs.size(); ++i) shapes.row(Index(i)) = modes.row(dofs[i]);
+  const Vector zeta = modal_damping(model_spec).two_zeta_omega(modes.omega()).array() /
+                      (2.0 * modes.omega().array());
+  const Vector f_hz = modes.frequencies_hz();
+  const double nyquist_hz = 0.5 / r.Ts;
+  double largest = 0.0;
+  for (Index k = modes.rigid_modes(); k < modes.modes(); ++k)
+    largest = std::max(largest, shapes.col(k).norm());
+  std::vector<Index> kept;
+  for (Index k = modes.rigid_modes(); k < modes.modes(); ++k)
+    if (f_hz(k) < nyquist_hz && shapes.col(k).norm() > kSeenShape * largest) kept.push_back(k);
+  r.model_modes = kept;
+  r.model_frequencies_hz.resize(Index(kept.size()));
+  r.model_damping.resize(Index(kept.size()));
+  r.model_shapes.resize(shapes.rows(), Index(kept.size()));
+  for (std::size_t j = 0; j < kept.size(); ++j) {
+    r.model_frequencies_hz(Index(j)) = f_hz(kept[j]);
+    r.model_damping(Index(j)) = zeta(kept[j]);
+    r.model_shapes.col(Index(j)) = shapes.col(kept[j]);
+  }
+}
+
+// MAC of every identified mode with every compared model mode (0 where a shape is zero: the
+// sensors miss that mode), and each identified mode's nearest model mode in frequency.
+void correlate(StudyIdentification& r) {
+  const Index n = Index(r.modes.size()), m = Index(r.model_modes.size());
+  r.mac = Matrix::Zero(n, m);
+  for (Index i = 0; i < n; ++i)
+    for (Index j = 0; j < m; ++j) {
+      const ComplexVector& a = r.modes[std::size_t(i)].shape;
+      if (a.norm() > 0.0)
+        r.mac(i, j) = modal_assurance(ComplexMatrix(a),
+                                      ComplexMatrix(r.model_shapes.col(j).cast<Complex>()))(0, 0);
+    }
+  if (m == 0) return;
+  for (Index i = 0; i < n; ++i) {
+    Index nearest = 0;
+    (r.model_frequencies_hz.array() - r.modes[std::size_t(i)].frequency_hz)
+        .abs()
+        .minCoeff(&nearest);
+    const double f = r.model_frequencies_hz(nearest);
+    r.pairs.push_back({.identified = i,
+                       .model = nearest,
+                       .frequency_error = (r.modes[std::size_t(i)].frequency_hz - f) / f,
+                       .mac = r.mac(i, nearest)});
+  }
+}
+
+// |H| from the first input to the first output: measured (H1 of the first experiment),
+// identified and case model, on the H1 grid strictly inside (0, Nyquist).
+void frequency_responses(const IdentifySpec& spec, const StudyModel& model,
+                         const MeasuredExperiments& data, StudyIdentification& r) {
+  const TransferEstimate h1 = tfestimate(data.u[0].col(0), data.y[0].col(0), {.fs = 1.0 / data.Ts});
+  std::vector<Index> inside;
+  for (Index k = 0; k < h1.f.size(); ++k)
+    if (h1.f(k) > 0.0 && h1.f(k) < 0.5 / data.Ts) inside.push_back(k);
+  r.f_hz = h1.f(inside);
+  r.measured_frf = h1.h(inside).cwiseAbs();
+  const Vector w = 2.0 * std::numbers::pi * r.f_hz;
+  const StateSpace& full = model.full.sys;
+  const std::string input =
+      spec.model_input.empty() ? model.specs.inputs.front().name : spec.model_input;
+  const Index in =
+      position(full.input_names(), input, "identify.model_input", "an input of the model");
+  const Index out =
+      position(full.output_names(),
+               spec.model_outputs.empty() ? spec.outputs.front() : spec.model_outputs.front(),
+               "identify.model_outputs", "an output of the model");
+  const FrequencyResponse identified = freqresp(r.identified.model, w);
+  const FrequencyResponse fe = freqresp(full, w);
+  r.identified_frf.resize(w.size());
+  r.model_frf.resize(w.size());
+  for (Index k = 0; k < w.size(); ++k) {
+    r.identified_frf(k) = std::abs(identified.response[std::size_t(k)](0, 0));
+    r.model_frf(k) = std::abs(fe.response[std::size_t(k)](out, in));
+  }
+}
+
+// The records' output columns, ADC counts of the sensor chain, as displacements (m).
+std::vector<TimeSeries> displacements(const IdentifySpec& spec,
+                                      const std::vector<TimeSeries>& records) {
+  const hardware::SensorChain chain = hardware::read_sensor_chain(spec.sensor);
+  std::vector<TimeSeries> converted;
+  for (std::size_t e = 0; e < records.size(); ++e) {
+    try {
+      converted.push_back(hardware::displacement_of_counts(chain, records[e], spec.outputs));
+    } catch (const InvalidArgument& error) {
+      throw InvalidArgument(
+          fmt::format("{}: identify.sensor {}: {}", spec.data[e], spec.sensor, error.what()));
+    }
+  }
+  return converted;
+}
+
+}  // namespace
+
+StudyIdentification identify_stage(const IdentifySpec& spec, const StudyModel& model,
+                                   const ModelSpec& model_spec) {
+  std::vector<TimeSeries> records;
+  for (const std::string& path : spec.data) records.push_back(read_time_series(path));
+  if (!spec.sensor.empty()) records = displacements(spec, records);
+  const MeasuredExperiments data = measured_experiments(records, spec.data,
+                                                        {.inputs = spec.inputs,
+                                                         .outputs = spec.outputs,
+                                                         .inputs_field = "identify.inputs",
+                                                         .outputs_field = "identify.outputs"},
+                                                        spec.handling);
+  Index samples = 0;
+  for (const Matrix& y : data.y) samples += y.rows();
+  IdentifiedModel identified =
+      n4sid(data.u, data.y, data.Ts,
+            {.method = spec.method, .order = spec.order, .block_rows = spec.block_rows});
+  std::vector<IdentifiedMode> modes = modal_parameters(identified.model);
+  StudyIdentification r{
+      .Ts = data.Ts,
+      .samples = samples,
+      .identified = std::move(identified),
+      .diagram = stabilization_diagram(data.u, data.y, data.Ts, spec.min_order, spec.max_order,
+                                       {.method = spec.method, .block_rows = spec.block_rows}),
+      .modes = std::move(modes)};
+  model_modes(spec, model, model_spec, r);
+  correlate(r);
+  frequency_responses(spec, model, data, r);
+  return r;
+}
+
+}  // namespace quell::study

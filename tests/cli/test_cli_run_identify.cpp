@@ -1,0 +1,112 @@
+// CLI tests of the identify: stage of `quell run` (issue 22). Oracle, a second path: results.json
+// "identify" holds the numbers `quell ident --json` and `quell modes --json` print for the same
+// record (the record: `quell sim` of the thesis cantilever's first three modes from `quell ss`,
+// seeded white noise from `quell excite --seed 3`), and bad input is one error line with exit 2.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "cli_fixture.hpp"
+
+namespace quell {
+namespace {
+
+const std::string kModes = "'" + kSource + "/examples/cantilever/cantilever_modes.csv'";
+
+// The damp()-based modes of quell ident and the stage's modal_parameters: one eigenvalue
+// computation apart, to rounding.
+constexpr double kSameMode = 1e-12;
+
+class RunIdentifyTest : public CliTest {
+ protected:
+  // data.csv: t, u, y, r; case.yaml: the cantilever's modal table with the identify: stage.
+  void SetUp() override {
+    CliTest::SetUp();
+    ASSERT_EQ(quell("ss " + kModes +
+                    " --inputs u=rot_L6 --outputs y=tip_disp r=rot_L6 --modes 3 --zeta 0.02 "
+                    "-o plant.json")
+                  .status,
+              0);
+    ASSERT_EQ(quell("excite white --fs 500 --duration 8 --seed 3 -o white.csv").status, 0);
+    const CliResult merged = shell_command(
+        "{ echo t,u; tail -n +2 white.csv; } > u.csv && " QUELL_EXE
+        " sim plant.json --input u.csv -o y.csv && cut -d, -f2- y.csv | paste -d, u.csv - > "
+        "data.csv");
+    ASSERT_EQ(merged.status, 0) << merged.err;
+  }
+
+  void write_case(const std::string& identify) const {
+    file("case.yaml", "model:\n  source: " + kModes +
+                          "\n  modes: 3\n  zeta: 0.02\n  inputs: [u=rot_L6]\n  outputs: "
+                          "[y=tip_disp, r=rot_L6]\n" +
+                          identify);
+  }
+
+  nlohmann::json json_of(const CliResult& run) const {
+    EXPECT_EQ(run.status, 0) << run.err;
+    return nlohmann::json::parse(run.out);
+  }
+};
+
+TEST_F(RunIdentifyTest, ResultsJsonHoldsTheNumbersOfIdentAndModes) {
+  write_case(
+      "identify:\n  data: data.csv\n  inputs: [u]\n  outputs: [y, r]\n  order: 6\n  orders: [2, "
+      "12]\n");
+  const CliResult run = quell("run case.yaml -o out");
+  ASSERT_EQ(run.status, 0) << run.err;
+  std::ifstream results(dir_ / "out" / "results.json");
+  const nlohmann::json stage = nlohmann::json::parse(results)["identify"];
+  const nlohmann::json ident =
+      json_of(quell("ident data.csv --inputs u --outputs y,r --order 6 --json"));
+  const nlohmann::json modes =
+      json_of(quell("modes data.csv --inputs u --outputs y,r --orders 2:12 --json"));
+  EXPECT_EQ(stage["order"], ident["order"]);
+  EXPECT_EQ(stage["singular_values"], ident["singular_values"]);
+  EXPECT_DOUBLE_EQ(stage["Ts"].get<double>(), ident["Ts"].get<double>());
+  EXPECT_EQ(stage["stabilization"], modes);
+  // Every mode of the stage is a pole pair of quell ident's model (which also lists real poles).
+  ASSERT_EQ(stage["modes"].size(), 3u);
+  for (const auto& mode : stage["modes"]) {
+    const double f = mode["frequency_hz"].get<double>();
+    bool found = false;
+    for (const auto& other : ident["modes"])
+      if (std::abs(other["frequency_hz"].get<double>() - f) <= kSameMode * f) {
+        found = true;
+        EXPECT_NEAR(other["damping"].get<double>(), mode["damping"].get<double>(), kSameMode);
+      }
+    EXPECT_TRUE(found) << f << " Hz";
+  }
+  for (const char* file :
+       {"report.html", "stabilization.svg", "identify_frf.svg", "identified.mat"})
+    EXPECT_TRUE(fs::exists(dir_ / "out" / file)) << file;
+}
+
+// Runs the case and expects exit 2, one error line (stderr also has the progress lines of quell
+// run) containing `message`, and no output directory.
+void expect_rejected(const CliResult& run, const std::string& message, const fs::path& out) {
+  EXPECT_EQ(run.status, 2) << run.err;
+  EXPECT_NE(run.err.find(message), std::string::npos) << run.err;
+  std::size_t errors = 0;
+  for (std::size_t at = run.err.find("quell: error: "); at != std::string::npos;
+       at = run.err.find("quell: error: ", at + 1))
+    ++errors;
+  EXPECT_EQ(errors, 1u) << run.err;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST_F(RunIdentifyTest, BadInputIsOneErrorLineAndExitTwo) {
+  write_case(
+      "identify:\n  data: data.csv\n  inputs: [u]\n  outputs: [y, nope]\n  "
+      "model_outputs: [y, r]\n");
+  expect_rejected(quell("run case.yaml -o out1"),
+                  "identify.outputs names 'nope', which is not a column", dir_ / "out1");
+  write_case("identify:\n  data: data.csv\n  inputs: [u]\n  outputs: [y, r]\n  order: 900\n");
+  expect_rejected(quell("run case.yaml -o out2"), "order 900 is larger than the data allow",
+                  dir_ / "out2");
+}
+
+}  // namespace
+}  // namespace quell
