@@ -108,5 +108,39 @@ TEST_F(RunIdentifyTest, BadInputIsOneErrorLineAndExitTwo) {
                   dir_ / "out2");
 }
 
+// The worked example (examples/identification/README.md). Oracle: the true arm that made the
+// record (rig_true.yaml, `quell modal`): N4SID of the 148 Hz, 10-bit, 2 mV record finds its four
+// modes below 74 Hz — the two lowest to 0.05 % (far above the noise and quantization), the next
+// two to 0.5 % (the 115.6 Hz mode aliases to 32.4 Hz; the README measures 0.05 %) with ζ within
+// 20 % of 0.01 — and `quell update` of the nominal rig.yaml from update_targets.yaml recovers the
+// true E (2.06e11 Pa) to 1 % and the 15 g tip mass to 10 %.
+TEST_F(CliTest, IdentificationExampleFindsTheTrueArmAndUpdatesTheModel) {
+  const std::string example = kSource + "/examples/identification";
+  const CliResult run = quell("run '" + example + "/case.yaml' -o out");
+  ASSERT_EQ(run.status, 0) << run.err;
+  std::ifstream results(dir_ / "out" / "results.json");
+  const nlohmann::json stage = nlohmann::json::parse(results)["identify"];
+  const CliResult modal = quell("modal '" + example + "/rig_true.yaml' --modes 4 --json");
+  ASSERT_EQ(modal.status, 0) << modal.err;
+  const nlohmann::json truth = nlohmann::json::parse(modal.out)["frequencies_hz"];
+  ASSERT_EQ(stage["modes"].size(), 4u);
+  for (std::size_t k = 0; k < 4; ++k) {
+    const double f = truth[k].get<double>();
+    EXPECT_NEAR(stage["modes"][k]["frequency_hz"].get<double>(), f, (k < 2 ? 5e-4 : 5e-3) * f) << k;
+    EXPECT_NEAR(stage["modes"][k]["damping"].get<double>(), 0.01, 0.002) << k;
+    EXPECT_GT(stage["pairs"][k]["mac"].get<double>(), 0.99) << k;
+  }
+  const CliResult update =
+      quell("update '" + example +
+            "/rig.yaml' --targets out/update_targets.yaml --parameters "
+            "'materials.steel.E[1.5e11:2.5e11],masses[1].mass[0:0.1]' -o updated.yaml --json");
+  ASSERT_EQ(update.status, 0) << update.err;
+  const nlohmann::json fitted = nlohmann::json::parse(update.out);
+  ASSERT_TRUE(fitted.contains("parameters")) << update.out;
+  const nlohmann::json& p = fitted["parameters"];
+  EXPECT_NEAR(p[0]["fitted"].get<double>(), 2.06e11, 0.01 * 2.06e11);
+  EXPECT_NEAR(p[1]["fitted"].get<double>(), 0.015, 0.1 * 0.015);
+}
+
 }  // namespace
 }  // namespace quell
