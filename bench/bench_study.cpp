@@ -2,7 +2,8 @@
 // bundled thesis cases: the case file read once, then run_study — model, BMDC reduction (thesis
 // section 3.6), the Newmark reference comparison (Table 3.6), the controller designed on the
 // reduced model and verified on the full one (chapter 4), the vibration evaluation and the
-// sampled loop with the hardware (chapter 5) — as `quell run` computes them, without the report.
+// sampled loop with the hardware (chapter 5), the identification of a measured record — as `quell
+// run` computes them, without the report.
 // Run from the repository root or with QUELL_SOURCE_DIR set (quell_test/example_paths.hpp).
 #include <benchmark/benchmark.h>
 
@@ -26,5 +27,13 @@ BENCHMARK(BM_RunStudyCantilever)->Unit(benchmark::kMillisecond);
 // the sampled loop with two geared stepper motors.
 void BM_RunStudyFiveDof(benchmark::State& state) { run_case(state, "five_dof/case.yaml"); }
 BENCHMARK(BM_RunStudyFiveDof)->Unit(benchmark::kMillisecond);
+
+// The 2L2JM lab test (examples/identification, thesis chapter 5): the identify: stage on the
+// 120 s, 148 Hz record of ADC counts — the chain's inverse, N4SID of order 8, the stabilization
+// diagram over orders 2..24, MAC against the 10-mode FE model, the FRF overlay.
+void BM_RunStudyIdentification(benchmark::State& state) {
+  run_case(state, "identification/case.yaml");
+}
+BENCHMARK(BM_RunStudyIdentification)->Unit(benchmark::kMillisecond);
 
 }  // namespace
