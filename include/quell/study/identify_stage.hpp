@@ -43,10 +43,12 @@ struct StudyIdentification {
   Vector f_hz, measured_frf, identified_frf, model_frf;
 };
 
-// Reads the records (FileError naming one) and identifies them. Throws InvalidArgument as
-// measured_experiments, n4sid and stabilization_diagram (a record too short for the order:
-// "order N is larger than the data allow"), and for a model_outputs entry or model_input that
-// is not a signal of the case model.
+// Reads the records (FileError naming one), reads their outputs back through the sensor chain
+// when the spec names one (hardware::displacement_of_counts) and identifies them. Throws
+// InvalidArgument as measured_experiments, n4sid and stabilization_diagram (a record too short
+// for the order: "order N is larger than the data allow"), for counts the chain cannot have
+// given ("RECORD: identify.sensor FILE: column 'y', sample K: ..."), and for a model_outputs
+// entry or model_input that is not a signal of the case model.
 StudyIdentification identify_stage(const IdentifySpec& spec, const StudyModel& model,
                                    const ModelSpec& model_spec);
 
