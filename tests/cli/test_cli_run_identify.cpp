@@ -4,6 +4,7 @@
 // seeded white noise from `quell excite --seed 3`), and bad input is one error line with exit 2.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -140,6 +141,53 @@ TEST_F(CliTest, IdentificationExampleFindsTheTrueArmAndUpdatesTheModel) {
   const nlohmann::json& p = fitted["parameters"];
   EXPECT_NEAR(p[0]["fitted"].get<double>(), 2.06e11, 0.01 * 2.06e11);
   EXPECT_NEAR(p[1]["fitted"].get<double>(), 0.015, 0.1 * 0.015);
+}
+
+// Oracle, a second path: `quell ident --sensor-chain` on the example's record of counts gives
+// the singular values and order of the stage's `identify.sensor` (results.json); `quell sensor
+// --record` through a noise-free chain gives, sample by sample, the counts `quell sensor
+// --displacement` gives for that sample; counts the chain cannot give are one line, exit 2.
+TEST_F(CliTest, SensorChainOptionsMatchTheStageAndTheSingleReading) {
+  const std::string example = kSource + "/examples/identification";
+  ASSERT_EQ(quell("run '" + example + "/case.yaml' -o out").status, 0);
+  std::ifstream results(dir_ / "out" / "results.json");
+  const nlohmann::json stage = nlohmann::json::parse(results)["identify"];
+  const CliResult ident = quell("ident '" + example + "/lab_148hz.csv' --inputs a --outputs " +
+                                "tip,hinge --sensor-chain '" + example +
+                                "/chain_148hz.yaml' --detrend mean --order 8 --json");
+  ASSERT_EQ(ident.status, 0) << ident.err;
+  const nlohmann::json direct = nlohmann::json::parse(ident.out);
+  EXPECT_EQ(direct["order"], stage["order"]);
+  EXPECT_EQ(direct["singular_values"], stage["singular_values"]);
+
+  const CliResult quiet = shell_command("sed 's/^  noise_v: .*/  noise_v: 0/' '" + kSource +
+                                        "/examples/sensors/bk4370_arduino.yaml' > quiet.yaml");
+  ASSERT_EQ(quiet.status, 0) << quiet.err;
+  // Three samples on the chain's 148 Hz grid (1/148 and 2/148 s to the last digit), so that
+  // measure's samples are the record's own.
+  file("arm.csv",
+       "t,a,y\n0,1,0.0012\n0.006756756756756757,2,-0.0031\n0.013513513513513514,3,0.00049\n");
+  ASSERT_EQ(quell("sensor quiet.yaml --record arm.csv --column y -o counts.csv").status, 0);
+  std::ifstream counts(dir_ / "counts.csv");
+  std::string header;
+  std::getline(counts, header);
+  EXPECT_EQ(header, "t,a,y");
+  for (const char* d : {"0.0012", "-0.0031", "0.00049"}) {
+    const CliResult one = quell(std::string("sensor quiet.yaml --displacement ") + d + " --json");
+    ASSERT_EQ(one.status, 0) << one.err;
+    std::string row;
+    ASSERT_TRUE(std::getline(counts, row)) << d;
+    const std::string count = row.substr(row.rfind(',') + 1);
+    EXPECT_EQ(std::stod(count), nlohmann::json::parse(one.out)["counts"].get<double>()) << d;
+  }
+  const CliResult bad =
+      quell("ident arm.csv --inputs a --outputs y --sensor-chain quiet.yaml --order 1");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("arm.csv: --sensor-chain quiet.yaml: column 'y', sample 1: expected ADC "
+                         "counts 0..1023, found 0.0012"),
+            std::string::npos)
+      << bad.err;
+  EXPECT_EQ(std::count(bad.err.begin(), bad.err.end(), '\n'), 1) << bad.err;
 }
 
 }  // namespace
