@@ -128,12 +128,17 @@ void stabilization_figure(const StabilizationDiagram& diagram, const fs::path& c
         "set arrow from {0:.17g}, graph 0 to {0:.17g}, graph 1 nohead lc rgb "
         "'#999999' dt 2\n",
         mode.mode.frequency_hz);
+  // The orders' range always, and a frequency range when no order has a pole (a diagram of
+  // real poles only), which gnuplot cannot take from data it does not have.
+  const Eigen::Index last = diagram.orders.empty() ? 1 : diagram.orders.back().order;
+  const std::string ranges =
+      fmt::format("set yrange [0:{}]\n{}", last + 1, poles == 0 ? "set xrange [0:1]\n" : "");
   const std::string file = gnuplot_text(csv.string());
   run_gnuplot(
       svg_terminal() + fmt::format("set output '{}'\n", gnuplot_text(svg.string())) +
       "set datafile separator ','\nset key outside bottom center horizontal\nset grid\n"
       "set xlabel 'frequency [Hz]'\nset ylabel 'model order'\n" +
-      arrows +
+      ranges + arrows +
       fmt::format("plot '{0}' every ::1 using 2:($5 > 0 ? $1 : 1/0) with points pt 7 ps 0.8 lc "
                   "rgb '#1f77b4' title 'stable (frequency, damping, shape)', '{0}' every ::1 "
                   "using 2:($5 == 0 && $4 > 0 ? $1 : 1/0) with points pt 1 lc rgb '#ff7f0e' "

@@ -98,6 +98,30 @@ void expect_rejected(const CliResult& run, const std::string& message, const fs:
   EXPECT_FALSE(fs::exists(out));
 }
 
+// Oracle: a record of a first-order system (one real pole, `quell sim` of it) has no modes at any
+// order: the stage says so (no modes, no pairs) and the report is still drawn (its stabilization
+// diagram empty).
+TEST_F(RunIdentifyTest, ARecordWithoutModesGivesAnEmptyDiagramAndAReport) {
+  file("first.json", R"({"A": [[-5]], "B": [[5]], "C": [[1], [2]], "D": [[0], [0]]})");
+  const CliResult merged =
+      shell_command(QUELL_EXE
+                    " sim first.json --input u.csv -o first_y.csv && cut -d, -f2- first_y.csv | "
+                    "paste -d, u.csv - | sed '1s/.*/t,u,y,r/' > first.csv");
+  ASSERT_EQ(merged.status, 0) << merged.err;
+  write_case(
+      "identify:\n  data: first.csv\n  inputs: [u]\n  outputs: [y, r]\n  order: 1\n  orders: [1, "
+      "2]\n");
+  const CliResult run = quell("run case.yaml -o out");
+  ASSERT_EQ(run.status, 0) << run.err;
+  std::ifstream results(dir_ / "out" / "results.json");
+  const nlohmann::json stage = nlohmann::json::parse(results)["identify"];
+  EXPECT_EQ(stage["order"], 1);
+  EXPECT_TRUE(stage["modes"].empty());
+  EXPECT_TRUE(stage["pairs"].empty());
+  EXPECT_TRUE(stage["stabilization"]["selected"].empty());
+  EXPECT_TRUE(fs::exists(dir_ / "out" / "stabilization.svg"));
+}
+
 TEST_F(RunIdentifyTest, BadInputIsOneErrorLineAndExitTwo) {
   write_case(
       "identify:\n  data: data.csv\n  inputs: [u]\n  outputs: [y, nope]\n  "
