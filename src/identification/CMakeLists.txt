@@ -9,4 +9,5 @@ quell_module(identification
     stabilization_diagram.cpp
     vector_fitting.cpp
     measured_experiments.cpp
+    frequency_response_table.cpp
   DEPENDS quell::lti quell::modal quell::signal)

@@ -15,19 +15,22 @@ std::vector<Figure> figure_list(const study::StudyResult& r) {
                    std::min(kModeShapes, r.model.modes.modes())),
        "model"}};
   if (const auto& id = r.identification) {
+    if (!id->diagram.orders.empty())
+      figures.push_back(
+          {"stabilization.svg",
+           fmt::format("stabilization diagram over model orders {}..{} ({} block rows): "
+                       "the poles of each order and the selected modes (dashed)",
+                       r.spec.identify->min_order, r.spec.identify->max_order,
+                       id->diagram.block_rows),
+           "identify"});
     figures.push_back(
-        {"stabilization.svg",
-         fmt::format("stabilization diagram over model orders {}..{} ({} block rows): "
-                     "the poles of each order and the selected modes (dashed)",
-                     r.spec.identify->min_order, r.spec.identify->max_order,
-                     id->diagram.block_rows),
+        {"identify_frf.svg",
+         fmt::format("frequency response {} → {}: measured (H1), the identified "
+                     "model (order {}) and the case model",
+                     r.spec.identify->inputs.empty() ? std::string("the input")
+                                                     : r.spec.identify->inputs.front(),
+                     r.spec.identify->outputs.front(), id->identified.order),
          "identify"});
-    figures.push_back({"identify_frf.svg",
-                       fmt::format("frequency response {} → {}: measured (H1), the identified "
-                                   "model (order {}) and the case model",
-                                   r.spec.identify->inputs.front(),
-                                   r.spec.identify->outputs.front(), id->identified.order),
-                       "identify"});
   }
   if (r.reduction && r.reduction->gramians) {
     figures.push_back(

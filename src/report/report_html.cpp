@@ -8,6 +8,7 @@
 #include <fmt/ranges.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -207,7 +208,8 @@ std::string identify_section(const StudyResult& r) {
       "<h2 id=\"identify\">Identification of the measured records</h2>\n<p>{} of {} record(s) "
       "({} samples at Ts = {} s; inputs {}; outputs {}): order {}; {} mode(s) selected by the "
       "stabilization diagram.</p>\n",
-      spec.method == SubspaceMethod::moesp ? "MOESP" : "N4SID", spec.data.size(), id.samples,
+      std::array{"N4SID", "MOESP", "vector fitting"}[std::size_t(spec.method)],
+      spec.method == study::IdentifySpec::Method::vf ? 1 : spec.data.size(), id.samples,
       number(id.Ts), joined(spec.inputs), joined(spec.outputs), id.identified.order,
       id.diagram.selected.size());
   html +=

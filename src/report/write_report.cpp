@@ -203,7 +203,8 @@ void identification_files(const StudyResult& r, const fs::path& dir) {
   write_model(id.identified.model, dir / "identified.mat");
   if (!id.pairs.empty())
     write_text_atomically(dir / "update_targets.yaml", update_targets(id, r.spec.file));
-  stabilization_figure(id.diagram, dir / "stabilization.csv", dir / "stabilization.svg");
+  if (!id.diagram.orders.empty())
+    stabilization_figure(id.diagram, dir / "stabilization.csv", dir / "stabilization.svg");
   line_figure(id.f_hz,
               {{"measured (H1)", id.measured_frf},
                {"identified model", id.identified_frf},

@@ -498,20 +498,30 @@ void read_identify_handling(const YamlReader& r, const YAML::Node& n, RecordHand
 
 IdentifySpec read_identify(const YamlReader& r, const YAML::Node& n, const fs::path& base,
                            const StudySpec& c) {
-  r.only_keys(n, "identify",
-              {"data", "inputs", "outputs", "method", "order", "orders", "block_rows", "resample",
-               "detrend", "decimate", "sensor", "model_outputs", "model_input"});
-  IdentifySpec id{.data = records(r, r.required(n, "data", "identify"), base),
-                  .inputs = strings(r, r.required(n, "inputs", "identify"), "identify.inputs"),
-                  .outputs = strings(r, r.required(n, "outputs", "identify"), "identify.outputs")};
-  if (n["method"])
-    id.method = one_of(r, n["method"], "identify.method", {"n4sid", "moesp"},
-                       "an identification method") == "moesp"
-                    ? SubspaceMethod::moesp
-                    : SubspaceMethod::n4sid;
-  read_identify_orders(r, n, id);
-  read_identify_handling(r, n, id.handling);
-  if (n["sensor"]) id.sensor = resolved(r, n["sensor"], "identify.sensor", base);
+  const std::vector<std::string> methods{"n4sid", "moesp", "vf"};
+  const std::string method =
+      n["method"] ? one_of(r, n["method"], "identify.method", methods, "an identification method")
+                  : "n4sid";
+  IdentifySpec id{.method = IdentifySpec::Method(std::find(methods.begin(), methods.end(), method) -
+                                                 methods.begin())};
+  if (id.method == IdentifySpec::Method::vf) {
+    r.only_keys(n, "identify",
+                {"frf", "fs", "outputs", "method", "order", "model_outputs", "model_input"});
+    id.frf = resolved(r, r.required(n, "frf", "identify"), "identify.frf", base);
+    id.fs = r.positive(r.required(n, "fs", "identify"), "identify.fs");
+    id.outputs = strings(r, r.required(n, "outputs", "identify"), "identify.outputs");
+    id.order = whole(r, r.required(n, "order", "identify"), "identify.order");
+  } else {
+    r.only_keys(n, "identify",
+                {"data", "inputs", "outputs", "method", "order", "orders", "block_rows", "resample",
+                 "detrend", "decimate", "sensor", "model_outputs", "model_input"});
+    id.data = records(r, r.required(n, "data", "identify"), base);
+    id.inputs = strings(r, r.required(n, "inputs", "identify"), "identify.inputs");
+    id.outputs = strings(r, r.required(n, "outputs", "identify"), "identify.outputs");
+    read_identify_orders(r, n, id);
+    read_identify_handling(r, n, id.handling);
+    if (n["sensor"]) id.sensor = resolved(r, n["sensor"], "identify.sensor", base);
+  }
   if (n["model_outputs"]) (void)strings(r, n["model_outputs"], "identify.model_outputs");
   const YAML::Node sensors = n["model_outputs"] ? n["model_outputs"] : n["outputs"];
   for (std::size_t k = 0; k < sensors.size(); ++k) {

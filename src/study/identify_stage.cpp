@@ -15,6 +15,9 @@
 #include "quell/analysis/freqresp.hpp"
 #include "quell/base/error.hpp"
 #include "quell/hardware/sensor_file.hpp"
+#include "quell/identification/frequency_response_table.hpp"
+#include "quell/identification/vector_fitting.hpp"
+#include "quell/io/csv.hpp"
 #include "quell/io/time_series_file.hpp"
 #include "quell/modal/modal_assurance.hpp"
 #include "quell/signal/welch.hpp"
@@ -109,16 +112,9 @@ void correlate(StudyIdentification& r) {
   }
 }
 
-// |H| from the first input to the first output: measured (H1 of the first experiment),
-// identified and case model, on the H1 grid strictly inside (0, Nyquist).
-void frequency_responses(const IdentifySpec& spec, const StudyModel& model,
-                         const MeasuredExperiments& data, StudyIdentification& r) {
-  const TransferEstimate h1 = tfestimate(data.u[0].col(0), data.y[0].col(0), {.fs = 1.0 / data.Ts});
-  std::vector<Index> inside;
-  for (Index k = 0; k < h1.f.size(); ++k)
-    if (h1.f(k) > 0.0 && h1.f(k) < 0.5 / data.Ts) inside.push_back(k);
-  r.f_hz = h1.f(inside);
-  r.measured_frf = h1.h(inside).cwiseAbs();
+// |H| from the first input to the first output of the identified and the case model at r.f_hz
+// (the measured one is there already).
+void model_responses(const IdentifySpec& spec, const StudyModel& model, StudyIdentification& r) {
   const Vector w = 2.0 * std::numbers::pi * r.f_hz;
   const StateSpace& full = model.full.sys;
   const std::string input =
@@ -155,35 +151,80 @@ std::vector<TimeSeries> displacements(const IdentifySpec& spec,
   return converted;
 }
 
-}  // namespace
+// The measured |H| from the first input to the first output: H1 of the first experiment
+// (tfestimate, MATLAB's defaults) strictly inside (0, Nyquist).
+void measured_response(const MeasuredExperiments& data, StudyIdentification& r) {
+  const TransferEstimate h1 = tfestimate(data.u[0].col(0), data.y[0].col(0), {.fs = 1.0 / data.Ts});
+  std::vector<Index> inside;
+  for (Index k = 0; k < h1.f.size(); ++k)
+    if (h1.f(k) > 0.0 && h1.f(k) < 0.5 / data.Ts) inside.push_back(k);
+  r.f_hz = h1.f(inside);
+  r.measured_frf = h1.h(inside).cwiseAbs();
+}
 
-StudyIdentification identify_stage(const IdentifySpec& spec, const StudyModel& model,
-                                   const ModelSpec& model_spec) {
-  std::vector<TimeSeries> records;
-  for (const std::string& path : spec.data) records.push_back(read_time_series(path));
-  if (!spec.sensor.empty()) records = displacements(spec, records);
-  const MeasuredExperiments data = measured_experiments(records, spec.data,
-                                                        {.inputs = spec.inputs,
-                                                         .outputs = spec.outputs,
-                                                         .inputs_field = "identify.inputs",
-                                                         .outputs_field = "identify.outputs"},
-                                                        spec.handling);
+// n4sid or MOESP of the records at the order, and the diagram over the orders.
+StudyIdentification subspace_identification(const IdentifySpec& spec,
+                                            const MeasuredExperiments& data) {
+  const SubspaceMethod method =
+      spec.method == IdentifySpec::Method::moesp ? SubspaceMethod::moesp : SubspaceMethod::n4sid;
   Index samples = 0;
   for (const Matrix& y : data.y) samples += y.rows();
   IdentifiedModel identified =
       n4sid(data.u, data.y, data.Ts,
-            {.method = spec.method, .order = spec.order, .block_rows = spec.block_rows});
+            {.method = method, .order = spec.order, .block_rows = spec.block_rows});
   std::vector<IdentifiedMode> modes = modal_parameters(identified.model);
   StudyIdentification r{
       .Ts = data.Ts,
       .samples = samples,
       .identified = std::move(identified),
       .diagram = stabilization_diagram(data.u, data.y, data.Ts, spec.min_order, spec.max_order,
-                                       {.method = spec.method, .block_rows = spec.block_rows}),
+                                       {.method = method, .block_rows = spec.block_rows}),
       .modes = std::move(modes)};
+  measured_response(data, r);
+  return r;
+}
+
+// Vector fitting of the table up to the Nyquist frequency (a discrete model at Ts = 1/fs, so
+// that the modes follow as from the sampled records), no stabilization diagram; the measured |H|
+// is the table's first output.
+StudyIdentification fitted_identification(const IdentifySpec& spec) {
+  const MeasuredFrequencyResponse frf = frequency_response_table(
+      read_csv(spec.frf, "f"), spec.outputs, 0.0, 0.5 * spec.fs, "identify.outputs", spec.frf);
+  const VectorFittingResult fit =
+      vector_fitting(frf.w, frf.response, {.order = spec.order, .Ts = 1.0 / spec.fs});
+  std::vector<IdentifiedMode> modes = modal_parameters(fit.model);
+  StudyIdentification r{
+      .Ts = 1.0 / spec.fs,
+      .samples = frf.w.size(),
+      .identified = {.model = fit.model, .singular_values = Vector(), .order = spec.order},
+      .diagram = {},
+      .modes = std::move(modes)};
+  r.f_hz = frf.w / (2.0 * std::numbers::pi);
+  r.measured_frf.resize(frf.w.size());
+  for (Index k = 0; k < frf.w.size(); ++k)
+    r.measured_frf(k) = std::abs(frf.response[std::size_t(k)](0));
+  return r;
+}
+
+}  // namespace
+
+StudyIdentification identify_stage(const IdentifySpec& spec, const StudyModel& model,
+                                   const ModelSpec& model_spec) {
+  StudyIdentification r = [&] {
+    if (spec.method == IdentifySpec::Method::vf) return fitted_identification(spec);
+    std::vector<TimeSeries> records;
+    for (const std::string& path : spec.data) records.push_back(read_time_series(path));
+    if (!spec.sensor.empty()) records = displacements(spec, records);
+    return subspace_identification(spec, measured_experiments(records, spec.data,
+                                                              {.inputs = spec.inputs,
+                                                               .outputs = spec.outputs,
+                                                               .inputs_field = "identify.inputs",
+                                                               .outputs_field = "identify.outputs"},
+                                                              spec.handling));
+  }();
   model_modes(spec, model, model_spec, r);
   correlate(r);
-  frequency_responses(spec, model, data, r);
+  model_responses(spec, model, r);
   return r;
 }
 

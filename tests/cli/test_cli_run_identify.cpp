@@ -122,6 +122,33 @@ TEST_F(RunIdentifyTest, ARecordWithoutModesGivesAnEmptyDiagramAndAReport) {
   EXPECT_TRUE(fs::exists(dir_ / "out" / "stabilization.svg"));
 }
 
+// Oracle, a second path: method vf on the H1 table of the record (`quell tfestimate`) gives the
+// modes `quell fitfrf --fs --json` gives for the same table and order.
+TEST_F(RunIdentifyTest, VectorFittingStageHoldsTheNumbersOfFitfrf) {
+  const CliResult table = shell_command(
+      "cut -d, -f1,2 data.csv > in.csv && cut -d, -f1,3,4 data.csv > out.csv && " QUELL_EXE
+      " tfestimate in.csv out.csv --fs 500 --nperseg 1000 -o frf.csv");
+  ASSERT_EQ(table.status, 0) << table.err;
+  write_case("identify:\n  method: vf\n  frf: frf.csv\n  fs: 500\n  outputs: [y, r]\n  order: 6\n");
+  const CliResult run = quell("run case.yaml -o out");
+  ASSERT_EQ(run.status, 0) << run.err;
+  std::ifstream results(dir_ / "out" / "results.json");
+  const nlohmann::json stage = nlohmann::json::parse(results)["identify"];
+  EXPECT_EQ(stage["method"], "vf");
+  EXPECT_TRUE(stage["stabilization"]["orders"].empty());
+  const nlohmann::json fit =
+      json_of(quell("fitfrf frf.csv --order 6 --fs 500 --outputs y,r --json"));
+  ASSERT_EQ(stage["modes"].size(), fit["modes"].size());
+  for (std::size_t k = 0; k < fit["modes"].size(); ++k) {
+    const double f = fit["modes"][k]["frequency_hz"].get<double>();
+    EXPECT_NEAR(stage["modes"][k]["frequency_hz"].get<double>(), f, kSameMode * f) << k;
+    EXPECT_NEAR(stage["modes"][k]["damping"].get<double>(),
+                fit["modes"][k]["damping"].get<double>(), kSameMode)
+        << k;
+  }
+  EXPECT_FALSE(fs::exists(dir_ / "out" / "stabilization.svg"));
+}
+
 TEST_F(RunIdentifyTest, BadInputIsOneErrorLineAndExitTwo) {
   write_case(
       "identify:\n  data: data.csv\n  inputs: [u]\n  outputs: [y, nope]\n  "

@@ -385,6 +385,36 @@ TEST_F(IdentifyStage, StabilizationDiagramSelectsTheCaseModelsModes) {
   }
 }
 
+// Oracle: method vf on the exact frequency response of the zoh model (the table quell
+// tfestimate would give without noise: f, y_re, y_im, r_re, r_im at 400 frequencies up to the
+// Nyquist frequency) fits the case model's three modes (issue 22's noise-free 1e-8, as
+// test_vector_fitting), with no stabilization diagram and MAC 1 at the two sensors.
+TEST_F(IdentifyStage, VectorFittingOfAnExactFrequencyResponseTable) {
+  const Vector f = Vector::LinSpaced(400, 1.0, 249.0);
+  const FrequencyResponse h = freqresp(discrete, 2.0 * std::numbers::pi * f);
+  Matrix table(f.size(), 5);
+  for (Eigen::Index k = 0; k < f.size(); ++k) {
+    const ComplexMatrix& g = h.response[std::size_t(k)];
+    table.row(k) << f(k), g(0, 0).real(), g(0, 0).imag(), g(1, 0).real(), g(1, 0).imag();
+  }
+  write_csv(dir / "frf.csv", {"f", "y_re", "y_im", "r_re", "r_im"}, table);
+  const StudyResult r =
+      run("identify:\n  method: vf\n  frf: frf.csv\n  fs: 500\n  outputs: [y, r]\n  order: 6\n");
+  ASSERT_TRUE(r.identification);
+  const StudyIdentification& id = *r.identification;
+  EXPECT_TRUE(id.diagram.orders.empty());
+  EXPECT_DOUBLE_EQ(id.Ts, kTs);
+  ASSERT_EQ(id.modes.size(), 3u);
+  ASSERT_EQ(id.pairs.size(), 3u);
+  for (std::size_t k = 0; k < 3; ++k) {
+    SCOPED_TRACE(k);
+    EXPECT_NEAR(id.modes[k].frequency_hz, truth(Eigen::Index(k)),
+                kNoiseFree * truth(Eigen::Index(k)));
+    EXPECT_NEAR(id.modes[k].damping, 0.02, kNoiseFree);
+    EXPECT_GT(id.pairs[k].mac, 1.0 - kSameShape);
+  }
+}
+
 // Oracle: the messages of bad input — a record too short for the order (n4sid's), a column the
 // record lacks (named with the field), an output the case model lacks (at its line and column).
 TEST_F(IdentifyStage, BadInputIsOneMessageNamingIt) {
