@@ -95,23 +95,6 @@ struct EraCommandOptions {
   bool json = false;
 };
 
-// The record's samples as Markov parameters: row k is h_k, its columns the outputs for input 1,
-// then for input 2, and so on. A free decay y_k = C A^k x0 (one group of columns per initial
-// state) is h_{k+1} = C A^k B with B = x0: its rows follow h_0 = 0.
-std::vector<Matrix> markov_of(const TimeSeries& record, Eigen::Index inputs, bool free_decay,
-                              const std::string& path) {
-  const Eigen::Index columns = record.values().cols();
-  require(columns % inputs == 0,
-          "{}: {} response columns do not split into --inputs {} equal groups (one per input)",
-          path, columns, inputs);
-  const Eigen::Index outputs = columns / inputs;
-  std::vector<Matrix> markov;
-  if (free_decay) markov.push_back(Matrix::Zero(outputs, inputs));
-  for (Eigen::Index k = 0; k < record.values().rows(); ++k)
-    markov.push_back(record.values().row(k).reshaped(outputs, inputs));
-  return markov;
-}
-
 // The record's step; the identified models are discrete at it.
 double sample_time(const TimeSeries& record, const std::string& path) {
   require(record.is_uniform(), "{}: expected uniform samples (at least 2)", path);
@@ -146,7 +129,10 @@ SubspaceMethod method_of(const std::string& name) {
 
 void run_era(const EraCommandOptions& options) {
   const TimeSeries record = read_time_series(options.response);
-  const EraResult r = era(markov_of(record, options.inputs, options.free_decay, options.response),
+  require(record.values().cols() % options.inputs == 0,
+          "{}: {} response columns do not split into --inputs {} equal groups (one per input)",
+          options.response, record.values().cols(), options.inputs);
+  const EraResult r = era(markov_parameters(record.values(), options.inputs, options.free_decay),
                           sample_time(record, options.response), options.era);
   report(r.model, r.singular_values, r.order, options.output, options.json);
 }

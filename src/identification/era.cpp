@@ -72,4 +72,17 @@ EraResult era(const std::vector<Matrix>& markov, double Ts, const EraOptions& op
   return {StateSpace(A, B, C, markov[0], Ts), sigma, n};
 }
 
+std::vector<Matrix> markov_parameters(const Matrix& response, Eigen::Index inputs,
+                                      bool free_decay) {
+  require(inputs >= 1 && response.cols() % inputs == 0,
+          "{} response columns do not split into {} equal groups (one per input)", response.cols(),
+          inputs);
+  const Eigen::Index outputs = response.cols() / inputs;
+  std::vector<Matrix> markov;
+  if (free_decay) markov.push_back(Matrix::Zero(outputs, inputs));
+  for (Eigen::Index k = 0; k < response.rows(); ++k)
+    markov.push_back(response.row(k).reshaped(outputs, inputs));
+  return markov;
+}
+
 }  // namespace quell

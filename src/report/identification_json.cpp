@@ -52,7 +52,7 @@ json identification_json(const study::StudyIdentification& id, const study::Iden
                      {"mac", json_number(p.mac)}});
   for (Eigen::Index i = 0; i < id.mac.rows(); ++i)
     mac.push_back(json_vector(id.mac.row(i).transpose()));
-  constexpr const char* kMethods[] = {"n4sid", "moesp", "vf"};
+  constexpr const char* kMethods[] = {"n4sid", "moesp", "vf", "era"};
   return {{"method", kMethods[int(spec.method)]},
           {"Ts", json_number(id.Ts)},
           {"samples", id.samples},

@@ -208,10 +208,9 @@ std::string identify_section(const StudyResult& r) {
       "<h2 id=\"identify\">Identification of the measured records</h2>\n<p>{} of {} record(s) "
       "({} samples at Ts = {} s; inputs {}; outputs {}): order {}; {} mode(s) selected by the "
       "stabilization diagram.</p>\n",
-      std::array{"N4SID", "MOESP", "vector fitting"}[std::size_t(spec.method)],
-      spec.method == study::IdentifySpec::Method::vf ? 1 : spec.data.size(), id.samples,
-      number(id.Ts), joined(spec.inputs), joined(spec.outputs), id.identified.order,
-      id.diagram.selected.size());
+      std::array{"N4SID", "MOESP", "vector fitting", "ERA"}[std::size_t(spec.method)],
+      std::max<std::size_t>(spec.data.size(), 1), id.samples, number(id.Ts), joined(spec.inputs),
+      joined(spec.outputs), id.identified.order, id.diagram.selected.size());
   html +=
       "<table><tr><th>identified mode</th><th>frequency [Hz]</th><th>damping</th><th>model "
       "mode</th><th>model frequency [Hz]</th><th>model damping</th><th>frequency "

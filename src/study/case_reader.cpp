@@ -498,7 +498,7 @@ void read_identify_handling(const YamlReader& r, const YAML::Node& n, RecordHand
 
 IdentifySpec read_identify(const YamlReader& r, const YAML::Node& n, const fs::path& base,
                            const StudySpec& c) {
-  const std::vector<std::string> methods{"n4sid", "moesp", "vf"};
+  const std::vector<std::string> methods{"n4sid", "moesp", "vf", "era"};
   const std::string method =
       n["method"] ? one_of(r, n["method"], "identify.method", methods, "an identification method")
                   : "n4sid";
@@ -511,6 +511,14 @@ IdentifySpec read_identify(const YamlReader& r, const YAML::Node& n, const fs::p
     id.fs = r.positive(r.required(n, "fs", "identify"), "identify.fs");
     id.outputs = strings(r, r.required(n, "outputs", "identify"), "identify.outputs");
     id.order = whole(r, r.required(n, "order", "identify"), "identify.order");
+  } else if (id.method == IdentifySpec::Method::era) {
+    r.only_keys(
+        n, "identify",
+        {"data", "outputs", "method", "order", "free_decay", "model_outputs", "model_input"});
+    id.data = {resolved(r, r.required(n, "data", "identify"), "identify.data", base)};
+    id.outputs = strings(r, r.required(n, "outputs", "identify"), "identify.outputs");
+    if (n["order"]) id.order = whole(r, n["order"], "identify.order");
+    if (n["free_decay"]) id.free_decay = r.boolean(n["free_decay"], "identify.free_decay");
   } else {
     r.only_keys(n, "identify",
                 {"data", "inputs", "outputs", "method", "order", "orders", "block_rows", "resample",

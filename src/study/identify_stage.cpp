@@ -10,11 +10,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <numbers>
 
 #include "quell/analysis/freqresp.hpp"
 #include "quell/base/error.hpp"
 #include "quell/hardware/sensor_file.hpp"
+#include "quell/identification/era.hpp"
 #include "quell/identification/frequency_response_table.hpp"
 #include "quell/identification/vector_fitting.hpp"
 #include "quell/io/csv.hpp"
@@ -206,12 +208,45 @@ StudyIdentification fitted_identification(const IdentifySpec& spec) {
   return r;
 }
 
+// The eigensystem realization of the record's outputs (an impulse response of one input, or a
+// free decay), order as given or ERA's automatic one; the measured |H| is the discrete Fourier
+// transform Σ h_k e^{−jωkTs} of the first output's Markov parameters on the tfestimate-like grid
+// of 256 frequencies strictly inside (0, Nyquist).
+StudyIdentification realized_identification(const IdentifySpec& spec) {
+  const std::string& path = spec.data.front();
+  const TimeSeries record = read_time_series(path);
+  require(record.is_uniform(), "{}: expected uniform samples (at least 2)", path);
+  const double Ts = record.sample_time();
+  const std::vector<Matrix> markov = markov_parameters(
+      named_columns(record, spec.outputs, "identify.outputs", path), 1, spec.free_decay);
+  EraResult realized = era(markov, Ts, {.order = spec.order});
+  std::vector<IdentifiedMode> modes = modal_parameters(realized.model);
+  StudyIdentification r{.Ts = Ts,
+                        .samples = record.samples(),
+                        .identified = {.model = std::move(realized.model),
+                                       .singular_values = std::move(realized.singular_values),
+                                       .order = realized.order},
+                        .diagram = {},
+                        .modes = std::move(modes)};
+  constexpr Index kGrid = 256;
+  r.f_hz = Vector::LinSpaced(kGrid + 2, 0.0, 0.5 / Ts).segment(1, kGrid);
+  r.measured_frf.resize(kGrid);
+  for (Index i = 0; i < kGrid; ++i) {
+    Complex h = 0.0;
+    for (std::size_t k = 0; k < markov.size(); ++k)
+      h += markov[k](0, 0) * std::polar(1.0, -2.0 * std::numbers::pi * r.f_hz(i) * Ts * double(k));
+    r.measured_frf(i) = std::abs(h);
+  }
+  return r;
+}
+
 }  // namespace
 
 StudyIdentification identify_stage(const IdentifySpec& spec, const StudyModel& model,
                                    const ModelSpec& model_spec) {
   StudyIdentification r = [&] {
     if (spec.method == IdentifySpec::Method::vf) return fitted_identification(spec);
+    if (spec.method == IdentifySpec::Method::era) return realized_identification(spec);
     std::vector<TimeSeries> records;
     for (const std::string& path : spec.data) records.push_back(read_time_series(path));
     if (!spec.sensor.empty()) records = displacements(spec, records);

@@ -415,6 +415,34 @@ TEST_F(IdentifyStage, VectorFittingOfAnExactFrequencyResponseTable) {
   }
 }
 
+// Oracle: method era on the exact impulse response of the zoh model (h_0 = D, h_k = C A^{k−1} B,
+// 300 samples at tip_disp and rot_L6, the record a hammer test gives without noise) realizes the
+// case model's three modes (ERA is exact to rounding for noise-free parameters: 1e-8).
+TEST_F(IdentifyStage, EraOfAnExactImpulseResponseRecord) {
+  constexpr Eigen::Index kPulses = 300;
+  Matrix rows(kPulses, 3);
+  Vector x = discrete.B().col(0);
+  rows.row(0) << 0.0, discrete.D().col(0).transpose();
+  for (Eigen::Index k = 1; k < kPulses; ++k) {
+    rows.row(k) << kTs * double(k), (discrete.C() * x).transpose();
+    x = discrete.A() * x;
+  }
+  write_csv(dir / "impulse.csv", {"t", "y", "r"}, rows);
+  const StudyResult r =
+      run("identify:\n  method: era\n  data: impulse.csv\n  outputs: [y, r]\n  order: 6\n");
+  ASSERT_TRUE(r.identification);
+  const StudyIdentification& id = *r.identification;
+  EXPECT_EQ(id.identified.order, 6);
+  ASSERT_EQ(id.modes.size(), 3u);
+  for (std::size_t k = 0; k < 3; ++k) {
+    SCOPED_TRACE(k);
+    EXPECT_NEAR(id.modes[k].frequency_hz, truth(Eigen::Index(k)),
+                kNoiseFree * truth(Eigen::Index(k)));
+    EXPECT_NEAR(id.modes[k].damping, 0.02, kNoiseFree);
+    EXPECT_GT(id.pairs[k].mac, 1.0 - kSameShape);
+  }
+}
+
 // Oracle: the messages of bad input — a record too short for the order (n4sid's), a column the
 // record lacks (named with the field), an output the case model lacks (at its line and column).
 TEST_F(IdentifyStage, BadInputIsOneMessageNamingIt) {

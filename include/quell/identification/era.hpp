@@ -35,4 +35,11 @@ struct EraResult {
 // above zero.
 EraResult era(const std::vector<Matrix>& markov, double Ts, const EraOptions& options = {});
 
+// The Markov parameters of a sampled response: row k of `response` (samples × p·m) is h_k, its
+// columns the p outputs for input 1, then for input 2, and so on. A free decay y_k = C A^k x0
+// (one group of p columns per initial state) is h_{k+1} = C A^k B with B = x0: its rows follow
+// h_0 = 0 (`free_decay`). Throws InvalidArgument when the columns do not split into `inputs`
+// (≥ 1) equal groups ("N response columns do not split into M equal groups (one per input)").
+std::vector<Matrix> markov_parameters(const Matrix& response, Eigen::Index inputs, bool free_decay);
+
 }  // namespace quell

@@ -133,14 +133,16 @@ struct HardwareSpec {
 // orders (quell modes), and the identified modes against the case model's at the sensors.
 struct IdentifySpec {
   // n4sid, moesp: subspace identification of time records; vf: vector fitting of a measured
-  // frequency response table (quell fitfrf), when the time series are not kept.
-  enum class Method { n4sid, moesp, vf };
+  // frequency response table (quell fitfrf), when the time series are not kept; era: the
+  // eigensystem realization of one impulse-response or free-decay record (quell era).
+  enum class Method { n4sid, moesp, vf, era };
   std::vector<std::string> data;             // the records (CSV: t, named columns): experiments
   std::vector<std::string> inputs, outputs;  // their input and output columns (vf: the NAMEs)
   Method method = Method::n4sid;
-  std::string frf;         // vf: the table (f in Hz, then NAME_re, NAME_im per output)
-  double fs = 0.0;         // vf: the measurement's sample rate, Hz: a discrete model at Ts = 1/fs
-  Eigen::Index order = 0;  // states of the model; 0: auto (the largest singular value gap; not vf)
+  std::string frf;          // vf: the table (f in Hz, then NAME_re, NAME_im per output)
+  double fs = 0.0;          // vf: the measurement's sample rate, Hz: a discrete model at Ts = 1/fs
+  bool free_decay = false;  // era: the record is a free decay y_k = C A^k x0, not h_k
+  Eigen::Index order = 0;   // states of the model; 0: auto (the largest singular value gap; not vf)
   Eigen::Index min_order = 2;   // the stabilization diagram's orders
   Eigen::Index max_order = 20;  //
   Eigen::Index block_rows = 0;  // 0: n4sid's default (those of max_order for the diagram)
