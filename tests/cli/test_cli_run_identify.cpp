@@ -149,6 +149,27 @@ TEST_F(RunIdentifyTest, VectorFittingStageHoldsTheNumbersOfFitfrf) {
   EXPECT_FALSE(fs::exists(dir_ / "out" / "stabilization.svg"));
 }
 
+// Oracle, a second path: method era on a free decay (`quell initial` of the plant) gives the
+// singular values and order `quell era --free-decay --json` gives for the same record.
+TEST_F(RunIdentifyTest, EraStageHoldsTheNumbersOfEra) {
+  const CliResult decay =
+      shell_command(QUELL_EXE " c2d plant.json --ts 0.002 -o plant_d.json && " QUELL_EXE
+                              " initial plant_d.json --x0 1,0,1,0,1,0 --tfinal 0.6 -o decay.csv");
+  ASSERT_EQ(decay.status, 0) << decay.err;
+  write_case(
+      "identify:\n  method: era\n  data: decay.csv\n  outputs: [y, r]\n  free_decay: true\n  "
+      "order: 6\n");
+  const CliResult run = quell("run case.yaml -o out");
+  ASSERT_EQ(run.status, 0) << run.err;
+  std::ifstream results(dir_ / "out" / "results.json");
+  const nlohmann::json stage = nlohmann::json::parse(results)["identify"];
+  const nlohmann::json era = json_of(quell("era decay.csv --free-decay --order 6 --json"));
+  EXPECT_EQ(stage["method"], "era");
+  EXPECT_EQ(stage["order"], era["order"]);
+  EXPECT_EQ(stage["singular_values"], era["singular_values"]);
+  EXPECT_EQ(stage["modes"].size(), 3u);
+}
+
 TEST_F(RunIdentifyTest, BadInputIsOneErrorLineAndExitTwo) {
   write_case(
       "identify:\n  data: data.csv\n  inputs: [u]\n  outputs: [y, nope]\n  "
