@@ -1,8 +1,10 @@
 // The identification stage of a study (docs/case-file.md `identify:`): the measured records
-// identified as `quell ident` does (N4SID or MOESP at an order or the automatic one), the
-// stabilization diagram as `quell modes` draws it, and the identified modes against the case
-// model's at the sensor DOFs — frequencies, damping, MAC — with the frequency responses of the
-// identified model, the case model and the measurement (H1) side by side.
+// identified as `quell ident` does (N4SID or MOESP at an order or the automatic one) with the
+// stabilization diagram as `quell modes` draws it — or a frequency response table fitted as
+// `quell fitfrf` does (vf), or an impulse or free-decay record realized as `quell era` does —
+// and the identified modes against the case model's at the sensor DOFs — frequencies, damping,
+// MAC — with the frequency responses of the identified model, the case model and the
+// measurement side by side.
 #pragma once
 
 #include <vector>
@@ -37,9 +39,10 @@ struct StudyIdentification {
   Matrix model_shapes;
   Matrix mac;  // identified modes × compared model modes (modal_assurance of the shapes)
   std::vector<ModePairing> pairs;  // one per identified mode (none without model modes)
-  // The frequency responses from the first input to the first output on the H1 estimate's grid
-  // (0 < f < the Nyquist frequency): measured (tfestimate of the first experiment), identified
-  // model, case model (its model_input to model_outputs[0]); magnitudes.
+  // The frequency responses from the first input to the first output, 0 < f < the Nyquist
+  // frequency: measured (n4sid, moesp: tfestimate's H1 of the first experiment on its grid; vf:
+  // the table; era: the DFT of the record on 256 frequencies), identified model, case model (its
+  // model_input to model_outputs[0]); magnitudes.
   Vector f_hz, measured_frf, identified_frf, model_frf;
 };
 
