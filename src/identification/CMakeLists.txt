@@ -8,4 +8,6 @@ quell_module(identification
     modal_parameters.cpp
     stabilization_diagram.cpp
     vector_fitting.cpp
-  DEPENDS quell::lti quell::modal)
+    measured_experiments.cpp
+    frequency_response_table.cpp
+  DEPENDS quell::lti quell::modal quell::signal)
