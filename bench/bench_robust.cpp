@@ -92,8 +92,8 @@ void BM_WcgainChain(benchmark::State& state) {
 BENCHMARK(BM_WcgainChain)->Arg(3)->Arg(10)->Unit(benchmark::kMillisecond);
 
 // The 2L2JM design model (4 modes, 8 states) of quell_test/two_link_uncertain.hpp, D scales of
-// order 4 fitted on 0.1–1e4 rad/s (the default grid, from 1e-3 rad/s, leaves only constant
-// scales: docs/robust.md).
+// order 4 fitted on 0.1–1e4 rad/s (P's default_frequencies, from 1e-3 rad/s, left only constant
+// scales; musyn's own default grid, musyn_frequencies, does not: docs/robust.md).
 void BM_MusynTwoLink(benchmark::State& state) {
   const quell::StateSpace P = quell::testing::two_link_performance_plant(4);
   const BlockStructure blocks = quell::parse_block_structure(quell::testing::kTwoLinkBlocks);
@@ -110,5 +110,23 @@ void BM_MusynTwoLink(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_MusynTwoLink)->Unit(benchmark::kSecond)->Iterations(1);
+
+// The μ design of docs/robust.md: the 8-mode (16-state) design model with today's roll-off Wu
+// on the torques (two_link_roll_off_plant), D scales of order 4 on 0.1–1e4 rad/s (as the test).
+void BM_MusynTwoLinkRollOff(benchmark::State& state) {
+  const quell::StateSpace P = quell::testing::two_link_roll_off_plant(8);
+  const BlockStructure blocks = quell::parse_block_structure(quell::testing::kTwoLinkBlocks);
+  for (auto _ : state) {
+    const quell::MusynResult r = quell::musyn(
+        P, blocks, 3, 2, {.frequencies = quell::logspace_frequencies(0.1, 1e4, 100), .order = 4});
+    benchmark::DoNotOptimize(r.peak_mu);
+    state.counters["iterations"] = double(r.history.size());
+    state.counters["mu_first"] = r.history.front().peak_mu;
+    state.counters["mu_best"] = r.peak_mu;
+    state.counters["controller_states"] = double(r.K.nx());
+    state.SetLabel(std::string(quell::to_string(r.stop)) + " " + r.stop_message);
+  }
+}
+BENCHMARK(BM_MusynTwoLinkRollOff)->Unit(benchmark::kSecond)->Iterations(1);
 
 }  // namespace

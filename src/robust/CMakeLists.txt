@@ -15,5 +15,6 @@ quell_module(robust
     worst_parameters.cpp
     wcgain.cpp
     musyn.cpp
+    musyn_frequencies.cpp
     monte_carlo.cpp
   DEPENDS quell::analysis quell::control)

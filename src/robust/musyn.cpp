@@ -22,7 +22,6 @@ namespace {
 
 using Index = Eigen::Index;
 
-constexpr Index kMusynGridPoints = 100;
 // A scale's magnitude relative to the last one is kept within [1e-8, 1e8]: where a block's rows
 // and columns of N vanish, AB13MD's D for it is arbitrary (0 or huge), and SB10YD needs finite
 // positive data; beyond this range the scaled plant would lose ~8 digits in hinfsyn anyway.
@@ -104,8 +103,8 @@ struct Scale {
 };
 
 // A fitted scale's poles and zeros must decay at least as fast as a tenth of the grid's lowest
-// positive frequency (the default grid starts two decades below the plant's slowest pole): slower
-// ones are not in the data, and one near the origin (a scale rising like 1/ω toward DC, as a
+// positive frequency (the default grid starts a decade below the plant's slowest flexible mode):
+// slower ones are not in the data, and one near the origin (a scale rising like 1/ω toward DC, as a
 // rigid mode's channel gives) becomes unstable, hence unstabilizable from u, under hinfsyn's
 // shift of the axis (measured on the 2L2JM, bench_robust.cpp: a pole at ~0 and the shift 2e-5).
 // Such a fit is repeated with the order lowered, down to a constant.
@@ -212,8 +211,7 @@ MusynIteration iteration(const Design& d) {
 MusynResult musyn(const StateSpace& P, const BlockStructure& blocks, Index nmeas, Index ncon,
                   const MusynOptions& options) {
   require_inputs(P, blocks, nmeas, ncon, options);
-  const Vector w = options.frequencies.size() > 0 ? options.frequencies
-                                                  : default_frequencies(P, kMusynGridPoints);
+  const Vector w = options.frequencies.size() > 0 ? options.frequencies : musyn_frequencies(P);
   const ScaleChannels channels = scale_channels(blocks);
   Design best = design(P, P, blocks, w, channels.count, nmeas, ncon, options.hinf);
   std::vector<MusynIteration> history = {iteration(best)};

@@ -9,4 +9,5 @@ quell_test(test_robust
     test_musyn.cpp
     test_monte_carlo.cpp
     test_two_link_robust.cpp
-  DEPENDS quell::robust quell_test_support)
+    test_two_link_mu_design.cpp
+  DEPENDS quell::robust quell::signal quell_test_support)

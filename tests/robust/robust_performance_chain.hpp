@@ -21,9 +21,9 @@ inline StateSpace robust_performance_chain(double We = 50.0, double Wu = 0.1, do
                              {spring(uncertain_range("k0", 100.0, 50.0, 150.0), 0, -1, 3),
                               lumped_mass(uncertain_range("m1", 1.0, 0.5, 1.5), {1}, 3)});
   return robust_performance_plant(plant, 1, 1,
-                                  {.We = Vector::Constant(1, We),
-                                   .Wu = Vector::Constant(1, Wu),
-                                   .Wn = Vector::Constant(1, Wn)});
+                                  {.We = diagonal_gain(Vector::Constant(1, We)),
+                                   .Wu = diagonal_gain(Vector::Constant(1, Wu)),
+                                   .Wn = diagonal_gain(Vector::Constant(1, Wn))});
 }
 
 }  // namespace quell::testing

@@ -68,6 +68,24 @@ TEST(Musyn, RealParametersDkLowersPeakMuConfirmedByRobstab) {
   EXPECT_GT(dk.lower, nominal.lower);  // the robust-performance margin grows
 }
 
+// The default grid from the poles, placed by hand: a rigid mode (a double pole at 0), a mode at
+// 2 rad/s and a weight's pole at 300 rad/s give a decade below 2 to a decade above 300.
+TEST(Musyn, DefaultGridSpansTheFlexibleModesAndTheWeights) {
+  Matrix A = Matrix::Zero(5, 5);
+  A(0, 1) = 1.0;  // rigid: q̈ = u
+  A(2, 3) = 1.0;  // ω = 2 rad/s, ζ = 0.01
+  A(3, 2) = -4.0;
+  A(3, 3) = -0.04;
+  A(4, 4) = -300.0;  // the weight
+  const StateSpace P(A, Matrix::Ones(5, 2), Matrix::Ones(2, 5));
+  const Vector w = musyn_frequencies(P, 50);
+  ASSERT_EQ(w.size(), 50);
+  EXPECT_NEAR(w(0), 0.2, 1e-12);
+  EXPECT_NEAR(w(49), 3000.0, 1e-9);
+  EXPECT_EQ(testing::thrown_message<InvalidArgument>([&] { musyn_frequencies(P, 1); }),
+            "musyn_frequencies: points is 1 (expected ≥ 2)");
+}
+
 TEST(Musyn, BadInputIsOneClearMessage) {
   const StateSpace P = testing::robust_performance_chain();
   const BlockStructure blocks = parse_block_structure(testing::kRobustPerformanceBlocks);

@@ -129,5 +129,28 @@ TEST(TwoLinkRobust, MusynLowersPeakMuOfTheDesignModel) {
             << ", D-K loop " << to_string(stability(lft(full, r.K))) << "\n";
 }
 
+// musyn's default grid (musyn_frequencies: a decade below the slowest flexible mode, 0.089 rad/s
+// at the centre payload, to a decade above the fastest pole, 2595 rad/s) on the same design
+// model: the D–K steps of orders 1 and 2 no longer fail in hinfsyn (on P's default_frequencies,
+// from 1e-3 rad/s, both did and iteration 0 was returned); order 2 lowers the peak μ (measured
+// 1.866 → 1.663, below the 2.78 order 2 gives on 0.1–1e4 rad/s), order 1 stalls at iteration 0's.
+TEST(TwoLinkRobust, MusynDefaultGridLetsLowOrderScalesIterate) {
+  const StateSpace P = testing::two_link_performance_plant(4);
+  const BlockStructure blocks = parse_block_structure(testing::kTwoLinkBlocks);
+  for (const int order : {1, 2}) {
+    const MusynResult r = musyn(P, blocks, 3, 2, {.order = order});
+    std::cout << "2L2JM D-K, default grid " << r.frequency(0) << " to "
+              << r.frequency(r.frequency.size() - 1) << " rad/s, order " << order << ": peak mu "
+              << r.history[0].peak_mu << " -> " << r.peak_mu << " (" << to_string(r.stop) << " "
+              << r.stop_message << ")\n";
+    EXPECT_NE(r.stop, MusynStop::failed) << order;
+    ASSERT_GE(r.history.size(), 2u) << order;
+    if (order == 2) {
+      EXPECT_GE(r.best, 1u);
+      EXPECT_LT(r.peak_mu, r.history[0].peak_mu);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace quell

@@ -24,7 +24,7 @@ namespace quell {
 struct MusynOptions {
   HinfOptions hinf;  // the K step, on every iteration
   // The frequencies of μ and of the D fits (rad/s, ≥ 0, ascending, at least order + 1); empty:
-  // default_frequencies(P, 100).
+  // musyn_frequencies(P, 100).
   Vector frequencies;
   int order = 2;            // of each fitted scale d(s) (SB10YD), ≥ 0
   int max_iterations = 10;  // K steps in all, ≥ 1
@@ -75,5 +75,11 @@ MusynResult musyn(const StateSpace& P, const BlockStructure& blocks, Eigen::Inde
                   Eigen::Index ncon, const MusynOptions& options = {});
 
 const char* to_string(MusynStop stop);
+
+// musyn's default grid: `points` (≥ 2) log-spaced frequencies from a decade below the slowest
+// flexible mode of P (the slowest pole above 1e-6 of the fastest: rigid modes left out) to a
+// decade above its fastest pole (a plant mode or a weight's pole); default_frequencies(P) when P
+// has no nonzero pole. Throws InvalidArgument for a discrete P or fewer than 2 points.
+Vector musyn_frequencies(const StateSpace& P, Eigen::Index points = 100);
 
 }  // namespace quell

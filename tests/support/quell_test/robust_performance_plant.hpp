@@ -1,6 +1,7 @@
 // The generalized plant of a robust-performance design (μ-synthesis tests and benchmarks) from an
 // uncertain plant with inputs [w; d; u] and outputs [z; e; y] (quell::UncertainModel, Δ's channels
-// w, z first): constant weights on the performance outputs and the controls, and sensor noise,
+// w, z first): weights (constant or dynamic) on the performance outputs and the controls, and
+// sensor noise,
 //   inputs [w; d̃; n; u], outputs [z; We·e; Wu·u; y + Wn·n],   d = disturbance_scale·d̃,
 // for Δ = diag(Δ_params, Δp), Δp a full complex (nd + ny)×(ne + nu) block [d̃; n] ← [We e; Wu u]
 // (Skogestad & Postlethwaite 2005, §8.10: robust performance as robust stability with Δp).
@@ -12,31 +13,44 @@
 
 namespace quell::testing {
 
+// Square weights: We ne × ne, Wu nu × nu, Wn ny × ny (StateSpace::gain of a diagonal for
+// constant ones; quell::diagonal_weight of makeweight for dynamic ones).
 struct PerformanceWeights {
-  Vector We;  // per performance output e
-  Vector Wu;  // per control u
-  Vector Wn;  // per measurement y
+  StateSpace We;  // on the performance outputs e
+  StateSpace Wu;  // on the controls u
+  StateSpace Wn;  // the sensor noise on the measurements y
   double disturbance_scale = 1.0;
 };
+
+// Constant weights, one per channel.
+inline StateSpace diagonal_gain(const Vector& gains) {
+  return StateSpace::gain(gains.asDiagonal().toDenseMatrix());
+}
 
 // nd disturbances after w (the controls are the rest), ne performance outputs after z.
 inline StateSpace robust_performance_plant(const UncertainModel& plant, Eigen::Index nd,
                                            Eigen::Index ne, const PerformanceWeights& weights) {
   const Eigen::Index R = plant.perturbation_size();
-  const Eigen::Index nu = weights.Wu.size(), ny = weights.Wn.size();
+  const Eigen::Index nu = weights.Wu.nu(), ny = weights.Wn.nu();
+  const auto identity = [](Eigen::Index n) { return StateSpace::gain(Matrix::Identity(n, n)); };
   Matrix in = Matrix::Zero(R + nd + nu, R + nd + ny + nu);  // [w; d̃; n; u] → [w; d; u]
   in.topLeftCorner(R, R).setIdentity();
   in.block(R, R, nd, nd).diagonal().setConstant(weights.disturbance_scale);
   in.bottomRightCorner(nu, nu).setIdentity();
-  Matrix out = Matrix::Zero(R + ne + nu + ny, R + ne + ny);  // [z; e; y] → [z; We e; 0; y]
-  out.topLeftCorner(R, R).setIdentity();
-  out.block(R, R, ne, ne).diagonal() = weights.We;
+  Matrix out = Matrix::Zero(R + ne + nu + ny, R + ne + ny);  // [z; e; y] → [z; e; 0; y]
+  out.topLeftCorner(R + ne, R + ne).setIdentity();
   out.bottomRightCorner(ny, ny).setIdentity();
-  Matrix direct = Matrix::Zero(R + ne + nu + ny, R + nd + ny + nu);  // Wu·u and Wn·n
-  direct.block(R + ne, R + nd + ny, nu, nu).diagonal() = weights.Wu;
-  direct.block(R + ne + nu, R + nd, ny, ny).diagonal() = weights.Wn;
-  return parallel(series(StateSpace::gain(in), series(plant.P, StateSpace::gain(out))),
-                  StateSpace::gain(direct));
+  const StateSpace weigh_e =
+      append(identity(R), append(weights.We, append(identity(nu), identity(ny))));
+  Matrix pick = Matrix::Zero(nu + ny, R + nd + ny + nu);  // [w; d̃; n; u] → [u; n]
+  pick.topRightCorner(nu, nu).setIdentity();
+  pick.block(nu, R + nd, ny, ny).setIdentity();
+  Matrix place = Matrix::Zero(R + ne + nu + ny, nu + ny);  // [Wu u; Wn n] → [0; 0; Wu u; Wn n]
+  place.bottomRows(nu + ny).setIdentity();
+  const StateSpace main = series(series(StateSpace::gain(in), plant.P), StateSpace::gain(out));
+  const StateSpace direct = series(series(StateSpace::gain(pick), append(weights.Wu, weights.Wn)),
+                                   StateSpace::gain(place));
+  return parallel(series(main, weigh_e), direct);
 }
 
 }  // namespace quell::testing
