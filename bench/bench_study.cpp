@@ -27,4 +27,11 @@ BENCHMARK(BM_RunStudyCantilever)->Unit(benchmark::kMillisecond);
 void BM_RunStudyFiveDof(benchmark::State& state) { run_case(state, "five_dof/case.yaml"); }
 BENCHMARK(BM_RunStudyFiveDof)->Unit(benchmark::kMillisecond);
 
+// The 2L2JM joint-angle H∞ case with the `uncertainty:` stage (payload 0–0.2 kg, hinge-2
+// stiffness ±50 %: robstab of the 40-state loop and 200 Monte-Carlo plants).
+void BM_RunStudyTwoLinkRobust(benchmark::State& state) {
+  run_case(state, "two_link/case_robust.yaml");
+}
+BENCHMARK(BM_RunStudyTwoLinkRobust)->Unit(benchmark::kMillisecond);
+
 }  // namespace

@@ -72,6 +72,11 @@ std::vector<Figure> figure_list(const study::StudyResult& r) {
                                    r.controller->output),
                        "hardware"});
   }
+  if (r.robust && r.robust->stability)
+    figures.push_back({"mu.svg",
+                       "structured singular value of the loop over frequency: upper and lower "
+                       "bounds (robust stability margin = 1 / peak)",
+                       "robust"});
   return figures;
 }
 

@@ -177,11 +177,13 @@ std::string summary_section(const StudyResult& r) {
                                                         {"comparison", "comparison"},
                                                         {"controller", "controller"},
                                                         {"vibration", "vibration"},
-                                                        {"hardware", "hardware"}}) {
+                                                        {"hardware", "hardware"},
+                                                        {"robust", "robust"}}) {
     const bool present = id == "model" || (id == "reduction" && r.reduction) ||
                          (id == "comparison" && r.comparison) ||
                          (id == "controller" && r.controller) ||
-                         (id == "vibration" && r.vibration) || (id == "hardware" && r.hardware);
+                         (id == "vibration" && r.vibration) || (id == "hardware" && r.hardware) ||
+                         (id == "robust" && r.robust);
     if (present)
       links += fmt::format("{}<a href=\"#{}\">{}</a>", links.empty() ? "" : " · ", id, name);
   }
@@ -343,6 +345,39 @@ std::string hardware_section(const StudyResult& r) {
 
 }  // namespace
 
+std::string robust_section(const StudyResult& r) {
+  const study::StudyRobust& s = *r.robust;
+  std::string html = "<h2 id=\"robust\">Robust stability over the uncertain parameters</h2>\n";
+  html += "<table><tr><th>parameter</th><th>nominal</th><th>range</th></tr>\n";
+  for (const UncertainParameter& p : s.plant.parameters)
+    html += fmt::format("<tr><td>{}</td><td>{}</td><td>[{}, {}]</td></tr>\n", html_escape(p.name),
+                        number(p.nominal), number(p.lower), number(p.upper));
+  html += "</table>\n";
+  if (!s.stability) {
+    html += "<p><b>The loop is unstable at the centre of the ranges</b>: no margin.</p>\n";
+  } else {
+    const PhysicalRobustStability& st = *s.stability;
+    html += fmt::format(
+        "<p>Robust stability margin {} to {} (stable for every parameter within its centre ± "
+        "margin × half range; ≥ 1: the whole ranges)",
+        number(st.margin.lower), number(st.margin.upper));
+    if (!st.destabilizing.empty()) {
+      std::vector<std::string> values;
+      for (std::size_t i = 0; i < st.destabilizing.size(); ++i)
+        values.push_back(
+            fmt::format("{} = {}", s.plant.parameters[i].name, number(st.destabilizing[i])));
+      html += fmt::format("; unstable at {} (a pole at {} ± {}j, the critical {} rad/s)",
+                          joined(values), number(st.critical_pole.real()),
+                          number(std::abs(st.critical_pole.imag())),
+                          number(st.margin.critical_frequency));
+    }
+    html += ".</p>\n";
+  }
+  const MonteCarloResult& mc = s.monte_carlo;
+  return html + fmt::format("<p>Monte Carlo: {} of {} sampled plants stable ({}).</p>\n",
+                            mc.stable_count, mc.stable.size(), number(mc.stable_fraction()));
+}
+
 std::string report_html(const StudyResult& r, const std::vector<Figure>& figures,
                         const fs::path& dir) {
   const std::string title = html_escape(r.spec.title);
@@ -361,6 +396,7 @@ std::string report_html(const StudyResult& r, const std::vector<Figure>& figures
   if (r.controller) html += controller_section(r) + figures_of(figures, "controller", dir);
   if (r.vibration) html += vibration_section(r) + figures_of(figures, "vibration", dir);
   if (r.hardware) html += hardware_section(r) + figures_of(figures, "hardware", dir);
+  if (r.robust) html += robust_section(r) + figures_of(figures, "robust", dir);
   return html + "</body></html>\n";
 }
 

@@ -134,6 +134,42 @@ json hardware_json(const study::StudyHardware& h) {
   return r;
 }
 
+// The parameter values by name (physical units).
+json parameter_values(const UncertainModel& plant, const std::vector<double>& values) {
+  json out = json::object();
+  for (std::size_t i = 0; i < values.size(); ++i)
+    out[plant.parameters[i].name] = json_number(values[i]);
+  return out;
+}
+
+// The robust stage, the margin spelled as `quell robstab PLANT --controller K --json`.
+json robust_json(const study::StudyRobust& s) {
+  json parameters = json::array();
+  for (const UncertainParameter& p : s.plant.parameters)
+    parameters.push_back({{"name", p.name},
+                          {"nominal", json_number(p.nominal)},
+                          {"lower", json_number(p.lower)},
+                          {"upper", json_number(p.upper)}});
+  json r{{"parameters", parameters}, {"centre_stable", s.centre_stable}};
+  if (const auto& st = s.stability) {
+    const RobustStabilityMargin& m = st->margin;
+    r["lower"] = json_number(m.lower);
+    r["upper"] = json_number(m.upper);
+    r["critical_frequency"] = json_number(m.critical_frequency);
+    r["peak_mu_upper"] = json_number(m.mu.peak_upper);
+    r["peak_mu_upper_frequency"] = json_number(m.mu.peak_upper_frequency);
+    r["destabilizing"] = parameter_values(s.plant, st->destabilizing);
+    r["critical_pole"] = {json_number(st->critical_pole.real()),
+                          json_number(st->critical_pole.imag())};
+    r["axis_distance"] = json_number(st->axis_distance);
+  }
+  const MonteCarloResult& mc = s.monte_carlo;
+  r["monte_carlo"] = {{"samples", mc.stable.size()},
+                      {"stable", mc.stable_count},
+                      {"stable_fraction", json_number(mc.stable_fraction())}};
+  return r;
+}
+
 }  // namespace
 
 json results_json(const StudyResult& r) {
@@ -146,6 +182,7 @@ json results_json(const StudyResult& r) {
   if (r.controller) results["controller"] = controller_json(*r.controller);
   if (r.vibration) results["vibration"] = vibration_json(*r.vibration);
   if (r.hardware) results["hardware"] = hardware_json(*r.hardware);
+  if (r.robust) results["robust"] = robust_json(*r.robust);
   json list = json::array();
   for (const Figure& f : figure_list(r))
     list.push_back({{"file", f.file}, {"caption", f.caption}, {"section", f.section}});

@@ -171,6 +171,13 @@ void hardware_files(const StudyResult& r, const fs::path& dir) {
               dir / "hardware_output.csv", dir / "hardware_output.svg");
 }
 
+void robust_files(const study::StudyRobust& s, const fs::path& dir) {
+  if (!s.stability) return;
+  const MussvFrequencyResult& mu = s.stability->margin.mu;
+  line_figure(mu.frequency, {{"upper bound", mu.upper}, {"lower bound", mu.lower}},
+              {.x = "ω [rad/s]", .y = "μ", .log_x = true}, dir / "mu.csv", dir / "mu.svg");
+}
+
 }  // namespace
 
 void write_report(const StudyResult& r, const fs::path& dir) {
@@ -181,6 +188,7 @@ void write_report(const StudyResult& r, const fs::path& dir) {
   if (r.controller) controller_files(r, dir);
   if (r.vibration) vibration_files(r, dir);
   if (r.hardware) hardware_files(r, dir);
+  if (r.robust) robust_files(*r.robust, dir);
   write_text_atomically(dir / "results.json", results_json(r).dump(2) + "\n");
   write_text_atomically(dir / "report.html", report_html(r, figure_list(r), dir));
 }

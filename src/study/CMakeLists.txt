@@ -15,6 +15,7 @@ quell_module(study
     vibration_stage.cpp
     hardware_stage.cpp
     run_study.cpp
+    robust_stage.cpp
   DEPENDS quell::hardware quell::modal quell::reduction quell::control quell::vibration
-          quell::simulation quell::io
+          quell::simulation quell::io quell::robust
   PRIVATE quell::yaml)

@@ -463,6 +463,52 @@ HardwareSpec read_hardware(const YamlReader& r, const YAML::Node& n, const fs::p
   return h;
 }
 
+UncertainParameterSpec read_parameter(const YamlReader& r, const YAML::Node& n,
+                                      const StudySpec& c) {
+  const std::string field = "uncertainty.parameters";
+  r.only_keys(n, field, {"name", "mass", "stiffness", "nominal", "range", "percent"});
+  UncertainParameterSpec p{.name = r.scalar(r.required(n, "name", field), field + ".name")};
+  if (bool(n["mass"]) == bool(n["stiffness"]))
+    r.fail(n, field, "give exactly one of mass (an output) and stiffness (a mode)");
+  if (n["mass"]) {
+    p.output = one_of(r, n["mass"], field + ".mass", output_names(c), "an output of the model");
+  } else {
+    p.kind = UncertainParameterSpec::Kind::stiffness;
+    p.mode = Eigen::Index(r.integer(n["stiffness"], field + ".stiffness", 1, 100000));
+  }
+  if (n["nominal"]) p.nominal = r.number(n["nominal"], field + ".nominal");
+  if (bool(n["range"]) == bool(n["percent"]))
+    r.fail(n, field, fmt::format("{}: give exactly one of range and percent", p.name));
+  if (n["percent"]) p.percent = r.positive(n["percent"], field + ".percent");
+  if (n["range"]) {
+    const std::vector<double> range = r.numbers(n["range"], field + ".range");
+    if (range.size() != 2 || !(range[0] < range[1]))
+      r.fail(n["range"], field + ".range",
+             fmt::format("{}: expected [lower, upper] with lower < upper", p.name));
+    p.lower = range[0];
+    p.upper = range[1];
+  }
+  return p;
+}
+
+UncertaintySpec read_uncertainty(const YamlReader& r, const YAML::Node& n, const StudySpec& c) {
+  r.only_keys(n, "uncertainty", {"parameters", "samples", "seed"});
+  const YAML::Node list = r.required(n, "parameters", "uncertainty");
+  if (!list.IsSequence() || list.size() == 0)
+    r.fail(list, "uncertainty.parameters", "expected a list of parameters");
+  UncertaintySpec u;
+  for (const auto& item : list) {
+    u.parameters.push_back(read_parameter(r, item, c));
+    for (std::size_t k = 0; k + 1 < u.parameters.size(); ++k)
+      if (u.parameters[k].name == u.parameters.back().name)
+        r.fail(item, "uncertainty.parameters",
+               fmt::format("'{}' is named twice", u.parameters.back().name));
+  }
+  if (n["samples"]) u.samples = r.integer(n["samples"], "uncertainty.samples", 1, 1000000);
+  if (n["seed"]) u.seed = std::uint64_t(r.integer(n["seed"], "uncertainty.seed", 0, 2147483647));
+  return u;
+}
+
 }  // namespace
 
 StudySpec read_case_file(const std::string& path) {
@@ -475,7 +521,7 @@ StudySpec parse_case(std::string_view text, const std::string& source_name) {
   const YAML::Node root = parse_yaml(text, r);
   r.only_keys(root, "case",
               {"title", "model", "reduction", "excitation", "reference", "controller",
-               "disturbance", "vibration", "hardware"});
+               "disturbance", "vibration", "hardware", "uncertainty"});
   const fs::path base = fs::path(path).parent_path();
   StudySpec c{.file = path, .title = fs::path(path).stem().string()};
   if (root["title"]) c.title = r.scalar(root["title"], "title");
@@ -504,6 +550,12 @@ StudySpec parse_case(std::string_view text, const std::string& source_name) {
     if (!c.controller || !c.disturbance)
       r.fail(root["hardware"], "hardware",
              "needs a controller and a disturbance (the loop runs at disturbance.dt)");
+  }
+  if (root["uncertainty"]) {
+    c.uncertainty = read_uncertainty(r, root["uncertainty"], c);
+    if (!c.controller || !c.controller->relative_to.empty())
+      r.fail(root["uncertainty"], "uncertainty",
+             "needs a controller that measures the model's outputs (not relative_to)");
   }
   if (c.controller && !c.disturbance && !c.excitation)
     r.fail(root["controller"], "controller",

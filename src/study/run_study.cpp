@@ -60,6 +60,10 @@ StudyResult run_stages(const StudySpec& spec, StageCounter& stages) {
     stages.start("sampled loop with the actuators, sensor and delay");
     r.hardware = hardware_stage(spec, r.model, *r.controller);
   }
+  if (spec.uncertainty) {
+    stages.start("robust stability over the uncertain parameters (mu, Monte Carlo)");
+    r.robust = robust_stage(*spec.uncertainty, spec.model, r.model, *r.controller);
+  }
   return r;
 }
 
@@ -67,7 +71,8 @@ StudyResult run_stages(const StudySpec& spec, StageCounter& stages) {
 
 int stage_count(const StudySpec& spec) {
   return 1 + int(spec.reduction.has_value()) + int(spec.excitation.has_value()) +
-         2 * int(spec.controller.has_value()) + int(spec.hardware.has_value());
+         2 * int(spec.controller.has_value()) + int(spec.hardware.has_value()) +
+         int(spec.uncertainty.has_value());
 }
 
 StudyResult run_study(const StudySpec& spec, const Progress& progress) {

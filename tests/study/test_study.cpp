@@ -128,6 +128,42 @@ TEST(CaseReader, MeasuredOutputsAndTheirNoiseWeights) {
               HasSubstr("m.yaml:8:14: controller.measured: 'y' is measured twice"));
 }
 
+// Oracle: the fields read back, and the places of the faults counted by hand (line 9: the
+// parameter's entry, column 7; its range at column 33; its output at column 23).
+TEST(CaseReader, UncertaintyParameters) {
+  const auto text = [](const std::string& parameter) {
+    return "model:\n  source: cantilever_modes.csv\n  inputs: [u=rot_L6, "
+           "\"d=tip_disp:disturbance\"]\n  outputs: [y=tip_disp]\n"
+           "controller: {type: lqg, control_input: u}\n"
+           "disturbance: {input: d, dt: 0.001, duration: 0.1}\n"
+           "uncertainty:\n  parameters:\n    - " +
+           parameter + "\n    - {name: k1, stiffness: 1, percent: 10}\n  samples: 50\n";
+  };
+  const std::string file = cantilever_dir() + "/u.yaml";
+  const StudySpec spec = parse_case(text("{name: m, mass: y, range: [0, 0.5]}"), file);
+  ASSERT_TRUE(spec.uncertainty.has_value());
+  const auto& p = spec.uncertainty->parameters;
+  ASSERT_EQ(p.size(), 2u);
+  EXPECT_EQ(p[0].kind, UncertainParameterSpec::Kind::mass);
+  EXPECT_EQ(p[0].output, "y");
+  EXPECT_EQ(*p[0].upper, 0.5);
+  EXPECT_EQ(p[1].kind, UncertainParameterSpec::Kind::stiffness);
+  EXPECT_EQ(p[1].mode, 1);
+  EXPECT_EQ(*p[1].percent, 10.0);
+  EXPECT_EQ(spec.uncertainty->samples, 50);
+  EXPECT_THAT(file_error([&] { parse_case(text("{name: m, mass: y, range: [0.5, 0]}"), file); }),
+              HasSubstr("u.yaml:9:33: uncertainty.parameters.range: m: expected [lower, upper] "
+                        "with lower < upper"));
+  EXPECT_THAT(file_error([&] { parse_case(text("{name: m, mass: tip, range: [0, 1]}"), file); }),
+              HasSubstr("u.yaml:9:23: uncertainty.parameters.mass: 'tip' is not an output of the "
+                        "model"));
+  EXPECT_THAT(file_error([&] { parse_case(text("{name: m, mass: y, stiffness: 1}"), file); }),
+              HasSubstr("u.yaml:9:7: uncertainty.parameters: give exactly one of mass (an "
+                        "output) and stiffness (a mode)"));
+  EXPECT_THAT(file_error([&] { parse_case(text("{name: k1, stiffness: 2, percent: 5}"), file); }),
+              HasSubstr("uncertainty.parameters: 'k1' is named twice"));
+}
+
 // Oracle: the documented defaults (docs/case-file.md) and the resolution against the source
 // name's directory; the title defaults to the source name's stem.
 TEST(CaseReader, DefaultsAndRelativePaths) {

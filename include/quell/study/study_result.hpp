@@ -10,6 +10,7 @@
 #include "quell/study/hardware_stage.hpp"
 #include "quell/study/model_stage.hpp"
 #include "quell/study/reduction_stage.hpp"
+#include "quell/study/robust_stage.hpp"
 #include "quell/study/study_spec.hpp"
 #include "quell/study/vibration_stage.hpp"
 
@@ -23,6 +24,7 @@ struct StudyResult {
   std::optional<StudyController> controller;  // spec.controller
   std::optional<StudyVibration> vibration;    // spec.controller
   std::optional<StudyHardware> hardware;      // spec.hardware
+  std::optional<StudyRobust> robust;          // spec.uncertainty
 };
 
 }  // namespace quell::study

@@ -126,6 +126,29 @@ struct HardwareSpec {
   std::vector<std::string> outputs;  // more plant outputs (the motors' rate, acceleration)
 };
 
+// An uncertain physical parameter of the case's model (docs/case-file.md `uncertainty:`), entering
+// its mass or stiffness matrix affinely (quell::uncertain_second_order, exact LFT): a lumped mass
+// at the DOF of a displacement output (the pattern φφᵀ of that output's modal row) or a mode's
+// modal stiffness ω² (a joint or spring stiffness in a modal model whose mode is that joint).
+struct UncertainParameterSpec {
+  enum class Kind { mass, stiffness };
+  std::string name;
+  Kind kind = Kind::mass;
+  std::string output;                  // mass: the displacement output at the mass
+  Eigen::Index mode = 0;               // stiffness: the mode (1-based)
+  std::optional<double> nominal;       // default 0 (mass), the mode's ω² (stiffness)
+  std::optional<double> lower, upper;  // the range, or
+  std::optional<double> percent;       // nominal ± percent %
+};
+
+// The robust analysis of the controller (MATLAB robstab, usample): the margin over the
+// parameters with the destabilizing physical values, μ over frequency, the Monte-Carlo check.
+struct UncertaintySpec {
+  std::vector<UncertainParameterSpec> parameters;
+  int samples = 200;       // Monte-Carlo plants
+  std::uint64_t seed = 1;  // of their generator and of μ's lower-bound restarts
+};
+
 struct StudySpec {
   std::string file;  // the case file, as given (the source name of parse_case)
   std::string title;
@@ -138,6 +161,7 @@ struct StudySpec {
   std::optional<DisturbanceSpec> disturbance;
   VibrationSpec vibration;
   std::optional<HardwareSpec> hardware;
+  std::optional<UncertaintySpec> uncertainty;
 };
 
 }  // namespace quell::study

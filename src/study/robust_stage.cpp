@@ -1,0 +1,106 @@
+// The robust analysis stage of a study (docs/case-file.md `uncertainty:`): the uncertain
+// parameters as the exact LFT of the modal second-order model (Zhou, Doyle & Glover 1996, §10.2;
+// quell::uncertain_second_order), the study's controller closed around it; robstab (Packard &
+// Doyle 1993, §10) and the Monte-Carlo check (MATLAB usample).
+#include "quell/study/robust_stage.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+
+#include "quell/analysis/poles.hpp"
+#include "quell/base/error.hpp"
+#include "quell/lti/interconnect.hpp"
+#include "quell/modal/second_order_model.hpp"
+
+namespace quell::study {
+namespace {
+
+using Index = Eigen::Index;
+
+Index position(const std::vector<std::string>& names, const std::string& name) {
+  const auto it = std::find(names.begin(), names.end(), name);
+  require(it != names.end(), "uncertainty: no signal '{}' in the model", name);
+  return Index(it - names.begin());
+}
+
+UncertainParameter parameter(const UncertainParameterSpec& p, double nominal) {
+  return p.percent ? uncertain_percent(p.name, p.nominal.value_or(nominal), *p.percent)
+                   : uncertain_range(p.name, p.nominal.value_or(nominal), *p.lower, *p.upper);
+}
+
+// A mass at a displacement output: E = cᵀc, c the output's row (the modal row at its DOF); a
+// mode's stiffness: E = e_k e_kᵀ on K = diag(ω²).
+AffineParameter affine(const UncertainParameterSpec& p, const SecondOrderSystem& s) {
+  if (p.kind == UncertainParameterSpec::Kind::mass) {
+    const Index i = position(s.output_names, p.output);
+    require(s.Cv.row(i).isZero(0.0) && s.Ca.row(i).isZero(0.0),
+            "uncertainty: {}: the mass's output '{}' is not a displacement", p.name, p.output);
+    const Matrix c = s.Cd.row(i);
+    return {
+        .parameter = parameter(p, 0.0), .target = AffineTarget::mass, .pattern = c.transpose() * c};
+  }
+  require(p.mode <= s.n(), "uncertainty: {}: stiffness of mode {}, but the model has {} modes",
+          p.name, p.mode, s.n());
+  const Vector e = Vector::Unit(s.n(), p.mode - 1);
+  return {.parameter = parameter(p, s.K.coeff(p.mode - 1, p.mode - 1)),
+          .target = AffineTarget::stiffness,
+          .pattern = e * e.transpose()};
+}
+
+// Rows k of the selection: signal `picked[k]` of `count`.
+Matrix selection(const std::vector<Index>& picked, Index count) {
+  Matrix S = Matrix::Zero(Index(picked.size()), count);
+  for (std::size_t k = 0; k < picked.size(); ++k) S(Index(k), picked[k]) = 1.0;
+  return S;
+}
+
+// The LFT with only the loop's signals: inputs [w; u], outputs [z; y].
+UncertainModel loop_plant(const UncertainModel& all, const SecondOrderSystem& s,
+                          const StudyController& k) {
+  const Index R = all.perturbation_size();
+  std::vector<Index> in, out;
+  for (Index i = 0; i < R; ++i) {
+    in.push_back(i);
+    out.push_back(i);
+  }
+  for (const Index c : k.signals.controls)
+    in.push_back(R + position(s.input_names, k.plant.input_names()[std::size_t(c)]));
+  for (const Index m : k.signals.measured)
+    out.push_back(R + position(s.output_names, k.plant.output_names()[std::size_t(m)]));
+  return {.P = series(series(StateSpace::gain(selection(in, all.P.nu()).transpose()), all.P),
+                      StateSpace::gain(selection(out, all.P.ny()))),
+          .parameters = all.parameters,
+          .repetitions = all.repetitions};
+}
+
+bool centre_stable(const UncertainModel& plant, const StateSpace& K) {
+  std::vector<double> centres;
+  for (const UncertainParameter& p : plant.parameters) centres.push_back(p.center());
+  const StateSpace G = instantiate(plant, centres);  // [d; u] → [e; y]
+  std::vector<Index> y(std::size_t(K.nu())), u(std::size_t(K.ny()));
+  for (Index i = 0; i < K.nu(); ++i) y[std::size_t(i)] = G.ny() - K.nu() + i;
+  for (Index i = 0; i < K.ny(); ++i) u[std::size_t(i)] = G.nu() - K.ny() + i;
+  return stability(lft(subsystem(G, y, u), K)) == Stability::stable;  // u = K y
+}
+
+}  // namespace
+
+StudyRobust robust_stage(const UncertaintySpec& spec, const ModelSpec& model_spec,
+                         const StudyModel& model, const StudyController& controller) {
+  const SecondOrderSystem s = second_order_model(model.modes, model.specs.inputs,
+                                                 model.specs.outputs, modal_damping(model_spec));
+  std::vector<AffineParameter> parameters;
+  for (const UncertainParameterSpec& p : spec.parameters) parameters.push_back(affine(p, s));
+  StudyRobust r{.plant = loop_plant(uncertain_second_order(s, parameters), s, controller)};
+  const StateSpace& K = controller.K;  // u = K y; robstab and monte_carlo take u = −K y
+  const StateSpace negative(K.A(), K.B(), -K.C(), -K.D());
+  r.centre_stable = centre_stable(r.plant, K);
+  // One seed for the lower bound's restarts and the samples, as `quell robstab --seed`.
+  if (r.centre_stable)
+    r.stability = robstab(r.plant, negative, {.mussv = {.mussv = {.seed = spec.seed}}});
+  r.monte_carlo = monte_carlo(r.plant, negative, {.samples = spec.samples, .seed = spec.seed});
+  return r;
+}
+
+}  // namespace quell::study

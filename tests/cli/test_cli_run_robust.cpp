@@ -1,0 +1,63 @@
+// `quell run` with an `uncertainty:` block (examples/two_link/case_robust.yaml): the report's
+// robust stability margin of the joint-angle H∞ design under the tip payload 0–0.2 kg and the
+// hinge-2 stiffness ±50 %. Oracle, a second path: `quell robstab PLANT --controller K --param ...`
+// of the same plant, controller (the run's controller.mat) and parameters, the plant written in
+// other coordinates x = V q (V = I with its first row the tip's modal row), where the payload is a
+// lumped mass on DOF 0 (φᵀV⁻¹ = e₀ᵀ) and mode 2's stiffness a spring from DOF 1 to ground.
+#include <gtest/gtest.h>
+
+#include <Eigen/LU>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "cli_fixture.hpp"
+#include "quell/io/matrix_file.hpp"
+#include "quell/io/model_file.hpp"
+#include "quell_test/thesis_models.hpp"
+
+namespace quell {
+namespace {
+
+// Both paths bound μ on the same grid (the poles of similar realizations) with the same seed;
+// they differ by the rounding of the two realizations, which the peak μ ≈ 3.5e3 (on a closed-loop
+// pole 1.5e-9 from the axis) amplifies: measured 1.04e-6 relative.
+constexpr double kSamePlant = 1e-5;
+
+TEST_F(CliTest, RunUncertaintyMarginEqualsRobstabOfTheSamePlant) {
+  const CliResult run = quell("run '" + kSource + "/examples/two_link/case_robust.yaml' -o out");
+  ASSERT_EQ(run.status, 0) << run.err;
+  std::ifstream in(dir_ / "out" / "results.json");
+  const nlohmann::json r = nlohmann::json::parse(in)["robust"];
+  ASSERT_TRUE(r["centre_stable"].get<bool>()) << r.dump();
+  std::cout << "case_robust: margin [" << r["lower"] << ", " << r["upper"] << "], destabilizing "
+            << r["destabilizing"] << ", Monte Carlo " << r["monte_carlo"]["stable"] << "/"
+            << r["monte_carlo"]["samples"] << "\n";
+
+  // The arm as M q̈ + C q̇ + K q = F [τ1; τ2], [tip; θ1; θ2] = Cd q, in x = V q.
+  const SecondOrderSystem arm =
+      testing::two_link_second_order(20, {"tip=tip_disp", "theta1=hinge_rot", "theta2=middle_rot"});
+  Matrix V = Matrix::Identity(arm.n(), arm.n());
+  V.row(0) = arm.Cd.row(0);
+  const Matrix Vi = V.inverse();
+  write_matrices(dir_ / "arm.json", {{"M", Vi.transpose() * Matrix(arm.M) * Vi},
+                                     {"C", Vi.transpose() * Matrix(arm.C) * Vi},
+                                     {"K", Vi.transpose() * Matrix(arm.K) * Vi},
+                                     {"F", Vi.transpose() * arm.F.rightCols(2)},
+                                     {"Cd", arm.Cd * Vi}});
+  const StateSpace K = read_model((dir_ / "out" / "controller.mat").string());  // u = K y
+  write_model(StateSpace(K.A(), K.B(), -K.C(), -K.D()), dir_ / "K.mat");        // u = −K y
+  const CliResult robstab = quell(
+      "robstab arm.json --controller K.mat --param mass,payload,0,0,0.2,0 "
+      "--param spring,k2,1,0.5,1.5,1,-1 --seed 2026 --samples 200 --json");
+  ASSERT_EQ(robstab.status, 0) << robstab.err;
+  const nlohmann::json s = nlohmann::json::parse(robstab.out);
+  EXPECT_NEAR(r["lower"].get<double>() / s["lower"].get<double>(), 1.0, kSamePlant);
+  EXPECT_NEAR(
+      r["peak_mu_upper_frequency"].get<double>() / s["peak_mu_upper_frequency"].get<double>(), 1.0,
+      kSamePlant);
+  EXPECT_EQ(r["monte_carlo"]["stable"], s["monte_carlo"]["stable"]);
+}
+
+}  // namespace
+}  // namespace quell
