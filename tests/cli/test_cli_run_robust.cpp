@@ -7,11 +7,13 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/LU>
+#include <algorithm>
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
 #include "cli_fixture.hpp"
+#include "one_line_errors.hpp"
 #include "quell/io/matrix_file.hpp"
 #include "quell/io/model_file.hpp"
 #include "quell_test/thesis_models.hpp"
@@ -57,6 +59,43 @@ TEST_F(CliTest, RunUncertaintyMarginEqualsRobstabOfTheSamePlant) {
       r["peak_mu_upper_frequency"].get<double>() / s["peak_mu_upper_frequency"].get<double>(), 1.0,
       kSamePlant);
   EXPECT_EQ(r["monte_carlo"]["stable"], s["monte_carlo"]["stable"]);
+}
+
+// Bad input: an empty range (read with the case: one line), a mode the model does not have and a
+// range that does not hold its nominal (found by the stage: the error line after the progress
+// lines); exit 2 and OUT not written in each case.
+TEST_F(CliTest, RunUncertaintyBadInputIsOneLineAndExitTwo) {
+  const auto with = [&](const std::string& name, const std::string& parameter) {
+    std::ifstream in(kSource + "/examples/two_link/case_robust.yaml");
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    text = text.substr(0, text.find("\nuncertainty:") + 1) + "uncertainty:\n  parameters:\n    - " +
+           parameter + "\n";
+    const std::string source = kSource + "/examples/two_link/twolink_modes.csv";
+    text.replace(text.find("twolink_modes.csv"), std::string("twolink_modes.csv").size(), source);
+    file(name, text);
+    return "run " + name + " -o out";
+  };
+  const std::string empty = with("empty.yaml", "{name: m, mass: tip, range: [0.2, 0.2]}");
+  const std::string mode = with("mode.yaml", "{name: k, stiffness: 99, percent: 5}");
+  const std::string outside = with("outside.yaml", "{name: m, mass: tip, range: [0.1, 0.2]}");
+  expect_one_line_errors({{empty.c_str(),
+                           "uncertainty.parameters.range: m: expected [lower, "
+                           "upper] with lower < upper"}},
+                         [&](const std::string& args) { return quell(args); });
+  // Found by the stage: after the progress lines, one error line naming the case and the stage.
+  for (const auto& [args, message] :
+       {std::pair{mode, "uncertainty: k: stiffness of mode 99, but the model has 20 modes"},
+        std::pair{outside,
+                  "uncertain parameter 'm': the nominal 0 is outside its range [0.1, "
+                  "0.2]"}}) {
+    const CliResult run = quell(args);
+    EXPECT_EQ(run.status, 2) << args;
+    const std::string last = run.err.substr(run.err.rfind("quell: error: "));
+    EXPECT_NE(last.find("robust stability over the uncertain parameters"), std::string::npos);
+    EXPECT_NE(last.find(message), std::string::npos) << last;
+    EXPECT_EQ(std::count(last.begin(), last.end(), '\n'), 1) << last;
+  }
+  EXPECT_FALSE(fs::exists(dir_ / "out"));
 }
 
 }  // namespace
