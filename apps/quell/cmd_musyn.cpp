@@ -84,7 +84,8 @@ void add_musyn_command(CLI::App& app) {
   command
       ->add_option("--w", o->w,
                    "frequencies of mu and the D fits, rad/s, ascending (W1,W2,...); default: "
-                   "100 points of P's default grid")
+                   "100 points from a decade below P's slowest flexible mode to a decade "
+                   "above its fastest pole")
       ->delimiter(',');
   command->add_option("-o,--output", o->output, "write the controller model K (.mat or .json)");
   command->add_flag("--json", o->json,
