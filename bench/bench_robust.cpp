@@ -9,6 +9,7 @@
 #include <benchmark/benchmark.h>
 
 #include <random>
+#include <string>
 
 #include "quell/analysis/freqresp.hpp"
 #include "quell/robust/mussv.hpp"
@@ -32,13 +33,17 @@ void BM_MussvFrequency200(benchmark::State& state) {
   const quell::Vector w = quell::logspace_frequencies(10.0, 1e5, 200);
   double peak = 0.0;
   for (auto _ : state) {
-    const quell::MussvFrequencyResult r = quell::mussv_frequency(M, blocks, w);
+    const quell::MussvFrequencyResult r =
+        quell::mussv_frequency(M, blocks, w, {.lower_everywhere = state.range(1) != 0});
     peak = r.peak_upper;
     benchmark::DoNotOptimize(peak);
   }
-  state.SetLabel(kStructures[state.range(0)]);
+  state.SetLabel(std::string(kStructures[state.range(0)]) +
+                 (state.range(1) != 0 ? ", lower bound everywhere" : ""));
 }
-BENCHMARK(BM_MussvFrequency200)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
+// The second argument: 1 computes the lower bound at every frequency (the cost before the
+// envelope skip).
+BENCHMARK(BM_MussvFrequency200)->ArgsProduct({{0, 1, 2}, {0, 1}})->Unit(benchmark::kMillisecond);
 
 void BM_MussvConstant(benchmark::State& state) {
   const BlockStructure blocks = quell::parse_block_structure(kStructures[state.range(0)]);

@@ -1,7 +1,11 @@
 // μ bounds over frequency: quell::mussv at each point of a grid of M(jω) (quell::freqresp, the
 // residue form for modal models), then a golden-section search (Kiefer 1953) on the largest
 // local maxima of the upper bound between their grid neighbours (Packard & Doyle, Automatica 29,
-// 1993, §10: the peak over ω is what robust stability needs).
+// 1993, §10: the peak over ω is what robust stability needs). The upper bound is computed
+// everywhere first; the power-iteration lower bound (most of the cost) then runs from the
+// largest upper bound down and only where the upper bound exceeds the best lower bound found:
+// elsewhere lower ≤ μ ≤ upper ≤ peak_lower, so it cannot raise the peak (Young & Doyle, IEEE
+// TAC 42, 1997, use the same envelope argument for the peak's gap).
 #include "quell/robust/mussv_frequency.hpp"
 
 #include <algorithm>
@@ -12,42 +16,35 @@
 #include "quell/analysis/freqresp.hpp"
 #include "quell/base/error.hpp"
 #include "quell/linalg/golden_section.hpp"
+#include "robust/mu_bounds.hpp"
 
 namespace quell {
 namespace {
 
 struct FrequencyPoint {
   double w = 0.0, upper = 0.0, lower = 0.0;
+  ComplexMatrix response;
 };
 
+// The upper bound at each point, the responses kept for the lower bound's pass.
 class Sweep {
  public:
-  Sweep(const StateSpace& M, const BlockStructure& blocks, const MussvOptions& options)
-      : M_(M), blocks_(blocks), options_(options) {}
+  Sweep(const StateSpace& M, const BlockStructure& blocks) : M_(M), blocks_(blocks) {}
 
   void add(double w, const ComplexMatrix& response) {
-    MussvResult r = mussv(response, blocks_, options_);
-    points_.push_back({.w = w, .upper = r.upper, .lower = r.lower});
-    if (points_.size() == 1 || r.lower > worst_.lower) {
-      worst_ = std::move(r);
-      worst_w_ = w;
-    }
+    points_.push_back(
+        {.w = w, .upper = robust_detail::mu_upper_bound(response, blocks_), .response = response});
   }
   double evaluate(double w) {
     add(w, freqresp(M_, Vector::Constant(1, w)).response[0]);
     return points_.back().upper;
   }
   std::vector<FrequencyPoint>& points() { return points_; }
-  MussvResult& worst() { return worst_; }
-  double worst_w() const { return worst_w_; }
 
  private:
   const StateSpace& M_;
   const BlockStructure& blocks_;
-  const MussvOptions& options_;
   std::vector<FrequencyPoint> points_;
-  MussvResult worst_;
-  double worst_w_ = 0.0;
 };
 
 // The indices of the grid's local maxima of the upper bound, largest first, at most `count`.
@@ -82,7 +79,7 @@ MussvFrequencyResult mussv_frequency(const StateSpace& M, const BlockStructure& 
   require(options.peak_tolerance > 0.0, "mussv_frequency: peak_tolerance is {} (expected > 0)",
           options.peak_tolerance);
   const FrequencyResponse response = freqresp(M, w);  // checks w finite and ≥ 0
-  Sweep sweep(M, blocks, options.mussv);
+  Sweep sweep(M, blocks);
   for (Eigen::Index k = 0; k < w.size(); ++k) sweep.add(w(k), response.response[k]);
   const std::vector<FrequencyPoint> grid = sweep.points();
   for (const std::size_t k : local_maxima(grid, options.peaks)) {
@@ -92,6 +89,25 @@ MussvFrequencyResult mussv_frequency(const StateSpace& M, const BlockStructure& 
                              options.peak_tolerance);
   }
   std::vector<FrequencyPoint>& points = sweep.points();
+  std::vector<std::size_t> order(points.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return points[a].upper > points[b].upper; });
+  MussvResult worst;
+  double worst_w = 0.0;
+  bool found = false;
+  for (const std::size_t k : order) {
+    FrequencyPoint& p = points[k];
+    if (!options.lower_everywhere && found && p.upper <= worst.lower) continue;
+    MussvResult r = mussv(p.response, blocks, options.mussv);
+    p.upper = r.upper;
+    p.lower = r.lower;
+    if (!found || r.lower > worst.lower) {
+      worst = std::move(r);
+      worst_w = p.w;
+      found = true;
+    }
+  }
   std::stable_sort(points.begin(), points.end(),
                    [](const FrequencyPoint& a, const FrequencyPoint& b) { return a.w < b.w; });
   MussvFrequencyResult result;
@@ -108,9 +124,9 @@ MussvFrequencyResult mussv_frequency(const StateSpace& M, const BlockStructure& 
   Eigen::Index top = 0;
   result.peak_upper = result.upper.maxCoeff(&top);
   result.peak_upper_frequency = result.frequency(top);
-  result.peak_lower = sweep.worst().lower;
-  result.peak_lower_frequency = sweep.worst_w();
-  result.worst = std::move(sweep.worst());
+  result.peak_lower = worst.lower;
+  result.peak_lower_frequency = worst_w;
+  result.worst = std::move(worst);
   return result;
 }
 

@@ -10,6 +10,7 @@
 #include "quell/analysis/norms.hpp"
 #include "quell/base/error.hpp"
 #include "quell/robust/mussv_frequency.hpp"
+#include "quell_test/modal_models.hpp"
 #include "thrown_message.hpp"
 
 namespace quell {
@@ -47,7 +48,8 @@ TEST(MussvFrequency, DiagonalModelIsTheLargestGainAtEveryFrequency) {
   const Sdof second{.gain = 30.0, .omega = 10.0, .zeta = 0.05};
   const StateSpace M = diagonal_sdofs(first, second);
   const Vector w = logspace_frequencies(0.1, 100.0, 60);
-  const MussvFrequencyResult r = mussv_frequency(M, parse_block_structure("1,1;1,1"), w);
+  const MussvFrequencyResult r =
+      mussv_frequency(M, parse_block_structure("1,1;1,1"), w, {.lower_everywhere = true});
   ASSERT_GT(r.frequency.size(), w.size());  // the refinement added points
   const FrequencyResponse g = freqresp(M, r.frequency);
   for (Eigen::Index k = 0; k < r.frequency.size(); ++k) {
@@ -77,6 +79,28 @@ TEST(MussvFrequency, FullBlockPeakIsTheHinfNorm) {
   const double hinf = norm_hinf(M, 1e-10).value;
   EXPECT_NEAR(r.peak_upper / hinf, 1.0, kPeakTolerance + kUpperTolerance);
   EXPECT_NEAR(r.peak_lower / hinf, 1.0, kPeakTolerance);
+}
+
+// Second path: the lower bound at every frequency. Skipping the frequencies whose upper bound is
+// below the best lower bound cannot change the peak bounds (lower ≤ μ ≤ upper there), so on
+// seeded thesis-like loops with complex, real and mixed blocks both give the same peaks.
+TEST(MussvFrequency, LowerBoundOnlyAboveTheEnvelopeKeepsThePeaks) {
+  for (const char* structure : {"1,1;1,1;1,1;1,1", "-1,0;-1,0;-1,0;-1,0", "2,0;-2,0;1,1;1,1"}) {
+    const BlockStructure blocks = parse_block_structure(structure);
+    const StateSpace M =
+        testing::thesis_like_model(20, perturbation_rows(blocks), perturbation_cols(blocks));
+    const Vector w = logspace_frequencies(10.0, 1e5, 40);
+    const MussvFrequencyResult skipped = mussv_frequency(M, blocks, w);
+    const MussvFrequencyResult every = mussv_frequency(M, blocks, w, {.lower_everywhere = true});
+    EXPECT_EQ(skipped.peak_lower, every.peak_lower) << structure;
+    EXPECT_EQ(skipped.peak_lower_frequency, every.peak_lower_frequency) << structure;
+    EXPECT_NEAR(skipped.peak_upper / every.peak_upper, 1.0, 1e-6) << structure;
+    EXPECT_GT(skipped.peak_lower, 0.0) << structure;
+    EXPECT_TRUE((skipped.lower.array() <= skipped.upper.array() * (1 + 1e-6)).all()) << structure;
+    // The skip happened: some frequency has no lower bound computed.
+    EXPECT_LT((skipped.lower.array() > 0.0).count(), (every.lower.array() > 0.0).count())
+        << structure;
+  }
 }
 
 TEST(MussvFrequency, BadInputIsOneClearMessage) {

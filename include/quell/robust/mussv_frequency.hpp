@@ -18,11 +18,14 @@ struct MussvFrequencyOptions {
   // golden-section search between its grid neighbours to a bracket of peak_tolerance·ω.
   int peaks = 3;
   double peak_tolerance = 1e-4;
+  // false: the lower bound only where the upper bound exceeds the best lower bound found (the
+  // peak bounds are the same; elsewhere lower is 0); true: the lower bound at every frequency.
+  bool lower_everywhere = false;
 };
 
 struct MussvFrequencyResult {
   Vector frequency;     // rad/s, ascending: the grid and the points of the refinement
-  Vector upper, lower;  // the bounds at each frequency
+  Vector upper, lower;  // the bounds at each frequency (lower: see lower_everywhere)
   double peak_upper = 0.0, peak_upper_frequency = 0.0;  // max of upper and where
   double peak_lower = 0.0, peak_lower_frequency = 0.0;  // max of lower and where
   // mussv at peak_lower_frequency: its Delta (σ̄ = 1/peak_lower) makes I − M(jω)Δ singular.
