@@ -98,7 +98,9 @@ StudyRobust robust_stage(const UncertaintySpec& spec, const ModelSpec& model_spe
   r.centre_stable = centre_stable(r.plant, K);
   // One seed for the lower bound's restarts and the samples, as `quell robstab --seed`.
   if (r.centre_stable)
-    r.stability = robstab(r.plant, negative, {.mussv = {.mussv = {.seed = spec.seed}}});
+    // The lower bound at every frequency for the report's μ figure.
+    r.stability = robstab(r.plant, negative,
+                          {.mussv = {.mussv = {.seed = spec.seed}, .lower_everywhere = true}});
   r.monte_carlo = monte_carlo(r.plant, negative, {.samples = spec.samples, .seed = spec.seed});
   return r;
 }
