@@ -11,6 +11,7 @@
 #include "quell/study/identify_stage.hpp"
 #include "quell/study/model_stage.hpp"
 #include "quell/study/reduction_stage.hpp"
+#include "quell/study/robust_stage.hpp"
 #include "quell/study/study_spec.hpp"
 #include "quell/study/vibration_stage.hpp"
 
@@ -25,6 +26,7 @@ struct StudyResult {
   std::optional<StudyVibration> vibration;            // spec.controller
   std::optional<StudyHardware> hardware;              // spec.hardware
   std::optional<StudyIdentification> identification;  // spec.identify
+  std::optional<StudyRobust> robust;                  // spec.uncertainty
 };
 
 }  // namespace quell::study
