@@ -24,7 +24,7 @@ namespace fs = std::filesystem;
 using sweep::PointRecord;
 using sweep::SweepQuantity;
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kNoValue = std::numeric_limits<double>::quiet_NaN();
 constexpr double kDegree = 180.0 / std::numbers::pi;
 
 // The position of the tracked frequencies among the record's arrays (kArrayColumns).
@@ -83,7 +83,7 @@ void line_over_one(const SweepQuantity& q, const std::vector<PointRecord>& sorte
   for (std::size_t i = 0; i < sorted.size(); ++i) {
     x(Eigen::Index(i)) = axis.drawn(sorted[i].swept[0]);
     const std::optional<double> v = q.value(sorted[i]);
-    y(Eigen::Index(i)) = v && std::isfinite(*v) ? *v : kNaN;
+    y(Eigen::Index(i)) = v && std::isfinite(*v) ? *v : kNoValue;
   }
   const std::string mark =
       std::isfinite(worst.value)
@@ -107,7 +107,7 @@ void heat_map_over_two(const SweepQuantity& q, const std::vector<PointRecord>& r
   std::map<std::pair<double, double>, double> cells;
   for (const PointRecord& r : records) {
     const std::optional<double> v = q.value(r);
-    const auto [at, fresh] = cells.try_emplace({r.swept[0], r.swept[1]}, v ? *v : kNaN);
+    const auto [at, fresh] = cells.try_emplace({r.swept[0], r.swept[1]}, v ? *v : kNoValue);
     if (!fresh && v && (std::isnan(at->second) || worse(q, *v, at->second))) at->second = *v;
   }
   Vector x(Eigen::Index(cells.size())), y(x.size()), value(x.size());
@@ -229,7 +229,7 @@ void modal_map(const std::vector<PointRecord>& records, const std::vector<Axis>&
   std::vector<Curve> curves;
   for (std::size_t m = 0; m < modes; ++m)
     curves.push_back({tracked ? mode_name(points, m) : fmt::format("mode {}", m + 1),
-                      Vector::Constant(x.size(), kNaN)});
+                      Vector::Constant(x.size(), kNoValue)});
   for (std::size_t i = 0; i < points.size(); ++i) {
     x(Eigen::Index(i)) = axis.drawn(points[i].swept[variable]);
     const std::vector<double>& f = points[i].arrays[array];
