@@ -3,6 +3,9 @@
 // modal controllers of n = 4, 12 and 24 states (1 measurement, 2 commands) in the modal and the
 // balanced realization, next to the reference: the same realization stepped in double by
 // quell::StateSpaceController (Eigen, dense). Instruction counts per step: bench/callgrind_step.sh.
+// The fixed-point code generation (issue 23): the ℓ1 scaling (fixed_point_scaling, Q15 and Q31)
+// and the emitter (emit_fixed_point_c99), next to the float32 bound and emitter of the same
+// realization (their float counterparts: the same impulse-response sums, the same rows).
 #include <benchmark/benchmark.h>
 #include <stdlib.h>
 
@@ -12,6 +15,9 @@
 
 #include "quell/codegen/c99_emitter.hpp"
 #include "quell/codegen/compiled_controller.hpp"
+#include "quell/codegen/fixed_point_emitter.hpp"
+#include "quell/codegen/fixed_point_scaling.hpp"
+#include "quell/codegen/float32_error_bound.hpp"
 
 namespace {
 
@@ -77,9 +83,48 @@ void BM_DoubleStateSpaceStep(benchmark::State& state) {
   run(state, k);
 }
 
+quell::codegen::ControllerRealization modal_realization(Eigen::Index n) {
+  return quell::codegen::realize_controller(seeded_controller(n), {.Ts = kBenchTs});
+}
+
+void BM_FixedPointScaling(benchmark::State& state) {
+  const auto r = modal_realization(state.range(0));
+  const auto format = quell::codegen::FixedPointFormat(state.range(1));
+  for (auto _ : state)
+    benchmark::DoNotOptimize(quell::codegen::fixed_point_scaling(r, {.format = format}).bound);
+}
+
+void BM_Float32ErrorBound(benchmark::State& state) {
+  const auto r = modal_realization(state.range(0));
+  const auto horizon = quell::codegen::fixed_point_scaling(r).horizon;
+  for (auto _ : state)
+    benchmark::DoNotOptimize(quell::codegen::float32_error_bound(r, horizon).bound);
+}
+
+void BM_FixedPointEmission(benchmark::State& state) {
+  const auto r = modal_realization(state.range(0));
+  const auto s = quell::codegen::fixed_point_scaling(
+      r, {.format = quell::codegen::FixedPointFormat(state.range(1))});
+  for (auto _ : state)
+    benchmark::DoNotOptimize(
+        quell::codegen::emit_fixed_point_c99(r, s, {.prefix = "bench"}).source.size());
+}
+
+void BM_Float32Emission(benchmark::State& state) {
+  const auto r = modal_realization(state.range(0));
+  for (auto _ : state)
+    benchmark::DoNotOptimize(quell::codegen::emit_c99(r, {.prefix = "bench"}).source.size());
+}
+
 const auto kForms = {int64_t(RealizationForm::modal), int64_t(RealizationForm::balanced)};
+const auto kFormats = {int64_t(quell::codegen::FixedPointFormat::q15),
+                       int64_t(quell::codegen::FixedPointFormat::q31)};
 
 }  // namespace
 
 BENCHMARK(BM_GeneratedStep)->ArgsProduct({{4, 12, 24}, kForms});
 BENCHMARK(BM_DoubleStateSpaceStep)->ArgsProduct({{4, 12, 24}, kForms});
+BENCHMARK(BM_FixedPointScaling)->ArgsProduct({{4, 12, 24}, kFormats});
+BENCHMARK(BM_Float32ErrorBound)->Arg(4)->Arg(12)->Arg(24);
+BENCHMARK(BM_FixedPointEmission)->ArgsProduct({{4, 12, 24}, kFormats});
+BENCHMARK(BM_Float32Emission)->Arg(4)->Arg(12)->Arg(24);

@@ -20,6 +20,8 @@
 #include "quell/codegen/c99_emitter.hpp"
 #include "quell/codegen/c_compiler.hpp"
 #include "quell/codegen/compiled_controller.hpp"
+#include "quell/codegen/fixed_point_emitter.hpp"
+#include "quell/codegen/fixed_point_scaling.hpp"
 #include "quell/codegen/float32_error_bound.hpp"
 #include "quell/codegen/host_in_the_loop.hpp"
 #include "quell/codegen/pil_target.hpp"
@@ -47,8 +49,9 @@ constexpr Eigen::Index kBoardCheckSamples = 20;          // emulated steps of th
 struct CodegenOptions {
   std::string controller, output, target = "c99", method = "tustin", realization = "modal";
   std::string prefix = "quell_controller", motor, sensor, delay_rounding = "exact", board;
+  std::string fixed_point;  // empty: float32; q15 | q31
   std::optional<double> Ts, delay, horizon;
-  double prewarp = 0.0;
+  double prewarp = 0.0, headroom = 1.0;
   std::vector<double> saturation;
   bool float32 = true, json = false;
 };
@@ -136,14 +139,43 @@ BoardCheck check_board(const CodegenOptions& o, const codegen::GeneratedCode& co
           .warning = codegen::sample_time_shortfall(profile, count, code.measurements, code.Ts)};
 }
 
+// {"format", "error_bound", ...} of --fixed-point: the scaling chosen and its predicted error.
+nlohmann::json fixed_point_report(const codegen::FixedPointScaling& s) {
+  return {{"format", codegen::to_string(s.format)}, {"fraction_bits", s.fraction_bits},
+          {"error_bound", json_number(s.bound)},    {"headroom_horizon_samples", s.horizon},
+          {"input_exponents", s.input_exponent},    {"output_exponents", s.output_exponent},
+          {"state_exponents", s.state_exponent},    {"output_shifts", s.output_shift},
+          {"state_shifts", s.state_shift}};
+}
+
+struct Generated {
+  codegen::GeneratedCode code;
+  nlohmann::json fixed_point;  // null for float32
+};
+
+// The float32 code, or with --fixed-point the Q15 / Q31 code of its scaling.
+Generated generate(const CodegenOptions& o, const StateSpace& K,
+                   const codegen::ControllerRealization& r) {
+  const codegen::C99Options c99{
+      .prefix = o.prefix, .saturation = saturation(o, K), .description = o.controller};
+  if (o.fixed_point.empty()) return {codegen::emit_c99(r, c99), nullptr};
+  require(o.target == "c99",
+          "codegen: --fixed-point writes C99 only: the {} sketch calls the float32 step (use "
+          "--target c99)",
+          o.target);
+  const codegen::FixedPointScaling s = codegen::fixed_point_scaling(
+      r, {.format = codegen::parse_fixed_point_format(o.fixed_point), .headroom = o.headroom});
+  return {codegen::emit_fixed_point_c99(r, s, c99), fixed_point_report(s)};
+}
+
 void run_codegen(const CodegenOptions& o) {
   require(o.target == "c99" || o.target == "teensy41" || o.target == "mega2560",
           "codegen: --target must be c99, teensy41 or mega2560, found '{}'", o.target);
   const StateSpace K = read_model(o.controller);
   const codegen::ControllerRealization r =
       codegen::realize_controller(K, realization_options(o, K));
-  const codegen::GeneratedCode code = codegen::emit_c99(
-      r, {.prefix = o.prefix, .saturation = saturation(o, K), .description = o.controller});
+  const Generated generated = generate(o, K, r);
+  const codegen::GeneratedCode& code = generated.code;
   const auto horizon = Eigen::Index(std::lround(o.horizon.value_or(kDefaultHorizon) / code.Ts));
   const codegen::Float32ErrorBound bound =
       codegen::float32_error_bound(r, std::max<Eigen::Index>(horizon, 1));
@@ -151,10 +183,13 @@ void run_codegen(const CodegenOptions& o) {
                                                          {code.source_name, code.source}};
   if (o.target != "c99")
     for (auto& file : sketch(o, code).files) files.push_back(std::move(file));
-  const nlohmann::json manifest = {
-      {"controller", o.controller},        {"prefix", code.prefix},
-      {"Ts", json_number(code.Ts)},        {"method", o.method},
-      {"prewarp", json_number(o.prewarp)}, {"realization", o.realization}};
+  const nlohmann::json manifest = {{"controller", o.controller},
+                                   {"prefix", code.prefix},
+                                   {"Ts", json_number(code.Ts)},
+                                   {"method", o.method},
+                                   {"prewarp", json_number(o.prewarp)},
+                                   {"realization", o.realization},
+                                   {"precision", codegen::to_string(code.precision)}};
   std::vector<std::string> warnings = code.warnings;
   const BoardCheck board = check_board(o, code);
   if (board.warning) warnings.push_back(*board.warning);
@@ -176,14 +211,18 @@ void run_codegen(const CodegenOptions& o) {
                            {"multiply_adds_per_step", code.multiply_adds},
                            {"multiply_adds_needed", code.multiply_adds_needed},
                            {"warnings", warnings}};
+  if (!generated.fixed_point.is_null()) report["fixed_point"] = generated.fixed_point;
   cross_compile(fs::path(o.output) / code.source_name, report);
   report.update(board.report);
   if (o.json) return print_json(report);
+  const bool fixed = !generated.fixed_point.is_null();
   fmt::print(stderr,
-             "codegen: {} ({} states, {}), {} multiply-adds per step (dense {}), float32 "
-             "bound {:.3g} per unit of y\n",
-             fmt::join(written, ", "), code.states, to_string(r.form), code.multiply_adds,
-             code.multiply_adds_needed, bound.bound);
+             "codegen: {} ({} states, {}, {}), {} multiply-adds per step (dense {}), {} bound "
+             "{:.3g} per unit of y\n",
+             fmt::join(written, ", "), code.states, to_string(r.form),
+             codegen::to_string(code.precision), code.multiply_adds, code.multiply_adds_needed,
+             codegen::to_string(code.precision),
+             fixed ? generated.fixed_point["error_bound"].get<double>() : bound.bound);
 }
 
 nlohmann::json read_manifest(const fs::path& dir) {
@@ -216,6 +255,10 @@ LoopSignals hil_signals(const HilOptions& o, const StateSpace& plant, const Stat
 
 void run_hil(const HilOptions& o) {
   const nlohmann::json m = read_manifest(o.generated);
+  require(m.value("precision", "float32") == "float32",
+          "hil: {} holds {} code; quell hil runs float32 code (quell pil --fixed-point runs "
+          "fixed-point code in the loop)",
+          o.generated, m.value("precision", "float32"));
   const StateSpace K = read_model(o.controller), plant = read_model(o.plant);
   const StateSpace Kd = design_controller(K, m);
   const LoopSignals signals = hil_signals(o, plant, K);
@@ -278,7 +321,11 @@ void add_codegen(CLI::App& app) {
   c->add_option("--method", o->method, "tustin (default) or zoh");
   c->add_option("--prewarp", o->prewarp, "tustin prewarp frequency, rad/s");
   c->add_option("--realization", o->realization, "modal (default) or balanced");
-  c->add_flag("--float32", o->float32, "float32 arithmetic (the default and only precision)");
+  c->add_flag("--float32", o->float32, "float32 arithmetic (the default)");
+  c->add_option("--fixed-point", o->fixed_point,
+                "q15 or q31: integer code, states scaled by their l1 (peak-gain) bounds");
+  c->add_option("--headroom", o->headroom,
+                "factor >= 1 on the fixed-point state and command bounds (default 1)");
   c->add_option("--saturation", o->saturation,
                 "|u| limits, one per command (or one for all): clamp with conditional "
                 "integration");

@@ -14,6 +14,8 @@
 #include "hardware_loop_cli.hpp"
 #include "quell/base/error.hpp"
 #include "quell/codegen/c99_emitter.hpp"
+#include "quell/codegen/fixed_point_emitter.hpp"
+#include "quell/codegen/fixed_point_scaling.hpp"
 #include "quell/codegen/float32_error_bound.hpp"
 #include "quell/codegen/host_in_the_loop.hpp"
 #include "quell/codegen/pil_target.hpp"
@@ -26,8 +28,9 @@ namespace {
 
 struct PilCliOptions : HardwareLoopOptions {
   std::string controller, plant, target, method = "tustin", realization = "modal", compiler,
-                                         emulator;
+                                         emulator, fixed_point;
   std::optional<double> Ts;
+  double headroom = 1.0;
   Eigen::Index samples = 200;
   std::uint64_t seed = default_excitation_seed;
   double timeout = 120.0;
@@ -81,10 +84,18 @@ void run_pil(const PilCliOptions& o) {
   const codegen::TargetProfile board = codegen::target_profile(target);
   const StateSpace K = read_model(o.controller);
   const codegen::ControllerRealization r = realization(o, K);
-  const codegen::GeneratedCode code = codegen::emit_c99(
-      r, {.prefix = "quell_controller",
-          .description = o.controller,
-          .precision = o.in_double ? codegen::Precision::float64 : codegen::Precision::float32});
+  std::optional<codegen::FixedPointScaling> scaling;
+  if (!o.fixed_point.empty()) {
+    require(!o.in_double, "pil: --double and --fixed-point {} exclude each other", o.fixed_point);
+    scaling = codegen::fixed_point_scaling(
+        r, {.format = codegen::parse_fixed_point_format(o.fixed_point), .headroom = o.headroom});
+  }
+  const codegen::C99Options c99{
+      .prefix = "quell_controller",
+      .description = o.controller,
+      .precision = o.in_double ? codegen::Precision::float64 : codegen::Precision::float32};
+  const codegen::GeneratedCode code =
+      scaling ? codegen::emit_fixed_point_c99(r, *scaling, c99) : codegen::emit_c99(r, c99);
   const Matrix y = codegen::pil_test_sequence(code.measurements, o.samples, o.seed);
   const codegen::PilRun run = codegen::processor_in_the_loop(
       code, target, y, {.compiler = o.compiler, .emulator = o.emulator, .timeout_s = o.timeout});
@@ -108,18 +119,21 @@ void run_pil(const PilCliOptions& o) {
       {"firmware_flash_bytes", run.firmware_flash_bytes},
       {"firmware_ram_bytes", run.firmware_ram_bytes},
       {"target", codegen::to_string(target)},
-      {"precision", o.in_double ? "float64" : "float32"},
+      {"precision", codegen::to_string(code.precision)},
       {"board", board.board},
       {"states", code.states},
       {"samples", y.rows()},
       {"Ts", json_number(code.Ts)}};
+  if (scaling) report["fixed_point_error_bound"] = json_number(scaling->bound);
   if (!o.plant.empty()) report["loop"] = closed_loop(o, K, design.model(), code, target);
   if (o.json) return print_json(report);
   fmt::print(stderr,
              "pil: {} on the {}: {} {} per step (mean {:.0f}), Ts >= {:.3g} s; flash {} B, RAM "
-             "{} B; max deviation from the double design {:.3g} (float32 bound {:.3g})\n",
+             "{} B; {} max deviation from the double design {:.3g} ({} bound {:.3g})\n",
              o.controller, board.board, run.max_count, board.count_unit, run.mean_count, min_ts,
-             run.flash_bytes, run.ram_bytes, deviation.max_command_deviation, bound);
+             run.flash_bytes, run.ram_bytes, codegen::to_string(code.precision),
+             deviation.max_command_deviation, scaling ? "fixed-point" : "float32",
+             scaling ? scaling->bound : bound);
 }
 
 }  // namespace
@@ -149,6 +163,11 @@ void add_pil_command(CLI::App& app) {
   c->add_option("--cc", o->compiler, "cross compiler (default avr-gcc / arm-none-eabi-gcc)");
   c->add_option("--emulator", o->emulator, "emulator (default simavr / qemu-system-arm)");
   c->add_option("--timeout", o->timeout, "s the emulator may run (default 120)");
+  c->add_option(
+      "--fixed-point", o->fixed_point,
+      "q15 or q31: the fixed-point code (quell codegen --fixed-point) instead of float32");
+  c->add_option("--headroom", o->headroom,
+                "factor >= 1 on the fixed-point state and command bounds (default 1)");
   c->add_flag("--double", o->in_double,
               "generate double-precision code (cortex-m7: the Teensy's FPU does double)");
   c->add_flag("--json", o->json,

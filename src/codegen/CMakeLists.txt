@@ -4,8 +4,11 @@ quell_module(codegen
   SOURCES
     controller_realization.cpp
     float32_error_bound.cpp
+    impulse_sums.cpp
+    fixed_point_scaling.cpp
     c_text.cpp
     c99_emitter.cpp
+    fixed_point_emitter.cpp
     teensy_sketch.cpp
     shell_command.cpp
     c_compiler.cpp

@@ -192,26 +192,27 @@ std::string source_text(const ControllerRealization& r, const C99Options& o, con
       fmt::arg("update", state_update));
 }
 
-void check(const ControllerRealization& r, const C99Options& o) {
-  require(r.controller.is_discrete(), "emit_c99: the realization must be discrete");
-  require(is_identifier(o.prefix),
-          "emit_c99: prefix '{}' is not a C identifier (letters, digits, '_', not starting with "
-          "a digit)",
-          o.prefix);
-  if (!o.saturation) return;
-  const Vector& s = *o.saturation;
-  require(s.size() == r.controller.ny(),
-          "emit_c99: saturation has {} entries, expected one per command ({})", s.size(),
-          r.controller.ny());
-  for (Eigen::Index i = 0; i < s.size(); ++i)
-    require(std::isfinite(s[i]) && s[i] > 0.0,
-            "emit_c99: saturation[{}] must be finite and > 0, found {}", i, s[i]);
-}
-
 }  // namespace
 
+const char* to_string(Precision precision) {
+  switch (precision) {
+    case Precision::float32:
+      return "float32";
+    case Precision::float64:
+      return "float64";
+    case Precision::q15:
+      return "q15";
+    case Precision::q31:
+      return "q31";
+  }
+  return "float32";
+}
+
 GeneratedCode emit_c99(const ControllerRealization& r, const C99Options& o) {
-  check(r, o);
+  detail::check_c99_options(r, o, "emit_c99");
+  require(o.precision == Precision::float32 || o.precision == Precision::float64,
+          "emit_c99: the precision is {}: fixed-point code comes from emit_fixed_point_c99",
+          to_string(o.precision));
   const bool in_double = o.precision == Precision::float64;
   const Names n{.p = o.prefix,
                 .P = upper(o.prefix),

@@ -54,4 +54,21 @@ std::string initializer(const Matrix& M, std::string_view what, bool as_rows, bo
   return text + (as_rows ? "\n}" : "}");
 }
 
+void check_c99_options(const ControllerRealization& r, const C99Options& o,
+                       std::string_view emitter) {
+  require(r.controller.is_discrete(), "{}: the realization must be discrete", emitter);
+  require(is_identifier(o.prefix),
+          "{}: prefix '{}' is not a C identifier (letters, digits, '_', not starting with "
+          "a digit)",
+          emitter, o.prefix);
+  if (!o.saturation) return;
+  const Vector& s = *o.saturation;
+  require(s.size() == r.controller.ny(),
+          "{}: saturation has {} entries, expected one per command ({})", emitter, s.size(),
+          r.controller.ny());
+  for (Eigen::Index i = 0; i < s.size(); ++i)
+    require(std::isfinite(s[i]) && s[i] > 0.0,
+            "{}: saturation[{}] must be finite and > 0, found {}", emitter, i, s[i]);
+}
+
 }  // namespace quell::codegen::detail

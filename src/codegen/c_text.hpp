@@ -1,10 +1,12 @@
-// C source text shared by the emitters (c99_emitter.cpp, teensy_sketch.cpp): exact float
+// C source text shared by the emitters (c99_emitter.cpp, fixed_point_emitter.cpp,
+// teensy_sketch.cpp): exact float
 // literals, identifiers, initializers.
 #pragma once
 
 #include <string>
 #include <string_view>
 
+#include "quell/codegen/c99_emitter.hpp"
 #include "quell/linalg/types.hpp"
 
 namespace quell::codegen::detail {
@@ -25,5 +27,10 @@ std::string initializer(const Matrix& M, std::string_view what, bool as_rows,
 bool is_identifier(std::string_view name);
 
 std::string upper(std::string_view text);
+
+// The checks every emitter makes (EMITTER names it in the message): a discrete realization, a
+// prefix that is a C identifier, a saturation with one finite entry > 0 per command.
+void check_c99_options(const ControllerRealization& r, const C99Options& o,
+                       std::string_view emitter);
 
 }  // namespace quell::codegen::detail

@@ -14,6 +14,7 @@
 #include "codegen/temporary_directory.hpp"
 #include "quell/base/error.hpp"
 #include "quell/codegen/c_compiler.hpp"
+#include "quell/codegen/fixed_point_scaling.hpp"
 
 namespace quell::codegen {
 namespace {
@@ -47,10 +48,16 @@ struct CompiledController::Library {
   void (*init)(void*) = nullptr;
   void (*reset)(void*) = nullptr;
   void (*step)(void*, const float*, float*) = nullptr;
+  void (*step_q15)(void*, const std::int16_t*, std::int16_t*) = nullptr;
+  void (*step_q31)(void*, const std::int32_t*, std::int32_t*) = nullptr;
+  Precision precision = Precision::float32;
+  Vector input_lsb, output_lsb;  // fixed point
   std::uint32_t (*faults)(const void*) = nullptr;
   std::uint32_t (*saturated)(const void*) = nullptr;
   std::vector<std::max_align_t> state;
   std::vector<float> y, u;
+  std::vector<std::int16_t> y16, u16;
+  std::vector<std::int32_t> y32, u32;
   ~Library() {
     if (handle) dlclose(handle);
   }
@@ -61,6 +68,29 @@ CompiledController::CompiledController(const std::filesystem::path& directory,
                                        Eigen::Index measurements, Eigen::Index commands,
                                        const HostBuildOptions& options)
     : library_(std::make_unique<Library>()), Ts_(Ts), p_(measurements), m_(commands) {
+  load(directory, prefix, options);
+}
+
+CompiledController::CompiledController(const std::filesystem::path& directory,
+                                       const GeneratedCode& code, const HostBuildOptions& options)
+    : library_(std::make_unique<Library>()),
+      Ts_(code.Ts),
+      p_(code.measurements),
+      m_(code.commands) {
+  require<FileError>(code.precision != Precision::float64,
+                     "CompiledController: {}: the host step is float32 or fixed point, the code "
+                     "is float64",
+                     code.source_name);
+  library_->precision = code.precision;
+  library_->input_lsb = code.input_lsb;
+  library_->output_lsb = code.output_lsb;
+  load(directory, code.prefix, options);
+}
+
+void CompiledController::load(const std::filesystem::path& directory, const std::string& prefix,
+                              const HostBuildOptions& options) {
+  const double Ts = Ts_;
+  const Eigen::Index measurements = p_, commands = m_;
   require(std::isfinite(Ts) && Ts > 0.0, "CompiledController: Ts must be > 0, found {}", Ts);
   require(measurements >= 1 && commands >= 1,
           "CompiledController: expected >= 1 measurement and command, found {} and {}",
@@ -82,7 +112,15 @@ CompiledController::CompiledController(const std::filesystem::path& directory,
   void* h = library_->handle;
   library_->init = symbol<void (*)(void*)>(h, prefix + "_init", source);
   library_->reset = symbol<void (*)(void*)>(h, prefix + "_reset", source);
-  library_->step = symbol<void (*)(void*, const float*, float*)>(h, prefix + "_step", source);
+  const std::string step_name = prefix + "_step";
+  if (library_->precision == Precision::q15)
+    library_->step_q15 =
+        symbol<void (*)(void*, const std::int16_t*, std::int16_t*)>(h, step_name, source);
+  else if (library_->precision == Precision::q31)
+    library_->step_q31 =
+        symbol<void (*)(void*, const std::int32_t*, std::int32_t*)>(h, step_name, source);
+  else
+    library_->step = symbol<void (*)(void*, const float*, float*)>(h, step_name, source);
   library_->faults = symbol<std::uint32_t (*)(const void*)>(h, "quell_probe_faults", source);
   library_->saturated = symbol<std::uint32_t (*)(const void*)>(h, "quell_probe_saturated", source);
   const auto dimension = [&](const char* name) {
@@ -96,6 +134,10 @@ CompiledController::CompiledController(const std::filesystem::path& directory,
   library_->state.resize(bytes / sizeof(std::max_align_t) + 1);
   library_->y.resize(std::size_t(p_));
   library_->u.resize(std::size_t(m_));
+  library_->y16.resize(std::size_t(p_));
+  library_->u16.resize(std::size_t(m_));
+  library_->y32.resize(std::size_t(p_));
+  library_->u32.resize(std::size_t(m_));
   library_->init(library_->state.data());
 }
 
@@ -105,14 +147,29 @@ void CompiledController::reset() { library_->reset(library_->state.data()); }
 
 void CompiledController::step(const Vector& y, Vector& u) {
   require(y.size() == p_, "CompiledController::step: y has {} entries, expected {}", y.size(), p_);
+  u.resize(m_);
+  Library& l = *library_;
+  if (l.precision == Precision::q15 || l.precision == Precision::q31) {
+    const FixedPointFormat format =
+        l.precision == Precision::q15 ? FixedPointFormat::q15 : FixedPointFormat::q31;
+    for (Eigen::Index i = 0; i < p_; ++i) {
+      const std::int64_t q = to_fixed(y[i], l.input_lsb[i], format);
+      l.y16[std::size_t(i)] = std::int16_t(q);
+      l.y32[std::size_t(i)] = std::int32_t(q);
+    }
+    if (l.step_q15) l.step_q15(l.state.data(), l.y16.data(), l.u16.data());
+    if (l.step_q31) l.step_q31(l.state.data(), l.y32.data(), l.u32.data());
+    for (Eigen::Index i = 0; i < m_; ++i)
+      u[i] = double(l.step_q15 ? l.u16[std::size_t(i)] : l.u32[std::size_t(i)]) * l.output_lsb[i];
+    return;
+  }
   for (Eigen::Index i = 0; i < p_; ++i) {
     require(!(std::abs(y[i]) > double(std::numeric_limits<float>::max())),
             "CompiledController::step: y[{}] = {} overflows float32", i, y[i]);
-    library_->y[std::size_t(i)] = float(y[i]);
+    l.y[std::size_t(i)] = float(y[i]);
   }
-  library_->step(library_->state.data(), library_->y.data(), library_->u.data());
-  u.resize(m_);
-  for (Eigen::Index i = 0; i < m_; ++i) u[i] = double(library_->u[std::size_t(i)]);
+  l.step(l.state.data(), l.y.data(), l.u.data());
+  for (Eigen::Index i = 0; i < m_; ++i) u[i] = double(l.u[std::size_t(i)]);
 }
 
 std::uint32_t CompiledController::faults() const {

@@ -6,43 +6,13 @@
 #include <cmath>
 #include <limits>
 
+#include "codegen/impulse_sums.hpp"
 #include "quell/base/error.hpp"
 
 namespace quell::codegen {
 namespace {
 
 constexpr double kUnitRoundoff = 0x1p-24;  // float32, round to nearest
-// The sums stop when the remaining impulse response (‖A^t‖ relative to its largest value) is
-// below double precision: further terms cannot change the bound's leading digits.
-constexpr double kDecayed = 1e-17;
-
-struct ImpulseSums {
-  Matrix state_l1;   // n×p: Σ_t |A^t B|
-  Matrix output_l1;  // m×n: Σ_t |C A^t|
-  Eigen::Index horizon = 0;
-  bool converged = false;
-};
-
-ImpulseSums impulse_sums(const StateSpace& K, Eigen::Index horizon) {
-  const Eigen::Index n = K.nx();
-  ImpulseSums s{Matrix::Zero(n, K.nu()), Matrix::Zero(K.ny(), n), 0, false};
-  Matrix AtB = K.B(), CAt = K.C();
-  double largest = 0.0;
-  for (Eigen::Index t = 0; t < horizon; ++t) {
-    s.state_l1 += AtB.cwiseAbs();
-    s.output_l1 += CAt.cwiseAbs();
-    s.horizon = t + 1;
-    const double size = AtB.cwiseAbs().maxCoeff() + CAt.cwiseAbs().maxCoeff();
-    largest = std::max(largest, size);
-    if (size <= kDecayed * largest) {
-      s.converged = true;
-      break;
-    }
-    AtB = K.A() * AtB;
-    CAt = CAt * K.A();
-  }
-  return s;
-}
 
 double nonzeros(const auto& row) { return double((row.array() != 0.0).count()); }
 
@@ -54,7 +24,7 @@ Float32ErrorBound float32_error_bound(const ControllerRealization& realization,
   require(K.is_discrete(), "float32_error_bound: the realization must be discrete");
   require(horizon >= 1, "float32_error_bound: the horizon must be >= 1 sample, found {}", horizon);
   const Eigen::Index n = K.nx(), m = K.ny();
-  const ImpulseSums sums = impulse_sums(K, horizon);
+  const detail::ImpulseSums sums = detail::impulse_sums(K, horizon);
   const Vector x_peak = n > 0 ? Vector(sums.state_l1.rowwise().sum()) : Vector();
   const Matrix increment = K.A() - Matrix::Identity(n, n);
   Vector state_error(n);

@@ -21,8 +21,10 @@ struct PilFirmwareSource {
 // One line per step: "S CYCLES U0 U1 ... E" (ATmega2560, over USART0) or "S U0 U1 ... E"
 // (Cortex-M7, semihosting SYS_WRITE0); first "C EMPTY ISR E" (the ATmega2560's cost of the empty
 // measurement and of one Timer1 overflow interrupt), last "D". Words of 8 hexadecimal digits (a
-// float, a count) or 16 (a double: the Cortex-M7 with code.precision float64; the ATmega2560
-// harness is float only). y: samples × code.measurements, each entry a float (or a double).
+// float, a count, a Q15 or Q31 integer sign-extended to 32 bits) or 16 (a double: the Cortex-M7
+// with code.precision float64; the ATmega2560 harness has no double). y: samples ×
+// code.measurements, each entry a float (or a double; fixed point: to_fixed with
+// code.input_lsb, clipped to the word).
 PilFirmwareSource pil_harness(PilTarget target, const GeneratedCode& code, const Matrix& y);
 
 }  // namespace quell::codegen::detail

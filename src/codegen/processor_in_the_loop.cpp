@@ -70,6 +70,12 @@ void require_tools(const Toolchain& t) {
   require<FileError>(program_available("timeout"), "pil: timeout not found: install coreutils");
 }
 
+// Bytes of one y, u or x in the code's type (float, double, int16_t, int32_t).
+Eigen::Index word_bytes(Precision precision) {
+  if (precision == Precision::float64) return 8;
+  return precision == Precision::q15 ? 2 : 4;
+}
+
 void require_measurements(const GeneratedCode& code, PilTarget target, const Matrix& y) {
   require(!code.prefix.starts_with("quell_pil"),
           "pil: the prefix '{}' is reserved for the harness (quell_pil_*): choose another",
@@ -78,16 +84,16 @@ void require_measurements(const GeneratedCode& code, PilTarget target, const Mat
           "pil: the measurement sequence is {}×{}, expected samples × {} (the controller's "
           "measurements)",
           y.rows(), y.cols(), code.measurements);
-  require(target == PilTarget::cortex_m7 || code.precision == Precision::float32,
+  require(target == PilTarget::cortex_m7 || code.precision != Precision::float64,
           "pil: double precision needs a double FPU: avr-gcc's double is 32-bit on the "
           "ATmega2560 (use float32, or --target cortex-m7)");
   require((y.array().abs() <= double(std::numeric_limits<float>::max())).all(),
           "pil: a measurement is not a finite float");
   if (target == PilTarget::atmega2560)
-    require(y.size() * Eigen::Index(sizeof(float)) <= kAvrTableBytes,
+    require(y.size() * word_bytes(code.precision) <= kAvrTableBytes,
             "pil: {} samples × {} measurements need {} bytes of table, the ATmega2560 harness "
             "holds {}",
-            y.rows(), y.cols(), y.size() * Eigen::Index(sizeof(float)), kAvrTableBytes);
+            y.rows(), y.cols(), y.size() * word_bytes(code.precision), kAvrTableBytes);
   else
     require(y.rows() <= kTraceSteps, "pil: {} samples on the Cortex-M7, at most {} are traced",
             y.rows(), kTraceSteps);
@@ -159,10 +165,19 @@ std::optional<std::vector<std::uint64_t>> harness_words(const std::string& line,
   return values;
 }
 
-// A command from its bits: a float (the low 32 bits) or a double.
-double command_value(std::uint64_t bits, Precision precision) {
-  return precision == Precision::float64 ? std::bit_cast<double>(bits)
-                                         : double(std::bit_cast<float>(std::uint32_t(bits)));
+// Command i from its bits: a float (the low 32 bits), a double, or a fixed-point integer
+// (sign-extended to 32 bits) times the command's LSB.
+double command_value(std::uint64_t bits, const GeneratedCode& code, Eigen::Index i) {
+  switch (code.precision) {
+    case Precision::float64:
+      return std::bit_cast<double>(bits);
+    case Precision::q15:
+    case Precision::q31:
+      return double(std::bit_cast<std::int32_t>(std::uint32_t(bits))) * code.output_lsb[i];
+    case Precision::float32:
+      break;
+  }
+  return double(std::bit_cast<float>(std::uint32_t(bits)));
 }
 
 struct HarnessOutput {
@@ -192,7 +207,7 @@ HarnessOutput read_harness(PilTarget target, const GeneratedCode& code, Eigen::I
                        "pil: unexpected harness line '{}'", line);
     if (counted) h.counts.push_back((*s)[0]);
     for (Eigen::Index i = 0; i < code.commands; ++i)
-      h.commands(k, i) = command_value((*s)[counted + std::size_t(i)], code.precision);
+      h.commands(k, i) = command_value((*s)[counted + std::size_t(i)], code, i);
     ++k;
   }
   require<FileError>(k == samples && done,
@@ -313,7 +328,7 @@ PilRun processor_in_the_loop(const GeneratedCode& code, PilTarget target, const 
   require_fits(code, target_profile(target), fw.whole);
   PilRun run{.target = target};
   // the state struct: real x[NX]; uint32_t saturated_steps, faults
-  const long long state = (code.precision == Precision::float64 ? 8 : 4) * code.states + 8;
+  const long long state = word_bytes(code.precision) * code.states + 8;
   run.flash_bytes = fw.controller.flash();
   run.ram_bytes = fw.controller.ram() + fw.controller_rodata + state;
   run.firmware_flash_bytes = fw.whole.flash();
@@ -337,12 +352,13 @@ PilRun processor_in_the_loop(const GeneratedCode& code, PilTarget target, const 
 PilLoop processor_in_the_loop(const hardware::HardwareLoop& loop, SampledController& design,
                               const GeneratedCode& code, PilTarget target, const Matrix& d,
                               const PilOptions& options) {
-  require(code.precision == Precision::float32,
-          "pil: the loop compares with the host build, which is float32: generate float32 code");
+  require(code.precision != Precision::float64,
+          "pil: the loop compares with the host build, which is float32 or fixed point: generate "
+          "float32, q15 or q31 code");
   const detail::TemporaryDirectory dir("quell-pil-host");
   std::ofstream(dir.path / code.header_name) << code.header;
   std::ofstream(dir.path / code.source_name) << code.source;
-  CompiledController host(dir.path, code.prefix, code.Ts, code.measurements, code.commands);
+  CompiledController host(dir.path, code);
   PilLoop r{.hil = host_in_the_loop(loop, design, host, d)};
   r.run = processor_in_the_loop(code, target, r.hil.generated.measured, options);
   const Matrix& u_host = r.hil.generated.requested;

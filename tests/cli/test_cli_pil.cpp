@@ -1,6 +1,7 @@
 // End-to-end tests of `quell pil` (issue 23) on a one-state damping controller: the JSON of the
 // issue's interface on both emulated targets, and the bad input (exit 2, one line): a sample time
-// the board cannot meet, a missing cross compiler, an unknown target.
+// the board cannot meet, a missing cross compiler, an unknown target. And issue 23's fixed-point
+// code: `quell codegen --fixed-point` and `quell pil --fixed-point`.
 #include <fmt/format.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -147,6 +148,76 @@ TEST_F(CliTest, CodegenMega2560TargetWritesTheSketchAndChecksTheBoard) {
     EXPECT_LT(r["board_min_ts_s"].get<double>(), 1e-3);
     EXPECT_TRUE(r["warnings"].empty());
   }
+}
+
+// Oracle: the interface's keys for the fixed-point code too, the emulated Q15 / Q31 commands
+// within the fixed-point bound quell predicts, and the cost model recomputed from the count.
+TEST_F(CliTest, PilFixedPointReportsTheInterfaceKeysWithinItsBound) {
+  file("K.json", testing::kDampingController);
+  if (!installed("avr-gcc simavr")) GTEST_SKIP() << "simavr not installed";
+  for (const char* format : {"q15", "q31"}) {
+    const CliResult run = quell(
+        fmt::format("pil K.json --target atmega2560 --ts 0.01 --fixed-point {} --json", format));
+    ASSERT_EQ(run.status, 0) << run.err;
+    const auto r = nlohmann::json::parse(run.out);
+    EXPECT_EQ(r["precision"], format);
+    const double cycles = r["cycles_per_step"].get<double>();
+    EXPECT_GT(cycles, 0.0);
+    EXPECT_NEAR(r["min_ts_s"].get<double>(), (cycles / 16e6 + 104e-6) * 1.25, 1e-15);
+    EXPECT_GT(r["flash_bytes"].get<int>(), 0);
+    EXPECT_GT(r["ram_bytes"].get<int>(), 0);
+    EXPECT_GT(r["max_abs_deviation"].get<double>(), 0.0);
+    EXPECT_LE(r["max_abs_deviation"].get<double>(), r["fixed_point_error_bound"].get<double>());
+  }
+  expect_one_line_errors({{"pil K.json --target atmega2560 --ts 0.01 --fixed-point q15 --double",
+                           "--double and --fixed-point q15 exclude each other"}},
+                         [&](const std::string& args) { return quell(args); });
+}
+
+// Oracle: the contract of codegen --fixed-point: integer code only (no float in it), the word of
+// the format, the exponents of the one state, one measurement and one command, the predicted
+// error positive and above the float32 code's (Q15 keeps 15 bits, float 24) or below it (Q31).
+TEST_F(CliTest, CodegenFixedPointWritesIntegerCodeAndItsScaling) {
+  file("K.json", testing::kDampingController);
+  for (const char* format : {"q15", "q31"}) {
+    const CliResult run = quell(fmt::format(
+        "codegen K.json --ts 0.001 --target c99 --fixed-point {0} -o {0} --json", format));
+    ASSERT_EQ(run.status, 0) << run.err;
+    const auto r = nlohmann::json::parse(run.out);
+    const auto& f = r["fixed_point"];
+    EXPECT_EQ(f["format"], format);
+    EXPECT_EQ(f["state_exponents"].size(), 1u);
+    EXPECT_EQ(f["input_exponents"], nlohmann::json::array({0}));
+    EXPECT_EQ(f["output_exponents"].size(), 1u);
+    const double bound = f["error_bound"].get<double>();
+    EXPECT_GT(bound, 0.0);
+    const double float32_bound = r["float32_error_bound"].get<double>();
+    EXPECT_EQ(bound > float32_bound, std::string(format) == "q15")
+        << bound << " vs " << float32_bound;
+    std::ifstream in(dir_ / format / "quell_controller.c");
+    const std::string source((std::istreambuf_iterator<char>(in)), {});
+    EXPECT_NE(source.find(std::string(format) == "q15" ? "int16_t" : "int32_t"), std::string::npos);
+    EXPECT_EQ(source.find("float"), std::string::npos);
+  }
+}
+
+TEST_F(CliTest, CodegenFixedPointBadInputIsOneLine) {
+  file("K.json", testing::kDampingController);
+  file("unstable.json", R"({"A": 1, "B": 1, "C": 1, "D": 0})");
+  ASSERT_EQ(quell("codegen K.json --ts 0.001 --target c99 --fixed-point q15 -o q15").status, 0);
+  file("d.csv", "t,d\n0,0\n0.001,0\n");
+  expect_one_line_errors(
+      {{"codegen K.json --ts 0.001 --target c99 --fixed-point q7 -o gen",
+        "unknown format 'q7', expected one of q15, q31"},
+       {"codegen unstable.json --ts 0.001 --target c99 --fixed-point q15 -o gen",
+        "cannot be scaled: the states m1 belong to marginal or unstable modes"},
+       {"codegen K.json --ts 0.001 --target c99 --fixed-point q15 --headroom 0.5 -o gen",
+        "the headroom must be finite and >= 1, found 0.5"},
+       {"codegen K.json --ts 0.001 --fixed-point q15 --target teensy41 -o gen",
+        "--fixed-point writes C99 only"},
+       {"hil K.json K.json --generated q15 --disturbance d.csv",
+        "q15 holds q15 code; quell hil runs float32 code"}},
+      [&](const std::string& args) { return quell(args); });
 }
 
 }  // namespace

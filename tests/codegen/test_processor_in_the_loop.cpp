@@ -35,32 +35,15 @@ constexpr double kPilTs = 1e-3;            // s
 constexpr Eigen::Index kPilSamples = 150;  // steps: seconds in both emulators
 constexpr Eigen::Index kKernelSteps = 3;   // steps of the hand-counted kernels
 
-// The emulator of a target when it and its compiler are installed; the reason otherwise.
-std::string missing_tools(PilTarget target) {
-  const std::vector<std::string> tools =
-      target == PilTarget::atmega2560
-          ? std::vector<std::string>{"avr-gcc", "avr-size", "simavr"}
-          : std::vector<std::string>{"arm-none-eabi-gcc", "arm-none-eabi-size", "qemu-system-arm"};
-  for (const std::string& tool : tools)
-    if (!codegen::program_available(tool))
-      return tool + " not installed (scripts/install-deps.sh installs it)";
-  return "";
-}
-
-#define SKIP_WITHOUT_TOOLS(target) \
-  if (const std::string missing = missing_tools(target); !missing.empty()) GTEST_SKIP() << missing
+#define SKIP_WITHOUT_TOOLS(target)                                                      \
+  if (const std::string missing = testing::missing_pil_tools(target); !missing.empty()) \
+  GTEST_SKIP() << missing
 
 class ProcessorInTheLoop : public ::testing::TestWithParam<PilTarget> {};
 
-// 3 modes, ζ = 0.05, ω in [5, 300] rad/s, 1 measurement, 2 commands (as test_c99_emitter.cpp).
-codegen::ControllerRealization seeded_realization(unsigned seed) {
-  return codegen::realize_controller(testing::random_modal_model(3, 0.05, 5.0, 300.0, 1, 2, seed),
-                                     {.Ts = kPilTs});
-}
-
 TEST_P(ProcessorInTheLoop, EmulatedCommandsEqualTheHostFloat32BuildWithinTheBound) {
   SKIP_WITHOUT_TOOLS(GetParam());
-  const codegen::ControllerRealization r = seeded_realization(11);
+  const codegen::ControllerRealization r = testing::seeded_pil_realization(11);
   const codegen::GeneratedCode code = codegen::emit_c99(r, {.prefix = "k"});
   const Matrix y = codegen::pil_test_sequence(1, kPilSamples);
   const codegen::PilRun run = codegen::processor_in_the_loop(code, GetParam(), y);
@@ -88,7 +71,8 @@ TEST_P(ProcessorInTheLoop, EmulatedCommandsEqualTheHostFloat32BuildWithinTheBoun
 
 TEST_P(ProcessorInTheLoop, CountsAreReproducibleRunToRun) {
   SKIP_WITHOUT_TOOLS(GetParam());
-  const codegen::GeneratedCode code = codegen::emit_c99(seeded_realization(3), {.prefix = "k"});
+  const codegen::GeneratedCode code =
+      codegen::emit_c99(testing::seeded_pil_realization(3), {.prefix = "k"});
   const Matrix y = codegen::pil_test_sequence(1, 40, 7);
   const codegen::PilRun a = codegen::processor_in_the_loop(code, GetParam(), y);
   const codegen::PilRun b = codegen::processor_in_the_loop(code, GetParam(), y);
@@ -174,7 +158,7 @@ INSTANTIATE_TEST_SUITE_P(Targets, ProcessorInTheLoop,
 // double precision (u = 2⁻⁵³ instead of 2⁻²⁴) it is the float32 bound × 2⁻²⁹.
 TEST(ProcessorInTheLoopDouble, CortexM7DoubleCodeMatchesTheDoubleDesignWithinTheScaledBound) {
   SKIP_WITHOUT_TOOLS(PilTarget::cortex_m7);
-  const codegen::ControllerRealization r = seeded_realization(11);
+  const codegen::ControllerRealization r = testing::seeded_pil_realization(11);
   const codegen::GeneratedCode code =
       codegen::emit_c99(r, {.prefix = "k", .precision = codegen::Precision::float64});
   EXPECT_THAT(code.header, HasSubstr("double x[6];"));
@@ -192,8 +176,9 @@ TEST(ProcessorInTheLoopDouble, CortexM7DoubleCodeMatchesTheDoubleDesignWithinThe
 }
 
 TEST(ProcessorInTheLoopDouble, AtmegaRefusesDoubleItsDoubleIsFloat) {
-  const codegen::GeneratedCode code = codegen::emit_c99(
-      seeded_realization(3), {.prefix = "k", .precision = codegen::Precision::float64});
+  const codegen::GeneratedCode code =
+      codegen::emit_c99(testing::seeded_pil_realization(3),
+                        {.prefix = "k", .precision = codegen::Precision::float64});
   try {
     (void)codegen::processor_in_the_loop(code, PilTarget::atmega2560,
                                          codegen::pil_test_sequence(1, 2));
@@ -223,7 +208,8 @@ TEST(ProcessorInTheLoopErrors, ControllerTooLargeForTheAtmegaRamSaysByHowMuch) {
 }
 
 TEST(ProcessorInTheLoopErrors, MissingCrossCompilerNamesItAndItsPackage) {
-  const codegen::GeneratedCode code = codegen::emit_c99(seeded_realization(3), {.prefix = "k"});
+  const codegen::GeneratedCode code =
+      codegen::emit_c99(testing::seeded_pil_realization(3), {.prefix = "k"});
   try {
     (void)codegen::processor_in_the_loop(code, PilTarget::atmega2560,
                                          codegen::pil_test_sequence(1, 2),
@@ -235,7 +221,8 @@ TEST(ProcessorInTheLoopErrors, MissingCrossCompilerNamesItAndItsPackage) {
 }
 
 TEST(ProcessorInTheLoopErrors, MeasurementsOfTheWrongWidth) {
-  const codegen::GeneratedCode code = codegen::emit_c99(seeded_realization(3), {.prefix = "k"});
+  const codegen::GeneratedCode code =
+      codegen::emit_c99(testing::seeded_pil_realization(3), {.prefix = "k"});
   EXPECT_THROW((void)codegen::processor_in_the_loop(code, PilTarget::cortex_m7, Matrix::Zero(5, 2)),
                InvalidArgument);
 }

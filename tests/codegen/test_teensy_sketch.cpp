@@ -13,6 +13,8 @@
 
 #include <array>
 #include <cstdio>
+#include <fstream>
+#include <iostream>
 #include <sstream>
 
 #include "codegen/codegen_fixture.hpp"
@@ -89,8 +91,8 @@ TEST_P(ArduinoSketch, CompilesOnTheHostMockAndCommandsTheMotors) {
        {build("g++", {"-x", "c++", mock, include, "-c"}, {p("quell_loop.ino")}, p("sketch.o")),
         build("gcc", {"-c"}, {p("five_dof.c")}, p("controller.o")),
         build("g++", {mock},
-              {testing::source_dir() / "tests/codegen/data/sketch_harness.cpp", p("sketch.o"),
-               p("controller.o")},
+              {testing::source_dir() / "tests/codegen/data/sketch_harness.cpp",
+               testing::example("codegen/mock/quell_mock.cpp"), p("sketch.o"), p("controller.o")},
               p("harness"))})
     ASSERT_TRUE(b.ok) << b.command << "\n" << b.output;
 
@@ -174,6 +176,67 @@ TEST(Mega2560Sketch, Timer1CompareValueAndPrescaler) {
   code.Ts = 5.0;
   EXPECT_THAT([&] { (void)ino(); },
               ::testing::ThrowsMessage<InvalidArgument>(HasSubstr("longer than Timer1's")));
+}
+
+// The MEGA 2560 sketch built by the AVR toolchain itself: avr-g++ -mmcu=atmega2560 -Os in the
+// C++ dialect avr-gcc 5.4 has (gnu++11, no standard library), warning-free, against the mocks,
+// linked with the float32 controller (avr-gcc, -std=c99), the mocks' state and a main that calls
+// setup() and loop() as the Arduino core's does. Oracle: the board's memory (ATmega2560
+// datasheet: 256 KiB flash, 8 KiB SRAM) and the controller's own object inside the firmware.
+TEST(Mega2560Sketch, CompilesWithAvrGppAndFitsTheBoard) {
+  for (const char* tool : {"avr-g++", "avr-gcc", "avr-size"})
+    if (!codegen::program_available(tool)) GTEST_SKIP() << tool << " not installed";
+  const testing::TempDir dir;
+  const testing::ThesisDesign design = testing::five_dof_hinf();
+  const auto r = codegen::realize_controller(design.controller, {.Ts = design.Ts});
+  const codegen::GeneratedCode code = codegen::emit_c99(r, {.prefix = "five_dof"});
+  const codegen::TeensySketch sketch = codegen::mega2560_sketch(
+      code, hardware::read_stepper_motor(testing::example("motors/mst342c02.yaml").string()),
+      hardware::read_sensor_chain(testing::example("sensors/bk4370_arduino.yaml").string()),
+      {.delay_samples = kDelay});
+  testing::write_code(code, dir.path());
+  for (const auto& [name, text] : sketch.files) std::ofstream(dir.path() / name) << text;
+  const auto p = [&](const char* name) { return dir.path() / name; };
+  std::ofstream(p("main.cpp")) << "void setup();\nvoid loop();\n"
+                                  "int main() {\n  setup();\n  for (;;) loop();\n}\n";
+  const std::vector<std::string> cxx{"-mmcu=atmega2560",
+                                     "-Os",
+                                     "-std=gnu++11",
+                                     "-Wall",
+                                     "-Wextra",
+                                     "-Wpedantic",
+                                     "-Werror",
+                                     "-I" + testing::example("codegen/mock").string(),
+                                     "-I" + dir.path().string()};
+  const auto with = [](std::vector<std::string> flags, std::initializer_list<std::string> more) {
+    flags.insert(flags.end(), more);
+    return flags;
+  };
+  std::vector<std::string> c99 = codegen::strict_c99_flags();
+  c99.insert(c99.end(), {"-mmcu=atmega2560", "-Os", "-c"});
+  for (const codegen::CompileResult& b :
+       {codegen::compile_c({.compiler = "avr-g++", .flags = with(cxx, {"-x", "c++", "-c"})},
+                           {p("quell_loop.ino")}, p("sketch.o")),
+        codegen::compile_c({.compiler = "avr-g++", .flags = with(cxx, {"-c"})},
+                           {testing::example("codegen/mock/quell_mock.cpp")}, p("mock.o")),
+        codegen::compile_c({.compiler = "avr-gcc", .flags = c99}, {p("five_dof.c")},
+                           p("controller.o")),
+        codegen::compile_c({.compiler = "avr-g++", .flags = with(cxx, {}), .libraries = {"-lm"}},
+                           {p("main.cpp"), p("sketch.o"), p("mock.o"), p("controller.o")},
+                           p("sketch.elf"))})
+    ASSERT_TRUE(b.ok) << b.command << "\n" << b.output;
+  const codegen::ObjectSize firmware = codegen::object_size("avr-size", p("sketch.elf"));
+  const codegen::ObjectSize sketch_object = codegen::object_size("avr-size", p("sketch.o"));
+  const codegen::ObjectSize controller = codegen::object_size("avr-size", p("controller.o"));
+  std::cout << fmt::format(
+      "MEGA 2560 sketch (avr-g++ -Os): sketch {} B flash, {} B RAM; controller ({} states) {} B "
+      "flash, {} B RAM; linked {} B flash, {} B RAM\n",
+      sketch_object.flash(), sketch_object.ram(), code.states, controller.flash(), controller.ram(),
+      firmware.flash(), firmware.ram());
+  EXPECT_GT(sketch_object.flash(), 0);
+  EXPECT_GE(firmware.flash(), sketch_object.flash() + controller.flash());
+  EXPECT_LE(firmware.flash(), 256 * 1024);
+  EXPECT_LE(firmware.ram(), 8 * 1024);
 }
 
 TEST(Mega2560Sketch, RejectsASensorChainThatIsNotTenBit) {

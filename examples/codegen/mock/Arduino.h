@@ -1,6 +1,8 @@
 // Host mock of the Arduino/Teensyduino core, only what the quell sketch uses (analogRead,
 // analogReadResolution, A0..A17, noInterrupts/interrupts), so the generated .ino compiles and
-// runs on the host (g++ -x c++). The ADC reads from quell_mock::adc_source.
+// runs on the host (g++ -x c++) and compiles with avr-g++ -std=gnu++11 (avr-gcc 5.4: no inline
+// variables, no C++ standard library). The ADC reads from quell_mock::adc_source; the state is
+// defined once, in quell_mock.cpp.
 #pragma once
 
 #include <stdint.h>
@@ -27,10 +29,10 @@ enum : uint8_t {
 };
 
 namespace quell_mock {
-inline int (*adc_source)(uint8_t pin) = nullptr;  // set by the test; 0 counts when null
-inline unsigned adc_bits = 10;
-inline unsigned long adc_reads = 0;
-inline int interrupt_depth = 0;  // > 0 between noInterrupts() and interrupts()
+extern int (*adc_source)(uint8_t pin);  // set by the test; 0 counts when null
+extern unsigned adc_bits;               // 10 until analogReadResolution
+extern unsigned long adc_reads;
+extern int interrupt_depth;  // > 0 between noInterrupts() and interrupts()
 }  // namespace quell_mock
 
 inline int analogRead(uint8_t pin) {

@@ -1,10 +1,10 @@
 // Host mock of Teensyduino's IntervalTimer: begin() stores the callback and the period;
-// quell_mock::fire_timer() plays one interrupt.
+// quell_mock::fire_timer() plays one interrupt (the state is defined in quell_mock.cpp).
 #pragma once
 
 namespace quell_mock {
-inline void (*timer_callback)() = nullptr;
-inline double timer_period_us = 0.0;
+extern void (*timer_callback)();
+extern double timer_period_us;
 inline void fire_timer() {
   if (timer_callback) timer_callback();
 }

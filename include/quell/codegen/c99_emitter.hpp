@@ -29,8 +29,11 @@
 namespace quell::codegen {
 
 // The arithmetic of the generated code: float32 (every target; the float32 error bound applies)
-// or float64 (targets with a double FPU, e.g. the Teensy 4.1's Cortex-M7: `double` throughout).
-enum class Precision { float32, float64 };
+// or float64 (targets with a double FPU, e.g. the Teensy 4.1's Cortex-M7: `double` throughout);
+// q15 and q31 are the integer code of fixed_point_emitter.hpp (int16_t / int32_t y, u and x).
+enum class Precision { float32, float64, q15, q31 };
+
+const char* to_string(Precision precision);  // "float32" | "float64" | "q15" | "q31"
 
 struct C99Options {
   // A C identifier (letters, digits, '_', not starting with a digit): the file names PREFIX.h,
@@ -39,16 +42,20 @@ struct C99Options {
   // |u_i| ≤ saturation[i] (> 0), one per command; nullopt: no clamp and no anti-windup.
   std::optional<Vector> saturation;
   std::string description;  // one line for the file comments (e.g. the source model)
-  Precision precision = Precision::float32;
+  Precision precision = Precision::float32;  // float32 | float64 (emit_c99)
 };
 
 struct GeneratedCode {
   std::string prefix;
   Eigen::Index states = 0, measurements = 0, commands = 0;  // n, p (y), m (u)
   double Ts = 0.0;                                          // s
-  Precision precision = Precision::float32;                 // the C type of y, u, x: float | double
-  std::string header_name, header;                          // PREFIX.h
-  std::string source_name, source;                          // PREFIX.c
+  Precision precision =
+      Precision::float32;  // the C type of y, u, x: float | double | int16_t | int32_t
+  // Fixed point (q15, q31): the value of one integer unit of each y_l and u_i (empty for float):
+  // y_l = Y_l · input_lsb[l], u_i = U_i · output_lsb[i].
+  Vector input_lsb, output_lsb;
+  std::string header_name, header;        // PREFIX.h
+  std::string source_name, source;        // PREFIX.c
   Eigen::Index multiply_adds = 0;         // emitted per step: m(n+p) + nnz(Ã blocks) + n·p
   Eigen::Index additions = 0;             // the x ← x + d updates (n)
   Eigen::Index flops = 0;                 // 2·multiply_adds + additions
@@ -59,7 +66,7 @@ struct GeneratedCode {
 
 // Throws InvalidArgument for a continuous realization, a prefix that is not a C identifier, a
 // saturation of the wrong length or with an entry not finite and > 0, a coefficient that
-// overflows float32 (|c| > 3.4e38).
+// overflows float32 (|c| > 3.4e38), a fixed-point precision (emit_fixed_point_c99 writes those).
 GeneratedCode emit_c99(const ControllerRealization& realization, const C99Options& options);
 
 }  // namespace quell::codegen

@@ -45,7 +45,8 @@ struct PilOptions {
 
 struct PilRun {
   PilTarget target = PilTarget::atmega2560;
-  Matrix commands;                // samples × code.commands: the emulated float32 commands
+  // samples × code.commands: the emulated commands (fixed point: integer × code.output_lsb)
+  Matrix commands;
   std::vector<long long> counts;  // per step: cycles (atmega2560) | instructions (cortex-m7)
   long long max_count = 0;        // of the slowest step
   double mean_count = 0.0;
@@ -67,10 +68,11 @@ PilRun processor_in_the_loop(const GeneratedCode& code, PilTarget target, const 
                              const PilOptions& options = {});
 
 // The sampled loop with the plant on the host: quell hil's comparison (host_in_the_loop) of the
-// design with the float32 code built for the host, then the emulated processor fed the
-// measurements that code received in the loop. Commands equal bit for bit make the emulated loop
-// the host loop (the plant sees the same inputs at every sample, by induction), so its deviation
-// from the design is the HIL one; otherwise the largest difference says how far that holds.
+// design with the float32 (or fixed-point) code built for the host, then the emulated processor fed
+// the measurements that code received in the loop. Commands equal bit for bit make the emulated
+// loop the host loop (the plant sees the same inputs at every sample, by induction), so its
+// deviation from the design is the HIL one; otherwise the largest difference says how far that
+// holds.
 struct PilLoop {
   HilComparison hil;                    // design vs the host float32 build, in the loop
   PilRun run;                           // the emulated processor on hil.generated.measured
@@ -79,7 +81,7 @@ struct PilLoop {
 };
 
 // Throws as host_in_the_loop and processor_in_the_loop, and InvalidArgument for double code (the
-// host build is float32).
+// host build is float32 or fixed point).
 PilLoop processor_in_the_loop(const hardware::HardwareLoop& loop, SampledController& design,
                               const GeneratedCode& code, PilTarget target, const Matrix& d,
                               const PilOptions& options = {});

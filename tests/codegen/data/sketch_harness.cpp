@@ -1,6 +1,6 @@
 // Host harness for the generated Teensy sketch (built by test_teensy_sketch.cpp with the mocks
-// of examples/codegen/mock): plays the ADC counts given on the command line, one timer tick and
-// one loop() each, and prints per tick what each stepper was told:
+// of examples/codegen/mock and their state, quell_mock.cpp): plays the ADC counts given on the
+// command line, one timer tick and one loop() each, and prints per tick what each stepper was told:
 //   tick K reads R motor I move|stop|none ACCELERATION TARGET
 #include <AccelStepper.h>
 #include <Arduino.h>
@@ -26,10 +26,11 @@ int main(int argc, char** argv) {
   setup();
   std::printf("period_us %.9g bits %u\n", quell_mock::timer_period_us, quell_mock::adc_bits);
   for (std::size_t k = 0; k < counts.size(); ++k) {
-    for (AccelStepper* s : quell_mock::steppers) s->last = AccelStepper::Command::none;
+    for (std::size_t i = 0; i < quell_mock::stepper_count; ++i)
+      quell_mock::steppers[i]->last = AccelStepper::Command::none;
     quell_mock::fire_timer();
     loop();
-    for (std::size_t i = 0; i < quell_mock::steppers.size(); ++i) {
+    for (std::size_t i = 0; i < quell_mock::stepper_count; ++i) {
       const AccelStepper& s = *quell_mock::steppers[i];
       const char* what = s.last == AccelStepper::Command::move   ? "move"
                          : s.last == AccelStepper::Command::stop ? "stop"

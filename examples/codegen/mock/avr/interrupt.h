@@ -4,8 +4,8 @@
 
 #include "../IntervalTimer.h"
 
-#define ISR(vector)                                        \
-  static void vector();                                    \
-  [[maybe_unused]] static const bool vector##_registered = \
-      (quell_mock::timer_callback = vector, true);         \
+#define ISR(vector)                                               \
+  static void vector();                                           \
+  __attribute__((unused)) static const bool vector##_registered = \
+      (quell_mock::timer_callback = vector, true);                \
   static void vector()

@@ -10,7 +10,7 @@
 enum : uint8_t { CS10 = 0, CS11 = 1, CS12 = 2, WGM12 = 3, OCIE1A = 1 };
 
 namespace quell_mock {
-inline uint8_t tccr1a = 0, tccr1b = 0, timsk1 = 0;
+extern uint8_t tccr1a, tccr1b, timsk1;  // defined in quell_mock.cpp
 struct CompareRegister {
   CompareRegister& operator=(unsigned top) {
     constexpr double kPrescaler[8] = {0.0, 1.0, 8.0, 64.0, 256.0, 1024.0, 0.0, 0.0};
@@ -18,7 +18,7 @@ struct CompareRegister {
     return *this;
   }
 };
-inline CompareRegister ocr1a;
+extern CompareRegister ocr1a;
 }  // namespace quell_mock
 
 #define TCCR1A quell_mock::tccr1a
