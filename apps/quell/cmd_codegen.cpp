@@ -52,7 +52,7 @@ struct CodegenOptions {
   std::string fixed_point;  // empty: float32; q15 | q31
   std::optional<double> Ts, delay, horizon;
   double prewarp = 0.0, headroom = 1.0;
-  std::vector<double> saturation;
+  std::vector<double> saturation, input_range;
   bool float32 = true, json = false;
 };
 
@@ -164,7 +164,10 @@ Generated generate(const CodegenOptions& o, const StateSpace& K,
           "--target c99)",
           o.target);
   const codegen::FixedPointScaling s = codegen::fixed_point_scaling(
-      r, {.format = codegen::parse_fixed_point_format(o.fixed_point), .headroom = o.headroom});
+      r, {.format = codegen::parse_fixed_point_format(o.fixed_point),
+          .headroom = o.headroom,
+          .input_range =
+              Eigen::Map<const Vector>(o.input_range.data(), Eigen::Index(o.input_range.size()))});
   return {codegen::emit_fixed_point_c99(r, s, c99), fixed_point_report(s)};
 }
 
@@ -326,6 +329,9 @@ void add_codegen(CLI::App& app) {
                 "q15 or q31: integer code, states scaled by their l1 (peak-gain) bounds");
   c->add_option("--headroom", o->headroom,
                 "factor >= 1 on the fixed-point state and command bounds (default 1)");
+  c->add_option("--input-range", o->input_range,
+                "|y| limits of the fixed-point scaling, one per measurement or one for all "
+                "(default 1)");
   c->add_option("--saturation", o->saturation,
                 "|u| limits, one per command (or one for all): clamp with conditional "
                 "integration");

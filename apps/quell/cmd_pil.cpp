@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <vector>
 
 #include "commands.hpp"
 #include "hardware_loop_cli.hpp"
@@ -31,6 +32,7 @@ struct PilCliOptions : HardwareLoopOptions {
                                          emulator, fixed_point;
   std::optional<double> Ts;
   double headroom = 1.0;
+  std::vector<double> input_range;
   Eigen::Index samples = 200;
   std::uint64_t seed = default_excitation_seed;
   double timeout = 120.0;
@@ -88,7 +90,10 @@ void run_pil(const PilCliOptions& o) {
   if (!o.fixed_point.empty()) {
     require(!o.in_double, "pil: --double and --fixed-point {} exclude each other", o.fixed_point);
     scaling = codegen::fixed_point_scaling(
-        r, {.format = codegen::parse_fixed_point_format(o.fixed_point), .headroom = o.headroom});
+        r, {.format = codegen::parse_fixed_point_format(o.fixed_point),
+            .headroom = o.headroom,
+            .input_range = Eigen::Map<const Vector>(o.input_range.data(),
+                                                    Eigen::Index(o.input_range.size()))});
   }
   const codegen::C99Options c99{
       .prefix = "quell_controller",
@@ -168,6 +173,9 @@ void add_pil_command(CLI::App& app) {
       "q15 or q31: the fixed-point code (quell codegen --fixed-point) instead of float32");
   c->add_option("--headroom", o->headroom,
                 "factor >= 1 on the fixed-point state and command bounds (default 1)");
+  c->add_option("--input-range", o->input_range,
+                "|y| limits of the fixed-point scaling, one per measurement or one for all "
+                "(default 1)");
   c->add_flag("--double", o->in_double,
               "generate double-precision code (cortex-m7: the Teensy's FPU does double)");
   c->add_flag("--json", o->json,

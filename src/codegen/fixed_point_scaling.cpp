@@ -137,7 +137,9 @@ std::int64_t to_fixed(double value, double lsb, FixedPointFormat format) {
 FixedPointScaling fixed_point_scaling(const ControllerRealization& r, const FixedPointOptions& o) {
   const StateSpace& K = r.controller;
   const Eigen::Index n = K.nx(), p = K.nu();
-  const Vector range = o.input_range.size() == 0 ? Vector::Ones(p) : o.input_range;
+  const Vector range = o.input_range.size() == 0   ? Vector(Vector::Ones(p))
+                       : o.input_range.size() == 1 ? Vector(Vector::Constant(p, o.input_range[0]))
+                                                   : o.input_range;
   check(r, o, range);
   const detail::ImpulseSums sums = detail::impulse_sums(K, o.horizon);
   require(sums.converged || n == 0,

@@ -220,5 +220,32 @@ TEST_F(CliTest, CodegenFixedPointBadInputIsOneLine) {
       [&](const std::string& args) { return quell(args); });
 }
 
+// Oracle: the host build of the same integer code in the same loop: the emulated Q15 / Q31
+// commands equal it bit for bit at every sample (so the emulated loop is that loop); with the
+// measurement range set to twice the float32 loop's peak tip, both stay within the 1%
+// of the peak (measured: Q15 2.9e-4, Q31 8.8e-9; float32 5.5e-7).
+TEST_F(CliTest, PilFixedPointClosesTheLoopBitForBit) {
+  if (!installed("avr-gcc simavr")) GTEST_SKIP() << "simavr not installed";
+  file("K.json", testing::kDampingController);
+  file("plant.json", testing::kOneModePlant);
+  file("d.csv", testing::held_force_csv(1001, 1e-3));
+  const std::string loop =
+      "pil K.json plant.json --disturbance d.csv --target atmega2560 --ts 0.001 --delay 0.001";
+  const CliResult in_float = quell(loop + " --json");
+  ASSERT_EQ(in_float.status, 0) << in_float.err;
+  const double peak = nlohmann::json::parse(in_float.out)["loop"]["peak_output"].get<double>();
+  for (const char* format : {"q15", "q31"}) {
+    const CliResult run = quell(
+        fmt::format("{} --fixed-point {} --input-range {:.17g} --json", loop, format, 2 * peak));
+    ASSERT_EQ(run.status, 0) << run.err;
+    const auto r = nlohmann::json::parse(run.out)["loop"];
+    std::cout << format << " in the loop: tip deviation " << r["relative_to_peak"]
+              << " of the peak, efforts " << r["effort_relative_to_peak"] << "\n";
+    EXPECT_TRUE(r["emulated_equals_host"].get<bool>()) << format;
+    EXPECT_EQ(r["max_command_difference_host"].get<double>(), 0.0) << format;
+    EXPECT_LE(r["relative_to_peak"].get<double>(), 0.01) << format;
+  }
+}
+
 }  // namespace
 }  // namespace quell

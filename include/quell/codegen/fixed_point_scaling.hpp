@@ -49,8 +49,8 @@ struct FixedPointOptions {
   // ≥ 1: each bound is multiplied by it before it is rounded up to a power of two (which adds a
   // factor 1 to 2 of its own).
   double headroom = 1.0;
-  // |y_l| ≤ input_range[l] (> 0), one per measurement; empty: 1 each (quell's standard test
-  // sequence, pil_test_sequence).
+  // |y_l| ≤ input_range[l] (> 0), one per measurement (or one for all); empty: 1 each (quell's
+  // standard test sequence, pil_test_sequence).
   Vector input_range;
   Eigen::Index horizon = 1000000;  // samples of the impulse-response sums at most
 };
