@@ -7,5 +7,6 @@ quell_test(test_codegen
     test_teensy_sketch.cpp
     test_processor_in_the_loop.cpp
     test_fixed_point.cpp
+    test_fixed_point_closed_loop.cpp
   DEPENDS quell::codegen quell::modal quell::reduction quell_test_support)
 target_compile_definitions(test_codegen PRIVATE QUELL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -174,7 +174,7 @@ TEST(FixedPointScaling, BadOptionsNameTheInput) {
   };
   throws({.headroom = 0.5}, "the headroom must be finite and >= 1, found 0.5");
   throws({.input_range = Vector::Ones(2)},
-         "the input range has 2 entries, expected one per "
+         "the input_range has 2 entries, expected one per "
          "measurement (1)");
   throws({.input_range = Vector::Zero(1)}, "input_range[0] must be finite and > 0, found 0");
   EXPECT_THAT([] { (void)codegen::parse_fixed_point_format("q7"); },

@@ -17,6 +17,15 @@
 // Since Σ|coefficient_j| ≤ 2^F, |Σ coefficient_j X_j| ≤ 2^2F: a 32-bit accumulator for Q15 and a
 // 64-bit one for Q31 cannot overflow. x ← sat(x + d).
 //
+// Closed-loop scaling (the overload with a ClosedLoopPlant): an integrating or unstable
+// controller has no bounded open-loop state range, but in a stable loop its states are bounded.
+// The same ℓ1 rule is applied to the closed loop's maps from the exogenous inputs w (|w_l| ≤ w̄_l)
+// to each controller state, command and measurement (Jackson 1970 applied to the closed-loop
+// impulse response; the peak-to-peak gain of a stable system, Dahleh & Diaz-Bobillo, "Control of
+// Uncertain Systems: A Linear Programming Approach", 1995, ch. 4), and the Q formats are then
+// chosen by the same routine. The error bound propagates the state errors and the command errors
+// through the closed loop (the plant reacts to them) instead of the controller alone.
+//
 // The predicted error is the first-order bound of float32_error_bound.hpp with fixed-point
 // errors: per step, the exact coefficient errors Δc (quantized − exact, in real units) times the
 // peaks, the input quantization (½ LSB of y) through B and D, and the rounding of each
@@ -77,6 +86,23 @@ struct FixedPointScaling {
 // unbounded) or impulse-response sums that have not converged within the horizon (both name the
 // states), or a row whose gain needs more integer bits than the format has.
 FixedPointScaling fixed_point_scaling(const ControllerRealization& realization,
+                                      const FixedPointOptions& options = {});
+
+// The loop of the closed-loop scaling: the plant sampled at the controller's Ts (zoh), inputs
+// [w; u] (u: the controller's commands, its last K.ny() inputs) and outputs y (the controller's
+// measurements, K.nu() of them), and the exogenous inputs' ranges (disturbance, terrain, noise).
+struct ClosedLoopPlant {
+  StateSpace plant;
+  Vector exogenous_range;  // |w_l| ≤ exogenous_range[l] (> 0), one per w (or one for all)
+};
+
+// As above with the bounds from the closed loop: the measurement range is the closed loop's
+// (options.input_range must be empty), integrating controller states are allowed. Throws
+// InvalidArgument for a continuous plant or one of another Ts, sizes that do not match the
+// controller, a bad exogenous range, an algebraic loop (I − D_K D_u singular) and an unstable or
+// marginal closed loop (the message gives its largest |pole|).
+FixedPointScaling fixed_point_scaling(const ControllerRealization& realization,
+                                      const ClosedLoopPlant& loop,
                                       const FixedPointOptions& options = {});
 
 // The integer of `value` in units of `lsb`: rounded to nearest, clipped to the format's word
