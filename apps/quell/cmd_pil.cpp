@@ -32,7 +32,7 @@ struct PilCliOptions : HardwareLoopOptions {
                                          emulator, fixed_point;
   std::optional<double> Ts;
   double headroom = 1.0;
-  std::vector<double> input_range;
+  std::vector<double> input_range, disturbance_range;
   Eigen::Index samples = 200;
   std::uint64_t seed = default_excitation_seed;
   double timeout = 120.0;
@@ -48,11 +48,13 @@ codegen::ControllerRealization realization(const PilCliOptions& o, const StateSp
                                       .form = codegen::parse_realization_form(o.realization)});
 }
 
-// The loop with PLANT on the host (quell hil's, then the emulated processor on the measurements
-// the host code received): {"loop": {...}} as quell hil reports it, with whether the emulated
-// commands equal the host build's bit for bit (then the emulated loop is the host loop).
-nlohmann::json closed_loop(const PilCliOptions& o, const StateSpace& K, const StateSpace& Kd,
-                           const codegen::GeneratedCode& code, codegen::PilTarget target) {
+// The loop with PLANT on the host (quell hil's) and its disturbance, sampled every Ts.
+struct HostLoop {
+  hardware::HardwareLoop loop;
+  Matrix disturbance;
+};
+
+HostLoop host_loop(const PilCliOptions& o, const StateSpace& K, double Ts) {
   require(!o.disturbance.empty(), "pil {}: give --disturbance d.csv for the loop", o.plant);
   const StateSpace plant = read_model(o.plant);
   const LoopSignalNames names = loop_signal_names("pil", o, o.plant, plant, K);
@@ -60,14 +62,44 @@ nlohmann::json closed_loop(const PilCliOptions& o, const StateSpace& K, const St
       loop_signals(plant, names.disturbances, names.controls, names.measured,
                    o.performance.empty() ? names.measured : o.performance);
   const TimeSeries d = read_csv(o.disturbance);
-  require(
-      d.samples() < 2 || (d.is_uniform() && std::abs(d.sample_time() - Kd.Ts()) <= 1e-6 * Kd.Ts()),
-      "{}: the disturbance must be sampled every Ts = {} s", o.disturbance, Kd.Ts());
-  const hardware::HardwareLoop loop(plant, signals, Kd.Ts(),
-                                    hardware_setup(o, plant, names.controls, Kd.Ts()));
+  require(d.samples() < 2 || (d.is_uniform() && std::abs(d.sample_time() - Ts) <= 1e-6 * Ts),
+          "{}: the disturbance must be sampled every Ts = {} s", o.disturbance, Ts);
+  return {hardware::HardwareLoop(plant, signals, Ts, hardware_setup(o, plant, names.controls, Ts)),
+          d.values()};
+}
+
+// The fixed-point scaling: from the controller alone for the measurement range --input-range or
+// without PLANT; else from the closed loop with PLANT (for --disturbance-range, default the
+// disturbance file's peak per column).
+codegen::FixedPointScaling scaling_of(const PilCliOptions& o,
+                                      const codegen::ControllerRealization& r,
+                                      const std::optional<HostLoop>& host) {
+  require(o.input_range.empty() || o.disturbance_range.empty(),
+          "pil: --input-range (the open-loop scaling) and --disturbance-range (the closed-loop "
+          "one) exclude each other");
+  require(host || o.disturbance_range.empty(), "pil: --disturbance-range needs the PLANT");
+  const codegen::FixedPointOptions options{
+      .format = codegen::parse_fixed_point_format(o.fixed_point),
+      .headroom = o.headroom,
+      .input_range =
+          Eigen::Map<const Vector>(o.input_range.data(), Eigen::Index(o.input_range.size()))};
+  if (!host || !o.input_range.empty()) return codegen::fixed_point_scaling(r, options);
+  const Vector range =
+      o.disturbance_range.empty()
+          ? Vector(host->disturbance.cwiseAbs().colwise().maxCoeff().transpose())
+          : Vector(Eigen::Map<const Vector>(o.disturbance_range.data(),
+                                            Eigen::Index(o.disturbance_range.size())));
+  return codegen::fixed_point_scaling(r, codegen::closed_loop_plant(host->loop, range),
+                                      {.format = options.format, .headroom = o.headroom});
+}
+
+// {"loop": {...}} as quell hil reports it, with whether the emulated commands equal the host
+// build's bit for bit (then the emulated loop is the host loop).
+nlohmann::json closed_loop(const PilCliOptions& o, const HostLoop& host, const StateSpace& Kd,
+                           const codegen::GeneratedCode& code, codegen::PilTarget target) {
   StateSpaceController design(Kd);
   const codegen::PilLoop c = codegen::processor_in_the_loop(
-      loop, design, code, target, d.values(),
+      host.loop, design, code, target, host.disturbance,
       {.compiler = o.compiler, .emulator = o.emulator, .timeout_s = o.timeout});
   return {{"max_output_deviation", json_number(c.hil.max_output_deviation)},
           {"peak_output", json_number(c.hil.peak_output)},
@@ -86,14 +118,12 @@ void run_pil(const PilCliOptions& o) {
   const codegen::TargetProfile board = codegen::target_profile(target);
   const StateSpace K = read_model(o.controller);
   const codegen::ControllerRealization r = realization(o, K);
+  std::optional<HostLoop> host;
+  if (!o.plant.empty()) host.emplace(host_loop(o, K, r.controller.Ts()));
   std::optional<codegen::FixedPointScaling> scaling;
   if (!o.fixed_point.empty()) {
     require(!o.in_double, "pil: --double and --fixed-point {} exclude each other", o.fixed_point);
-    scaling = codegen::fixed_point_scaling(
-        r, {.format = codegen::parse_fixed_point_format(o.fixed_point),
-            .headroom = o.headroom,
-            .input_range = Eigen::Map<const Vector>(o.input_range.data(),
-                                                    Eigen::Index(o.input_range.size()))});
+    scaling = scaling_of(o, r, host);
   }
   const codegen::C99Options c99{
       .prefix = "quell_controller",
@@ -130,7 +160,8 @@ void run_pil(const PilCliOptions& o) {
       {"samples", y.rows()},
       {"Ts", json_number(code.Ts)}};
   if (scaling) report["fixed_point_error_bound"] = json_number(scaling->bound);
-  if (!o.plant.empty()) report["loop"] = closed_loop(o, K, design.model(), code, target);
+  if (scaling) report["fixed_point_scaled_in_loop"] = host && o.input_range.empty();
+  if (host) report["loop"] = closed_loop(o, *host, design.model(), code, target);
   if (o.json) return print_json(report);
   fmt::print(stderr,
              "pil: {} on the {}: {} {} per step (mean {:.0f}), Ts >= {:.3g} s; flash {} B, RAM "
@@ -176,6 +207,9 @@ void add_pil_command(CLI::App& app) {
   c->add_option("--input-range", o->input_range,
                 "|y| limits of the fixed-point scaling, one per measurement or one for all "
                 "(default 1)");
+  c->add_option("--disturbance-range", o->disturbance_range,
+                "with PLANT: |d| limits of the closed-loop fixed-point scaling, one per "
+                "disturbance or one for all (default: the disturbance file's peak per column)");
   c->add_flag("--double", o->in_double,
               "generate double-precision code (cortex-m7: the Teensy's FPU does double)");
   c->add_flag("--json", o->json,

@@ -14,6 +14,8 @@
 #include "codegen/impulse_sums.hpp"
 #include "quell/base/error.hpp"
 #include "quell/linalg/eigenvalues.hpp"
+#include "quell/lti/delay.hpp"
+#include "quell/lti/interconnect.hpp"
 
 namespace quell::codegen {
 namespace {
@@ -280,6 +282,20 @@ FixedPointScaling fixed_point_scaling(const ControllerRealization& r, const Fixe
                    "input_range", "measurement");
   check_not_integrating(r);
   return scale(r, o, open_loop_peaks(r.controller, range, o.horizon));
+}
+
+ClosedLoopPlant closed_loop_plant(const hardware::HardwareLoop& loop,
+                                  const Vector& disturbance_range) {
+  require(!loop.setup().sensor.has_value(),
+          "fixed_point_scaling: the closed-loop scaling needs a linear loop, this one has a "
+          "sensor chain (ADC quantization and noise): scale with the input range instead");
+  const LoopSignals& s = loop.signals();
+  std::vector<Eigen::Index> inputs = s.disturbances;
+  inputs.insert(inputs.end(), s.controls.begin(), s.controls.end());
+  const StateSpace measured = subsystem(loop.sampled_plant(), s.measured, inputs);
+  return {series(measured, discrete_delay(loop.setup().delay_samples, loop.Ts(),
+                                          Eigen::Index(s.measured.size()))),
+          disturbance_range};
 }
 
 FixedPointScaling fixed_point_scaling(const ControllerRealization& r, const ClosedLoopPlant& loop,

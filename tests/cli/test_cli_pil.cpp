@@ -247,5 +247,32 @@ TEST_F(CliTest, PilFixedPointClosesTheLoopBitForBit) {
   }
 }
 
+// Without --input-range the plant's loop scales the code: the ℓ1 bounds of the closed loop from
+// the disturbance (its file's peak) to the controller's states, commands and measurements.
+TEST_F(CliTest, PilFixedPointScaledFromTheClosedLoop) {
+  if (!installed("avr-gcc simavr")) GTEST_SKIP() << "simavr not installed";
+  file("K.json", testing::kDampingController);
+  file("plant.json", testing::kOneModePlant);
+  file("d.csv", testing::held_force_csv(1001, 1e-3));
+  const std::string loop =
+      "pil K.json plant.json --disturbance d.csv --target atmega2560 --ts 0.001 --delay 0.001";
+  for (const char* format : {"q15", "q31"}) {
+    const CliResult run = quell(fmt::format("{} --fixed-point {} --json", loop, format));
+    ASSERT_EQ(run.status, 0) << run.err;
+    const auto report = nlohmann::json::parse(run.out);
+    const auto r = report["loop"];
+    std::cout << format << " scaled in the loop: tip deviation " << r["relative_to_peak"]
+              << " of the peak, efforts " << r["effort_relative_to_peak"] << "\n";
+    EXPECT_TRUE(report["fixed_point_scaled_in_loop"].get<bool>());
+    EXPECT_TRUE(r["emulated_equals_host"].get<bool>()) << format;
+    EXPECT_LE(r["relative_to_peak"].get<double>(), 0.01) << format;
+  }
+  const CliResult both =
+      quell(loop + " --fixed-point q15 --input-range 1 --disturbance-range 1 --json");
+  EXPECT_EQ(both.status, 2);
+  EXPECT_THAT(both.err, ::testing::HasSubstr(
+                            "--input-range (the open-loop scaling) and --disturbance-range"));
+}
+
 }  // namespace
 }  // namespace quell

@@ -41,6 +41,7 @@
 #include <vector>
 
 #include "quell/codegen/controller_realization.hpp"
+#include "quell/hardware/hardware_loop.hpp"
 
 namespace quell::codegen {
 
@@ -95,6 +96,14 @@ struct ClosedLoopPlant {
   StateSpace plant;
   Vector exogenous_range;  // |w_l| ≤ exogenous_range[l] (> 0), one per w (or one for all)
 };
+
+// The ClosedLoopPlant of a sampled loop (quell hil's and pil's): its sampled plant from
+// [disturbances; controls] to the measured outputs, followed by the loop's measurement delay
+// z^−d; |d_l| ≤ disturbance_range[l]. Throws InvalidArgument for a loop with a sensor chain (its
+// quantization and noise are not a linear map of the disturbances: scale with input_range).
+// Actuator limits are not modelled: the bounds hold while no actuator saturates.
+ClosedLoopPlant closed_loop_plant(const hardware::HardwareLoop& loop,
+                                  const Vector& disturbance_range);
 
 // As above with the bounds from the closed loop: the measurement range is the closed loop's
 // (options.input_range must be empty), integrating controller states are allowed. Throws
