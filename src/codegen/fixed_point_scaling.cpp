@@ -16,6 +16,7 @@
 #include "quell/linalg/eigenvalues.hpp"
 #include "quell/lti/delay.hpp"
 #include "quell/lti/interconnect.hpp"
+#include "quell/lti/minreal.hpp"
 
 namespace quell::codegen {
 namespace {
@@ -307,7 +308,9 @@ FixedPointScaling fixed_point_scaling(const ControllerRealization& r, const Clos
           "fixed_point_scaling: the input range is the closed loop's; give the exogenous range");
   const Eigen::Index n = K.nx(), m = K.ny(), p = K.nu(), nw = loop.plant.nu() - m;
   const Vector w = expand_range(loop.exogenous_range, nw, "exogenous_range", "exogenous input");
-  const StateSpace T = closed_loop(loop.plant, K);
+  // The impulse responses only: modes the loop's inputs cannot excite or its outputs cannot see
+  // (a rigid-body mode of the plant the measurements do not observe) removed first.
+  const StateSpace T = minreal(closed_loop(loop.plant, K));
   const double radius =
       T.nx() == 0
           ? 0.0

@@ -18,6 +18,7 @@
 #include "quell/codegen/fixed_point_scaling.hpp"
 #include "quell/codegen/processor_in_the_loop.hpp"
 #include "quell/lti/c2d.hpp"
+#include "quell_test/thesis_designs.hpp"
 
 namespace quell {
 namespace {
@@ -156,6 +157,46 @@ TEST(FixedPointClosedLoop, AnUnstableLoopAndBadInputsAreRefused) {
         (void)codegen::fixed_point_scaling(r, {P, range}, {.input_range = Vector::Ones(1)});
       },
       ::testing::ThrowsMessage<InvalidArgument>(HasSubstr("the input range is the closed loop's")));
+}
+
+// The thesis's 2L2JM H∞ controller (refused open loop: a pole too close to the unit circle) in
+// its loop with the 40-state plant: the plant's rigid-body double pole at z = 1 stays in the
+// closed loop (numerically split to |z| = 1 ± 7e-8), so the loop is marginal and its states have
+// no bound either: refused, naming the pole.
+TEST(FixedPointClosedLoopThesis, TwoLinkLoopIsMarginalAndRefused) {
+  const testing::ThesisDesign design = testing::two_link_hinf();
+  const auto r = codegen::realize_controller(design.controller, {.Ts = design.Ts});
+  const hardware::HardwareLoop loop(design.plant, design.signals, design.Ts);
+  const Vector range = design.d.cwiseAbs().colwise().maxCoeff().transpose();
+  EXPECT_THAT(
+      [&] { (void)codegen::fixed_point_scaling(r, codegen::closed_loop_plant(loop, range)); },
+      ::testing::ThrowsMessage<InvalidArgument>(
+          HasSubstr("the closed loop of the controller and the plant is not stable (largest "
+                    "|pole| 1.0000000")));
+}
+
+// The thesis's cantilever LQG scaled from its loop (the 40-state plant, the disturbance's peak as
+// range), Q31 in the loop on the emulated ATmega2560. Oracle: the host build of the same integer
+// code, bit for bit (then the emulated loop is the host loop).
+TEST(FixedPointClosedLoopThesis, CantileverScaledInTheLoopRunsBitForBitOnTheMega) {
+  if (const std::string missing = testing::missing_pil_tools(codegen::PilTarget::atmega2560);
+      !missing.empty())
+    GTEST_SKIP() << missing;
+  const testing::ThesisDesign design = testing::cantilever_lqg();
+  const auto r = codegen::realize_controller(design.controller, {.Ts = design.Ts});
+  const hardware::HardwareLoop loop(design.plant, design.signals, design.Ts);
+  const Matrix d = design.d.topRows(std::min<Eigen::Index>(design.d.rows(), 1000));
+  const codegen::FixedPointScaling s = codegen::fixed_point_scaling(
+      r, codegen::closed_loop_plant(loop, d.cwiseAbs().colwise().maxCoeff().transpose()),
+      {.format = FixedPointFormat::q31});
+  StateSpaceController exact(r.controller);
+  const codegen::PilLoop c = codegen::processor_in_the_loop(
+      loop, exact, codegen::emit_fixed_point_c99(r, s, {.prefix = "k"}),
+      codegen::PilTarget::atmega2560, d);
+  std::cout << "cantilever LQG Q31 scaled in the loop: " << c.run.max_count
+            << " cycles per step, tip deviation " << c.hil.relative_to_peak << " of its peak\n";
+  EXPECT_TRUE(c.identical);
+  EXPECT_EQ(c.max_command_difference, 0.0);
 }
 
 }  // namespace closed_loop_scaling
