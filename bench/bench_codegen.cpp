@@ -18,6 +18,7 @@
 #include "quell/codegen/fixed_point_emitter.hpp"
 #include "quell/codegen/fixed_point_scaling.hpp"
 #include "quell/codegen/float32_error_bound.hpp"
+#include "quell/lti/c2d.hpp"
 
 namespace {
 
@@ -94,6 +95,23 @@ void BM_FixedPointScaling(benchmark::State& state) {
     benchmark::DoNotOptimize(quell::codegen::fixed_point_scaling(r, {.format = format}).bound);
 }
 
+// The same controllers scaled from a loop with x' = −x + w + 10⁻³ (u1 + u2), y = x (weakly
+// coupled: the loop is stable for every n), |w| ≤ 1: the ℓ1 sums of the (n + 1)-state closed loop.
+void BM_FixedPointClosedLoopScaling(benchmark::State& state) {
+  const auto r = modal_realization(state.range(0));
+  Matrix B(1, 3);
+  B << 1.0, 1e-3, 1e-3;
+  const quell::codegen::ClosedLoopPlant loop{
+      quell::c2d(
+          StateSpace(Matrix::Constant(1, 1, -1.0), B, Matrix::Ones(1, 1), Matrix::Zero(1, 3)),
+          kBenchTs),
+      Vector::Ones(1)};
+  const auto format = quell::codegen::FixedPointFormat(state.range(1));
+  for (auto _ : state)
+    benchmark::DoNotOptimize(
+        quell::codegen::fixed_point_scaling(r, loop, {.format = format}).bound);
+}
+
 void BM_Float32ErrorBound(benchmark::State& state) {
   const auto r = modal_realization(state.range(0));
   const auto horizon = quell::codegen::fixed_point_scaling(r).horizon;
@@ -125,6 +143,7 @@ const auto kFormats = {int64_t(quell::codegen::FixedPointFormat::q15),
 BENCHMARK(BM_GeneratedStep)->ArgsProduct({{4, 12, 24}, kForms});
 BENCHMARK(BM_DoubleStateSpaceStep)->ArgsProduct({{4, 12, 24}, kForms});
 BENCHMARK(BM_FixedPointScaling)->ArgsProduct({{4, 12, 24}, kFormats});
+BENCHMARK(BM_FixedPointClosedLoopScaling)->ArgsProduct({{4, 12, 24}, kFormats});
 BENCHMARK(BM_Float32ErrorBound)->Arg(4)->Arg(12)->Arg(24);
 BENCHMARK(BM_FixedPointEmission)->ArgsProduct({{4, 12, 24}, kFormats});
 BENCHMARK(BM_Float32Emission)->Arg(4)->Arg(12)->Arg(24);
