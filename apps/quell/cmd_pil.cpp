@@ -9,11 +9,14 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <vector>
 
 #include "commands.hpp"
 #include "hardware_loop_cli.hpp"
 #include "quell/base/error.hpp"
 #include "quell/codegen/c99_emitter.hpp"
+#include "quell/codegen/fixed_point_emitter.hpp"
+#include "quell/codegen/fixed_point_scaling.hpp"
 #include "quell/codegen/float32_error_bound.hpp"
 #include "quell/codegen/host_in_the_loop.hpp"
 #include "quell/codegen/pil_target.hpp"
@@ -26,8 +29,10 @@ namespace {
 
 struct PilCliOptions : HardwareLoopOptions {
   std::string controller, plant, target, method = "tustin", realization = "modal", compiler,
-                                         emulator;
+                                         emulator, fixed_point;
   std::optional<double> Ts;
+  double headroom = 1.0;
+  std::vector<double> input_range, disturbance_range;
   Eigen::Index samples = 200;
   std::uint64_t seed = default_excitation_seed;
   double timeout = 120.0;
@@ -43,11 +48,13 @@ codegen::ControllerRealization realization(const PilCliOptions& o, const StateSp
                                       .form = codegen::parse_realization_form(o.realization)});
 }
 
-// The loop with PLANT on the host (quell hil's, then the emulated processor on the measurements
-// the host code received): {"loop": {...}} as quell hil reports it, with whether the emulated
-// commands equal the host build's bit for bit (then the emulated loop is the host loop).
-nlohmann::json closed_loop(const PilCliOptions& o, const StateSpace& K, const StateSpace& Kd,
-                           const codegen::GeneratedCode& code, codegen::PilTarget target) {
+// The loop with PLANT on the host (quell hil's) and its disturbance, sampled every Ts.
+struct HostLoop {
+  hardware::HardwareLoop loop;
+  Matrix disturbance;
+};
+
+HostLoop host_loop(const PilCliOptions& o, const StateSpace& K, double Ts) {
   require(!o.disturbance.empty(), "pil {}: give --disturbance d.csv for the loop", o.plant);
   const StateSpace plant = read_model(o.plant);
   const LoopSignalNames names = loop_signal_names("pil", o, o.plant, plant, K);
@@ -55,14 +62,44 @@ nlohmann::json closed_loop(const PilCliOptions& o, const StateSpace& K, const St
       loop_signals(plant, names.disturbances, names.controls, names.measured,
                    o.performance.empty() ? names.measured : o.performance);
   const TimeSeries d = read_csv(o.disturbance);
-  require(
-      d.samples() < 2 || (d.is_uniform() && std::abs(d.sample_time() - Kd.Ts()) <= 1e-6 * Kd.Ts()),
-      "{}: the disturbance must be sampled every Ts = {} s", o.disturbance, Kd.Ts());
-  const hardware::HardwareLoop loop(plant, signals, Kd.Ts(),
-                                    hardware_setup(o, plant, names.controls, Kd.Ts()));
+  require(d.samples() < 2 || (d.is_uniform() && std::abs(d.sample_time() - Ts) <= 1e-6 * Ts),
+          "{}: the disturbance must be sampled every Ts = {} s", o.disturbance, Ts);
+  return {hardware::HardwareLoop(plant, signals, Ts, hardware_setup(o, plant, names.controls, Ts)),
+          d.values()};
+}
+
+// The fixed-point scaling: from the controller alone for the measurement range --input-range or
+// without PLANT; else from the closed loop with PLANT (for --disturbance-range, default the
+// disturbance file's peak per column).
+codegen::FixedPointScaling scaling_of(const PilCliOptions& o,
+                                      const codegen::ControllerRealization& r,
+                                      const std::optional<HostLoop>& host) {
+  require(o.input_range.empty() || o.disturbance_range.empty(),
+          "pil: --input-range (the open-loop scaling) and --disturbance-range (the closed-loop "
+          "one) exclude each other");
+  require(host || o.disturbance_range.empty(), "pil: --disturbance-range needs the PLANT");
+  const codegen::FixedPointOptions options{
+      .format = codegen::parse_fixed_point_format(o.fixed_point),
+      .headroom = o.headroom,
+      .input_range =
+          Eigen::Map<const Vector>(o.input_range.data(), Eigen::Index(o.input_range.size()))};
+  if (!host || !o.input_range.empty()) return codegen::fixed_point_scaling(r, options);
+  const Vector range =
+      o.disturbance_range.empty()
+          ? Vector(host->disturbance.cwiseAbs().colwise().maxCoeff().transpose())
+          : Vector(Eigen::Map<const Vector>(o.disturbance_range.data(),
+                                            Eigen::Index(o.disturbance_range.size())));
+  return codegen::fixed_point_scaling(r, codegen::closed_loop_plant(host->loop, range),
+                                      {.format = options.format, .headroom = o.headroom});
+}
+
+// {"loop": {...}} as quell hil reports it, with whether the emulated commands equal the host
+// build's bit for bit (then the emulated loop is the host loop).
+nlohmann::json closed_loop(const PilCliOptions& o, const HostLoop& host, const StateSpace& Kd,
+                           const codegen::GeneratedCode& code, codegen::PilTarget target) {
   StateSpaceController design(Kd);
   const codegen::PilLoop c = codegen::processor_in_the_loop(
-      loop, design, code, target, d.values(),
+      host.loop, design, code, target, host.disturbance,
       {.compiler = o.compiler, .emulator = o.emulator, .timeout_s = o.timeout});
   return {{"max_output_deviation", json_number(c.hil.max_output_deviation)},
           {"peak_output", json_number(c.hil.peak_output)},
@@ -81,10 +118,19 @@ void run_pil(const PilCliOptions& o) {
   const codegen::TargetProfile board = codegen::target_profile(target);
   const StateSpace K = read_model(o.controller);
   const codegen::ControllerRealization r = realization(o, K);
-  const codegen::GeneratedCode code = codegen::emit_c99(
-      r, {.prefix = "quell_controller",
-          .description = o.controller,
-          .precision = o.in_double ? codegen::Precision::float64 : codegen::Precision::float32});
+  std::optional<HostLoop> host;
+  if (!o.plant.empty()) host.emplace(host_loop(o, K, r.controller.Ts()));
+  std::optional<codegen::FixedPointScaling> scaling;
+  if (!o.fixed_point.empty()) {
+    require(!o.in_double, "pil: --double and --fixed-point {} exclude each other", o.fixed_point);
+    scaling = scaling_of(o, r, host);
+  }
+  const codegen::C99Options c99{
+      .prefix = "quell_controller",
+      .description = o.controller,
+      .precision = o.in_double ? codegen::Precision::float64 : codegen::Precision::float32};
+  const codegen::GeneratedCode code =
+      scaling ? codegen::emit_fixed_point_c99(r, *scaling, c99) : codegen::emit_c99(r, c99);
   const Matrix y = codegen::pil_test_sequence(code.measurements, o.samples, o.seed);
   const codegen::PilRun run = codegen::processor_in_the_loop(
       code, target, y, {.compiler = o.compiler, .emulator = o.emulator, .timeout_s = o.timeout});
@@ -108,18 +154,22 @@ void run_pil(const PilCliOptions& o) {
       {"firmware_flash_bytes", run.firmware_flash_bytes},
       {"firmware_ram_bytes", run.firmware_ram_bytes},
       {"target", codegen::to_string(target)},
-      {"precision", o.in_double ? "float64" : "float32"},
+      {"precision", codegen::to_string(code.precision)},
       {"board", board.board},
       {"states", code.states},
       {"samples", y.rows()},
       {"Ts", json_number(code.Ts)}};
-  if (!o.plant.empty()) report["loop"] = closed_loop(o, K, design.model(), code, target);
+  if (scaling) report["fixed_point_error_bound"] = json_number(scaling->bound);
+  if (scaling) report["fixed_point_scaled_in_loop"] = host && o.input_range.empty();
+  if (host) report["loop"] = closed_loop(o, *host, design.model(), code, target);
   if (o.json) return print_json(report);
   fmt::print(stderr,
              "pil: {} on the {}: {} {} per step (mean {:.0f}), Ts >= {:.3g} s; flash {} B, RAM "
-             "{} B; max deviation from the double design {:.3g} (float32 bound {:.3g})\n",
+             "{} B; {} max deviation from the double design {:.3g} ({} bound {:.3g})\n",
              o.controller, board.board, run.max_count, board.count_unit, run.mean_count, min_ts,
-             run.flash_bytes, run.ram_bytes, deviation.max_command_deviation, bound);
+             run.flash_bytes, run.ram_bytes, codegen::to_string(code.precision),
+             deviation.max_command_deviation, scaling ? "fixed-point" : "float32",
+             scaling ? scaling->bound : bound);
 }
 
 }  // namespace
@@ -149,6 +199,17 @@ void add_pil_command(CLI::App& app) {
   c->add_option("--cc", o->compiler, "cross compiler (default avr-gcc / arm-none-eabi-gcc)");
   c->add_option("--emulator", o->emulator, "emulator (default simavr / qemu-system-arm)");
   c->add_option("--timeout", o->timeout, "s the emulator may run (default 120)");
+  c->add_option(
+      "--fixed-point", o->fixed_point,
+      "q15 or q31: the fixed-point code (quell codegen --fixed-point) instead of float32");
+  c->add_option("--headroom", o->headroom,
+                "factor >= 1 on the fixed-point state and command bounds (default 1)");
+  c->add_option("--input-range", o->input_range,
+                "|y| limits of the fixed-point scaling, one per measurement or one for all "
+                "(default 1)");
+  c->add_option("--disturbance-range", o->disturbance_range,
+                "with PLANT: |d| limits of the closed-loop fixed-point scaling, one per "
+                "disturbance or one for all (default: the disturbance file's peak per column)");
   c->add_flag("--double", o->in_double,
               "generate double-precision code (cortex-m7: the Teensy's FPU does double)");
   c->add_flag("--json", o->json,
