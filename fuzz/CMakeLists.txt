@@ -35,7 +35,9 @@ function(quell_fuzz_harness name)
 endfunction()
 
 quell_fuzz_harness(structure DEPENDS quell::fem
-  SEEDS ${quell_examples}/cantilever/structure.yaml ${quell_examples}/chapter2/two_link_locked.yaml)
+  SEEDS ${quell_examples}/cantilever/structure.yaml ${quell_examples}/chapter2/two_link_locked.yaml
+  ${quell_examples}/five_dof_arm/arm.yaml ${quell_examples}/two_link/structure.yaml
+  ${quell_examples}/two_link/structure_update_timoshenko.yaml)
 quell_fuzz_harness(matrix_market DEPENDS quell::fem)
 quell_fuzz_harness(model_json DEPENDS quell::io
   SEEDS ${quell_examples}/codegen/five_dof/plant.json ${quell_examples}/codegen/five_dof/K.json)
@@ -54,6 +56,23 @@ quell_fuzz_harness(actuators DEPENDS quell::hardware SEEDS ${quell_examples}/fiv
 file(GLOB quell_example_cases ${quell_examples}/*/case*.yaml)
 quell_fuzz_harness(case DEPENDS quell::study SEEDS ${quell_example_cases}
   DEFINES QUELL_FUZZ_CASE_DIR="${quell_examples}/five_dof")
+
+# The readers added since (issue 24's second round): the FRF table of fitfrf, the pose strings,
+# the sweep's --over and --shard, --blocks, --param, update targets and --parameters, the
+# identification records, the sweep store.
+set(quell_arm ${quell_examples}/five_dof_arm/arm.yaml)
+quell_fuzz_harness(frf_table DEPENDS quell::identification quell::io)
+quell_fuzz_harness(pose DEPENDS quell::fem DEFINES QUELL_FUZZ_ARM="${quell_arm}")
+quell_fuzz_harness(sweep_variable DEPENDS quell::sweep
+  DEFINES QUELL_FUZZ_CASE_DIR="${quell_examples}/five_dof")
+quell_fuzz_harness(block_structure DEPENDS quell::robust)
+quell_fuzz_harness(uncertain_param DEPENDS quell::robust)
+quell_fuzz_harness(update_targets DEPENDS quell::updating
+  SEEDS ${quell_examples}/five_dof_arm/table_2_2_targets.yaml
+  ${quell_examples}/two_link/update_targets.yaml)
+quell_fuzz_harness(parameter_bounds DEPENDS quell::updating DEFINES QUELL_FUZZ_ARM="${quell_arm}")
+quell_fuzz_harness(ident_records DEPENDS quell::identification quell::io quell::signal)
+quell_fuzz_harness(sweep_store DEPENDS quell::sweep)
 
 if(QUELL_FUZZ)
   get_property(fuzzers GLOBAL PROPERTY quell_fuzzers)

@@ -26,8 +26,8 @@ for name in "${names[@]}"; do
     -malloc_limit_mb=1024 -print_final_stats=1 -artifact_prefix="$findings/" >"$log" 2>&1 ||
     status=1
   execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
-  cov=$(grep -o 'cov: [0-9]*' "$log" | tail -1 | cut -d' ' -f2)
-  ft=$(grep -o 'ft: [0-9]*' "$log" | tail -1 | cut -d' ' -f2)
+  cov=$(grep -ao 'cov: [0-9]*' "$log" | tail -1 | cut -d' ' -f2)
+  ft=$(grep -ao 'ft: [0-9]*' "$log" | tail -1 | cut -d' ' -f2)
   printf '%-14s %10s %8s %8s %7s %s\n' "$name" "${execs:-?}" "${cov:-?}" "${ft:-?}" \
     "$(find "$corpus" -type f | wc -l)" "$(find "$findings" -type f | wc -l)"
 done

@@ -21,6 +21,7 @@
 #include "quell/analysis/damp.hpp"
 #include "quell/base/error.hpp"
 #include "quell/identification/era.hpp"
+#include "quell/identification/frequency_response_table.hpp"
 #include "quell/identification/n4sid.hpp"
 #include "quell/identification/stabilization_diagram.hpp"
 #include "quell/identification/vector_fitting.hpp"
@@ -282,37 +283,13 @@ void run_ident(const IdentCommandOptions& options) {
 // The frequency response table: f (Hz), then NAME_re, NAME_im (and tfestimate's NAME_coherence)
 // per output; `outputs` picks names (default: every NAME with both parts).
 void run_fitfrf(const FitFrfCommandOptions& options) {
-  const TimeSeries table = read_csv(options.frf, "f");
-  std::vector<std::string> outputs = options.outputs;
-  if (outputs.empty())
-    for (const std::string& name : table.names())
-      if (name.size() > 3 && name.ends_with("_re"))
-        outputs.push_back(name.substr(0, name.size() - 3));
-  require(!outputs.empty(), "{}: no NAME_re, NAME_im columns (the columns are: f, {})", options.frf,
-          fmt::join(table.names(), ", "));
-  require(options.fmin < options.fmax, "--fmin {} Hz must be below --fmax {} Hz", options.fmin,
-          options.fmax);
-  std::vector<ComplexMatrix> response;
-  std::vector<double> f;
-  for (std::size_t i = 0; i < outputs.size(); ++i) {
-    const Matrix parts =
-        columns_of(table, {outputs[i] + "_re", outputs[i] + "_im"}, "--outputs", options.frf);
-    for (Eigen::Index k = 0, row = 0; k < table.samples(); ++k) {
-      if (table.t()(k) < options.fmin || table.t()(k) > options.fmax) continue;
-      if (i == 0) {
-        f.push_back(table.t()(k));
-        response.emplace_back(Eigen::Index(outputs.size()), 1);
-      }
-      response[std::size_t(row++)](Eigen::Index(i)) = Complex(parts(k, 0), parts(k, 1));
-    }
-  }
+  const FrequencyResponseTable table = frequency_response_table(
+      read_csv(options.frf, "f"), options.outputs, options.fmin, options.fmax, options.frf);
   VectorFittingOptions fit = options.fit;
   fit.Ts = options.fs > 0.0 ? 1.0 / options.fs : 0.0;
   fit.weight = options.weight == "relative" ? VectorFittingWeight::inverse_magnitude
                                             : VectorFittingWeight::uniform;
-  const VectorFittingResult r = vector_fitting(
-      2 * std::numbers::pi * Eigen::Map<const Vector>(f.data(), Eigen::Index(f.size())), response,
-      fit);
+  const VectorFittingResult r = vector_fitting(2 * std::numbers::pi * table.f, table.response, fit);
   if (!options.output.empty()) write_model(r.model, options.output);
   nlohmann::json modes = nlohmann::json::array();
   for (const PoleDamping& p : damp(r.model))

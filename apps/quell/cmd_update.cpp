@@ -4,7 +4,6 @@
 // sensitivity matrix), and the structure file with the fitted values written.
 #include <fmt/format.h>
 
-#include <charconv>
 #include <memory>
 
 #include "commands.hpp"
@@ -15,6 +14,7 @@
 #include "quell/io/atomic_file.hpp"
 #include "quell/io/json_value.hpp"
 #include "quell/updating/model_updating.hpp"
+#include "quell/updating/parameter_bounds_text.hpp"
 #include "quell/updating/update_targets.hpp"
 
 namespace quell::cli {
@@ -26,28 +26,6 @@ struct UpdateCommandOptions {
   UpdateOptions update;
   bool json = false;
 };
-
-double bound_number(std::string_view text, std::string_view item) {
-  double value = 0.0;
-  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-  require(error == std::errc() && end == text.data() + text.size() && !text.empty(),
-          "--parameters: '{}': the bound '{}' is not a number", item, text);
-  return value;
-}
-
-// `PATH[LO:HI]` (the bounds are the last bracket: springs[0].stiffness[100:500]).
-ParameterBounds parse_bounds(const fem::Structure& s, const std::string& item) {
-  const std::size_t open = item.rfind('[');
-  const std::size_t colon = item.rfind(':');
-  require(
-      open != std::string::npos && item.back() == ']' && colon != std::string::npos && colon > open,
-      "--parameters: expected PATH[LOWER:UPPER] (e.g. materials.steel.E[1e11:3e11]), got '{}'",
-      item);
-  const std::string_view view = item;
-  return {fem::parse_structure_parameter(s, view.substr(0, open)),
-          bound_number(view.substr(open + 1, colon - open - 1), item),
-          bound_number(view.substr(colon + 1, item.size() - colon - 2), item)};
-}
 
 nlohmann::json result_json(const UpdateResult& r, const std::string& output) {
   nlohmann::json parameters = nlohmann::json::array(), targets = nlohmann::json::array();
@@ -114,7 +92,8 @@ void run_update(const UpdateCommandOptions& options) {
   const fem::Structure s = fem::read_structure(options.structure);
   require(!options.parameters.empty(), "--parameters: give at least one PATH[LOWER:UPPER]");
   std::vector<ParameterBounds> bounds;
-  for (const std::string& item : options.parameters) bounds.push_back(parse_bounds(s, item));
+  for (const std::string& item : options.parameters)
+    bounds.push_back(parse_parameter_bounds(s, item));
   const UpdateTargets targets = read_update_targets(options.targets);
   const UpdateResult r = update_structure(s, bounds, targets, options.update);
   if (!options.output.empty()) {

@@ -15,11 +15,6 @@ namespace quell::cli {
 // disagree.
 SecondOrderSystem read_second_order_system(const std::string& path);
 
-// One `--param` value: "spring,NAME,NOMINAL,LOWER,UPPER,A,B" (a spring between DOFs A and B,
-// 0-based, B = −1 for ground) or "mass,NAME,NOMINAL,LOWER,UPPER,DOF[,DOF...]" (a lumped mass on
-// those DOFs), for a model of n DOFs. Throws InvalidArgument naming the value and what is wrong.
-AffineParameter parse_affine_parameter(const std::string& text, Eigen::Index n);
-
 // The plant of the file with the parameters (at least one).
 UncertainModel read_uncertain_plant(const std::string& path,
                                     const std::vector<std::string>& params);

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "quell/base/error.hpp"
+#include "quell/base/utf8.hpp"
 #include "quell/yaml/nearest_name.hpp"
 
 namespace quell::fem {
@@ -92,6 +93,7 @@ std::string format_pose(const Structure& structure, const Pose& pose) {
 
 std::vector<Pose> parse_pose_sweep(const Structure& structure, std::string_view text,
                                    const Pose& base) {
+  require(is_valid_utf8(text), "poses: '{}' is not UTF-8 text", valid_utf8(text));
   const std::size_t equals = text.find('=');
   const std::string_view range = equals == std::string_view::npos ? "" : text.substr(equals + 1);
   const std::size_t first = range.find(':'), second = range.rfind(':');
@@ -132,6 +134,7 @@ std::vector<Pose> parse_pose_sweep(const Structure& structure, std::string_view 
 }
 
 Pose parse_pose(const Structure& structure, std::string_view text) {
+  require(is_valid_utf8(text), "pose: '{}' is not UTF-8 text", valid_utf8(text));
   Pose pose;
   std::size_t start = 0;
   while (start <= text.size()) {

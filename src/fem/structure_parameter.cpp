@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "quell/base/error.hpp"
+#include "quell/base/utf8.hpp"
 #include "quell/yaml/nearest_name.hpp"
 
 namespace quell::fem {
@@ -180,6 +181,7 @@ auto& value_slot(S& s, const StructureParameter& p) {
 }  // namespace
 
 StructureParameter parse_structure_parameter(const Structure& s, std::string_view path) {
+  require(is_valid_utf8(path), "parameter '{}': not UTF-8 text", valid_utf8(path));
   const std::size_t first = path.find_first_of(".[");
   const std::size_t last = path.rfind('.');
   if (first == std::string_view::npos || last == std::string_view::npos || last < first)

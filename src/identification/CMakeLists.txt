@@ -8,4 +8,5 @@ quell_module(identification
     modal_parameters.cpp
     stabilization_diagram.cpp
     vector_fitting.cpp
+    frequency_response_table.cpp
   DEPENDS quell::lti quell::modal)

@@ -28,6 +28,7 @@
 #include "quell/base/error.hpp"
 #include "quell/base/run_tasks.hpp"
 #include "quell/base/text.hpp"
+#include "quell/base/utf8.hpp"
 #include "quell/io/atomic_file.hpp"
 #include "text_file.hpp"
 
@@ -78,10 +79,13 @@ std::optional<double> number(std::string_view field) {
                      io::display(path), line, names.size(), fields.size());
   for (std::size_t j = 0; j < fields.size(); ++j) {
     const auto value = number(fields[j]);
+    // The names and the field are the file's bytes: echoed as valid UTF-8.
     require<FileError>(value.has_value(), "{}:{}: column '{}': '{}' is not a number",
-                       io::display(path), line, names[j], trimmed(fields[j]));
+                       io::display(path), line, valid_utf8(names[j]),
+                       valid_utf8(trimmed(fields[j])));
     require<FileError>(std::isfinite(*value), "{}:{}: column '{}': '{}' is not a finite number",
-                       io::display(path), line, names[j], trimmed(fields[j]));
+                       io::display(path), line, valid_utf8(names[j]),
+                       valid_utf8(trimmed(fields[j])));
   }
   throw FileError(fmt::format("{}:{}: cannot parse the row", io::display(path), line));
 }
@@ -91,7 +95,7 @@ std::vector<std::string> header_names(const fs::path& path, std::string_view hea
   std::vector<std::string> names;
   for (const auto field : split(header, ',')) names.emplace_back(trimmed(field));
   require<FileError>(names[0] == first_column, "{}:1: first column must be '{}', got '{}'",
-                     io::display(path), first_column, names[0]);
+                     io::display(path), first_column, valid_utf8(names[0]));
   for (std::size_t j = 1; j < names.size(); ++j)
     require<FileError>(!names[j].empty(), "{}:1: column {} has an empty name", io::display(path),
                        j + 1);

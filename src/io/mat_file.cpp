@@ -122,20 +122,25 @@ void append_utf8(std::string& text, unsigned code) {
 // The rows of a char array (trailing blanks removed, as MATLAB pads char matrices); nullopt for
 // a variable that is not a 2-D char array.
 std::optional<std::vector<std::string>> char_rows(const matvar_t& v) {
-  if (v.class_type != MAT_C_CHAR || v.rank != 2 || (v.data == nullptr && v.nbytes > 0))
+  if (v.class_type != MAT_C_CHAR || v.rank != 2 || (v.data_size != 1 && v.data_size != 2))
     return std::nullopt;
   const Eigen::Index rows = rows_of(v), cols = cols_of(v);
+  // A corrupted file's dimensions may promise more characters than matio read (nbytes): the
+  // rows are read only when the data holds all of them.
+  const std::size_t characters = v.dims[0] * v.dims[1];
+  if ((characters > 0 && v.data == nullptr) ||
+      (v.dims[1] != 0 && characters / v.dims[1] != v.dims[0]) ||
+      characters > v.nbytes / static_cast<std::size_t>(v.data_size))
+    return std::nullopt;
   std::vector<std::string> lines(static_cast<std::size_t>(rows));
   for (Eigen::Index i = 0; i < rows; ++i) {
     for (Eigen::Index j = 0; j < cols; ++j) {
       const auto k = static_cast<std::size_t>(i + j * rows);
       if (v.data_size == 1)
         lines[static_cast<std::size_t>(i)] += static_cast<const char*>(v.data)[k];
-      else if (v.data_size == 2)
+      else
         append_utf8(lines[static_cast<std::size_t>(i)],
                     static_cast<const mat_uint16_t*>(v.data)[k]);
-      else
-        return std::nullopt;
     }
     auto& line = lines[static_cast<std::size_t>(i)];
     line.erase(line.find_last_not_of(' ') + 1);

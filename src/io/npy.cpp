@@ -25,6 +25,7 @@
 #include "npy_format.hpp"
 #include "quell/base/error.hpp"
 #include "quell/base/text.hpp"
+#include "quell/base/utf8.hpp"
 #include "quell/io/atomic_file.hpp"
 
 namespace quell {
@@ -100,8 +101,9 @@ class HeaderParser {
   const std::vector<std::uint64_t>& shape() const { return shape_; }
 
  private:
+  // `what` may quote the header's bytes: echoed as valid UTF-8.
   [[noreturn]] void fail(const std::string& what) const {
-    throw FileError(fmt::format("{}: .npy header: {}", display(path_), what));
+    throw FileError(fmt::format("{}: .npy header: {}", display(path_), valid_utf8(what)));
   }
 
   void skip_spaces() {

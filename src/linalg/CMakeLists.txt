@@ -37,5 +37,6 @@ quell_module(linalg
     subspace_identification.cpp
     descriptor_zeros.cpp
     blas_threads.cpp
+    fortran_static_state.cpp
   DEPENDS quell::base
   PRIVATE slicot::slicot quell_lapack Boost::headers)

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "fortran.hpp"
+#include "fortran_static_state.hpp"
 #include "quell/base/error.hpp"
 
 namespace quell {
@@ -152,6 +153,7 @@ WeightedReductionResult frequency_weighted_reduction(const StateMatrices& G,
   std::vector<double> dwork(static_cast<std::size_t>(ldwork));
   std::vector<fint> iwork(static_cast<std::size_t>(
       std::max({fint{3}, 2 * s.n, s.nv + std::max(s.p, s.pv), s.nw + std::max(s.m, s.mw)})));
+  const auto lock = fortran::lock_static_state();  // AB09ID reaches MB01PD
   fortran::clear_argument_error();
   ab09id_(&dico, &jobc, &jobo, &job, &weight, &equil, &ordsel, &s.n, &s.m, &s.p, &s.nv, &s.pv,
           &s.nw, &s.mw, &nr, &alpha, &alphac, &alphao, A.data(), &ldn, B.data(), &ldn, C.data(),

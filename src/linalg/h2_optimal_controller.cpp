@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "fortran.hpp"
+#include "fortran_static_state.hpp"
 #include "generalized_plant_checks.hpp"
 
 namespace quell {
@@ -102,6 +103,7 @@ H2ControllerResult h2_optimal_controller(const Matrix& A, const Matrix& B, const
   double rcond[7];
   const double tol = 0.0;  // the routines' default sqrt(eps) for the normalizations
   fint info = 0;
+  const auto lock = fortran::lock_static_state();  // SB10ED, SB10HD reach DLACON and MB02PD
   fortran::clear_argument_error();
   if (discrete) {
     sb10ed_(&n, &m, &np, &nc, &nm, workA.data(), &n, B.data(), &n, C.data(), &np, D.data(), &np,

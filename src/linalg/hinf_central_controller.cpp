@@ -17,18 +17,18 @@
 //   Control, 1996, Thm. 17.1). s = sigma_max(D21) keeps SB10PD's RCOND(2) test unchanged.
 // - SB10QD calls SB02RD with JOB = 'All', which estimates condition numbers through DLACON (its
 //   reverse-communication state is in SAVE variables) and solves through MB02PD (SAVE'd RPVGRW):
-//   SB10FD is not reentrant, so calls are serialized by one mutex (docs/architecture.md,
-//   "Threads").
+//   SB10FD is not reentrant, so calls hold the lock of fortran_static_state.hpp (as SB10DD's,
+//   which reaches the same routines).
 #include "quell/linalg/hinf_central_controller.hpp"
 
 #include <fmt/format.h>
 
 #include <Eigen/SVD>
 #include <algorithm>
-#include <mutex>
 #include <vector>
 
 #include "fortran.hpp"
+#include "fortran_static_state.hpp"
 #include "generalized_plant_checks.hpp"
 #include "quell/base/error.hpp"
 
@@ -110,11 +110,6 @@ fint sb10dd_workspace(fint n, fint m, fint q) {
                       std::max({14 * n + 23, 16 * n, 2 * n + mq, 3 * mq}));
 }
 
-std::mutex& sb10fd_mutex() {
-  static std::mutex mutex;
-  return mutex;
-}
-
 // The generalized plant with inputs [w; w_e; u] and outputs [z; y; y_e], y_e = s w_e (see the
 // first comment of this file); k = 0 returns the plant unchanged.
 struct PaddedPlant {
@@ -161,7 +156,7 @@ HinfCentralResult hinf_central_controller(const Matrix& A, const Matrix& B, cons
   const double tol = 0.0;  // SB10FD's default sqrt(eps) for the D12/D21 normalization
   fint info = 0;
   {
-    const std::lock_guard lock(sb10fd_mutex());
+    const auto lock = fortran::lock_static_state();
     fortran::clear_argument_error();
     sb10fd_(&n, &m, &np, &nc, &nm, &gamma, P.A.data(), &n, P.B.data(), &n, P.C.data(), &np,
             P.D.data(), &np, K.Ak.data(), &n, K.Bk.data(), &n, K.Ck.data(), &nc, K.Dk.data(), &nc,
@@ -197,6 +192,7 @@ HinfCentralResult discrete_hinf_central_controller(const Matrix& A, const Matrix
   double rcond[8];
   const double tol = 0.0;  // SB10DD's default 1000·eps for the rank decisions
   fint info = 0;
+  const auto lock = fortran::lock_static_state();  // SB10DD reaches DLACON and MB02PD
   fortran::clear_argument_error();
   sb10dd_(&n, &m, &np, &nc, &nm, &gamma, A.data(), &n, B.data(), &n, C.data(), &np, D.data(), &np,
           K.Ak.data(), &n, K.Bk.data(), &n, K.Ck.data(), &nc, K.Dk.data(), &nc, X.data(), &n,

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "fortran.hpp"
+#include "fortran_static_state.hpp"
 #include "matrix_checks.hpp"
 #include "quell/base/error.hpp"
 
@@ -37,6 +38,7 @@ Triplet reduce_realization(const Matrix& A, const Matrix& B, const Matrix& C, Re
   const fint ldwork = std::max<fint>(1, n + std::max({n, 3 * m, 3 * p})) * 4;
   std::vector<double> dwork(static_cast<std::size_t>(ldwork));
   fint nr = 0, info = 0;
+  const auto lock = fortran::lock_static_state();  // TB01PD → TB01UD → MB01PD
   fortran::clear_argument_error();
   tb01pd_(job, "S", &n, &m, &p, a.data(), &n, b.data(), &n, c.data(), &width, &nr, &tol,
           iwork.data(), dwork.data(), &ldwork, &info, 1, 1);

@@ -4,10 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <mutex>
 #include <vector>
 
 #include "fortran.hpp"
+#include "fortran_static_state.hpp"
 #include "quell/base/error.hpp"
 
 namespace quell {
@@ -17,11 +17,6 @@ using fortran::fint;
 namespace {
 
 constexpr fint kCepstrumPoints = 2048;  // SB10YD's HNPTS
-
-std::mutex& sb10yd_mutex() {
-  static std::mutex mutex;
-  return mutex;
-}
 
 const char* sb10yd_reason(fint info) {
   switch (info) {
@@ -76,7 +71,8 @@ MinimumPhaseFit fit_minimum_phase(const Vector& w, const Vector& magnitude, int 
   const double tol = 0.0;  // SB10YD's default: 4·LENDAT·N·eps
   fint info = 0;
   {
-    const std::lock_guard lock(sb10yd_mutex());
+    // SB10YD → SB10ZP → TD04AD → TB01PD → TB01UD → MB01PD, whose machine constants are SAVE'd.
+    const auto lock = fortran::lock_static_state();
     fortran::clear_argument_error();
     sb10yd_(&discfl, &flag, &lendat, magnitude.data(), imaginary.data(), w.data(), &n, a.data(),
             &lda, b.data(), c.data(), &d, &tol, iwork.data(), dwork.data(), &ldwork, zwork.data(),

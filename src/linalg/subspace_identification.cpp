@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "fortran.hpp"
+#include "fortran_static_state.hpp"
 #include "quell/base/error.hpp"
 
 namespace quell {
@@ -86,6 +87,9 @@ fint compress(std::span<const Matrix> u, std::span<const Matrix> y, char alg,
   const double rcond = 0.0, tol_order = -1.0;  // the largest logarithmic gap
   const double no_input = 0.0;  // U is not referenced for m = 0, but must be an array
   fint n = 0, iwarn = 0, info = 0;
+  // IB01AD (and IB01MD, IB01MY) carry the sample count and workspace of the batches in SAVE'd
+  // variables from one call to the next: the lock covers the whole sequence of batches.
+  const auto lock = fortran::lock_static_state();
   for (std::size_t e = 0; e < y.size(); ++e) {
     const char batch = y.size() == 1 ? 'O' : e == 0 ? 'F' : e + 1 == y.size() ? 'L' : 'I';
     const fint nsmp = fint(y[e].rows()), ldu = std::max(nsmp, 1), ldy = nsmp;
@@ -137,6 +141,7 @@ SubspaceModel subspace_model(const SubspaceFactor& factor, Index order) {
   double unused = 0.0, tol_rank = 0.0;
   std::vector<fortran::flogical> bwork(1, 0);
   fint iwarn = 0, info = 0;
+  const auto lock = fortran::lock_static_state();  // IB01BD reaches DLACON and MB02PD
   fortran::clear_argument_error();
   ib01bd_(&meth, "A", "N", &s, &nn, &m, &l, &nsmp, R.data(), &ldr, model.A.data(), &nn,
           model.C.data(), &l, B.data(), &ldb, D.data(), &ldd, &unused, &one, &unused, &one, &unused,

@@ -81,7 +81,11 @@ TimeSeries resample_uniform(const TimeSeries& series, double fs) {
   require(series.samples() >= 2, "resample: a series of {} sample has no span to resample",
           series.samples());
   const double first = series.t()(0), span = series.t()(series.samples() - 1) - first;
-  const Eigen::Index samples = Eigen::Index(std::floor(span * fs + 1e-9)) + 1;
+  const double steps = std::floor(span * fs + 1e-9);  // checked before it becomes an Index
+  require(steps < double(kMaxResampledSamples),
+          "resample: {} s at {} Hz would be {:.4g} samples, more than the limit of {}", span, fs,
+          steps + 1, kMaxResampledSamples);
+  const Eigen::Index samples = Eigen::Index(steps) + 1;
   const Vector grid =
       (Vector::LinSpaced(samples, 0.0, double(samples - 1)).array() / fs + first).matrix();
   return resample(series, grid);

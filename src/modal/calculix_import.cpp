@@ -15,6 +15,7 @@
 
 #include "quell/base/error.hpp"
 #include "quell/base/text.hpp"
+#include "quell/base/utf8.hpp"
 #include "quell/modal/modal_import.hpp"
 
 namespace quell {
@@ -41,6 +42,8 @@ NodeComponent parse_node_component(const DofSource& dof) {
 
 std::vector<std::string> lines_of(const fs::path& path) {
   const std::string content = read_text_file(path);
+  // Its lines and fields are echoed in messages: text that is not UTF-8 is refused first.
+  require<FileError>(is_valid_utf8(content), "{}: not UTF-8 text", path.string());
   const std::vector<std::string_view> views = text::lines(content);
   return {views.begin(), views.end()};
 }

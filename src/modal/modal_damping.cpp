@@ -13,6 +13,9 @@ template <class... Ts>
 struct Overloaded : Ts... {
   using Ts::operator()...;
 };
+// C++20 deduces it without the guide (P1816); Debian's clang 14 (the fuzz preset) does not.
+template <class... Ts>
+Overloaded(Ts...) -> Overloaded<Ts...>;
 
 void check_ratio(double zeta, std::string_view what) {
   require(std::isfinite(zeta) && zeta >= 0.0, "ModalDamping: {}: expected a finite ζ >= 0, got {}",

@@ -13,6 +13,7 @@
 
 #include "quell/base/error.hpp"
 #include "quell/base/text.hpp"
+#include "quell/base/utf8.hpp"
 #include "quell/modal/modal_import.hpp"
 
 namespace quell {
@@ -179,6 +180,8 @@ DofSource parse_dof_source(std::string_view text) {
 
 ModalModel read_modal_table(const fs::path& path, const ModalTableOptions& options) {
   const std::string content = read_text_file(path);
+  // Its lines and fields are echoed in messages: text that is not UTF-8 is refused first.
+  require<FileError>(is_valid_utf8(content), "{}: not UTF-8 text", path.string());
   const Table table = parse_table(path, text::lines(content));
   check_mode_numbers(table);
   Eigen::VectorXd omega = frequency_column(table);

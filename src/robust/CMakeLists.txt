@@ -16,4 +16,5 @@ quell_module(robust
     wcgain.cpp
     musyn.cpp
     monte_carlo.cpp
+    affine_parameter_text.cpp
   DEPENDS quell::analysis quell::control)

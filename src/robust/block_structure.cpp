@@ -8,6 +8,7 @@
 #include <string>
 
 #include "quell/base/error.hpp"
+#include "quell/base/utf8.hpp"
 
 namespace quell {
 namespace {
@@ -48,6 +49,7 @@ UncertaintyBlock parse_block(std::string_view row, std::size_t index, std::strin
 }  // namespace
 
 BlockStructure parse_block_structure(std::string_view text) {
+  require(is_valid_utf8(text), "block structure '{}' is not UTF-8 text", valid_utf8(text));
   require(!trimmed(text).empty(),
           "block structure is empty (expected rows 'n,m' separated by ';')");
   BlockStructure blocks;

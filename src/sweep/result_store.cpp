@@ -8,9 +8,11 @@
 #include <sqlite3.h>
 
 #include <bit>
+#include <charconv>
 #include <cstring>
 
 #include "quell/base/error.hpp"
+#include "quell/base/utf8.hpp"
 
 namespace quell::sweep {
 namespace {
@@ -26,13 +28,14 @@ struct Finalize {
 using Statement = std::unique_ptr<sqlite3_stmt, Finalize>;
 
 [[noreturn]] void fail(sqlite3* db, const fs::path& path, std::string_view what) {
-  throw FileError(fmt::format("{}: {}: {}", path.string(), what, sqlite3_errmsg(db)));
+  // SQLite's message may quote a name from the file: bytes that are not UTF-8 are replaced.
+  throw FileError(fmt::format("{}: {}: {}", path.string(), what, valid_utf8(sqlite3_errmsg(db))));
 }
 
 void execute(sqlite3* db, const fs::path& path, const std::string& sql) {
   char* message = nullptr;
   if (sqlite3_exec(db, sql.c_str(), nullptr, nullptr, &message) != SQLITE_OK) {
-    const std::string text = message != nullptr ? message : "unknown error";
+    const std::string text = message != nullptr ? valid_utf8(message) : "unknown error";
     sqlite3_free(message);
     throw FileError(fmt::format("{}: {}", path.string(), text));
   }
@@ -43,6 +46,12 @@ Statement prepare(sqlite3* db, const fs::path& path, const std::string& sql) {
   if (sqlite3_prepare_v2(db, sql.c_str(), -1, &statement, nullptr) != SQLITE_OK)
     fail(db, path, "cannot read the store");
   return Statement(statement);
+}
+
+// The status of sqlite3_step after the last row: SQLITE_DONE, or the read failed (a corrupted
+// page, an I/O error), which must not pass for the end of the rows.
+void check_done(sqlite3* db, const fs::path& path, int status) {
+  if (status != SQLITE_DONE) fail(db, path, "cannot read the store");
 }
 
 // "NAME" as an SQL identifier (a swept path holds dots and brackets).
@@ -122,26 +131,39 @@ void step_done(sqlite3* db, const fs::path& path, sqlite3_stmt* s, std::string_v
   sqlite3_clear_bindings(s);
 }
 
+// The grid's point count as the store keeps it (sweep.points, decimal text).
+std::int64_t point_count(const std::string& text, const fs::path& path) {
+  std::int64_t points = 0;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), points);
+  require<FileError>(error == std::errc() && end == text.data() + text.size() && points >= 0,
+                     "{}: the store's point count '{}' is not a count", path.string(),
+                     valid_utf8(text));
+  return points;
+}
+
 StoreIdentity read_identity(sqlite3* db, const fs::path& path) {
   const Statement rows = prepare(db, path, "SELECT key, value FROM sweep");
   StoreIdentity identity;
   std::string format;
-  while (sqlite3_step(rows.get()) == SQLITE_ROW) {
+  int status = SQLITE_DONE;
+  while ((status = sqlite3_step(rows.get())) == SQLITE_ROW) {
     const std::string key = text_column(rows.get(), 0);
     const std::string value = text_column(rows.get(), 1);
     if (key == "format") format = value;
     if (key == "case_file") identity.case_file = value;
     if (key == "case_hash") identity.case_hash = value;
     if (key == "grid") identity.grid = value;
-    if (key == "points") identity.points = std::stoll(value);
+    if (key == "points") identity.points = point_count(value, path);
     if (key == "shard") identity.shard = value;
   }
-  require<FileError>(format == kStoreFormat, "{}: not a store of quell sweep ({}, expected '{}')",
-                     path.string(), format.empty() ? "no format" : "format '" + format + "'",
-                     kStoreFormat);
+  check_done(db, path, status);
+  require<FileError>(
+      format == kStoreFormat, "{}: not a store of quell sweep ({}, expected '{}')", path.string(),
+      format.empty() ? "no format" : "format '" + valid_utf8(format) + "'", kStoreFormat);
   const Statement variables = prepare(db, path, "SELECT path FROM variables ORDER BY position");
-  while (sqlite3_step(variables.get()) == SQLITE_ROW)
+  while ((status = sqlite3_step(variables.get())) == SQLITE_ROW)
     identity.variables.push_back(text_column(variables.get(), 0));
+  check_done(db, path, status);
   return identity;
 }
 
@@ -224,7 +246,10 @@ ResultStore ResultStore::open(const fs::path& path) {
 std::vector<std::int64_t> ResultStore::completed() const {
   const Statement s = prepare(db_.get(), path_, "SELECT point FROM points ORDER BY point");
   std::vector<std::int64_t> points;
-  while (sqlite3_step(s.get()) == SQLITE_ROW) points.push_back(sqlite3_column_int64(s.get(), 0));
+  int status = SQLITE_DONE;
+  while ((status = sqlite3_step(s.get())) == SQLITE_ROW)
+    points.push_back(sqlite3_column_int64(s.get(), 0));
+  check_done(db_.get(), path_, status);
   return points;
 }
 
@@ -235,7 +260,8 @@ std::vector<PointRecord> ResultStore::records() const {
               fmt::format("SELECT {} FROM points ORDER BY point", fmt::join(columns, ", ")));
   std::vector<PointRecord> records;
   const int variables = int(identity_.variables.size());
-  while (sqlite3_step(s.get()) == SQLITE_ROW) {
+  int status = SQLITE_DONE;
+  while ((status = sqlite3_step(s.get())) == SQLITE_ROW) {
     PointRecord r{.point = sqlite3_column_int64(s.get(), 0)};
     int c = 1;
     for (int j = 0; j < variables; ++j) r.swept.push_back(sqlite3_column_double(s.get(), c++));
@@ -253,6 +279,7 @@ std::vector<PointRecord> ResultStore::records() const {
     r.seconds = sqlite3_column_double(s.get(), c);
     records.push_back(std::move(r));
   }
+  check_done(db_.get(), path_, status);
   return records;
 }
 

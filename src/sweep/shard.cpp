@@ -7,6 +7,7 @@
 #include <charconv>
 
 #include "quell/base/error.hpp"
+#include "quell/base/utf8.hpp"
 
 namespace quell::sweep {
 namespace {
@@ -19,6 +20,7 @@ bool whole_number(std::string_view text, std::int64_t& value) {
 }  // namespace
 
 Shard parse_shard(std::string_view text) {
+  require(is_valid_utf8(text), "--shard {}: not UTF-8 text", valid_utf8(text));
   const std::size_t slash = text.find('/');
   Shard shard;
   const bool valid = slash != std::string_view::npos &&

@@ -10,6 +10,7 @@
 
 #include "quell/base/error.hpp"
 #include "quell/base/text.hpp"
+#include "quell/base/utf8.hpp"
 
 namespace quell::sweep {
 namespace {
@@ -49,6 +50,7 @@ std::vector<double> colon_values(std::string_view list, std::string_view text) {
 }  // namespace
 
 SweepVariable parse_sweep_variable(std::string_view text) {
+  require(is_valid_utf8(text), "--over {}: not UTF-8 text", valid_utf8(text));
   const std::size_t equals = text.find('=');
   require(equals != std::string_view::npos, "--over {}: expected PATH=LIST", text);
   SweepVariable v{.path = std::string(text::trimmed(text.substr(0, equals))),

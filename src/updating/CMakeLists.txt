@@ -6,5 +6,6 @@ quell_module(updating
     update_targets_file.cpp
     target_matcher.cpp
     model_updating.cpp
+    parameter_bounds_text.cpp
   DEPENDS quell::modal
   PRIVATE quell::yaml quell_ceres)

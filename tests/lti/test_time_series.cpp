@@ -59,5 +59,16 @@ TEST(ResampleUniform, ASmoothSignalIsWithinTheInterpolationBound) {
               ThrowsMessage<InvalidArgument>(HasSubstr("fs must be positive, got 0")));
 }
 
+// Three samples whose last time jumps to 1e12 s (a corrupted timestamp): at 100 Hz the grid
+// would be 1e14 samples, 800 TB; refused before anything is allocated, naming the limit.
+TEST(ResampleUniform, AGridBeyondTheLimitIsRefusedBeforeAllocation) {
+  const TimeSeries jump((Vector(3) << 0.0, 1.0, 1e12).finished(), Matrix::Ones(3, 1), "y");
+  EXPECT_THAT([&] { resample_uniform(jump, 100.0); },
+              ThrowsMessage<InvalidArgument>(HasSubstr("more than the limit of 10000000")));
+  // A grid just below the limit is made: 0 … 99999 s at 100 Hz, 9999901 samples.
+  const TimeSeries below((Vector(3) << 0.0, 1.0, 99999.0).finished(), Matrix::Ones(3, 1), "y");
+  EXPECT_EQ(resample_uniform(below, 100.0).samples(), 9'999'901);
+}
+
 }  // namespace
 }  // namespace quell

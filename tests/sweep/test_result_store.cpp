@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "quell/base/error.hpp"
+#include "quell/base/text.hpp"
 #include "quell/sweep/csv_export.hpp"
 #include "quell/sweep/merge_stores.hpp"
 #include "quell/sweep/result_store.hpp"
@@ -129,6 +130,32 @@ TEST(ResultStore, RefusesWhatWouldMixTwoSweeps) {
             std::string::npos);
   EXPECT_EQ(thrown_message<FileError>([&] { (void)ResultStore::open(dir / "none.db"); }),
             (dir / "none.db").string() + ": no such result store");
+}
+
+// A store edited or damaged outside quell: a point count that is not a number (std::stoll's
+// exception before), and the file cut in half (a read that fails mid-way must not pass for the
+// end of the rows). Both a FileError naming the file.
+TEST(ResultStore, ACorruptedStoreIsAFileError) {
+  const testing::TempDir dir;
+  const auto path = dir / "out.db";
+  {
+    ResultStore store = ResultStore::create(path, store_identity());
+    for (std::int64_t k = 0; k < 6; ++k) store.write(sample_record(k));
+  }
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READWRITE, nullptr), SQLITE_OK);
+  ASSERT_EQ(sqlite3_exec(db, "UPDATE sweep SET value = 'many' WHERE key = 'points'", nullptr,
+                         nullptr, nullptr),
+            SQLITE_OK);
+  sqlite3_close(db);
+  EXPECT_EQ(thrown_message<FileError>([&] { (void)ResultStore::open(path); }),
+            path.string() + ": the store's point count 'many' is not a count");
+  const auto cut = dir.write("cut.db", read_text_file(path).substr(0, 2048));
+  EXPECT_NE(thrown_message<FileError>([&] {
+              const ResultStore store = ResultStore::open(cut);
+              (void)store.records();
+            }).find("cut.db: "),
+            std::string::npos);
 }
 
 TEST(CsvExport, OneRowPerPointSortedBySweptValues) {

@@ -3,5 +3,6 @@
 quell_test(test_threads
   SOURCES
     test_threads.cpp
-  DEPENDS quell::control quell::io quell::modal quell::signal quell::simulation)
+  DEPENDS quell::control quell::io quell::modal quell::signal quell::simulation quell::robust
+          quell::identification quell::schedule quell::sweep quell_test_support)
 target_compile_definitions(test_threads PRIVATE QUELL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

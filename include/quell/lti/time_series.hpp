@@ -44,11 +44,15 @@ class TimeSeries {
 // naming the first time outside the span.
 TimeSeries resample(const TimeSeries& series, const Vector& t);
 
+// The most samples resample_uniform makes (80 MB per channel; 28 min at 6 kHz).
+inline constexpr Eigen::Index kMaxResampledSamples = 10'000'000;
+
 // The series on the uniform grid t₀ + k/fs (k = 0, 1, ... while within t_end, up to 1e-9 of a
 // step): uneven samples (a microcontroller's jittery timestamps) made uniform by resample's linear
 // interpolation, exact for a signal linear between samples; its error for a smooth signal is at
 // most h²/8 · max|x″| (h the largest original step). Throws InvalidArgument for fs ≤ 0 (or not
-// finite) and a series of fewer than 2 samples.
+// finite), a series of fewer than 2 samples, and a grid of more than kMaxResampledSamples (a
+// time column that jumps to 1e12 s must not ask for petabytes).
 TimeSeries resample_uniform(const TimeSeries& series, double fs);
 
 }  // namespace quell
