@@ -21,7 +21,8 @@ MeasuredFrequencyResponse frequency_response_table(const TimeSeries& table,
         outputs.push_back(name.substr(0, name.size() - 3));
   require(!outputs.empty(), "{}: no NAME_re, NAME_im columns (the columns are: f, {})", source,
           fmt::join(table.names(), ", "));
-  require(fmin < fmax, "the band's lower end {} Hz must be below its upper end {} Hz", fmin, fmax);
+  require(fmin < fmax, "{}: the band's lower end {} Hz must be below its upper end {} Hz", source,
+          fmin, fmax);
   MeasuredFrequencyResponse r{.outputs = outputs};
   std::vector<double> w;
   for (std::size_t i = 0; i < outputs.size(); ++i) {

@@ -17,4 +17,5 @@ quell_module(robust
     musyn.cpp
     musyn_frequencies.cpp
     monte_carlo.cpp
+    affine_parameter_text.cpp
   DEPENDS quell::analysis quell::control)
