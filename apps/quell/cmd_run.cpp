@@ -13,9 +13,7 @@
 #include <memory>
 
 #include "commands.hpp"
-#include "interrupt_cleanup.hpp"
 #include "quell/base/error.hpp"
-#include "quell/io/atomic_file.hpp"
 #include "quell/report/write_report.hpp"
 #include "quell/study/case_reader.hpp"
 #include "quell/study/run_study.hpp"
@@ -35,10 +33,8 @@ void run(const RunOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   const study::StudySpec spec = study::read_case_file(options.case_file);
   const fs::path out = options.output;
-  const fs::path dir = work_directory(out);
-  InterruptCleanup interrupt(dir, out);
   const int stages = study::stage_count(spec) + 1;  // and the report
-  try {
+  write_directory(out, [&](const fs::path& dir) {
     const study::StudyResult result =
         study::run_study(spec, [stages](const study::StageProgress& p) {
           fmt::print(stderr, "run: [{}/{}] {}\n", p.index, stages, p.name);
@@ -49,12 +45,7 @@ void run(const RunOptions& options) {
     } catch (const Error& e) {
       throw FileError(fmt::format("{}: report: {}", spec.file, e.what()));
     }
-    interrupt.commit([&] { replace_directory(dir, out); });
-  } catch (...) {
-    std::error_code ignored;
-    fs::remove_all(dir, ignored);
-    throw;
-  }
+  });
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   fmt::print(stderr, "run: done in {:.1f} s\n", seconds);

@@ -23,7 +23,6 @@
 #include <thread>
 
 #include "commands.hpp"
-#include "interrupt_cleanup.hpp"
 #include "quell/base/error.hpp"
 #include "quell/base/text.hpp"
 #include "quell/io/atomic_file.hpp"
@@ -348,17 +347,10 @@ void run_report(const ReportOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   // written beside DIR and moved into place whole, as quell run does (work_directory.hpp)
   const fs::path out = options.dir;
-  const fs::path dir = work_directory(out);
-  InterruptCleanup interrupt(dir, out);
   report::SweepReport r;
-  try {
+  write_directory(out, [&](const fs::path& dir) {
     r = report::write_sweep_report(store.identity(), records, report_options, dir);
-    interrupt.commit([&] { replace_directory(dir, out); });
-  } catch (...) {
-    std::error_code ignored;
-    fs::remove_all(dir, ignored);
-    throw;
-  }
+  });
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   for (const std::string& w : r.warnings) fmt::print(stderr, "sweep report: warning: {}\n", w);

@@ -10,7 +10,9 @@
 #include <random>
 #include <system_error>
 
+#include "interrupt_cleanup.hpp"
 #include "quell/base/error.hpp"
+#include "quell/io/atomic_file.hpp"
 
 namespace quell::cli {
 namespace {
@@ -53,6 +55,19 @@ fs::path work_directory(const fs::path& out) {
   require<FileError>(!ec, "{}: cannot write into {}: {}", out.string(), parent.string(),
                      ec.message());
   return dir;
+}
+
+void write_directory(const fs::path& out, const std::function<void(const fs::path&)>& fill) {
+  const fs::path dir = work_directory(out);
+  InterruptCleanup interrupt(dir, out);
+  try {
+    fill(dir);
+    interrupt.commit([&] { replace_directory(dir, out); });
+  } catch (...) {
+    std::error_code ignored;
+    fs::remove_all(dir, ignored);
+    throw;
+  }
 }
 
 }  // namespace quell::cli

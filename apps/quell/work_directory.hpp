@@ -5,6 +5,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 
 namespace quell::cli {
 
@@ -12,5 +13,12 @@ namespace quell::cli {
 // Throws FileError when `out` exists and is not a directory, its parent does not exist or the
 // directory cannot be created.
 std::filesystem::path work_directory(const std::filesystem::path& out);
+
+// Writes the directory `out` whole: `fill` writes into a work_directory(out) (its argument), which
+// then replaces `out` (quell::replace_directory); an exception from `fill` or SIGINT/SIGTERM/SIGHUP
+// (InterruptCleanup) removes the work directory and leaves `out` as it was, and the exception
+// propagates.
+void write_directory(const std::filesystem::path& out,
+                     const std::function<void(const std::filesystem::path&)>& fill);
 
 }  // namespace quell::cli

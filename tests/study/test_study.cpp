@@ -370,6 +370,20 @@ class IdentifyStage : public ::testing::Test {
     return run_study(parse_case(model_text() + identify, (dir / "case.yaml").string()));
   }
 
+  // The three identified modes are the case model's (frequency, ζ = 0.02, MAC at the sensors),
+  // noise-free.
+  void expect_the_case_modes(const StudyIdentification& id) const {
+    ASSERT_EQ(id.modes.size(), 3u);
+    ASSERT_EQ(id.pairs.size(), 3u);
+    for (std::size_t k = 0; k < 3; ++k) {
+      SCOPED_TRACE(k);
+      EXPECT_NEAR(id.modes[k].frequency_hz, truth(Eigen::Index(k)),
+                  kNoiseFree * truth(Eigen::Index(k)));
+      EXPECT_NEAR(id.modes[k].damping, 0.02, kNoiseFree);
+      EXPECT_GT(id.pairs[k].mac, 1.0 - kSameShape);
+    }
+  }
+
   quell::testing::TempDir dir;
   Vector truth;  // Hz
   StateSpace discrete = StateSpace::gain(Matrix::Zero(1, 1));
@@ -440,15 +454,7 @@ TEST_F(IdentifyStage, VectorFittingOfAnExactFrequencyResponseTable) {
   const StudyIdentification& id = *r.identification;
   EXPECT_TRUE(id.diagram.orders.empty());
   EXPECT_DOUBLE_EQ(id.Ts, kTs);
-  ASSERT_EQ(id.modes.size(), 3u);
-  ASSERT_EQ(id.pairs.size(), 3u);
-  for (std::size_t k = 0; k < 3; ++k) {
-    SCOPED_TRACE(k);
-    EXPECT_NEAR(id.modes[k].frequency_hz, truth(Eigen::Index(k)),
-                kNoiseFree * truth(Eigen::Index(k)));
-    EXPECT_NEAR(id.modes[k].damping, 0.02, kNoiseFree);
-    EXPECT_GT(id.pairs[k].mac, 1.0 - kSameShape);
-  }
+  expect_the_case_modes(id);
 }
 
 // Oracle: method era on the exact impulse response of the zoh model (h_0 = D, h_k = C A^{k−1} B,
@@ -469,14 +475,7 @@ TEST_F(IdentifyStage, EraOfAnExactImpulseResponseRecord) {
   ASSERT_TRUE(r.identification);
   const StudyIdentification& id = *r.identification;
   EXPECT_EQ(id.identified.order, 6);
-  ASSERT_EQ(id.modes.size(), 3u);
-  for (std::size_t k = 0; k < 3; ++k) {
-    SCOPED_TRACE(k);
-    EXPECT_NEAR(id.modes[k].frequency_hz, truth(Eigen::Index(k)),
-                kNoiseFree * truth(Eigen::Index(k)));
-    EXPECT_NEAR(id.modes[k].damping, 0.02, kNoiseFree);
-    EXPECT_GT(id.pairs[k].mac, 1.0 - kSameShape);
-  }
+  expect_the_case_modes(id);
 }
 
 // Oracle: the messages of bad input — a record too short for the order (n4sid's), a column the
