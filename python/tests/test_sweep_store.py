@@ -39,7 +39,7 @@ def test_store_reads_from_sqlite3(cli, example, tmp_path):
 
     with sqlite3.connect(tmp_path / "s.db") as db:
         meta = dict(db.execute("SELECT key, value FROM sweep"))
-        assert meta["format"] == "quell sweep store 3"
+        assert meta["format"] == "quell sweep store 4"
         assert meta["points"] == "2"
         assert [p for (p,) in db.execute("SELECT path FROM variables ORDER BY position")] == [
             "model.zeta"]

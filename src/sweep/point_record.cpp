@@ -38,6 +38,17 @@ void record_controller(const study::StudyController& c, PointRecord& r) {
     r.scalars[column("peak_effort")] = peak.tail(peak.size() - outputs).maxCoeff();
 }
 
+// The robust stage's margin (0 when the centre of the ranges is unstable: no box is stable) and
+// the stable fraction of its Monte-Carlo plants.
+void record_robust(const study::StudyRobust& s, PointRecord& r) {
+  r.scalars[column("robust_margin_lower")] = s.stability ? s.stability->margin.lower : 0.0;
+  r.scalars[column("robust_margin_upper")] = s.stability ? s.stability->margin.upper : 0.0;
+  const auto& stable = s.monte_carlo.stable;
+  if (!stable.empty())
+    r.scalars[column("monte_carlo_stable_fraction")] =
+        double(std::count(stable.begin(), stable.end(), true)) / double(stable.size());
+}
+
 }  // namespace
 
 PointRecord record_study(const study::StudyResult& result) {
@@ -64,6 +75,7 @@ PointRecord record_study(const study::StudyResult& result) {
       r.scalars[column("hardware_peak_applied")] = loop.applied.cwiseAbs().maxCoeff();
     r.scalars[column("hardware_diverged")] = loop.diverged ? 1.0 : 0.0;
   }
+  if (result.robust) record_robust(*result.robust, r);
   return r;
 }
 

@@ -39,6 +39,9 @@ constexpr std::array<Meaning, kScalarColumns.size()> kScalarMeanings{{
     {"sampled loop's peak output", Worse::higher},
     {"sampled loop's peak applied effort", Worse::higher},
     {"sampled loop diverged (1/0)", Worse::higher},
+    {"robust stability margin (lower bound)", Worse::lower},
+    {"robust stability margin (upper bound)", Worse::lower},
+    {"Monte-Carlo stable fraction", Worse::lower},
 }};
 
 std::optional<double> finite_or_inf(std::optional<double> v) {

@@ -499,5 +499,42 @@ TEST_F(CliSweepTest, ReportDrawsTheTrackedModesAgainstThePoseInDegrees) {
   }
 }
 
+// The robust margins per point (an `uncertainty:` case, examples/two_link/case_robust.yaml):
+// `quell sweep` over uncertainty.samples records robstab's margin bounds and the Monte-Carlo
+// stable fraction. Oracle: a second path, `quell run` of the same case (its samples: 200), whose
+// results.json `robust` holds the same numbers.
+TEST_F(CliSweepTest, RobustMarginsPerPointAreTheRunsOnes) {
+  constexpr double kSameStudy = 1e-9;  // the same computation: rounding only
+  const std::string robust_case = "'" + kSource + "/examples/two_link/case_robust.yaml'";
+  const CliResult sweep =
+      quell("sweep " + robust_case + " --over uncertainty.samples=20,200 -o r.db --threads 1");
+  ASSERT_EQ(sweep.status, 0) << sweep.err;
+  ASSERT_EQ(quell("sweep export r.db --csv r.csv").status, 0);
+  const auto rows = csv_rows(file_bytes(dir_ / "r.csv"));
+  ASSERT_EQ(rows.size(), 2u);
+  // with the sweep's one BLAS thread per point: this design's margin moves by 6 % with the BLAS
+  // summation order (a closed-loop pole 1.5e-9 from the axis: 2.985e-4 on one thread, 2.820e-4
+  // on two), an ill-conditioned figure, not a difference of the two paths
+  const CliResult run =
+      shell_command("OPENBLAS_NUM_THREADS=1 " QUELL_EXE " run " + robust_case + " -o out");
+  ASSERT_EQ(run.status, 0) << run.err;
+  const nlohmann::json robust =
+      nlohmann::json::parse(file_bytes(dir_ / "out" / "results.json"))["robust"];
+  ASSERT_TRUE(robust["centre_stable"].get<bool>());
+  const auto& row = rows[1];  // samples = 200, as the case
+  EXPECT_EQ(row.at("error"), "");
+  EXPECT_NEAR(std::stod(row.at("robust_margin_lower")), robust["lower"].get<double>(),
+              kSameStudy * robust["lower"].get<double>());
+  if (robust["upper"].is_null())  // no destabilizing perturbation found: +inf
+    EXPECT_EQ(row.at("robust_margin_upper"), "inf");
+  else
+    EXPECT_NEAR(std::stod(row.at("robust_margin_upper")), robust["upper"].get<double>(),
+                kSameStudy * robust["upper"].get<double>());
+  EXPECT_DOUBLE_EQ(std::stod(row.at("monte_carlo_stable_fraction")),
+                   robust["monte_carlo"]["stable_fraction"].get<double>());
+  // the margin does not depend on the Monte-Carlo sample count
+  EXPECT_EQ(rows[0].at("robust_margin_lower"), row.at("robust_margin_lower"));
+}
+
 }  // namespace
 }  // namespace quell

@@ -157,8 +157,8 @@ TEST(ResultStore, TrackedKindsReadBackAndExportAsText) {
   d.tracked_kinds = {"lateral"};
   const std::string csv = csv_table({"q2"}, {c, d});
   const std::string empty_scalars(kScalarColumns.size(), ',');
-  EXPECT_EQ(csv.substr(csv.find("hardware_diverged,")),
-            "hardware_diverged,tracked_kinds[1],tracked_kinds[2],error\n"
+  EXPECT_EQ(csv.substr(csv.find("monte_carlo_stable_fraction,")),
+            "monte_carlo_stable_fraction,tracked_kinds[1],tracked_kinds[2],error\n"
             "1" +
                 empty_scalars +
                 ",vertical,ball_screw,\n"
@@ -205,12 +205,13 @@ TEST(CsvExport, OneRowPerPointSortedBySweptValues) {
             "model.zeta,controller.r,modes,full_states,reduced_states,reduction_error_bound,"
             "controller_states,gamma,stable_on_full,worst_pole_margin,fcl_hinf_db,reduction_db,"
             "peak_ratio,peak_closed,peak_effort,rms_open,rms_closed,hardware_peak,"
-            "hardware_peak_applied,hardware_diverged,frequencies_hz[1],frequencies_hz[2],hsv[1],"
+            "hardware_peak_applied,hardware_diverged,robust_margin_lower,robust_margin_upper,"
+            "monte_carlo_stable_fraction,frequencies_hz[1],frequencies_hz[2],hsv[1],"
             "error\n"
             "0.25,10" +
                 std::string(kScalarColumns.size(), ',') +
                 ",0.1,,1e-300,\"x: a, \"\"b\"\"\"\n"
-                "0.5,2,3,,,,,,,,,,,inf,,,,,,,1.5,2.25,,\n");
+                "0.5,2,3,,,,,,,,,,,inf,,,,,,,,,,1.5,2.25,,\n");
 }
 
 TEST(MergeStores, ShardsMergeIntoTheWholeGrid) {

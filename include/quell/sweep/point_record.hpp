@@ -23,10 +23,13 @@ namespace quell::sweep {
 //   disturbance), peak_closed (FCL's peak output), peak_effort (FCL's largest |u| over the
 //   controls: the peak torque of a moment input); rms_open, rms_closed (the output over the
 //   disturbance run); hardware_peak (the sampled loop's peak output), hardware_peak_applied
-//   (its largest |u| applied), hardware_diverged (1/0).
+//   (its largest |u| applied), hardware_diverged (1/0); with an `uncertainty:` block
+//   robust_margin_lower, robust_margin_upper (robstab's margin over the case's uncertain
+//   parameters: 0 when the loop at the ranges' centre is unstable; upper inf when no
+//   destabilizing perturbation was found) and monte_carlo_stable_fraction.
 // A value that is not a number (a ratio of zero peaks) is empty; ±inf (an unstable loop's peak
 // or norm) is kept.
-inline constexpr std::array<std::string_view, 18> kScalarColumns{"modes",
+inline constexpr std::array<std::string_view, 21> kScalarColumns{"modes",
                                                                  "full_states",
                                                                  "reduced_states",
                                                                  "reduction_error_bound",
@@ -43,7 +46,10 @@ inline constexpr std::array<std::string_view, 18> kScalarColumns{"modes",
                                                                  "rms_closed",
                                                                  "hardware_peak",
                                                                  "hardware_peak_applied",
-                                                                 "hardware_diverged"};
+                                                                 "hardware_diverged",
+                                                                 "robust_margin_lower",
+                                                                 "robust_margin_upper",
+                                                                 "monte_carlo_stable_fraction"};
 
 // The array columns: frequencies_hz (every mode of the model, ascending) and hsv (the Hankel
 // singular values of the oscillatory part, balanced reductions); with pose variables

@@ -26,7 +26,7 @@ namespace quell::sweep {
 
 // The format of the store, kept in sweep.format (a store of another format is refused). Format 2
 // added the tracked-mode arrays, format 3 their kinds (tracked_kinds).
-inline constexpr std::string_view kStoreFormat = "quell sweep store 3";
+inline constexpr std::string_view kStoreFormat = "quell sweep store 4";
 
 struct StoreIdentity {
   std::string case_file;               // as given to the sweep (not compared)
