@@ -38,8 +38,7 @@ void remove_abandoned(const fs::path& parent, const fs::path& out) {
   }
 }
 
-}  // namespace
-
+// A fresh sibling directory of `out`, after removing those of processes that no longer exist.
 fs::path work_directory(const fs::path& out) {
   require<FileError>(!fs::exists(out) || fs::is_directory(out),
                      "{}: exists and is not a directory (the output directory)", out.string());
@@ -56,6 +55,8 @@ fs::path work_directory(const fs::path& out) {
                      ec.message());
   return dir;
 }
+
+}  // namespace
 
 void write_directory(const fs::path& out, const std::function<void(const fs::path&)>& fill) {
   const fs::path dir = work_directory(out);

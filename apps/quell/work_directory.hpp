@@ -9,15 +9,11 @@
 
 namespace quell::cli {
 
-// A fresh sibling directory of `out`, after removing those of processes that no longer exist.
-// Throws FileError when `out` exists and is not a directory, its parent does not exist or the
-// directory cannot be created.
-std::filesystem::path work_directory(const std::filesystem::path& out);
-
-// Writes the directory `out` whole: `fill` writes into a work_directory(out) (its argument), which
-// then replaces `out` (quell::replace_directory); an exception from `fill` or SIGINT/SIGTERM/SIGHUP
-// (InterruptCleanup) removes the work directory and leaves `out` as it was, and the exception
-// propagates.
+// Writes the directory `out` whole: `fill` writes into a fresh sibling directory of `out` (its
+// argument), which then replaces `out` (quell::replace_directory); FileError when `out` exists and
+// is not a directory, its parent does not exist or the directory cannot be created; an exception
+// from `fill` or SIGINT/SIGTERM/SIGHUP (InterruptCleanup) removes the work directory and leaves
+// `out` as it was, and the exception propagates.
 void write_directory(const std::filesystem::path& out,
                      const std::function<void(const std::filesystem::path&)>& fill);
 
