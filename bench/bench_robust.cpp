@@ -8,8 +8,10 @@
 // measured: issue 19's target is under 60 s.
 #include <benchmark/benchmark.h>
 
+#include <optional>
 #include <random>
 #include <string>
+#include <utility>
 
 #include "quell/analysis/freqresp.hpp"
 #include "quell/robust/mussv.hpp"
@@ -99,38 +101,35 @@ BENCHMARK(BM_WcgainChain)->Arg(3)->Arg(10)->Unit(benchmark::kMillisecond);
 // The 2L2JM design model (4 modes, 8 states) of quell_test/two_link_uncertain.hpp, D scales of
 // order 4 fitted on 0.1–1e4 rad/s (P's default_frequencies, from 1e-3 rad/s, left only constant
 // scales; musyn's own default grid, musyn_frequencies, does not: docs/robust.md).
-void BM_MusynTwoLink(benchmark::State& state) {
-  const quell::StateSpace P = quell::testing::two_link_performance_plant(4);
+// musyn of a 2L2JM plant with the test's blocks, 3 measurements and 2 controls, D scales of order
+// 4 on 0.1–1e4 rad/s; its history and stop reason as counters and label.
+quell::MusynResult musyn_two_link(benchmark::State& state, const quell::StateSpace& P) {
   const BlockStructure blocks = quell::parse_block_structure(quell::testing::kTwoLinkBlocks);
+  std::optional<quell::MusynResult> r;
   for (auto _ : state) {
-    const quell::MusynResult r = quell::musyn(
-        P, blocks, 3, 2, {.frequencies = quell::logspace_frequencies(0.1, 1e4, 100), .order = 4});
-    benchmark::DoNotOptimize(r.peak_mu);
-    state.counters["iterations"] = double(r.history.size());
-    state.counters["mu_first"] = r.history.front().peak_mu;
-    state.counters["mu_best"] = r.peak_mu;
-    state.counters["mu_last"] = r.history.back().peak_mu;
-    state.counters["gamma_first"] = r.history.front().gamma;
-    state.SetLabel(std::string(quell::to_string(r.stop)) + " " + r.stop_message);
+    r.emplace(quell::musyn(
+        P, blocks, 3, 2, {.frequencies = quell::logspace_frequencies(0.1, 1e4, 100), .order = 4}));
+    benchmark::DoNotOptimize(std::as_const(r->peak_mu));  // the const overload: reads only
   }
+  state.counters["iterations"] = double(r->history.size());
+  state.counters["mu_first"] = r->history.front().peak_mu;
+  state.counters["mu_best"] = r->peak_mu;
+  state.SetLabel(std::string(quell::to_string(r->stop)) + " " + r->stop_message);
+  return *std::move(r);
+}
+
+void BM_MusynTwoLink(benchmark::State& state) {
+  const quell::MusynResult r = musyn_two_link(state, quell::testing::two_link_performance_plant(4));
+  state.counters["mu_last"] = r.history.back().peak_mu;
+  state.counters["gamma_first"] = r.history.front().gamma;
 }
 BENCHMARK(BM_MusynTwoLink)->Unit(benchmark::kSecond)->Iterations(1);
 
 // The μ design of docs/robust.md: the 8-mode (16-state) design model with today's roll-off Wu
 // on the torques (two_link_roll_off_plant), D scales of order 4 on 0.1–1e4 rad/s (as the test).
 void BM_MusynTwoLinkRollOff(benchmark::State& state) {
-  const quell::StateSpace P = quell::testing::two_link_roll_off_plant(8);
-  const BlockStructure blocks = quell::parse_block_structure(quell::testing::kTwoLinkBlocks);
-  for (auto _ : state) {
-    const quell::MusynResult r = quell::musyn(
-        P, blocks, 3, 2, {.frequencies = quell::logspace_frequencies(0.1, 1e4, 100), .order = 4});
-    benchmark::DoNotOptimize(r.peak_mu);
-    state.counters["iterations"] = double(r.history.size());
-    state.counters["mu_first"] = r.history.front().peak_mu;
-    state.counters["mu_best"] = r.peak_mu;
-    state.counters["controller_states"] = double(r.K.nx());
-    state.SetLabel(std::string(quell::to_string(r.stop)) + " " + r.stop_message);
-  }
+  const quell::MusynResult r = musyn_two_link(state, quell::testing::two_link_roll_off_plant(8));
+  state.counters["controller_states"] = double(r.K.nx());
 }
 BENCHMARK(BM_MusynTwoLinkRollOff)->Unit(benchmark::kSecond)->Iterations(1);
 

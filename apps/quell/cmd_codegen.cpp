@@ -15,6 +15,7 @@
 #include <random>
 
 #include "commands.hpp"
+#include "fixed_point_cli.hpp"
 #include "hardware_loop_cli.hpp"
 #include "quell/base/error.hpp"
 #include "quell/codegen/c99_emitter.hpp"
@@ -384,13 +385,7 @@ void add_codegen(CLI::App& app) {
   c->add_option("--prewarp", o->prewarp, "tustin prewarp frequency, rad/s");
   c->add_option("--realization", o->realization, "modal (default) or balanced");
   c->add_flag("--float32", o->float32, "float32 arithmetic (the default)");
-  c->add_option("--fixed-point", o->fixed_point,
-                "q15 or q31: integer code, states scaled by their l1 (peak-gain) bounds");
-  c->add_option("--headroom", o->headroom,
-                "factor >= 1 on the fixed-point state and command bounds (default 1)");
-  c->add_option("--input-range", o->input_range,
-                "|y| limits of the fixed-point scaling, one per measurement or one for all "
-                "(default 1)");
+  add_fixed_point_options(*c, *o);
   c->add_option("--saturation", o->saturation,
                 "|u| limits, one per command (or one for all): clamp with conditional "
                 "integration");

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "fixed_point_cli.hpp"
 #include "hardware_loop_cli.hpp"
 #include "quell/base/error.hpp"
 #include "quell/codegen/c99_emitter.hpp"
@@ -199,14 +200,7 @@ void add_pil_command(CLI::App& app) {
   c->add_option("--cc", o->compiler, "cross compiler (default avr-gcc / arm-none-eabi-gcc)");
   c->add_option("--emulator", o->emulator, "emulator (default simavr / qemu-system-arm)");
   c->add_option("--timeout", o->timeout, "s the emulator may run (default 120)");
-  c->add_option(
-      "--fixed-point", o->fixed_point,
-      "q15 or q31: the fixed-point code (quell codegen --fixed-point) instead of float32");
-  c->add_option("--headroom", o->headroom,
-                "factor >= 1 on the fixed-point state and command bounds (default 1)");
-  c->add_option("--input-range", o->input_range,
-                "|y| limits of the fixed-point scaling, one per measurement or one for all "
-                "(default 1)");
+  add_fixed_point_options(*c, *o);
   c->add_option("--disturbance-range", o->disturbance_range,
                 "with PLANT: |d| limits of the closed-loop fixed-point scaling, one per "
                 "disturbance or one for all (default: the disturbance file's peak per column)");

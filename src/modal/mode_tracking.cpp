@@ -15,6 +15,7 @@
 #include "quell/fem/forward_kinematics.hpp"
 #include "quell/modal/modal_analysis.hpp"
 #include "quell/modal/modal_assurance.hpp"
+#include "quell/modal/mode_classification.hpp"
 
 namespace quell {
 namespace {
@@ -22,13 +23,19 @@ namespace {
 struct PoseModes {
   ModalSolution solution;
   std::vector<std::string> dofs;
-  Vector scaling;  // mass_scaling of the pose's model
+  Vector scaling;                  // mass_scaling of the pose's model
+  std::vector<std::string> kinds;  // with `classify`: each mode's kind, ascending
 };
 
-PoseModes modes_at(const fem::Structure& structure, const fem::Pose& pose, Eigen::Index modes) {
+PoseModes modes_at(const fem::Structure& structure, const fem::Pose& pose, Eigen::Index modes,
+                   bool classify) {
   const fem::FeModel fe = fem::assemble(fem::structure_at_pose(structure, pose));
-  return {modal_analysis(fe, {.modes = std::min(modes, fe.dofs.size())}), fe.dofs.names(),
-          mass_scaling(fe)};
+  PoseModes p{modal_analysis(fe, {.modes = std::min(modes, fe.dofs.size())}), fe.dofs.names(),
+              mass_scaling(fe)};
+  if (classify)
+    for (const ModeClass& c : classify_modes(fe, p.solution, vertical_axis(fe.dimension)))
+      p.kinds.emplace_back(mode_kind_name(c));
+  return p;
 }
 
 // The DOFs two poses share by name (every DOF of a structure whose meshes do not follow the pose;
@@ -106,7 +113,8 @@ Pairing pairing(const Tracker& t, const PoseModes& next, const fem::Pose& from,
 // ambiguous (`halvings` done so far); the tracked pose at `to`.
 TrackedPose advance(Tracker& t, const fem::Pose& from, const fem::Pose& to,
                     const TrackedPose& previous, int halvings) {
-  const PoseModes next = modes_at(t.structure, to, t.modes + t.options.extra_modes);
+  const PoseModes next =
+      modes_at(t.structure, to, t.modes + t.options.extra_modes, t.options.classify);
   const Pairing p = pairing(t, next, from, to);
   if (p.worst < std::max(t.options.ambiguous_mac, t.options.threshold) &&
       halvings < t.options.max_halvings) {
@@ -133,6 +141,7 @@ TrackedPose advance(Tracker& t, const fem::Pose& from, const fem::Pose& to,
           halvings > 0 ? fmt::format(", the step halved {} times", halvings) : ""));
     at.frequencies_hz(j) = next.solution.omega(i) * to_hz;
     at.order[std::size_t(j)] = int(i);
+    if (t.options.classify) at.kinds.push_back(next.kinds[std::size_t(i)]);
     if (j >= r) at.mac(j) = p.mac(j - r, i - r);
     shapes.col(j) = next.solution.Z.col(i);
   }
@@ -159,15 +168,15 @@ ModeTracking track_modes(const fem::Structure& structure, const std::vector<fem:
   require(options.max_halvings >= 0 && options.max_halvings <= kMaxHalvings,
           "track_modes: max_halvings must be in [0, {}], got {}", kMaxHalvings,
           options.max_halvings);
-  const PoseModes first = modes_at(structure, poses.front(), options.modes);
+  const PoseModes first = modes_at(structure, poses.front(), options.modes, options.classify);
   const Eigen::Index modes = first.solution.omega.size();
   Tracker tracker{structure,        options,   modes, first.solution.rigid_modes,
                   first.solution.Z, first.dofs};
   ModeTracking tracking{.rigid_modes = tracker.rigid};
   std::vector<int> order;  // the first pose's: ascending
   for (int j = 0; j < int(modes); ++j) order.push_back(j);
-  tracking.poses.push_back(
-      {poses.front(), first.solution.omega / (2.0 * std::numbers::pi), Vector::Ones(modes), order});
+  tracking.poses.push_back({poses.front(), first.solution.omega / (2.0 * std::numbers::pi),
+                            Vector::Ones(modes), order, first.kinds});
   for (std::size_t k = 1; k < poses.size(); ++k)
     tracking.poses.push_back(advance(tracker, poses[k - 1], poses[k], tracking.poses.back(), 0));
   return tracking;

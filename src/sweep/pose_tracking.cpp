@@ -7,7 +7,6 @@
 
 #include "quell/base/error.hpp"
 #include "quell/fem/forward_kinematics.hpp"
-#include "quell/modal/mode_classification.hpp"
 #include "quell/modal/mode_tracking.hpp"
 
 namespace quell::sweep {
@@ -15,18 +14,6 @@ namespace {
 
 // A step count that a rounding error of the quotient does not raise by one (5° / 5° is 1).
 constexpr double kStepSlack = 1e-9;
-
-// The kind of each of the lowest `modes` modes of the structure at `pose`, ascending
-// (classify_modes, with the structure's vertical: y in a plane, z in space).
-std::vector<std::string> kinds_at(const fem::Structure& structure, const fem::Pose& pose,
-                                  Eigen::Index modes) {
-  const fem::FeModel fe = fem::assemble(fem::structure_at_pose(structure, pose));
-  const ModalSolution solution = modal_analysis(fe, {.modes = std::min(modes, fe.dofs.size())});
-  std::vector<std::string> kinds;
-  for (const ModeClass& c : classify_modes(fe, solution, vertical_axis(fe.dimension)))
-    kinds.emplace_back(mode_kind_name(c));
-  return kinds;
-}
 
 }  // namespace
 
@@ -67,18 +54,16 @@ PointModeTracking track_point_modes(const study::ModelSpec& first, const study::
   const fem::Structure structure = study::model_structure(drawn);
   const std::vector<fem::Pose> path = tracking_path(
       structure, fem::parse_pose(structure, first.pose), fem::parse_pose(structure, point.pose));
-  const ModeTracking tracking = track_modes(structure, path, {.modes = modes, .mass_scaled = true});
+  const ModeTracking tracking =
+      track_modes(structure, path, {.modes = modes, .mass_scaled = true, .classify = true});
   const TrackedPose& at = tracking.poses.back();
   PointModeTracking result{
-      .frequencies_hz = std::vector<double>(at.frequencies_hz.begin(), at.frequencies_hz.end())};
+      .frequencies_hz = std::vector<double>(at.frequencies_hz.begin(), at.frequencies_hz.end()),
+      .kinds = at.kinds};
   Vector smallest = Vector::Ones(at.mac.size());
   for (const TrackedPose& step : tracking.poses) smallest = smallest.cwiseMin(step.mac);
   result.mac.assign(smallest.begin(), smallest.end());
-  const std::vector<std::string> kinds = kinds_at(structure, path.back(), modes);
-  for (const int k : at.order) {
-    result.order.push_back(double(k + 1));
-    result.kinds.push_back(kinds.at(std::size_t(k)));
-  }
+  for (const int k : at.order) result.order.push_back(double(k + 1));
   return result;
 }
 

@@ -11,6 +11,7 @@
 //   t.poses[k].frequencies_hz(j)   // tracked mode j at pose k
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "quell/fem/fe_model.hpp"
@@ -35,6 +36,9 @@ struct ModeTrackingOptions {
   // to 0.94° with 4). The midpoints are not reported.
   double ambiguous_mac = 0.8;
   int max_halvings = 4;
+  // TrackedPose::kinds: each tracked mode classified at each pose (classify_modes, the vertical of
+  // vertical_axis) from the modal analysis the tracking does there.
+  bool classify = false;
 };
 
 // √diag(M) of an FE model: DOF weights for a mass-scaled MAC, the lumped form of the
@@ -51,6 +55,8 @@ struct TrackedPose {
   Vector frequencies_hz;   // modes, tracked order (the first pose's ascending order)
   Vector mac;              // modes
   std::vector<int> order;  // 0-based number of each tracked mode among this pose's modes
+  // with ModeTrackingOptions::classify: each tracked mode's kind (mode_kind_name), tracked order
+  std::vector<std::string> kinds;
 };
 
 struct ModeTracking {
