@@ -54,6 +54,14 @@ void BM_EraHammerRecord(benchmark::State& state) {
 }
 BENCHMARK(BM_EraHammerRecord)->Arg(200)->Arg(800)->Unit(benchmark::kMillisecond);
 
+// ERA's stabilization diagram of the hammer record over orders 2..40: one SVD of the Hankel
+// matrix and a realization per order (against 39 calls of era, each with its own SVD).
+void BM_EraStabilizationDiagram(benchmark::State& state) {
+  const std::vector<quell::Matrix> h = hammer_record(int(state.range(0)));
+  for (auto _ : state) benchmark::DoNotOptimize(quell::era_stabilization_diagram(h, 0.002, 2, 40));
+}
+BENCHMARK(BM_EraStabilizationDiagram)->Arg(800)->Unit(benchmark::kMillisecond);
+
 // Five sampled modes (10 states), 2 inputs, 3 outputs driven by seeded white noise, with output
 // noise of 1e-3 (or none: BM_N4sidTenStatesNoiseFree, where IB01AD leaves its Cholesky path for
 // QR: 1.35 s with the fast paths' workspace, 0.50 s with subspace_factor's larger one for QR,

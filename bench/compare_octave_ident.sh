@@ -12,8 +12,13 @@
 # distance to the true poles.
 # Octave's moesp stops in IB01BD (XERBLA: parameter 30, its workspace) on this record: its line
 # then shows "failed" and quell's alone.
+# ERA has no counterpart in Octave's control package: the same system's exact impulse response
+# (401 Markov parameters h_k = C A^{k-1} B, k >= 1, h_0 = 0; 200 block rows, a 600 × 400 Hankel
+# matrix) is realized by `quell era impulse.csv --inputs 2 --order 10 -o era.json` (a whole CLI
+# process) and, in Octave, by Juang & Pappa's formulas written out on its svd (median of 3), at
+# order 10. Vector fitting is not compared: invfreqs is in Octave's signal package, not installed.
 # Prints one line per method: name, Octave s, quell s, ratio (Octave / quell, > 1: quell
-# faster), |quell − Octave|, |Octave − true|, |quell − true|.
+# faster), |quell − Octave|, |Octave − true|, |quell − true| (era: Octave's is its SVD).
 # Usage: bench/compare_octave_ident.sh [BUILD_DIR]   (not part of `make test`; ~1 minute)
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
@@ -42,6 +47,14 @@ y = y + 1e-3 * std(y) .* randn(N, 3);  % noise-free, Octave's Kalman gain (IB01B
 f = fopen("data.csv", "w"); fprintf(f, "t,u1,u2,y1,y2,y3\n");
 fprintf(f, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", [t, u, y]'); fclose(f);
 save("-mat7-binary", "record.mat", "u", "y", "Ts", "A");
+% The impulse response: row k + 1 is h_k (the 3 outputs for input 1, then for input 2).
+M = 401; h = zeros(M, 6); AkB = sys.b;
+for k = 2:M
+  h(k, :) = reshape(sys.c * AkB, 1, 6); AkB = sys.a * AkB;
+end
+f = fopen("impulse.csv", "w"); fprintf(f, "t,y1_u1,y2_u1,y3_u1,y1_u2,y2_u2,y3_u2\n");
+fprintf(f, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", [(0:M-1)' * Ts, h]'); fclose(f);
+save("-mat7-binary", "impulse.mat", "h");
 OCTAVE
 
 cat > identify.m <<'OCTAVE'
@@ -64,8 +77,30 @@ end
 printf("true"); printf(" %.17g %.17g", [real(truth), imag(truth)]'); printf("\n");
 OCTAVE
 
+cat > realize.m <<'OCTAVE'
+source("octave_common.m");
+load impulse.mat
+% Juang & Pappa 1985: H0 = [h_{i+j+1}], H1 = [h_{i+j+2}] (r block rows, s block columns), H0 =
+% U S V' (economy size, as quell's), A = S^-1/2 U' H1 V S^-1/2 at order n (B and C do not change
+% the poles).
+function A = era_svd(h, r, n)
+  M = rows(h); s = M - 1 - r; H0 = zeros(3 * r, 2 * s); H1 = H0;
+  for i = 1:r  % block row i: [h_i, ..., h_{i+s-1}] (row i + 1 of h is h_i)
+    H0(3*i-2:3*i, :) = reshape(h(i + 1:i + s, :)', 3, 2 * s);
+    H1(3*i-2:3*i, :) = reshape(h(i + 2:i + s + 1, :)', 3, 2 * s);
+  end
+  [U, S, V] = svd(H0, "econ");
+  root = sqrt(diag(S)(1:n));
+  A = diag(1 ./ root) * U(:, 1:n)' * H1 * V(:, 1:n) * diag(1 ./ root);
+end
+t = median_time(@() era_svd(h, 200, 10), 3);
+p = eig(era_svd(h, 200, 10));
+printf("era %.6g", t); printf(" %.17g %.17g", [real(p), imag(p)]'); printf("\n");
+OCTAVE
+
 octave --no-gui --quiet make_record.m
 octave --no-gui --quiet identify.m > octave.txt
+octave --no-gui --quiet realize.m >> octave.txt
 for method in n4sid moesp; do
   start=$(date +%s.%N)
   "$quell" ident data.csv --inputs u1,u2 --outputs y1,y2,y3 --order 10 --block-rows 20 \
@@ -73,6 +108,10 @@ for method in n4sid moesp; do
   end=$(date +%s.%N)
   echo "$method $(echo "$end - $start" | bc -l) $("$quell" poles "$method.json" --json)" >> quell.txt
 done
+start=$(date +%s.%N)
+"$quell" era impulse.csv --inputs 2 --order 10 -o era.json >/dev/null
+end=$(date +%s.%N)
+echo "era $(echo "$end - $start" | bc -l) $("$quell" poles era.json --json)" >> quell.txt
 
 python3 - <<'PYTHON'
 import json

@@ -5,6 +5,8 @@
 # is recorded with its last lines instead of stopping the run. Takes about half an hour (Octave's
 # lsim and lqr at 800 states dominate); not part of `make test`.
 # Usage: bench/results.sh [BUILD_DIR]
+#        RESULTS_ONLY='TITLE' bench/results.sh [BUILD_DIR]   # that one section, replaced in (or
+#        appended to) the RESULTS.md there is, with its own date and commit
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 build="$(cd "${1:-$root/build/release}" && pwd)"
@@ -13,7 +15,11 @@ tmp="$(mktemp)"
 trap 'rm -f "$tmp" "$tmp.section"' EXIT
 
 "$root/scripts/install-deps.sh" octave octave-control
-cmake --build "$build" --target benchmarks quell >/dev/null
+if [ -n "${RESULTS_ONLY:-}" ]; then
+  cmake --build "$build" --target quell >/dev/null
+else
+  cmake --build "$build" --target benchmarks quell >/dev/null
+fi
 
 cpu="$(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo | head -1)"
 memory="$(free -g | awk '/^Mem:/ { print $2 " GiB" }')"
@@ -34,12 +40,14 @@ octave_version="$(octave --version 2>/dev/null | head -1)"
 # section TITLE COMMAND...: the command's standard output in a code block, or its failure.
 section() {
   local title="$1"; shift
+  [ -z "${RESULTS_ONLY:-}" ] || [ "$title" = "$RESULTS_ONLY" ] || return 0
   echo "results: $title" >&2
   {
     echo "## $title"
     echo
     echo "\`$*\`"
     echo
+    [ -z "${RESULTS_ONLY:-}" ] || { echo "(run alone: $(date -u '+%Y-%m-%d %H:%M UTC'), commit $(git -C "$root" rev-parse --short HEAD)$(git -C "$root" diff --quiet || echo ' with uncommitted changes'))"; echo; }
     echo '```'
   } >>"$tmp"
   if OPENBLAS_NUM_THREADS=1 "$@" >"$tmp.section" 2>&1; then
@@ -61,6 +69,14 @@ section "H-infinity synthesis against Octave" "$root/bench/compare_octave_hinfsy
 section "FE assembly (Google Benchmark)" \
   "$build/bench/bench_fem" --benchmark_filter=Assembl --benchmark_min_time=0.5
 section "Welch PSD against SciPy" "$root/bench/compare_scipy_welch.sh" "$build"
+section "Identification against Octave (n4sid, moesp; ERA against an SVD in Octave)" \
+  "$root/bench/compare_octave_ident.sh" "$build"
 
+if [ -n "${RESULTS_ONLY:-}" ]; then
+  # The file there is, without its old section of that title, then the new one.
+  awk -v title="## $RESULTS_ONLY" '/^## / { skip = ($0 == title) } !skip' "$out" >"$tmp.section"
+  sed -n "/^## /,\$p" "$tmp" >>"$tmp.section"
+  mv "$tmp.section" "$tmp"
+fi
 mv "$tmp" "$out"
 echo "results: wrote $out" >&2

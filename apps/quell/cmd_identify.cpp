@@ -1,5 +1,6 @@
 // quell era RESPONSE --inputs M: a discrete state-space model from an impulse response record
-// by the eigensystem realization algorithm; quell n4sid INPUT OUTPUT: from input and output
+// by the eigensystem realization algorithm (--orders A:B: the stabilization diagram of its
+// realizations over those orders); quell n4sid INPUT OUTPUT: from input and output
 // records by subspace identification; quell ident DATA --inputs ... --outputs ...: the same from
 // named columns of one record (issue 22's contract). All print the singular values that show the
 // order and the modal frequencies and damping of the identified model. quell modes DATA ...
@@ -91,6 +92,7 @@ struct EraCommandOptions {
   Eigen::Index inputs = 1;
   bool free_decay = false;  // row k is y_k = C A^k x0 (h_{k+1} with B = x0), not h_k
   EraOptions era;
+  std::string orders;  // MIN:MAX: the stabilization diagram instead of one model
   std::string output;
   bool json = false;
 };
@@ -125,16 +127,6 @@ void report(const StateSpace& model, const Vector& singular_values, Eigen::Index
 
 SubspaceMethod method_of(const std::string& name) {
   return name == "moesp" ? SubspaceMethod::moesp : SubspaceMethod::n4sid;
-}
-
-void run_era(const EraCommandOptions& options) {
-  const TimeSeries record = read_time_series(options.response);
-  require(record.values().cols() % options.inputs == 0,
-          "{}: {} response columns do not split into --inputs {} equal groups (one per input)",
-          options.response, record.values().cols(), options.inputs);
-  const EraResult r = era(markov_parameters(record.values(), options.inputs, options.free_decay),
-                          sample_time(record, options.response), options.era);
-  report(r.model, r.singular_values, r.order, options.output, options.json);
 }
 
 void run_n4sid(const N4sidCommandOptions& options) {
@@ -286,13 +278,11 @@ void run_fitfrf(const FitFrfCommandOptions& options) {
                mode["damping"].get<double>());
 }
 
-void run_modes(const ModesCommandOptions& options) {
-  const auto [first, last] = orders_of(options.orders);
-  const MeasuredExperiments data = experiments_of(options.records);
-  const StabilizationDiagram diagram = stabilization_diagram(
-      data.u, data.y, data.Ts, first, last,
-      {.method = method_of(options.method), .block_rows = options.block_rows});
-  if (options.json) return print_json(report::stabilization_diagram_json(diagram));
+// The diagram as JSON (report::stabilization_diagram_json) or as one line per order and the
+// selected modes.
+void print_diagram(const StabilizationDiagram& diagram, Eigen::Index first, Eigen::Index last,
+                   bool json) {
+  if (json) return print_json(report::stabilization_diagram_json(diagram));
   fmt::print(
       "stabilization over orders {}..{} ({} block rows); f d s: stable in frequency, "
       "damping, shape\n",
@@ -308,6 +298,32 @@ void run_modes(const ModesCommandOptions& options) {
   for (const SelectedMode& mode : diagram.selected)
     fmt::print("{:>14.6g} Hz  damping {:.6g}  stable at {} orders\n", mode.mode.frequency_hz,
                mode.mode.damping, mode.stable_orders);
+}
+
+void run_modes(const ModesCommandOptions& options) {
+  const auto [first, last] = orders_of(options.orders);
+  const MeasuredExperiments data = experiments_of(options.records);
+  print_diagram(stabilization_diagram(
+                    data.u, data.y, data.Ts, first, last,
+                    {.method = method_of(options.method), .block_rows = options.block_rows}),
+                first, last, options.json);
+}
+
+void run_era(const EraCommandOptions& options) {
+  const TimeSeries record = read_time_series(options.response);
+  require(record.values().cols() % options.inputs == 0,
+          "{}: {} response columns do not split into --inputs {} equal groups (one per input)",
+          options.response, record.values().cols(), options.inputs);
+  const std::vector<Matrix> markov =
+      markov_parameters(record.values(), options.inputs, options.free_decay);
+  const double Ts = sample_time(record, options.response);
+  if (!options.orders.empty()) {
+    const auto [first, last] = orders_of(options.orders);
+    return print_diagram(era_stabilization_diagram(markov, Ts, first, last, options.era.rows),
+                         first, last, options.json);
+  }
+  const EraResult r = era(markov, Ts, options.era);
+  report(r.model, r.singular_values, r.order, options.output, options.json);
 }
 
 constexpr const char* kReportJson =
@@ -358,16 +374,25 @@ void add_era_command(CLI::App& app) {
   command->add_flag("--free-decay", options->free_decay,
                     "the record is a free decay y_k = C A^k x0 (one column group per initial "
                     "state), not an impulse response: B is x0, D is 0");
-  command->add_option("--order", options->era.order, "states (default: from --rtol)")
-      ->check(CLI::NonNegativeNumber);
+  CLI::Option* order =
+      command->add_option("--order", options->era.order, "states (default: from --rtol)")
+          ->check(CLI::NonNegativeNumber);
   command->add_option("--rtol", options->era.rtol,
                       "automatic order: the singular values above rtol * the largest");
   command
       ->add_option("--rows", options->era.rows,
                    "block rows of the Hankel matrix (default: half the samples)")
       ->check(CLI::NonNegativeNumber);
-  command->add_option("-o,--output", options->output, "identified model file (.mat or .json)");
-  command->add_flag("--json", options->json, kReportJson);
+  CLI::Option* output =
+      command->add_option("-o,--output", options->output, "identified model file (.mat or .json)");
+  command
+      ->add_option("--orders", options->orders,
+                   "model orders MIN:MAX: print the stabilization diagram (as quell modes) "
+                   "instead of one model")
+      ->excludes(output)
+      ->excludes(order);
+  command->add_flag("--json", options->json,
+                    std::string(kReportJson) + "; with --orders, quell modes --json's diagram");
   command->callback([options] { run_era(*options); });
 }
 

@@ -1,6 +1,7 @@
 // Eigensystem realization algorithm (Juang & Pappa, J. Guidance 8(5), 1985, eqs. 16–27): the block
 // Hankel matrices of the Markov parameters, their SVD (quell::svd: LAPACK DGESDD), and
-// the balanced realization of the leading singular subspace.
+// the balanced realization of the leading singular subspace, at one order or at each of a range
+// from the one SVD.
 #include "quell/identification/era.hpp"
 
 #include <cmath>
@@ -49,27 +50,54 @@ Index chosen_order(const Vector& sigma, const EraOptions& options) {
   return (sigma.array() > options.rtol * sigma(0)).count();
 }
 
-}  // namespace
+// The block Hankel matrix H₀ of r block rows, its SVD and the shifted H₁: every order's
+// realization follows from them.
+struct HankelSvd {
+  Index rows = 0;
+  Matrix H1;
+  SingularValueDecomposition d;
+};
 
-EraResult era(const std::vector<Matrix>& markov, double Ts, const EraOptions& options) {
+HankelSvd hankel_svd(const std::vector<Matrix>& markov, double Ts, Index rows) {
   require_parameters(markov, Ts);
-  const Index N = Index(markov.size()), p = markov[0].rows(), m = markov[0].cols();
-  const Index r = options.rows > 0 ? options.rows : (N - 1) / 2;
+  const Index N = Index(markov.size());
+  const Index r = rows > 0 ? rows : (N - 1) / 2;
   require(r >= 1 && r <= N - 2, "era: rows must be in 1..{} for {} Markov parameters, got {}",
           N - 2, N, r);
   const Index s = N - 1 - r;  // H₁ reaches h_{r+s} = h_{N−1}
-  const Matrix H0 = block_hankel(markov, r, s, 1), H1 = block_hankel(markov, r, s, 2);
-  const SingularValueDecomposition d = svd(H0);
-  const Vector& sigma = d.sigma;
-  const Index n = chosen_order(sigma, options);
-  require(n >= 1, "era: no singular value above rtol·σ1 (the parameters after h0 are zero)");
-  const Vector root = sigma.head(n).cwiseSqrt();
-  const Matrix Un = d.U.leftCols(n), Vn = d.V.leftCols(n);
-  const Matrix A = root.cwiseInverse().asDiagonal() * (Un.transpose() * H1 * Vn) *
+  return {r, block_hankel(markov, r, s, 2), svd(block_hankel(markov, r, s, 1))};
+}
+
+// The balanced realization of the n leading singular values.
+EraResult realize(const HankelSvd& h, const Matrix& D, Index n, double Ts) {
+  const Index p = D.rows(), m = D.cols();
+  const Vector root = h.d.sigma.head(n).cwiseSqrt();
+  const Matrix Un = h.d.U.leftCols(n), Vn = h.d.V.leftCols(n);
+  const Matrix A = root.cwiseInverse().asDiagonal() * (Un.transpose() * h.H1 * Vn) *
                    root.cwiseInverse().asDiagonal();
   const Matrix B = (root.asDiagonal() * Vn.transpose()).leftCols(m);
   const Matrix C = (Un * root.asDiagonal()).topRows(p);
-  return {StateSpace(A, B, C, markov[0], Ts), sigma, n};
+  return {StateSpace(A, B, C, D, Ts), h.d.sigma, n, h.rows};
+}
+
+}  // namespace
+
+EraResult era(const std::vector<Matrix>& markov, double Ts, const EraOptions& options) {
+  const HankelSvd h = hankel_svd(markov, Ts, options.rows);
+  const Index n = chosen_order(h.d.sigma, options);
+  require(n >= 1, "era: no singular value above rtol·σ1 (the parameters after h0 are zero)");
+  return realize(h, markov[0], n, Ts);
+}
+
+std::vector<EraResult> era_orders(const std::vector<Matrix>& markov, double Ts, Index min_order,
+                                  Index max_order, Index rows) {
+  require(min_order >= 1 && min_order <= max_order,
+          "era: expected orders 1 <= min <= max, got {}..{}", min_order, max_order);
+  const HankelSvd h = hankel_svd(markov, Ts, rows);
+  chosen_order(h.d.sigma, {.order = max_order});
+  std::vector<EraResult> realized;
+  for (Index n = min_order; n <= max_order; ++n) realized.push_back(realize(h, markov[0], n, Ts));
+  return realized;
 }
 
 std::vector<Matrix> markov_parameters(const Matrix& response, Eigen::Index inputs,

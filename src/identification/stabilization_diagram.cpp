@@ -1,5 +1,6 @@
 // Stabilization diagram and the selection of the physical modes (Peeters & De Roeck, J. Dyn.
-// Sys. Meas. Control 123, 2001, §5): n4sid at each order (one compression of the data), each pole
+// Sys. Meas. Control 123, 2001, §5): n4sid at each order (one compression of the data) or the
+// eigensystem realization at each order (one SVD of the Hankel matrix), each pole
 // compared with the nearest pole (in frequency) of the previous order; the stable poles grouped by
 // frequency over the orders, a group stable at most orders a physical mode.
 #include "quell/identification/stabilization_diagram.hpp"
@@ -8,6 +9,7 @@
 #include <cmath>
 
 #include "quell/base/error.hpp"
+#include "quell/identification/era.hpp"
 #include "quell/modal/modal_assurance.hpp"
 
 namespace quell {
@@ -81,6 +83,23 @@ std::vector<SelectedMode> select_modes(const std::vector<StabilizationOrder>& or
   return selected;
 }
 
+// The poles of `model` (of `order` states) classified against those of the previous order,
+// which become these.
+StabilizationOrder next_order(Index order, const StateSpace& model,
+                              std::vector<IdentifiedMode>& previous,
+                              const StabilizationCriteria& criteria) {
+  std::vector<IdentifiedMode> modes = modal_parameters(model);
+  StabilizationOrder classified{order, classify(modes, previous, criteria)};
+  previous = std::move(modes);
+  return classified;
+}
+
+void require_orders(Index min_order, Index max_order) {
+  require(min_order >= 1 && min_order < max_order,
+          "stabilization_diagram: expected orders 1 <= min < max, got {}..{}", min_order,
+          max_order);
+}
+
 void require_criteria(const StabilizationCriteria& c) {
   for (const auto& [name, value] :
        {std::pair{"frequency_tol", c.frequency_tol}, std::pair{"damping_tol", c.damping_tol},
@@ -103,22 +122,32 @@ StabilizationDiagram stabilization_diagram(std::span<const Matrix> u, std::span<
                                            double Ts, Index min_order, Index max_order,
                                            const N4sidOptions& options,
                                            const StabilizationCriteria& criteria) {
-  require(min_order >= 1 && min_order < max_order,
-          "stabilization_diagram: expected orders 1 <= min < max, got {}..{}", min_order,
-          max_order);
+  require_orders(min_order, max_order);
   require_criteria(criteria);
   StabilizationDiagram diagram;
   std::vector<IdentifiedMode> previous;
-  for (const IdentifiedModel& identified : n4sid_orders(u, y, Ts, min_order, max_order, options)) {
-    std::vector<IdentifiedMode> modes = modal_parameters(identified.model);
-    diagram.orders.push_back({identified.order, classify(modes, previous, criteria)});
-    previous = std::move(modes);
-  }
+  for (const IdentifiedModel& identified : n4sid_orders(u, y, Ts, min_order, max_order, options))
+    diagram.orders.push_back(next_order(identified.order, identified.model, previous, criteria));
   Index samples = 0;
   for (const Matrix& record : y) samples += record.rows();
   diagram.block_rows = n4sid_block_rows(
       {.method = options.method, .order = max_order, .block_rows = options.block_rows}, samples,
       u[0].cols(), y[0].cols());
+  diagram.selected = select_modes(diagram.orders, criteria);
+  return diagram;
+}
+
+StabilizationDiagram era_stabilization_diagram(const std::vector<Matrix>& markov, double Ts,
+                                               Index min_order, Index max_order, Index rows,
+                                               const StabilizationCriteria& criteria) {
+  require_orders(min_order, max_order);
+  require_criteria(criteria);
+  StabilizationDiagram diagram;
+  std::vector<IdentifiedMode> previous;
+  for (const EraResult& realized : era_orders(markov, Ts, min_order, max_order, rows)) {
+    diagram.orders.push_back(next_order(realized.order, realized.model, previous, criteria));
+    diagram.block_rows = realized.rows;
+  }
   diagram.selected = select_modes(diagram.orders, criteria);
   return diagram;
 }

@@ -25,11 +25,14 @@ std::vector<Figure> figure_list(const study::StudyResult& r) {
            "identify"});
     figures.push_back(
         {"identify_frf.svg",
-         fmt::format("frequency response {} → {}: measured (H1), the identified "
-                     "model (order {}) and the case model",
-                     r.spec.identify->inputs.empty() ? std::string("the input")
-                                                     : r.spec.identify->inputs.front(),
-                     r.spec.identify->outputs.front(), id->identified.order),
+         fmt::format("frequency responses of the {} input → output pairs, one panel each (a row "
+                     "per input): measured ({}), the identified model (order {}) and the case "
+                     "model",
+                     id->frf.size(),
+                     r.spec.identify->method == study::IdentifySpec::Method::vf    ? "the table"
+                     : r.spec.identify->method == study::IdentifySpec::Method::era ? "DFT"
+                                                                                   : "H1",
+                     id->identified.order),
          "identify"});
   }
   if (r.reduction && r.reduction->gramians) {

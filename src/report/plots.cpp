@@ -110,6 +110,45 @@ void line_figure(const Vector& x, const std::vector<Curve>& curves, const Axes& 
               plot + "\n");
 }
 
+void line_grid_figure(const Vector& x, const std::vector<Panel>& panels, Eigen::Index columns,
+                      const Axes& axes, const fs::path& csv, const fs::path& svg) {
+  require(!panels.empty() && columns >= 1,
+          "line_grid_figure: expected panels (got {}) and columns >= 1 (got {})", panels.size(),
+          columns);
+  const Eigen::Index rows = (Eigen::Index(panels.size()) + columns - 1) / columns;
+  std::vector<std::string> header{axes.x};
+  std::vector<const Vector*> series;
+  for (const Panel& panel : panels)
+    for (const Curve& curve : panel.curves) {
+      header.push_back(panel.title + ": " + curve.name);
+      series.push_back(&curve.y);
+    }
+  Matrix data(x.size(), Eigen::Index(series.size()) + 1);
+  data.col(0) = x;
+  for (std::size_t k = 0; k < series.size(); ++k) data.col(Eigen::Index(k) + 1) = *series[k];
+  write_csv(csv, header, data);
+  std::string script =
+      svg_terminal(int(std::max<Eigen::Index>(900, 400 * columns)),
+                   int(std::max<Eigen::Index>(500, 320 * rows))) +
+      fmt::format("set output '{}'\n", gnuplot_text(svg.string())) +
+      "set datafile separator ','\nset datafile missing 'nan'\nset grid\n" + axes.settings +
+      fmt::format("set xlabel '{}' noenhanced\nset ylabel '{}' noenhanced\n", gnuplot_text(axes.x),
+                  gnuplot_text(axes.y)) +
+      (axes.log_x ? "set logscale x\n" : "") + (axes.log_y ? "set logscale y\n" : "") +
+      fmt::format("set multiplot layout {},{}\n", rows, columns);
+  std::size_t column = 2;
+  for (std::size_t p = 0; p < panels.size(); ++p) {
+    script += fmt::format("set title '{}' noenhanced\n{}plot ", gnuplot_text(panels[p].title),
+                          p == 0 ? "set key top right noenhanced font ',9'\n" : "unset key\n");
+    for (std::size_t k = 0; k < panels[p].curves.size(); ++k, ++column)
+      script += fmt::format("{}'{}' every ::1 using 1:{} with {} lw {} title '{}'", k ? ", " : "",
+                            gnuplot_text(csv.string()), column, axes.style, k == 0 ? 2.0 : 1.2,
+                            gnuplot_text(panels[p].curves[k].name));
+    script += "\n";
+  }
+  run_gnuplot(script + "unset multiplot\n");
+}
+
 void gramian_figure(const Vector& wo_diagonal, const Vector& wc_diagonal,
                     const Vector& balanced_wo_diagonal, const Vector& balanced_wc_diagonal,
                     const fs::path& svg) {

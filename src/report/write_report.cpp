@@ -205,12 +205,16 @@ void identification_files(const StudyResult& r, const fs::path& dir) {
     write_text_atomically(dir / "update_targets.yaml", update_targets(id, r.spec.file));
   if (!id.diagram.orders.empty())
     stabilization_figure(id.diagram, dir / "stabilization.csv", dir / "stabilization.svg");
-  line_figure(id.f_hz,
-              {{"measured (H1)", id.measured_frf},
-               {"identified model", id.identified_frf},
-               {"case model", id.model_frf}},
-              {.x = "f [Hz]", .y = "|H| (output per input)", .log_y = true},
-              dir / "identify_frf.csv", dir / "identify_frf.svg");
+  std::vector<Panel> panels;
+  for (const study::FrequencyResponsePair& pair : id.frf)
+    panels.push_back({fmt::format("{} → {}", pair.input, pair.output),
+                      {{"measured", pair.measured},
+                       {"identified model", pair.identified},
+                       {"case model", pair.model}}});
+  const Index outputs = Index(r.spec.identify->outputs.size());
+  line_grid_figure(id.f_hz, panels, outputs,
+                   {.x = "f [Hz]", .y = "|H| (output per input)", .log_y = true},
+                   dir / "identify_frf.csv", dir / "identify_frf.svg");
 }
 
 void robust_files(const study::StudyRobust& s, const fs::path& dir) {

@@ -512,12 +512,12 @@ IdentifySpec read_identify(const YamlReader& r, const YAML::Node& n, const fs::p
     id.outputs = strings(r, r.required(n, "outputs", "identify"), "identify.outputs");
     id.order = whole(r, r.required(n, "order", "identify"), "identify.order");
   } else if (id.method == IdentifySpec::Method::era) {
-    r.only_keys(
-        n, "identify",
-        {"data", "outputs", "method", "order", "free_decay", "model_outputs", "model_input"});
+    r.only_keys(n, "identify",
+                {"data", "outputs", "method", "order", "orders", "free_decay", "model_outputs",
+                 "model_input"});
     id.data = {resolved(r, r.required(n, "data", "identify"), "identify.data", base)};
     id.outputs = strings(r, r.required(n, "outputs", "identify"), "identify.outputs");
-    if (n["order"]) id.order = whole(r, n["order"], "identify.order");
+    read_identify_orders(r, n, id);
     if (n["free_decay"]) id.free_decay = r.boolean(n["free_decay"], "identify.free_decay");
   } else {
     r.only_keys(n, "identify",

@@ -1,9 +1,10 @@
 // The identification stage of a study: the records handled (quell::measured_experiments),
 // identified by subspace identification (N4SID: Van Overschee & De Moor, Automatica 30, 1994;
-// MOESP: Verhaegen & Dewilde, Int. J. Control 56, 1992) at one order and over the orders of a
-// stabilization diagram (Peeters & De Roeck, J. Dyn. Sys. Meas. Control 123, 2001), and
-// correlated with the case model at the sensors (MAC: Allemang & Brown, 1st IMAC, 1982; the
-// identified-vs-analytical comparison of Ewins, Modal Testing, 2nd ed., §7.2).
+// MOESP: Verhaegen & Dewilde, Int. J. Control 56, 1992) or ERA (Juang & Pappa, J. Guidance 8,
+// 1985) at one order and over the orders of a stabilization diagram (Peeters & De Roeck, J. Dyn.
+// Sys. Meas. Control 123, 2001), and correlated with the case model at the sensors (MAC: Allemang &
+// Brown, 1st IMAC, 1982; the identified-vs-analytical comparison of Ewins, Modal Testing, 2nd ed.,
+// §7.2).
 #include "quell/study/identify_stage.hpp"
 
 #include <fmt/ranges.h>
@@ -11,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <limits>
 #include <numbers>
 
 #include "quell/analysis/freqresp.hpp"
@@ -114,26 +116,43 @@ void correlate(StudyIdentification& r) {
   }
 }
 
-// |H| from the first input to the first output of the identified and the case model at r.f_hz
-// (the measured one is there already).
+// The case model's input that record input `j` (named `name`) stands for: the first the spec's
+// model_input (default the model's first input), the others the model input of the same name;
+// -1 when the model has none.
+Index model_input_of(const IdentifySpec& spec, const StudyModel& model, std::size_t j,
+                     const std::string& name) {
+  const std::vector<std::string>& inputs = model.full.sys.input_names();
+  if (j == 0)
+    return position(inputs,
+                    spec.model_input.empty() ? model.specs.inputs.front().name : spec.model_input,
+                    "identify.model_input", "an input of the model");
+  const auto it = std::find(inputs.begin(), inputs.end(), name);
+  return it == inputs.end() ? -1 : Index(it - inputs.begin());
+}
+
+// |H| of every pair of the identified and the case model at r.f_hz (the measured ones are there
+// already).
 void model_responses(const IdentifySpec& spec, const StudyModel& model, StudyIdentification& r) {
   const Vector w = 2.0 * std::numbers::pi * r.f_hz;
   const StateSpace& full = model.full.sys;
-  const std::string input =
-      spec.model_input.empty() ? model.specs.inputs.front().name : spec.model_input;
-  const Index in =
-      position(full.input_names(), input, "identify.model_input", "an input of the model");
-  const Index out =
-      position(full.output_names(),
-               spec.model_outputs.empty() ? spec.outputs.front() : spec.model_outputs.front(),
-               "identify.model_outputs", "an output of the model");
   const FrequencyResponse identified = freqresp(r.identified.model, w);
   const FrequencyResponse fe = freqresp(full, w);
-  r.identified_frf.resize(w.size());
-  r.model_frf.resize(w.size());
-  for (Index k = 0; k < w.size(); ++k) {
-    r.identified_frf(k) = std::abs(identified.response[std::size_t(k)](0, 0));
-    r.model_frf(k) = std::abs(fe.response[std::size_t(k)](out, in));
+  const Index outputs = Index(spec.outputs.size());
+  for (std::size_t pair = 0; pair < r.frf.size(); ++pair) {
+    const Index j = Index(pair) / outputs, i = Index(pair) % outputs;
+    FrequencyResponsePair& frf = r.frf[pair];
+    const Index in = model_input_of(spec, model, std::size_t(j), frf.input);
+    const Index out = position(full.output_names(),
+                               spec.model_outputs.empty() ? spec.outputs[std::size_t(i)]
+                                                          : spec.model_outputs[std::size_t(i)],
+                               "identify.model_outputs", "an output of the model");
+    frf.identified.resize(w.size());
+    frf.model.resize(w.size());
+    for (Index k = 0; k < w.size(); ++k) {
+      frf.identified(k) = std::abs(identified.response[std::size_t(k)](i, j));
+      frf.model(k) = in < 0 ? std::numeric_limits<double>::quiet_NaN()
+                            : std::abs(fe.response[std::size_t(k)](out, in));
+    }
   }
 }
 
@@ -153,15 +172,24 @@ std::vector<TimeSeries> displacements(const IdentifySpec& spec,
   return converted;
 }
 
-// The measured |H| from the first input to the first output: H1 of the first experiment
+// The measured |H| of every pair: H1 of the first experiment's input and output columns
 // (tfestimate, MATLAB's defaults) strictly inside (0, Nyquist).
-void measured_response(const MeasuredExperiments& data, StudyIdentification& r) {
-  const TransferEstimate h1 = tfestimate(data.u[0].col(0), data.y[0].col(0), {.fs = 1.0 / data.Ts});
+void measured_response(const IdentifySpec& spec, const MeasuredExperiments& data,
+                       StudyIdentification& r) {
+  const double fs = 1.0 / data.Ts;
   std::vector<Index> inside;
-  for (Index k = 0; k < h1.f.size(); ++k)
-    if (h1.f(k) > 0.0 && h1.f(k) < 0.5 / data.Ts) inside.push_back(k);
-  r.f_hz = h1.f(inside);
-  r.measured_frf = h1.h(inside).cwiseAbs();
+  for (Index j = 0; j < data.u[0].cols(); ++j)
+    for (Index i = 0; i < data.y[0].cols(); ++i) {
+      const TransferEstimate h1 = tfestimate(data.u[0].col(j), data.y[0].col(i), {.fs = fs});
+      if (inside.empty()) {
+        for (Index k = 0; k < h1.f.size(); ++k)
+          if (h1.f(k) > 0.0 && h1.f(k) < 0.5 * fs) inside.push_back(k);
+        r.f_hz = h1.f(inside);
+      }
+      r.frf.push_back({.input = spec.inputs[std::size_t(j)],
+                       .output = spec.outputs[std::size_t(i)],
+                       .measured = h1.h(inside).cwiseAbs()});
+    }
 }
 
 // n4sid or MOESP of the records at the order, and the diagram over the orders.
@@ -182,7 +210,7 @@ StudyIdentification subspace_identification(const IdentifySpec& spec,
       .diagram = stabilization_diagram(data.u, data.y, data.Ts, spec.min_order, spec.max_order,
                                        {.method = method, .block_rows = spec.block_rows}),
       .modes = std::move(modes)};
-  measured_response(data, r);
+  measured_response(spec, data, r);
   return r;
 }
 
@@ -202,16 +230,19 @@ StudyIdentification fitted_identification(const IdentifySpec& spec) {
       .diagram = {},
       .modes = std::move(modes)};
   r.f_hz = frf.w / (2.0 * std::numbers::pi);
-  r.measured_frf.resize(frf.w.size());
-  for (Index k = 0; k < frf.w.size(); ++k)
-    r.measured_frf(k) = std::abs(frf.response[std::size_t(k)](0));
+  for (std::size_t i = 0; i < spec.outputs.size(); ++i) {
+    Vector measured(frf.w.size());
+    for (Index k = 0; k < frf.w.size(); ++k)
+      measured(k) = std::abs(frf.response[std::size_t(k)](Index(i)));
+    r.frf.push_back({.input = "input", .output = spec.outputs[i], .measured = std::move(measured)});
+  }
   return r;
 }
 
 // The eigensystem realization of the record's outputs (an impulse response of one input, or a
-// free decay), order as given or ERA's automatic one; the measured |H| is the discrete Fourier
-// transform Σ h_k e^{−jωkTs} of the first output's Markov parameters on the tfestimate-like grid
-// of 256 frequencies strictly inside (0, Nyquist).
+// free decay), order as given or ERA's automatic one, and the diagram over the orders from one
+// SVD; the measured |H| of each output is the discrete Fourier transform Σ h_k e^{−jωkTs} of its
+// Markov parameters on the tfestimate-like grid of 256 frequencies strictly inside (0, Nyquist).
 StudyIdentification realized_identification(const IdentifySpec& spec) {
   const std::string& path = spec.data.front();
   const TimeSeries record = read_time_series(path);
@@ -221,21 +252,26 @@ StudyIdentification realized_identification(const IdentifySpec& spec) {
       named_columns(record, spec.outputs, "identify.outputs", path), 1, spec.free_decay);
   EraResult realized = era(markov, Ts, {.order = spec.order});
   std::vector<IdentifiedMode> modes = modal_parameters(realized.model);
-  StudyIdentification r{.Ts = Ts,
-                        .samples = record.samples(),
-                        .identified = {.model = std::move(realized.model),
-                                       .singular_values = std::move(realized.singular_values),
-                                       .order = realized.order},
-                        .diagram = {},
-                        .modes = std::move(modes)};
+  StudyIdentification r{
+      .Ts = Ts,
+      .samples = record.samples(),
+      .identified = {.model = std::move(realized.model),
+                     .singular_values = std::move(realized.singular_values),
+                     .order = realized.order},
+      .diagram = era_stabilization_diagram(markov, Ts, spec.min_order, spec.max_order),
+      .modes = std::move(modes)};
   constexpr Index kGrid = 256;
   r.f_hz = Vector::LinSpaced(kGrid + 2, 0.0, 0.5 / Ts).segment(1, kGrid);
-  r.measured_frf.resize(kGrid);
-  for (Index i = 0; i < kGrid; ++i) {
-    Complex h = 0.0;
-    for (std::size_t k = 0; k < markov.size(); ++k)
-      h += markov[k](0, 0) * std::polar(1.0, -2.0 * std::numbers::pi * r.f_hz(i) * Ts * double(k));
-    r.measured_frf(i) = std::abs(h);
+  for (std::size_t i = 0; i < spec.outputs.size(); ++i) {
+    Vector measured(kGrid);
+    for (Index f = 0; f < kGrid; ++f) {
+      Complex h = 0.0;
+      for (std::size_t k = 0; k < markov.size(); ++k)
+        h += markov[k](Index(i), 0) *
+             std::polar(1.0, -2.0 * std::numbers::pi * r.f_hz(f) * Ts * double(k));
+      measured(f) = std::abs(h);
+    }
+    r.frf.push_back({.input = "input", .output = spec.outputs[i], .measured = std::move(measured)});
   }
   return r;
 }

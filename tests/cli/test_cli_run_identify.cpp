@@ -7,10 +7,13 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "cli_fixture.hpp"
+#include "csv_rows.hpp"
 
 namespace quell {
 namespace {
@@ -85,6 +88,46 @@ TEST_F(RunIdentifyTest, ResultsJsonHoldsTheNumbersOfIdentAndModes) {
     EXPECT_TRUE(fs::exists(dir_ / "out" / file)) << file;
 }
 
+// Oracle, a second path: identify_frf.csv has a panel per input → output pair (u → y, u → r), each
+// with the measured, identified and case model's |H|, and its measured curves are the H1 of
+// `quell tfestimate` (MATLAB's defaults, as the stage) of the record's columns, frequency by
+// frequency strictly inside (0, Nyquist).
+TEST_F(RunIdentifyTest, FrequencyResponseFigureHasEveryPairAndTheirH1) {
+  write_case("identify:\n  data: data.csv\n  inputs: [u]\n  outputs: [y, r]\n  order: 6\n");
+  const CliResult run = quell("run case.yaml -o out");
+  ASSERT_EQ(run.status, 0) << run.err;
+  const CliResult h1 = shell_command(
+      "cut -d, -f1,2 data.csv > in.csv && cut -d, -f1,3,4 data.csv > out.csv && " QUELL_EXE
+      " tfestimate in.csv out.csv --fs 500 -o h1.csv");
+  ASSERT_EQ(h1.status, 0) << h1.err;
+  std::ifstream figure(dir_ / "out" / "identify_frf.csv"), table(dir_ / "h1.csv");
+  const auto text = [](std::ifstream& in) {
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  };
+  const auto plotted = csv_rows(text(figure)), estimated = csv_rows(text(table));
+  ASSERT_FALSE(plotted.empty());
+  EXPECT_EQ(plotted.front().size(), 7u);  // f and 2 pairs × 3 curves
+  for (const char* curve : {"measured", "identified model", "case model"})
+    for (const char* pair : {"u → y: ", "u → r: "})
+      EXPECT_TRUE(plotted.front().contains(std::string(pair) + curve)) << pair << curve;
+  std::size_t compared = 0;
+  for (const auto& row : estimated) {
+    const double f = std::stod(row.at("f"));
+    if (f <= 0.0 || f >= 250.0) continue;
+    const auto at = std::find_if(plotted.begin(), plotted.end(), [&](const auto& p) {
+      return std::abs(std::stod(p.at("f [Hz]")) - f) <= 1e-9 * f;
+    });
+    ASSERT_NE(at, plotted.end()) << f << " Hz";
+    for (const char* output : {"y", "r"}) {
+      const std::string name(output);
+      const double h = std::hypot(std::stod(row.at(name + "_re")), std::stod(row.at(name + "_im")));
+      EXPECT_NEAR(std::stod(at->at("u → " + name + ": measured")), h, 1e-9 * h) << f << " Hz";
+    }
+    ++compared;
+  }
+  EXPECT_EQ(compared, plotted.size());
+}
+
 // Runs the case and expects exit 2, one error line (stderr also has the progress lines of quell
 // run) containing `message`, and no output directory.
 void expect_rejected(const CliResult& run, const std::string& message, const fs::path& out) {
@@ -150,7 +193,8 @@ TEST_F(RunIdentifyTest, VectorFittingStageHoldsTheNumbersOfFitfrf) {
 }
 
 // Oracle, a second path: method era on a free decay (`quell initial` of the plant) gives the
-// singular values and order `quell era --free-decay --json` gives for the same record.
+// singular values, order and stabilization diagram `quell era --free-decay --json` gives for the
+// same record.
 TEST_F(RunIdentifyTest, EraStageHoldsTheNumbersOfEra) {
   const CliResult decay =
       shell_command(QUELL_EXE " c2d plant.json --ts 0.002 -o plant_d.json && " QUELL_EXE
@@ -168,6 +212,14 @@ TEST_F(RunIdentifyTest, EraStageHoldsTheNumbersOfEra) {
   EXPECT_EQ(stage["order"], era["order"]);
   EXPECT_EQ(stage["singular_values"], era["singular_values"]);
   EXPECT_EQ(stage["modes"].size(), 3u);
+  // The stabilization diagram over the default orders 2..20 is `quell era --orders 2:20`'s, and of
+  // the noise-free decay it selects the plant's three modes, each at its ζ = 0.02.
+  EXPECT_EQ(stage["stabilization"],
+            json_of(quell("era decay.csv --free-decay --orders 2:20 --json")));
+  ASSERT_EQ(stage["stabilization"]["selected"].size(), 3u);
+  for (const auto& mode : stage["stabilization"]["selected"])
+    EXPECT_NEAR(mode["damping"].get<double>(), 0.02, 1e-8) << mode["frequency_hz"];
+  EXPECT_TRUE(fs::exists(dir_ / "out" / "stabilization.svg"));
 }
 
 TEST_F(RunIdentifyTest, BadInputIsOneErrorLineAndExitTwo) {
@@ -213,6 +265,52 @@ TEST_F(CliTest, IdentificationExampleFindsTheTrueArmAndUpdatesTheModel) {
   const nlohmann::json& p = fitted["parameters"];
   EXPECT_NEAR(p[0]["fitted"].get<double>(), 2.06e11, 0.01 * 2.06e11);
   EXPECT_NEAR(p[1]["fitted"].get<double>(), 0.015, 0.1 * 0.015);
+}
+
+// The 5-DOF arm's lab test (examples/five_dof_arm/identification/README.md). Oracle: the true arm
+// that made the record (arm_true.yaml, `quell modal`: its modes that move the end effector
+// vertically). N4SID of the 148 Hz, 10-bit, 2 mV record at order 10 finds the five below 74 Hz —
+// the first four to 0.1 % with ζ within 10 % of 0.01 (the README measures 0.05 %), the vertical
+// ball-screw mode at 62.2 Hz, 12 Hz below Nyquist, to 1 % (measured 0.47 %) — each paired with
+// the nominal arm's mode of its kind (quell modal numbers 2, 4, 5, 7, 9) at MAC > 0.95, and
+// `quell update` of the nominal ../arm.yaml from update_targets.yaml recovers the true aluminium
+// E (6.9e10 Pa) to 0.5 % and the end-effector mass (0.4083 kg) to 1 % (measured 0.15 %, 0.22 %).
+TEST_F(CliTest, ArmIdentificationExampleFindsTheTrueArmAndUpdatesTheModel) {
+  const std::string example = kSource + "/examples/five_dof_arm/identification";
+  const CliResult run = quell("run '" + example + "/case.yaml' -o out");
+  ASSERT_EQ(run.status, 0) << run.err;
+  std::ifstream results(dir_ / "out" / "results.json");
+  const nlohmann::json stage = nlohmann::json::parse(results)["identify"];
+  const CliResult modal = quell("modal '" + example + "/arm_true.yaml' --modes 10 --json");
+  ASSERT_EQ(modal.status, 0) << modal.err;
+  const nlohmann::json true_modes = nlohmann::json::parse(modal.out)["modes"];
+  std::vector<double> truth;
+  for (const auto& mode : true_modes)
+    if (mode["kind"] != "lateral" && std::abs(mode["rows"]["ee:uz"].get<double>()) > 1e-6)
+      truth.push_back(mode["f_hz"].get<double>());
+  ASSERT_EQ(truth.size(), 5u);
+  ASSERT_EQ(stage["modes"].size(), 5u);
+  const int model_modes[] = {2, 4, 5, 7, 9};
+  for (std::size_t k = 0; k < 5; ++k) {
+    EXPECT_NEAR(stage["modes"][k]["frequency_hz"].get<double>(), truth[k],
+                (k < 4 ? 1e-3 : 1e-2) * truth[k])
+        << k;
+    if (k < 4) {
+      EXPECT_NEAR(stage["modes"][k]["damping"].get<double>(), 0.01, 0.001) << k;
+    }
+    EXPECT_EQ(stage["pairs"][k]["model_mode"], model_modes[k]) << k;
+    EXPECT_GT(stage["pairs"][k]["mac"].get<double>(), 0.95) << k;
+  }
+  const CliResult update =
+      quell("update '" + kSource +
+            "/examples/five_dof_arm/arm.yaml' --targets out/update_targets.yaml --parameters "
+            "'materials.aluminium.E[5e10:9e10],masses[4].mass[0:1]' -o updated.yaml --json");
+  ASSERT_EQ(update.status, 0) << update.err;
+  const nlohmann::json fitted = nlohmann::json::parse(update.out);
+  ASSERT_TRUE(fitted.contains("parameters")) << update.out;
+  const nlohmann::json& p = fitted["parameters"];
+  EXPECT_NEAR(p[0]["fitted"].get<double>(), 6.9e10, 0.005 * 6.9e10);
+  EXPECT_NEAR(p[1]["fitted"].get<double>(), 0.4083, 0.01 * 0.4083);
 }
 
 // Oracle, a second path: `quell ident --sensor-chain` on the example's record of counts gives

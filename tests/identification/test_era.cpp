@@ -15,6 +15,7 @@
 #include "quell/identification/era.hpp"
 #include "quell/lti/c2d.hpp"
 #include "sorted_complex.hpp"
+#include "three_modes.hpp"
 
 namespace quell {
 namespace {
@@ -38,20 +39,13 @@ StateSpace modal(const std::vector<double>& w, const std::vector<double>& zeta, 
   return StateSpace(A, B, C, Matrix::NullaryExpr(p, m, [&] { return normal(rng); }));
 }
 
-std::vector<Matrix> markov_parameters(const StateSpace& sys, int count) {
-  std::vector<Matrix> h{sys.D()};
-  Matrix AkB = sys.B();
-  for (int k = 1; k < count; ++k, AkB = sys.A() * AkB) h.push_back(sys.C() * AkB);
-  return h;
-}
-
 // Oracle: the sampled system itself. Three modes, 2 inputs, 3 outputs: the automatic order is
 // 6 and the realization has the same poles and the same frequency response (to rounding: the
 // SVD of a 150×100 Hankel matrix of a lightly damped response).
 TEST(Era, RealizesASampledMimoModalModelExactly) {
   const double Ts = 0.01;
   const StateSpace sys = c2d(modal({6.0, 25.0, 70.0}, {0.02, 0.01, 0.05}, 2, 3, 5), Ts);
-  const EraResult r = era(markov_parameters(sys, 101), Ts);
+  const EraResult r = era(testing::markov_parameters_of(sys, 101), Ts);
   EXPECT_EQ(r.order, 6);
   EXPECT_EQ(r.model.Ts(), Ts);
   constexpr double kRealizationTol = 1e-9;
@@ -74,11 +68,32 @@ TEST(Era, RealizesASampledMimoModalModelExactly) {
 TEST(Era, RecoversTheFrequencyAndDampingOfAMode) {
   const double Ts = 1.0 / 200.0, w = 2 * std::numbers::pi * 8.312, zeta = 0.005;
   const StateSpace sys = c2d(modal({w}, {zeta}, 1, 1, 9), Ts);
-  const EraResult r = era(markov_parameters(sys, 40), Ts, {.order = 2});
+  const EraResult r = era(testing::markov_parameters_of(sys, 40), Ts, {.order = 2});
   const ComplexVector z = poles(r.model);
   const Complex lambda = std::log(z(0)) / Ts;
   EXPECT_NEAR(std::abs(lambda), w, 1e-9 * w);
   EXPECT_NEAR(-lambda.real() / std::abs(lambda), zeta, 1e-9);
+}
+
+// Oracle, a second path: era_orders at each order is era at that order (the same SVD, the same
+// rows), to the last bit.
+TEST(Era, OrdersFromOneSvdAreEraAtEachOrder) {
+  const double Ts = 0.01;
+  const StateSpace sys = c2d(modal({6.0, 25.0, 70.0}, {0.02, 0.01, 0.05}, 2, 3, 5), Ts);
+  const std::vector<Matrix> markov = testing::markov_parameters_of(sys, 61);
+  const std::vector<EraResult> orders = era_orders(markov, Ts, 2, 8, 20);
+  ASSERT_EQ(orders.size(), 7u);
+  for (const EraResult& r : orders) {
+    const EraResult one = era(markov, Ts, {.order = r.order, .rows = 20});
+    EXPECT_EQ(r.rows, 20);
+    EXPECT_EQ(r.model.A(), one.model.A()) << r.order;
+    EXPECT_EQ(r.model.B(), one.model.B()) << r.order;
+    EXPECT_EQ(r.model.C(), one.model.C()) << r.order;
+  }
+  EXPECT_EQ(orders.front().order, 2);
+  EXPECT_THAT(
+      [&] { era_orders(markov, Ts, 3, 2); },
+      ThrowsMessage<InvalidArgument>(HasSubstr("expected orders 1 <= min <= max, got 3..2")));
 }
 
 // Oracle: the contract in era.hpp.

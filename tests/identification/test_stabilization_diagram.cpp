@@ -4,6 +4,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "quell/base/error.hpp"
 #include "quell/identification/stabilization_diagram.hpp"
 #include "three_modes.hpp"
@@ -66,6 +69,33 @@ TEST(StabilizationDiagram, SelectsTheThreeModesAndNoNoisePoleWithOnePercentNoise
   expect_selected(diagram, three, kFrequencyTol, kDampingTol, kShapeTol);
 }
 
+// Oracle: the exact impulse response of the three modes (h_k = C A^{k−1} B of the sampled model,
+// 400 samples: 2 s, the 3 Hz mode decays to 47 %): over orders 2..20 ERA selects the three modes
+// to 1e-8 (issue 22: noise-free), each stable at every order from the true one (6) on, and from
+// that order on every stable pole is one of them (the rounding-level singular values beyond the
+// sixth give no pole that persists; below it the truncated realizations are near, not exact).
+TEST(StabilizationDiagram, EraOfANoiseFreeImpulseResponseSelectsTheThreeModes) {
+  const testing::ThreeModes three;
+  const StabilizationDiagram diagram =
+      era_stabilization_diagram(testing::markov_parameters_of(three.model, 400), three.Ts, 2, 20);
+  ASSERT_EQ(diagram.orders.size(), 19u);
+  EXPECT_EQ(diagram.block_rows, 199);
+  constexpr double kNoiseFreeTol = 1e-8;
+  expect_selected(diagram, three, kNoiseFreeTol, kNoiseFreeTol, kNoiseFreeTol);
+  for (const SelectedMode& mode : diagram.selected) EXPECT_GE(mode.stable_orders, 14);
+  for (const StabilizationOrder& order : diagram.orders)
+    for (const StabilizationPole& pole : order.poles) {
+      if (order.order < 6 || !pole.stable()) continue;
+      const auto& f = three.frequency_hz;
+      EXPECT_TRUE(std::any_of(f.begin(), f.end(),
+                              [&](double true_hz) {
+                                return std::abs(pole.mode.frequency_hz - true_hz) <=
+                                       kNoiseFreeTol * true_hz;
+                              }))
+          << "order " << order.order << ": " << pole.mode.frequency_hz << " Hz";
+    }
+}
+
 // Oracle: the contract in stabilization_diagram.hpp.
 TEST(StabilizationDiagram, BadInputNamesWhatIsWrong) {
   const testing::ThreeModes three;
@@ -79,6 +109,13 @@ TEST(StabilizationDiagram, BadInputNamesWhatIsWrong) {
       ThrowsMessage<InvalidArgument>(HasSubstr("criterion mac must be in (0, 1], got 1.5")));
   EXPECT_THAT([&] { stabilization_diagram(u, y, three.Ts, 2, 30); },
               ThrowsMessage<InvalidArgument>(HasSubstr("order 30 is larger than the data allow")));
+  const std::vector<Matrix> markov = testing::markov_parameters_of(three.model, 10);
+  EXPECT_THAT(
+      [&] { era_stabilization_diagram(markov, three.Ts, 4, 3); },
+      ThrowsMessage<InvalidArgument>(HasSubstr("expected orders 1 <= min < max, got 4..3")));
+  EXPECT_THAT([&] { era_stabilization_diagram(markov, three.Ts, 2, 30); },
+              ThrowsMessage<InvalidArgument>(HasSubstr(
+                  "era: order 30 requested, but the Hankel matrix has 5 nonzero singular values")));
 }
 
 }  // namespace

@@ -2,17 +2,27 @@
 // damping ratios and shapes at three sensors (Ewins, Modal Testing, §2.3: x = [q; q̇],
 // q̈ + 2ZΩ q̇ + Ω² q = Φᵀ F u, y = Φ q), sampled by zero-order hold and driven by seeded white
 // noise. The eigenvector of s_i is [e_i; s_i e_i], so its shape at the sensors is column i of Φ.
+// Also the exact Markov parameters (impulse response) of a sampled system, the ERA tests' oracle.
 #pragma once
 
 #include <array>
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <vector>
 
 #include "quell/lti/c2d.hpp"
 #include "quell/simulation/time_response.hpp"
 
 namespace quell::testing {
+
+// The first `count` Markov parameters of a discrete system: h₀ = D, h_k = C A^{k−1} B.
+inline std::vector<Matrix> markov_parameters_of(const StateSpace& sys, int count) {
+  std::vector<Matrix> h{sys.D()};
+  Matrix AkB = sys.B();
+  for (int k = 1; k < count; ++k, AkB = sys.A() * AkB) h.push_back(sys.C() * AkB);
+  return h;
+}
 
 struct ThreeModes {
   static constexpr double Ts = 0.005;  // 200 Hz, 15× the highest mode

@@ -411,12 +411,18 @@ TEST_F(IdentifyStage, NoiseFreeRecordsGiveTheCaseModelsModesWithMacOne) {
     EXPECT_LT(std::abs(id.pairs[k].frequency_error), kNoiseFree);
     EXPECT_GT(id.pairs[k].mac, 1.0 - kSameShape);
   }
-  // The identified model's frequency response is the zoh model's (the true one) at tip_disp.
+  // The identified model's frequency responses are the zoh model's (the true one), at tip_disp
+  // and at rot_L6: one pair per output of the one input.
   const FrequencyResponse exact = freqresp(discrete, 2.0 * std::numbers::pi * id.f_hz);
   ASSERT_GT(id.f_hz.size(), 100);
-  for (Eigen::Index k = 0; k < id.f_hz.size(); ++k) {
-    const double h = std::abs(exact.response[std::size_t(k)](0, 0));
-    ASSERT_NEAR(id.identified_frf(k), h, 1e-6 * h) << id.f_hz(k) << " Hz";
+  ASSERT_EQ(id.frf.size(), 2u);
+  for (Eigen::Index i = 0; i < 2; ++i) {
+    EXPECT_EQ(id.frf[std::size_t(i)].input, "u");
+    EXPECT_EQ(id.frf[std::size_t(i)].output, i == 0 ? "y" : "r");
+    for (Eigen::Index k = 0; k < id.f_hz.size(); ++k) {
+      const double h = std::abs(exact.response[std::size_t(k)](i, 0));
+      ASSERT_NEAR(id.frf[std::size_t(i)].identified(k), h, 1e-6 * h) << id.f_hz(k) << " Hz";
+    }
   }
 }
 
@@ -476,6 +482,15 @@ TEST_F(IdentifyStage, EraOfAnExactImpulseResponseRecord) {
   const StudyIdentification& id = *r.identification;
   EXPECT_EQ(id.identified.order, 6);
   expect_the_case_modes(id);
+  // Its stabilization diagram over the default orders 2..20 selects the same three modes, to
+  // ERA's 1e-8 of noise-free parameters.
+  ASSERT_EQ(id.diagram.orders.size(), 19u);
+  ASSERT_EQ(id.diagram.selected.size(), 3u);
+  for (Eigen::Index k = 0; k < 3; ++k) {
+    EXPECT_NEAR(id.diagram.selected[std::size_t(k)].mode.frequency_hz, truth(k), 1e-8 * truth(k))
+        << k;
+    EXPECT_NEAR(id.diagram.selected[std::size_t(k)].mode.damping, 0.02, 1e-8) << k;
+  }
 }
 
 // Oracle: the messages of bad input — a record too short for the order (n4sid's), a column the

@@ -22,6 +22,7 @@ struct EraResult {
   StateSpace model;        // discrete, sample time Ts: x[k+1] = A x + B u, y = C x + D u
   Vector singular_values;  // of the block Hankel matrix, descending (choose the order)
   Eigen::Index order = 0;  // states kept
+  Eigen::Index rows = 0;   // block rows of the Hankel matrix
 };
 
 // markov[k] = h_k (p×m): h₀ = D, h_k = C A^{k−1} B for k ≥ 1 (the response at sample k to a unit
@@ -34,6 +35,14 @@ struct EraResult {
 // Ts ≤ 0, rows outside 1..N−2, or an order larger than min(rp, sm) or than the singular values
 // above zero.
 EraResult era(const std::vector<Matrix>& markov, double Ts, const EraOptions& options = {});
+
+// The realizations of orders min_order..max_order (1 ≤ min_order ≤ max_order) from one SVD of H₀
+// with `rows` block rows (0: as era's default): each as era at that order, what a stabilization
+// diagram needs. Throws as era (for max_order), and InvalidArgument for orders outside these
+// bounds.
+std::vector<EraResult> era_orders(const std::vector<Matrix>& markov, double Ts,
+                                  Eigen::Index min_order, Eigen::Index max_order,
+                                  Eigen::Index rows = 0);
 
 // The Markov parameters of a sampled response: row k of `response` (samples × p·m) is h_k, its
 // columns the p outputs for input 1, then for input 2, and so on. A free decay y_k = C A^k x0

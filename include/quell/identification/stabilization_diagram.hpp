@@ -1,8 +1,8 @@
 // Stabilization diagram (Peeters & De Roeck, "Stochastic system identification for operational
 // modal analysis: a review", J. Dyn. Sys. Meas. Control 123, 2001, §5; Ewins, Modal Testing,
-// 2nd ed., §4.3.7): models identified at increasing orders, each pole classified stable in
-// frequency, damping and shape (MAC) against the nearest pole of the previous order, and the
-// physical modes selected as the poles stable over most orders.
+// 2nd ed., §4.3.7): models identified (subspace identification or ERA) at increasing orders, each
+// pole classified stable in frequency, damping and shape (MAC) against the nearest pole of the
+// previous order, and the physical modes selected as the poles stable over most orders.
 #pragma once
 
 #include <span>
@@ -69,5 +69,14 @@ StabilizationDiagram stabilization_diagram(std::span<const Matrix> u, std::span<
                                            double Ts, Eigen::Index min_order,
                                            Eigen::Index max_order, const N4sidOptions& options = {},
                                            const StabilizationCriteria& criteria = {});
+
+// The same from the Markov parameters of an impulse response or a free decay (era.hpp): the
+// eigensystem realizations of orders min_order..max_order from one SVD of the Hankel matrix of
+// `rows` block rows (era_orders; 0: era's default, half the parameters), block_rows those rows.
+// Throws InvalidArgument as the others for the orders and criteria, and as era_orders.
+StabilizationDiagram era_stabilization_diagram(const std::vector<Matrix>& markov, double Ts,
+                                               Eigen::Index min_order, Eigen::Index max_order,
+                                               Eigen::Index rows = 0,
+                                               const StabilizationCriteria& criteria = {});
 
 }  // namespace quell

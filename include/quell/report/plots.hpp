@@ -32,6 +32,20 @@ struct Axes {
 void line_figure(const Vector& x, const std::vector<Curve>& curves, const Axes& axes,
                  const std::filesystem::path& csv, const std::filesystem::path& svg);
 
+// One panel of a grid of line plots: its title and curves.
+struct Panel {
+  std::string title;
+  std::vector<Curve> curves;
+};
+
+// Small line plots on one x in a grid (gnuplot multiplot, `columns` panels to a row, in order),
+// each titled, with the same axes; the first panel's key names the curves, which every panel
+// draws in the same order and colours. The CSV has x and every panel's curves ("TITLE: NAME").
+// Throws InvalidArgument for no panel or columns < 1, FileError as write_csv and run_gnuplot.
+void line_grid_figure(const Vector& x, const std::vector<Panel>& panels, Eigen::Index columns,
+                      const Axes& axes, const std::filesystem::path& csv,
+                      const std::filesystem::path& svg);
+
 struct HeatMapAxes {
   std::string x, y, value;  // labels, with units
   // true: each point a rectangle reaching half way to the next x and y values of the points (a

@@ -7,6 +7,7 @@
 // measurement side by side.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "quell/identification/modal_parameters.hpp"
@@ -25,11 +26,22 @@ struct ModePairing {
   double mac = 0.0;              // MAC of the two shapes at the sensors
 };
 
+// One input → output pair of the records and its magnitudes on StudyIdentification::f_hz.
+struct FrequencyResponsePair {
+  std::string input, output;  // the records' names (era, vf: "input" for their one input)
+  Vector measured, identified;
+  // The case model's, from its input of the record input's name (the first record input: the
+  // spec's model_input, default the model's first input) to the output model_outputs names; NaN
+  // when the case model has no such input.
+  Vector model;
+};
+
 struct StudyIdentification {
-  double Ts = 0.0;                    // s, the records' sample time after the handling
-  Eigen::Index samples = 0;           // over all experiments, after the handling
-  IdentifiedModel identified;         // quell ident's model, singular values and order
-  StabilizationDiagram diagram;       // quell modes's diagram over min_order..max_order
+  double Ts = 0.0;             // s, the records' sample time after the handling
+  Eigen::Index samples = 0;    // over all experiments, after the handling
+  IdentifiedModel identified;  // quell ident's model, singular values and order
+  StabilizationDiagram
+      diagram;  // quell modes's (era: quell era --orders) over the orders; vf: none
   std::vector<IdentifiedMode> modes;  // modal_parameters of the identified model
   // The case model's flexible modes below the records' Nyquist frequency that the sensors see:
   // their indices into the model's modes, frequencies (Hz), damping ratios and shapes at the
@@ -39,11 +51,12 @@ struct StudyIdentification {
   Matrix model_shapes;
   Matrix mac;  // identified modes × compared model modes (modal_assurance of the shapes)
   std::vector<ModePairing> pairs;  // one per identified mode (none without model modes)
-  // The frequency responses from the first input to the first output, 0 < f < the Nyquist
-  // frequency: measured (n4sid, moesp: tfestimate's H1 of the first experiment on its grid; vf:
-  // the table; era: the DFT of the record on 256 frequencies), identified model, case model (its
-  // model_input to model_outputs[0]); magnitudes.
-  Vector f_hz, measured_frf, identified_frf, model_frf;
+  // The frequency responses of every input → output pair, 0 < f < the Nyquist frequency (f_hz):
+  // measured (n4sid, moesp: tfestimate's H1 of the input and output columns of the first
+  // experiment on its grid; vf: the table; era: the DFT of the record on 256 frequencies),
+  // identified model, case model; magnitudes.
+  Vector f_hz;
+  std::vector<FrequencyResponsePair> frf;  // the outputs of the first input, then of the next
 };
 
 // Reads the records (FileError naming one), reads their outputs back through the sensor chain
