@@ -55,7 +55,8 @@ void BM_EraHammerRecord(benchmark::State& state) {
 BENCHMARK(BM_EraHammerRecord)->Arg(200)->Arg(800)->Unit(benchmark::kMillisecond);
 
 // ERA's stabilization diagram of the hammer record over orders 2..40: one SVD of the Hankel
-// matrix and a realization per order (against 39 calls of era, each with its own SVD).
+// matrix and a realization per order (against 39 calls of era, each with its own SVD). Measured
+// on the loaded shared machine: 81 ms CPU, twice one era of the same record (40 ms).
 void BM_EraStabilizationDiagram(benchmark::State& state) {
   const std::vector<quell::Matrix> h = hammer_record(int(state.range(0)));
   for (auto _ : state) benchmark::DoNotOptimize(quell::era_stabilization_diagram(h, 0.002, 2, 40));
