@@ -70,7 +70,8 @@ void bind_subspace(nb::module_& m) {
   nb::class_<EraResult>(m, "EraResult", "A balanced realization of Markov parameters.")
       .def_ro("model", &EraResult::model)
       .def_ro("singular_values", &EraResult::singular_values)
-      .def_ro("order", &EraResult::order);
+      .def_ro("order", &EraResult::order)
+      .def_ro("rows", &EraResult::rows, "block rows of the Hankel matrix");
   m.def(
       "era",
       [](const std::vector<Matrix>& markov, double Ts, Eigen::Index order, double rtol,
@@ -124,6 +125,16 @@ void bind_modes(nb::module_& m) {
       "Models of every order min_order..max_order (the same block rows), each pole marked "
       "stable in frequency (1 %), damping (5 %) and shape (MAC 0.98) against the previous "
       "order; the modes stable at more than half the orders are selected.");
+  m.def(
+      "era_stabilization_diagram",
+      [](const std::vector<Matrix>& markov, double Ts, Eigen::Index min_order,
+         Eigen::Index max_order, Eigen::Index rows) {
+        return without_gil(
+            [&] { return era_stabilization_diagram(markov, Ts, min_order, max_order, rows); });
+      },
+      "markov"_a, "Ts"_a, "min_order"_a, "max_order"_a, "rows"_a = 0,
+      "The same diagram over the eigensystem realizations of orders min_order..max_order of the "
+      "Markov parameters (one SVD of the Hankel matrix; quell era --orders).");
 }
 
 VectorFittingWeight parse_weight(std::string_view weight) {

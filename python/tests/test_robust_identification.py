@@ -142,6 +142,19 @@ def test_era_realizes_the_impulse_response():
                                                              rel=kIdentified)
 
 
+def test_eras_stabilization_diagram_selects_the_modes_of_the_impulse_response():
+    Ts = 0.01
+    sys, modes = mode_system(Ts)
+    markov = [sys.D] + [sys.C @ np.linalg.matrix_power(sys.A, k - 1) @ sys.B for k in range(1, 60)]
+    d = quell.era_stabilization_diagram(markov, Ts, 2, 10)
+    assert [o.order for o in d.orders] == list(range(2, 11))
+    assert d.block_rows == 29
+    # Noise-free parameters: ERA is exact to rounding from the true order (4) on.
+    assert [s.mode.frequency for s in d.selected] == pytest.approx([w for w, _ in modes],
+                                                                   rel=1e-8)
+    assert [s.mode.damping for s in d.selected] == pytest.approx([z for _, z in modes], rel=1e-8)
+
+
 def test_the_stabilization_diagram_selects_the_true_modes():
     Ts = 0.01
     sys, modes = mode_system(Ts)
