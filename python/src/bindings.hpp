@@ -76,7 +76,8 @@ void def_unpacking(nb::class_<T>& cls, Names... names) {
 ModredMethod parse_balred_method(std::string_view method);
 // The sampled-data loop with the hardware: actuator and sensor files, HardwareLoop.
 void bind_hardware(nb::module_& m);
-// Controller code: realize_controller, emit_c99, float32_error_bound.
+// Controller code: realize_controller, emit_c99, float32_error_bound, fixed_point_scaling,
+// emit_fixed_point_c99.
 void bind_codegen(nb::module_& m);
 // Robust analysis: mussv, robstab, uncertain second-order plants, wcgain.
 void bind_robust(nb::module_& m);

@@ -1,7 +1,9 @@
 // Controller code for a microcontroller (include/quell/codegen/): the float32-friendly
 // realization (balanced or modal), the portable C99 of one step as strings (the δ-operator
 // increment form, Middleton & Goodwin 1990, ch. 2) and the first-order float32 error bound
-// (Higham 2002, §3.1), as `quell codegen --target c99` computes them, without files.
+// (Higham 2002, §3.1), as `quell codegen --target c99` computes them, without files; and the
+// Q15 / Q31 code of `quell codegen --fixed-point` (the ℓ1 scaling of Jackson 1970,
+// fixed_point_scaling.hpp) with its scaling and predicted error bound.
 // python/quell/codegen.py re-exports it as quell.codegen.
 #include <nanobind/eigen/dense.h>
 #include <nanobind/stl/optional.h>
@@ -11,6 +13,8 @@
 #include "bindings.hpp"
 #include "quell/codegen/c99_emitter.hpp"
 #include "quell/codegen/controller_realization.hpp"
+#include "quell/codegen/fixed_point_emitter.hpp"
+#include "quell/codegen/fixed_point_scaling.hpp"
 #include "quell/codegen/float32_error_bound.hpp"
 
 namespace quell::python {
@@ -34,6 +38,23 @@ codegen::GeneratedCode c99(const codegen::ControllerRealization& r, const std::s
                            const std::string& description) {
   return codegen::emit_c99(
       r, {.prefix = prefix, .saturation = saturation, .description = description});
+}
+
+codegen::FixedPointScaling scaling(const codegen::ControllerRealization& r,
+                                   const std::string& format, double headroom,
+                                   const std::optional<Vector>& input_range, Eigen::Index horizon) {
+  return codegen::fixed_point_scaling(r, {.format = codegen::parse_fixed_point_format(format),
+                                          .headroom = headroom,
+                                          .input_range = input_range.value_or(Vector()),
+                                          .horizon = horizon});
+}
+
+codegen::GeneratedCode fixed_c99(const codegen::ControllerRealization& r,
+                                 const codegen::FixedPointScaling& s, const std::string& prefix,
+                                 const std::optional<Vector>& saturation,
+                                 const std::string& description) {
+  return codegen::emit_fixed_point_c99(
+      r, s, {.prefix = prefix, .saturation = saturation, .description = description});
 }
 
 }  // namespace
@@ -70,6 +91,14 @@ void bind_codegen(nb::module_& m) {
       .def_ro("measurements", &codegen::GeneratedCode::measurements)
       .def_ro("commands", &codegen::GeneratedCode::commands)
       .def_ro("Ts", &codegen::GeneratedCode::Ts, "s")
+      .def_prop_ro(
+          "precision",
+          [](const codegen::GeneratedCode& c) { return std::string(to_string(c.precision)); },
+          "'float32' | 'float64' | 'q15' | 'q31'")
+      .def_ro("input_lsb", &codegen::GeneratedCode::input_lsb,
+              "fixed point: y_l = Y_l * input_lsb[l] (empty for float)")
+      .def_ro("output_lsb", &codegen::GeneratedCode::output_lsb,
+              "fixed point: u_i = U_i * output_lsb[i] (empty for float)")
       .def_ro("header_name", &codegen::GeneratedCode::header_name)
       .def_ro("header", &codegen::GeneratedCode::header)
       .def_ro("source_name", &codegen::GeneratedCode::source_name)
@@ -100,6 +129,48 @@ void bind_codegen(nb::module_& m) {
         nb::call_guard<nb::gil_scoped_release>(),
         "The first-order bound on the float32 step's command error per unit of measurement "
         "over `horizon` >= 1 samples (without saturation). Raises InvalidArgument.");
+
+  nb::class_<codegen::FixedPointScaling>(
+      m, "FixedPointScaling",
+      "The Q15 / Q31 scaling of a realization: value = integer * 2^(e - fraction_bits) per "
+      "state, input and output, the integer coefficient rows and the predicted error bound.")
+      .def_prop_ro(
+          "format",
+          [](const codegen::FixedPointScaling& s) { return std::string(to_string(s.format)); },
+          "'q15' | 'q31'")
+      .def_ro("fraction_bits", &codegen::FixedPointScaling::fraction_bits)
+      .def_ro("state_exponent", &codegen::FixedPointScaling::state_exponent, "e_j per state")
+      .def_ro("input_exponent", &codegen::FixedPointScaling::input_exponent)
+      .def_ro("output_exponent", &codegen::FixedPointScaling::output_exponent)
+      .def_ro("state_lsb", &codegen::FixedPointScaling::state_lsb, "2^(e - F)")
+      .def_ro("input_lsb", &codegen::FixedPointScaling::input_lsb)
+      .def_ro("output_lsb", &codegen::FixedPointScaling::output_lsb)
+      .def_ro("state_bound", &codegen::FixedPointScaling::state_bound, "peak |x_j|")
+      .def_ro("output_bound", &codegen::FixedPointScaling::output_bound, "peak |u_i|")
+      .def_ro("input_range", &codegen::FixedPointScaling::input_range)
+      .def_ro("A", &codegen::FixedPointScaling::A, "integer rows of d = A x + B y")
+      .def_ro("B", &codegen::FixedPointScaling::B)
+      .def_ro("C", &codegen::FixedPointScaling::C, "integer rows of u = C x + D y")
+      .def_ro("D", &codegen::FixedPointScaling::D)
+      .def_ro("state_shift", &codegen::FixedPointScaling::state_shift)
+      .def_ro("output_shift", &codegen::FixedPointScaling::output_shift)
+      .def_ro("per_command", &codegen::FixedPointScaling::per_command,
+              "predicted max |u_fixed - u_double| per command")
+      .def_ro("bound", &codegen::FixedPointScaling::bound, "max of per_command")
+      .def_ro("horizon", &codegen::FixedPointScaling::horizon, "samples of the sums");
+  m.def("fixed_point_scaling", &scaling, "realization"_a, "format"_a = "q15", "headroom"_a = 1.0,
+        "input_range"_a = nb::none(), "horizon"_a = 1000000,
+        nb::call_guard<nb::gil_scoped_release>(),
+        "The 'q15' | 'q31' scaling of a discrete realization for |y_l| <= input_range[l] (one "
+        "per measurement or one for all; None: 1 each), bounds times headroom >= 1. Raises "
+        "InvalidArgument for an unknown format, a bad range or headroom, and a controller that "
+        "cannot be scaled (a marginal or unstable mode, sums not converged: the message names "
+        "the states).");
+  m.def("emit_fixed_point_c99", &fixed_c99, "realization"_a, "scaling"_a,
+        "prefix"_a = "quell_controller", "saturation"_a = nb::none(), "description"_a = "",
+        nb::call_guard<nb::gil_scoped_release>(),
+        "Integer-only C99 of the realization in the scaling's Q format. Raises InvalidArgument as "
+        "emit_c99, and for a scaling of another realization.");
 }
 
 }  // namespace quell::python

@@ -1,6 +1,6 @@
 """quell.hardware (the sampled loop with the hardware) and quell.codegen (C99 and the float32
 bound) against the CLI on the same files: `quell loop --actuators --delay --json` and `quell
-codegen --target c99 --json` with its written files. Oracle: the CLI's results (the same library
+codegen --target c99 [--fixed-point] --json` with its written files. Oracle: the CLI's results (the same library
 calls behind the same options), plus a hand simulation of the saturated loop."""
 
 from __future__ import annotations
@@ -148,3 +148,54 @@ def test_codegen_realization_and_its_errors():
         quell.codegen.realize_controller(K, Ts=0.05)  # Nyquist: Ts < pi/100 s
     with pytest.raises(quell.InvalidArgument, match="prefix"):
         quell.codegen.emit_c99(r, prefix="2bad")
+
+
+# Two measurements, two states (poles -100 and -300 rad/s), one command.
+TWO_INPUT = """{"A": [[-100, 0], [0, -300]], "B": [[1, 0], [0, 1]], "C": [[50000, 20000]],
+  "D": [[-500, -100]], "InputName": ["tip", "root"], "OutputName": ["u"]}"""
+
+
+@pytest.mark.parametrize("fmt,headroom,input_range", [("q15", None, None),
+                                                      ("q31", "2", ["0.5", "3"]),
+                                                      ("q15", "1.5", ["4"])])
+def test_fixed_point_equals_quell_codegen_fixed_point(cli, fmt, headroom, input_range):
+    (cli.cwd / "K.json").write_text(TWO_INPUT)
+    options = ["--fixed-point", fmt]
+    if headroom is not None:
+        options += ["--headroom", headroom]
+    if input_range is not None:
+        options += ["--input-range", *input_range]
+    report = cli.json("codegen", "K.json", "--ts", "0.001", "--target", "c99", "--prefix", "fx",
+                      "--saturation", "200", *options, "-o", "gen")
+    K = quell.load_model(cli.cwd / "K.json")
+    code, scaling = quell.codegen.fixed_point(
+        K, Ts=0.001, format=fmt, headroom=float(headroom or 1),
+        input_range=None if input_range is None else [float(r) for r in input_range],
+        prefix="fx", saturation=200, description="K.json")
+    assert code.header == (cli.cwd / "gen" / "fx.h").read_text()
+    assert code.source == (cli.cwd / "gen" / "fx.c").read_text()
+    assert code.precision == fmt
+    f = report["fixed_point"]
+    assert scaling.format == f["format"] and scaling.fraction_bits == f["fraction_bits"]
+    assert scaling.state_exponent == f["state_exponents"]
+    assert scaling.input_exponent == f["input_exponents"]
+    assert scaling.output_exponent == f["output_exponents"]
+    assert scaling.state_shift == f["state_shifts"]
+    assert scaling.output_shift == f["output_shifts"]
+    assert scaling.horizon == f["headroom_horizon_samples"]
+    assert math.isclose(scaling.bound, f["error_bound"], rel_tol=kSameCall)
+    # Oracle for the scaling's meaning: one integer unit of y_l is 2^(e_l - F).
+    assert np.array_equal(code.input_lsb,
+                          np.ldexp(1.0, np.array(scaling.input_exponent) - scaling.fraction_bits))
+    assert scaling.A.dtype == np.int64 and scaling.A.shape == (2, 2)
+
+
+def test_fixed_point_errors_name_the_input():
+    K = quell.ss([[-100.0]], [[1.0]], [[50000.0]], [[-500.0]])
+    with pytest.raises(quell.InvalidArgument, match="q15"):
+        quell.codegen.fixed_point(K, Ts=0.001, format="q7")
+    with pytest.raises(quell.InvalidArgument, match="headroom"):
+        quell.codegen.fixed_point(K, Ts=0.001, headroom=0.5)
+    integrator = quell.ss([[0.0]], [[1.0]], [[1.0]], [[0.0]])
+    with pytest.raises(quell.InvalidArgument):
+        quell.codegen.fixed_point(integrator, Ts=0.001)
