@@ -27,6 +27,7 @@ set(quell_python_sources
   study.py
   hardware.py
   codegen.py
+  schedule.py
   py.typed)
 
 nanobind_add_module(_quell NB_STATIC
@@ -49,13 +50,14 @@ nanobind_add_module(_quell NB_STATIC
   src/robust.cpp
   src/identification.cpp
   src/sweep.cpp
-  src/updating.cpp)
+  src/updating.cpp
+  src/schedule.cpp)
 # nanobind's and Python's headers are not written for quell's warning flags.
 set_property(TARGET nanobind-static PROPERTY SYSTEM ON)
 target_link_libraries(_quell PRIVATE quell::analysis quell::simulation quell::io quell::modal
                       quell::reduction quell::control quell::signal quell::fem quell::study
                       quell::report quell::hardware quell::codegen quell::robust
-                      quell::identification quell::sweep quell::updating
+                      quell::identification quell::sweep quell::updating quell::schedule
                       quell_warnings)
 set_target_properties(_quell PROPERTIES LIBRARY_OUTPUT_DIRECTORY "${QUELL_PYTHON_DIR}/quell")
 # The module's own references bind inside it (no interposition by other extensions' symbols).

@@ -144,6 +144,7 @@ from ._quell import (
 )
 from . import fem, modal, study
 from . import codegen, hardware
+from . import schedule
 
 __all__ = [
     "BalancedRealization", "ClosedLoop", "Error", "FileError", "HinfNorm", "HinfResult",
@@ -156,6 +157,7 @@ __all__ = [
     "step", "tfestimate", "weight_gain", "weight_tf", "welch", "study",
     "codegen", "hardware",
 ]
+__all__ += ["schedule"]
 __all__ += [
     "DampTable", "DescriptorSystem", "DiskMargin", "H2Result", "LyapunovSolution", "Margin",
     "MimoDiskMargins", "PlaceResult", "RankedMatrix", "StabilityMargins", "SylvesterSolution",

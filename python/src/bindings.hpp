@@ -87,5 +87,7 @@ void bind_identification(nb::module_& m);
 void bind_sweep(nb::module_& m);
 // FE model updating (update, UpdateResult; quell.fem.update).
 void bind_updating(nb::module_& m);
+// Gain schedules: read_schedule, scheduled_controller_at, discretize_schedule.
+void bind_schedule(nb::module_& m);
 
 }  // namespace quell::python

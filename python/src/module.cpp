@@ -26,4 +26,5 @@ NB_MODULE(_quell, m) {
   quell::python::bind_identification(m);
   quell::python::bind_sweep(m);
   quell::python::bind_updating(m);
+  quell::python::bind_schedule(m);
 }

@@ -1,7 +1,8 @@
-"""quell.hardware (the sampled loop with the hardware) and quell.codegen (C99 and the float32
-bound) against the CLI on the same files: `quell loop --actuators --delay --json` and `quell
-codegen --target c99 [--fixed-point] --json` with its written files. Oracle: the CLI's results (the same library
-calls behind the same options), plus a hand simulation of the saturated loop."""
+"""quell.hardware (the sampled loop with the hardware) and quell.codegen (C99, the float32
+bound, the fixed-point code and its scaling) against the CLI on the same files: `quell loop
+--actuators --delay --json` and `quell codegen --target c99 [--fixed-point] --json` with its
+written files. Oracle: the CLI's results (the same library calls behind the same options), plus
+a hand simulation of the saturated loop."""
 
 from __future__ import annotations
 
