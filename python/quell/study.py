@@ -83,3 +83,15 @@ def sweep(case: "os.PathLike[str] | str", over, samples: int = 0, seed: int = 1,
     description, records = _quell._sweep(os.fspath(case), list(over), samples, seed, threads,
                                          progress)
     return SweepResult(description, records)
+
+
+def sweep_report(store: "os.PathLike[str] | str", out: "os.PathLike[str] | str",
+                 quantities=(), effort_limit: Optional[float] = None) -> "_quell.SweepReport":
+    """The report of the result store `store` (`quell sweep -o`) into `out` (made if missing),
+    as `quell sweep report STORE -o OUT [--quantity Q ...] [--effort-limit L]`: one figure per
+    quantity (empty: the default ones) and the modal map, results.json. Returns the
+    SweepReport: `.figures` (`.quantity`, `.caption`, `.worst` (`.point .swept .value`) and
+    `.worst_text`, the line the CLI prints), `.warnings`. Raises quell.InvalidArgument for an
+    unknown quantity, quell.FileError for a bad store or gnuplot missing."""
+    os.makedirs(out, exist_ok=True)
+    return _quell.sweep_report(os.fspath(store), os.fspath(out), list(quantities), effort_limit)

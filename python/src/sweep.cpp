@@ -1,7 +1,10 @@
 // Sweeps of a case file's study over a grid (include/quell/sweep/, docs/sweep.md), as `quell
 // sweep` runs them on a thread pool, with the records returned instead of written to a result
-// store: the same points (Cartesian, or seeded Monte Carlo), the same values per point.
+// store: the same points (Cartesian, or seeded Monte Carlo), the same values per point; and the
+// report of a stored sweep (quell/report/sweep_report.hpp), as `quell sweep report` writes it.
+#include <nanobind/stl/filesystem.h>
 #include <nanobind/stl/function.h>
+#include <nanobind/stl/optional.h>
 #include <nanobind/stl/string.h>
 #include <nanobind/stl/vector.h>
 
@@ -14,10 +17,13 @@
 #include "bindings.hpp"
 #include "quell/base/text.hpp"
 #include "quell/linalg/blas_threads.hpp"
+#include "quell/report/sweep_report.hpp"
 #include "quell/sweep/point_record.hpp"
+#include "quell/sweep/result_store.hpp"
 #include "quell/sweep/run_sweep.hpp"
 #include "quell/sweep/sweep_grid.hpp"
 #include "quell/sweep/sweep_variable.hpp"
+#include "quell/sweep/worst_point.hpp"
 
 namespace quell::python {
 
@@ -107,6 +113,17 @@ nb::dict record_dict(const sweep::PointRecord& record, const std::vector<std::st
   return d;
 }
 
+// The report of the store at `path` into the existing directory `dir`, as `quell sweep report`.
+report::SweepReport sweep_report(const std::filesystem::path& path,
+                                 const std::filesystem::path& dir,
+                                 const std::vector<std::string>& quantities,
+                                 std::optional<double> effort_limit) {
+  const sweep::ResultStore store = sweep::ResultStore::open(path);
+  return report::write_sweep_report(
+      store.identity(), store.records(),
+      {.quantities = quantities, .quantity = {.effort_limit = effort_limit}}, dir);
+}
+
 }  // namespace
 
 void bind_sweep(nb::module_& m) {
@@ -127,6 +144,29 @@ void bind_sweep(nb::module_& m) {
       "`threads` threads: (description, [record dict per point, in point order]). Raises "
       "InvalidArgument / FileError as `quell sweep` for a bad variable or value, before any "
       "point runs.");
+
+  nb::class_<sweep::WorstPoint>(m, "WorstPoint", "The worst point of a sweep for one quantity.")
+      .def_ro("point", &sweep::WorstPoint::point, "the row of the grid")
+      .def_ro("swept", &sweep::WorstPoint::swept, "its swept values, in the store's order")
+      .def_ro("value", &sweep::WorstPoint::value, "the quantity there");
+  nb::class_<report::SweepFigure>(m, "SweepFigure", "A figure of a sweep report.")
+      .def_ro("file", &report::SweepFigure::file, "the SVG in the report directory")
+      .def_ro("quantity", &report::SweepFigure::quantity, "'modal_map' for the modal map")
+      .def_ro("caption", &report::SweepFigure::caption)
+      .def_ro("worst", &report::SweepFigure::worst, "None for the modal map")
+      .def_ro("worst_text", &report::SweepFigure::worst_text);
+  nb::class_<report::SweepReport>(m, "SweepReport",
+                                  "The figures of a sweep report and its warnings.")
+      .def_ro("figures", &report::SweepReport::figures)
+      .def_ro("warnings", &report::SweepReport::warnings, "each figure not drawn, and why");
+  m.def("sweep_report", &sweep_report, "store"_a, "dir"_a,
+        "quantities"_a = std::vector<std::string>(), "effort_limit"_a = nb::none(),
+        nb::call_guard<nb::gil_scoped_release>(),
+        "The report of the result store `store` (quell sweep -o) into the existing directory "
+        "`dir`: one figure per quantity (empty: the default ones) with its worst point, the "
+        "modal map and results.json, as `quell sweep report`. Raises InvalidArgument for an "
+        "unknown quantity (before anything is written), FileError for a bad store, a file that "
+        "cannot be written or gnuplot missing.");
 }
 
 }  // namespace quell::python

@@ -1,6 +1,7 @@
 """The result store of `quell sweep` read from Python's sqlite3 (docs/sweep-store.md): the swept
 values and scalars as columns, the arrays as little-endian float64 BLOBs. Oracles: the modal
-table's frequencies omega/2pi, and the CSV export of the same store."""
+table's frequencies omega/2pi, and the CSV export of the same store. quell.study.sweep_report
+against `quell sweep report` of the same store."""
 
 from __future__ import annotations
 
@@ -105,3 +106,51 @@ def test_python_sweep_names_a_bad_variable(example, tmp_path):
     (tmp_path / "small.yaml").write_text(small_case(example))
     with pytest.raises(quell.InvalidArgument, match="model.nothing"):
         quell.study.sweep(tmp_path / "small.yaml", ["model.nothing=1,2"])
+
+
+def test_sweep_report_equals_quell_sweep_report(cli, example, tmp_path):
+    """quell.study.sweep_report of a store against `quell sweep report` of the same store (its
+    results.json and figure data), and the worst rms_closed against the store's largest value
+    read by sqlite3 (a second path)."""
+    import json
+
+    import pytest
+    import quell
+
+    (tmp_path / "small.yaml").write_text(small_case(example))
+    status, _, err = cli("sweep", "small.yaml", "--over", "model.zeta=0.01,0.03", "--over",
+                         "controller.r=1,10", "-o", "s.db")
+    assert status == 0, err
+    status, _, err = cli("sweep", "report", "s.db", "-o", "rep", "--effort-limit", "2.5")
+    assert status == 0, err
+    results = json.loads((tmp_path / "rep" / "results.json").read_text())
+
+    r = quell.study.sweep_report(tmp_path / "s.db", tmp_path / "py", effort_limit=2.5)
+    assert r.warnings == results["warnings"] and len(r.warnings) == 1  # gamma: an LQG case
+    assert [f.quantity for f in r.figures] == [f["quantity"] for f in results["figures"]]
+    for f, expected in zip(r.figures, results["figures"]):
+        assert f.caption == expected["caption"]
+        assert (tmp_path / "py" / f.file).exists()
+        if expected["worst"] is None:
+            assert f.worst is None
+            continue
+        assert f.worst.point == expected["worst"]["point"]
+        assert f.worst.value == pytest.approx(expected["worst"]["value"], rel=1e-15)
+        paths = [v["path"] for v in results["variables"]]  # the store's order
+        assert dict(zip(paths, f.worst.swept)) == expected["worst"]["at"]
+        assert f.worst_text == expected["worst"]["text"]
+        csv_name = f.file.replace(".svg", ".csv")
+        assert (tmp_path / "py" / csv_name).read_text() == (tmp_path / "rep" / csv_name).read_text()
+    assert (tmp_path / "py" / "results.json").read_text() == (
+        tmp_path / "rep" / "results.json").read_text()
+
+    with sqlite3.connect(tmp_path / "s.db") as db:
+        point, largest = db.execute(
+            "SELECT point, rms_closed FROM points ORDER BY rms_closed DESC LIMIT 1").fetchone()
+    worst = {f.quantity: f.worst for f in r.figures}["rms_closed"]
+    assert (worst.point, worst.value) == (point, largest)
+
+    with pytest.raises(quell.InvalidArgument, match="rms_clsoed"):
+        quell.study.sweep_report(tmp_path / "s.db", tmp_path / "bad", quantities=["rms_clsoed"])
+    with pytest.raises(quell.FileError, match="missing.db"):
+        quell.study.sweep_report(tmp_path / "missing.db", tmp_path / "bad")
