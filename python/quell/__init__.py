@@ -123,6 +123,7 @@ from ._quell import (
     VectorFittingResult,
     WorstCaseGain,
     era,
+    era_stabilization_diagram,
     instantiate,
     lumped_mass,
     modal_parameters,
@@ -143,6 +144,7 @@ from ._quell import (
 )
 from . import fem, modal, study
 from . import codegen, hardware
+from . import schedule
 
 __all__ = [
     "BalancedRealization", "ClosedLoop", "Error", "FileError", "HinfNorm", "HinfResult",
@@ -155,6 +157,7 @@ __all__ = [
     "step", "tfestimate", "weight_gain", "weight_tf", "welch", "study",
     "codegen", "hardware",
 ]
+__all__ += ["schedule"]
 __all__ += [
     "DampTable", "DescriptorSystem", "DiskMargin", "H2Result", "LyapunovSolution", "Margin",
     "MimoDiskMargins", "PlaceResult", "RankedMatrix", "StabilityMargins", "SylvesterSolution",
@@ -167,7 +170,8 @@ __all__ += [
     "MonteCarloResult", "MusynIteration", "MusynResult", "MussvFrequencyResult", "MussvResult",
     "PhysicalRobustStability", "RobustStabilityMargin", "SelectedMode", "StabilizationDiagram",
     "StabilizationOrder", "StabilizationPole", "UncertainModel", "UncertainParameter",
-    "VectorFittingResult", "WorstCaseGain", "era", "instantiate", "lumped_mass",
+    "VectorFittingResult", "WorstCaseGain", "era", "era_stabilization_diagram", "instantiate",
+    "lumped_mass",
     "modal_parameters", "monte_carlo", "musyn", "mussv", "mussv_frequency", "n4sid", "robstab",
     "robstab_plant", "spring", "stabilization_diagram", "uncertain_second_order", "ureal",
     "ureal_percent", "usample", "vector_fitting", "wcgain",
