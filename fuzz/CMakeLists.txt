@@ -73,6 +73,11 @@ quell_fuzz_harness(update_targets DEPENDS quell::updating
 quell_fuzz_harness(parameter_bounds DEPENDS quell::updating DEFINES QUELL_FUZZ_ARM="${quell_arm}")
 quell_fuzz_harness(ident_records DEPENDS quell::identification quell::io quell::signal)
 quell_fuzz_harness(sweep_store DEPENDS quell::sweep)
+# The option texts moved from the CLI into the library (issue 24's third round): --poles of place,
+# --ws/--wu/--wt of augw and mixsyn, --order of ident and --orders of modes.
+quell_fuzz_harness(pole_list DEPENDS quell::control)
+quell_fuzz_harness(weight_text DEPENDS quell::control)
+quell_fuzz_harness(model_order DEPENDS quell::identification)
 
 if(QUELL_FUZZ)
   get_property(fuzzers GLOBAL PROPERTY quell_fuzzers)

@@ -8,13 +8,12 @@
 
 #include <filesystem>
 #include <memory>
-#include <sstream>
+#include <optional>
 
 #include "commands.hpp"
-#include "quell/base/error.hpp"
 #include "quell/control/h2syn.hpp"
 #include "quell/control/hinfsyn.hpp"
-#include "quell/control/makeweight.hpp"
+#include "quell/control/weight_text.hpp"
 #include "quell/io/json_value.hpp"
 #include "quell/io/model_file.hpp"
 
@@ -34,31 +33,12 @@ struct SynthesisOptions {
   bool json = false;
 };
 
-// "g" (a static gain), "dc,wc,hf" (makeweight) or a model file.
-std::optional<StateSpace> parse_weight(const char* option, const std::string& text) {
+// A weight option: empty (no weight), a model file, or the text of parse_weight (a gain or
+// "dc,wc,hf").
+std::optional<StateSpace> weight_of(const char* option, const std::string& text) {
   if (text.empty()) return std::nullopt;
   if (std::filesystem::exists(text)) return read_model(text);
-  std::vector<double> values;
-  std::stringstream stream(text);
-  std::string item;
-  while (std::getline(stream, item, ',')) {
-    std::size_t used = 0;
-    double value = 0.0;
-    try {
-      value = std::stod(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    require(used == item.size() && !item.empty(),
-            "{}: expected a gain, \"dc,wc,hf\" (makeweight) or a model file, got '{}'", option,
-            text);
-    values.push_back(value);
-  }
-  require(values.size() == 1 || values.size() == 3,
-          "{}: expected 1 value (a gain) or 3 (dc,wc,hf), got {} in '{}'", option, values.size(),
-          text);
-  if (values.size() == 1) return weight_gain(values[0]);
-  return makeweight(values[0], values[1], values[2]);
+  return parse_weight(option, text);
 }
 
 AugwOptions augw_options(const WeightOptions& w, const StateSpace& G) {
@@ -69,7 +49,7 @@ AugwOptions augw_options(const WeightOptions& w, const StateSpace& G) {
 }
 
 StateSpace generalized_plant(const StateSpace& G, const WeightOptions& w) {
-  return augw(G, parse_weight("--ws", w.ws), parse_weight("--wu", w.wu), parse_weight("--wt", w.wt),
+  return augw(G, weight_of("--ws", w.ws), weight_of("--wu", w.wu), weight_of("--wt", w.wt),
               augw_options(w, G));
 }
 
@@ -163,8 +143,8 @@ void add_mixsyn_command(CLI::App& app) {
   add_synthesis_options(*command, *s);
   command->callback([model, weights, s] {
     const StateSpace G = read_model(*model);
-    report(mixsyn(G, parse_weight("--ws", weights->ws), parse_weight("--wu", weights->wu),
-                  parse_weight("--wt", weights->wt), augw_options(*weights, G), s->hinf),
+    report(mixsyn(G, weight_of("--ws", weights->ws), weight_of("--wu", weights->wu),
+                  weight_of("--wt", weights->wt), augw_options(*weights, G), s->hinf),
            *s, "mixsyn");
   });
 }

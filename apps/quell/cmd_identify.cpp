@@ -12,7 +12,6 @@
 #include <fmt/ranges.h>
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -26,6 +25,7 @@
 #include "quell/identification/era.hpp"
 #include "quell/identification/frequency_response_table.hpp"
 #include "quell/identification/measured_experiments.hpp"
+#include "quell/identification/model_order_text.hpp"
 #include "quell/identification/n4sid.hpp"
 #include "quell/identification/stabilization_diagram.hpp"
 #include "quell/identification/vector_fitting.hpp"
@@ -150,32 +150,6 @@ void run_n4sid(const N4sidCommandOptions& options) {
   report(r.model, r.singular_values, r.order, options.output, options.json);
 }
 
-// The positive integer that is all of `text`, else 0.
-Eigen::Index positive_integer(std::string_view text) {
-  Eigen::Index value = 0;
-  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-  return error == std::errc() && end == text.data() + text.size() && value >= 1 ? value : 0;
-}
-
-// --order: a positive number of states, or auto (0: the largest singular value gap).
-Eigen::Index order_of(const std::string& text) {
-  if (text == "auto") return 0;
-  const Eigen::Index order = positive_integer(text);
-  require(order >= 1, "--order: expected a positive number of states or auto, got '{}'", text);
-  return order;
-}
-
-// --orders A:B, 1 <= A < B.
-std::pair<Eigen::Index, Eigen::Index> orders_of(const std::string& text) {
-  const std::size_t colon = std::min(text.find(':'), text.size());
-  const Eigen::Index first = positive_integer(std::string_view(text).substr(0, colon));
-  const Eigen::Index last =
-      colon < text.size() ? positive_integer(std::string_view(text).substr(colon + 1)) : 0;
-  require(first >= 1 && last > first, "--orders: expected MIN:MAX with 1 <= MIN < MAX, got '{}'",
-          text);
-  return {first, last};
-}
-
 // "sample 28" or "samples 28, 29, 30, ... (47 in all)": 1-based rows of the record.
 std::string sample_list(const std::vector<Eigen::Index>& samples) {
   constexpr std::size_t kShown = 5;
@@ -246,7 +220,7 @@ void run_ident(const IdentCommandOptions& options) {
   const MeasuredExperiments data = experiments_of(options.records);
   N4sidOptions settings;
   settings.method = method_of(options.method);
-  settings.order = order_of(options.order);
+  settings.order = parse_model_order(options.order);
   settings.block_rows = options.block_rows;
   const IdentifiedModel r = n4sid(data.u, data.y, data.Ts, settings);
   report(r.model, r.singular_values, r.order, options.output, options.json);
@@ -287,7 +261,7 @@ void run_fitfrf(const FitFrfCommandOptions& options) {
 }
 
 void run_modes(const ModesCommandOptions& options) {
-  const auto [first, last] = orders_of(options.orders);
+  const auto [first, last] = parse_model_order_range(options.orders);
   const MeasuredExperiments data = experiments_of(options.records);
   const StabilizationDiagram diagram = stabilization_diagram(
       data.u, data.y, data.Ts, first, last,

@@ -2,16 +2,11 @@
 // SB01BD).
 #include <fmt/format.h>
 
-#include <charconv>
 #include <memory>
-#include <optional>
-#include <string_view>
-#include <vector>
 
 #include "commands.hpp"
-#include "quell/base/error.hpp"
-#include "quell/base/text.hpp"
 #include "quell/control/place.hpp"
+#include "quell/control/pole_list.hpp"
 #include "quell/io/json_value.hpp"
 #include "quell/io/matrix_file.hpp"
 #include "quell/io/model_file.hpp"
@@ -26,56 +21,9 @@ struct PlaceOptions {
   bool json = false;
 };
 
-// A whole decimal number ("+" and "-" alone stand for ±1, as in "-i").
-std::optional<double> parse_real(std::string_view text, bool unit_allowed) {
-  if (unit_allowed && (text.empty() || text == "+")) return 1.0;
-  if (unit_allowed && text == "-") return -1.0;
-  if (!text.empty() && text.front() == '+') text.remove_prefix(1);
-  double value = 0.0;
-  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (error != std::errc() || end != text.data() + text.size()) return std::nullopt;
-  return value;
-}
-
-// "a", "a+bi", "a-bi", "bi" (j also accepted for i).
-Complex parse_complex(std::string_view item) {
-  const std::string_view entry = text::trimmed(item);
-  const auto fail = [&] {
-    return InvalidArgument(
-        fmt::format("--poles: '{}' is not a number or a complex number (expected a, a+bi, a-bi "
-                    "or bi, e.g. -0.5+3i)",
-                    entry));
-  };
-  if (entry.empty()) throw fail();
-  if (entry.back() != 'i' && entry.back() != 'j') {
-    const std::optional<double> re = parse_real(entry, false);
-    if (!re) throw fail();
-    return *re;
-  }
-  const std::string_view body = entry.substr(0, entry.size() - 1);
-  std::size_t split = body.size();  // the sign that starts the imaginary part (not an exponent's)
-  for (std::size_t k = body.size(); k-- > 1;)
-    if ((body[k] == '+' || body[k] == '-') && body[k - 1] != 'e' && body[k - 1] != 'E') {
-      split = k;
-      break;
-    }
-  const std::optional<double> re =
-      split == body.size() ? std::optional<double>(0.0) : parse_real(body.substr(0, split), false);
-  const std::optional<double> im =
-      parse_real(split == body.size() ? body : body.substr(split), true);
-  if (!re || !im) throw fail();
-  return {*re, *im};
-}
-
-ComplexVector parse_poles(const std::string& list) {
-  std::vector<Complex> values;
-  for (const std::string_view item : text::split(list, ',')) values.push_back(parse_complex(item));
-  return Eigen::Map<const ComplexVector>(values.data(), Eigen::Index(values.size()));
-}
-
 void run_place(const PlaceOptions& options) {
   const StateSpace sys = read_model(options.model);
-  const PlaceResult r = place(sys, parse_poles(options.poles));
+  const PlaceResult r = place(sys, parse_pole_list(options.poles));
   if (!options.output.empty()) write_matrices(options.output, {{"K", r.K}});
   if (options.json)
     return print_json({{"K", json_matrix(r.K)},

@@ -15,4 +15,6 @@ quell_module(control
     controller_reduction.cpp
     loop_analysis.cpp
     place.cpp
+    pole_list.cpp
+    weight_text.cpp
   DEPENDS quell::analysis quell::reduction quell::simulation)

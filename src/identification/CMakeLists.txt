@@ -10,4 +10,5 @@ quell_module(identification
     vector_fitting.cpp
     measured_experiments.cpp
     frequency_response_table.cpp
+    model_order_text.cpp
   DEPENDS quell::lti quell::modal quell::signal)

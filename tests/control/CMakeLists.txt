@@ -17,3 +17,6 @@ quell_test(test_control
           quell_test_support)
 # quell::noisy_plant on its own (issue 17), a small binary beside test_control.
 quell_test(test_noisy_plant SOURCES test_noisy_plant.cpp DEPENDS quell::control quell::analysis)
+# The option texts of quell place (--poles) and augw/mixsyn (--ws, --wu, --wt), a small binary.
+quell_test(test_control_text SOURCES test_pole_list.cpp test_weight_text.cpp
+           DEPENDS quell::control)
