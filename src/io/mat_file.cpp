@@ -11,6 +11,8 @@
 #include <fstream>
 #include <memory>
 #include <optional>
+#include <utility>
+#include <vector>
 
 #include "file_content.hpp"
 #include "quell/base/error.hpp"
@@ -172,10 +174,44 @@ std::uint32_t uint32_of(const unsigned char* bytes, bool swapped) {
   return swapped ? big : little;
 }
 
+constexpr std::uint32_t kMiMatrix = 14;  // the data type of an array element (MAT-File Format)
+
+// The offset of the first element in `bytes` (the content of a miMATRIX) that does not fit in
+// its parent, or nullopt: the sub-elements of the array, and those of its nested arrays in turn
+// (a list of ranges, not recursion: the depth is the file's to choose). A tag's first word
+// carries the byte count of a small element in its upper 16 bits (at most 4 bytes, in the tag's
+// 8); another element has an 8-byte tag, its byte count in the second word, then its data padded
+// to 8 bytes. matio allocates what a nested tag claims before it reads (a 1×6 char field of a
+// struct whose tag said 1.9 GB, fuzz/regressions/mat), so every count must fit in its parent.
+std::optional<std::size_t> element_beyond_parent(const std::vector<unsigned char>& bytes,
+                                                 bool swapped) {
+  std::vector<std::pair<std::size_t, std::size_t>> ranges{{0, bytes.size()}};
+  while (!ranges.empty()) {
+    auto [offset, limit] = ranges.back();
+    ranges.pop_back();
+    while (offset < limit) {
+      if (limit - offset < 8) return offset;
+      const std::uint32_t word = uint32_of(bytes.data() + offset, swapped);
+      if ((word >> 16) != 0) {
+        if ((word >> 16) > 4) return offset;
+        offset += 8;
+        continue;
+      }
+      const std::size_t count = uint32_of(bytes.data() + offset + 4, swapped);
+      if (count > limit - offset - 8) return offset;
+      if (word == kMiMatrix) ranges.emplace_back(offset + 8, offset + 8 + count);
+      offset = std::min(limit, offset + 8 + (count + 7) / 8 * 8);
+    }
+  }
+  return std::nullopt;
+}
+
 // The number of top-level data elements (variables) of a v5 file, found by walking their tags:
 // a 128-byte header ending in the endian indicator "IM" (or "MI" if the writer's byte order was
 // the other one), then elements of an 8-byte tag (type, byte count) and their data (MAT-File
 // Format, "Data Element Format"). matio stops silently at a cut variable; this walk does not.
+// The elements nested in an uncompressed variable must each fit in their parent
+// (element_beyond_parent); a compressed one (miCOMPRESSED) is matio's to inflate.
 std::size_t count_v5_elements(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
   std::vector<unsigned char> header(128);
@@ -187,10 +223,20 @@ std::size_t count_v5_elements(const fs::path& path) {
     std::array<unsigned char, 8> tag{};
     in.seekg(static_cast<std::streamoff>(offset));
     in.read(reinterpret_cast<char*>(tag.data()), 8);
-    const std::uintmax_t end = offset + 8 + uint32_of(tag.data() + 4, swapped);
+    const std::uint32_t bytes = uint32_of(tag.data() + 4, swapped);
+    const std::uintmax_t end = offset + 8 + bytes;
     require<FileError>(in.gcount() == 8 && end <= size,
                        "{}: truncated MAT file: variable {} needs bytes up to {}, the file has {}",
                        display(path), count + 1, end, size);
+    if (uint32_of(tag.data(), swapped) == kMiMatrix) {
+      std::vector<unsigned char> content(bytes);
+      in.read(reinterpret_cast<char*>(content.data()), static_cast<std::streamsize>(bytes));
+      const std::optional<std::size_t> beyond = element_beyond_parent(content, swapped);
+      require<FileError>(!beyond,
+                         "{}: corrupt MAT file: variable {} has an element at byte {} "
+                         "that does not fit in its array",
+                         display(path), count + 1, offset + 8 + beyond.value_or(0));
+    }
     offset = end;
   }
   return count;

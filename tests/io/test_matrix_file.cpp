@@ -290,5 +290,37 @@ TEST(MatFiles, VariableBeyondTheSizeLimitIsRefusedBeforeReading) {
                                              HasSubstr("limit of 134217728 entries"))));
 }
 
+// Oracle (MAT-File Format, "Data Element Format": a sub-element lies inside its array): a struct
+// whose char field's data tag claims 0x70000000 bytes in a variable of a few hundred is refused,
+// naming the file and the variable, before matio allocates the 1.9 GB the tag asks for (the
+// fuzz finding fuzz/regressions/mat/struct_field_tag_claims_1.9GB.mat).
+TEST(MatFiles, NestedElementBeyondItsArrayIsRefusedBeforeReading) {
+  const testing::TempDir dir;
+  const auto file = dir / "nested.mat";
+  std::size_t one[2] = {1, 1};
+  std::size_t six[2] = {1, 6};
+  const char* names[] = {"s"};
+  char text[] = "abcdef";
+  mat_t* mat = Mat_CreateVer(file.c_str(), nullptr, MAT_FT_MAT5);
+  ASSERT_NE(mat, nullptr);
+  matvar_t* outer = Mat_VarCreateStruct("meta", 2, one, names, 1);
+  Mat_VarSetStructFieldByName(outer, "s", 0,
+                              Mat_VarCreate(nullptr, MAT_C_CHAR, MAT_T_UINT8, 2, six, text, 0));
+  ASSERT_EQ(Mat_VarWrite(mat, outer, MAT_COMPRESSION_NONE), 0);
+  Mat_VarFree(outer);
+  Mat_Close(mat);
+  std::ostringstream bytes;
+  bytes << std::ifstream(file, std::ios::binary).rdbuf();
+  std::string damaged = bytes.str();
+  const std::size_t data = damaged.find("abcdef");  // the field's data, after its 8-byte tag
+  ASSERT_NE(data, std::string::npos);
+  ASSERT_GE(data, 8u);
+  damaged.replace(data - 4, 4, std::string("\x00\x00\x00\x70", 4));  // 0x70000000 bytes
+  std::ofstream(file, std::ios::binary | std::ios::trunc) << damaged;
+  EXPECT_THAT([&] { read_matrices(file); },
+              ThrowsMessage<FileError>(AllOf(HasSubstr(file.string()), HasSubstr("variable 1"),
+                                             HasSubstr("does not fit in its array"))));
+}
+
 }  // namespace
 }  // namespace quell
