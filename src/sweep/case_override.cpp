@@ -28,11 +28,15 @@ std::vector<PathStep> path_steps(const std::string& path) {
   std::size_t i = 0;
   while (i < path.size()) {
     if (path[i] == '[') {
+      // No ']' is checked before the pointer past the index is formed (data() + npos overflows:
+      // UndefinedBehaviorSanitizer, fuzz/regressions/sweep_variable).
       const std::size_t close = path.find(']', i);
       std::size_t index = 0;
-      const auto [end, ec] = std::from_chars(path.data() + i + 1, path.data() + close, index);
-      require(close != std::string::npos && ec == std::errc() && end == path.data() + close &&
-                  close > i + 1,
+      const bool closed = close != std::string::npos && close > i + 1;
+      const auto [end, ec] = closed
+                                 ? std::from_chars(path.data() + i + 1, path.data() + close, index)
+                                 : std::from_chars_result{path.data(), std::errc::invalid_argument};
+      require(closed && ec == std::errc() && end == path.data() + close,
               "--over {}: a list index is [N], N a whole number from 0", path);
       steps.push_back({.index = index});
       i = close + 1;

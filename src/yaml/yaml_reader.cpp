@@ -123,12 +123,39 @@ void YamlReader::only_keys(const YAML::Node& n, std::string_view field,
 
 YAML::Node YamlReader::required(const YAML::Node& n, const char* key,
                                 std::string_view field) const {
+  // yaml-cpp's operator[] on a scalar throws YAML::BadSubscript (a case whose `controller:` was a
+  // line of text, fuzz/regressions/case).
+  if (n.IsScalar())
+    fail(n, field, fmt::format("expected a map with the key '{}', found a scalar", key));
   const YAML::Node value = n[key];
   if (!value) fail(n, field, fmt::format("missing key '{}'", key));
   return value;
 }
 
+// The offset of the first byte of `text` that does not start a well-formed UTF-8 sequence,
+// text.size() when there is none.
+std::size_t first_invalid_utf8(std::string_view text) {
+  std::size_t offset = 0;
+  while (offset < text.size()) {
+    const std::size_t length = utf8_sequence_length(text.substr(offset));
+    if (length == 0) return offset;
+    offset += length;
+  }
+  return offset;
+}
+
 YAML::Node parse_yaml(std::string_view text, const YamlReader& reader) {
+  // A YAML stream is Unicode text (YAML 1.2.2, §5.2; quell reads UTF-8): refused here at its first
+  // bad byte, every name the readers and the checks behind them echo is UTF-8 (a sensor chain's
+  // node '\xC0', fuzz/regressions/sensor).
+  if (const std::size_t bad = first_invalid_utf8(text); bad < text.size()) {
+    const std::string_view before = text.substr(0, bad);
+    const std::size_t line_start = before.rfind('\n') + 1;  // npos + 1 = 0
+    reader.fail(
+        {int(std::count(before.begin(), before.end(), '\n')) + 1, int(bad - line_start) + 1},
+        "yaml",
+        fmt::format("byte 0x{:02X} is not UTF-8 text", static_cast<unsigned char>(text[bad])));
+  }
   try {
     return YAML::Load(std::string(text));
   } catch (const YAML::Exception& e) {

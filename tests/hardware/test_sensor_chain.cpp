@@ -198,6 +198,13 @@ adc: {bits: 10, reference_v: 5, sample_rate_hz: 148}
   // R3 to ground instead of the supply: ±5 V → ±2.5 V, half outside the ADC.
   EXPECT_THAT(error_of("between: [supply, adc]", "between: [ground, adc]"),
               HasSubstr("outside the ADC's 0…5 V"));
+  // A byte that is not UTF-8 (the fuzz finding fuzz/regressions/sensor: the output node echoed
+  // by the network's check): refused where it is, line 5 column 12, before yaml-cpp reads it.
+  EXPECT_EQ(error_of("output: adc",
+                     "output: a\xC0"
+                     "c"),
+            "s.yaml:5:12: yaml: byte 0xC0 is not UTF-8 text");
+  EXPECT_EQ(error_of("name: s", "name: s\xC3"), "s.yaml:1:8: yaml: byte 0xC3 is not UTF-8 text");
 }
 
 }  // namespace

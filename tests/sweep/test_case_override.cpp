@@ -76,6 +76,11 @@ TEST(CaseOverride, BadPathsAreNamed) {
   EXPECT_EQ(message("model..zeta"), "--over model..zeta: an empty name in the path");
   EXPECT_EQ(message("excitation.sines[x]"),
             "--over excitation.sines[x]: a list index is [N], N a whole number from 0");
+  // No ']' (the fuzz finding fuzz/regressions/sweep_variable) and an empty index.
+  EXPECT_EQ(message("excitation.sines[2"),
+            "--over excitation.sines[2: a list index is [N], N a whole number from 0");
+  EXPECT_EQ(message("excitation.sines[]"),
+            "--over excitation.sines[]: a list index is [N], N a whole number from 0");
 }
 
 TEST(CaseOverride, TheCaseReaderChecksEveryValue) {

@@ -53,14 +53,15 @@ class YamlReader {
   // failure names FIELD.KEY (KEY alone for an empty FIELD: the top level).
   void only_keys(const YAML::Node& n, std::string_view field,
                  const std::vector<std::string>& keys) const;
-  // n[key], or a failure naming the missing key.
+  // n[key], or a failure naming the missing key (or n, a scalar where a map was expected).
   YAML::Node required(const YAML::Node& n, const char* key, std::string_view field) const;
 
  private:
   std::string file_;
 };
 
-// Parses YAML text (a failure at yaml-cpp's line and column when it is not valid YAML).
+// Parses YAML text (a failure at yaml-cpp's line and column when it is not valid YAML; at the
+// first byte that is not UTF-8, "byte 0xNN is not UTF-8 text", before yaml-cpp reads it).
 YAML::Node parse_yaml(std::string_view text, const YamlReader& reader);
 
 }  // namespace quell
