@@ -86,7 +86,9 @@ std::optional<Matrix> dense_matrix(const matvar_t& v) {
   return M;
 }
 
-// Sparse (compressed sparse column: jc column starts, ir row indices) made dense.
+// Sparse (compressed sparse column: jc column starts, ir row indices) made dense; nullopt when a
+// column's entries run past the ir or data entries matio read (jc past ndata read beyond `data`:
+// AddressSanitizer, fuzz/regressions/mat).
 std::optional<Matrix> sparse_matrix(const matvar_t& v) {
   Matrix M = Matrix::Zero(rows_of(v), cols_of(v));
   const auto* sparse = static_cast<const mat_sparse_t*>(v.data);
@@ -94,8 +96,9 @@ std::optional<Matrix> sparse_matrix(const matvar_t& v) {
   if (sparse->njc < static_cast<mat_uint32_t>(M.cols() + 1)) return std::nullopt;
   for (Eigen::Index j = 0; j < M.cols(); ++j)
     for (auto k = sparse->jc[j]; k < sparse->jc[j + 1]; ++k) {
+      if (k >= sparse->nir || k >= sparse->ndata) return std::nullopt;
       const auto value = element(sparse->data, v.data_type, k);
-      if (!value || k >= sparse->nir || sparse->ir[k] >= M.rows()) return std::nullopt;
+      if (!value || sparse->ir[k] >= M.rows()) return std::nullopt;
       M(sparse->ir[k], j) = *value;
     }
   return M;
