@@ -4,6 +4,7 @@
 // numeric classes, logical as uint8 with a flag, char arrays, cells, sparse in CSC form.
 #include <fmt/format.h>
 #include <matio.h>
+#include <zlib.h>
 
 #include <algorithm>
 #include <array>
@@ -209,6 +210,50 @@ std::optional<std::size_t> element_beyond_parent(const std::vector<unsigned char
   return std::nullopt;
 }
 
+constexpr std::uint32_t kMiCompressed = 15;
+// The byte counts matio allocates from a compressed variable's first tags, before it inflates
+// the rest: its dimensions (4 bytes each) and its name. quell reads 2-D arrays; 32 dimensions and
+// 4096 bytes of name are far beyond any file MATLAB or Octave writes.
+constexpr std::uint32_t kMaxDimsBytes = 32 * 4;
+constexpr std::uint32_t kMaxNameBytes = 4096;
+
+// The first bytes of a zlib stream inflated: up to `size`, fewer when the stream ends or is bad.
+std::vector<unsigned char> inflated_prefix(std::vector<unsigned char> compressed,
+                                           std::size_t size) {
+  std::vector<unsigned char> out(size);
+  z_stream z{};
+  if (inflateInit(&z) != Z_OK) return {};
+  z.next_in = compressed.data();
+  z.avail_in = static_cast<uInt>(compressed.size());
+  z.next_out = out.data();
+  z.avail_out = static_cast<uInt>(size);
+  inflate(&z, Z_SYNC_FLUSH);
+  out.resize(size - z.avail_out);
+  inflateEnd(&z);
+  return out;
+}
+
+// True unless the inflated head of a compressed array (its miMATRIX tag, array flags, dimensions
+// and name tags) claims more dimension or name bytes than kMaxDimsBytes, kMaxNameBytes, or a
+// small element of more than 4 bytes: matio calloc'ed 2.5 GB for the dimensions of a variable
+// of 39 bytes (fuzz/regressions/mat).
+bool compressed_head_within_limits(const std::vector<unsigned char>& head, bool swapped) {
+  // The byte count of the element at `offset` (a small element's from its first word).
+  const auto element_bytes = [&](std::size_t offset) {
+    const std::uint32_t word = uint32_of(head.data() + offset, swapped);
+    return (word >> 16) != 0 ? std::pair{word >> 16, true}
+                             : std::pair{uint32_of(head.data() + offset + 4, swapped), false};
+  };
+  constexpr std::size_t kDims = 8 + 16;      // after the miMATRIX tag and the array flags element
+  if (head.size() < kDims + 8) return true;  // matio finds what is wrong with it
+  const auto [dims, dims_small] = element_bytes(kDims);
+  if (dims > (dims_small ? 4 : kMaxDimsBytes)) return false;
+  const std::size_t name = dims_small ? kDims + 8 : kDims + 8 + (dims + 7) / 8 * 8;
+  if (head.size() < name + 8) return true;
+  const auto [name_bytes, name_small] = element_bytes(name);
+  return name_bytes <= (name_small ? 4 : kMaxNameBytes);
+}
+
 // The number of top-level data elements (variables) of a v5 file, found by walking their tags:
 // a 128-byte header ending in the endian indicator "IM" (or "MI" if the writer's byte order was
 // the other one), then elements of an 8-byte tag (type, byte count) and their data (MAT-File
@@ -231,6 +276,15 @@ std::size_t count_v5_elements(const fs::path& path) {
     require<FileError>(in.gcount() == 8 && end <= size,
                        "{}: truncated MAT file: variable {} needs bytes up to {}, the file has {}",
                        display(path), count + 1, end, size);
+    if (uint32_of(tag.data(), swapped) == kMiCompressed) {
+      std::vector<unsigned char> compressed(bytes);
+      in.read(reinterpret_cast<char*>(compressed.data()), static_cast<std::streamsize>(bytes));
+      require<FileError>(
+          compressed_head_within_limits(
+              inflated_prefix(std::move(compressed), 8 + 16 + 8 + kMaxDimsBytes + 8), swapped),
+          "{}: variable {} claims more than {} dimensions or a name of more than {} bytes",
+          display(path), count + 1, kMaxDimsBytes / 4, kMaxNameBytes);
+    }
     if (uint32_of(tag.data(), swapped) == kMiMatrix) {
       std::vector<unsigned char> content(bytes);
       in.read(reinterpret_cast<char*>(content.data()), static_cast<std::streamsize>(bytes));
