@@ -254,6 +254,85 @@ bool compressed_head_within_limits(const std::vector<unsigned char>& head, bool 
   return name_bytes <= (name_small ? 4 : kMaxNameBytes);
 }
 
+// A zlib stream inflated forward, for walking its data elements without holding them.
+class InflatedStream {
+ public:
+  explicit InflatedStream(std::vector<unsigned char> compressed)
+      : compressed_(std::move(compressed)) {
+    initialized_ = inflateInit(&z_) == Z_OK;
+    ok_ = initialized_;
+    z_.next_in = compressed_.data();
+    z_.avail_in = static_cast<uInt>(compressed_.size());
+  }
+  InflatedStream(const InflatedStream&) = delete;
+  InflatedStream& operator=(const InflatedStream&) = delete;
+  ~InflatedStream() {
+    if (initialized_) inflateEnd(&z_);
+  }
+
+  // Inflates up to `position` (≥ the bytes inflated so far) and `size` more bytes into `out`;
+  // false when the stream ends (or is corrupt) first.
+  bool read_at(std::uint64_t position, unsigned char* out, std::size_t size) {
+    std::array<unsigned char, 4096> discard{};
+    while (ok_ && inflated_ < position)
+      if (!inflate_into(discard.data(), static_cast<std::size_t>(std::min<std::uint64_t>(
+                                            discard.size(), position - inflated_))))
+        return false;
+    for (std::size_t done = 0; ok_ && done < size;) {
+      const std::uint64_t before = inflated_;
+      if (!inflate_into(out + done, size - done)) return false;
+      done += static_cast<std::size_t>(inflated_ - before);
+    }
+    return ok_;
+  }
+
+ private:
+  bool inflate_into(unsigned char* out, std::size_t size) {
+    z_.next_out = out;
+    z_.avail_out = static_cast<uInt>(size);
+    const int status = inflate(&z_, Z_NO_FLUSH);
+    const std::size_t produced = size - z_.avail_out;
+    inflated_ += produced;
+    if (produced == 0 || (status != Z_OK && status != Z_STREAM_END)) ok_ = produced > 0;
+    return produced > 0;
+  }
+
+  std::vector<unsigned char> compressed_;
+  z_stream z_{};
+  bool initialized_ = false;
+  bool ok_ = false;  // more bytes may follow
+  std::uint64_t inflated_ = 0;
+};
+
+// The inflated offset of the first element of a compressed variable that does not fit in its
+// array, or whose data the stream does not hold, nullopt if none: element_beyond_parent's walk
+// in stream order (a struct field's tag deep in the stream claimed 5 GB, which matio allocated,
+// fuzz/regressions/mat).
+std::optional<std::uint64_t> compressed_element_beyond_parent(std::vector<unsigned char> compressed,
+                                                              bool swapped) {
+  InflatedStream stream(std::move(compressed));
+  std::vector<std::uint64_t> ends;  // of the arrays that hold `position`, innermost last
+  std::array<unsigned char, 8> tag{};
+  for (std::uint64_t position = 0; stream.read_at(position, tag.data(), 8);) {
+    while (!ends.empty() && position >= ends.back()) ends.pop_back();
+    if (ends.empty() && position > 0) return std::nullopt;  // past the variable's one array
+    const std::uint32_t word = uint32_of(tag.data(), swapped);
+    const bool small = (word >> 16) != 0;
+    const std::uint64_t count = small ? word >> 16 : uint32_of(tag.data() + 4, swapped);
+    const std::uint64_t end = position + 8 + (small ? 0 : count);
+    if ((small && count > 4) || (!ends.empty() && end > ends.back())) return position;
+    if (!small && word == kMiMatrix) {
+      ends.push_back(end);
+      position += 8;
+      continue;
+    }
+    if (!small && count > 0 && !stream.read_at(end - 1, tag.data(), 1)) return position;
+    const std::uint64_t next = small ? end : position + 8 + (count + 7) / 8 * 8;
+    position = ends.empty() ? next : std::min(ends.back(), next);
+  }
+  return std::nullopt;
+}
+
 // The number of top-level data elements (variables) of a v5 file, found by walking their tags:
 // a 128-byte header ending in the endian indicator "IM" (or "MI" if the writer's byte order was
 // the other one), then elements of an 8-byte tag (type, byte count) and their data (MAT-File
@@ -280,10 +359,16 @@ std::size_t count_v5_elements(const fs::path& path) {
       std::vector<unsigned char> compressed(bytes);
       in.read(reinterpret_cast<char*>(compressed.data()), static_cast<std::streamsize>(bytes));
       require<FileError>(
-          compressed_head_within_limits(
-              inflated_prefix(std::move(compressed), 8 + 16 + 8 + kMaxDimsBytes + 8), swapped),
+          compressed_head_within_limits(inflated_prefix(compressed, 8 + 16 + 8 + kMaxDimsBytes + 8),
+                                        swapped),
           "{}: variable {} claims more than {} dimensions or a name of more than {} bytes",
           display(path), count + 1, kMaxDimsBytes / 4, kMaxNameBytes);
+      const std::optional<std::uint64_t> beyond =
+          compressed_element_beyond_parent(std::move(compressed), swapped);
+      require<FileError>(!beyond,
+                         "{}: corrupt MAT file: variable {} has an element at inflated byte {} "
+                         "that does not fit in its array",
+                         display(path), count + 1, beyond.value_or(0));
     }
     if (uint32_of(tag.data(), swapped) == kMiMatrix) {
       std::vector<unsigned char> content(bytes);
