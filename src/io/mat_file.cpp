@@ -4,6 +4,7 @@
 // numeric classes, logical as uint8 with a flag, char arrays, cells, sparse in CSC form.
 #include <fmt/format.h>
 #include <matio.h>
+#include <zlib.h>
 
 #include <algorithm>
 #include <array>
@@ -11,6 +12,8 @@
 #include <fstream>
 #include <memory>
 #include <optional>
+#include <utility>
+#include <vector>
 
 #include "file_content.hpp"
 #include "quell/base/error.hpp"
@@ -84,7 +87,9 @@ std::optional<Matrix> dense_matrix(const matvar_t& v) {
   return M;
 }
 
-// Sparse (compressed sparse column: jc column starts, ir row indices) made dense.
+// Sparse (compressed sparse column: jc column starts, ir row indices) made dense; nullopt when a
+// column's entries run past the ir or data entries matio read (jc past ndata read beyond `data`:
+// AddressSanitizer, fuzz/regressions/mat).
 std::optional<Matrix> sparse_matrix(const matvar_t& v) {
   Matrix M = Matrix::Zero(rows_of(v), cols_of(v));
   const auto* sparse = static_cast<const mat_sparse_t*>(v.data);
@@ -92,8 +97,9 @@ std::optional<Matrix> sparse_matrix(const matvar_t& v) {
   if (sparse->njc < static_cast<mat_uint32_t>(M.cols() + 1)) return std::nullopt;
   for (Eigen::Index j = 0; j < M.cols(); ++j)
     for (auto k = sparse->jc[j]; k < sparse->jc[j + 1]; ++k) {
+      if (k >= sparse->nir || k >= sparse->ndata) return std::nullopt;
       const auto value = element(sparse->data, v.data_type, k);
-      if (!value || k >= sparse->nir || sparse->ir[k] >= M.rows()) return std::nullopt;
+      if (!value || sparse->ir[k] >= M.rows()) return std::nullopt;
       M(sparse->ir[k], j) = *value;
     }
   return M;
@@ -172,10 +178,167 @@ std::uint32_t uint32_of(const unsigned char* bytes, bool swapped) {
   return swapped ? big : little;
 }
 
+constexpr std::uint32_t kMiMatrix = 14;  // the data type of an array element (MAT-File Format)
+
+// The offset of the first element in `bytes` (the content of a miMATRIX) that does not fit in
+// its parent, or nullopt: the sub-elements of the array, and those of its nested arrays in turn
+// (a list of ranges, not recursion: the depth is the file's to choose). A tag's first word
+// carries the byte count of a small element in its upper 16 bits (at most 4 bytes, in the tag's
+// 8); another element has an 8-byte tag, its byte count in the second word, then its data padded
+// to 8 bytes. matio allocates what a nested tag claims before it reads (a 1×6 char field of a
+// struct whose tag said 1.9 GB, fuzz/regressions/mat), so every count must fit in its parent.
+std::optional<std::size_t> element_beyond_parent(const std::vector<unsigned char>& bytes,
+                                                 bool swapped) {
+  std::vector<std::pair<std::size_t, std::size_t>> ranges{{0, bytes.size()}};
+  while (!ranges.empty()) {
+    auto [offset, limit] = ranges.back();
+    ranges.pop_back();
+    while (offset < limit) {
+      if (limit - offset < 8) return offset;
+      const std::uint32_t word = uint32_of(bytes.data() + offset, swapped);
+      if ((word >> 16) != 0) {
+        if ((word >> 16) > 4) return offset;
+        offset += 8;
+        continue;
+      }
+      const std::size_t count = uint32_of(bytes.data() + offset + 4, swapped);
+      if (count > limit - offset - 8) return offset;
+      if (word == kMiMatrix) ranges.emplace_back(offset + 8, offset + 8 + count);
+      offset = std::min(limit, offset + 8 + (count + 7) / 8 * 8);
+    }
+  }
+  return std::nullopt;
+}
+
+constexpr std::uint32_t kMiCompressed = 15;
+// The byte counts matio allocates from a compressed variable's first tags, before it inflates
+// the rest: its dimensions (4 bytes each) and its name. quell reads 2-D arrays; 32 dimensions and
+// 4096 bytes of name are far beyond any file MATLAB or Octave writes.
+constexpr std::uint32_t kMaxDimsBytes = 32 * 4;
+constexpr std::uint32_t kMaxNameBytes = 4096;
+
+// The first bytes of a zlib stream inflated: up to `size`, fewer when the stream ends or is bad.
+std::vector<unsigned char> inflated_prefix(std::vector<unsigned char> compressed,
+                                           std::size_t size) {
+  std::vector<unsigned char> out(size);
+  z_stream z{};
+  if (inflateInit(&z) != Z_OK) return {};
+  z.next_in = compressed.data();
+  z.avail_in = static_cast<uInt>(compressed.size());
+  z.next_out = out.data();
+  z.avail_out = static_cast<uInt>(size);
+  inflate(&z, Z_SYNC_FLUSH);
+  out.resize(size - z.avail_out);
+  inflateEnd(&z);
+  return out;
+}
+
+// True unless the inflated head of a compressed array (its miMATRIX tag, array flags, dimensions
+// and name tags) claims more dimension or name bytes than kMaxDimsBytes, kMaxNameBytes, or a
+// small element of more than 4 bytes: matio calloc'ed 2.5 GB for the dimensions of a variable
+// of 39 bytes (fuzz/regressions/mat).
+bool compressed_head_within_limits(const std::vector<unsigned char>& head, bool swapped) {
+  // The byte count of the element at `offset` (a small element's from its first word).
+  const auto element_bytes = [&](std::size_t offset) {
+    const std::uint32_t word = uint32_of(head.data() + offset, swapped);
+    return (word >> 16) != 0 ? std::pair{word >> 16, true}
+                             : std::pair{uint32_of(head.data() + offset + 4, swapped), false};
+  };
+  constexpr std::size_t kDims = 8 + 16;      // after the miMATRIX tag and the array flags element
+  if (head.size() < kDims + 8) return true;  // matio finds what is wrong with it
+  const auto [dims, dims_small] = element_bytes(kDims);
+  if (dims > (dims_small ? 4 : kMaxDimsBytes)) return false;
+  const std::size_t name = dims_small ? kDims + 8 : kDims + 8 + (dims + 7) / 8 * 8;
+  if (head.size() < name + 8) return true;
+  const auto [name_bytes, name_small] = element_bytes(name);
+  return name_bytes <= (name_small ? 4 : kMaxNameBytes);
+}
+
+// A zlib stream inflated forward, for walking its data elements without holding them.
+class InflatedStream {
+ public:
+  explicit InflatedStream(std::vector<unsigned char> compressed)
+      : compressed_(std::move(compressed)) {
+    initialized_ = inflateInit(&z_) == Z_OK;
+    ok_ = initialized_;
+    z_.next_in = compressed_.data();
+    z_.avail_in = static_cast<uInt>(compressed_.size());
+  }
+  InflatedStream(const InflatedStream&) = delete;
+  InflatedStream& operator=(const InflatedStream&) = delete;
+  ~InflatedStream() {
+    if (initialized_) inflateEnd(&z_);
+  }
+
+  // Inflates up to `position` (≥ the bytes inflated so far) and `size` more bytes into `out`;
+  // false when the stream ends (or is corrupt) first.
+  bool read_at(std::uint64_t position, unsigned char* out, std::size_t size) {
+    std::array<unsigned char, 4096> discard{};
+    while (ok_ && inflated_ < position)
+      if (!inflate_into(discard.data(), static_cast<std::size_t>(std::min<std::uint64_t>(
+                                            discard.size(), position - inflated_))))
+        return false;
+    for (std::size_t done = 0; ok_ && done < size;) {
+      const std::uint64_t before = inflated_;
+      if (!inflate_into(out + done, size - done)) return false;
+      done += static_cast<std::size_t>(inflated_ - before);
+    }
+    return ok_;
+  }
+
+ private:
+  bool inflate_into(unsigned char* out, std::size_t size) {
+    z_.next_out = out;
+    z_.avail_out = static_cast<uInt>(size);
+    const int status = inflate(&z_, Z_NO_FLUSH);
+    const std::size_t produced = size - z_.avail_out;
+    inflated_ += produced;
+    if (produced == 0 || (status != Z_OK && status != Z_STREAM_END)) ok_ = produced > 0;
+    return produced > 0;
+  }
+
+  std::vector<unsigned char> compressed_;
+  z_stream z_{};
+  bool initialized_ = false;
+  bool ok_ = false;  // more bytes may follow
+  std::uint64_t inflated_ = 0;
+};
+
+// The inflated offset of the first element of a compressed variable that does not fit in its
+// array, or whose data the stream does not hold, nullopt if none: element_beyond_parent's walk
+// in stream order (a struct field's tag deep in the stream claimed 5 GB, which matio allocated,
+// fuzz/regressions/mat).
+std::optional<std::uint64_t> compressed_element_beyond_parent(std::vector<unsigned char> compressed,
+                                                              bool swapped) {
+  InflatedStream stream(std::move(compressed));
+  std::vector<std::uint64_t> ends;  // of the arrays that hold `position`, innermost last
+  std::array<unsigned char, 8> tag{};
+  for (std::uint64_t position = 0; stream.read_at(position, tag.data(), 8);) {
+    while (!ends.empty() && position >= ends.back()) ends.pop_back();
+    if (ends.empty() && position > 0) return std::nullopt;  // past the variable's one array
+    const std::uint32_t word = uint32_of(tag.data(), swapped);
+    const bool small = (word >> 16) != 0;
+    const std::uint64_t count = small ? word >> 16 : uint32_of(tag.data() + 4, swapped);
+    const std::uint64_t end = position + 8 + (small ? 0 : count);
+    if ((small && count > 4) || (!ends.empty() && end > ends.back())) return position;
+    if (!small && word == kMiMatrix) {
+      ends.push_back(end);
+      position += 8;
+      continue;
+    }
+    if (!small && count > 0 && !stream.read_at(end - 1, tag.data(), 1)) return position;
+    const std::uint64_t next = small ? end : position + 8 + (count + 7) / 8 * 8;
+    position = ends.empty() ? next : std::min(ends.back(), next);
+  }
+  return std::nullopt;
+}
+
 // The number of top-level data elements (variables) of a v5 file, found by walking their tags:
 // a 128-byte header ending in the endian indicator "IM" (or "MI" if the writer's byte order was
 // the other one), then elements of an 8-byte tag (type, byte count) and their data (MAT-File
 // Format, "Data Element Format"). matio stops silently at a cut variable; this walk does not.
+// The elements nested in an uncompressed variable must each fit in their parent
+// (element_beyond_parent); a compressed one (miCOMPRESSED) is matio's to inflate.
 std::size_t count_v5_elements(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
   std::vector<unsigned char> header(128);
@@ -187,10 +350,35 @@ std::size_t count_v5_elements(const fs::path& path) {
     std::array<unsigned char, 8> tag{};
     in.seekg(static_cast<std::streamoff>(offset));
     in.read(reinterpret_cast<char*>(tag.data()), 8);
-    const std::uintmax_t end = offset + 8 + uint32_of(tag.data() + 4, swapped);
+    const std::uint32_t bytes = uint32_of(tag.data() + 4, swapped);
+    const std::uintmax_t end = offset + 8 + bytes;
     require<FileError>(in.gcount() == 8 && end <= size,
                        "{}: truncated MAT file: variable {} needs bytes up to {}, the file has {}",
                        display(path), count + 1, end, size);
+    if (uint32_of(tag.data(), swapped) == kMiCompressed) {
+      std::vector<unsigned char> compressed(bytes);
+      in.read(reinterpret_cast<char*>(compressed.data()), static_cast<std::streamsize>(bytes));
+      require<FileError>(
+          compressed_head_within_limits(inflated_prefix(compressed, 8 + 16 + 8 + kMaxDimsBytes + 8),
+                                        swapped),
+          "{}: variable {} claims more than {} dimensions or a name of more than {} bytes",
+          display(path), count + 1, kMaxDimsBytes / 4, kMaxNameBytes);
+      const std::optional<std::uint64_t> beyond =
+          compressed_element_beyond_parent(std::move(compressed), swapped);
+      require<FileError>(!beyond,
+                         "{}: corrupt MAT file: variable {} has an element at inflated byte {} "
+                         "that does not fit in its array",
+                         display(path), count + 1, beyond.value_or(0));
+    }
+    if (uint32_of(tag.data(), swapped) == kMiMatrix) {
+      std::vector<unsigned char> content(bytes);
+      in.read(reinterpret_cast<char*>(content.data()), static_cast<std::streamsize>(bytes));
+      const std::optional<std::size_t> beyond = element_beyond_parent(content, swapped);
+      require<FileError>(!beyond,
+                         "{}: corrupt MAT file: variable {} has an element at byte {} "
+                         "that does not fit in its array",
+                         display(path), count + 1, offset + 8 + beyond.value_or(0));
+    }
     offset = end;
   }
   return count;
