@@ -7,6 +7,7 @@ quell_module(io
     json_value.cpp
     model_file.cpp
     csv.cpp
+    shortest_double.cpp
     mapped_file.cpp
     npy.cpp
     time_series_file.cpp

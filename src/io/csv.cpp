@@ -2,14 +2,14 @@
 // sample. Numbers are parsed with fast_float (Lemire, "Number Parsing at a Gigabyte per
 // Second", Softw. Pract. Exper. 51, 2021; the algorithm of libstdc++'s std::from_chars, without
 // its wrapper: ~25 against ~30 ns a number here) in one pass over the memory-mapped file,
-// straight into the columns, and printed with std::to_chars in its shortest form (the fewest
-// digits that read back to the same double: Adams, "Ryū: fast float-to-string conversion",
-// PLDI 2018; ~40 ns a number here, against ~90 ns for printf's %.17g text and its extra,
-// meaningless digits: 0.1 prints as "0.1", not "0.10000000000000001") into a buffer written
-// chunk by chunk. Both are independent of the C locale. Long series are parsed and printed by
-// two threads, each on its half of the rows (of the file, of each chunk). A row that does not parse
-// is parsed again field by field, with std::from_chars, to name the field and what is wrong with
-// it.
+// straight into the columns, and printed in their shortest form (the fewest digits that read back
+// to the same double: 0.1 prints as "0.1", not printf's %.17g "0.10000000000000001"), the text of
+// std::to_chars by Dragonbox (shortest_double.hpp: ~25 against ~29 ns a number), into buffers
+// written piece by piece. Both are independent of the C locale. Long series are read by two
+// threads, each counting, then parsing, its half of the rows; and printed by two threads, each
+// formatting every other chunk of rows and writing it at its place in the file while the other
+// formats the next (text_file.hpp). A row that does not parse is parsed again field by field,
+// with std::from_chars, to name the field and what is wrong with it.
 #include "quell/io/csv.hpp"
 
 #include <fast_float/fast_float.h>
@@ -30,6 +30,7 @@
 #include "quell/base/text.hpp"
 #include "quell/base/utf8.hpp"
 #include "quell/io/atomic_file.hpp"
+#include "shortest_double.hpp"
 #include "text_file.hpp"
 
 namespace quell {
@@ -40,16 +41,21 @@ namespace fs = std::filesystem;
 using text::split;
 using text::trimmed;
 
-// The longest shortest-form text of a double: "-2.2250738585072014e-308".
-constexpr std::size_t kMaxNumberChars = 24;
-// Rows formatted per write: 4 columns of them fill ~0.8 MB, which stays in the cache.
+// Rows formatted per write: 4 columns of them fill ~0.5 MB, which stays in the cache.
 constexpr Eigen::Index kChunkRows = 8192;
 // Rows below which a second thread does not pay for its start (~0.1 ms, ~2000 rows of 4 numbers).
 constexpr Eigen::Index kParallelRows = 1 << 16;
 
-// Threads for `rows` rows: two for long series on a machine with two cores or more.
+// Bytes of text below which a second reader does not pay (~2¹⁶ rows of four numbers).
+constexpr std::ptrdiff_t kParallelBytes = std::ptrdiff_t{1} << 22;
+
+// Threads for `rows` rows (`bytes` of text): two for long series on a machine with two cores or
+// more.
 int threads_for(Eigen::Index rows) {
   return rows >= kParallelRows && std::thread::hardware_concurrency() > 1 ? 2 : 1;
+}
+int threads_for_bytes(std::ptrdiff_t bytes) {
+  return bytes >= kParallelBytes && std::thread::hardware_concurrency() > 1 ? 2 : 1;
 }
 
 bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\r'; }
@@ -129,31 +135,51 @@ bool parse_rows(const char* begin, const char* end, Eigen::Index first, Eigen::I
   return true;
 }
 
-// The text of the rows, parsed by `threads` threads into t and values (`samples` rows). Returns
-// nullptr, or the start of the first row that does not parse.
-const char* parse_data(const char* data, const char* end, Vector& t, Matrix& values, int threads) {
-  std::vector<const char*> part_begin{data};
-  std::vector<Eigen::Index> part_first{0};
-  for (int p = 1; p < threads; ++p) {
-    // The part starts after the first line break at or past its share of the bytes.
-    const char* guess = data + (end - data) * p / threads;
-    const char* split = std::find(std::max(guess, part_begin.back()), end, '\n');
-    if (split == end) break;
-    part_first.push_back(part_first.back() +
-                         Eigen::Index(text::count_line_breaks({part_begin.back(), split})) + 1);
-    part_begin.push_back(split + 1);
+// The text of the rows split at line breaks into parts of about equal size, one per thread, and
+// the rows of each, counted by the threads together.
+class RowParts {
+ public:
+  RowParts(const char* data, const char* end, int threads) : begin_{data}, end_(end) {
+    for (int p = 1; p < threads; ++p) {
+      // The part starts after the first line break at or past its share of the bytes.
+      const char* guess = data + (end - data) * p / threads;
+      const char* split = std::find(std::max(guess, begin_.back()), end, '\n');
+      if (split == end) break;
+      begin_.push_back(split + 1);
+    }
+    std::vector<Eigen::Index> rows(begin_.size());
+    run_tasks(int(parts()), [&](int p) {
+      rows[std::size_t(p)] = Eigen::Index(text::count_line_breaks(text(std::size_t(p)))) + 1;
+    });
+    first_.push_back(0);
+    for (const Eigen::Index count : rows) first_.push_back(first_.back() + count);
   }
-  part_first.push_back(t.size());
-  const auto parts = std::ssize(part_first) - 1;
-  // A part's text ends at the next part's line break, the last one at `end`.
-  const auto part_end = [&](std::size_t i) {
-    return i + 1 < part_begin.size() ? part_begin[i + 1] - 1 : end;
-  };
-  std::vector<const char*> failed(std::size_t(parts), nullptr);
-  run_tasks(int(parts), [&](int p) {
+
+  std::size_t parts() const { return begin_.size(); }
+  Eigen::Index samples() const { return first_.back(); }
+  Eigen::Index first_row(std::size_t p) const { return first_[p]; }
+  // Part p's rows, the last one without its line break.
+  std::string_view text(std::size_t p) const {
+    const char* part_end = p + 1 < begin_.size() ? begin_[p + 1] - 1 : end_;
+    return {begin_[p], static_cast<std::size_t>(part_end - begin_[p])};
+  }
+
+ private:
+  std::vector<const char*> begin_;
+  const char* end_;
+  std::vector<Eigen::Index> first_;  // the first row of each part, then the number of rows
+};
+
+// The rows of `parts` parsed by one thread a part into t and values. Returns nullptr, or the start
+// of the first row that does not parse.
+const char* parse_data(const RowParts& parts, Vector& t, Matrix& values) {
+  std::vector<const char*> failed(parts.parts(), nullptr);
+  run_tasks(int(parts.parts()), [&](int p) {
     const auto i = std::size_t(p);
+    const std::string_view text = parts.text(i);
     const char* row = nullptr;
-    if (!parse_rows(part_begin[i], part_end(i), part_first[i], part_first[i + 1], t, values, row))
+    if (!parse_rows(text.data(), text.data() + text.size(), parts.first_row(i),
+                    parts.first_row(i + 1), t, values, row))
       failed[i] = row;
   });
   for (const char* row : failed)
@@ -169,7 +195,7 @@ char* format_rows(const std::vector<Eigen::Map<const Matrix>>& blocks, Eigen::In
     const char* const row = out;
     for (const auto& block : blocks)
       for (Eigen::Index j = 0; j < block.cols(); ++j) {
-        out = std::to_chars(out, out + kMaxNumberChars, block(k, j)).ptr;
+        out = io::write_shortest(out, block(k, j));
         *out++ = ',';
       }
     if (out == row) ++out;
@@ -180,40 +206,27 @@ char* format_rows(const std::vector<Eigen::Map<const Matrix>>& blocks, Eigen::In
 
 // Writes the CSV text of a header and columns of numbers, each in its shortest exact form, to
 // `path`. The columns come as blocks side by side, so that t and the values of a series need not
-// be copied into one matrix. The rows are formatted chunk by chunk, each thread its share of a
-// chunk into a buffer of its own that is written and reused, so the text is never held whole
-// (tens of MB for 10⁶ samples, whose allocation and first touch would cost as much as
-// formatting them).
+// be copied into one matrix. The header is the first piece of the text, then each chunk of
+// kChunkRows rows one piece, formatted and written by the threads in turn into buffers of their
+// own that they reuse, so the text is never held whole (tens of MB for 10⁶ samples, whose
+// allocation and first touch would cost as much as formatting them).
 void write_csv_text(const fs::path& path, const std::vector<std::string>& header,
                     const std::vector<Eigen::Map<const Matrix>>& blocks, Eigen::Index rows) {
-  const int threads = threads_for(rows);
-  const std::size_t row_chars = header.size() * (kMaxNumberChars + 1) + 1;
+  const std::size_t row_chars = header.size() * (io::kMaxShortestChars + 1) + 1;
   const std::string header_text = fmt::format("{}\n", fmt::join(header, ","));
-  std::vector<std::string> buffers(static_cast<std::size_t>(threads));
-  std::vector<std::string_view> pieces{header_text};  // in file order, none empty
-  std::size_t next = 0;
-  Eigen::Index k = 0;
-  io::write_text_file(path, [&]() -> std::string_view {
-    if (next == pieces.size()) {
-      if (k == rows) return {};
-      const Eigen::Index last = std::min(rows, k + kChunkRows * threads);
-      const Eigen::Index share = (last - k + threads - 1) / threads;
-      run_tasks(threads, [&](int p) {
-        const Eigen::Index first = std::min(last, k + share * p);
-        const Eigen::Index end = std::min(last, first + share);
-        std::string& buffer = buffers[std::size_t(p)];
-        buffer.resize(static_cast<std::size_t>(end - first) * row_chars);
-        buffer.resize(static_cast<std::size_t>(format_rows(blocks, first, end, buffer.data()) -
-                                               buffer.data()));
-      });
-      pieces.clear();
-      for (const std::string& buffer : buffers)
-        if (!buffer.empty()) pieces.emplace_back(buffer);
-      next = 0;
-      k = last;
-    }
-    return pieces[next++];
-  });
+  const auto chunks = static_cast<std::size_t>((rows + kChunkRows - 1) / kChunkRows);
+  io::write_text_file(path, chunks + 1, threads_for(rows),
+                      [&](std::size_t piece, std::string& buffer) -> std::string_view {
+                        if (piece == 0) return header_text;
+                        const Eigen::Index first = Eigen::Index(piece - 1) * kChunkRows;
+                        const Eigen::Index last = std::min(rows, first + kChunkRows);
+                        // Grown once, never shrunk: a resize after each chunk would zero the buffer
+                        // again.
+                        const std::size_t room = static_cast<std::size_t>(last - first) * row_chars;
+                        if (buffer.size() < room) buffer.resize(room);
+                        const char* end = format_rows(blocks, first, last, buffer.data());
+                        return {buffer.data(), static_cast<std::size_t>(end - buffer.data())};
+                      });
 }
 
 // InvalidArgument unless every name can stand in a header row (no comma, no line break).
@@ -247,11 +260,10 @@ TimeSeries read_csv(const fs::path& path, std::string_view first_column) {
   const std::vector<std::string> names = header_names(
       path, std::string_view(begin, static_cast<std::size_t>(header_end - begin)), first_column);
   require<FileError>(header_end != end, "{}: no data rows after the header", io::display(path));
-  const char* const data = header_end + 1;
-  const auto samples = static_cast<Eigen::Index>(text::count_line_breaks({data, end})) + 1;
-  Vector t(samples);
-  Matrix values(samples, std::ssize(names) - 1);
-  if (const char* row = parse_data(data, end, t, values, threads_for(samples))) {
+  const RowParts parts(header_end + 1, end, threads_for_bytes(end - header_end));
+  Vector t(parts.samples());
+  Matrix values(parts.samples(), std::ssize(names) - 1);
+  if (const char* row = parse_data(parts, t, values)) {
     const char* row_end = std::find(row, end, '\n');
     const auto line = static_cast<std::size_t>(std::count(begin, row, '\n')) + 1;
     throw_row_error(path, line, std::string_view(row, static_cast<std::size_t>(row_end - row)),

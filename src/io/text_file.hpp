@@ -2,6 +2,7 @@
 // with quell::text::read_file).
 #pragma once
 
+#include <cstddef>
 #include <filesystem>
 #include <functional>
 #include <string>
@@ -9,13 +10,19 @@
 
 namespace quell::io {
 
-// Writes `text` to `path` (not atomically; callers wrap it in write_atomically); FileError if
-// the file cannot be created or written.
+// Writes `text` to `path` (not atomically; callers wrap it in write_atomically); FileError
+// "FILE: cannot create (reason)" or "FILE: write error (reason)".
 void write_text_file(const std::filesystem::path& path, std::string_view text);
 
-// The same with the text in pieces: `next` is called until it returns an empty piece, and each
-// piece is written before the next is asked for (a long text need not be held in memory whole).
-void write_text_file(const std::filesystem::path& path,
-                     const std::function<std::string_view()>& next);
+// The same for a text made in `pieces` consecutive pieces by `threads` threads (a long text need
+// not be held in memory whole): thread t makes pieces t, t + threads, t + 2·threads, … with
+// make(k, buffer), each into a buffer of its own that it reuses, and writes each piece at its
+// place in the file, known as soon as the piece before it is made (pwrite(2)), while the other
+// threads make theirs. The write-back of each piece to the disk starts at once (Linux
+// sync_file_range(2)), so that the fsync of write_atomically has little left to wait for. An
+// exception of `make` stops every thread and is rethrown once they have stopped.
+using MakePiece = std::function<std::string_view(std::size_t piece, std::string& buffer)>;
+void write_text_file(const std::filesystem::path& path, std::size_t pieces, int threads,
+                     const MakePiece& make);
 
 }  // namespace quell::io

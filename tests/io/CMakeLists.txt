@@ -10,6 +10,7 @@ quell_test(test_io
     test_time_series_file.cpp
     test_utf8.cpp
     test_full_disk.cpp
+    test_shortest_double.cpp
   DEPENDS quell::io quell_matio quell_test_support)
 # The fixtures of tests/io/data (see its README), found without the environment of ctest.
 target_compile_definitions(test_io PRIVATE QUELL_IO_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")

@@ -4,7 +4,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <bit>
+#include <charconv>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -94,6 +96,85 @@ TEST(Csv, WritesHeaderThenRows) {
   EXPECT_EQ(text.str(), "t,a\n0,0.1\n1,0.30000000000000004\n2,-2.2250738585072014e-308\n");
   EXPECT_THROW(write_csv(dir / "x.csv", {"t"}, Matrix::Zero(1, 2)), InvalidArgument);
   EXPECT_THROW(write_csv(dir / "x.csv", {"t", "a,b"}, Matrix::Zero(1, 2)), InvalidArgument);
+}
+
+// The text std::to_chars gives a row (the writer's contract), built row by row on one thread.
+std::string rows_by_to_chars(const Vector& t, const Matrix& values) {
+  std::string text = "t,a,b,c\n";
+  char number[32];
+  for (Eigen::Index k = 0; k < t.size(); ++k) {
+    text.append(number, std::to_chars(number, number + sizeof number, t(k)).ptr);
+    for (Eigen::Index j = 0; j < values.cols(); ++j) {
+      text += ',';
+      text.append(number, std::to_chars(number, number + sizeof number, values(k, j)).ptr);
+    }
+    text += '\n';
+  }
+  return text;
+}
+
+// A series long enough for both threads and 19 chunks of rows, the last one short. Oracle: the
+// file is, byte for byte, the header and each row as std::to_chars prints its numbers, one row
+// after the other (pieces written out of turn or at a wrong place would show).
+TEST(Csv, LongSeriesTextIsToCharsRowByRow) {
+  const testing::TempDir dir;
+  constexpr Eigen::Index kRows = 150'001;
+  const Vector t = Vector::LinSpaced(kRows, 0.0, double(kRows - 1)) * 1e-4;
+  Matrix values(kRows, 3);
+  for (Eigen::Index k = 0; k < kRows; ++k) {
+    values(k, 0) = std::sin(0.37 * double(k)) * std::pow(10.0, double(k % 41) - 20.0);
+    values(k, 1) = -double(k) / 3.0;
+    values(k, 2) = double(k % 7) * 1e3;  // integers with trailing zeros
+  }
+  write_csv(dir / "long.csv", TimeSeries(t, values, std::vector<std::string>{"a", "b", "c"}));
+  std::ostringstream text;
+  text << std::ifstream(dir / "long.csv", std::ios::binary).rdbuf();
+  const std::string expected = rows_by_to_chars(t, values);
+  ASSERT_EQ(text.str().size(), expected.size());
+  EXPECT_TRUE(text.str() == expected);
+}
+
+// A file read by two threads (over 4 MB), split where its bytes halve, with CRLF and LF line ends,
+// blanks around fields, leading '+' signs and no line break after its last row, or trailing blank
+// lines. Oracle: the numbers the text was printed from (%.17g reads back exactly), in order; a bad
+// field in the rows on either side of the split, and in the last row, is reported on its own line
+// (row k on line k + 2).
+TEST(Csv, TwoThreadReadOfDecoratedRowsMatchesTheirNumbers) {
+  const testing::TempDir dir;
+  constexpr Eigen::Index kRows = 70'000;
+  const auto y1 = [](Eigen::Index k) { return std::sin(double(k)) * 1e-3; };
+  const auto y2 = [](Eigen::Index k) { return std::exp(double(k % 50)); };
+  std::vector<std::size_t> row_start;
+  std::string rows = "t, y1 ,y2\r\n";
+  for (Eigen::Index k = 0; k < kRows; ++k) {
+    row_start.push_back(rows.size());
+    rows += fmt::format("{}{} ,{:.17g}, +{:.17g}{}", k % 3 == 0 ? " " : "", double(k) * 0.5, y1(k),
+                        y2(k), std::string(std::size_t(k % 5) * 8, ' '));
+    if (k + 1 < kRows) rows += k % 2 == 0 ? "\r\n" : "\n";
+  }
+  ASSERT_GT(rows.size(), std::size_t{1} << 22);
+  for (const std::string& text : {rows, rows + "  \r\n\n"}) {
+    const TimeSeries read = read_csv(dir.write("decorated.csv", text));
+    ASSERT_EQ(read.samples(), kRows);
+    for (Eigen::Index k = 0; k < kRows; ++k) {
+      ASSERT_EQ(read.t()(k), double(k) * 0.5);
+      ASSERT_EQ(read.values()(k, 0), y1(k)) << "row " << k;
+      ASSERT_EQ(read.values()(k, 1), y2(k)) << "row " << k;
+    }
+  }
+  // The row that holds the middle byte of the data (the first part's last), the next one (the
+  // second part's first) and the last row.
+  const std::size_t middle = row_start[0] + (rows.size() - row_start[0]) / 2;
+  const Eigen::Index middle_row =
+      std::upper_bound(row_start.begin(), row_start.end(), middle) - row_start.begin() - 1;
+  for (const Eigen::Index row : {middle_row, middle_row + 1, kRows - 1}) {
+    std::string corrupted = rows;
+    corrupted.insert(corrupted.find(',', row_start[std::size_t(row)]) + 1, "x");
+    const auto file = dir.write("bad.csv", corrupted);
+    EXPECT_THAT([&] { read_csv(file); },
+                ThrowsMessage<FileError>(HasSubstr(fmt::format(":{}: column 'y1'", row + 2))))
+        << "row " << row;
+  }
 }
 
 void expect_csv_error(const testing::TempDir& dir, const std::string& text,
