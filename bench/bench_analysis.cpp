@@ -11,6 +11,7 @@
 #include "quell/analysis/descriptor_analysis.hpp"
 #include "quell/analysis/freqresp.hpp"
 #include "quell/analysis/gram.hpp"
+#include "quell/analysis/norm_hinf_difference.hpp"
 #include "quell/analysis/norms.hpp"
 #include "quell/analysis/poles.hpp"
 #include "quell/linalg/linf_norm.hpp"
@@ -68,14 +69,13 @@ void BM_NormHinfModal(benchmark::State& state) {
 }
 BENCHMARK(BM_NormHinfModal)->Arg(200)->Arg(800)->Arg(2000)->Unit(benchmark::kMillisecond);
 
-// The error system of a reduction to 10 states, as quell::reduce builds it (quell::parallel):
-// blkdiag(A_osc modal 800 states, A_red dense 10×10), here A_red the five lowest modes of G_osc
-// with 0.1 % frequency errors in a dense realization, C_red = −C.
-void BM_NormHinfErrorSystem800Plus10(benchmark::State& state) {
-  const StateSpace full = issue_model(400);
+// A reduced model of issue_model(400) as in a reduction to 10 states: the five lowest modes of
+// G_osc with 0.1 % frequency errors in a dense realization.
+StateSpace five_lowest_modes(const StateSpace& full) {
   std::vector<Eigen::Index> states;
   std::vector<std::pair<double, Eigen::Index>> omega;
-  for (Eigen::Index k = 0; k < 400; ++k) omega.emplace_back(-full.A()(2 * k + 1, 2 * k), k);
+  for (Eigen::Index k = 0; k < full.nx() / 2; ++k)
+    omega.emplace_back(-full.A()(2 * k + 1, 2 * k), k);
   std::sort(omega.begin(), omega.end());
   for (int i = 0; i < 5; ++i) {
     states.push_back(2 * omega[std::size_t(i)].second);
@@ -83,17 +83,32 @@ void BM_NormHinfErrorSystem800Plus10(benchmark::State& state) {
   }
   Matrix Ar = full.A()(states, states);
   for (Eigen::Index k = 0; k < 10; k += 2) Ar(k + 1, k) *= 1.002;
-  const StateSpace reduced = similarity_transformed(
-      StateSpace(Ar, full.B()(states, Eigen::all), -full.C()(Eigen::all, states), full.D()), 3);
+  return similarity_transformed(
+      StateSpace(Ar, full.B()(states, Eigen::all), full.C()(Eigen::all, states), full.D()), 3);
+}
+
+// The error system G_osc − G_red of a reduction to 10 states formed as quell::parallel forms it:
+// blkdiag(A_osc modal 800 states, A_red dense 10×10), C_red negated.
+void BM_NormHinfErrorSystem800Plus10(benchmark::State& state) {
+  const StateSpace full = issue_model(400);
+  const StateSpace reduced = five_lowest_modes(full);
   Matrix A = Matrix::Zero(810, 810), B(810, 3), C(1, 810);
   A.topLeftCorner(800, 800) = full.A();
   A.bottomRightCorner(10, 10) = reduced.A();
   B << full.B(), reduced.B();
-  C << full.C(), reduced.C();
+  C << full.C(), -reduced.C();
   const StateSpace error(A, B, C);
   for (auto _ : state) benchmark::DoNotOptimize(quell::norm_hinf(error));
 }
 BENCHMARK(BM_NormHinfErrorSystem800Plus10)->Unit(benchmark::kMillisecond);
+
+// The same norm by norm_hinf_difference(G_osc, G_red), which does not form the error system.
+void BM_NormHinfDifference800Minus10(benchmark::State& state) {
+  const StateSpace full = issue_model(400);
+  const StateSpace reduced = five_lowest_modes(full);
+  for (auto _ : state) benchmark::DoNotOptimize(quell::norm_hinf_difference(full, reduced));
+}
+BENCHMARK(BM_NormHinfDifference800Minus10)->Unit(benchmark::kMillisecond);
 
 // A general (non-modal) 60-state model: norm_hinf goes to linf_norm (AB13DD); the level-set
 // fallback alone on the same model.

@@ -43,16 +43,14 @@ Reciprocal reciprocal(Complex q) {
   return {std::abs(q), 1.0 / q};
 }
 
-}  // namespace
-
-Complex ModalTerm::denominator(Complex s) const {
-  if (size == 1) return s - trace;
-  if (s.real() == 0.0) {  // s = jω: real and imaginary parts without complex rounding
-    const double w = s.imag();
-    return {determinant - w * w, -trace * w};
-  }
-  return s * (s - trace) + determinant;
+[[noreturn]] void throw_at_pole(Complex s, Index j, const ModalTerm& term) {
+  throw NumericalError(fmt::format(
+      "modal frequency response: point {} ({}{:+}i) is a pole of the block at states {}..{} to "
+      "working precision",
+      j + 1, s.real(), s.imag(), term.first_state + 1, term.first_state + term.size));
 }
+
+}  // namespace
 
 ModalFrequencyResponse::ModalFrequencyResponse(const StateSpace& sys)
     : ModalFrequencyResponse(sys, [&] {
@@ -102,12 +100,14 @@ ModalFrequencyResponse::ModalFrequencyResponse(const StateSpace& sys,
 ComplexMatrix ModalFrequencyResponse::evaluate(const ComplexVector& s) const {
   const auto blocks = Index(terms_.size());
   // 1/q_k(s_j) = alpha_re + i·alpha_im and s_j/q_k(s_j) = beta_re + i·beta_im, blocks × points,
-  // so that G is four real matrix products.
+  // so that G is four real matrix products. At s = jω (a frequency response) the products with
+  // s are real products with ω, the same numbers std::complex gives, without its calls.
   Matrix alpha_re(blocks, s.size()), alpha_im(blocks, s.size());
-  Matrix beta_re = Matrix::Zero(blocks, s.size()), beta_im = Matrix::Zero(blocks, s.size());
+  Matrix beta_re(blocks, s.size()), beta_im(blocks, s.size());
   for (Index j = 0; j < s.size(); ++j) {
     require_point(s(j), j + 1);
     const double magnitude = std::abs(s(j));
+    const bool imaginary = s(j).real() == 0.0;
     for (Index k = 0; k < blocks; ++k) {
       const ModalTerm& term = terms_[std::size_t(k)];
       const Complex q = term.denominator(s(j));
@@ -116,17 +116,19 @@ ComplexMatrix ModalFrequencyResponse::evaluate(const ComplexVector& s) const {
                                : magnitude * magnitude + std::abs(term.trace) * magnitude +
                                      std::abs(term.determinant);
       const Reciprocal inverse = reciprocal(q);
-      require<NumericalError>(inverse.magnitude > kEpsilon * scale,
-                              "modal frequency response: point {} ({}{:+}i) is a pole of the "
-                              "block at states {}..{} to working precision",
-                              j + 1, s(j).real(), s(j).imag(), term.first_state + 1,
-                              term.first_state + term.size);
+      if (!(inverse.magnitude > kEpsilon * scale)) throw_at_pole(s(j), j, term);
       alpha_re(k, j) = inverse.value.real();
       alpha_im(k, j) = inverse.value.imag();
-      if (term.size == 1) continue;
-      const Complex ratio = s(j) * inverse.value;
-      beta_re(k, j) = ratio.real();
-      beta_im(k, j) = ratio.imag();
+      if (term.size == 1) {
+        beta_re(k, j) = beta_im(k, j) = 0.0;
+      } else if (imaginary) {  // jω·(a + ib) = −ωb + iωa
+        beta_re(k, j) = -s(j).imag() * inverse.value.imag();
+        beta_im(k, j) = s(j).imag() * inverse.value.real();
+      } else {
+        const Complex ratio = s(j) * inverse.value;
+        beta_re(k, j) = ratio.real();
+        beta_im(k, j) = ratio.imag();
+      }
     }
   }
   ComplexMatrix g(D_.size(), s.size());

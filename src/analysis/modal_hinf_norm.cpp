@@ -161,15 +161,19 @@ double sigma_max(const ComplexVector& g, Index p, Index m) {
 }
 
 // σ_max(G(jω)) and G at many points: the modal part by ModalFrequencyResponse, the dense one
-// by a Hessenberg form (not thread-safe: one object per call of the norm).
+// by a Hessenberg form, and G's feedthrough D where it differs from the modal part's (not
+// thread-safe: one object per call of the norm).
 class Response {
  public:
-  Response(const ModalFrequencyResponse& modal, const StateSpace& dense)
+  Response(const ModalFrequencyResponse& modal, const StateSpace& dense, const Matrix& D)
       : modal_(modal),
         dense_(dense.A(), dense.B(), dense.C()),
         has_dense_(dense.nx() > 0),
-        p_(modal.D().rows()),
-        m_(modal.D().cols()) {}
+        D_(D),
+        D_change_(D - modal.D()),
+        has_D_change_(!D_change_.isZero(0.0)),
+        p_(D.rows()),
+        m_(D.cols()) {}
 
   Index p() const { return p_; }
   Index m() const { return m_; }
@@ -179,11 +183,12 @@ class Response {
     ComplexMatrix g = modal_.evaluate(Complex(0.0, 1.0) * w.cast<Complex>());
     if (has_dense_)
       for (Index k = 0; k < w.size(); ++k) g.col(k) += dense_(Complex(0.0, w(k))).reshaped();
+    if (has_D_change_) g.real().colwise() += D_change_.reshaped();
     return g;
   }
 
   double gain(double w) const {
-    if (std::isinf(w)) return sigma_max(modal_.D().cast<Complex>().reshaped(), p_, m_);
+    if (std::isinf(w)) return sigma_max(D_.cast<Complex>().reshaped(), p_, m_);
     return sigma_max(values(Vector::Constant(1, w)).col(0), p_, m_);
   }
 
@@ -191,6 +196,8 @@ class Response {
   const ModalFrequencyResponse& modal_;
   HessenbergFrequencyResponse dense_;
   bool has_dense_;
+  Matrix D_, D_change_;  // G's feedthrough; D_ − modal_.D()
+  bool has_D_change_;
   Index p_, m_;
 };
 
@@ -470,6 +477,26 @@ Certified certify(const Response& response, const PoleResidues& residues, Peak b
 // The stability test of quell::stability (default tolerance) on the blocks' poles.
 constexpr double kStabilityTol = 1e-10;
 
+// The search on G(s) = modal(s) + C_d (sI − A_d)⁻¹ B_d with feedthrough D (the modal part's own
+// D replaced): `modal` holds its 1×1 and 2×2 blocks, `dense` the dense ones (its D unused); `sys`
+// is G or its modal part, for the time domain and the sizes.
+std::optional<HinfNorm> modal_search(const StateSpace& sys, const ModalFrequencyResponse& modal,
+                                     const StateSpace& dense, const Matrix& D, double tol) {
+  PoleResidues residues;
+  if (!add_modal_terms(modal, residues) || !add_dense_terms(dense, residues)) return std::nullopt;
+  const ComplexVector poles =
+      Eigen::Map<const ComplexVector>(residues.pole.data(), Index(residues.pole.size()));
+  const LeastStablePole worst = least_stable_pole(sys, poles);
+  if (worst.pole.real() >= -kStabilityTol * std::max(1.0, std::abs(worst.pole)))
+    return HinfNorm{inf, worst.frequency, inf, HinfMethod::unstable};
+  if (sys.ny() == 0 || sys.nu() == 0) return HinfNorm{0.0, 0.0, 0.0, HinfMethod::modal_grid};
+  const Response response(modal, dense, D);
+  const Peak candidate = candidate_peaks(response, residues);
+  const Certified result = certify(response, residues, candidate, std::max(tol, kCertificateTol));
+  return HinfNorm{result.peak.value, result.peak.frequency, result.upper_bound,
+                  HinfMethod::modal_grid};
+}
+
 }  // namespace
 
 std::optional<HinfNorm> modal_hinf_norm(const StateSpace& sys, double tol) {
@@ -478,21 +505,19 @@ std::optional<HinfNorm> modal_hinf_norm(const StateSpace& sys, double tol) {
   if (!blocks) return std::nullopt;
   const bool all_modal = blocks->dense.empty();
   const StateSpace dense = part(sys, blocks->dense, Matrix::Zero(sys.ny(), sys.nu()));
-  PoleResidues residues;
   const ModalFrequencyResponse modal_response(all_modal ? sys : part(sys, blocks->modal, sys.D()));
-  if (!add_modal_terms(modal_response, residues) || !add_dense_terms(dense, residues))
+  return modal_search(sys, modal_response, dense, sys.D(), tol);
+}
+
+std::optional<HinfNorm> modal_hinf_norm_of_difference(const StateSpace& sys,
+                                                      const StateSpace& reduced, double tol) {
+  if (sys.is_discrete() || reduced.is_discrete() || sys.nx() == 0 || reduced.nx() > kMaxDenseOrder)
     return std::nullopt;
-  const ComplexVector poles =
-      Eigen::Map<const ComplexVector>(residues.pole.data(), Index(residues.pole.size()));
-  const LeastStablePole worst = least_stable_pole(sys, poles);
-  if (worst.pole.real() >= -kStabilityTol * std::max(1.0, std::abs(worst.pole)))
-    return HinfNorm{inf, worst.frequency, inf, HinfMethod::unstable};
-  if (sys.ny() == 0 || sys.nu() == 0) return HinfNorm{0.0, 0.0, 0.0, HinfMethod::modal_grid};
-  const Response response(modal_response, dense);
-  const Peak candidate = candidate_peaks(response, residues);
-  const Certified result = certify(response, residues, candidate, std::max(tol, kCertificateTol));
-  return HinfNorm{result.peak.value, result.peak.frequency, result.upper_bound,
-                  HinfMethod::modal_grid};
+  const std::optional<ModalFrequencyResponse> modal_response = ModalFrequencyResponse::of(sys);
+  if (!modal_response) return std::nullopt;
+  const StateSpace dense(reduced.A(), reduced.B(), -reduced.C(),
+                         Matrix::Zero(reduced.ny(), reduced.nu()));
+  return modal_search(sys, *modal_response, dense, sys.D() - reduced.D(), tol);
 }
 
 }  // namespace quell::detail

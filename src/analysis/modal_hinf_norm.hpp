@@ -14,4 +14,10 @@ namespace quell::detail {
 // takes the general path. Otherwise +inf (method unstable) or the certified norm (modal_grid).
 std::optional<HinfNorm> modal_hinf_norm(const StateSpace& sys, double tol);
 
+// The same search for ‖sys − reduced‖∞ without forming the difference (n + r states): sys with A
+// of 1×1 and 2×2 diagonal blocks only, reduced with at most 64 states (its A taken as one dense
+// block); nothing otherwise, or when the pole–residue form cannot be formed accurately.
+std::optional<HinfNorm> modal_hinf_norm_of_difference(const StateSpace& sys,
+                                                      const StateSpace& reduced, double tol);
+
 }  // namespace quell::detail

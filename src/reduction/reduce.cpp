@@ -1,7 +1,8 @@
 // The BMDC procedure of the thesis (sections 3.4, 3.8, 3.10): G = G_rigid + G_osc (rigid_split),
 // G_osc balanced (balreal, square-root method) and reduced by state elimination (modred:
 // truncation, or singular perturbation = matched DC gain, eq. 3-46), G_rigid re-attached; and the
-// thesis's modal truncation. The errors are computed on the error system G_osc − G_osc,red.
+// thesis's modal truncation. The errors are computed on the error system G_osc − G_osc,red (its
+// H∞ norm by norm_hinf_difference, which does not form it).
 #include "quell/reduction/reduce.hpp"
 
 #include <algorithm>
@@ -9,9 +10,9 @@
 #include <string_view>
 
 #include "quell/analysis/modal_solve.hpp"
+#include "quell/analysis/norm_hinf_difference.hpp"
 #include "quell/analysis/norms.hpp"
 #include "quell/base/error.hpp"
-#include "quell/lti/interconnect.hpp"
 #include "quell/reduction/balred.hpp"
 #include "quell/reduction/modal_truncation.hpp"
 
@@ -19,10 +20,6 @@ namespace quell {
 namespace {
 
 using Index = Eigen::Index;
-
-StateSpace negated(const StateSpace& sys) {
-  return StateSpace(sys.A(), sys.B(), -sys.C(), -sys.D(), sys.Ts());
-}
 
 // G(0) = D − C A⁻¹ B of a stable model (quell::dcgain also looks for poles at 0, an O(n³)
 // eigenvalue problem that the stable parts here do not need).
@@ -46,9 +43,9 @@ std::optional<double> error_figure(std::string_view name, Figure figure,
 }
 
 // The DC-gain error error_dc(G_osc(0)) relative to the oscillatory part's largest DC gain, and
-// the H∞ norm of the error system error() when asked for (built only then: it has n + r states).
-template <class DcError, class ErrorModel>
-void measure_errors(const StateSpace& oscillatory, DcError error_dc, ErrorModel error,
+// the H∞ norm of the error system, hinf_error(), when asked for.
+template <class DcError, class HinfError>
+void measure_errors(const StateSpace& oscillatory, DcError error_dc, HinfError hinf_error,
                     const ReductionOptions& options, ReductionResult& result) {
   result.dc_gain_error = error_figure(
       "DC gain error",
@@ -61,7 +58,7 @@ void measure_errors(const StateSpace& oscillatory, DcError error_dc, ErrorModel 
       result.warnings);
   if (options.compute_hinf_error)
     result.hinf_error = error_figure(
-        "H-infinity error", [&] { return norm_hinf(error()).value; }, result.warnings);
+        "H-infinity error", [&] { return hinf_error().value; }, result.warnings);
 }
 
 void check_options(const StateSpace& sys, const ReductionOptions& options, Index rigid_states) {
@@ -86,10 +83,9 @@ void note_rounding(ReductionResult& result) {
 
 ReductionResult balanced_reduction(const StateSpace& sys, const ReductionOptions& options,
                                    RigidSplit split) {
-  const StateSpace oscillatory = split.oscillatory;  // a copy: split moves into the result
   const Index rigid_states = split.rigid.nx();
   const BalancedReduction b = balred(
-      oscillatory,
+      split.oscillatory,
       {.method = options.method == ReductionMethod::match_dc ? ModredMethod::match_dc
                                                              : ModredMethod::truncate,
        .order = options.order ? std::optional<Index>(*options.order - rigid_states) : std::nullopt,
@@ -101,7 +97,7 @@ ReductionResult balanced_reduction(const StateSpace& sys, const ReductionOptions
     warnings.push_back(fmt::format(
         "the oscillatory part has only {} states with a nonzero Hankel "
         "singular value (of {}); order {} is reduced to {}",
-        b.minimal_order, oscillatory.nx(), *options.order, b.minimal_order + rigid_states));
+        b.minimal_order, split.oscillatory.nx(), *options.order, b.minimal_order + rigid_states));
   StateSpace reattached = reattach(split, b.sys).with_signals_of(sys);
   ReductionResult result{.sys = std::move(reattached),
                          .order = rigid_states + b.order.order,
@@ -110,9 +106,11 @@ ReductionResult balanced_reduction(const StateSpace& sys, const ReductionOptions
   if (b.order.rounded_from) result.rounded_from = asked + rigid_states;
   result.hsv = b.hsv;
   result.error_bound = b.error_bound;
+  // The split moved into the result: its oscillatory part is measured there, not copied.
+  const StateSpace& oscillatory = result.split.oscillatory;
   measure_errors(
       oscillatory, [&](const Matrix& full) { return Matrix(full - static_gain(b.sys)); },
-      [&] { return parallel(oscillatory, negated(b.sys)); }, options, result);
+      [&] { return norm_hinf_difference(oscillatory, b.sys); }, options, result);
   note_rounding(result);
   return result;
 }
@@ -128,7 +126,6 @@ ReductionResult modal_reduction(const StateSpace& sys, const ReductionOptions& o
             "first modes; the rigid part has no finite error)",
             *options.order, mode);
   std::vector<std::string> warnings = split.warnings;
-  const StateSpace oscillatory = split.oscillatory;
   ReductionResult result{.sys = modal_truncation(sys, modes),
                          .order = kept,
                          .split = std::move(split),
@@ -139,8 +136,8 @@ ReductionResult modal_reduction(const StateSpace& sys, const ReductionOptions& o
   const StateSpace error(sys.A()(dropped, dropped), sys.B()(dropped, Eigen::all),
                          sys.C()(Eigen::all, dropped), Matrix::Zero(sys.ny(), sys.nu()));
   measure_errors(
-      oscillatory, [&](const Matrix&) { return static_gain(error); }, [&] { return error; },
-      options, result);
+      result.split.oscillatory, [&](const Matrix&) { return static_gain(error); },
+      [&] { return norm_hinf(error); }, options, result);
   note_rounding(result);
   return result;
 }

@@ -206,7 +206,10 @@ RigidSplit rigid_split(const StateSpace& sys, const RigidSelection& selection) {
     for (Index s = 0; s < modes[k].size; ++s) states.push_back(modes[k].start + s);
   }
   split.rigid = states_of(sys, split.rigid_states, false);
-  split.oscillatory = states_of(sys, split.oscillatory_states, true);
+  // Without rigid modes the oscillatory part is sys itself, as initialized: no copy of its
+  // matrices into a second model (n² entries copied and checked again).
+  if (!split.rigid_states.empty())
+    split.oscillatory = states_of(sys, split.oscillatory_states, true);
   split.warnings = warnings_for(modes, chosen, selection.tol);
   return split;
 }

@@ -1,8 +1,10 @@
 // The modal H∞ search of norm_hinf against closed forms (one mode; well separated modes to their
 // interaction bound), an extended-precision frequency sweep of the issue-16 models (ω log-uniform
 // in 5 .. 5000 rad/s, ζ = 5e-5, 3 inputs, 1 output, seeded: 200, 800 and 2000 states), the same
-// error system with its reduced part in modal and in dense form, and the level-set fallback of
-// linf_norm on a similarity-transformed (non-modal) copy.
+// error system with its reduced part in modal and in dense form, its norm by norm_hinf_difference
+// (without forming it) against the formed one, and the level-set fallback of linf_norm on a
+// similarity-transformed (non-modal) copy.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -13,8 +15,11 @@
 #include <random>
 #include <vector>
 
+#include "quell/analysis/norm_hinf_difference.hpp"
 #include "quell/analysis/norms.hpp"
+#include "quell/base/error.hpp"
 #include "quell/linalg/linf_norm.hpp"
+#include "quell/lti/interconnect.hpp"
 #include "quell_test/modal_models.hpp"
 
 namespace quell {
@@ -200,6 +205,62 @@ TEST(ModalHinf, ErrorSystemWithDenseBlockMatchesModalForm) {
   // own tolerance.
   EXPECT_NEAR(norm.value / reference.value, 1.0, kCertificateTol);
   EXPECT_LE(norm.upper_bound, norm.value * (1 + kCertificateTol) * (1 + 1e-15));
+}
+
+// norm_hinf_difference(G, G_r) of a pair like the one above, with feedthroughs that differ (as a
+// matched-DC reduction's do). Oracle: norm_hinf of the difference formed by quell::parallel (the
+// same search on the n + r states of blkdiag(A, A_r): equal to rounding), and the long-double
+// sweep of the error system with G_r in modal form.
+TEST(ModalHinf, DifferenceMatchesFormedErrorSystem) {
+  const StateSpace base = issue_model(60, 4);
+  const StateSpace full(base.A(), base.B(), base.C(), (Matrix(1, 3) << 0.5, -1, 2).finished());
+  std::vector<std::pair<double, Index>> omega;
+  for (Index k = 0; k < 30; ++k) omega.emplace_back(-full.A()(2 * k + 1, 2 * k), k);
+  std::sort(omega.begin(), omega.end());
+  std::vector<Index> kept;
+  for (std::size_t i = 0; i < 3; ++i) {
+    kept.push_back(2 * omega[i].second);
+    kept.push_back(2 * omega[i].second + 1);
+  }
+  Matrix Ar = full.A()(kept, kept);
+  for (Index k = 0; k < 6; k += 2) Ar(k + 1, k) *= 1.004;
+  const StateSpace reduced_modal(Ar, full.B()(kept, Eigen::all), full.C()(Eigen::all, kept),
+                                 (Matrix(1, 3) << 0.25, 0, 1).finished());
+  const StateSpace reduced = testing::similarity_transformed(reduced_modal, 9);
+  Matrix A = Matrix::Zero(66, 66), B(66, 3), C(1, 66);
+  A.topLeftCorner(60, 60) = full.A();
+  A.bottomRightCorner(6, 6) = reduced_modal.A();
+  B << full.B(), reduced_modal.B();
+  C << full.C(), -reduced_modal.C();
+  const StateSpace modal_error(A, B, C, full.D() - reduced_modal.D());
+  const StateSpace negated(reduced.A(), reduced.B(), -reduced.C(), -reduced.D());
+  const HinfNorm difference = norm_hinf_difference(full, reduced);
+  const HinfNorm formed = norm_hinf(parallel(full, negated));
+  const SweepPeak sweep = sweep_peak(modal_error);
+  EXPECT_EQ(difference.method, HinfMethod::modal_grid);
+  EXPECT_NEAR(difference.value / formed.value, 1.0, kPeakRounding);
+  EXPECT_NEAR(difference.peak_frequency / formed.peak_frequency, 1.0, 1e-9);
+  EXPECT_LE(double(sweep.value), difference.upper_bound);
+  // The dense realization's rounding, as in ErrorSystemWithDenseBlockMatchesModalForm.
+  EXPECT_NEAR(difference.value / double(sweep.value), 1.0, kCertificateTol);
+  // A general (non-modal) G takes the formed difference: the same result as forming it.
+  const StateSpace general = testing::similarity_transformed(issue_model(8, 5), 3);
+  EXPECT_EQ(norm_hinf_difference(general, reduced).value,
+            norm_hinf(parallel(general, negated)).value);
+}
+
+// Oracle: the contract of norm_hinf_difference: each mismatch named.
+TEST(ModalHinf, DifferenceRejectsMismatchedModels) {
+  const StateSpace full = issue_model(20, 6);
+  EXPECT_THAT([&] { norm_hinf_difference(full, StateSpace::gain(Matrix::Zero(1, 2))); },
+              ::testing::ThrowsMessage<InvalidArgument>(::testing::HasSubstr(
+                  "sys has 1 outputs and 3 inputs, reduced 1 and 2: expected the same")));
+  EXPECT_THAT([&] { norm_hinf_difference(full, StateSpace::gain(Matrix::Zero(1, 3), 0.01)); },
+              ::testing::ThrowsMessage<InvalidArgument>(
+                  ::testing::HasSubstr("sys has Ts = 0, reduced Ts = 0.01")));
+  EXPECT_THAT([&] { norm_hinf_difference(full, full, 1.5); },
+              ::testing::ThrowsMessage<InvalidArgument>(
+                  ::testing::HasSubstr("tol must be in [0, 1), got 1.5")));
 }
 
 // Oracle: a second method. linf_norm's level-set fallback (what it returns where AB13DD fails;

@@ -11,8 +11,10 @@
 #include "dense_response.hpp"
 #include "matrix_compare.hpp"
 #include "quell/analysis/dcgain.hpp"
+#include "quell/analysis/norms.hpp"
 #include "quell/analysis/poles.hpp"
 #include "quell/base/error.hpp"
+#include "quell/lti/interconnect.hpp"
 #include "quell/reduction/modal_truncation.hpp"
 #include "quell/reduction/reduce.hpp"
 #include "quell_test/modal_models.hpp"
@@ -51,6 +53,25 @@ double printed_distance(const StateSpace& sys, const Matrix& A, const Matrix& B,
 
 ReductionOptions match_dc(Index order) {
   return {.method = ReductionMethod::match_dc, .order = order};
+}
+
+// A modal model without rigid modes reduced by matched DC (its D_r ≠ 0) to 10 states. Oracle:
+// norm_hinf of the error system formed by quell::parallel, the way reduce computed it before
+// norm_hinf_difference (the same modal search on blkdiag(A, A_r): equal to the rounding of G at
+// the peak, 1e-11 relative); the oscillatory part is the model itself.
+TEST(Reduce, HinfErrorIsTheNormOfTheFormedErrorSystem) {
+  const StateSpace sys = testing::random_modal_model(60, 5e-5, 5.0, 5000.0, 3, 1, 7);
+  const ReductionResult r =
+      reduce(sys, {.method = ReductionMethod::match_dc,
+                   .order = 10,
+                   .rigid = {.rule = RigidSelection::Rule::count, .count = 0}});
+  ASSERT_EQ(r.sys.nx(), 10);
+  EXPECT_EQ(r.split.oscillatory.A(), sys.A());
+  EXPECT_EQ(r.split.oscillatory.B(), sys.B());
+  EXPECT_EQ(r.split.oscillatory.C(), sys.C());
+  const StateSpace negated(r.sys.A(), r.sys.B(), -r.sys.C(), -r.sys.D());
+  const double formed = norm_hinf(parallel(sys, negated)).value;
+  EXPECT_NEAR(r.hinf_error.value() / formed, 1.0, 1e-11);
 }
 
 // Oracle: thesis Appendix K, A/B/C of the 4-state BMDC model as printed.

@@ -20,7 +20,16 @@ struct ModalTerm {
   double trace;              // a + d (size 2), a (size 1)
   double determinant;        // ad − bc (size 2), unused (0) for size 1
 
-  Complex denominator(Complex s) const;  // q(s)
+  // q(s); at s = jω its real and imaginary parts without complex rounding. Inline: the modal
+  // frequency response evaluates it for every block at every point.
+  Complex denominator(Complex s) const {
+    if (size == 1) return s - trace;
+    if (s.real() == 0.0) {
+      const double w = s.imag();
+      return {determinant - w * w, -trace * w};
+    }
+    return s * (s - trace) + determinant;
+  }
 };
 
 // Immutable after construction; every member is const and allocates only its result, so one
