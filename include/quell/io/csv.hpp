@@ -12,8 +12,8 @@
 namespace quell {
 
 // LF or CRLF line ends, trailing blank lines ignored, spaces around fields ignored, no quoting.
-// One pass over the memory-mapped file, the numbers parsed straight into the series' columns
-// (~30 ns a number).
+// One pass over the memory-mapped file (two threads for long files, each on its half of the
+// rows), the numbers parsed straight into the series' columns (~30 ns a number).
 // Throws FileError naming the file, line and column: "FILE: cannot open (reason)", "FILE: no
 // data rows" (empty file or header only), "FILE:1: first column must be 't', got 'x'",
 // "FILE:LINE: expected N fields, got M", "FILE:LINE: column 'y': '1.5x' is not a number" (or
@@ -22,9 +22,10 @@ namespace quell {
 // f for a table over frequency (tfestimate's), held in the series' t.
 TimeSeries read_csv(const std::filesystem::path& path, std::string_view first_column = "t");
 
-// Writes atomically, each number in its shortest exact form (std::to_chars: the fewest digits
-// that read back to the same double, so read_csv gives back the same doubles). The text is
-// formatted and written in chunks of rows (~40 ns a number).
+// Writes atomically, each number in its shortest exact form (the text of std::to_chars: the
+// fewest digits that read back to the same double, so read_csv gives back the same doubles). The
+// text is formatted and written in chunks of rows, by two threads for long series (~26 ns a
+// number).
 void write_csv(const std::filesystem::path& path, const TimeSeries& series);
 
 // A table of numbers with a header row (one name per column of `columns`), written atomically
