@@ -37,7 +37,10 @@ constexpr Index kParallelSamples = Index{1} << 16;
 // [Γ0 Γ1], n × 2m, with the adjacent columns u[k], u[k+1]); with more, one matrix product per block
 // of samples forms them. With few inputs that product's inner dimension is m, and Eigen's kernel
 // then spends its time zeroing, packing and re-reading the n × kBlock result: a 60-state,
-// 3-input first-order-hold lsim of 2·10⁵ samples took 641M instructions, 492M this way.
+// 3-input first-order-hold lsim of 2·10⁵ samples took 641M instructions, 492M this way. Even one
+// product [Γ0 Γ1]·[u[k]; u[k+1]] per block, written straight into the block's state columns (no
+// second pass), has inner dimension 2m = 6 there: quell sim of 10⁶ such samples took 5.24G
+// instructions against 4.90G in the steps, at the same CPU time (366 ms).
 constexpr Index kStepInputs = 8;
 
 void require_input(const StateSpace& sys, const Matrix& u, const Vector& t, const Vector& x0) {

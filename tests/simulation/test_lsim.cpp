@@ -11,6 +11,7 @@
 #include "matrix_compare.hpp"
 #include "quell/base/error.hpp"
 #include "quell/lti/c2d.hpp"
+#include "quell/lti/sampled_hold.hpp"
 #include "quell/simulation/time_response.hpp"
 
 namespace quell {
@@ -279,6 +280,75 @@ TEST(Lsim, ManyInputsAgreeWithTheSumOfTheirHalves) {
     const Matrix halves = lsim(first, u.leftCols(6), t, {.hold = hold}).y +
                           lsim(second, u.rightCols(6), t, {.hold = hold}).y;
     EXPECT_TRUE(matrices_near(y, halves, kSuperpositionTol));
+  }
+}
+
+// The recurrence x[k+1] = Φ x[k] + Γ0 u[k] + Γ1 u[k+1], y[k] = C x[k] + D u[k] one sample at a
+// time with the dense Φ (Γ1 empty for a zero-order hold).
+Matrix per_step_response(const StateSpace& sys, const SampledHold& hold, const Matrix& u,
+                         const Vector& x0) {
+  Matrix y(u.rows(), sys.ny());
+  Vector x = x0;
+  for (Eigen::Index k = 0; k < u.rows(); ++k) {
+    const Vector uk = u.row(k).transpose();
+    y.row(k) = (sys.C() * x + sys.D() * uk).transpose();
+    if (k + 1 == u.rows()) break;
+    Vector next = hold.Phi * x + hold.Gamma0 * uk;
+    if (hold.Gamma1.size() > 0) next += hold.Gamma1 * u.row(k + 1).transpose();
+    x = next;
+  }
+  return y;
+}
+
+// Oracle: the per-sample recurrence above. lsim forms the outputs of 1024 samples at a time as
+// matrix products, and the input terms too for more than 8 inputs (in each step for fewer); over
+// 2500 samples (block boundaries at 1024 and 2048) and 300 (shorter than one block), with an
+// initial state and feedthrough, its response is the recurrence's to rounding: with 3 and 12
+// inputs, a dense model (one 7×7 block of Φ) and a modal one (a real mode and 2×2 blocks) under
+// both holds, and a discrete model, propagated as given.
+TEST(Lsim, BlocksOfSamplesAgreeWithThePerSampleRecurrence) {
+  std::mt19937 rng(31);
+  std::normal_distribution<double> normal;
+  const auto normals = [&](Eigen::Index r, Eigen::Index c) {
+    return Matrix(Matrix::NullaryExpr(r, c, [&] { return normal(rng); }));
+  };
+  const Eigen::Index nd = 7, p = 2;
+  const double h = 2e-3;
+  constexpr double kRoundingTol = 1e-12;  // relative to the largest output
+  for (const Eigen::Index m : {3, 12}) {
+    const StateSpace dense(normals(nd, nd) - 4.0 * Matrix::Identity(nd, nd), normals(nd, m),
+                           normals(p, nd), normals(p, m));
+    const StateSpace oscillatory = random_modal(6, m, p, 4.0, 0.02, true, rng);
+    Matrix A = Matrix::Zero(13, 13), B(13, m), C(p, 13);
+    A.topLeftCorner(12, 12) = oscillatory.A();
+    A(12, 12) = -3.0;
+    B << oscillatory.B(), normals(1, m);
+    C << oscillatory.C(), normals(p, 1);
+    const StateSpace modal(A, B, C, normals(p, m));
+    const StateSpace discrete(sampled_hold(dense.A(), dense.B(), h, Discretization::zoh).Phi,
+                              dense.B(), dense.C(), dense.D(), h);
+    for (const Eigen::Index N : {2500, 300}) {
+      const Vector t = grid(N, h);
+      const Matrix u = normals(N, m);
+      for (const StateSpace* sys : {&dense, &modal, &discrete}) {
+        const Vector x0 = normals(sys->nx(), 1);
+        for (const InputHold hold : {InputHold::zoh, InputHold::foh}) {
+          SCOPED_TRACE(::testing::Message()
+                       << m << " inputs, " << N << " samples, " << sys->nx() << " states, "
+                       << (sys->is_discrete() ? "discrete" : "continuous")
+                       << (hold == InputHold::zoh ? ", zoh" : ", foh"));
+          const SampledHold recurrence =
+              sys->is_discrete() ? SampledHold{sys->A(), sys->B(), Matrix()}
+                                 : sampled_hold(sys->A(), sys->B(), h,
+                                                hold == InputHold::foh ? Discretization::foh
+                                                                       : Discretization::zoh);
+          const Matrix reference = per_step_response(*sys, recurrence, u, x0);
+          const Matrix y = lsim(*sys, u, t, {.hold = hold, .x0 = x0}).y;
+          const double scale = reference.cwiseAbs().maxCoeff();
+          EXPECT_TRUE(matrices_near(Matrix(y / scale), Matrix(reference / scale), kRoundingTol));
+        }
+      }
+    }
   }
 }
 
