@@ -40,7 +40,8 @@ constexpr Index kParallelSamples = Index{1} << 16;
 // 3-input first-order-hold lsim of 2·10⁵ samples took 641M instructions, 492M this way. Even one
 // product [Γ0 Γ1]·[u[k]; u[k+1]] per block, written straight into the block's state columns (no
 // second pass), has inner dimension 2m = 6 there: quell sim of 10⁶ such samples took 5.24G
-// instructions against 4.90G in the steps, at the same CPU time (366 ms).
+// instructions against 4.90G in the steps, at the same CPU time (366 ms); adding [Γ0 Γ1]'s
+// columns scaled by u in each step instead of this product took 5.29G.
 constexpr Index kStepInputs = 8;
 
 void require_input(const StateSpace& sys, const Matrix& u, const Vector& t, const Vector& x0) {
