@@ -499,9 +499,9 @@ void read_identify_handling(const YamlReader& r, const YAML::Node& n, RecordHand
 IdentifySpec read_identify(const YamlReader& r, const YAML::Node& n, const fs::path& base,
                            const StudySpec& c) {
   const std::vector<std::string> methods{"n4sid", "moesp", "vf", "era"};
-  const std::string method =
-      n["method"] ? one_of(r, n["method"], "identify.method", methods, "an identification method")
-                  : "n4sid";
+  const std::string method = n.IsMap() && n["method"] ? one_of(r, n["method"], "identify.method",
+                                                               methods, "an identification method")
+                                                      : "n4sid";
   IdentifySpec id{.method = IdentifySpec::Method(std::find(methods.begin(), methods.end(), method) -
                                                  methods.begin())};
   if (id.method == IdentifySpec::Method::vf) {

@@ -109,6 +109,24 @@ TEST(CaseReader, UnreadableCaseFile) {
               HasSubstr("/no/such/dir/case.yaml: cannot open the case file"));
 }
 
+// Oracle: the field of each section given as a scalar (7, on line 5 at column 1 + the key's
+// length + 2); yaml-cpp throws BadSubscript, not a quell error, when a scalar is subscripted
+// (the fuzz harness found `identify: 7`).
+TEST(CaseReader, AScalarWhereAMapIsExpectedNamesTheField) {
+  const std::string model =
+      "model:\n  source: cantilever_modes.csv\n  inputs: [u=rot_L6, "
+      "\"d=tip_disp:disturbance\"]\n  outputs: [y=tip_disp]\n";
+  const std::string file = cantilever_dir() + "/s.yaml";
+  for (const std::string section :
+       {"reduction", "excitation", "reference", "controller", "disturbance", "vibration",
+        "hardware", "identify", "uncertainty"})
+    EXPECT_THAT(file_error([&] { parse_case(model + section + ": 7\n", file); }),
+                HasSubstr(fmt::format("s.yaml:5:{}: {}: ", section.size() + 3, section)));
+  EXPECT_THAT(file_error([&] { parse_case("model: 7\n", file); }),
+              HasSubstr("s.yaml:1:8: model: "));
+  EXPECT_THAT(file_error([&] { parse_case("7\n", file); }), HasSubstr("s.yaml:1:1: case: "));
+}
+
 // Oracle: the places of the faults in the text, counted by hand (line 8 column 14: the name in
 // the list; line 12 column 12: the noise list).
 TEST(CaseReader, MeasuredOutputsAndTheirNoiseWeights) {

@@ -1,0 +1,5 @@
+model:
+  source: fivedof_modes.csv
+  inputs: ["d=dof1:disturbance", m2=dof6, m3=dof7]
+  outputs: [tip=dof3]
+reference: 7
