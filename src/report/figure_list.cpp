@@ -95,6 +95,24 @@ std::vector<Figure> figure_list(const study::StudyResult& r) {
                        "structured singular value of the loop over frequency: upper and lower "
                        "bounds (robust stability margin = 1 / peak)",
                        "robust"});
+  if (r.robust && r.robust->worst_case)
+    figures.push_back(
+        {"worst_case.svg",
+         fmt::format("{} → {} of the closed loop: nominal parameters, the worst parameters "
+                     "found (wcgain's lower bound) and wcgain's upper bound over the ranges",
+                     r.controller->input, r.controller->output),
+         "robust"});
+  if (r.robust && r.robust->performance_rms_histogram.counts.size() > 0) {
+    const study::StudyRobust& s = *r.robust;
+    figures.push_back(
+        {"rms_histogram.svg",
+         fmt::format("RMS of {} under the disturbance over the {} stable Monte-Carlo plants "
+                     "({} of {} unstable, left out)",
+                     r.controller->output, s.monte_carlo.stable_count,
+                     s.monte_carlo.stable.size() - std::size_t(s.monte_carlo.stable_count),
+                     s.monte_carlo.stable.size()),
+         "robust"});
+  }
   return figures;
 }
 

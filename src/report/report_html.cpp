@@ -416,9 +416,31 @@ std::string robust_section(const StudyResult& r) {
     }
     html += ".</p>\n";
   }
+  if (const auto& w = s.worst_case) {
+    std::vector<std::string> values;
+    for (std::size_t i = 0; i < w->worst.size(); ++i)
+      values.push_back(fmt::format("{} = {}", s.plant.parameters[i].name, number(w->worst[i])));
+    html += fmt::format(
+        "<p>Worst-case gain of {} → {}: {} at {} rad/s with {} (upper bound {}); nominal {} at "
+        "{} rad/s.</p>\n",
+        html_escape(r.controller->input), html_escape(r.controller->output), number(w->lower),
+        number(w->lower_frequency), joined(values), number(w->upper), number(w->nominal),
+        number(w->nominal_frequency));
+  }
   const MonteCarloResult& mc = s.monte_carlo;
-  return html + fmt::format("<p>Monte Carlo: {} of {} sampled plants stable ({}).</p>\n",
-                            mc.stable_count, mc.stable.size(), number(mc.stable_fraction()));
+  html += fmt::format("<p>Monte Carlo: {} of {} sampled plants stable ({})", mc.stable_count,
+                      mc.stable.size(), number(mc.stable_fraction()));
+  if (s.performance_rms_histogram.counts.size() > 0) {
+    const GainDistribution& d = s.performance_rms_distribution;
+    html += fmt::format(
+        "; RMS of {} under the disturbance over the stable ones: median {}, 95th "
+        "percentile {}, largest {}",
+        html_escape(r.controller->output), number(d.median), number(d.p95), number(d.max));
+  }
+  html += ".</p>\n";
+  for (const std::string& w : s.warnings)
+    html += fmt::format("<p class=\"warning\">{}</p>\n", html_escape(w));
+  return html;
 }
 
 std::string report_html(const StudyResult& r, const std::vector<Figure>& figures,

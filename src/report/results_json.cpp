@@ -164,10 +164,26 @@ json robust_json(const study::StudyRobust& s) {
                           json_number(st->critical_pole.imag())};
     r["axis_distance"] = json_number(st->axis_distance);
   }
+  if (const auto& w = s.worst_case)
+    r["worst_case"] = {{"gain", json_number(w->lower)},
+                       {"frequency", json_number(w->lower_frequency)},
+                       {"parameters", parameter_values(s.plant, w->worst)},
+                       {"upper", json_number(w->upper)},
+                       {"nominal", json_number(w->nominal)},
+                       {"nominal_frequency", json_number(w->nominal_frequency)}};
   const MonteCarloResult& mc = s.monte_carlo;
   r["monte_carlo"] = {{"samples", mc.stable.size()},
                       {"stable", mc.stable_count},
                       {"stable_fraction", json_number(mc.stable_fraction())}};
+  if (s.performance_rms_histogram.counts.size() > 0) {  // a stable sample with a finite RMS
+    const GainDistribution& d = s.performance_rms_distribution;
+    r["monte_carlo"]["performance_rms"] = {{"p50", json_number(d.median)},
+                                           {"p95", json_number(d.p95)},
+                                           {"max", json_number(d.max)},
+                                           {"min", json_number(d.min)},
+                                           {"mean", json_number(d.mean)}};
+  }
+  r["warnings"] = s.warnings;
   return r;
 }
 

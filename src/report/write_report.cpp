@@ -213,11 +213,44 @@ void identification_files(const StudyResult& r, const fs::path& dir) {
               dir / "identify_frf.csv", dir / "identify_frf.svg");
 }
 
-void robust_files(const study::StudyRobust& s, const fs::path& dir) {
-  if (!s.stability) return;
-  const MussvFrequencyResult& mu = s.stability->margin.mu;
-  line_figure(mu.frequency, {{"upper bound", mu.upper}, {"lower bound", mu.lower}},
-              {.x = "ω [rad/s]", .y = "μ", .log_x = true}, dir / "mu.csv", dir / "mu.svg");
+// The worst case against the nominal: σ̄ of the closed loop's disturbance → output channel.
+void worst_case_figure(const StudyResult& r, const WorstCaseGain& w, const fs::path& dir) {
+  const std::string &input = r.controller->input, &output = r.controller->output;
+  line_figure(
+      w.frequency,
+      {{"nominal", w.nominal_sigma}, {"worst case", w.worst_sigma}, {"upper bound", w.upper_sigma}},
+      {.x = "ω [rad/s]",
+       .y = fmt::format("closed loop |{} / {}| [{}/{}]", output, input,
+                        output_unit(r.model.specs, output), input_unit(r.model.specs, input)),
+       .log_x = true,
+       .log_y = true},
+      dir / "worst_case.csv", dir / "worst_case.svg");
+}
+
+// The histogram of the output's RMS over the stable Monte-Carlo plants, as bars.
+void rms_histogram_figure(const StudyResult& r, const study::Histogram& h, const fs::path& dir) {
+  const Eigen::Index bins = h.counts.size();
+  const Vector centres = 0.5 * (h.edges.head(bins) + h.edges.tail(bins));
+  line_figure(centres, {{"stable samples", h.counts}},
+              {.x = fmt::format("RMS of {} under the disturbance",
+                                output_label(r.model.specs, r.controller->output)),
+               .y = "samples",
+               .style = "boxes",
+               .settings = fmt::format("set style fill solid 0.6\nset boxwidth {:.17g} absolute\n",
+                                       h.edges(1) - h.edges(0))},
+              dir / "rms_histogram.csv", dir / "rms_histogram.svg");
+}
+
+void robust_files(const StudyResult& r, const fs::path& dir) {
+  const study::StudyRobust& s = *r.robust;
+  if (s.stability) {
+    const MussvFrequencyResult& mu = s.stability->margin.mu;
+    line_figure(mu.frequency, {{"upper bound", mu.upper}, {"lower bound", mu.lower}},
+                {.x = "ω [rad/s]", .y = "μ", .log_x = true}, dir / "mu.csv", dir / "mu.svg");
+  }
+  if (s.worst_case) worst_case_figure(r, *s.worst_case, dir);
+  if (s.performance_rms_histogram.counts.size() > 0)
+    rms_histogram_figure(r, s.performance_rms_histogram, dir);
 }
 
 }  // namespace
@@ -231,7 +264,7 @@ void write_report(const StudyResult& r, const fs::path& dir) {
   if (r.controller) controller_files(r, dir);
   if (r.vibration) vibration_files(r, dir);
   if (r.hardware) hardware_files(r, dir);
-  if (r.robust) robust_files(*r.robust, dir);
+  if (r.robust) robust_files(r, dir);
   write_text_atomically(dir / "results.json", results_json(r).dump(2) + "\n");
   write_text_atomically(dir / "report.html", report_html(r, figure_list(r), dir));
 }

@@ -20,7 +20,9 @@ namespace {
 
 constexpr double kPercentile = 0.95;
 
-GainDistribution distribution(std::vector<double> gains) {
+}  // namespace
+
+GainDistribution gain_distribution(std::vector<double> gains) {
   if (gains.empty()) return {};
   std::sort(gains.begin(), gains.end());
   const std::size_t n = gains.size();
@@ -33,8 +35,6 @@ GainDistribution distribution(std::vector<double> gains) {
           .max = gains.back(),
           .mean = std::accumulate(gains.begin(), gains.end(), 0.0) / double(n)};
 }
-
-}  // namespace
 
 double MonteCarloResult::stable_fraction() const {
   return stable.empty() ? 0.0 : double(stable_count) / double(stable.size());
@@ -79,8 +79,8 @@ MonteCarloResult monte_carlo(const UncertainModel& plant, const StateSpace& K,
     r.stable.push_back(stable);
     r.stable_count += stable ? 1 : 0;
   }
-  r.hinf_distribution = distribution(std::move(hinf));
-  r.h2_distribution = distribution(std::move(h2));
+  r.hinf_distribution = gain_distribution(std::move(hinf));
+  r.h2_distribution = gain_distribution(std::move(h2));
   return r;
 }
 

@@ -7,10 +7,13 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
+#include <vector>
 
 #include "quell/analysis/freqresp.hpp"
 #include "quell/analysis/poles.hpp"
 #include "quell/base/error.hpp"
+#include "quell/lti/interconnect.hpp"
 #include "quell/robust/upper_lft.hpp"
 #include "robust/negative_feedback_loop.hpp"
 
@@ -49,11 +52,15 @@ PhysicalRobustStability robstab(const UncertainModel& plant, const StateSpace& K
                                 const RobstabOptions& options) {
   const Eigen::Index R = plant.perturbation_size();
   const Eigen::Index ny = plant.P.ny() - R, nu = plant.P.nu() - R;
-  require(K.nu() == ny && K.ny() == nu,
+  require(K.nu() >= 1 && K.ny() >= 1 && K.nu() <= ny && K.ny() <= nu,
           "robstab: K has {} inputs and {} outputs, the plant {} outputs and {} inputs (expected "
-          "K: y -> u)",
+          "K: y -> u, at most as many and at least one of each)",
           K.nu(), K.ny(), ny, nu);
-  const StateSpace M = robust_detail::negative_feedback_loop(plant.P, K);
+  // Δ's channels of the loop: the plant's inputs and outputs that K leaves (a channel d → e)
+  // play no part in its stability.
+  std::vector<Eigen::Index> delta(static_cast<std::size_t>(R));
+  std::iota(delta.begin(), delta.end(), Eigen::Index(0));
+  const StateSpace M = subsystem(robust_detail::negative_feedback_loop(plant.P, K), delta, delta);
   PhysicalRobustStability result{.margin = robstab(M, plant.blocks(), options)};
   if (result.margin.Delta.size() == 0) return result;
   Eigen::Index at = 0;

@@ -17,6 +17,7 @@ quell_module(study
     identify_stage.cpp
     run_study.cpp
     robust_stage.cpp
+    histogram.cpp
   DEPENDS quell::hardware quell::modal quell::reduction quell::control quell::vibration
           quell::simulation quell::io quell::identification quell::robust
   PRIVATE quell::yaml)

@@ -4,6 +4,7 @@
 // of the same plant, controller (the run's controller.mat) and parameters, the plant written in
 // other coordinates x = V q (V = I with its first row the tip's modal row), where the payload is a
 // lumped mass on DOF 0 (φᵀV⁻¹ = e₀ᵀ) and mode 2's stiffness a spring from DOF 1 to ground.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <Eigen/LU>
@@ -16,6 +17,9 @@
 #include "one_line_errors.hpp"
 #include "quell/io/matrix_file.hpp"
 #include "quell/io/model_file.hpp"
+#include "quell/modal/modal_import.hpp"
+#include "quell/modal/second_order_model.hpp"
+#include "quell_test/spec_lists.hpp"
 #include "quell_test/thesis_models.hpp"
 
 namespace quell {
@@ -59,6 +63,61 @@ TEST_F(CliTest, RunUncertaintyMarginEqualsRobstabOfTheSamePlant) {
       r["peak_mu_upper_frequency"].get<double>() / s["peak_mu_upper_frequency"].get<double>(), 1.0,
       kSamePlant);
   EXPECT_EQ(r["monte_carlo"]["stable"], s["monte_carlo"]["stable"]);
+}
+
+// The cantilever's LQG design (examples/cantilever/case.yaml) under a tip mass 0–0.05 kg and mode
+// 2's stiffness ±10 %: the report's worst-case gain of u → tip (the disturbance enters with the
+// control) equals `quell wcgain` of the same plant in x = V q (V as above: the tip mass a lumped
+// mass on DOF 0, mode 2's stiffness a spring from DOF 1 to ground), the run's controller and the
+// same seed. Both search the same box from the same starts on the poles of similar realizations.
+TEST_F(CliTest, RunWorstCaseGainEqualsWcgainOfTheSamePlant) {
+  std::ifstream in(kSource + "/examples/cantilever/case.yaml");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string table = kSource + "/examples/cantilever/cantilever_modes.csv";
+  text.replace(text.find("cantilever_modes.csv"), std::string("cantilever_modes.csv").size(),
+               table);
+  file("case.yaml", text +
+                        "uncertainty:\n  parameters:\n    - {name: m, mass: y, range: [0, 0.05]}\n"
+                        "    - {name: k2, stiffness: 2, percent: 10}\n  samples: 20\n  seed: 7\n");
+  const CliResult run = quell("run case.yaml -o out");
+  ASSERT_EQ(run.status, 0) << run.err;
+  std::ifstream results(dir_ / "out" / "results.json");
+  const nlohmann::json r = nlohmann::json::parse(results)["robust"];
+  ASSERT_TRUE(r.contains("worst_case")) << r.dump();
+  const nlohmann::json& w = r["worst_case"];
+  std::cout << "cantilever: worst-case gain " << w["gain"] << " at " << w["frequency"]
+            << " rad/s, parameters " << w["parameters"] << ", nominal " << w["nominal"]
+            << "; tip RMS " << r["monte_carlo"]["performance_rms"] << "\n";
+  EXPECT_TRUE(fs::exists(dir_ / "out" / "worst_case.svg"));
+  EXPECT_TRUE(fs::exists(dir_ / "out" / "rms_histogram.svg"));
+
+  const SecondOrderSystem beam =
+      second_order_model(read_modal_table(table), testing::inputs({"u=rot_L6"}),
+                         testing::outputs({"y=tip_disp"}), ModalDamping::uniform(0.02));
+  Matrix V = Matrix::Identity(beam.n(), beam.n());
+  V.row(0) = beam.Cd.row(0);
+  const Matrix Vi = V.inverse();
+  write_matrices(dir_ / "beam.json", {{"M", Vi.transpose() * Matrix(beam.M) * Vi},
+                                      {"C", Vi.transpose() * Matrix(beam.C) * Vi},
+                                      {"K", Vi.transpose() * Matrix(beam.K) * Vi},
+                                      {"F", Vi.transpose() * beam.F.replicate(1, 2)},
+                                      {"Cd", beam.Cd.replicate(2, 1) * Vi}});
+  const StateSpace K = read_model((dir_ / "out" / "controller.mat").string());  // u = K y
+  write_model(StateSpace(K.A(), K.B(), -K.C(), -K.D()), dir_ / "K.mat");        // u = −K y
+  const nlohmann::json& k2 = r["parameters"][1];
+  const CliResult wcgain = quell(fmt::format(
+      "wcgain beam.json --controller K.mat --param mass,m,0,0,0.05,0 --param "
+      "spring,k2,{:.17g},{:.17g},{:.17g},1,-1 --seed 7 --json",
+      k2["nominal"].get<double>(), k2["lower"].get<double>(), k2["upper"].get<double>()));
+  ASSERT_EQ(wcgain.status, 0) << wcgain.err;
+  const nlohmann::json c = nlohmann::json::parse(wcgain.out);
+  EXPECT_NEAR(w["gain"].get<double>() / c["lower"].get<double>(), 1.0, kSamePlant);
+  EXPECT_NEAR(w["frequency"].get<double>() / c["lower_frequency"].get<double>(), 1.0, kSamePlant);
+  EXPECT_NEAR(w["upper"].get<double>() / c["upper"].get<double>(), 1.0, kSamePlant);
+  EXPECT_NEAR(w["nominal"].get<double>() / c["nominal"].get<double>(), 1.0, kSamePlant);
+  EXPECT_NEAR(w["parameters"]["m"].get<double>(), c["worst"]["m"].get<double>(), kSamePlant * 0.05);
+  EXPECT_NEAR(w["parameters"]["k2"].get<double>() / c["worst"]["k2"].get<double>(), 1.0,
+              kSamePlant);
 }
 
 // Bad input: an empty range (read with the case: one line), a mode the model does not have and a

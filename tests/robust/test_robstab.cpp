@@ -46,6 +46,31 @@ TEST(Robstab, PositivePositionFeedbackMarginIsTheSeriesSpringClosedForm) {
   }
 }
 
+// Oracle: K on the last output and input only (y → u of the chain with a channel d → e beside
+// it) is the zero-padded K on every output and input [e; y] → [d; u]: the loops are the same, so
+// the margins, the destabilizing value and the critical frequency agree (to rounding).
+TEST(Robstab, ControllerOnASubsetEqualsTheZeroPaddedController) {
+  const UncertainParameter k0 = uncertain_range("k0", 100.0, 50.0, 150.0);
+  const UncertainModel plant = uncertain_second_order(
+      testing::series_spring_chain_with_channel(k0.nominal), {spring(k0, 0, -1, 3)});
+  // Positive position feedback through a lag, u = 20·50/(s + 50) y (u = −K y).
+  const StateSpace K(Matrix::Constant(1, 1, -50.0), Matrix::Constant(1, 1, 1.0),
+                     Matrix::Constant(1, 1, -kGain * 50.0), Matrix::Zero(1, 1));
+  Matrix B = Matrix::Zero(1, 2), C = Matrix::Zero(2, 1);
+  B(0, 1) = K.B()(0, 0);
+  C(1, 0) = K.C()(0, 0);
+  const StateSpace padded(K.A(), B, C, Matrix::Zero(2, 2));  // [e; y] → [d; u]
+  const PhysicalRobustStability subset = robstab(plant, K), full = robstab(plant, padded);
+  EXPECT_NEAR(subset.margin.lower, full.margin.lower, 1e-12 * full.margin.lower);
+  EXPECT_NEAR(subset.margin.upper, full.margin.upper, 1e-12 * full.margin.upper);
+  EXPECT_EQ(subset.margin.critical_frequency, full.margin.critical_frequency);
+  ASSERT_EQ(subset.destabilizing.size(), 1u);
+  ASSERT_EQ(full.destabilizing.size(), 1u);
+  EXPECT_NEAR(subset.destabilizing[0], full.destabilizing[0], 1e-12 * k0.nominal);
+  // The plant at that value, closed with K on the subset, has its pole on the axis.
+  EXPECT_LE(subset.axis_distance, kOnAxis);
+}
+
 TEST(Robstab, BadInputIsOneClearMessage) {
   const UncertainModel plant =
       uncertain_second_order(testing::series_spring_chain(100.0),
@@ -53,7 +78,7 @@ TEST(Robstab, BadInputIsOneClearMessage) {
   EXPECT_EQ(testing::thrown_message<InvalidArgument>(
                 [&] { robstab(plant, StateSpace::gain(Matrix::Zero(2, 1))); }),
             "robstab: K has 1 inputs and 2 outputs, the plant 1 outputs and 1 inputs (expected "
-            "K: y -> u)");
+            "K: y -> u, at most as many and at least one of each)");
   // Gain 1000 > the series stiffness 46: the loop at the centres is already unstable.
   EXPECT_EQ(testing::thrown_message<InvalidArgument>(
                 [&] { robstab(plant, StateSpace::gain(Matrix::Constant(1, 1, -1000.0))); }),

@@ -43,17 +43,6 @@ UncertainModel uncertain_arm(Index modes) {
       modes, {"e=tip_disp", "tip=tip_disp", "theta1=hinge_rot", "theta2=middle_rot"}));
 }
 
-// The same without d and e: the loop robstab takes (K uses every input and output).
-UncertainModel control_channels(const UncertainModel& arm) {
-  const Index R = arm.perturbation_size();
-  std::vector<Index> out, in;
-  for (Index i = 0; i < R; ++i) out.push_back(i), in.push_back(i);
-  for (Index i = R + 1; i < arm.P.ny(); ++i) out.push_back(i);
-  for (Index i = R + 1; i < arm.P.nu(); ++i) in.push_back(i);
-  return {
-      .P = subsystem(arm.P, out, in), .parameters = arm.parameters, .repetitions = arm.repetitions};
-}
-
 // u = K y (hinfsyn's sign) as robstab's and monte_carlo's u = −K y.
 StateSpace negated(const StateSpace& K) { return StateSpace(K.A(), K.B(), -K.C(), -K.D()); }
 
@@ -115,9 +104,9 @@ TEST(TwoLinkMuDesign, HoldsOnTheFullPlantWhereTheNominalDesignFails) {
   const StateSpace& K = r.K;
 
   // Robust stability over the whole ranges on the design model: margin ≥ 1.
-  const PhysicalRobustStability design =
-      robstab(control_channels(uncertain_arm(kDesignModes)), negated(K));
-  const PhysicalRobustStability full = robstab(control_channels(uncertain_arm(kModes)), negated(K));
+  // K on the last outputs and inputs [θ; τ]: robstab leaves the channel d → e aside.
+  const PhysicalRobustStability design = robstab(uncertain_arm(kDesignModes), negated(K));
+  const PhysicalRobustStability full = robstab(uncertain_arm(kModes), negated(K));
   std::cout << "mu design robust stability margin: design model [" << design.margin.lower << ", "
             << design.margin.upper << "], full plant [" << full.margin.lower << ", "
             << full.margin.upper << "]\n";

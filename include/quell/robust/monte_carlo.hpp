@@ -29,6 +29,10 @@ struct GainDistribution {
   double min = 0.0, median = 0.0, p95 = 0.0, max = 0.0, mean = 0.0;
 };
 
+// The order statistics of any values (the gains of the stable samples, or another quantity per
+// sample, as the study's tip RMS): all 0 for none.
+GainDistribution gain_distribution(std::vector<double> gains);
+
 struct MonteCarloResult {
   std::vector<std::vector<double>> values;  // per sample the parameter values (physical units)
   std::vector<bool> stable;                 // per sample: the loop is stable

@@ -46,9 +46,12 @@ struct PhysicalRobustStability {
 };
 
 // The margin of the plant's family under the controller K (y → u, negative feedback u = −K y),
-// with the worst parameter values in physical units and the verification by poles. The ranges
-// scale about their centres: a margin k means stability for every pᵢ in cᵢ ± k·hᵢ. Throws
-// InvalidArgument if K does not fit the plant or the loop at the centres is unstable.
+// with the worst parameter values in physical units and the verification by poles. K maps the
+// last K.nu() outputs to the last K.ny() inputs (as monte_carlo and wcgain): a controller that
+// uses a subset of the measurements and commands, the same as K padded with zeros to every
+// input and output; the signals it leaves (a channel d → e) play no part. The ranges scale about
+// their centres: a margin k means stability for every pᵢ in cᵢ ± k·hᵢ. Throws InvalidArgument if
+// K has no input or output, more than the plant, or the loop at the centres is unstable.
 PhysicalRobustStability robstab(const UncertainModel& plant, const StateSpace& K,
                                 const RobstabOptions& options = {});
 
