@@ -4,7 +4,8 @@
 # the tip's DOF, φ_tip φ_tipᵀ in the modal coordinates) and the hinge-2 stiffness, mode 2's
 # ω₂² = 1 (rad/s)² ± 50 % (the nearly free hinge of the table's rigid basis), as
 # tests/robust/test_two_link_robust.cpp. The report's "robust" section: the robust stability
-# margin with the destabilizing payload and stiffness, μ over frequency, the Monte-Carlo check.
+# margin with the destabilizing payload and stiffness, μ over frequency, the worst-case gain of
+# d → tip against the nominal, the Monte-Carlo check (and the tip RMS of its stable plants).
 title: Two-link two-joint manipulator, joint-angle H∞ design under payload and hinge stiffness
 model:
   source: twolink_modes.csv
