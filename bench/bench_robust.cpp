@@ -101,14 +101,15 @@ BENCHMARK(BM_WcgainChain)->Arg(3)->Arg(10)->Unit(benchmark::kMillisecond);
 // The 2L2JM design model (4 modes, 8 states) of quell_test/two_link_uncertain.hpp, D scales of
 // order 4 fitted on 0.1–1e4 rad/s (P's default_frequencies, from 1e-3 rad/s, left only constant
 // scales; musyn's own default grid, musyn_frequencies, does not: docs/robust.md).
-// musyn of a 2L2JM plant with the test's blocks, 3 measurements and 2 controls, D scales of order
-// 4 on 0.1–1e4 rad/s; its history and stop reason as counters and label.
-quell::MusynResult musyn_two_link(benchmark::State& state, const quell::StateSpace& P) {
+// musyn of a 2L2JM plant with the test's blocks, 3 measurements and 2 controls, D scales of
+// `order` on 0.1–1e4 rad/s; its history and stop reason as counters and label.
+quell::MusynResult musyn_two_link(benchmark::State& state, const quell::StateSpace& P, int order) {
   const BlockStructure blocks = quell::parse_block_structure(quell::testing::kTwoLinkBlocks);
   std::optional<quell::MusynResult> r;
   for (auto _ : state) {
-    r.emplace(quell::musyn(
-        P, blocks, 3, 2, {.frequencies = quell::logspace_frequencies(0.1, 1e4, 100), .order = 4}));
+    r.emplace(
+        quell::musyn(P, blocks, 3, 2,
+                     {.frequencies = quell::logspace_frequencies(0.1, 1e4, 100), .order = order}));
     benchmark::DoNotOptimize(std::as_const(r->peak_mu));  // the const overload: reads only
   }
   state.counters["iterations"] = double(r->history.size());
@@ -119,16 +120,17 @@ quell::MusynResult musyn_two_link(benchmark::State& state, const quell::StateSpa
 }
 
 void BM_MusynTwoLink(benchmark::State& state) {
-  const quell::MusynResult r = musyn_two_link(state, quell::testing::two_link_performance_plant(4));
+  const quell::MusynResult r =
+      musyn_two_link(state, quell::testing::two_link_performance_plant(4), 4);
   state.counters["mu_last"] = r.history.back().peak_mu;
   state.counters["gamma_first"] = r.history.front().gamma;
 }
 BENCHMARK(BM_MusynTwoLink)->Unit(benchmark::kSecond)->Iterations(1);
 
 // The μ design of docs/robust.md: the 8-mode (16-state) design model with today's roll-off Wu
-// on the torques (two_link_roll_off_plant), D scales of order 4 on 0.1–1e4 rad/s (as the test).
+// on the torques (two_link_roll_off_plant), D scales of order 2 on 0.1–1e4 rad/s (as the test).
 void BM_MusynTwoLinkRollOff(benchmark::State& state) {
-  const quell::MusynResult r = musyn_two_link(state, quell::testing::two_link_roll_off_plant(8));
+  const quell::MusynResult r = musyn_two_link(state, quell::testing::two_link_roll_off_plant(8), 2);
   state.counters["controller_states"] = double(r.K.nx());
 }
 BENCHMARK(BM_MusynTwoLinkRollOff)->Unit(benchmark::kSecond)->Iterations(1);

@@ -28,6 +28,11 @@ constexpr double kBoundaryTolerance = 1e-10;
 // σ_min / σ_max ≤ 1e-10: an exactly uncontrollable mode gives ~1e-16, a mode reachable through
 // an input of relative size 1e-10 or less is not stabilizable in any useful sense.
 constexpr double kRankTolerance = 1e-10;
+// require_stabilizable divides each row of [Ã − λI, B̃] by the size of its terms, but by no less
+// than 1e-4 times the largest row's: rounding of relative size eps ≈ 2.2e-16 in a row (λ's error
+// included) then grows to 2.2e-12 at most, 45 times below kRankTolerance, so a row that the shift
+// cancels to rounding (an uncontrollable decoupled state) still counts as zero.
+constexpr double kRowFloor = 1e-4;
 // Eigenvalues closer than this (relative to max(1, |λ|)) are one PBH test: the test is a property
 // of λ, not of its multiplicity (a rigid mode's double eigenvalue at 0 comes out as two values
 // ~1e-8 apart), and the rank of [A − λ̄I, B] is that of [A − λI, B] for a real pair.
@@ -102,6 +107,43 @@ RankDefect pbh_defect(const Matrix& A, const Matrix& other, Complex lambda, doub
   if (lambda.imag() == 0.0)
     return rank_defect(pbh_matrix(A, other, lambda.real(), a_scale, other_scale, left), left);
   return rank_defect(pbh_matrix(A, other, lambda, a_scale, other_scale, left), left);
+}
+
+// The row scales of the PBH matrix [A − λI, B]: row i's size ‖[A_i, B_i]‖ + |λ|, the size of its
+// terms rather than of their difference, floored at kRowFloor times the largest. A row scaling
+// keeps the rank, and it removes the scale of each state that balancing A cannot fix: A's blocks
+// that do not feed each other (the modes of a modal model, a weight driven by u that does not feed
+// back) keep a free scale each, which only B's rows then show, and a block whose B rows are large
+// (makeweight's B = [3000; 67082]) would otherwise make a mode of another block look unreachable.
+Vector pbh_row_scales(const Matrix& A, const Matrix& B, Complex lambda) {
+  const Eigen::Index n = A.rows();
+  Vector scales(n);
+  for (Eigen::Index i = 0; i < n; ++i)
+    scales(i) = std::hypot(A.row(i).norm(), B.row(i).norm()) + std::abs(lambda);
+  const double floor = kRowFloor * scales.maxCoeff();
+  return scales.cwiseMax(floor > 0.0 ? floor : 1.0);
+}
+
+// The PBH test of (A, B) at λ with the rows of [A − λI, B] divided by pbh_row_scales; the vector of
+// a defect is w of wᴴ[A − λI, B] = 0 (the row scaling undone).
+RankDefect row_scaled_pbh_defect(const Matrix& A, const Matrix& B, Complex lambda) {
+  const Vector scales = pbh_row_scales(A, B, lambda);
+  const Matrix A_rows = scales.cwiseInverse().asDiagonal() * A;
+  const Matrix B_rows = scales.cwiseInverse().asDiagonal() * B;
+  // (A − λI)/s row-wise is A/s − λ diag(1/s): pbh_matrix shifts by a scalar, so shift here.
+  const auto scaled = [&](auto shift) {
+    using Scalar = decltype(shift);
+    using M = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
+    M pbh(A.rows(), A.cols() + B.cols());
+    pbh << A_rows.cast<Scalar>(), B_rows.cast<Scalar>();
+    pbh.leftCols(A.cols()).diagonal() -= shift * scales.cwiseInverse().cast<Scalar>();
+    return pbh;
+  };
+  const RankDefect defect = lambda.imag() == 0.0 ? rank_defect(scaled(lambda.real()), /*left=*/true)
+                                                 : rank_defect(scaled(lambda), /*left=*/true);
+  if (defect.vector.size() == 0) return defect;
+  const ComplexVector w = scales.cwiseInverse().cast<Complex>().asDiagonal() * defect.vector;
+  return {defect.ratio, w};
 }
 
 // The eigenvalues of A that `keep` selects, one of each conjugate pair (Im λ ≥ 0) and one of
@@ -198,7 +240,14 @@ void require_stabilizable(const ProblemWords& words, Time time, const Matrix& A,
     return boundary_margin(lambda, time) >= -kBoundaryTolerance;
   };
   for (const Complex& lambda : distinct_eigenvalues(bal.A, words.routine, outside)) {
-    const RankDefect defect = pbh_defect(bal.A, Bb, lambda, a_scale, b_scale, /*left=*/true);
+    // Two diagonal scalings of the same matrix (the rank is that of [A − λI, B] in both, and
+    // neither amplifies rounding beyond kRankTolerance): the blocks normalized as a whole, and
+    // the rows. A mode is unreachable only when both find the matrix rank deficient: the rows
+    // remove the states' scales (a weight's large B), the blocks keep a row that holds only
+    // small entries of B (a barely measured rigid mode) against the floor of the rows.
+    if (pbh_defect(bal.A, Bb, lambda, a_scale, b_scale, /*left=*/true).ratio > kRankTolerance)
+      continue;
+    const RankDefect defect = row_scaled_pbh_defect(bal.A, Bb, lambda);
     if (defect.ratio > kRankTolerance) continue;
     // w̃ᴴ[Ã − λI, B̃] = 0 means wᴴ[A − λI, B] = 0 for w = D⁻¹ w̃.
     const ComplexVector w = bal.d.cwiseInverse().cast<Complex>().asDiagonal() * defect.vector;

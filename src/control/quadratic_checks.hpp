@@ -45,8 +45,9 @@ void require_semidefinite_cost(const ProblemWords& words, const Matrix& Q, const
 // PBH test at each eigenvalue λ of A on or outside the stability boundary: throws
 // InvalidArgument "(A, B) is not stabilizable: the mode at ... is not stabilizable from the
 // inputs (...)" naming λ, its frequency and the state where the PBH null vector is largest
-// (`state_names`, n of them) when σ_min[A − λI, B] ≤ kRankTolerance (both blocks normalized, on the
-// balanced A).
+// (`state_names`, n of them) when σ_min/σ_max of [A − λI, B] ≤ kRankTolerance, on the balanced A
+// with each row divided by the size of its terms: the verdict does not depend on a diagonal
+// scaling of the states (tests/control/test_pbh_scaling.cpp).
 void require_stabilizable(const ProblemWords& words, Time time, const Matrix& A, const Matrix& B,
                           const std::vector<std::string>& state_names, double Ts);
 

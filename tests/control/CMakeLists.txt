@@ -13,6 +13,7 @@ quell_test(test_control
     test_two_link_hinf.cpp
     test_five_dof_hinf.cpp
     test_place.cpp
+    test_pbh_scaling.cpp
   DEPENDS quell::control quell::modal quell::reduction quell::simulation
           quell_test_support)
 # quell::noisy_plant on its own (issue 17), a small binary beside test_control.

@@ -10,4 +10,5 @@ quell_test(test_robust
     test_monte_carlo.cpp
     test_two_link_robust.cpp
     test_two_link_mu_design.cpp
+    test_roll_off_plant_pbh.cpp
   DEPENDS quell::robust quell::signal quell_test_support)

@@ -94,8 +94,10 @@ std::vector<double> worst_sample(const MonteCarloResult& mc) {
 TEST(TwoLinkMuDesign, HoldsOnTheFullPlantWhereTheNominalDesignFails) {
   const StateSpace P = testing::two_link_roll_off_plant(kDesignModes);
   const BlockStructure blocks = parse_block_structure(testing::kTwoLinkBlocks);
+  // Scales of order 2 (measured on the same grid: order 3 gives a 32-state controller, margin
+  // 1.36, tip −31.8 dB; order 4's iteration 1 leaves the design model's centre unstable).
   const MusynResult r =
-      musyn(P, blocks, 3, 2, {.frequencies = logspace_frequencies(0.1, 1e4, 100), .order = 4});
+      musyn(P, blocks, 3, 2, {.frequencies = logspace_frequencies(0.1, 1e4, 100), .order = 2});
   for (const MusynIteration& it : r.history)
     std::cout << "2L2JM roll-off D-K: gamma " << it.gamma << ", peak mu " << it.peak_mu << " at "
               << it.peak_frequency << " rad/s, " << it.controller_states << " states\n";

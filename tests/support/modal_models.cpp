@@ -61,6 +61,14 @@ StateSpace similarity_transformed(const StateSpace& sys, unsigned seed) {
   return StateSpace(lu.solve(sys.A() * T), lu.solve(sys.B()), sys.C() * T, sys.D(), sys.Ts());
 }
 
+StateSpace states_scaled(const StateSpace& sys, double lo, double hi) {
+  const Vector t =
+      Vector::LinSpaced(sys.nx(), lo, hi).unaryExpr([](double e) { return std::pow(10.0, e); });
+  return StateSpace(t.cwiseInverse().asDiagonal() * sys.A() * t.asDiagonal(),
+                    t.cwiseInverse().asDiagonal() * sys.B(), sys.C() * t.asDiagonal(), sys.D(),
+                    sys.Ts());
+}
+
 StateSpace thesis_like_model(Eigen::Index states, Eigen::Index inputs, Eigen::Index outputs) {
   const Eigen::Index modes = states / 2;
   std::mt19937 generator(kThesisLikeSeed);

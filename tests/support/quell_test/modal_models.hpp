@@ -23,6 +23,10 @@ StateSpace random_modal_model(Eigen::Index modes, double zeta, double wmin, doub
 // sys (same transfer matrix up to rounding).
 StateSpace similarity_transformed(const StateSpace& sys, unsigned seed);
 
+// x = T x̃ with T = diag(10^lo … 10^hi) (exponents evenly spaced over the states): the same
+// system, (T⁻¹AT, T⁻¹B, CT, D), with its states' scales spread by 10^(hi − lo).
+StateSpace states_scaled(const StateSpace& sys, double lo, double hi);
+
 // The benchmarks' thesis-like model: states/2 modes (states even, ≥ 4), ζ = 5e-5,
 // ω_k = 50·1000^(k/(modes−1)) rad/s (50 .. 5e4); inputs on the velocity states only, outputs on
 // the positions only, entries N(0, 1) drawn mode by mode (seed 42).

@@ -39,21 +39,20 @@ inline StateSpace two_link_performance_plant(Eigen::Index modes) {
        .disturbance_scale = 10.0});
 }
 
-// A SISO weight with its states scaled so that each entry of B is ±1 (the same transfer function):
-// makeweight's realization of the roll-off Wu has B = [3000; 67082], and hinfsyn's PBH test of the
-// rigid mode is relative to ‖B₂‖, which that column then dominates (measured: σ ratio 1.3e-11,
-// below its 1e-10, on the 8-mode plant; the torque columns of B₂ are ~3).
+// A SISO weight with its states scaled so that each entry of B is ±1 (the same transfer function).
+// makeweight's realization of the roll-off Wu has B = [3000; 67082]: hinfsyn's PBH test accepts it
+// (tests/robust/test_roll_off_plant_pbh.cpp), but hinfsyn's γ on it is 1.9 % higher (24.93 against
+// 24.47 on the 8-mode plant) and the D–K iterations that follow differ (order-2 scales: the
+// nominal full plant unstable, Monte Carlo 199/200), so the μ design keeps this realization.
 inline StateSpace unit_input_realization(const StateSpace& W) {
   const Vector t = W.B().col(0).cwiseAbs().cwiseInverse();  // x' = diag(t) x
   return StateSpace(t.asDiagonal() * W.A() * t.cwiseInverse().asDiagonal(), t.asDiagonal() * W.B(),
                     W.C() * t.cwiseInverse().asDiagonal(), W.D());
 }
 
-// The same with the roll-off weight of today's mixed-sensitivity designs (docs/hinf-designs.md)
-// on each torque, Wu = makeweight(0.05, 300 rad/s, 500, order 2), and the tip weighted 250 /m:
-// Δp [d̃; n] ← [250·tip; Wu τ]. Its D–K design is the μ design of docs/robust.md.
-inline StateSpace two_link_roll_off_plant(Eigen::Index modes) {
-  const StateSpace Wu = unit_input_realization(makeweight_geometric_mean(0.05, 300.0, 500.0, 2));
+// The same with a roll-off weight Wu on each torque and the tip weighted 250 /m:
+// Δp [d̃; n] ← [250·tip; Wu τ].
+inline StateSpace two_link_roll_off_plant(Eigen::Index modes, const StateSpace& Wu) {
   return robust_performance_plant(
       uncertain_two_link(two_link_second_order(
           modes, {"e=tip_disp", "tip=tip_disp", "theta1=hinge_rot", "theta2=middle_rot"})),
@@ -62,6 +61,14 @@ inline StateSpace two_link_roll_off_plant(Eigen::Index modes) {
        .Wu = diagonal_weight({Wu, Wu}),
        .Wn = diagonal_gain((Vector(3) << 1e-5, 1e-4, 1e-4).finished()),
        .disturbance_scale = 10.0});
+}
+
+// With the weight of today's mixed-sensitivity designs (docs/hinf-designs.md), Wu =
+// makeweight(0.05, 300 rad/s, 500, order 2) in unit_input_realization. Its D–K design is the μ
+// design of docs/robust.md.
+inline StateSpace two_link_roll_off_plant(Eigen::Index modes) {
+  return two_link_roll_off_plant(
+      modes, unit_input_realization(makeweight_geometric_mean(0.05, 300.0, 500.0, 2)));
 }
 
 }  // namespace quell::testing
