@@ -43,17 +43,6 @@ UncertainModel uncertain_arm(Index modes) {
       modes, {"e=tip_disp", "tip=tip_disp", "theta1=hinge_rot", "theta2=middle_rot"}));
 }
 
-// The same without d and e: the loop robstab takes (K uses every input and output).
-UncertainModel control_channels(const UncertainModel& arm) {
-  const Index R = arm.perturbation_size();
-  std::vector<Index> out, in;
-  for (Index i = 0; i < R; ++i) out.push_back(i), in.push_back(i);
-  for (Index i = R + 1; i < arm.P.ny(); ++i) out.push_back(i);
-  for (Index i = R + 1; i < arm.P.nu(); ++i) in.push_back(i);
-  return {
-      .P = subsystem(arm.P, out, in), .parameters = arm.parameters, .repetitions = arm.repetitions};
-}
-
 // u = K y (hinfsyn's sign) as robstab's and monte_carlo's u = −K y.
 StateSpace negated(const StateSpace& K) { return StateSpace(K.A(), K.B(), -K.C(), -K.D()); }
 
@@ -105,8 +94,10 @@ std::vector<double> worst_sample(const MonteCarloResult& mc) {
 TEST(TwoLinkMuDesign, HoldsOnTheFullPlantWhereTheNominalDesignFails) {
   const StateSpace P = testing::two_link_roll_off_plant(kDesignModes);
   const BlockStructure blocks = parse_block_structure(testing::kTwoLinkBlocks);
+  // Scales of order 2 (measured on the same grid: order 3 gives a 32-state controller, margin
+  // 1.36, tip −31.8 dB; order 4's iteration 1 leaves the design model's centre unstable).
   const MusynResult r =
-      musyn(P, blocks, 3, 2, {.frequencies = logspace_frequencies(0.1, 1e4, 100), .order = 4});
+      musyn(P, blocks, 3, 2, {.frequencies = logspace_frequencies(0.1, 1e4, 100), .order = 2});
   for (const MusynIteration& it : r.history)
     std::cout << "2L2JM roll-off D-K: gamma " << it.gamma << ", peak mu " << it.peak_mu << " at "
               << it.peak_frequency << " rad/s, " << it.controller_states << " states\n";
@@ -115,9 +106,9 @@ TEST(TwoLinkMuDesign, HoldsOnTheFullPlantWhereTheNominalDesignFails) {
   const StateSpace& K = r.K;
 
   // Robust stability over the whole ranges on the design model: margin ≥ 1.
-  const PhysicalRobustStability design =
-      robstab(control_channels(uncertain_arm(kDesignModes)), negated(K));
-  const PhysicalRobustStability full = robstab(control_channels(uncertain_arm(kModes)), negated(K));
+  // K on the last outputs and inputs [θ; τ]: robstab leaves the channel d → e aside.
+  const PhysicalRobustStability design = robstab(uncertain_arm(kDesignModes), negated(K));
+  const PhysicalRobustStability full = robstab(uncertain_arm(kModes), negated(K));
   std::cout << "mu design robust stability margin: design model [" << design.margin.lower << ", "
             << design.margin.upper << "], full plant [" << full.margin.lower << ", "
             << full.margin.upper << "]\n";
