@@ -21,6 +21,7 @@ quell_bench(bench_codegen SOURCES bench_codegen.cpp DEPENDS quell::codegen)
 quell_bench(bench_toolbox SOURCES bench_toolbox.cpp DEPENDS quell::control)
 quell_bench(bench_robust SOURCES bench_robust.cpp DEPENDS quell::robust quell_test_support)
 quell_bench(bench_study SOURCES bench_study.cpp DEPENDS quell::study quell_test_support)
+quell_bench(bench_robust_five_dof SOURCES bench_robust_five_dof.cpp DEPENDS quell::robust quell_test_support)
 
 # The quell side of bench/compare_octave.sh.
 add_executable(compare_octave compare_octave.cpp)

@@ -18,4 +18,5 @@ quell_module(robust
     musyn_frequencies.cpp
     monte_carlo.cpp
     affine_parameter_text.cpp
+    delay_cover.cpp
   DEPENDS quell::analysis quell::control)

@@ -1,9 +1,9 @@
-// The exact LFT of a second-order model whose mass or stiffness matrix depends affinely on real
-// parameters (Zhou, Doyle & Glover, "Robust and Optimal Control", 1996, §10.2): with
+// The exact LFT of a second-order model whose mass, damping or stiffness matrix depends affinely
+// on real parameters (Zhou, Doyle & Glover, "Robust and Optimal Control", 1996, §10.2): with
 // Eᵢ = Uᵢ Wᵢᵀ (the eigen-decomposition of the symmetric pattern, rᵢ = its rank) and pᵢ = cᵢ + δᵢhᵢ,
-//   M_c q̈ + C q̇ + K_c q = F u − Σ Uᵢ wᵢ,  wᵢ = δᵢ zᵢ,
-//   zᵢ = hᵢ Wᵢᵀ q (stiffness) or hᵢ Wᵢᵀ q̈ (mass),
-// so closing w = Δ z gives (M_c + Σ δᵢhᵢEᵢ) q̈ + C q̇ + (K_c + …) q = F u exactly.
+//   M_c q̈ + C_c q̇ + K_c q = F u − Σ Uᵢ wᵢ,  wᵢ = δᵢ zᵢ,
+//   zᵢ = hᵢ Wᵢᵀ q (stiffness), hᵢ Wᵢᵀ q̇ (damping) or hᵢ Wᵢᵀ q̈ (mass),
+// so closing w = Δ z gives (M_c + Σ δᵢhᵢEᵢ) q̈ + (C_c + …) q̇ + (K_c + …) q = F u exactly.
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 #include <algorithm>
@@ -88,7 +88,10 @@ UncertainModel uncertain_second_order(const SecondOrderSystem& system,
           "uncertain_second_order: base-motion outputs are not supported (expected zero "
           "base_displacement, base_velocity, base_acceleration)");
   const Eigen::Index n = system.n(), m = system.nu(), p = system.ny();
-  Matrix M = Matrix(system.M), K = Matrix(system.K);
+  Matrix M = Matrix(system.M), damping = Matrix(system.C), K = Matrix(system.K);
+  const auto target = [&](AffineTarget t) -> Matrix& {
+    return t == AffineTarget::mass ? M : t == AffineTarget::damping ? damping : K;
+  };
   std::vector<UncertainParameter> uncertain;
   std::vector<int> repetitions;
   std::vector<Factor> factors;
@@ -102,7 +105,7 @@ UncertainModel uncertain_second_order(const SecondOrderSystem& system,
             "uncertain_second_order: the pattern of '{}' is not symmetric", a.parameter.name);
     // The LFT is built at the centre of the range: M_c = M₀ + (c − p⁰)E.
     const double shift = a.parameter.center() - a.parameter.nominal;
-    (a.target == AffineTarget::mass ? M : K) += shift * a.pattern;
+    target(a.target) += shift * a.pattern;
     factors.push_back(factor_pattern(a.pattern, a.parameter.name));
     uncertain.push_back(a.parameter);
     repetitions.push_back(static_cast<int>(factors.back().U.cols()));
@@ -116,7 +119,7 @@ UncertainModel uncertain_second_order(const SecondOrderSystem& system,
     U.middleCols(Eigen::Index(at), factors[i].U.cols()) = factors[i].U;
   // q̈ = Ax·[q; q̇] + Ain·[w; u].
   Matrix Ax(n, 2 * n), Ain(n, R + m);
-  Ax << -mass.solve(K), -mass.solve(Matrix(system.C));
+  Ax << -mass.solve(K), -mass.solve(damping);
   Ain << -mass.solve(U), mass.solve(system.F);
   Matrix A = Matrix::Zero(2 * n, 2 * n), B = Matrix::Zero(2 * n, R + m);
   A.topRightCorner(n, n).setIdentity();
@@ -129,6 +132,8 @@ UncertainModel uncertain_second_order(const SecondOrderSystem& system,
     const Matrix hWt = parameters[i].parameter.half_range() * factors[i].W.transpose();
     if (parameters[i].target == AffineTarget::stiffness) {
       C.block(row, 0, r, n) = hWt;
+    } else if (parameters[i].target == AffineTarget::damping) {
+      C.block(row, n, r, n) = hWt;
     } else {
       C.middleRows(row, r) = hWt * Ax;
       D.middleRows(row, r) = hWt * Ain;

@@ -11,3 +11,11 @@ quell_test(test_robust
     test_two_link_robust.cpp
     test_two_link_mu_design.cpp
   DEPENDS quell::robust quell::signal quell_test_support)
+
+# The 5-DOF arm under uncertainty (issue 19): its own binary, the analyses of the full 58-state
+# plant are the slowest robust tests.
+quell_test(test_robust_five_dof
+  SOURCES
+    test_five_dof_robust.cpp
+    test_five_dof_mu_design.cpp
+  DEPENDS quell::robust quell::signal quell_test_support)

@@ -17,17 +17,22 @@
 #include "quell/robust/monte_carlo.hpp"
 #include "quell/robust/musyn.hpp"
 #include "quell/robust/robstab.hpp"
-#include "quell/signal/rms.hpp"
+#include "quell_test/loop_numbers.hpp"
 #include "quell_test/thesis_designs.hpp"
-#include "quell_test/thesis_disturbance.hpp"
 #include "quell_test/thesis_models.hpp"
 #include "quell_test/two_link_uncertain.hpp"
+#include "quell_test/uncertain_loops.hpp"
 
 namespace quell {
 namespace two_link_mu_design_test {
 namespace {
 
 using Index = Eigen::Index;
+using testing::control_channels;
+using testing::LoopNumbers;
+using testing::negated;
+using testing::print;
+using testing::worst_sample;
 
 constexpr Index kModes = 20;       // the full-order 40-state plant
 constexpr Index kDesignModes = 8;  // modes 1–8 (to 1676 rad/s), as the joint-angle H∞ design
@@ -43,63 +48,16 @@ UncertainModel uncertain_arm(Index modes) {
       modes, {"e=tip_disp", "tip=tip_disp", "theta1=hinge_rot", "theta2=middle_rot"}));
 }
 
-// The same without d and e: the loop robstab takes (K uses every input and output).
-UncertainModel control_channels(const UncertainModel& arm) {
-  const Index R = arm.perturbation_size();
-  std::vector<Index> out, in;
-  for (Index i = 0; i < R; ++i) out.push_back(i), in.push_back(i);
-  for (Index i = R + 1; i < arm.P.ny(); ++i) out.push_back(i);
-  for (Index i = R + 1; i < arm.P.nu(); ++i) in.push_back(i);
-  return {
-      .P = subsystem(arm.P, out, in), .parameters = arm.parameters, .repetitions = arm.repetitions};
-}
-
-// u = K y (hinfsyn's sign) as robstab's and monte_carlo's u = −K y.
-StateSpace negated(const StateSpace& K) { return StateSpace(K.A(), K.B(), -K.C(), -K.D()); }
-
 // d → [e; τ1; τ2] of the arm at the parameter values under K, measuring `measured`.
 const LoopSignals kMuSignals{
     .disturbances = {0}, .controls = {1, 2}, .measured = {1, 2, 3}, .performance = {0}};
 const LoopSignals kTipOnlySignals{
     .disturbances = {0}, .controls = {1, 2}, .measured = {1}, .performance = {0}};
 
-// The tip's RMS reduction (dB, closed against open loop) and the peak torques under the thesis's
-// ±10 N held 10 ms over 2 s on the 0.5 ms grid; +inf and unstable if the loop is.
-struct LoopNumbers {
-  bool stable = false;
-  double tip_rms_db = 0.0;  // 20 log10(RMS closed / RMS open)
-  double peak_tip = 0.0, peak_torque1 = 0.0, peak_torque2 = 0.0;
-};
-
+// The thesis's ±10 N held 10 ms over 2 s on the 0.5 ms grid.
 LoopNumbers loop_numbers(const StateSpace& arm, const StateSpace& K, const LoopSignals& signals) {
-  const LoopAnalysis a = analyze_loop(arm, K, signals);
-  if (!a.stable) return {};
-  const testing::Disturbance d = testing::held_uniform_disturbance(10.0, 0.01, 5e-4, 2.0);
-  const LoopResponse closed = simulate_loop(a.disturbance_loop, d.d, d.t);
-  const LoopResponse open = simulate_loop(open_disturbance_loop(arm, signals), d.d, d.t);
-  return {
-      .stable = true,
-      .tip_rms_db = 20.0 * std::log10(rms(closed.response.y.col(0)) / rms(open.response.y.col(0))),
-      .peak_tip = closed.peak(0),
-      .peak_torque1 = closed.peak(1),
-      .peak_torque2 = closed.peak(2)};
-}
-
-void print(const char* name, const LoopNumbers& n) {
-  if (!n.stable) {
-    std::cout << name << ": unstable\n";
-    return;
-  }
-  std::cout << name << ": tip RMS " << n.tip_rms_db << " dB, peak tip " << 1e3 * n.peak_tip
-            << " mm, peak torques " << n.peak_torque1 << " / " << n.peak_torque2 << " N m\n";
-}
-
-// The stable sample of largest H∞ (d → e): the worst sampled plant.
-std::vector<double> worst_sample(const MonteCarloResult& mc) {
-  Index worst = -1;
-  for (Index k = 0; k < mc.hinf.size(); ++k)
-    if (mc.stable[std::size_t(k)] && (worst < 0 || mc.hinf(k) > mc.hinf(worst))) worst = k;
-  return worst < 0 ? std::vector<double>{} : mc.values[std::size_t(worst)];
+  return testing::loop_numbers(arm, K, signals,
+                               testing::held_uniform_disturbance(10.0, 0.01, 5e-4, 2.0));
 }
 
 TEST(TwoLinkMuDesign, HoldsOnTheFullPlantWhereTheNominalDesignFails) {

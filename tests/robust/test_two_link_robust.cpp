@@ -22,6 +22,7 @@
 #include "quell_test/thesis_designs.hpp"
 #include "quell_test/thesis_models.hpp"
 #include "quell_test/two_link_uncertain.hpp"
+#include "quell_test/uncertain_loops.hpp"
 
 namespace quell {
 namespace {
@@ -62,20 +63,6 @@ TEST(TwoLinkRobust, PayloadLftEqualsTheRebuiltModalModel) {
   }
 }
 
-// The least parameter value in (stable, unstable) at which the loop is unstable, by bisection
-// to kBisection (relative to the bracket), the other parameter fixed.
-constexpr double kBisection = 1e-4;
-
-template <class Loop>
-double destabilizing_value(Loop loop, double stable, double unstable) {
-  const double width = std::abs(unstable - stable);
-  while (std::abs(unstable - stable) > kBisection * width) {
-    const double mid = 0.5 * (stable + unstable);
-    (quell::stability(loop(mid)) == Stability::stable ? stable : unstable) = mid;
-  }
-  return unstable;
-}
-
 TEST(TwoLinkRobust, TodaysRollOffDesignIsNotRobustToThePayload) {
   const testing::ThesisDesign design = testing::two_link_hinf();
   const UncertainModel plant = testing::uncertain_two_link(
@@ -85,8 +72,9 @@ TEST(TwoLinkRobust, TodaysRollOffDesignIsNotRobustToThePayload) {
     return lft(subsystem(instantiate(plant, {payload, k2}), {1}, {1, 2}), K);
   };
   ASSERT_EQ(stability(loop(0.0, 1.0)), Stability::stable);  // the nominal design
-  const double payload = destabilizing_value([&](double m) { return loop(m, 1.0); }, 0.0, 0.2);
-  const double k2 = destabilizing_value([&](double k) { return loop(0.0, k); }, 1.0, 1.5);
+  const double payload =
+      testing::destabilizing_value([&](double m) { return loop(m, 1.0); }, 0.0, 0.2);
+  const double k2 = testing::destabilizing_value([&](double k) { return loop(0.0, k); }, 1.0, 1.5);
   EXPECT_EQ(stability(loop(0.0, 0.5)), Stability::stable);  // a softer hinge is harmless
   const ComplexVector at_payload = poles(loop(payload, 1.0));
   Eigen::Index worst = 0;

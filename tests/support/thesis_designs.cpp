@@ -2,6 +2,8 @@
 // docs/hinf-designs.md (thesis sections 4.2 to 4.4).
 #include "quell_test/thesis_designs.hpp"
 
+#include <utility>
+
 #include "quell/control/augw.hpp"
 #include "quell/control/controller_reduction.hpp"
 #include "quell/control/hinfsyn.hpp"
@@ -82,7 +84,11 @@ ThesisDesign two_link_hinf() {
           .d = held_uniform_disturbance(10.0, 0.01, Ts, kDuration).d};
 }
 
-ThesisDesign five_dof_hinf(bool reduced) {
+namespace {
+
+// The tip relative to the base (dof3 − dof1) with mode 1, which it does not see, removed: 58
+// states, inputs [d, m2, m3].
+StateSpace five_dof_relative_plant() {
   const ModalModel modes = read_modal_table(example("five_dof/fivedof_modes.csv"));
   const StateSpace absolute =
       modal_state_space(modes, inputs({"d=dof1:disturbance", "m2=dof6", "m3=dof7"}),
@@ -90,24 +96,49 @@ ThesisDesign five_dof_hinf(bool reduced) {
           .sys;
   Matrix difference(1, 2);
   difference << 1.0, -1.0;
-  const StateSpace plant =
-      modred(series(absolute, StateSpace::gain(difference)), {0, 1}, ModredMethod::truncate)
-          .with_output_names({"tip_rel"})
-          .with_input_groups(absolute.input_groups());
-  const StateSpace P = noisy_plant(
-      bmdc(plant, 10),
-      {.disturbances = {0}, .controls = {1, 2}, .measured = {0}, .disturbance_scale = 2000.0},
-      makeweight_geometric_mean(1e-5, 150.0, 1.0));
-  const HinfResult h =
-      mixed_sensitivity(P, weight_gain(2e4), makeweight_geometric_mean(0.01, 70.0, 1000.0, 2));
-  const StateSpace K = reduced ? reduce_controller(h.K, {.order = kFiveDofOrder}).controller : h.K;
+  return modred(series(absolute, StateSpace::gain(difference)), {0, 1}, ModredMethod::truncate)
+      .with_output_names({"tip_rel"})
+      .with_input_groups(absolute.input_groups());
+}
+
+constexpr double kFiveDofForce = 2000.0;  // N, the disturbance range [−2, 2] kN
+
+ThesisDesign five_dof_design(std::string name, const StateSpace& plant, const StateSpace& K) {
   const double Ts = 1e-3;
-  return {.name = reduced ? "five_dof_hinf" : "five_dof_hinf_full",
+  return {.name = std::move(name),
           .plant = plant,
           .signals = {.disturbances = {0}, .controls = {1, 2}, .measured = {0}, .performance = {0}},
           .controller = K,
           .Ts = Ts,
-          .d = held_uniform_disturbance(2000.0, 0.01, Ts, kDuration).d};
+          .d = held_uniform_disturbance(kFiveDofForce, 0.01, Ts, kDuration).d};
+}
+
+}  // namespace
+
+ThesisDesign five_dof_hinf(bool reduced) {
+  const StateSpace plant = five_dof_relative_plant();
+  const StateSpace P = noisy_plant(bmdc(plant, 10),
+                                   {.disturbances = {0},
+                                    .controls = {1, 2},
+                                    .measured = {0},
+                                    .disturbance_scale = kFiveDofForce},
+                                   makeweight_geometric_mean(1e-5, 150.0, 1.0));
+  const HinfResult h =
+      mixed_sensitivity(P, weight_gain(2e4), makeweight_geometric_mean(0.01, 70.0, 1000.0, 2));
+  const StateSpace K = reduced ? reduce_controller(h.K, {.order = kFiveDofOrder}).controller : h.K;
+  return five_dof_design(reduced ? "five_dof_hinf" : "five_dof_hinf_full", plant, K);
+}
+
+ThesisDesign five_dof_full_plant_hinf() {
+  const StateSpace plant = five_dof_relative_plant();
+  Matrix scale = Matrix::Identity(3, 3);
+  scale(0, 0) = kFiveDofForce;
+  const StateSpace G = series(StateSpace::gain(scale), plant)
+                           .with_input_groups({{"control", {1, 2}}, {"disturbance", {0}}});
+  const StateSpace Wu = makeweight_geometric_mean(1e-4, 400.0, 1000.0, 2);
+  const StateSpace P =
+      augw(G, weight_gain(2e6), diagonal_weight({Wu, Wu}), std::nullopt, {.sensor_noise = 1e-5});
+  return five_dof_design("five_dof_full_plant_hinf", plant, hinfsyn(P, 1, 2).K);
 }
 
 }  // namespace quell::testing

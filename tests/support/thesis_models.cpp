@@ -52,4 +52,12 @@ StateSpace five_dof() {
       .sys;
 }
 
+SecondOrderSystem five_dof_second_order(Eigen::Index modes,
+                                        const std::vector<std::string>& output_specs) {
+  const ModalModel all = read_modal_table(example("five_dof/fivedof_modes.csv"));
+  const ModalModel first(all.omega().head(modes), all.dofs(), all.rows().leftCols(modes));
+  return second_order_model(first, inputs({"d=dof1:disturbance", "m2=dof6", "m3=dof7"}),
+                            outputs(output_specs), ModalDamping::uniform(kThesisZeta));
+}
+
 }  // namespace quell::testing

@@ -1,8 +1,8 @@
-// A structural model with uncertain real parameters that enter its mass or stiffness matrix
-// affinely, as the exact LFT P–Δ, Δ = diag(δᵢ I_rᵢ), δᵢ ∈ [−1, 1] (Zhou, Doyle & Glover, "Robust
-// and Optimal Control", 1996, §10.2; the repetition rᵢ is the rank of the parameter's pattern,
-// Packard & Doyle 1993 §2): M(p) = M₀ + Σ (pᵢ − pᵢ⁰)·Eᵢ for masses, K(p) likewise for
-// stiffnesses, written as a feedback of δᵢ through Eᵢ = Uᵢ Wᵢᵀ — not a fit.
+// A structural model with uncertain real parameters that enter its mass, damping or stiffness
+// matrix affinely, as the exact LFT P–Δ, Δ = diag(δᵢ I_rᵢ), δᵢ ∈ [−1, 1] (Zhou, Doyle & Glover,
+// "Robust and Optimal Control", 1996, §10.2; the repetition rᵢ is the rank of the parameter's
+// pattern, Packard & Doyle 1993 §2): M(p) = M₀ + Σ (pᵢ − pᵢ⁰)·Eᵢ for masses, C(p) and K(p) likewise
+// for dampers and stiffnesses, written as a feedback of δᵢ through Eᵢ = Uᵢ Wᵢᵀ — not a fit.
 #pragma once
 
 #include <cstdint>
@@ -16,7 +16,7 @@
 
 namespace quell {
 
-enum class AffineTarget { mass, stiffness };
+enum class AffineTarget { mass, damping, stiffness };
 
 // A parameter and the pattern E (n×n, symmetric) of its entry: the matrix named by `target`
 // is its nominal plus (p − nominal)·E.
@@ -46,7 +46,7 @@ struct UncertainModel {
   Eigen::Index perturbation_size() const;  // Σ rᵢ
 };
 
-// The LFT of M q̈ + C q̇ + K q = F u, y = Cd q + Cv q̇ + Ca q̈ (the system's M and K at the
+// The LFT of M q̈ + C q̇ + K q = F u, y = Cd q + Cv q̇ + Ca q̈ (the system's M, C and K at the
 // nominal values) for the parameters. Throws InvalidArgument (check(system)) for a bad system,
 // one with base-motion outputs, no parameters, a pattern that is not n×n symmetric or is zero, or
 // a mass matrix singular at the centre of the ranges.

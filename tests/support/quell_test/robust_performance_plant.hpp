@@ -27,10 +27,21 @@ inline StateSpace diagonal_gain(const Vector& gains) {
   return StateSpace::gain(gains.asDiagonal().toDenseMatrix());
 }
 
-// nd disturbances after w (the controls are the rest), ne performance outputs after z.
-inline StateSpace robust_performance_plant(const UncertainModel& plant, Eigen::Index nd,
+// A SISO weight with its states scaled so that each entry of B is ±1 (the same transfer function):
+// makeweight's realization of the roll-off Wu has B = [3000; 67082], and hinfsyn's PBH test of the
+// rigid mode is relative to ‖B₂‖, which that column then dominates (measured: σ ratio 1.3e-11,
+// below its 1e-10, on the 8-mode plant; the torque columns of B₂ are ~3).
+inline StateSpace unit_input_realization(const StateSpace& W) {
+  const Vector t = W.B().col(0).cwiseAbs().cwiseInverse();  // x' = diag(t) x
+  return StateSpace(t.asDiagonal() * W.A() * t.cwiseInverse().asDiagonal(), t.asDiagonal() * W.B(),
+                    W.C() * t.cwiseInverse().asDiagonal(), W.D());
+}
+
+// P with R uncertainty channels w, z first (an UncertainModel's P, or one with more channels, a
+// delay's: five_dof_uncertain.hpp), nd disturbances after w (the controls are the rest), ne
+// performance outputs after z.
+inline StateSpace robust_performance_plant(const StateSpace& P, Eigen::Index R, Eigen::Index nd,
                                            Eigen::Index ne, const PerformanceWeights& weights) {
-  const Eigen::Index R = plant.perturbation_size();
   const Eigen::Index nu = weights.Wu.nu(), ny = weights.Wn.nu();
   const auto identity = [](Eigen::Index n) { return StateSpace::gain(Matrix::Identity(n, n)); };
   Matrix in = Matrix::Zero(R + nd + nu, R + nd + ny + nu);  // [w; d̃; n; u] → [w; d; u]
@@ -47,10 +58,15 @@ inline StateSpace robust_performance_plant(const UncertainModel& plant, Eigen::I
   pick.block(nu, R + nd, ny, ny).setIdentity();
   Matrix place = Matrix::Zero(R + ne + nu + ny, nu + ny);  // [Wu u; Wn n] → [0; 0; Wu u; Wn n]
   place.bottomRows(nu + ny).setIdentity();
-  const StateSpace main = series(series(StateSpace::gain(in), plant.P), StateSpace::gain(out));
+  const StateSpace main = series(series(StateSpace::gain(in), P), StateSpace::gain(out));
   const StateSpace direct = series(series(StateSpace::gain(pick), append(weights.Wu, weights.Wn)),
                                    StateSpace::gain(place));
   return parallel(series(main, weigh_e), direct);
+}
+
+inline StateSpace robust_performance_plant(const UncertainModel& plant, Eigen::Index nd,
+                                           Eigen::Index ne, const PerformanceWeights& weights) {
+  return robust_performance_plant(plant.P, plant.perturbation_size(), nd, ne, weights);
 }
 
 }  // namespace quell::testing

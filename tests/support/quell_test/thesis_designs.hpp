@@ -30,5 +30,9 @@ ThesisDesign two_link_hinf();
 // reduced = false: the full-order controller (15 states: 10 plant + 5 weight),
 // "five_dof_hinf_full".
 ThesisDesign five_dof_hinf(bool reduced = true);
+// The 5-DOF design on the full 58-state relative plant (test_five_dof_hinf.cpp
+// FullPlantDesignReachesTheThesisTarget, docs/hinf-designs.md): Ws = 2·10⁶ /m, Wu order 2 from
+// 10⁻⁴ to 1000 /(N·m) about 400 rad/s, sensor noise 10⁻⁵ m; a 62-state controller.
+ThesisDesign five_dof_full_plant_hinf();
 
 }  // namespace quell::testing

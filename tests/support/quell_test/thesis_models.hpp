@@ -35,4 +35,11 @@ SecondOrderSystem two_link_second_order(Eigen::Index modes,
 // m2 = dof6, m3 = dof7; output tip = dof3. ζ = 5e-5.
 StateSpace five_dof();
 
+// 5-DOF arm over the first `modes` modes of fivedof_modes.csv as a second-order model (M = I,
+// K = diag(ω²), ζ = 5e-5): inputs d = dof1 (disturbance), m2 = dof6, m3 = dof7; the outputs of
+// the specs given (e.g. "tip=dof3", "base=dof1"). For uncertain payloads, frequencies and damping
+// (quell::uncertain_second_order).
+SecondOrderSystem five_dof_second_order(Eigen::Index modes,
+                                        const std::vector<std::string>& output_specs);
+
 }  // namespace quell::testing

@@ -39,16 +39,6 @@ inline StateSpace two_link_performance_plant(Eigen::Index modes) {
        .disturbance_scale = 10.0});
 }
 
-// A SISO weight with its states scaled so that each entry of B is ±1 (the same transfer function):
-// makeweight's realization of the roll-off Wu has B = [3000; 67082], and hinfsyn's PBH test of the
-// rigid mode is relative to ‖B₂‖, which that column then dominates (measured: σ ratio 1.3e-11,
-// below its 1e-10, on the 8-mode plant; the torque columns of B₂ are ~3).
-inline StateSpace unit_input_realization(const StateSpace& W) {
-  const Vector t = W.B().col(0).cwiseAbs().cwiseInverse();  // x' = diag(t) x
-  return StateSpace(t.asDiagonal() * W.A() * t.cwiseInverse().asDiagonal(), t.asDiagonal() * W.B(),
-                    W.C() * t.cwiseInverse().asDiagonal(), W.D());
-}
-
 // The same with the roll-off weight of today's mixed-sensitivity designs (docs/hinf-designs.md)
 // on each torque, Wu = makeweight(0.05, 300 rad/s, 500, order 2), and the tip weighted 250 /m:
 // Δp [d̃; n] ← [250·tip; Wu τ]. Its D–K design is the μ design of docs/robust.md.
