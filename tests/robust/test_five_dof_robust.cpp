@@ -1,10 +1,18 @@
+// The thesis 5-DOF arm (Appendix M, fivedof_modes.csv) under issue 19's uncertainty
+// (quell_test/five_dof_uncertain.hpp): an end-effector payload of 0–2 kg, the frequencies ±5 %
+// and damping 5e-5…0.02 of modes 3 and 4, a loop delay up to 2 ms. Oracles: the delay cover
+// against |e^{−jωθ} − 1| by hand (Skogestad & Postlethwaite 2005, §7.4); the LFT against the
+// rebuilt modal model's direct frequency response; today's two H∞ designs (thesis_designs.hpp)
+// by the closed-loop poles of the full 58-state plant at each parameter and delay (Padé), μ's
+// certified delay below the poles', and Monte Carlo (seeded) as the second oracle of a margin.
+// The numbers printed are those of docs/robust.md "5-DOF arm".
 #include <gtest/gtest.h>
 
 #include <Eigen/LU>
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <limits>
-#include <random>
 
 #include "quell/analysis/freqresp.hpp"
 #include "quell/analysis/poles.hpp"
@@ -100,8 +108,6 @@ TEST(FiveDofRobust, LftEqualsTheRebuiltModalModel) {
   }
 }
 
-const LoopSignals kSignals{
-    .disturbances = {0}, .controls = {1, 2}, .measured = {1}, .performance = {0}};
 constexpr int kSamples = 200;
 constexpr std::uint64_t kSeed = 2026;
 constexpr int kPade = 6;  // order of the Padé factor of a delay in the loops checked by poles

@@ -1,7 +1,8 @@
 // Helpers of the robust tests on the thesis arms (test_two_link_mu_design.cpp,
 // test_five_dof_*.cpp): the channels robstab takes, hinfsyn's controller sign as robstab's and
-// monte_carlo's, the worst sample of a Monte-Carlo run, and the bisection of a destabilizing
-// value. Header-only: the user links quell::robust.
+// monte_carlo's, the loop at any parameter values and delay, Monte Carlo with a delay, the worst
+// sample of a Monte-Carlo run, robstab's grid for a lightly damped loop, and the bisection of a
+// destabilizing value. Header-only: the user links quell::robust.
 #pragma once
 
 #include <algorithm>
@@ -72,10 +73,9 @@ inline int stable_with_delay(const UncertainModel& arm, const StateSpace& K, int
 }
 
 // robstab's grid for a lightly damped loop: 200 log-spaced points over 0.1–10⁴ rad/s and the
-// damped frequency |Im λ| of each of the loop's poles. μ of a real frequency parameter of a mode
-// with ζ = 5e-5 peaks within ~ζω of that mode: the log grid alone steps over it (measured on the
-// 5-DOF roll-off design: robstab's default grid gave a margin of 10.6 for mode 4's frequency
-// ±5 %, which destabilizes it at +1.2 %).
+// damped frequency |Im λ| of each of the loop's poles, where μ of a complex block peaks within
+// ~ζω. It does not catch a real parameter's axis crossing either (docs/robust.md "5-DOF arm":
+// robstab gave 58.2 on it, 10.6 on its default grid, for a margin of 0.214 by the poles).
 inline Vector modal_grid(const StateSpace& loop) {
   std::vector<double> w;
   const Vector log = logspace_frequencies(0.1, 1e4, 200);
