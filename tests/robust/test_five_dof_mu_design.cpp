@@ -7,7 +7,7 @@
 // on the full plant; the Padé-delayed loop. The numbers printed are those of docs/robust.md.
 #include <gtest/gtest.h>
 
-#include <cstdlib>
+#include <cmath>
 #include <iostream>
 
 #include "quell/analysis/poles.hpp"
@@ -16,6 +16,7 @@
 #include "quell/robust/monte_carlo.hpp"
 #include "quell/robust/musyn.hpp"
 #include "quell/robust/robstab.hpp"
+#include "quell/robust/wcgain.hpp"
 #include "quell_test/five_dof_uncertain.hpp"
 #include "quell_test/loop_numbers.hpp"
 #include "quell_test/robust_performance_plant.hpp"
@@ -119,6 +120,15 @@ TEST(FiveDofMuDesign, HoldsOnTheFullPlantWhereTodaysDesignsFail) {
   std::cout << "Monte Carlo on the full plant: " << mc.stable_count << "/" << kSamples
             << " stable, " << with_delay << "/" << kSamples << " with a delay in [0, 2 ms]\n";
   EXPECT_EQ(with_delay, kSamples);
+
+  // The worst-case gain d → relative tip over payload, frequencies and damping (no delay: wcgain
+  // takes real parameters), against the nominal: m per N of base force.
+  const WorstCaseGain g = wcgain(full, negated(K));
+  std::cout << "wcgain d -> tip_rel: nominal " << 20 * std::log10(g.nominal) << " dB, worst ["
+            << 20 * std::log10(g.lower) << ", " << 20 * std::log10(g.upper) << "] dB at "
+            << g.lower_frequency << " rad/s, payload " << g.worst[0] << " kg\n";
+  EXPECT_GE(g.lower, g.nominal);
+  EXPECT_LE(g.lower, g.upper);
 
   const testing::LoopNumbers mu = nominal_numbers(full, K);
   const testing::LoopNumbers roll_off =
