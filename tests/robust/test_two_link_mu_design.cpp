@@ -73,9 +73,9 @@ TEST(TwoLinkMuDesign, HoldsOnTheFullPlantWhereTheNominalDesignFails) {
   const StateSpace& K = r.K;
 
   // Robust stability over the whole ranges on the design model: margin ≥ 1.
-  const PhysicalRobustStability design =
-      robstab(control_channels(uncertain_arm(kDesignModes)), negated(K));
-  const PhysicalRobustStability full = robstab(control_channels(uncertain_arm(kModes)), negated(K));
+  // K on the last outputs and inputs [θ; τ]: robstab leaves the channel d → e aside.
+  const PhysicalRobustStability design = robstab(uncertain_arm(kDesignModes), negated(K));
+  const PhysicalRobustStability full = robstab(uncertain_arm(kModes), negated(K));
   std::cout << "mu design robust stability margin: design model [" << design.margin.lower << ", "
             << design.margin.upper << "], full plant [" << full.margin.lower << ", "
             << full.margin.upper << "]\n";
