@@ -551,15 +551,21 @@ IdentifySpec read_identify(const YamlReader& r, const YAML::Node& n, const fs::p
 UncertainParameterSpec read_parameter(const YamlReader& r, const YAML::Node& n,
                                       const StudySpec& c) {
   const std::string field = "uncertainty.parameters";
-  r.only_keys(n, field, {"name", "mass", "stiffness", "nominal", "range", "percent"});
+  r.only_keys(n, field, {"name", "mass", "stiffness", "damping", "nominal", "range", "percent"});
   UncertainParameterSpec p{.name = r.scalar(r.required(n, "name", field), field + ".name")};
-  if (bool(n["mass"]) == bool(n["stiffness"]))
-    r.fail(n, field, "give exactly one of mass (an output) and stiffness (a mode)");
+  if (int(bool(n["mass"])) + int(bool(n["stiffness"])) + int(bool(n["damping"])) != 1)
+    r.fail(n, field,
+           fmt::format("{}: give exactly one of mass (an output), stiffness (a mode) and damping "
+                       "(a mode)",
+                       p.name));
   if (n["mass"]) {
     p.output = one_of(r, n["mass"], field + ".mass", output_names(c), "an output of the model");
-  } else {
+  } else if (n["stiffness"]) {
     p.kind = UncertainParameterSpec::Kind::stiffness;
     p.mode = Eigen::Index(r.integer(n["stiffness"], field + ".stiffness", 1, 100000));
+  } else {
+    p.kind = UncertainParameterSpec::Kind::damping;
+    p.mode = Eigen::Index(r.integer(n["damping"], field + ".damping", 1, 100000));
   }
   if (n["nominal"]) p.nominal = r.number(n["nominal"], field + ".nominal");
   if (bool(n["range"]) == bool(n["percent"]))
@@ -570,6 +576,10 @@ UncertainParameterSpec read_parameter(const YamlReader& r, const YAML::Node& n,
     if (range.size() != 2 || !(range[0] < range[1]))
       r.fail(n["range"], field + ".range",
              fmt::format("{}: expected [lower, upper] with lower < upper", p.name));
+    if (p.kind == UncertainParameterSpec::Kind::damping && range[0] < 0.0)
+      r.fail(
+          n["range"], field + ".range",
+          fmt::format("{}: a damping ratio's range must be >= 0, got lower {}", p.name, range[0]));
     p.lower = range[0];
     p.upper = range[1];
   }

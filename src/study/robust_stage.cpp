@@ -35,10 +35,19 @@ UncertainParameter parameter(const UncertainParameterSpec& p, double nominal) {
                    : uncertain_range(p.name, p.nominal.value_or(nominal), *p.lower, *p.upper);
 }
 
+// A mode's index (0-based) in the model, checked against its size.
+Index mode_index(const UncertainParameterSpec& p, const SecondOrderSystem& s, const char* kind) {
+  require(p.mode <= s.n(), "uncertainty: {}: {} of mode {}, but the model has {} modes", p.name,
+          kind, p.mode, s.n());
+  return p.mode - 1;
+}
+
 // A mass at a displacement output: E = cᵀc, c the output's row (the modal row at its DOF); a
-// mode's stiffness: E = e_k e_kᵀ on K = diag(ω²).
+// mode's stiffness: E = e_k e_kᵀ on K = diag(ω²); a mode's damping ratio ζ: E = 2ω e_k e_kᵀ on
+// C = diag(2ζω).
 AffineParameter affine(const UncertainParameterSpec& p, const SecondOrderSystem& s) {
-  if (p.kind == UncertainParameterSpec::Kind::mass) {
+  using Kind = UncertainParameterSpec::Kind;
+  if (p.kind == Kind::mass) {
     const Index i = position(s.output_names, p.output);
     require(s.Cv.row(i).isZero(0.0) && s.Ca.row(i).isZero(0.0),
             "uncertainty: {}: the mass's output '{}' is not a displacement", p.name, p.output);
@@ -46,12 +55,20 @@ AffineParameter affine(const UncertainParameterSpec& p, const SecondOrderSystem&
     return {
         .parameter = parameter(p, 0.0), .target = AffineTarget::mass, .pattern = c.transpose() * c};
   }
-  require(p.mode <= s.n(), "uncertainty: {}: stiffness of mode {}, but the model has {} modes",
-          p.name, p.mode, s.n());
-  const Vector e = Vector::Unit(s.n(), p.mode - 1);
-  return {.parameter = parameter(p, s.K.coeff(p.mode - 1, p.mode - 1)),
-          .target = AffineTarget::stiffness,
-          .pattern = e * e.transpose()};
+  const Index k = mode_index(p, s, p.kind == Kind::stiffness ? "stiffness" : "damping");
+  const Vector e = Vector::Unit(s.n(), k);
+  if (p.kind == Kind::stiffness)
+    return {.parameter = parameter(p, s.K.coeff(k, k)),
+            .target = AffineTarget::stiffness,
+            .pattern = e * e.transpose()};
+  const double omega = std::sqrt(s.K.coeff(k, k));
+  require(omega > 0.0, "uncertainty: {}: damping of mode {}, a rigid mode (ω = 0)", p.name, p.mode);
+  const UncertainParameter zeta = parameter(p, s.C.coeff(k, k) / (2.0 * omega));
+  require(zeta.lower >= 0.0, "uncertainty: {}: damping ratio of mode {} from {} < 0", p.name,
+          p.mode, zeta.lower);
+  return {.parameter = zeta,
+          .target = AffineTarget::damping,
+          .pattern = 2.0 * omega * e * e.transpose()};
 }
 
 // Rows k of the selection: signal `picked[k]` of `count`.

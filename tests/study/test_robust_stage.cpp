@@ -4,7 +4,8 @@
 // Monte-Carlo sample equals that of the modal model rebuilt by hand at the sample's values
 // (M + m c cᵀ, K₁₁ = k₁, M⁻¹ explicitly; not the LFT) closed with the study's controller and
 // simulated by lsim; the distribution over the stable samples; no sample's H∞ above wcgain's
-// upper bound.
+// upper bound. With damping parameters, the stage's margin equals robstab of the LFT built here
+// from the definition C = diag(2ζω), pattern 2ω e eᵀ; the case reader's errors name the field.
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
@@ -30,17 +31,19 @@ namespace {
 // steps of a lightly damped loop.
 constexpr double kSamePlant = 1e-8;
 
-std::string case_text() {
+std::string case_text(const std::string& parameters) {
   return fmt::format(
       "title: robust stage\nmodel:\n  source: {}/cantilever_modes.csv\n  zeta: 0.02\n  inputs: "
       "[u=rot_L6]\n  outputs: [y=tip_disp]\nreduction:\n  method: matchdc\n  order: 4\n  rigid: "
       "auto\ncontroller:\n  type: lqg\n  control_input: u\n  q_output: 1.0e7\n  r: 1\n  qn: 1\n  "
       "rn: 1.0e-10\ndisturbance:\n  input: u\n  signal: uniform\n  amplitude: 10\n  hold: 0.01\n  "
-      "dt: 5.0e-4\n  duration: 0.5\n  seed: 2026\nuncertainty:\n  parameters:\n    - {{name: m, "
-      "mass: y, range: [0, 0.05]}}\n    - {{name: k1, stiffness: 1, percent: 10}}\n  samples: 20\n"
+      "dt: 5.0e-4\n  duration: 0.5\n  seed: 2026\nuncertainty:\n  parameters:\n{}  samples: 20\n"
       "  seed: 7\n",
-      testing::example("cantilever").string());
+      testing::example("cantilever").string(), parameters);
 }
+
+const std::string kMassAndStiffness =
+    "    - {name: m, mass: y, range: [0, 0.05]}\n    - {name: k1, stiffness: 1, percent: 10}\n";
 
 // M q̈ + C q̇ + K q = F u, y = Cd q as [q; q̇], M⁻¹ by LU; inputs [d; u] both on F's column,
 // outputs [tip; y] both Cd.
@@ -61,7 +64,8 @@ StateSpace rebuilt(const SecondOrderSystem& s, double mass, double k1) {
 }
 
 TEST(RobustStage, SampleRmsEqualsTheRebuiltPlantSimulated) {
-  const StudySpec spec = parse_case(case_text(), testing::example("cantilever/case.yaml").string());
+  const StudySpec spec =
+      parse_case(case_text(kMassAndStiffness), testing::example("cantilever/case.yaml").string());
   const StudyResult r = run_study(spec);
   ASSERT_TRUE(r.robust && r.controller);
   const StudyRobust& s = *r.robust;
@@ -100,6 +104,82 @@ TEST(RobustStage, SampleRmsEqualsTheRebuiltPlantSimulated) {
   // wcgain's certified upper bound holds over the box: no sample's H∞ norm (d → tip) exceeds it.
   EXPECT_LE(s.monte_carlo.hinf_distribution.max, s.worst_case->upper * (1.0 + 1e-6));
   EXPECT_LE(s.worst_case->nominal, s.worst_case->lower * (1.0 + 1e-6));
+}
+
+// The tip mass and the damping ratio of mode 1 (ζ = 0.02 nominal).
+TEST(RobustStage, DampingMarginEqualsRobstabOfTheDirectModel) {
+  const std::string path = testing::example("cantilever/case.yaml").string();
+  const StudySpec spec = parse_case(
+      case_text("    - {name: m, mass: y, range: [0, 0.05]}\n    - {name: z1, damping: 1, "
+                "range: [0.002, 0.05]}\n"),
+      path);
+  const StudyResult r = run_study(spec);
+  ASSERT_TRUE(r.robust && r.controller);
+  ASSERT_TRUE(r.robust->centre_stable && r.robust->stability);
+  EXPECT_NEAR(r.robust->plant.parameters[1].nominal, 0.02, 1e-15);
+
+  const SecondOrderSystem arm = second_order_model(
+      r.model.modes, r.model.specs.inputs, r.model.specs.outputs, ModalDamping::uniform(0.02));
+  const Matrix c = arm.Cd.row(0);
+  std::vector<AffineParameter> parameters{{.parameter = uncertain_range("m", 0.0, 0.0, 0.05),
+                                           .target = AffineTarget::mass,
+                                           .pattern = c.transpose() * c}};
+  const Vector e = Vector::Unit(arm.n(), 0);
+  parameters.push_back({.parameter = uncertain_range("z1", 0.02, 0.002, 0.05),
+                        .target = AffineTarget::damping,
+                        .pattern = 2.0 * std::sqrt(arm.K.coeff(0, 0)) * e * e.transpose()});
+  const StateSpace& K = r.controller->K;  // u = K y
+  const PhysicalRobustStability direct =
+      robstab(uncertain_second_order(arm, parameters), StateSpace(K.A(), K.B(), -K.C(), -K.D()),
+              {.mussv = {.mussv = {.seed = spec.uncertainty->seed}, .lower_everywhere = true}});
+  const RobustStabilityMargin& stage = r.robust->stability->margin;
+  std::cout << "margin " << stage.lower << " .. " << stage.upper << " at "
+            << stage.critical_frequency << " rad/s; direct " << direct.margin.lower << " .. "
+            << direct.margin.upper << "\n";
+  EXPECT_NEAR(stage.lower, direct.margin.lower, 1e-6 * direct.margin.lower);
+  EXPECT_NEAR(stage.upper, direct.margin.upper, 1e-6 * direct.margin.upper);
+  // μ's upper bound at every frequency, mode 1's (where ζ₁ acts) among them.
+  ASSERT_EQ(stage.mu.frequency.size(), direct.margin.mu.frequency.size());
+  EXPECT_LE((stage.mu.upper - direct.margin.mu.upper).cwiseAbs().maxCoeff(),
+            1e-6 * direct.margin.mu.peak_upper);
+}
+
+// The reader's error names the field and what is wrong.
+void expect_case_error(const std::string& parameter, const std::string& message) {
+  const std::string path = testing::example("cantilever/case.yaml").string();
+  try {
+    parse_case(case_text(parameter), path);
+    ADD_FAILURE() << "no error for " << parameter;
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
+  }
+}
+
+TEST(RobustStage, DampingParameterErrorsNameTheField) {
+  expect_case_error("    - {name: z1, damping: 1}\n", "z1: give exactly one of range and percent");
+  expect_case_error("    - {name: z1, damping: 1, range: [0.05, 0.002]}\n",
+                    "uncertainty.parameters.range");
+  expect_case_error("    - {name: z1, damping: 1, range: [-0.01, 0.05]}\n",
+                    "a damping ratio's range must be >= 0");
+  expect_case_error("    - {name: z1, damping: 0, range: [0.002, 0.05]}\n",
+                    "uncertainty.parameters.damping");
+  expect_case_error("    - {name: z1, damping: 1, stiffness: 1, range: [0.002, 0.05]}\n",
+                    "give exactly one of mass");
+}
+
+// A mode beyond the model's is the stage's error (the reader does not load the model).
+TEST(RobustStage, DampingOfAnUnknownModeNamesIt) {
+  const StudySpec spec =
+      parse_case(case_text("    - {name: z99, damping: 99, range: [0.002, 0.05]}\n"),
+                 testing::example("cantilever/case.yaml").string());
+  try {
+    run_study(spec);
+    ADD_FAILURE() << "no error for mode 99";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("z99: damping of mode 99, but the model has 20 modes"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 }  // namespace

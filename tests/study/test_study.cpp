@@ -165,8 +165,8 @@ TEST(CaseReader, UncertaintyParameters) {
               HasSubstr("u.yaml:9:23: uncertainty.parameters.mass: 'tip' is not an output of the "
                         "model"));
   EXPECT_THAT(file_error([&] { parse_case(text("{name: m, mass: y, stiffness: 1}"), file); }),
-              HasSubstr("u.yaml:9:7: uncertainty.parameters: give exactly one of mass (an "
-                        "output) and stiffness (a mode)"));
+              HasSubstr("u.yaml:9:7: uncertainty.parameters: m: give exactly one of mass (an "
+                        "output), stiffness (a mode) and damping (a mode)"));
   EXPECT_THAT(file_error([&] { parse_case(text("{name: k1, stiffness: 2, percent: 5}"), file); }),
               HasSubstr("uncertainty.parameters: 'k1' is named twice"));
 }
