@@ -39,17 +39,6 @@ inline StateSpace two_link_performance_plant(Eigen::Index modes) {
        .disturbance_scale = 10.0});
 }
 
-// A SISO weight with its states scaled so that each entry of B is ±1 (the same transfer function).
-// makeweight's realization of the roll-off Wu has B = [3000; 67082]: hinfsyn's PBH test accepts it
-// (tests/robust/test_roll_off_plant_pbh.cpp), but hinfsyn's γ on it is 1.9 % higher (24.93 against
-// 24.47 on the 8-mode plant) and the D–K iterations that follow differ (order-2 scales: the
-// nominal full plant unstable, Monte Carlo 199/200), so the μ design keeps this realization.
-inline StateSpace unit_input_realization(const StateSpace& W) {
-  const Vector t = W.B().col(0).cwiseAbs().cwiseInverse();  // x' = diag(t) x
-  return StateSpace(t.asDiagonal() * W.A() * t.cwiseInverse().asDiagonal(), t.asDiagonal() * W.B(),
-                    W.C() * t.cwiseInverse().asDiagonal(), W.D());
-}
-
 // The same with a roll-off weight Wu on each torque and the tip weighted 250 /m:
 // Δp [d̃; n] ← [250·tip; Wu τ].
 inline StateSpace two_link_roll_off_plant(Eigen::Index modes, const StateSpace& Wu) {
