@@ -31,9 +31,10 @@ bench: build
 	@for b in $(BUILD)/bench/bench_*; do $$b; done
 
 # The whole suite under AddressSanitizer + UndefinedBehaviorSanitizer with libstdc++'s assertions
-# (build/debug, no Python extension, no benchmarks; not yet in .ci/run: docs/architecture.md). Every test
-# that runs code; only the label `static` is left out: headers.compile_alone compiles the public
-# headers and runs nothing (~5 CPU-minutes, the same verdict as in `make test`).
+# (build/debug at -Og with line tables, no Python extension, no benchmarks; .ci/run runs it after
+# `make test`: docs/architecture.md, "Sanitizers in CI"). Every test that runs code; only the label
+# `static` is left out: headers.compile_alone compiles the public headers and runs nothing (~5
+# CPU-minutes, the same verdict as in `make test`).
 sanitize:
 	@$(MAKE) --no-print-directory test PRESET=debug CTEST_ARGS="-LE static"
 

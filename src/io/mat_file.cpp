@@ -254,6 +254,18 @@ bool compressed_head_within_limits(const std::vector<unsigned char>& head, bool 
   return name_bytes <= (name_small ? 4 : kMaxNameBytes);
 }
 
+// True when the inflated head of a compressed array is of a class that matio allocates from
+// the array's dimensions (char and the numeric classes, MAT-File Format "Array Flags": mxCHAR 4,
+// mxDOUBLE 6 … mxUINT64 15), which require_variable_sizes bounds by kMaxMatEntries before any
+// data is read: its nested tags need no walk, which would inflate the whole variable a second
+// time (zlib is ~20 % of `quell reduce`'s CPU on an 800-state model). Cells, structs, objects
+// and sparse arrays allocate what their nested tags claim, and are walked.
+bool allocated_from_dimensions(const std::vector<unsigned char>& head, bool swapped) {
+  if (head.size() < 8 + 8 + 4) return false;
+  const std::uint32_t array_class = uint32_of(head.data() + 16, swapped) & 0xFFu;
+  return array_class == 4 || (array_class >= 6 && array_class <= 15);
+}
+
 // A zlib stream inflated forward, for walking its data elements without holding them.
 class InflatedStream {
  public:
@@ -358,13 +370,16 @@ std::size_t count_v5_elements(const fs::path& path) {
     if (uint32_of(tag.data(), swapped) == kMiCompressed) {
       std::vector<unsigned char> compressed(bytes);
       in.read(reinterpret_cast<char*>(compressed.data()), static_cast<std::streamsize>(bytes));
+      const std::vector<unsigned char> head =
+          inflated_prefix(compressed, 8 + 16 + 8 + kMaxDimsBytes + 8);
       require<FileError>(
-          compressed_head_within_limits(inflated_prefix(compressed, 8 + 16 + 8 + kMaxDimsBytes + 8),
-                                        swapped),
+          compressed_head_within_limits(head, swapped),
           "{}: variable {} claims more than {} dimensions or a name of more than {} bytes",
           display(path), count + 1, kMaxDimsBytes / 4, kMaxNameBytes);
       const std::optional<std::uint64_t> beyond =
-          compressed_element_beyond_parent(std::move(compressed), swapped);
+          allocated_from_dimensions(head, swapped)
+              ? std::nullopt
+              : compressed_element_beyond_parent(std::move(compressed), swapped);
       require<FileError>(!beyond,
                          "{}: corrupt MAT file: variable {} has an element at inflated byte {} "
                          "that does not fit in its array",

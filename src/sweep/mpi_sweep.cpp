@@ -62,15 +62,18 @@ class Unpacker {
   }
   std::vector<double> get_doubles() {
     const auto n = std::size_t(get<std::uint64_t>());
+    // Checked before the allocation (the count is the sender's), and no memcpy of an empty
+    // vector: its data() may be null, which memcpy must not get even for no bytes.
+    require(n <= (data_.size() - at_) / sizeof(double), "MPI: a truncated record");
     std::vector<double> values(n);
-    require(at_ + n * sizeof(double) <= data_.size(), "MPI: a truncated record");
-    std::memcpy(values.data(), data_.data() + at_, n * sizeof(double));
+    if (n > 0) std::memcpy(values.data(), data_.data() + at_, n * sizeof(double));
     at_ += n * sizeof(double);
     return values;
   }
+  std::size_t remaining() const { return data_.size() - at_; }
   std::string get_text() {
     const auto n = std::size_t(get<std::uint64_t>());
-    require(at_ + n <= data_.size(), "MPI: a truncated record");
+    require(n <= data_.size() - at_, "MPI: a truncated record");
     std::string text(data_.data() + at_, n);
     at_ += n;
     return text;
@@ -106,7 +109,10 @@ PointRecord unpacked(const std::vector<char>& data) {
     if (present) scalar = value;
   }
   for (auto& array : r.arrays) array = u.get_doubles();
-  r.tracked_kinds.resize(std::size_t(u.get<std::uint64_t>()));
+  const auto kinds = std::size_t(u.get<std::uint64_t>());
+  // Each kind holds at least its 8-byte length: a count beyond the record is refused unallocated.
+  require(kinds <= u.remaining() / sizeof(std::uint64_t), "MPI: a truncated record");
+  r.tracked_kinds.resize(kinds);
   for (std::string& kind : r.tracked_kinds) kind = u.get_text();
   r.error = u.get_text();
   r.seconds = u.get<double>();

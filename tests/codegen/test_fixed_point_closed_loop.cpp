@@ -103,10 +103,12 @@ TEST(FixedPointClosedLoop, AnIntegratingControllerGetsRangesThatHoldAlongTheLoop
   EXPECT_NEAR(kExogenousRange * l1(h.command.col(0)), s.output_bound[0], 1e-9 * s.output_bound[0]);
   EXPECT_NEAR(kExogenousRange * l1(h.measurement.col(0)), s.input_range[0],
               1e-9 * s.input_range[0]);
-  // x[N] = Σ_t h[t] w[N−t]: the signs of h reversed attain the bound at the last sample.
+  // x[N] = Σ_k h[N−k] w[k]: the signs of h[1..N−1] reversed attain the bound (the sum over the
+  // N samples of h, h[0] = 0) at sample N; h[N] is beyond the horizon, so w[0] = 0.
   Vector worst(N + 1);
   for (Eigen::Index k = 0; k <= N; ++k)
-    worst[k] = k == N ? 0.0 : (h.state(N - k, 0) >= 0.0 ? kExogenousRange : -kExogenousRange);
+    worst[k] =
+        k == 0 || k == N ? 0.0 : (h.state(N - k, 0) >= 0.0 ? kExogenousRange : -kExogenousRange);
   EXPECT_NEAR(run_loop(P, K, worst).state(N, 0), s.state_bound[0], 1e-6 * s.state_bound[0]);
   EXPECT_GE(std::ldexp(1.0, s.state_exponent[0]), s.state_bound[0]);
   const LoopRun run =
