@@ -165,6 +165,27 @@ TEST(ModalHinf, SeparatedModesMatchClosedForm) {
   EXPECT_NEAR(norm.peak_frequency, omega(0), 0.01 * omega(0));
 }
 
+// The three slowest modes of a modal model (its 2×2 blocks sorted by ω): their states, and their
+// A with each ω² scaled by 1.004 (ω · 1.002): a reduced model near, not equal to, the model's part.
+struct SlowModes {
+  std::vector<Index> states;
+  Matrix A;
+};
+
+SlowModes three_slowest_modes_shifted(const StateSpace& full) {
+  std::vector<std::pair<double, Index>> omega;
+  for (Index k = 0; k < full.nx() / 2; ++k) omega.emplace_back(-full.A()(2 * k + 1, 2 * k), k);
+  std::sort(omega.begin(), omega.end());
+  SlowModes slow;
+  for (std::size_t i = 0; i < 3; ++i) {
+    slow.states.push_back(2 * omega[i].second);
+    slow.states.push_back(2 * omega[i].second + 1);
+  }
+  slow.A = full.A()(slow.states, slow.states);
+  for (Index k = 0; k < 6; k += 2) slow.A(k + 1, k) *= 1.004;
+  return slow;
+}
+
 // The error system G − G_r of a reduction as quell::reduce builds it (quell::parallel): A =
 // blkdiag(A modal, A_r), here G_r the three lowest modes of G with 0.2 % frequency errors and the
 // sign of C reversed. Oracle: the same system with A_r in modal form (the pure modal search) and
@@ -172,18 +193,9 @@ TEST(ModalHinf, SeparatedModesMatchClosedForm) {
 // modal-plus-dense search, whose Hessenberg evaluation differs by rounding only.
 TEST(ModalHinf, ErrorSystemWithDenseBlockMatchesModalForm) {
   const StateSpace full = issue_model(60, 4);
-  std::vector<std::pair<double, Index>> omega;
-  for (Index k = 0; k < 30; ++k) omega.emplace_back(-full.A()(2 * k + 1, 2 * k), k);
-  std::sort(omega.begin(), omega.end());
-  std::vector<Index> kept;
-  for (std::size_t i = 0; i < 3; ++i) {
-    kept.push_back(2 * omega[i].second);
-    kept.push_back(2 * omega[i].second + 1);
-  }
-  Matrix Ar = full.A()(kept, kept);
-  for (Index k = 0; k < 6; k += 2) Ar(k + 1, k) *= 1.004;  // ω² · 1.004: ω · 1.002
-  const StateSpace reduced_modal(Ar, full.B()(kept, Eigen::all), -full.C()(Eigen::all, kept),
-                                 full.D());
+  const SlowModes slow = three_slowest_modes_shifted(full);
+  const StateSpace reduced_modal(slow.A, full.B()(slow.states, Eigen::all),
+                                 -full.C()(Eigen::all, slow.states), full.D());
   const auto error_system = [&](const StateSpace& reduced) {
     Matrix A = Matrix::Zero(66, 66), B(66, 3), C(1, 66);
     A.topLeftCorner(60, 60) = full.A();
@@ -214,17 +226,9 @@ TEST(ModalHinf, ErrorSystemWithDenseBlockMatchesModalForm) {
 TEST(ModalHinf, DifferenceMatchesFormedErrorSystem) {
   const StateSpace base = issue_model(60, 4);
   const StateSpace full(base.A(), base.B(), base.C(), (Matrix(1, 3) << 0.5, -1, 2).finished());
-  std::vector<std::pair<double, Index>> omega;
-  for (Index k = 0; k < 30; ++k) omega.emplace_back(-full.A()(2 * k + 1, 2 * k), k);
-  std::sort(omega.begin(), omega.end());
-  std::vector<Index> kept;
-  for (std::size_t i = 0; i < 3; ++i) {
-    kept.push_back(2 * omega[i].second);
-    kept.push_back(2 * omega[i].second + 1);
-  }
-  Matrix Ar = full.A()(kept, kept);
-  for (Index k = 0; k < 6; k += 2) Ar(k + 1, k) *= 1.004;
-  const StateSpace reduced_modal(Ar, full.B()(kept, Eigen::all), full.C()(Eigen::all, kept),
+  const SlowModes slow = three_slowest_modes_shifted(full);
+  const StateSpace reduced_modal(slow.A, full.B()(slow.states, Eigen::all),
+                                 full.C()(Eigen::all, slow.states),
                                  (Matrix(1, 3) << 0.25, 0, 1).finished());
   const StateSpace reduced = testing::similarity_transformed(reduced_modal, 9);
   Matrix A = Matrix::Zero(66, 66), B(66, 3), C(1, 66);
