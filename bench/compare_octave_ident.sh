@@ -19,6 +19,11 @@
 # order 10. Vector fitting is not compared: invfreqs is in Octave's signal package, not installed.
 # Prints one line per method: name, Octave s, quell s, ratio (Octave / quell, > 1: quell
 # faster), |quell − Octave|, |Octave − true|, |quell − true| (era: Octave's is its SVD).
+# Then the record Octave's own documentation uses: the first test of the control package's
+# moen4.m (SLICOT's IB01BD example: 1 input, 1 output, order 4, 15 block rows), read from the
+# installed package at run time (not copied into quell), with the result that test publishes
+# (its Ae to 4 decimals: "true" is eig(Ae) there, so distances below ~1e-4 are agreement); Octave's
+# n4sid, moesp and moen4 against quell's n4sid and moesp on it.
 # Usage: bench/compare_octave_ident.sh [BUILD_DIR]   (not part of `make test`; ~1 minute)
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
@@ -136,4 +141,71 @@ for line in open("quell.txt"):
     o_seconds, o = float(octave[method][0]), poles(octave[method][1:])
     print(f"{method:8} {o_seconds:9.4f} {float(seconds):9.4f} {o_seconds / float(seconds):7.2f} "
           f"{distance(q, o):9.2e} {distance(o, truth):9.2e} {distance(q, truth):9.2e}")
+PYTHON
+
+# Octave's documented record (moen4.m's first %!shared block up to its first %!assert).
+cat > documented.m <<'OCTAVE'
+pkg load control
+source("octave_common.m");
+text = fileread(file_in_loadpath("moen4.m"));
+lines = strsplit(text, "\n");
+first = find(strncmp(lines, "%!shared", 8), 1);
+last = first + find(strncmp(lines(first + 1:end), "%!assert", 8), 1) - 1;
+body = regexprep(lines(first + 1:last), "^%!", "");
+eval(strjoin(body(!strncmp(body, " [SYS", 5)), "\n"));  % Y, U, DAT, Ae ... (not moen4's call)
+N = rows(Y);
+f = fopen("documented.csv", "w"); fprintf(f, "t,u1,y1\n");
+fprintf(f, "%d,%.17g,%.17g\n", [(0:N-1)', U, Y]'); fclose(f);
+for method = {"n4sid", "moesp", "moen4"}
+  g = str2func(method{1});
+  call = @() g(DAT, 4, "s", 15, "rcond", 0.0, "tol", -1.0, "confirm", false);
+  try
+    t = median_time(call, 3); identified = call(); p = eig(identified.a);
+    printf("%s %.6g", method{1}, t); printf(" %.17g %.17g", [real(p), imag(p)]'); printf("\n");
+  catch failure
+    fprintf(stderr, "octave %s failed on the documented record: %s\n", method{1}, failure.message);
+  end
+end
+p = eig(Ae); printf("true"); printf(" %.17g %.17g", [real(p), imag(p)]'); printf("\n");
+OCTAVE
+octave --no-gui --quiet documented.m > documented_octave.txt
+rm -f documented_quell.txt
+for method in n4sid moesp; do
+  start=$(date +%s.%N)
+  "$quell" ident documented.csv --inputs u1 --outputs y1 --order 4 --block-rows 15 \
+    --method "$method" -o "documented_$method.json" >/dev/null
+  end=$(date +%s.%N)
+  echo "$method $(echo "$end - $start" | bc -l) $("$quell" poles "documented_$method.json" --json)" \
+    >> documented_quell.txt
+done
+python3 - <<'PYTHON'
+import json
+octave = {line.split()[0]: line.split()[1:] for line in open("documented_octave.txt")}
+def poles(numbers):
+    values = [float(x) for x in numbers]
+    return [complex(values[i], values[i + 1]) for i in range(0, len(values), 2)]
+def distance(a, b):
+    b = list(b); worst = 0.0
+    for p in a:
+        q = min(b, key=lambda q: abs(p - q)); b.remove(q); worst = max(worst, abs(p - q))
+    return worst
+published = poles(octave["true"])
+print()
+print("Octave's documented record (moen4.m's first test, SLICOT's IB01BD example); 'true' = eig of its")
+print("published Ae (4 decimals). moen4 is Octave's alone (MOESP's A, C with N4SID's B, D).")
+print(f"{'method':8} {'octave s':>9} {'quell s':>9} {'ratio':>7} {'|q-o|':>9} {'|o-publ|':>9} {'|q-publ|':>9}")
+quell = {}
+for line in open("documented_quell.txt"):
+    method, seconds, rest = line.split(" ", 2)
+    quell[method] = (float(seconds), [complex(re, im) for re, im in json.loads(rest)["poles"]])
+for method in ("n4sid", "moesp", "moen4"):
+    o = (float(octave[method][0]), poles(octave[method][1:])) if method in octave else None
+    q = quell.get(method)
+    o_s = f"{o[0]:9.4f}" if o else f"{'failed':>9}"
+    q_s = f"{q[0]:9.4f}" if q else f"{'—':>9}"
+    ratio = f"{o[0] / q[0]:7.2f}" if o and q else f"{'':>7}"
+    qo = f"{distance(q[1], o[1]):9.2e}" if o and q else f"{'':>9}"
+    op = f"{distance(o[1], published):9.2e}" if o else f"{'':>9}"
+    qp = f"{distance(q[1], published):9.2e}" if q else f"{'':>9}"
+    print(f"{method:8} {o_s} {q_s} {ratio} {qo} {op} {qp}")
 PYTHON

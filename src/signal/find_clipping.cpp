@@ -31,6 +31,9 @@ std::vector<ClippedSamples> find_clipping(const Eigen::Ref<const Eigen::MatrixXd
   for (Eigen::Index j = 0; j < x.cols() && x.rows() > 0; ++j) {
     const double high = x.col(j).maxCoeff(), low = x.col(j).minCoeff();
     if (high == low) continue;  // constant: no rails (a record's other checks say so)
+    // Two levels and nothing between them: a binary input by design (a PRBS, a square wave, the
+    // record of SLICOT's IB01BD example), not a signal held at its rails.
+    if (((x.col(j).array() == high) || (x.col(j).array() == low)).all()) continue;
     for (const double level : {high, low})
       if (std::vector<Eigen::Index> samples = runs_at(x.col(j), level, min_run); !samples.empty())
         clipped.push_back({j, level, std::move(samples)});

@@ -109,6 +109,23 @@ TEST(FindClipping, ReportsTheClippedSamplesByIndex) {
               ThrowsMessage<InvalidArgument>(HasSubstr("run length must be >= 2, got 1")));
 }
 
+// A pseudo-random binary input (seeded, held for runs of 1..8 samples) has only its two levels:
+// no sample lies between them, so nothing is held at a rail. The same signal with one sample
+// between its levels is a signal that sits at its rails, and is reported.
+TEST(FindClipping, ABinaryInputIsNotClipped) {
+  std::mt19937 random(22);
+  std::uniform_int_distribution<int> hold(1, 8);
+  VectorXd x(1000);
+  double level = 3.41;
+  for (Index k = 0; k < x.size();) {
+    for (int h = hold(random); h > 0 && k < x.size(); --h) x(k++) = level;
+    level = level == 3.41 ? 6.41 : 3.41;
+  }
+  EXPECT_TRUE(find_clipping(x).empty());
+  x(500) = 5.0;
+  EXPECT_FALSE(find_clipping(x).empty());
+}
+
 TEST(FindClipping, AQuantizedSineWithinTheRailsIsNotClipped) {
   // 1 Hz at 148 Hz, amplitude 500 steps: at most ~3 samples at its peak code (kClippingRun's
   // estimate).

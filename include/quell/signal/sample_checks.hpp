@@ -21,8 +21,9 @@ struct ClippedSamples {
 
 // For each column of x (samples × channels) and each of its two extremes, the samples equal to
 // the extreme in runs of at least min_run consecutive samples; an extreme reached in shorter runs
-// only is not reported, nor a constant column. Ordered by column, then the largest value before the
-// smallest. Throws InvalidArgument for min_run < 2 or a non-finite x.
+// only is not reported, nor a constant column, nor one of two levels only (a binary input). Ordered
+// by column, then the largest value before the smallest. Throws InvalidArgument for min_run < 2 or
+// a non-finite x.
 std::vector<ClippedSamples> find_clipping(const Eigen::Ref<const Eigen::MatrixXd>& x,
                                           Eigen::Index min_run = kClippingRun);
 
