@@ -24,6 +24,15 @@ const std::string kModes = "'" + kSource + "/examples/cantilever/cantilever_mode
 // computation apart, to rounding.
 constexpr double kSameMode = 1e-12;
 
+// The fitted parameters of a `quell update ... --json` run; empty, with a failure, if it failed.
+nlohmann::json fitted_parameters(const CliResult& update) {
+  EXPECT_EQ(update.status, 0) << update.err;
+  const nlohmann::json fitted = nlohmann::json::parse(update.out, nullptr, false);
+  const bool has = fitted.is_object() && fitted.contains("parameters");
+  EXPECT_TRUE(has) << update.out;
+  return has ? fitted["parameters"] : nlohmann::json::array();
+}
+
 class RunIdentifyTest : public CliTest {
  protected:
   // data.csv: t, u, y, r; case.yaml: the cantilever's modal table with the identify: stage.
@@ -255,14 +264,11 @@ TEST_F(CliTest, IdentificationExampleFindsTheTrueArmAndUpdatesTheModel) {
     EXPECT_NEAR(stage["modes"][k]["damping"].get<double>(), 0.01, 0.002) << k;
     EXPECT_GT(stage["pairs"][k]["mac"].get<double>(), 0.99) << k;
   }
-  const CliResult update =
+  const nlohmann::json p = fitted_parameters(
       quell("update '" + example +
             "/rig.yaml' --targets out/update_targets.yaml --parameters "
-            "'materials.steel.E[1.5e11:2.5e11],masses[1].mass[0:0.1]' -o updated.yaml --json");
-  ASSERT_EQ(update.status, 0) << update.err;
-  const nlohmann::json fitted = nlohmann::json::parse(update.out);
-  ASSERT_TRUE(fitted.contains("parameters")) << update.out;
-  const nlohmann::json& p = fitted["parameters"];
+            "'materials.steel.E[1.5e11:2.5e11],masses[1].mass[0:0.1]' -o updated.yaml --json"));
+  ASSERT_EQ(p.size(), 2u);
   EXPECT_NEAR(p[0]["fitted"].get<double>(), 2.06e11, 0.01 * 2.06e11);
   EXPECT_NEAR(p[1]["fitted"].get<double>(), 0.015, 0.1 * 0.015);
 }
@@ -301,14 +307,11 @@ TEST_F(CliTest, ArmIdentificationExampleFindsTheTrueArmAndUpdatesTheModel) {
     EXPECT_EQ(stage["pairs"][k]["model_mode"], model_modes[k]) << k;
     EXPECT_GT(stage["pairs"][k]["mac"].get<double>(), 0.95) << k;
   }
-  const CliResult update =
+  const nlohmann::json p = fitted_parameters(
       quell("update '" + kSource +
             "/examples/five_dof_arm/arm.yaml' --targets out/update_targets.yaml --parameters "
-            "'materials.aluminium.E[5e10:9e10],masses[4].mass[0:1]' -o updated.yaml --json");
-  ASSERT_EQ(update.status, 0) << update.err;
-  const nlohmann::json fitted = nlohmann::json::parse(update.out);
-  ASSERT_TRUE(fitted.contains("parameters")) << update.out;
-  const nlohmann::json& p = fitted["parameters"];
+            "'materials.aluminium.E[5e10:9e10],masses[4].mass[0:1]' -o updated.yaml --json"));
+  ASSERT_EQ(p.size(), 2u);
   EXPECT_NEAR(p[0]["fitted"].get<double>(), 6.9e10, 0.005 * 6.9e10);
   EXPECT_NEAR(p[1]["fitted"].get<double>(), 0.4083, 0.01 * 0.4083);
 }
