@@ -16,6 +16,12 @@ if(QUELL_BUILD_PYTHON AND NOT DEFINED CMAKE_POSITION_INDEPENDENT_CODE)
   set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 endif()
 
+# A shared build (BUILD_SHARED_LIBS, the sanitizer preset: CMakePresets.json): the installed modules
+# find each other beside themselves.
+if(BUILD_SHARED_LIBS)
+  set(CMAKE_INSTALL_RPATH "$ORIGIN")
+endif()
+
 include(cmake/Dependencies.cmake)
 include(cmake/Warnings.cmake)
 

@@ -5,7 +5,7 @@ BUILD := build/$(PRESET)
 JOBS ?= $(shell nproc)
 DEMO_OUT ?= out/demo
 
-.PHONY: all deps configure build test demo bench sanitize tsan fuzz format format-check clean
+.PHONY: all deps configure build test demo bench sanitize sanitize-long tsan fuzz format format-check clean
 
 all: build
 
@@ -35,14 +35,23 @@ bench: build
 # `make test`: docs/architecture.md, "Sanitizers in CI"). Every test that runs code; only the label
 # `static` is left out: headers.compile_alone compiles the public headers and runs nothing (~5
 # CPU-minutes, the same verdict as in `make test`).
+#
+# SANITIZE_LONG: the nine longest tests under the sanitizers (2026-12-24: 605 of the suite's 2247
+# test-seconds, each over 40 s, up to 142), whole-system repeats of kernels that shorter tests run
+# sanitized (D–K on the 5-DOF arm, pose sweeps and schedules of the arm, mode tracking over poses, the
+# two-link update example); `make test` runs them in release, `make sanitize-long` sanitized.
+SANITIZE_LONG := ^(FiveDofMuDesign\.HoldsOnTheFullPlantWhereTodaysDesignsFail|CliSweepTest\.ScheduleRunsTheMovingArmOverTerrain|ModeTracking\.HalvesAmbiguousStepsOfTheArm|FeasibleDesign\.DelayMarginsHoldInSimulation|UpdateCliTest\.TwoLinkExampleMeetsTheThesisFrequencies|CliSweepTest\.ScheduleOverAPoseIsStableBetweenItsDesigns|MussvFrequency\.LowerBoundOnlyAboveTheEnvelopeKeepsThePeaks|CliSweepMpiTest\.RanksSendTheTrackedKindsOfAPoseSweep|CliTest\.FiveDofArmTerrainSweepIsTheRunAtItsPose)$$
 sanitize:
-	@$(MAKE) --no-print-directory test PRESET=debug CTEST_ARGS="-LE static"
+	@$(MAKE) --no-print-directory test PRESET=debug CTEST_ARGS="-LE static -E '$(SANITIZE_LONG)'"
+
+sanitize-long:
+	@$(MAKE) --no-print-directory test PRESET=debug CTEST_ARGS="-R '$(SANITIZE_LONG)'"
 
 # The thread stress test under ThreadSanitizer (build/tsan; docs/architecture.md, "Threads").
 tsan:
 	@$(MAKE) --no-print-directory configure PRESET=tsan
 	@cmake --build build/tsan -j $(JOBS) --target test_threads
-	@TSAN_OPTIONS="halt_on_error=1" build/tsan/tests/threads/test_threads
+	@OPENBLAS_NUM_THREADS=1 TSAN_OPTIONS="halt_on_error=1" build/tsan/tests/threads/test_threads
 
 # Each reader's libFuzzer harness for FUZZ_SECONDS (build/fuzz; fuzz/README.md). Findings are
 # left in build/fuzz/findings/NAME; a fixed one goes to fuzz/regressions/NAME (`make test`).

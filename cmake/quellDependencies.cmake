@@ -1,8 +1,8 @@
 # The libraries the quell modules link, as imported targets. Included by the build
 # (cmake/Dependencies.cmake) and, installed beside quellConfig.cmake, by every project that calls
-# find_package(quell): the modules are static archives, so their private dependencies (SLICOT,
-# CHOLMOD, FFTW, the matio and HDF5 archives) must resolve in the consumer too. Every dependency
-# is a Debian package (scripts/install-deps.sh installs them).
+# find_package(quell): the modules are static archives (but in a shared build), so their private
+# dependencies (SLICOT, CHOLMOD, FFTW, the matio and HDF5 archives) must resolve in the consumer
+# too. Every dependency is a Debian package (scripts/install-deps.sh installs them).
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
@@ -66,15 +66,17 @@ if(NOT TARGET quell_matio)
   target_include_directories(quell_matio SYSTEM INTERFACE "${MATIO_INCLUDE_DIR}"
                                                           "${HDF5_INCLUDE_DIR}")
   # Debian's libmatio.a is not position independent: a shared module (the Python extension)
-  # links the shared libmatio instead, which brings its HDF5.
+  # links the shared libmatio instead, which brings its HDF5; so does every target of a shared
+  # build (BUILD_SHARED_LIBS), where one process must not hold two copies of HDF5.
   find_library(MATIO_SHARED NAMES libmatio.so REQUIRED)
-  set(quell_matio_in_module "$<STREQUAL:$<TARGET_PROPERTY:TYPE>,MODULE_LIBRARY>")
+  set(quell_matio_shared
+      "$<OR:$<BOOL:${BUILD_SHARED_LIBS}>,$<STREQUAL:$<TARGET_PROPERTY:TYPE>,MODULE_LIBRARY>>")
   target_link_libraries(quell_matio INTERFACE
-                        "$<$<NOT:${quell_matio_in_module}>:${MATIO_ARCHIVE}>"
-                        "$<$<NOT:${quell_matio_in_module}>:${HDF5_ARCHIVE}>"
-                        "$<$<NOT:${quell_matio_in_module}>:${SZIP_LIBRARY}>"
-                        "$<${quell_matio_in_module}:${MATIO_SHARED}>"
-                        "$<${quell_matio_in_module}:${HDF5_SHARED}>"
+                        "$<$<NOT:${quell_matio_shared}>:${MATIO_ARCHIVE}>"
+                        "$<$<NOT:${quell_matio_shared}>:${HDF5_ARCHIVE}>"
+                        "$<$<NOT:${quell_matio_shared}>:${SZIP_LIBRARY}>"
+                        "$<${quell_matio_shared}:${MATIO_SHARED}>"
+                        "$<${quell_matio_shared}:${HDF5_SHARED}>"
                         ZLIB::ZLIB ${CMAKE_DL_LIBS} m)
 endif()
 find_package(yaml-cpp REQUIRED)

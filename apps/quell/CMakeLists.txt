@@ -64,8 +64,12 @@ endif()
 foreach(executable IN LISTS quell_executables)
   target_link_libraries(${executable} PRIVATE slicot::slicot quell_lapack)
 endforeach()
-set_target_properties(${quell_executables} PROPERTIES POSITION_INDEPENDENT_CODE OFF
-                                                      QUELL_STATIC_DEPENDENCIES ON)
+# In a shared build (the sanitizer preset) the modules link the shared dependencies; the
+# executable takes them too, never a second, static copy in the same process.
+if(NOT BUILD_SHARED_LIBS)
+  set_target_properties(${quell_executables} PROPERTIES QUELL_STATIC_DEPENDENCIES ON)
+endif()
+set_target_properties(${quell_executables} PROPERTIES POSITION_INDEPENDENT_CODE OFF)
 foreach(executable IN LISTS quell_executables)
   target_link_options(${executable} PRIVATE -no-pie)
 endforeach()

@@ -37,4 +37,6 @@ execute_process(COMMAND ${PKG_CONFIG} --cflags --libs quell OUTPUT_VARIABLE flag
                 OUTPUT_STRIP_TRAILING_WHITESPACE COMMAND_ERROR_IS_FATAL ANY)
 separate_arguments(flags UNIX_COMMAND "${CXX_FLAGS} ${flags} ${LINK_FLAGS}")
 run(${LAUNCHER} ${CXX} ${CONSUMER}/main.cpp -o ${WORK_DIR}/consumer_pc ${flags})
-run(${WORK_DIR}/consumer_pc ${WORK_DIR})
+# From a shared build (the sanitizer preset) the program finds the libraries as a user's would, on
+# LD_LIBRARY_PATH: a pkg-config line carries no run path.
+run(${CMAKE_COMMAND} -E env LD_LIBRARY_PATH=${prefix}/lib ${WORK_DIR}/consumer_pc ${WORK_DIR})

@@ -19,4 +19,4 @@ quell_test(test_linalg
     test_frequency_weighted_reduction.cpp
     test_blas_threads.cpp
     test_symmetric_product.cpp
-  DEPENDS quell::linalg)
+  DEPENDS quell::linalg slicot::slicot quell_lapack)
