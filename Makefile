@@ -30,17 +30,40 @@ bench: build
 	@cmake --build $(BUILD) -j $(JOBS) --target benchmarks
 	@for b in $(BUILD)/bench/bench_*; do $$b; done
 
-# The whole suite under AddressSanitizer + UndefinedBehaviorSanitizer with libstdc++'s assertions
-# (build/debug at -Og with line tables, no Python extension, no benchmarks; .ci/run runs it after
-# `make test`: docs/architecture.md, "Sanitizers in CI"). Every test that runs code; only the label
-# `static` is left out: headers.compile_alone compiles the public headers and runs nothing (~5
-# CPU-minutes, the same verdict as in `make test`).
+# The suite under AddressSanitizer + UndefinedBehaviorSanitizer with libstdc++'s assertions
+# (build/debug: shared libraries at -Og with line tables, no Python extension, no benchmarks;
+# .ci/run runs it after `make test`: docs/architecture.md, "Sanitizers in CI"). Every test that runs
+# code but SANITIZE_LONG_TESTS; the label `static` is left out too: headers.compile_alone compiles
+# the public headers and runs nothing (~5 CPU-minutes, the same verdict as in `make test`).
 #
-# SANITIZE_LONG: the nine longest tests under the sanitizers (2026-12-24: 605 of the suite's 2247
-# test-seconds, each over 40 s, up to 142), whole-system repeats of kernels that shorter tests run
-# sanitized (D–K on the 5-DOF arm, pose sweeps and schedules of the arm, mode tracking over poses, the
-# two-link update example); `make test` runs them in release, `make sanitize-long` sanitized.
-SANITIZE_LONG := ^(FiveDofMuDesign\.HoldsOnTheFullPlantWhereTodaysDesignsFail|CliSweepTest\.ScheduleRunsTheMovingArmOverTerrain|ModeTracking\.HalvesAmbiguousStepsOfTheArm|FeasibleDesign\.DelayMarginsHoldInSimulation|UpdateCliTest\.TwoLinkExampleMeetsTheThesisFrequencies|CliSweepTest\.ScheduleOverAPoseIsStableBetweenItsDesigns|MussvFrequency\.LowerBoundOnlyAboveTheEnvelopeKeepsThePeaks|CliSweepMpiTest\.RanksSendTheTrackedKindsOfAPoseSweep|CliTest\.FiveDofArmTerrainSweepIsTheRunAtItsPose)$$
+# SANITIZE_LONG_TESTS: the tests over 20 s under the sanitizers (2026-12-24, a quiet 2-core
+# machine, where the median test takes 0.4 s): whole-system repeats — D–K and μ on the arm models,
+# pose sweeps, schedules and mode tracking of the arm, the identification and update examples, the
+# thread stress test (`make tsan` runs it) — of kernels that shorter tests run sanitized. `make
+# test` runs them in release, `make sanitize-long` sanitized (docs/architecture.md, "Sanitizers in
+# CI").
+SANITIZE_LONG_TESTS := \
+  FiveDofMuDesign.HoldsOnTheFullPlantWhereTodaysDesignsFail \
+  CliSweepTest.ScheduleRunsTheMovingArmOverTerrain \
+  ModeTracking.HalvesAmbiguousStepsOfTheArm \
+  FeasibleDesign.DelayMarginsHoldInSimulation \
+  UpdateCliTest.TwoLinkExampleMeetsTheThesisFrequencies \
+  CliSweepTest.ScheduleOverAPoseIsStableBetweenItsDesigns \
+  MussvFrequency.LowerBoundOnlyAboveTheEnvelopeKeepsThePeaks \
+  CliSweepMpiTest.RanksSendTheTrackedKindsOfAPoseSweep \
+  CliTest.FiveDofArmTerrainSweepIsTheRunAtItsPose \
+  CliSweepTest.PoseVariableGivesTheModesOfModalAtEachPose \
+  CliTest.IdentificationExampleFindsTheTrueArmAndUpdatesTheModel \
+  CliSweepTest.ReportDrawsTheTrackedModesAgainstThePoseInDegrees \
+  FiveDofRobust.RollOffDesignIsNotRobustToThePayloadOrTheDelay \
+  CliTest.ScheduleReportsTheDiskMarginsAtTheGridPoses \
+  Threads.ConcurrentNewModulesGiveTheirSingleThreadedResults \
+  TwoLinkRobust.MusynLowersPeakMuOfTheDesignModel \
+  PoseSweep.EachPointIsTheStructurePlacedAtItsPose \
+  FrozenPoseStability.TheScheduleKeepsTheTwoLinkStableBetweenItsPoints
+empty :=
+space := $(empty) $(empty)
+SANITIZE_LONG := ^($(subst $(space),|,$(strip $(SANITIZE_LONG_TESTS))))
 sanitize:
 	@$(MAKE) --no-print-directory test PRESET=debug CTEST_ARGS="-LE static -E '$(SANITIZE_LONG)'"
 
