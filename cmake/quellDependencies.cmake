@@ -1,6 +1,6 @@
 # The libraries the quell modules link, as imported targets. Included by the build
 # (cmake/Dependencies.cmake) and, installed beside quellConfig.cmake, by every project that calls
-# find_package(quell): the modules are static archives (but in a shared build), so their private
+# find_package(quell): the modules are static archives (but for a shared build), so their private
 # dependencies (SLICOT, CHOLMOD, FFTW, the matio and HDF5 archives) must resolve in the consumer
 # too. Every dependency is a Debian package (scripts/install-deps.sh installs them).
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
