@@ -25,6 +25,7 @@
 #include "commands.hpp"
 #include "quell/base/error.hpp"
 #include "quell/base/text.hpp"
+#include "quell/base/utf8.hpp"
 #include "quell/io/atomic_file.hpp"
 #include "quell/linalg/blas_threads.hpp"
 #include "quell/report/sweep_report.hpp"
@@ -244,7 +245,11 @@ int run_mpi(const SweepCommandOptions& options) {
     }
     const std::string verdict = sweep::mpi_agreement(mpi, rank);
     if (verdict.empty()) continue;
-    if (mpi.rank() == 0) throw InvalidArgument(verdict);
+    // Every rank exits for it, and the launcher ends the job at the first that does: rank 0
+    // prints the one message before any rank leaves (a worker leaving first could end rank 0
+    // unprinted, as CliSweepMpiTest.RanksThatDisagreeOnTheCaseFile... saw under load).
+    if (mpi.rank() == 0) fmt::print(stderr, "quell: error: {}\n", valid_utf8(verdict));
+    mpi.barrier();
     return kBadInput;
   }
   const sweep::SweepOptions threads{.threads = std::max(1, options.threads)};

@@ -52,9 +52,10 @@ class Packer {
 class Unpacker {
  public:
   explicit Unpacker(const std::vector<char>& data) : data_(data) {}
+  std::size_t remaining() const { return data_.size() - at_; }
   template <class T>
   T get() {
-    require(at_ + sizeof(T) <= data_.size(), "MPI: a truncated record");
+    require(sizeof(T) <= remaining(), "MPI: a truncated record");
     T value;
     std::memcpy(&value, data_.data() + at_, sizeof(T));
     at_ += sizeof(T);
@@ -64,16 +65,15 @@ class Unpacker {
     const auto n = std::size_t(get<std::uint64_t>());
     // Checked before the allocation (the count is the sender's), and no memcpy of an empty
     // vector: its data() may be null, which memcpy must not get even for no bytes.
-    require(n <= (data_.size() - at_) / sizeof(double), "MPI: a truncated record");
+    require(n <= remaining() / sizeof(double), "MPI: a truncated record");
     std::vector<double> values(n);
     if (n > 0) std::memcpy(values.data(), data_.data() + at_, n * sizeof(double));
     at_ += n * sizeof(double);
     return values;
   }
-  std::size_t remaining() const { return data_.size() - at_; }
   std::string get_text() {
     const auto n = std::size_t(get<std::uint64_t>());
-    require(n <= data_.size() - at_, "MPI: a truncated record");
+    require(n <= remaining(), "MPI: a truncated record");
     std::string text(data_.data() + at_, n);
     at_ += n;
     return text;
@@ -232,6 +232,8 @@ void MpiSession::abort(int code) const {
   MPI_Abort(MPI_COMM_WORLD, code);
   std::_Exit(code);  // MPI_Abort does not return; if it did, the process still ends here
 }
+
+void MpiSession::barrier() const { MPI_Barrier(MPI_COMM_WORLD); }
 
 std::string mpi_agreement(const MpiSession& mpi, const RankSetup& setup) {
   const std::string mine = joined(setup);

@@ -24,6 +24,7 @@ bool mpi_available() { return false; }
 MpiSession::MpiSession() { without_mpi(); }
 MpiSession::~MpiSession() = default;
 void MpiSession::abort(int code) const { std::_Exit(code); }
+void MpiSession::barrier() const {}
 
 std::string mpi_agreement(const MpiSession&, const RankSetup&) { without_mpi(); }
 

@@ -38,6 +38,8 @@ class MpiSession {
   // Ends every rank (MPI_Abort) with exit status `code`: for a failure of rank 0 while the
   // workers wait for it.
   [[noreturn]] void abort(int code) const;
+  // Returns once every rank has called it (MPI_Barrier).
+  void barrier() const;
 
  private:
   int rank_ = 0;
