@@ -42,7 +42,7 @@ save_model("bode_general.mat", bode_general);
 N = 1e6; dt = 1e-4; t = (0:N-1)' * dt;
 u = [sin(2*pi*1*t), sin(2*pi*2*t), sin(2*pi*3*t)];
 w = logspace(0, 5, 1000);
-printf("{\"op\": \"sim\", \"seconds\": %.6g}\n", median_time(@() lsim(sim_sys, u, t), 1));
+printf("{\"op\": \"sim\", \"seconds\": %.6g}\n", median_time(@() lsim(sim_sys, u, t), 3));
 printf("{\"op\": \"bode-general\", \"seconds\": %.6g}\n", median_time(@() freqresp(bode_general, w), 3));
 printf("{\"op\": \"bode-modal\", \"seconds\": %.6g}\n", median_time(@() freqresp(bode_modal, w), 3));
 % The H-infinity model: the first seed whose model Octave's norm gets through at its default
@@ -88,7 +88,7 @@ for seed = 1:5
 end
 % What Octave gets through on the last of them, without the H-infinity error: a lower bound of
 % its reduction time (quell's reduce always includes that error).
-printf("{\"op\": \"reduce-no-norm\", \"seconds\": %.6g}\n", median_time(@() {hsvd(big_sys), spamodred(big_sys, 10)}, 1));
+printf("{\"op\": \"reduce-no-norm\", \"seconds\": %.6g}\n", median_time(@() {hsvd(big_sys), spamodred(big_sys, 10)}, 3));
 OCTAVE
 
 cp "$root/bench/octave_common.m" "$work/"
@@ -116,16 +116,16 @@ median_wall() {
 
 echo "compare_octave_cli: quell" >&2
 declare -A quell_s
-quell_s[sim]="$(median_wall 3 "$quell" sim sim.mat --input u.csv --method foh -o y.csv)"
+quell_s[sim]="$(median_wall 7 "$quell" sim sim.mat --input u.csv --method foh -o y.csv)"
 if [ "$have_npy" = 1 ]; then
-  quell_s[sim-npy]="$(median_wall 3 "$quell" sim sim.mat --input u.npy --method foh -o y.npy)"
+  quell_s[sim-npy]="$(median_wall 7 "$quell" sim sim.mat --input u.npy --method foh -o y.npy)"
 fi
 quell_s[bode-general]="$(median_wall 11 "$quell" bode bode_general.mat --wmin 1 --wmax 1e5 --points 1000 -o b.csv)"
 quell_s[bode-modal]="$(median_wall 11 "$quell" bode bode_modal.mat --wmin 1 --wmax 1e5 --points 1000 -o b.csv)"
 quell_s[hinf]="$(median_wall 31 "$quell" norm hinf.mat --hinf)"
 # At Octave's own default tolerance (1 %) as well: quell's default certifies 1e-9.
 quell_s[hinf-tol0.01]="$(median_wall 31 "$quell" norm hinf.mat --hinf --tol 0.01)"
-quell_s[reduce]="$(median_wall 3 "$quell" reduce big.mat --order 10 --method matchdc --rigid 0 -o r.mat --json)"
+quell_s[reduce]="$(median_wall 7 "$quell" reduce big.mat --order 10 --method matchdc --rigid 0 -o r.mat --json)"
 quell_s[reduce-no-norm]="${quell_s[reduce]}"
 quell_s[start]="$(median_wall 31 "$quell" --version)"
 

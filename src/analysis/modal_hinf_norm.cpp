@@ -47,6 +47,13 @@ constexpr double kCertificateTol = 1e-9;
 // Grid intervals evaluated at most (each costs O(n·p·m)); beyond, upper_bound is the largest
 // bound of the intervals left, still proven, but looser.
 constexpr Index kMaxIntervals = 200000;
+// Up to this many states the general path (AB13DD, O(n³) per level) costs less than this many
+// grid intervals: a search that needs more (residues that nearly cancel, as across a pole–zero
+// pair of a closed loop, keep the bound above the norm however fine the grid) gives the model
+// back to it. Measured: hinfsyn of an integrator spent 1.8 s in 200 000 intervals of a 3-state
+// loop.
+constexpr Index kSmallOrder = 64;
+constexpr Index kSmallModelIntervals = 4096;
 // A 2×2 block whose real poles agree to this relative distance has residues that cancel to
 // working precision (a double pole): the general path takes it.
 constexpr double kDoublePoleTol = 1e-8;
@@ -154,9 +161,23 @@ bool add_dense_terms(const StateSpace& dense, PoleResidues& out) {
   return true;
 }
 
+// σ_max of the p×m matrix G = vec⁻¹(g): its 2-norm for a row or column; for two rows (or two
+// columns) u and v, the square root of the larger eigenvalue of their 2×2 Gram matrix
+// [‖u‖² b; b̄ ‖v‖²], b = u·v̄, in closed form, σ_max² = (a + c)/2 + √(((a − c)/2)² + |b|²) (a
+// relative error of a few ε: σ_max is the well-conditioned end of the spectrum); otherwise the
+// SVD.
 double sigma_max(const ComplexVector& g, Index p, Index m) {
   if (g.size() == 0) return 0.0;
   if (p == 1 || m == 1) return g.norm();
+  if (p == 2 || m == 2) {
+    const Eigen::Map<const ComplexMatrix> G(g.data(), p, m);
+    const auto gram = [](const auto& u, const auto& v) {
+      const double a = u.squaredNorm(), c = v.squaredNorm();
+      const double b = std::abs(u.dot(v));
+      return std::sqrt(0.5 * (a + c) + std::hypot(0.5 * (a - c), b));
+    };
+    return p == 2 ? gram(G.row(0), G.row(1)) : gram(G.col(0), G.col(1));
+  }
   return Eigen::JacobiSVD<ComplexMatrix>(g.reshaped(p, m)).singularValues()(0);
 }
 
@@ -409,9 +430,23 @@ double interval_bound(const Interval& interval, const RemainderBound& remainder,
   return std::min(interpolation, separated);
 }
 
+// Grid intervals the search may evaluate; past them it either keeps the bound it has (proven,
+// looser) or, for a model the general path handles cheaply, gives the model back.
+struct Budget {
+  Index intervals = kMaxIntervals;
+  bool give_back = false;
+};
+
+Budget budget_for(Index states) {
+  if (states <= kSmallOrder) return {.intervals = kSmallModelIntervals, .give_back = true};
+  return {};
+}
+
 // Refines the grid breadth first until every interval's bound is within best·(1 + δ); a new point
-// above the best gain becomes the best, refined by Brent's method within its interval.
-Certified certify(const Response& response, const PoleResidues& residues, Peak best, double delta) {
+// above the best gain becomes the best, refined by Brent's method within its interval. Nothing
+// when the budget runs out and says to give the model back.
+std::optional<Certified> certify(const Response& response, const PoleResidues& residues, Peak best,
+                                 double delta, Budget budget) {
   const RemainderBound remainder(residues);
   const Tail end = tail(response, residues, best.value * (1 + delta));
   double upper = end.bound;
@@ -439,8 +474,9 @@ Certified certify(const Response& response, const PoleResidues& residues, Peak b
       const double bound = interval_bound(interval, remainder, residues, p, m);
       if (bound <= best.value * (1 + delta)) continue;
       const double c = 0.5 * (interval.lower + interval.upper);
-      if (evaluated + Index(middle.size()) >= kMaxIntervals || c <= interval.lower ||
-          c >= interval.upper) {  // out of budget, or cannot be split in floating point
+      const bool spent = evaluated + Index(middle.size()) >= budget.intervals;
+      if (spent && budget.give_back) return std::nullopt;
+      if (spent || c <= interval.lower || c >= interval.upper) {  // or cannot be split
         upper = std::max(upper, bound);
         continue;
       }
@@ -471,7 +507,7 @@ Certified certify(const Response& response, const PoleResidues& residues, Peak b
     if (refined.value > best.value) best = {refined.value, refined.x};
     refined_value = best.value;
   }
-  return {best, std::max(upper, best.value * (1 + delta))};
+  return Certified{best, std::max(upper, best.value * (1 + delta))};
 }
 
 // The stability test of quell::stability (default tolerance) on the blocks' poles.
@@ -492,8 +528,11 @@ std::optional<HinfNorm> modal_search(const StateSpace& sys, const ModalFrequency
   if (sys.ny() == 0 || sys.nu() == 0) return HinfNorm{0.0, 0.0, 0.0, HinfMethod::modal_grid};
   const Response response(modal, dense, D);
   const Peak candidate = candidate_peaks(response, residues);
-  const Certified result = certify(response, residues, candidate, std::max(tol, kCertificateTol));
-  return HinfNorm{result.peak.value, result.peak.frequency, result.upper_bound,
+  const std::optional<Certified> result =
+      certify(response, residues, candidate, std::max(tol, kCertificateTol),
+              budget_for(Index(residues.pole.size())));
+  if (!result) return std::nullopt;
+  return HinfNorm{result->peak.value, result->peak.frequency, result->upper_bound,
                   HinfMethod::modal_grid};
 }
 

@@ -8,6 +8,7 @@
 #include "quell/reduction/rigid_split.hpp"
 
 #include <algorithm>
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <numeric>
@@ -98,27 +99,67 @@ std::vector<Index> select(const std::vector<Mode>& modes, const RigidSelection& 
   return chosen;
 }
 
+// Up to this many modes of one kind are reported one by one; more are one line (an 800-state
+// model with ζ = 5e-5 has ~80 modes below a 1e-3 rad/s decay and an explicit rigid count of 0).
+constexpr std::size_t kListedModes = 3;
+
+// Modes of one verdict ("is taken as rigid, but ..."): one line each, or one for them all.
+struct ModeReport {
+  std::vector<std::size_t> modes;
+  std::string verdict;  // what follows the mode and its figures
+};
+
+std::string describe_mode(const Mode& mode, std::size_t k) {
+  return fmt::format("mode {} (|lambda| = {:.4g} rad/s, |Re lambda| = {:.3g})", k + 1,
+                     mode.magnitude, mode.decay);
+}
+
+void report(const std::vector<Mode>& modes, const ModeReport& r,
+            std::vector<std::string>& warnings) {
+  if (r.modes.size() <= kListedModes) {
+    for (const std::size_t k : r.modes)
+      warnings.push_back(fmt::format("{} {}", describe_mode(modes[k], k), r.verdict));
+    return;
+  }
+  const auto [decay_lo, decay_hi] = std::minmax_element(
+      r.modes.begin(), r.modes.end(),
+      [&](std::size_t a, std::size_t b) { return modes[a].decay < modes[b].decay; });
+  const auto [size_lo, size_hi] = std::minmax_element(
+      r.modes.begin(), r.modes.end(),
+      [&](std::size_t a, std::size_t b) { return modes[a].magnitude < modes[b].magnitude; });
+  warnings.push_back(fmt::format(
+      "{} modes between mode {} and mode {} (|lambda| {:.4g} to {:.4g} rad/s, |Re lambda| {:.3g} "
+      "to {:.3g}): each {}",
+      r.modes.size(), r.modes.front() + 1, r.modes.back() + 1, modes[*size_lo].magnitude,
+      modes[*size_hi].magnitude, modes[*decay_lo].decay, modes[*decay_hi].decay, r.verdict));
+}
+
 std::vector<std::string> warnings_for(const std::vector<Mode>& modes,
                                       const std::vector<Index>& chosen, double tol) {
-  std::vector<std::string> warnings;
+  const auto taken = [](bool rigid) { return rigid ? "rigid" : "oscillatory"; };
+  // [0]: taken as rigid, [1]: as oscillatory; against the rule, then near its tolerance.
+  std::array<ModeReport, 2> against, near;
+  for (std::size_t r = 0; r < 2; ++r) {
+    against[r].verdict =
+        fmt::format("is taken as {}, but the tolerance {:.3g} rad/s would make it {}",
+                    taken(r == 0), tol, taken(r != 0));
+    near[r].verdict =
+        fmt::format("is within a factor {} of the rigid tolerance {:.3g} rad/s; taken as {}",
+                    kWarningFactor, tol, taken(r == 0));
+  }
   for (std::size_t k = 0; k < modes.size(); ++k) {
     const Mode& mode = modes[k];
     const bool rigid = std::binary_search(chosen.begin(), chosen.end(), Index(k));
-    const bool automatic = automatically_rigid(mode, tol);
-    const bool near = mode.growth <= tol && mode.decay >= tol / kWarningFactor &&
-                      mode.decay <= tol * kWarningFactor;
-    if (rigid != automatic)
-      warnings.push_back(fmt::format(
-          "mode {} (|lambda| = {:.4g} rad/s, |Re lambda| = {:.3g}) is taken as {}, but the "
-          "tolerance {:.3g} rad/s would make it {}",
-          k + 1, mode.magnitude, mode.decay, rigid ? "rigid" : "oscillatory", tol,
-          automatic ? "rigid" : "oscillatory"));
-    else if (near)
-      warnings.push_back(fmt::format(
-          "mode {} (|lambda| = {:.4g} rad/s, |Re lambda| = {:.3g}) is within a factor {} of the "
-          "rigid tolerance {:.3g} rad/s; taken as {}",
-          k + 1, mode.magnitude, mode.decay, kWarningFactor, tol, rigid ? "rigid" : "oscillatory"));
+    const std::size_t side = rigid ? 0 : 1;
+    if (rigid != automatically_rigid(mode, tol))
+      against[side].modes.push_back(k);
+    else if (mode.growth <= tol && mode.decay >= tol / kWarningFactor &&
+             mode.decay <= tol * kWarningFactor)
+      near[side].modes.push_back(k);
   }
+  std::vector<std::string> warnings;
+  for (const ModeReport& r : against) report(modes, r, warnings);
+  for (const ModeReport& r : near) report(modes, r, warnings);
   return warnings;
 }
 

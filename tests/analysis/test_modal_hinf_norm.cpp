@@ -15,6 +15,7 @@
 #include <random>
 #include <vector>
 
+#include "analysis/modal_hinf_norm.hpp"
 #include "quell/analysis/norm_hinf_difference.hpp"
 #include "quell/analysis/norms.hpp"
 #include "quell/base/error.hpp"
@@ -291,6 +292,38 @@ TEST(ModalHinf, Ab13ddFailureFallsBackToLevelSet) {
   const PeakGain peak = linf_norm(sys.A(), sys.B(), sys.C(), sys.D());
   EXPECT_EQ(peak.method, PeakGainMethod::level_set);
   EXPECT_NEAR(peak.value / norm_hinf(sys).value, 1.0, kPeakRounding);
+}
+
+// Oracle: a second method. σ_max of two rows or two columns in closed form (the 2×2 Gram
+// matrix's larger eigenvalue) against AB13DD on a dense realization: 2 inputs and 3 outputs, and
+// 3 inputs and 2 outputs.
+TEST(ModalHinf, TwoRowsOrTwoColumnsMatchTheGeneralPath) {
+  for (const auto& [inputs, outputs] : {std::pair{2, 3}, std::pair{3, 2}}) {
+    const StateSpace sys = testing::random_modal_model(10, 1e-2, 5.0, 500.0, inputs, outputs, 7);
+    const HinfNorm modal = norm_hinf(sys);
+    ASSERT_EQ(modal.method, HinfMethod::modal_grid);
+    const StateSpace general = testing::similarity_transformed(sys, 4);
+    const PeakGain dense = linf_norm(general.A(), general.B(), general.C(), general.D());
+    EXPECT_NEAR(modal.value / dense.value, 1.0, 1e-8) << inputs << " inputs";
+  }
+}
+
+// Oracle: closed form. G(s) = 1/(s + 1) + 1/(s + a) − 1/(s + b) with a = 1e-8, b = a(1 + 1e-9):
+// the pair is (b − a)/((s + a)(s + b)), so |G| falls from G(0) = 1 + (b − a)/(ab) ≈ 1.1. The
+// residues ±1 of the pair bound each grid interval [ω₁, ω₂] by ~2/ω₁ however fine it is (as
+// across a pole–zero pair of a closed loop, where hinfsyn of an integrator spent 1.8 s in 200 000
+// intervals): on a model this small the search gives it back to the general path, which proves
+// the norm at O(n³).
+TEST(ModalHinf, CancellingResiduesOfASmallModelGoToTheGeneralPath) {
+  const double a = 1e-8, b = a * (1 + 1e-9);
+  const Matrix A = Vector((Vector(3) << -1.0, -a, -b).finished()).asDiagonal();
+  const StateSpace sys(A, (Matrix(3, 1) << 1.0, 1.0, -1.0).finished(), Matrix::Ones(1, 3),
+                       Matrix::Zero(1, 1));
+  EXPECT_FALSE(detail::modal_hinf_norm(sys, 1e-10).has_value());
+  const HinfNorm norm = norm_hinf(sys);
+  EXPECT_NE(norm.method, HinfMethod::modal_grid);
+  EXPECT_NEAR(norm.value, 1.0 + (b - a) / (a * b), 1e-6);
+  EXPECT_LT(norm.peak_frequency, 1e-6);
 }
 
 // Oracle: the contract of norm_hinf. A modal model with one unstable mode (ζ < 0) or a rigid mode

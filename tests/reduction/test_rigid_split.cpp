@@ -9,6 +9,7 @@
 #include "quell/base/error.hpp"
 #include "quell/reduction/balreal.hpp"
 #include "quell/reduction/rigid_split.hpp"
+#include "quell_test/modal_models.hpp"
 #include "quell_test/thesis_models.hpp"
 
 namespace quell {
@@ -56,6 +57,39 @@ TEST(RigidSplit, FiveDofAutomaticAndThesisList) {
   EXPECT_TRUE(warned_mode4);
   const RigidSplit counted = rigid_split(sys, RigidSelection::parse("3"));
   EXPECT_EQ(counted.rigid_modes, (std::vector<Index>{1, 2, 3}));  // ω = 0, 0.79, 52.2 rad/s
+}
+
+// Oracle: the modes' decay ζω, counted independently. 100 modes with ω log-uniform in 5 … 5000
+// rad/s and ζ = 5e-5 under an explicit count of 0: those with ζω ≤ 1e-3 (ω ≤ 20 rad/s) are
+// against the automatic rule, those within a factor 3 above it near it; each kind is one line
+// naming its count (not one line per mode), and a single mode keeps its own line.
+TEST(RigidSplit, ManyModesAgainstTheRuleAreOneWarning) {
+  const StateSpace sys = testing::random_modal_model(100, 5e-5, 5.0, 5000.0, 1, 1, 3);
+  std::vector<Index> against, near;
+  for (Index k = 0; k < 100; ++k) {
+    const double decay = -sys.A()(2 * k + 1, 2 * k + 1) / 2;  // ζω, from −2ζω on the diagonal
+    if (decay <= 1e-3) against.push_back(k + 1);
+    if (decay > 1e-3 && decay <= 3e-3) near.push_back(k + 1);
+  }
+  ASSERT_GT(against.size(), 3u);
+  ASSERT_GT(near.size(), 3u);
+  const RigidSplit split = rigid_split(sys, RigidSelection::parse("0"));
+  ASSERT_EQ(split.warnings.size(), 2u);
+  const auto expect_summary = [](const std::string& warning, const std::vector<Index>& modes,
+                                 const char* verdict) {
+    EXPECT_EQ(warning.rfind(fmt::format("{} modes between mode {} and mode {} ", modes.size(),
+                                        modes.front(), modes.back()),
+                            0),
+              0u)
+        << warning;
+    EXPECT_NE(warning.find(verdict), std::string::npos) << warning;
+  };
+  expect_summary(split.warnings[0], against, "each is taken as oscillatory, but");
+  expect_summary(split.warnings[1], near, "each is within a factor 3");
+  const RigidSplit one =
+      rigid_split(testing::single_mode(5.0, 5e-5, 1.0, 1.0), RigidSelection::parse("0"));
+  ASSERT_EQ(one.warnings.size(), 1u);
+  EXPECT_EQ(one.warnings[0].rfind("mode 1 (|lambda| = 5 rad/s", 0), 0u) << one.warnings[0];
 }
 
 // Oracle: G(jω) by a direct solve, and the HSVs of the oscillatory part, which do not depend on
