@@ -267,7 +267,7 @@ int run_mpi(const SweepCommandOptions& options) {
                    });
   } catch (const std::exception& e) {
     // The workers wait for rank 0: end them all, with the message of what went wrong.
-    fmt::print(stderr, "quell: error: {}\n", e.what());
+    fmt::print(stderr, "quell: error: {}\n", valid_utf8(e.what()));
     mpi.abort(kBadInput);
   }
   return 0;

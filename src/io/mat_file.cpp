@@ -180,36 +180,6 @@ std::uint32_t uint32_of(const unsigned char* bytes, bool swapped) {
 
 constexpr std::uint32_t kMiMatrix = 14;  // the data type of an array element (MAT-File Format)
 
-// The offset of the first element in `bytes` (the content of a miMATRIX) that does not fit in
-// its parent, or nullopt: the sub-elements of the array, and those of its nested arrays in turn
-// (a list of ranges, not recursion: the depth is the file's to choose). A tag's first word
-// carries the byte count of a small element in its upper 16 bits (at most 4 bytes, in the tag's
-// 8); another element has an 8-byte tag, its byte count in the second word, then its data padded
-// to 8 bytes. matio allocates what a nested tag claims before it reads (a 1×6 char field of a
-// struct whose tag said 1.9 GB, fuzz/regressions/mat), so every count must fit in its parent.
-std::optional<std::size_t> element_beyond_parent(const std::vector<unsigned char>& bytes,
-                                                 bool swapped) {
-  std::vector<std::pair<std::size_t, std::size_t>> ranges{{0, bytes.size()}};
-  while (!ranges.empty()) {
-    auto [offset, limit] = ranges.back();
-    ranges.pop_back();
-    while (offset < limit) {
-      if (limit - offset < 8) return offset;
-      const std::uint32_t word = uint32_of(bytes.data() + offset, swapped);
-      if ((word >> 16) != 0) {
-        if ((word >> 16) > 4) return offset;
-        offset += 8;
-        continue;
-      }
-      const std::size_t count = uint32_of(bytes.data() + offset + 4, swapped);
-      if (count > limit - offset - 8) return offset;
-      if (word == kMiMatrix) ranges.emplace_back(offset + 8, offset + 8 + count);
-      offset = std::min(limit, offset + 8 + (count + 7) / 8 * 8);
-    }
-  }
-  return std::nullopt;
-}
-
 constexpr std::uint32_t kMiCompressed = 15;
 // The byte counts matio allocates from a compressed variable's first tags, before it inflates
 // the rest: its dimensions (4 bytes each) and its name. quell reads 2-D arrays; 32 dimensions and
@@ -316,18 +286,38 @@ class InflatedStream {
   std::uint64_t inflated_ = 0;
 };
 
-// The inflated offset of the first element of a compressed variable that does not fit in its
-// array, or whose data the stream does not hold, nullopt if none: element_beyond_parent's walk
-// in stream order (a struct field's tag deep in the stream claimed 5 GB, which matio allocated,
-// fuzz/regressions/mat).
-std::optional<std::uint64_t> compressed_element_beyond_parent(std::vector<unsigned char> compressed,
-                                                              bool swapped) {
-  InflatedStream stream(std::move(compressed));
+// A variable's bytes held in memory, read as InflatedStream reads a compressed one.
+class ByteSpan {
+ public:
+  explicit ByteSpan(const std::vector<unsigned char>& bytes) : bytes_(bytes) {}
+  bool read_at(std::uint64_t position, unsigned char* out, std::size_t size) const {
+    if (position > bytes_.size() || size > bytes_.size() - position) return false;
+    std::copy_n(bytes_.begin() + static_cast<std::ptrdiff_t>(position), size, out);
+    return true;
+  }
+
+ private:
+  const std::vector<unsigned char>& bytes_;
+};
+
+// The offset of the first element of a variable (its miMATRIX element from the tag on, in memory
+// or as an inflated stream) that does not fit in its array or whose data the source does not
+// hold; nullopt if none. The walk visits the array's sub-elements and those of its nested arrays
+// in turn, in source order (a stack of the arrays' ends, not recursion: the depth is the file's
+// to choose). A tag's first word carries the byte count of a small element in its upper 16 bits
+// (at most 4 bytes, in the tag's 8); another element has an 8-byte tag, its byte count in the
+// second word, then its data padded to 8 bytes. matio allocates what a nested tag claims before
+// it reads (a struct field's tag claimed 1.9 GB in a plain variable, 5 GB deep in a compressed
+// one: fuzz/regressions/mat), so every count must fit in its parent.
+template <class Source>
+std::optional<std::uint64_t> element_beyond_parent(Source& source, bool swapped) {
   std::vector<std::uint64_t> ends;  // of the arrays that hold `position`, innermost last
   std::array<unsigned char, 8> tag{};
-  for (std::uint64_t position = 0; stream.read_at(position, tag.data(), 8);) {
+  for (std::uint64_t position = 0;;) {
     while (!ends.empty() && position >= ends.back()) ends.pop_back();
     if (ends.empty() && position > 0) return std::nullopt;  // past the variable's one array
+    if (!source.read_at(position, tag.data(), 8))
+      return ends.empty() ? std::nullopt : std::optional(position);
     const std::uint32_t word = uint32_of(tag.data(), swapped);
     const bool small = (word >> 16) != 0;
     const std::uint64_t count = small ? word >> 16 : uint32_of(tag.data() + 4, swapped);
@@ -338,19 +328,18 @@ std::optional<std::uint64_t> compressed_element_beyond_parent(std::vector<unsign
       position += 8;
       continue;
     }
-    if (!small && count > 0 && !stream.read_at(end - 1, tag.data(), 1)) return position;
+    if (!small && count > 0 && !source.read_at(end - 1, tag.data(), 1)) return position;
     const std::uint64_t next = small ? end : position + 8 + (count + 7) / 8 * 8;
     position = ends.empty() ? next : std::min(ends.back(), next);
   }
-  return std::nullopt;
 }
 
 // The number of top-level data elements (variables) of a v5 file, found by walking their tags:
 // a 128-byte header ending in the endian indicator "IM" (or "MI" if the writer's byte order was
 // the other one), then elements of an 8-byte tag (type, byte count) and their data (MAT-File
 // Format, "Data Element Format"). matio stops silently at a cut variable; this walk does not.
-// The elements nested in an uncompressed variable must each fit in their parent
-// (element_beyond_parent); a compressed one (miCOMPRESSED) is matio's to inflate.
+// The elements nested in a variable must each fit in their parent (element_beyond_parent, on
+// the bytes or on the inflated stream of a compressed one, miCOMPRESSED).
 std::size_t count_v5_elements(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
   std::vector<unsigned char> header(128);
@@ -376,23 +365,25 @@ std::size_t count_v5_elements(const fs::path& path) {
           compressed_head_within_limits(head, swapped),
           "{}: variable {} claims more than {} dimensions or a name of more than {} bytes",
           display(path), count + 1, kMaxDimsBytes / 4, kMaxNameBytes);
-      const std::optional<std::uint64_t> beyond =
-          allocated_from_dimensions(head, swapped)
-              ? std::nullopt
-              : compressed_element_beyond_parent(std::move(compressed), swapped);
+      InflatedStream stream(std::move(compressed));
+      const std::optional<std::uint64_t> beyond = allocated_from_dimensions(head, swapped)
+                                                      ? std::nullopt
+                                                      : element_beyond_parent(stream, swapped);
       require<FileError>(!beyond,
                          "{}: corrupt MAT file: variable {} has an element at inflated byte {} "
-                         "that does not fit in its array",
+                         "that does not fit in its array or is cut short",
                          display(path), count + 1, beyond.value_or(0));
     }
     if (uint32_of(tag.data(), swapped) == kMiMatrix) {
-      std::vector<unsigned char> content(bytes);
-      in.read(reinterpret_cast<char*>(content.data()), static_cast<std::streamsize>(bytes));
-      const std::optional<std::size_t> beyond = element_beyond_parent(content, swapped);
+      std::vector<unsigned char> element(tag.begin(), tag.end());
+      element.resize(8 + std::size_t(bytes));
+      in.read(reinterpret_cast<char*>(element.data() + 8), static_cast<std::streamsize>(bytes));
+      const ByteSpan span(element);
+      const std::optional<std::uint64_t> beyond = element_beyond_parent(span, swapped);
       require<FileError>(!beyond,
                          "{}: corrupt MAT file: variable {} has an element at byte {} "
-                         "that does not fit in its array",
-                         display(path), count + 1, offset + 8 + beyond.value_or(0));
+                         "that does not fit in its array or is cut short",
+                         display(path), count + 1, offset + beyond.value_or(0));
     }
     offset = end;
   }
