@@ -14,9 +14,11 @@
 #include <utility>
 
 #include "quell/analysis/freqresp.hpp"
+#include "quell/robust/monte_carlo.hpp"
 #include "quell/robust/mussv.hpp"
 #include "quell/robust/mussv_frequency.hpp"
 #include "quell/robust/musyn.hpp"
+#include "quell/robust/robstab.hpp"
 #include "quell/robust/uncertain_model.hpp"
 #include "quell/robust/wcgain.hpp"
 #include "quell_test/modal_models.hpp"
@@ -97,6 +99,28 @@ void BM_WcgainChain(benchmark::State& state) {
   state.counters["gap"] = gap;
 }
 BENCHMARK(BM_WcgainChain)->Arg(3)->Arg(10)->Unit(benchmark::kMillisecond);
+
+// robstab of the chain under the same K with the spring k0 and a loop delay of at most 10 ms at
+// the command (add_loop_delay: blocks "-1,0;1,1"), and its Monte Carlo with Padé delays (200
+// samples): the margin and the stable count as counters.
+void BM_RobstabChainWithDelay(benchmark::State& state) {
+  const Eigen::Index n = state.range(0);
+  const quell::UncertainModel plant = quell::add_loop_delay(
+      quell::uncertain_second_order(
+          chain(n), {quell::spring(quell::uncertain_range("k0", 100.0, 50.0, 150.0), 0, -1, n)}),
+      {.name = "delay", .max_delay = 0.01, .inputs = {1}});
+  const quell::StateSpace K = quell::StateSpace::gain(quell::Matrix::Constant(1, 1, 10.0));
+  double margin = 0.0;
+  int stable = 0;
+  for (auto _ : state) {
+    margin = quell::robstab(plant, K).margin.lower;
+    stable = quell::monte_carlo(plant, K, {.samples = 200}).stable_count;
+    benchmark::DoNotOptimize(margin);
+  }
+  state.counters["margin"] = margin;
+  state.counters["stable"] = stable;
+}
+BENCHMARK(BM_RobstabChainWithDelay)->Arg(3)->Arg(10)->Unit(benchmark::kMillisecond);
 
 // The 2L2JM design model (4 modes, 8 states) of quell_test/two_link_uncertain.hpp, D scales of
 // order 4 fitted on 0.1–1e4 rad/s (P's default_frequencies, from 1e-3 rad/s, left only constant

@@ -4,12 +4,14 @@
 // of a model M(s) over frequency; `quell robstab SYS.mat --blocks BLK` the robust stability
 // margin of the loop M–Δ, `quell robstab PLANT --controller K --param ...` that of an uncertain
 // second-order plant under K; `quell wcgain PLANT --controller K --param ...` the worst-case
-// gain of the loop's channel d → e over the parameters; `--samples N` adds robstab's Monte-Carlo
-// check (quell::monte_carlo).
+// gain of the loop's channel d → e over the parameters; `--delay TAU` adds a loop delay at K's
+// commands to either (quell::add_loop_delay); `--samples N` adds robstab's Monte-Carlo check
+// (quell::monte_carlo).
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "commands.hpp"
@@ -39,6 +41,7 @@ struct MussvCliOptions {
   // An uncertain plant under a controller (robstab, wcgain): the controller file and --param.
   std::string controller;
   std::vector<std::string> params;
+  std::optional<double> delay;  // --delay: a loop delay up to this (s) at K's commands
   // robstab's Monte-Carlo check: samples (0: none) in the ranges scaled by sample_scale.
   int samples = 0;
   double sample_scale = 1.0;
@@ -115,12 +118,26 @@ void run_model(const MussvCliOptions& options, const BlockStructure& blocks) {
              r.peak_upper, r.peak_upper_frequency, r.peak_lower, r.peak_lower_frequency);
 }
 
-// {"NAME": value, ...} of the plant's parameters.
+// {"NAME": value, ...} of the plant's parameters, then its delays (s).
 nlohmann::json json_parameters(const UncertainModel& plant, const std::vector<double>& values) {
   nlohmann::json out = nlohmann::json::object();
-  for (std::size_t i = 0; i < values.size(); ++i)
-    out[plant.parameters[i].name] = json_number(values[i]);
+  const std::vector<std::string> names = value_names(plant);
+  for (std::size_t i = 0; i < values.size(); ++i) out[names[i]] = json_number(values[i]);
   return out;
+}
+
+// The values one per line, as NAME = value.
+void print_values(const UncertainModel& plant, const std::vector<double>& values) {
+  const std::vector<std::string> names = value_names(plant);
+  for (std::size_t i = 0; i < values.size(); ++i)
+    fmt::print("  {} = {:.10g}\n", names[i], values[i]);
+}
+
+// The plant of --param, with --delay's loop delay at K's commands (the plant's last inputs).
+UncertainModel uncertain_plant(const MussvCliOptions& options, const StateSpace& K) {
+  const UncertainModel plant =
+      read_uncertain_plant(options.input, options.params, options.delay.has_value());
+  return options.delay ? with_control_delay(plant, *options.delay, K.ny()) : plant;
 }
 
 RobstabOptions robstab_settings(const MussvCliOptions& options) {
@@ -180,8 +197,8 @@ MonteCarloResult run_monte_carlo(const UncertainModel& plant, const StateSpace& 
 void run_physical_robstab(const MussvCliOptions& options) {
   require(options.blocks.empty(),
           "robstab: --blocks is for a loop M; with --controller the structure comes from --param");
-  const UncertainModel plant = read_uncertain_plant(options.input, options.params);
   const StateSpace K = read_model(options.controller);
+  const UncertainModel plant = uncertain_plant(options, K);
   const PhysicalRobustStability r = robstab(plant, K, robstab_settings(options));
   const MonteCarloResult samples =
       options.samples > 0 ? run_monte_carlo(plant, K, options) : MonteCarloResult{};
@@ -190,12 +207,12 @@ void run_physical_robstab(const MussvCliOptions& options) {
     out["destabilizing"] = json_parameters(plant, r.destabilizing);
     out["critical_pole"] = json_complex(ComplexVector::Constant(1, r.critical_pole));
     out["axis_distance"] = json_number(r.axis_distance);
+    if (!plant.delays.empty()) out["delay_delta"] = json_complex(r.delay_Delta);
     if (options.samples > 0) out["monte_carlo"] = json_monte_carlo(plant, samples, options);
     return print_json(out);
   }
   print_margin(r.margin);
-  for (std::size_t i = 0; i < r.destabilizing.size(); ++i)
-    fmt::print("  {} = {:.10g}\n", plant.parameters[i].name, r.destabilizing[i]);
+  print_values(plant, r.destabilizing);
   if (options.samples > 0)
     fmt::print("monte carlo: {} of {} samples stable (ranges scaled by {:.6g})\n",
                samples.stable_count, options.samples, options.sample_scale);
@@ -217,8 +234,8 @@ void run_robstab(const MussvCliOptions& options) {
 }
 
 void run_wcgain(const MussvCliOptions& options) {
-  const UncertainModel plant = read_uncertain_plant(options.input, options.params);
   const StateSpace K = read_model(options.controller);
+  const UncertainModel plant = uncertain_plant(options, K);
   const WorstCaseGain r = wcgain(plant, K,
                                  {.mussv = {.restarts = options.restarts, .seed = options.seed},
                                   .frequencies = model_frequencies(options)});
@@ -238,8 +255,7 @@ void run_wcgain(const MussvCliOptions& options) {
   fmt::print("worst-case gain: {:.10g} <= g <= {:.10g} (nominal {:.10g})\n", r.lower, r.upper,
              r.nominal);
   fmt::print("worst plant peaks at {:.10g} rad/s with\n", r.lower_frequency);
-  for (std::size_t i = 0; i < r.worst.size(); ++i)
-    fmt::print("  {} = {:.10g}\n", plant.parameters[i].name, r.worst[i]);
+  print_values(plant, r.worst);
 }
 
 void add_plant_options(CLI::App& command, MussvCliOptions& options, bool required) {
@@ -247,14 +263,15 @@ void add_plant_options(CLI::App& command, MussvCliOptions& options, bool require
       command.add_option("--controller", options.controller,
                          "the controller K (model file): u = -K y around the plant's last "
                          "inputs and outputs");
-  CLI::Option* param = command.add_option(
+  command.add_option(
       "--param", options.params,
       "an uncertain parameter (repeatable): spring,NAME,NOMINAL,LOWER,UPPER,A,B (B = -1: "
       "ground) or mass,NAME,NOMINAL,LOWER,UPPER,DOF[,DOF...]; DOFs 0-based");
-  if (required) {
-    controller->required();
-    param->required();
-  }
+  command.add_option("--delay", options.delay,
+                     "a loop delay of at most TAU s at the controller's commands (the plant's "
+                     "last inputs), named 'delay': multiplicative input uncertainty, one 1,1 "
+                     "complex block per command");
+  if (required) controller->required();
 }
 
 // A file with a variable "re" is a constant matrix, anything else a model.
@@ -335,7 +352,8 @@ void add_robust_commands(CLI::App& app) {
                             "C, K, F, Cd, Cv, Ca) with --controller and --param",
        .json = "print {\"lower\": k1, \"upper\": k2, \"critical_frequency\": w, "
                "\"peak_mu_upper\", \"peak_mu_upper_frequency\", \"blocks\", \"delta\"}; with "
-               "--controller also \"destabilizing\", \"critical_pole\", \"axis_distance\"; "
+               "--controller also \"destabilizing\" (with --delay the equivalent delay), "
+               "\"critical_pole\", \"axis_distance\", with --delay \"delay_delta\"; "
                "with --samples \"monte_carlo\": {\"samples\", \"seed\", \"scale\", "
                "\"stable\", \"stable_fraction\", \"first_unstable\", \"hinf\", \"h2\"}",
        .run = run_robstab});
@@ -356,12 +374,14 @@ void add_robust_commands(CLI::App& app) {
   CLI::App* wcgain = add_robust_command(
       app, wcgain_options,
       {.name = "wcgain",
-       .description = "worst-case gain of a loop channel over uncertain masses and stiffnesses",
+       .description = "worst-case gain of a loop channel over uncertain masses and stiffnesses "
+                      "(and --delay's loop delay)",
        .input = "PLANT",
        .input_description = "a second-order plant (M, C, K, F, Cd, Cv, Ca in a .json or .mat "
                             "file); inputs [d; u], outputs [e; y]",
        .json = "print {\"lower\", \"upper\", \"gap\", \"lower_frequency\", \"upper_frequency\", "
-               "\"nominal\", \"nominal_frequency\", \"worst\": {NAME: value}, \"w\", "
+               "\"nominal\", \"nominal_frequency\", \"worst\": {NAME: value} (with --delay also "
+               "\"delay\": s), \"w\", "
                "\"nominal_sigma\", \"worst_sigma\", \"upper_sigma\"}",
        .run = run_wcgain});
   add_plant_options(*wcgain, *wcgain_options, true);

@@ -5,6 +5,9 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
+#include <utility>
+
 #include "quell/base/error.hpp"
 #include "quell/io/matrix_file.hpp"
 #include "quell/robust/affine_parameter_text.hpp"
@@ -39,16 +42,27 @@ SecondOrderSystem read_second_order_system(const std::string& path) {
   return s;
 }
 
-UncertainModel read_uncertain_plant(const std::string& path,
-                                    const std::vector<std::string>& params) {
+UncertainModel read_uncertain_plant(const std::string& path, const std::vector<std::string>& params,
+                                    bool delay) {
   const SecondOrderSystem system = read_second_order_system(path);
-  require(!params.empty(),
-          "{}: no uncertain parameters (expected at least one --param spring,... or mass,...)",
+  require(!params.empty() || delay,
+          "{}: no uncertain parameters (expected at least one --param spring,... or mass,..., or "
+          "--delay TAU)",
           path);
   std::vector<AffineParameter> parameters;
   for (const std::string& text : params)
     parameters.push_back(parse_affine_parameter(text, system.n()));
   return uncertain_second_order(system, parameters);
+}
+
+UncertainModel with_control_delay(const UncertainModel& plant, double max_delay,
+                                  Eigen::Index controls) {
+  require(std::isfinite(max_delay) && max_delay > 0.0,
+          "--delay is {} s (expected a finite delay > 0)", max_delay);
+  const Eigen::Index nu = plant.P.nu() - plant.perturbation_size();
+  LoopDelay delay{.name = "delay", .max_delay = max_delay};
+  for (Eigen::Index i = nu - controls; i < nu; ++i) delay.inputs.push_back(i);
+  return add_loop_delay(plant, std::move(delay));
 }
 
 }  // namespace quell::cli

@@ -15,8 +15,14 @@ namespace quell::cli {
 // disagree.
 SecondOrderSystem read_second_order_system(const std::string& path);
 
-// The plant of the file with the parameters (at least one).
-UncertainModel read_uncertain_plant(const std::string& path,
-                                    const std::vector<std::string>& params);
+// The plant of the file with the parameters (at least one, or none when a delay will be added).
+UncertainModel read_uncertain_plant(const std::string& path, const std::vector<std::string>& params,
+                                    bool delay = false);
+
+// The plant with a loop delay named "delay" of at most `max_delay` s at its last `controls`
+// inputs (a controller's commands). Throws InvalidArgument "--delay is ... (expected a finite
+// delay > 0)".
+UncertainModel with_control_delay(const UncertainModel& plant, double max_delay,
+                                  Eigen::Index controls);
 
 }  // namespace quell::cli

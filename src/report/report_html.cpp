@@ -395,6 +395,9 @@ std::string robust_section(const StudyResult& r) {
   for (const UncertainParameter& p : s.plant.parameters)
     html += fmt::format("<tr><td>{}</td><td>{}</td><td>[{}, {}]</td></tr>\n", html_escape(p.name),
                         number(p.nominal), number(p.lower), number(p.upper));
+  for (const LoopDelay& d : s.plant.delays)
+    html += fmt::format("<tr><td>{} (loop delay, s)</td><td>0</td><td>[0, {}]</td></tr>\n",
+                        html_escape(d.name), number(d.max_delay));
   html += "</table>\n";
   if (!s.stability) {
     html += "<p><b>The loop is unstable at the centre of the ranges</b>: no margin.</p>\n";
@@ -404,11 +407,15 @@ std::string robust_section(const StudyResult& r) {
         "<p>Robust stability margin {} to {} (stable for every parameter within its centre ± "
         "margin × half range; ≥ 1: the whole ranges)",
         number(st.margin.lower), number(st.margin.upper));
+    if (!s.plant.delays.empty())
+      html +=
+          "; the delays' covers scale with it: a margin k ≥ 1 holds for every delay up to k × "
+          "its maximum";
     if (!st.destabilizing.empty()) {
       std::vector<std::string> values;
+      const std::vector<std::string> names = value_names(s.plant);
       for (std::size_t i = 0; i < st.destabilizing.size(); ++i)
-        values.push_back(
-            fmt::format("{} = {}", s.plant.parameters[i].name, number(st.destabilizing[i])));
+        values.push_back(fmt::format("{} = {}", names[i], number(st.destabilizing[i])));
       html += fmt::format("; unstable at {} (a pole at {} ± {}j, the critical {} rad/s)",
                           joined(values), number(st.critical_pole.real()),
                           number(std::abs(st.critical_pole.imag())),
@@ -418,8 +425,9 @@ std::string robust_section(const StudyResult& r) {
   }
   if (const auto& w = s.worst_case) {
     std::vector<std::string> values;
+    const std::vector<std::string> names = value_names(s.plant);
     for (std::size_t i = 0; i < w->worst.size(); ++i)
-      values.push_back(fmt::format("{} = {}", s.plant.parameters[i].name, number(w->worst[i])));
+      values.push_back(fmt::format("{} = {}", names[i], number(w->worst[i])));
     html += fmt::format(
         "<p>Worst-case gain of {} → {}: {} at {} rad/s with {} (upper bound {}); nominal {} at "
         "{} rad/s.</p>\n",

@@ -135,11 +135,11 @@ json hardware_json(const study::StudyHardware& h) {
   return r;
 }
 
-// The parameter values by name (physical units).
+// The parameter values by name (physical units), then the delays (s).
 json parameter_values(const UncertainModel& plant, const std::vector<double>& values) {
   json out = json::object();
-  for (std::size_t i = 0; i < values.size(); ++i)
-    out[plant.parameters[i].name] = json_number(values[i]);
+  const std::vector<std::string> names = value_names(plant);
+  for (std::size_t i = 0; i < values.size(); ++i) out[names[i]] = json_number(values[i]);
   return out;
 }
 
@@ -151,6 +151,11 @@ json robust_json(const study::StudyRobust& s) {
                           {"nominal", json_number(p.nominal)},
                           {"lower", json_number(p.lower)},
                           {"upper", json_number(p.upper)}});
+  for (const LoopDelay& d : s.plant.delays)
+    parameters.push_back({{"name", d.name},
+                          {"kind", "delay"},
+                          {"max", json_number(d.max_delay)},
+                          {"inputs", d.inputs}});
   json r{{"parameters", parameters}, {"centre_stable", s.centre_stable}};
   if (const auto& st = s.stability) {
     const RobustStabilityMargin& m = st->margin;

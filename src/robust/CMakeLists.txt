@@ -19,4 +19,8 @@ quell_module(robust
     monte_carlo.cpp
     affine_parameter_text.cpp
     delay_cover.cpp
+    add_loop_delay.cpp
+    equivalent_delay.cpp
+    destabilizing_values.cpp
+    worst_delays.cpp
   DEPENDS quell::analysis quell::control)

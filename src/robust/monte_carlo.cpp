@@ -1,7 +1,7 @@
 // The Monte-Carlo check of an uncertain loop: usample's seeded values (MATLAB usample), scaled
 // about the ranges' centres, each plant Fu(P, Δ) closed with −K (Zhou, Doyle & Glover 1996,
-// §10.1–10.2) and judged by its poles (quell::stability) and its channel's norms (quell::norm_hinf,
-// quell::norm_h2).
+// §10.1–10.2), its delays as Padé approximants (quell::evaluate), and judged by its poles
+// (quell::stability) and its channel's norms (quell::norm_hinf, quell::norm_h2).
 #include "quell/robust/monte_carlo.hpp"
 
 #include <algorithm>
@@ -12,7 +12,6 @@
 #include "quell/analysis/norms.hpp"
 #include "quell/analysis/poles.hpp"
 #include "quell/base/error.hpp"
-#include "quell/robust/upper_lft.hpp"
 #include "robust/negative_feedback_loop.hpp"
 
 namespace quell {
@@ -58,14 +57,17 @@ MonteCarloResult monte_carlo(const UncertainModel& plant, const StateSpace& K,
   std::vector<double> hinf, h2;
   for (std::vector<double> values : usample(plant, options.samples, options.seed)) {
     for (std::size_t i = 0; i < values.size(); ++i) {
+      if (i >= plant.parameters.size()) {  // a delay, in [0, scale·τ]
+        values[i] *= options.scale;
+        continue;
+      }
       const UncertainParameter& p = plant.parameters[i];
       values[i] = p.center() + options.scale * (values[i] - p.center());
     }
     const Eigen::Index k = Eigen::Index(r.values.size());
     bool stable = false;
     try {
-      const StateSpace loop =
-          robust_detail::negative_feedback_loop(upper_lft(plant.P, perturbation(plant, values)), K);
+      const StateSpace loop = robust_detail::negative_feedback_loop(evaluate(plant, values), K);
       stable = stability(loop) == Stability::stable;
       if (stable && channel) {
         r.hinf(k) = norm_hinf(loop).value;

@@ -8,13 +8,14 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <utility>
 #include <vector>
 
 #include "quell/analysis/freqresp.hpp"
 #include "quell/analysis/poles.hpp"
 #include "quell/base/error.hpp"
 #include "quell/lti/interconnect.hpp"
-#include "quell/robust/upper_lft.hpp"
+#include "robust/destabilizing_values.hpp"
 #include "robust/negative_feedback_loop.hpp"
 
 namespace quell {
@@ -63,13 +64,12 @@ PhysicalRobustStability robstab(const UncertainModel& plant, const StateSpace& K
   const StateSpace M = subsystem(robust_detail::negative_feedback_loop(plant.P, K), delta, delta);
   PhysicalRobustStability result{.margin = robstab(M, plant.blocks(), options)};
   if (result.margin.Delta.size() == 0) return result;
-  Eigen::Index at = 0;
-  for (std::size_t i = 0; i < plant.parameters.size(); ++i) {
-    result.destabilizing.push_back(plant.parameters[i].value(result.margin.Delta(at, at)));
-    at += plant.repetitions[i];
-  }
+  robust_detail::DestabilizingValues found = robust_detail::destabilizing_values(
+      plant, result.margin.mu.worst.Delta, result.margin.critical_frequency);
+  result.destabilizing = std::move(found.values);
+  result.delay_Delta = std::move(found.delay_Delta);
   result.poles =
-      poles(robust_detail::negative_feedback_loop(upper_lft(plant.P, result.margin.Delta), K));
+      poles(robust_detail::negative_feedback_loop(evaluate(plant, result.destabilizing), K));
   const Complex critical(0.0, result.margin.critical_frequency);
   Eigen::Index nearest = 0;
   (result.poles.array() - critical).abs().minCoeff(&nearest);

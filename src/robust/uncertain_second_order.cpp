@@ -70,19 +70,26 @@ BlockStructure UncertainModel::blocks() const {
   BlockStructure blocks;
   for (const int r : repetitions)
     blocks.push_back({.kind = BlockKind::repeated_real, .rows = r, .cols = r});
+  for (Eigen::Index j = 0; j < delay_channels(); ++j)
+    blocks.push_back({.kind = BlockKind::full_complex, .rows = 1, .cols = 1});
   return blocks;
 }
 
 Eigen::Index UncertainModel::perturbation_size() const {
-  Eigen::Index sum = 0;
+  Eigen::Index sum = delay_channels();
   for (const int r : repetitions) sum += r;
+  return sum;
+}
+
+Eigen::Index UncertainModel::delay_channels() const {
+  Eigen::Index sum = 0;
+  for (const LoopDelay& d : delays) sum += Eigen::Index(d.inputs.size());
   return sum;
 }
 
 UncertainModel uncertain_second_order(const SecondOrderSystem& system,
                                       const std::vector<AffineParameter>& parameters) {
   check(system);
-  require(!parameters.empty(), "uncertain_second_order: no uncertain parameters");
   require(system.base_displacement.isZero(0.0) && system.base_velocity.isZero(0.0) &&
               system.base_acceleration.isZero(0.0),
           "uncertain_second_order: base-motion outputs are not supported (expected zero "

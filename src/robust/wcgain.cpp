@@ -8,13 +8,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
+#include <utility>
 
 #include "quell/analysis/freqresp.hpp"
 #include "quell/analysis/norms.hpp"
 #include "quell/analysis/poles.hpp"
 #include "quell/base/error.hpp"
 #include "quell/linalg/golden_section.hpp"
+#include "robust/destabilizing_values.hpp"
 #include "robust/negative_feedback_loop.hpp"
 #include "robust/worst_case_gain.hpp"
 
@@ -55,6 +58,7 @@ class UpperBound {
     return add(w, freqresp(loop_.P, Vector::Constant(1, w)).response[0]);
   }
   std::vector<UpperPoint>& points() { return points_; }
+  double peak_frequency() const { return points_[peak_].w; }
   // mussv of the skewed loop at the peak (its β and ω): the perturbation of its lower bound.
   MussvResult peak_mu() const {
     const double beta = points_[peak_].beta;
@@ -111,6 +115,21 @@ std::vector<std::vector<double>> search_starts(const UncertainModel& plant,
   return starts;
 }
 
+// The parameters' worst values followed by the worst delays at them (robust_detail::worst_delays),
+// one candidate per channel the delay equivalent to the skewed-μ perturbation at its peak.
+std::vector<double> worst_delay_values(
+    const UncertainModel& plant, std::vector<double> values, const MussvResult& peak_mu,
+    double peak_frequency, const std::function<double(const std::vector<double>&)>& gain) {
+  values.resize(values.size() + std::size_t(plant.delay_channels()), 0.0);
+  std::vector<double> candidates;
+  if (peak_mu.Delta.size() > 0)
+    candidates = robust_detail::destabilizing_values(plant, peak_mu.Delta, peak_frequency).values;
+  candidates.erase(
+      candidates.begin(),
+      candidates.begin() + std::ptrdiff_t(std::min(candidates.size(), plant.parameters.size())));
+  return robust_detail::worst_delays(plant, std::move(values), gain, candidates);
+}
+
 }  // namespace
 
 double WorstCaseGain::gap() const {
@@ -133,7 +152,8 @@ WorstCaseGain wcgain(const UncertainModel& plant, const StateSpace& K,
   require(options.peaks >= 0, "wcgain: peaks is {} (expected ≥ 0)", options.peaks);
   const UncertainModel loop{.P = robust_detail::negative_feedback_loop(plant.P, K),
                             .parameters = plant.parameters,
-                            .repetitions = plant.repetitions};
+                            .repetitions = plant.repetitions,
+                            .delays = plant.delays};
   require(stability(loop.P) == Stability::stable,
           "wcgain: the loop at the centres of the ranges is {} (expected stable)",
           to_string(stability(loop.P)));
@@ -142,6 +162,7 @@ WorstCaseGain wcgain(const UncertainModel& plant, const StateSpace& K,
   };
   std::vector<double> nominal_values;
   for (const UncertainParameter& p : plant.parameters) nominal_values.push_back(p.nominal);
+  nominal_values.resize(nominal_values.size() + std::size_t(plant.delay_channels()), 0.0);
   const StateSpace nominal_loop = closed(nominal_values);
 
   Vector w = options.frequencies;
@@ -164,12 +185,18 @@ WorstCaseGain wcgain(const UncertainModel& plant, const StateSpace& K,
   }
 
   WorstCaseGain result;
+  const MussvResult peak_mu = upper.peak_mu();
   const robust_detail::WorstParameters worst =
-      robust_detail::worst_parameters(loop, search_starts(plant, upper.peak_mu()));
+      robust_detail::worst_parameters(loop, search_starts(plant, peak_mu));
   for (std::size_t i = 0; i < plant.parameters.size(); ++i) {
     const UncertainParameter& p = plant.parameters[i];
     result.worst.push_back(std::clamp(p.value(worst.delta[i]), p.lower, p.upper));
   }
+  if (!plant.delays.empty())
+    result.worst = worst_delay_values(plant, result.worst, peak_mu, upper.peak_frequency(),
+                                      [&](const std::vector<double>& values) {
+                                        return norm_hinf(closed(values), kLoopNormTolerance).value;
+                                      });
   // The lower bound from the plant itself at the worst values, not from the loop's LFT.
   const StateSpace worst_loop = closed(result.worst);
   const HinfNorm worst_norm = norm_hinf(worst_loop, kLoopNormTolerance);

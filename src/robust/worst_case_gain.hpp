@@ -2,6 +2,7 @@
 // gain at one frequency, and the search for the worst parameter values in the box.
 #pragma once
 
+#include <functional>
 #include <vector>
 
 #include "quell/linalg/types.hpp"
@@ -36,5 +37,14 @@ struct WorstParameters {
 // the first unstable loop (gain inf). `starts` is not empty, each of k entries.
 WorstParameters worst_parameters(const UncertainModel& loop,
                                  const std::vector<std::vector<double>>& starts);
+
+// The worst delays of `plant` at the other values fixed: a coordinate search over each delay
+// channel's θ (the entries of `values` after the parameters) on a uniform grid over
+// [0, max_delay] (the ends included) and at `candidates` (one per channel, e.g. the delays
+// equivalent to a worst Δ; empty: none), keeping the θ of the largest `gain`, sweeps until one
+// gains nothing (at most 3). Stops at the first infinite gain (an unstable loop).
+std::vector<double> worst_delays(const UncertainModel& plant, std::vector<double> values,
+                                 const std::function<double(const std::vector<double>&)>& gain,
+                                 const std::vector<double>& candidates);
 
 }  // namespace quell::robust_detail

@@ -586,18 +586,48 @@ UncertainParameterSpec read_parameter(const YamlReader& r, const YAML::Node& n,
   return p;
 }
 
+// The controller's control inputs (none without a controller: the case then fails on that).
+std::vector<std::string> control_inputs(const StudySpec& c) {
+  if (!c.controller) return {};
+  if (c.controller->type == ControllerSpec::Type::lqg) return {c.controller->control_input};
+  return c.controller->hinf.controls;
+}
+
+DelaySpec read_delay(const YamlReader& r, const YAML::Node& n, const StudySpec& c) {
+  const std::string field = "uncertainty.parameters";
+  r.only_keys(n, field, {"name", "delay", "inputs"});
+  DelaySpec d{.name = r.scalar(r.required(n, "name", field), field + ".name"),
+              .max_delay = r.positive(n["delay"], field + ".delay")};
+  if (n["inputs"]) {
+    (void)strings(r, n["inputs"], field + ".inputs");
+    for (const auto& input : n["inputs"]) {
+      d.inputs.push_back(one_of(r, input, field + ".inputs", control_inputs(c),
+                                "a control input of the controller"));
+      if (std::count(d.inputs.begin(), d.inputs.end(), d.inputs.back()) > 1)
+        r.fail(input, field + ".inputs",
+               fmt::format("{}: '{}' is named twice", d.name, d.inputs.back()));
+    }
+  }
+  return d;
+}
+
 UncertaintySpec read_uncertainty(const YamlReader& r, const YAML::Node& n, const StudySpec& c) {
   r.only_keys(n, "uncertainty", {"parameters", "samples", "seed"});
   const YAML::Node list = r.required(n, "parameters", "uncertainty");
   if (!list.IsSequence() || list.size() == 0)
     r.fail(list, "uncertainty.parameters", "expected a list of parameters");
   UncertaintySpec u;
+  std::vector<std::string> names;
   for (const auto& item : list) {
-    u.parameters.push_back(read_parameter(r, item, c));
-    for (std::size_t k = 0; k + 1 < u.parameters.size(); ++k)
-      if (u.parameters[k].name == u.parameters.back().name)
-        r.fail(item, "uncertainty.parameters",
-               fmt::format("'{}' is named twice", u.parameters.back().name));
+    if (item.IsMap() && item["delay"]) {
+      u.delays.push_back(read_delay(r, item, c));
+      names.push_back(u.delays.back().name);
+    } else {
+      u.parameters.push_back(read_parameter(r, item, c));
+      names.push_back(u.parameters.back().name);
+    }
+    if (std::count(names.begin(), names.end(), names.back()) > 1)
+      r.fail(item, "uncertainty.parameters", fmt::format("'{}' is named twice", names.back()));
   }
   if (n["samples"]) u.samples = r.integer(n["samples"], "uncertainty.samples", 1, 1000000);
   if (n["seed"]) u.seed = std::uint64_t(r.integer(n["seed"], "uncertainty.seed", 0, 2147483647));

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <utility>
 
 #include "quell/analysis/poles.hpp"
 #include "quell/base/error.hpp"
@@ -117,10 +118,30 @@ UncertainModel loop_plant(const UncertainModel& all, const SecondOrderSystem& s,
           .repetitions = all.repetitions};
 }
 
+// The case's delays at the loop plant's controls (its last inputs, in the controller's order).
+UncertainModel with_delays(UncertainModel plant, const std::vector<DelaySpec>& delays,
+                           const StudyController& k) {
+  const Index nu = plant.P.nu() - plant.perturbation_size();
+  const Index first = nu - Index(k.signals.controls.size());
+  std::vector<std::string> controls;
+  for (const Index c : k.signals.controls)
+    controls.push_back(k.plant.input_names()[std::size_t(c)]);
+  for (const DelaySpec& d : delays) {
+    LoopDelay delay{.name = d.name, .max_delay = d.max_delay};
+    for (Index j = 0; j < Index(controls.size()); ++j)
+      if (d.inputs.empty() ||
+          std::find(d.inputs.begin(), d.inputs.end(), controls[std::size_t(j)]) != d.inputs.end())
+        delay.inputs.push_back(first + j);
+    plant = add_loop_delay(plant, std::move(delay));
+  }
+  return plant;
+}
+
 bool centre_stable(const UncertainModel& plant, const StateSpace& K) {
   std::vector<double> centres;
   for (const UncertainParameter& p : plant.parameters) centres.push_back(p.center());
-  const StateSpace G = instantiate(plant, centres);  // [d; u] → [e; y]
+  centres.resize(centres.size() + std::size_t(plant.delay_channels()), 0.0);  // no delay
+  const StateSpace G = instantiate(plant, centres);                           // [d; u] → [e; y]
   std::vector<Index> y(std::size_t(K.nu())), u(std::size_t(K.ny()));
   for (Index i = 0; i < K.nu(); ++i) y[std::size_t(i)] = G.ny() - K.nu() + i;
   for (Index i = 0; i < K.ny(); ++i) u[std::size_t(i)] = G.nu() - K.ny() + i;
@@ -143,7 +164,9 @@ StudyRobust robust_stage(const UncertaintySpec& spec, const ModelSpec& model_spe
   std::vector<AffineParameter> parameters;
   for (const UncertainParameterSpec& p : spec.parameters) parameters.push_back(affine(p, s));
   const std::optional<Channel> d_to_e = channel(s, controller);
-  StudyRobust r{.plant = loop_plant(uncertain_second_order(s, parameters), s, controller, d_to_e)};
+  StudyRobust r{
+      .plant = with_delays(loop_plant(uncertain_second_order(s, parameters), s, controller, d_to_e),
+                           spec.delays, controller)};
   const StateSpace& K = controller.K;  // u = K y; robstab, wcgain and monte_carlo take u = −K y
   const StateSpace negative(K.A(), K.B(), -K.C(), -K.D());
   r.centre_stable = centre_stable(r.plant, K);

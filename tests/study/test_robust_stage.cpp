@@ -17,6 +17,7 @@
 #include "quell/analysis/poles.hpp"
 #include "quell/lti/interconnect.hpp"
 #include "quell/modal/second_order_model.hpp"
+#include "quell/robust/block_structure.hpp"
 #include "quell/signal/rms.hpp"
 #include "quell/simulation/time_response.hpp"
 #include "quell/study/case_reader.hpp"
@@ -180,6 +181,62 @@ TEST(RobustStage, DampingOfAnUnknownModeNamesIt) {
               std::string::npos)
         << e.what();
   }
+}
+
+// A loop delay of at most 2 ms at the controller's control (the 5-DOF arm's "a loop delay up to
+// 2 ms") beside the tip mass. Oracle, the library path: add_loop_delay on the LFT of the modal
+// model built here (its only input, the control), robstab with the stage's options.
+TEST(RobustStage, DelayMarginEqualsRobstabOfTheLibraryCall) {
+  const std::string path = testing::example("cantilever/case.yaml").string();
+  const StudySpec spec = parse_case(
+      case_text("    - {name: m, mass: y, range: [0, 0.05]}\n    - {name: delay, delay: 2.0e-3}\n"),
+      path);
+  ASSERT_EQ(spec.uncertainty->delays.size(), 1u);
+  const StudyResult r = run_study(spec);
+  ASSERT_TRUE(r.robust && r.controller);
+  ASSERT_TRUE(r.robust->centre_stable && r.robust->stability);
+  EXPECT_EQ(to_string(r.robust->plant.blocks()), "-1,0;1,1");
+
+  const SecondOrderSystem arm = second_order_model(
+      r.model.modes, r.model.specs.inputs, r.model.specs.outputs, ModalDamping::uniform(0.02));
+  const Matrix c = arm.Cd.row(0);
+  const UncertainModel lft_model =
+      uncertain_second_order(arm, {{.parameter = uncertain_range("m", 0.0, 0.0, 0.05),
+                                    .target = AffineTarget::mass,
+                                    .pattern = c.transpose() * c}});
+  const UncertainModel library =
+      add_loop_delay(lft_model, {.name = "delay", .max_delay = 2.0e-3, .inputs = {0}});
+  const StateSpace& K = r.controller->K;  // u = K y
+  const PhysicalRobustStability direct =
+      robstab(library, StateSpace(K.A(), K.B(), -K.C(), -K.D()),
+              {.mussv = {.mussv = {.seed = spec.uncertainty->seed}, .lower_everywhere = true}});
+  const PhysicalRobustStability& stage = *r.robust->stability;
+  std::cout << "margin " << stage.margin.lower << " .. " << stage.margin.upper << " at "
+            << stage.margin.critical_frequency << " rad/s; direct " << direct.margin.lower << " .. "
+            << direct.margin.upper << "; destabilizing m " << stage.destabilizing.at(0)
+            << ", delay " << stage.destabilizing.at(1) << " s; axis distance "
+            << stage.axis_distance << "\n";
+  EXPECT_NEAR(stage.margin.lower, direct.margin.lower, 1e-9 * direct.margin.lower);
+  EXPECT_NEAR(stage.margin.upper, direct.margin.upper, 1e-9 * direct.margin.upper);
+  // Every Monte-Carlo sample draws a delay in [0, 2 ms], listed after the mass.
+  for (const std::vector<double>& values : r.robust->monte_carlo.values) {
+    ASSERT_EQ(values.size(), 2u);
+    EXPECT_GE(values[1], 0.0);
+    EXPECT_LE(values[1], 2.0e-3);
+  }
+}
+
+TEST(RobustStage, DelayErrorsNameTheField) {
+  expect_case_error("    - {name: delay, delay: 0}\n", "uncertainty.parameters.delay");
+  expect_case_error("    - {name: delay, delay: -2.0e-3}\n", "uncertainty.parameters.delay");
+  expect_case_error("    - {name: delay, delay: .inf}\n", "uncertainty.parameters.delay");
+  expect_case_error("    - {name: delay, delay: 2.0e-3, inputs: [d]}\n",
+                    "uncertainty.parameters.inputs");
+  expect_case_error("    - {name: delay, delay: 2.0e-3, inputs: [d]}\n",
+                    "'d' is not a control input of the controller");
+  expect_case_error("    - {name: delay, delay: 2.0e-3, range: [0, 1]}\n", "range");
+  expect_case_error("    - {name: m, mass: y, range: [0, 0.05]}\n    - {name: m, delay: 2.0e-3}\n",
+                    "'m' is named twice");
 }
 
 }  // namespace

@@ -18,8 +18,8 @@ namespace quell {
 struct MonteCarloOptions {
   int samples = 1000;      // ≥ 1
   std::uint64_t seed = 1;  // of usample's generator: the same seed, the same samples
-  // Each parameter drawn uniformly in centre ± scale·half range (1: its range; robstab's margin
-  // k: the box it certifies). > 0.
+  // Each parameter drawn uniformly in centre ± scale·half range and each delay in
+  // [0, scale·max_delay] (1: its range; robstab's margin k: the box it certifies). > 0.
   double scale = 1.0;
 };
 
@@ -34,7 +34,7 @@ struct GainDistribution {
 GainDistribution gain_distribution(std::vector<double> gains);
 
 struct MonteCarloResult {
-  std::vector<std::vector<double>> values;  // per sample the parameter values (physical units)
+  std::vector<std::vector<double>> values;  // per sample the values (value_names: then delays)
   std::vector<bool> stable;                 // per sample: the loop is stable
   // Per sample the channel's norms; +inf for an unstable (or ill-posed) loop, H2 also +inf where
   // the channel has a feedthrough; empty when K leaves no channel.

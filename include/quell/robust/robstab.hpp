@@ -36,9 +36,15 @@ RobustStabilityMargin robstab(const StateSpace& M, const BlockStructure& blocks,
                               const RobstabOptions& options = {});
 
 struct PhysicalRobustStability {
-  RobustStabilityMargin margin;       // for δ normalized to [−1, 1] over each parameter's range
-  std::vector<double> destabilizing;  // the parameter values of margin.Delta (empty if none)
-  ComplexVector poles;                // of the closed loop with the plant at those values
+  RobustStabilityMargin margin;  // for δ normalized to [−1, 1] over each parameter's range
+  // The values of margin.mu.worst.Delta (empty if none), as value_names lists them: the
+  // parameters, then per delay channel the delay equivalent to its complex Δ at the critical
+  // frequency (equivalent_delay).
+  std::vector<double> destabilizing;
+  ComplexVector delay_Delta;  // per delay channel, its Δ (normalized: |Δ| = margin.upper)
+  // Of the closed loop with the plant at those values, its delays as Padé approximants of order
+  // kDelayPadeOrder (quell::evaluate).
+  ComplexVector poles;
   // The pole nearest j·critical_frequency and its distance relative to max(ω, the smallest
   // nominal closed-loop pole magnitude): ≤ 0.01 is "on the axis within 1 %".
   Complex critical_pole;
@@ -50,7 +56,13 @@ struct PhysicalRobustStability {
 // last K.nu() outputs to the last K.ny() inputs (as monte_carlo and wcgain): a controller that
 // uses a subset of the measurements and commands, the same as K padded with zeros to every
 // input and output; the signals it leaves (a channel d → e) play no part. The ranges scale about
-// their centres: a margin k means stability for every pᵢ in cᵢ ± k·hᵢ. Throws InvalidArgument if
+// their centres: a margin k means stability for every pᵢ in cᵢ ± k·hᵢ. A delay's block scales its
+// cover: k·W(s) with W = delay_cover(τ) (as MATLAB scales an ultidyn's bound); for k ≥ 1,
+// k·|W_τ(jω)| ≥ |W_kτ(jω)| at every ω, so the margin certifies every delay up to k·τ (together
+// with the ranges c ± k·h); for k < 1 it certifies less than k·τ, and no delay at all when
+// k < 1/kDelayCoverGain (|e^{−jωθ} − 1| reaches 2 at high ω, k·|W| does not): rerun with a
+// smaller τ. Throws
+// InvalidArgument if
 // K has no input or output, more than the plant, or the loop at the centres is unstable.
 PhysicalRobustStability robstab(const UncertainModel& plant, const StateSpace& K,
                                 const RobstabOptions& options = {});

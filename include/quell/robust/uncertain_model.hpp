@@ -6,12 +6,14 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "quell/linalg/types.hpp"
 #include "quell/lti/second_order_system.hpp"
 #include "quell/lti/state_space.hpp"
 #include "quell/robust/block_structure.hpp"
+#include "quell/robust/loop_delay.hpp"
 #include "quell/robust/uncertain_parameter.hpp"
 
 namespace quell {
@@ -36,34 +38,67 @@ AffineParameter spring(UncertainParameter parameter, Eigen::Index a, Eigen::Inde
                        Eigen::Index n);
 
 struct UncertainModel {
-  // Inputs [w; u], outputs [z; y], states [q; q̇]; Δ = 0 is every parameter at its range's
-  // centre, δᵢ = parameters[i].normalized(pᵢ) its value pᵢ.
+  // Inputs [w; u], outputs [z; y], states [q; q̇] (then one per delay channel); Δ = 0 is every
+  // parameter at its range's centre and no delay, δᵢ = parameters[i].normalized(pᵢ) its value
+  // pᵢ. w and z hold the real parameters' channels first (rᵢ each, in order), then one channel
+  // per input of each delay (in order of `delays`, then of its inputs).
   StateSpace P;
   std::vector<UncertainParameter> parameters;
   std::vector<int> repetitions;  // rᵢ, the rank of each pattern
+  std::vector<LoopDelay> delays;
 
-  BlockStructure blocks() const;           // "-r₁,0;-r₂,0;…" for mussv
-  Eigen::Index perturbation_size() const;  // Σ rᵢ
+  BlockStructure blocks() const;  // "-r₁,0;-r₂,0;…" for mussv, then "1,1" per delay channel
+  Eigen::Index perturbation_size() const;  // Σ rᵢ + delay_channels()
+  Eigen::Index delay_channels() const;     // Σ over delays of their inputs
 };
 
+// The values of instantiate, usample and the analyses' worst cases: one per parameter (physical
+// units), then one delay θ (s) per delay channel, in the order of the model's channels.
+// value_names gives their names: the parameter's, then the delay's name, followed by "[k]" (its
+// 0-based plant input) when that delay has more than one input.
+std::vector<std::string> value_names(const UncertainModel& model);
+
+// The model with the delay's channels added to P (after its existing channels): the inputs
+// `delay.inputs` of the plant become (1 + W(s)·Δⱼ)·uᵢ, W = delay_cover(delay.max_delay), a new
+// channel zⱼ = uᵢ, wⱼ = Δⱼ zⱼ each, and one state of W each. Any model, also one without real
+// parameters (UncertainModel{.P = G}). Throws InvalidArgument naming the delay for an empty name
+// or one already used, a max_delay not finite and > 0, no inputs, an input twice or one that is
+// not a plant input.
+UncertainModel add_loop_delay(const UncertainModel& model, LoopDelay delay);
+
 // The LFT of M q̈ + C q̇ + K q = F u, y = Cd q + Cv q̇ + Ca q̈ (the system's M, C and K at the
-// nominal values) for the parameters. Throws InvalidArgument (check(system)) for a bad system,
-// one with base-motion outputs, no parameters, a pattern that is not n×n symmetric or is zero, or
-// a mass matrix singular at the centre of the ranges.
+// nominal values) for the parameters (none: P is the system itself, for add_loop_delay). Throws
+// InvalidArgument (check(system)) for a bad system, one with base-motion outputs, a pattern that
+// is not n×n symmetric or is zero, or a mass matrix singular at the centre of the ranges.
 UncertainModel uncertain_second_order(const SecondOrderSystem& system,
                                       const std::vector<AffineParameter>& parameters);
 
-// Fu(P, Δ) at physical values (one per parameter, inside the ranges): the plant u → y.
-// Throws InvalidArgument for a wrong count or a value outside its range (naming it).
+// The order of the Padé approximants (quell::pade) that realize the delays of instantiate and
+// evaluate: their phase error |ωθ + ∠R(jω)| stays below 4.5e-6 rad for ωθ ≤ 2π (order 6:
+// 1.8e-3; measured on 2000 points): the loop's phase is the delay's to that accuracy wherever
+// ωθ ≤ 2π, and all-pass beyond.
+inline constexpr int kDelayPadeOrder = 8;
+
+// Fu(P, Δ) at physical values (inside the ranges; the values as value_names lists them), each
+// delay channel's θ ∈ [0, max_delay] realized as the Padé approximant of e^{−sθ} on its plant
+// input: the plant u → y. Throws InvalidArgument for a wrong count or a value outside its range
+// (naming it).
 StateSpace instantiate(const UncertainModel& model, const std::vector<double>& values);
 
-// Δ = diag(δᵢ I_rᵢ), δᵢ = parameters[i].normalized(values[i]), for any values (outside the
-// ranges too, δ beyond [−1, 1]): Fu(P, Δ) is the plant at those values. Throws InvalidArgument
-// for a wrong count.
+// instantiate at any values (outside the ranges too, δ beyond [−1, 1]; delays ≥ 0): the plant of
+// the values that robstab's margin or monte_carlo's scale reach. Throws InvalidArgument for a
+// wrong count or a negative or non-finite delay; as upper_lft for an ill-posed loop.
+StateSpace evaluate(const UncertainModel& model, const std::vector<double>& values);
+
+// Δ = diag(δᵢ I_rᵢ, 0), δᵢ = parameters[i].normalized(values[i]), for any values (outside the
+// ranges too, δ beyond [−1, 1]), zero on the delay channels: Fu(P, Δ) is the plant at those
+// parameter values without delay. Throws InvalidArgument for a wrong count.
 Matrix perturbation(const UncertainModel& model, const std::vector<double>& values);
 
-// `count` sets of values drawn uniformly in the ranges from a generator seeded with `seed`
-// (MATLAB usample): instantiate() of each is a plant of the family.
+// `count` sets of values drawn from a generator seeded with `seed` (MATLAB usample): each
+// parameter uniformly in its range, then one delay per LoopDelay uniformly in [0, max_delay]
+// (the same at each of its inputs: one loop delay). instantiate() of each is a plant of the
+// family.
 std::vector<std::vector<double>> usample(const UncertainModel& model, int count,
                                          std::uint64_t seed);
 

@@ -40,8 +40,12 @@ struct WorstCaseGain {
   double lower = 0.0, upper = 0.0;
   double lower_frequency = 0.0;  // rad/s where the loop at `worst` peaks
   double upper_frequency = 0.0;  // rad/s where the upper bound peaks
-  std::vector<double> worst;     // the parameter values, physical units, one per parameter
-  double nominal = 0.0;          // ‖T‖∞ at the parameters' nominal values
+  // The values (value_names): the parameters in physical units, then the delays (s), the worst
+  // a coordinate search over [0, max_delay] finds at the worst parameters (a grid and the delay
+  // equivalent to the skewed-μ perturbation at the upper bound's peak); its complex blocks enter
+  // the upper bound as every other block.
+  std::vector<double> worst;
+  double nominal = 0.0;  // ‖T‖∞ at the parameters' nominal values
   double nominal_frequency = 0.0;
   // The Bode data on the grid (ascending, the refinement points included): σ̄ of the channel of
   // the nominal loop, of the worst loop, and the upper bound at each frequency.

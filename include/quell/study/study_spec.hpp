@@ -170,12 +170,22 @@ struct UncertainParameterSpec {
   std::optional<double> percent;       // nominal ± percent %
 };
 
+// A loop delay of at most max_delay s at control inputs of the controller (docs/case-file.md
+// `uncertainty:`, an entry `{name, delay}`): multiplicative input uncertainty with the delay's
+// cover (quell::add_loop_delay).
+struct DelaySpec {
+  std::string name;
+  double max_delay = 0.0;           // s, > 0
+  std::vector<std::string> inputs;  // control inputs; empty: every control of the controller
+};
+
 // The robust analysis of the controller (MATLAB robstab, usample): the margin over the
 // parameters with the destabilizing physical values, μ over frequency, the Monte-Carlo check.
 struct UncertaintySpec {
   std::vector<UncertainParameterSpec> parameters;
-  int samples = 200;       // Monte-Carlo plants
-  std::uint64_t seed = 1;  // of their generator and of μ's lower-bound restarts
+  std::vector<DelaySpec> delays;  // after the parameters in the analyses' values
+  int samples = 200;              // Monte-Carlo plants
+  std::uint64_t seed = 1;         // of their generator and of μ's lower-bound restarts
 };
 
 struct StudySpec {

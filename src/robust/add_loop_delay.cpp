@@ -1,0 +1,75 @@
+// A loop delay as multiplicative input uncertainty in the LFT (Skogestad & Postlethwaite,
+// "Multivariable Feedback Control", 2nd ed. 2005, §7.4 and §8.2.1, the multiplicative input
+// form u_plant = (I + W_I Δ_I) u pulled out as a channel; Zhou, Doyle & Glover 1996, §10.1).
+// With P = [A, [B_w B_u]; [C; ·], D] and E the columns of the delayed inputs, each channel j
+// gets W's state x_j (ẋ_j = a_W x_j + b_W w_j) and the plant sees u + E(c_W x + d_W w_d):
+//   A' = [A, B_u E c_W; 0, a_W I],  B' = [B_w, B_u E d_W, B_u; 0, b_W I, 0],
+//   the old outputs read u + E(c_W x + d_W w_d) through D_u, and z_d = Eᵀ u.
+#include <algorithm>
+#include <utility>
+
+#include "quell/base/error.hpp"
+#include "quell/robust/delay_cover.hpp"
+#include "quell/robust/uncertain_model.hpp"
+
+namespace quell {
+namespace {
+
+void check_delay(const UncertainModel& model, const LoopDelay& delay, Eigen::Index plant_inputs) {
+  require(!delay.name.empty(), "add_loop_delay: the delay has no name");
+  for (const UncertainParameter& p : model.parameters)
+    require(p.name != delay.name, "add_loop_delay: '{}' already names a parameter", delay.name);
+  for (const LoopDelay& d : model.delays)
+    require(d.name != delay.name, "add_loop_delay: '{}' already names a delay", delay.name);
+  require(!delay.inputs.empty(), "add_loop_delay: delay '{}' has no inputs", delay.name);
+  for (std::size_t k = 0; k < delay.inputs.size(); ++k) {
+    const Eigen::Index i = delay.inputs[k];
+    require(i >= 0 && i < plant_inputs,
+            "add_loop_delay: delay '{}': input {} is not a plant input (expected 0..{})",
+            delay.name, i, plant_inputs - 1);
+    require(std::find(delay.inputs.begin(), delay.inputs.begin() + Eigen::Index(k), i) ==
+                delay.inputs.begin() + Eigen::Index(k),
+            "add_loop_delay: delay '{}': input {} is named twice", delay.name, i);
+  }
+}
+
+}  // namespace
+
+UncertainModel add_loop_delay(const UncertainModel& model, LoopDelay delay) {
+  const Eigen::Index R = model.perturbation_size();
+  const Eigen::Index nu = model.P.nu() - R, ny = model.P.ny() - R, n = model.P.nx();
+  check_delay(model, delay, nu);
+  const StateSpace W = delay_cover(delay.max_delay);  // checks max_delay
+  const double aW = W.A()(0, 0), bW = W.B()(0, 0), cW = W.C()(0, 0), dW = W.D()(0, 0);
+  const Eigen::Index c = Eigen::Index(delay.inputs.size());
+  Matrix E = Matrix::Zero(nu, c);
+  for (Eigen::Index j = 0; j < c; ++j) E(delay.inputs[std::size_t(j)], j) = 1.0;
+  const Matrix Bu = model.P.B().rightCols(nu), Du = model.P.D().rightCols(nu);
+  const Eigen::Index no = model.P.ny();
+
+  Matrix A = Matrix::Zero(n + c, n + c), B = Matrix::Zero(n + c, R + c + nu);
+  A.topLeftCorner(n, n) = model.P.A();
+  A.topRightCorner(n, c) = cW * Bu * E;
+  A.bottomRightCorner(c, c) = aW * Matrix::Identity(c, c);
+  B.topLeftCorner(n, R) = model.P.B().leftCols(R);
+  B.block(0, R, n, c) = dW * Bu * E;
+  B.topRightCorner(n, nu) = Bu;
+  B.block(n, R, c, c) = bW * Matrix::Identity(c, c);
+  // Rows of P's outputs, with the new z_d rows inserted after P's R channels.
+  Matrix Cold(no, n + c), Dold(no, R + c + nu);
+  Cold << model.P.C(), cW * Du * E;
+  Dold << model.P.D().leftCols(R), dW * Du * E, Du;
+  Matrix C = Matrix::Zero(no + c, n + c), D = Matrix::Zero(no + c, R + c + nu);
+  C.topRows(R) = Cold.topRows(R);
+  C.bottomRows(ny) = Cold.bottomRows(ny);
+  D.topRows(R) = Dold.topRows(R);
+  D.bottomRows(ny) = Dold.bottomRows(ny);
+  D.block(R, R + c, c, nu) = E.transpose();
+
+  UncertainModel out = model;
+  out.P = StateSpace(A, B, C, D, model.P.Ts());
+  out.delays.push_back(std::move(delay));
+  return out;
+}
+
+}  // namespace quell
