@@ -142,6 +142,7 @@ from ._quell import (
     usample,
     wcgain,
 )
+from ._quell import LoopDelay, add_loop_delay
 from . import fem, modal, study
 from . import codegen, hardware
 from . import schedule
@@ -176,6 +177,7 @@ __all__ += [
     "robstab_plant", "spring", "stabilization_diagram", "uncertain_second_order", "ureal",
     "ureal_percent", "usample", "vector_fitting", "wcgain",
 ]
+__all__ += ["LoopDelay", "add_loop_delay"]
 
 
 def vector_fitting(w, H, order: int, Ts: float = 0.0, feedthrough: bool = True,

@@ -16,6 +16,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "bindings.hpp"
@@ -103,6 +104,8 @@ void bind_robstab(nb::module_& m) {
               "the parameter values of margin.Delta (empty if none was found)")
       .def_ro("poles", &PhysicalRobustStability::poles,
               "of the closed loop with the plant at those values")
+      .def_ro("delay_Delta", &PhysicalRobustStability::delay_Delta,
+              "per delay channel its complex Delta (destabilizing holds its equivalent delay)")
       .def_ro("critical_pole", &PhysicalRobustStability::critical_pole)
       .def_ro("axis_distance", &PhysicalRobustStability::axis_distance);
   m.def(
@@ -145,7 +148,27 @@ void bind_uncertain_models(nb::module_& m) {
       .def_ro("P", &UncertainModel::P)
       .def_ro("parameters", &UncertainModel::parameters)
       .def_ro("repetitions", &UncertainModel::repetitions)
-      .def_prop_ro("blocks", [](const UncertainModel& u) { return to_string(u.blocks()); });
+      .def_ro("delays", &UncertainModel::delays)
+      .def_prop_ro("blocks", [](const UncertainModel& u) { return to_string(u.blocks()); })
+      .def_prop_ro(
+          "value_names", [](const UncertainModel& u) { return value_names(u); },
+          "the names of the values of instantiate, usample and the worst cases");
+  nb::class_<LoopDelay>(m, "LoopDelay", "A loop delay of at most max_delay s at plant inputs.")
+      .def_ro("name", &LoopDelay::name)
+      .def_ro("max_delay", &LoopDelay::max_delay)
+      .def_ro("inputs", &LoopDelay::inputs);
+  m.def(
+      "add_loop_delay",
+      [](const UncertainModel& model, std::string name, double max_delay,
+         std::vector<Eigen::Index> inputs) {
+        return add_loop_delay(
+            model, {.name = std::move(name), .max_delay = max_delay, .inputs = std::move(inputs)});
+      },
+      "model"_a, "name"_a, "max_delay"_a, "inputs"_a,
+      "The model with a loop delay of at most max_delay s at the plant inputs (0-based): "
+      "multiplicative input uncertainty (1 + W(s) Delta) u, W the delay's first-order cover, "
+      "one complex 1,1 block per input after the parameters' blocks. Its values follow the "
+      "parameters' (one delay per input). Raises InvalidArgument naming the delay.");
   m.def(
       "uncertain_second_order",
       [](const Eigen::SparseMatrix<double>& M, const Eigen::SparseMatrix<double>& C,
@@ -178,7 +201,9 @@ void bind_uncertain_models(nb::module_& m) {
       [](const UncertainModel& model, const std::vector<double>& values) {
         return without_gil([&] { return instantiate(model, values); });
       },
-      "model"_a, "values"_a, "The plant at the parameter values (physical units, one each).");
+      "model"_a, "values"_a,
+      "The plant at the parameter values (physical units, one each), then the delays (s, as "
+      "Pade approximants of order 8).");
   m.def("usample", &usample, "model"_a, "count"_a, "seed"_a = 1,
         nb::call_guard<nb::gil_scoped_release>(),
         "count seeded samples of the parameters, uniform in their ranges (MATLAB usample).");

@@ -96,6 +96,27 @@ def test_an_instantiated_plant_has_the_poles_of_its_parameter_values():
     assert quell.usample(plant, 50, seed=7) == samples
 
 
+def test_a_loop_delay_margin_stays_below_the_closed_form_and_matches_the_cli(cli):
+    # 1/(s(s + 1)) under u = -y: w_c^2 = (sqrt(5) - 1)/2, tau_max = (pi/2 - atan w_c)/w_c.
+    wc = np.sqrt(0.5 * (np.sqrt(5.0) - 1.0))
+    tau_max = (0.5 * np.pi - np.arctan(wc)) / wc
+    tau = 0.5 * tau_max
+    M, C, K = (sp.csc_matrix(np.array([[v]])) for v in (1.0, 1.0, 0.0))
+    lag = quell.uncertain_second_order(M, C, K, np.ones((1, 1)), np.ones((1, 1)), [])
+    plant = quell.add_loop_delay(lag, "delay", tau, [0])
+    assert plant.blocks == "1,1" and plant.value_names == ["delay"]
+    controller = quell.gain(np.array([[1.0]]))
+    r = quell.robstab_plant(plant, controller)
+    assert 1.0 <= r.margin.lower and r.margin.lower * tau <= tau_max
+    assert len(r.delay_Delta) == 1 and r.destabilizing[0] > 0.0
+    (cli.cwd / "lag.json").write_text(json.dumps(
+        {"M": [[1]], "C": [[1]], "K": [[0]], "F": [[1]], "Cd": [[1]]}))
+    quell.save_model(controller, cli.cwd / "K.mat")
+    theirs = cli.json("robstab", "lag.json", "--controller", "K.mat", "--delay", repr(float(tau)))
+    assert theirs["lower"] == pytest.approx(r.margin.lower, rel=1e-12)
+    assert theirs["destabilizing"]["delay"] == pytest.approx(r.destabilizing[0], rel=1e-12)
+
+
 def mode_system(Ts):
     """A discrete model of two modes (2 and 5 Hz, damping 0.02 and 0.05), one input, two
     outputs: the poles exp(s Ts) are known in closed form."""
