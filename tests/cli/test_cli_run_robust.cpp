@@ -137,9 +137,16 @@ TEST_F(CliTest, RunUncertaintyBadInputIsOneLineAndExitTwo) {
   const std::string empty = with("empty.yaml", "{name: m, mass: tip, range: [0.2, 0.2]}");
   const std::string mode = with("mode.yaml", "{name: k, stiffness: 99, percent: 5}");
   const std::string outside = with("outside.yaml", "{name: m, mass: tip, range: [0.1, 0.2]}");
+  const std::string no_delay = with("no_delay.yaml", "{name: delay, delay: 0}");
+  const std::string not_a_control =
+      with("not_a_control.yaml", "{name: delay, delay: 2.0e-3, inputs: [tau1, tip]}");
   expect_one_line_errors({{empty.c_str(),
                            "uncertainty.parameters.range: m: expected [lower, "
-                           "upper] with lower < upper"}},
+                           "upper] with lower < upper"},
+                          {no_delay.c_str(), "uncertainty.parameters.delay"},
+                          {not_a_control.c_str(),
+                           "uncertainty.parameters.inputs: 'tip' is not a control input of the "
+                           "controller"}},
                          [&](const std::string& args) { return quell(args); });
   // Found by the stage: after the progress lines, one error line naming the case and the stage.
   for (const auto& [args, message] :
