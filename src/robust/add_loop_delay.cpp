@@ -6,6 +6,7 @@
 //   A' = [A, B_u E c_W; 0, a_W I],  B' = [B_w, B_u E d_W, B_u; 0, b_W I, 0],
 //   the old outputs read u + E(c_W x + d_W w_d) through D_u, and z_d = Eᵀ u.
 #include <algorithm>
+#include <cmath>
 #include <utility>
 
 #include "quell/base/error.hpp"
@@ -21,6 +22,9 @@ void check_delay(const UncertainModel& model, const LoopDelay& delay, Eigen::Ind
     require(p.name != delay.name, "add_loop_delay: '{}' already names a parameter", delay.name);
   for (const LoopDelay& d : model.delays)
     require(d.name != delay.name, "add_loop_delay: '{}' already names a delay", delay.name);
+  require(std::isfinite(delay.max_delay) && delay.max_delay > 0.0,
+          "add_loop_delay: delay '{}': the maximum delay is {} s (expected a finite delay > 0)",
+          delay.name, delay.max_delay);
   require(!delay.inputs.empty(), "add_loop_delay: delay '{}' has no inputs", delay.name);
   for (std::size_t k = 0; k < delay.inputs.size(); ++k) {
     const Eigen::Index i = delay.inputs[k];
@@ -39,7 +43,7 @@ UncertainModel add_loop_delay(const UncertainModel& model, LoopDelay delay) {
   const Eigen::Index R = model.perturbation_size();
   const Eigen::Index nu = model.P.nu() - R, ny = model.P.ny() - R, n = model.P.nx();
   check_delay(model, delay, nu);
-  const StateSpace W = delay_cover(delay.max_delay);  // checks max_delay
+  const StateSpace W = delay_cover(delay.max_delay);
   const double aW = W.A()(0, 0), bW = W.B()(0, 0), cW = W.C()(0, 0), dW = W.D()(0, 0);
   const Eigen::Index c = Eigen::Index(delay.inputs.size());
   Matrix E = Matrix::Zero(nu, c);

@@ -213,7 +213,11 @@ TEST(LoopDelay, BadDelaysAreNamed) {
     return testing::thrown_message<InvalidArgument>([&] { add_loop_delay(G, d); });
   };
   EXPECT_EQ(message({.name = "delay", .max_delay = 0.0, .inputs = {0}}),
-            "delay_cover: the maximum delay is 0 s (expected a finite delay > 0)");
+            "add_loop_delay: delay 'delay': the maximum delay is 0 s (expected a finite delay > "
+            "0)");
+  EXPECT_EQ(message({.name = "delay", .max_delay = std::nan(""), .inputs = {0}}),
+            "add_loop_delay: delay 'delay': the maximum delay is nan s (expected a finite delay "
+            "> 0)");
   EXPECT_EQ(message({.name = "delay", .max_delay = 1e-3, .inputs = {2}}),
             "add_loop_delay: delay 'delay': input 2 is not a plant input (expected 0..1)");
   EXPECT_EQ(message({.name = "delay", .max_delay = 1e-3, .inputs = {1, 1}}),
