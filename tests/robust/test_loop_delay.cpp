@@ -79,11 +79,14 @@ TEST(LoopDelay, EquivalentDelayInvertsTheCoverOnItsCircle) {
 // complex block, so k = 1/sup_ω |W(jω)T(jω)|, T = L/(1 + L) (Zhou, Doyle & Glover 1996, §11.2),
 // here by a dense scan independent of robstab's grid.
 double small_gain_margin(double tau, const std::function<Complex(double)>& T) {
+  constexpr Eigen::Index kPoints = 200001;
+  Vector w(kPoints);
+  for (Eigen::Index k = 0; k < kPoints; ++k)
+    w(k) = std::pow(10.0, -4.0 + 8.0 * double(k) / double(kPoints - 1));
+  const FrequencyResponse W = freqresp(delay_cover(tau), w);
   double peak = 0.0;
-  for (int k = 0; k <= 200000; ++k) {
-    const double w = std::pow(10.0, -4.0 + 8.0 * k / 200000.0);
-    peak = std::max(peak, std::abs(cover(tau, w) * T(w)));
-  }
+  for (Eigen::Index k = 0; k < kPoints; ++k)
+    peak = std::max(peak, std::abs(W.response[std::size_t(k)](0, 0) * T(w(k))));
   return 1.0 / peak;
 }
 
