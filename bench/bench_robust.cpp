@@ -3,9 +3,9 @@
 // scalars (AB13MD with G, the lower bound's real sweeps), and repeated scalars (quell's own D/G
 // minimization) — and mussv of one constant matrix per structure. Target (issue 19): < 1 s for
 // the 200 frequencies. wcgain of an n-mass chain (a spring and a lumped mass uncertain, position
-// feedback) on its default grid. musyn (D–K iteration) of the 2L2JM's first four modes with an
-// uncertain tip payload (0–0.2 kg) and mode-2 (hinge-2) stiffness ±50 %, tip and joint angles
-// measured: issue 19's target is under 60 s.
+// feedback) on its default grid, and robstab of it with centred and skewed ranges. musyn (D–K
+// iteration) of the 2L2JM's first four modes with an uncertain tip payload (0–0.2 kg) and mode-2
+// (hinge-2) stiffness ±50 %, tip and joint angles measured: issue 19's target is under 60 s.
 #include <benchmark/benchmark.h>
 
 #include <optional>
@@ -17,6 +17,7 @@
 #include "quell/robust/mussv.hpp"
 #include "quell/robust/mussv_frequency.hpp"
 #include "quell/robust/musyn.hpp"
+#include "quell/robust/robstab.hpp"
 #include "quell/robust/uncertain_model.hpp"
 #include "quell/robust/wcgain.hpp"
 #include "quell_test/modal_models.hpp"
@@ -97,6 +98,27 @@ void BM_WcgainChain(benchmark::State& state) {
   state.counters["gap"] = gap;
 }
 BENCHMARK(BM_WcgainChain)->Arg(3)->Arg(10)->Unit(benchmark::kMillisecond);
+
+// robstab of the same chain (K on the last output and input) with the ranges grown about nominals
+// off their centres (the level search, robstab.cpp) against the centred ranges (one sweep):
+// arg 1 puts each nominal at its range's lower end.
+void BM_RobstabChainSkewed(benchmark::State& state) {
+  const Eigen::Index n = state.range(0);
+  const bool skewed = state.range(1) == 1;
+  const double lower = skewed ? 100.0 : 50.0, upper = skewed ? 200.0 : 150.0;
+  const quell::UncertainModel plant = quell::uncertain_second_order(
+      chain(n), {quell::spring(quell::uncertain_range("k0", 100.0, lower, upper), 0, -1, n),
+                 quell::lumped_mass(quell::uncertain_range("m1", 1.0, lower / 100.0, upper / 100.0),
+                                    {1}, n)});
+  const quell::StateSpace K = quell::StateSpace::gain(quell::Matrix::Constant(1, 1, 10.0));
+  double margin = 0.0;
+  for (auto _ : state) {
+    margin = quell::robstab(plant, K).margin.lower;
+    benchmark::DoNotOptimize(margin);
+  }
+  state.counters["margin"] = margin;
+}
+BENCHMARK(BM_RobstabChainSkewed)->ArgsProduct({{3, 10}, {0, 1}})->Unit(benchmark::kMillisecond);
 
 // The 2L2JM design model (4 modes, 8 states) of quell_test/two_link_uncertain.hpp, D scales of
 // order 4 fitted on 0.1–1e4 rad/s (P's default_frequencies, from 1e-3 rad/s, left only constant

@@ -348,8 +348,10 @@ void add_robust_commands(CLI::App& app) {
                    "the ranges, each loop's stability and its channel's H-inf and H2 norms")
       ->check(CLI::NonNegativeNumber);
   robstab
-      ->add_option("--sample-scale", robstab_options->sample_scale,
-                   "draw the samples in centre ± scale·half range (default 1: the ranges)")
+      ->add_option(
+          "--sample-scale", robstab_options->sample_scale,
+          "draw the samples in the ranges grown by scale about the nominals (default 1: the "
+          "ranges)")
       ->check(CLI::PositiveNumber);
 
   auto wcgain_options = std::make_shared<MussvCliOptions>();

@@ -243,7 +243,8 @@ void bind_monte_carlo(nb::module_& m) {
         });
       },
       "plant"_a, "K"_a, "samples"_a = 1000, "seed"_a = 1, "scale"_a = 1.0,
-      "`samples` seeded plants with each parameter uniform in centre +- scale * half range, "
+      "`samples` seeded plants with each parameter uniform in its range grown by scale about "
+      "its nominal, "
       "closed with K (u = -K y, as wcgain): stability and the d -> e channel's norms per "
       "sample, as `quell robstab --samples`.");
 }

@@ -397,12 +397,12 @@ std::string robust_section(const StudyResult& r) {
                         number(p.nominal), number(p.lower), number(p.upper));
   html += "</table>\n";
   if (!s.stability) {
-    html += "<p><b>The loop is unstable at the centre of the ranges</b>: no margin.</p>\n";
+    html += "<p><b>The loop is unstable at the nominal values</b>: no margin.</p>\n";
   } else {
     const PhysicalRobustStability& st = *s.stability;
     html += fmt::format(
-        "<p>Robust stability margin {} to {} (stable for every parameter within its centre ± "
-        "margin × half range; ≥ 1: the whole ranges)",
+        "<p>Robust stability margin {} to {} (stable for every parameter within its range grown "
+        "by the margin about its nominal; ≥ 1: the whole ranges)",
         number(st.margin.lower), number(st.margin.upper));
     if (!st.destabilizing.empty()) {
       std::vector<std::string> values;

@@ -151,7 +151,7 @@ json robust_json(const study::StudyRobust& s) {
                           {"nominal", json_number(p.nominal)},
                           {"lower", json_number(p.lower)},
                           {"upper", json_number(p.upper)}});
-  json r{{"parameters", parameters}, {"centre_stable", s.centre_stable}};
+  json r{{"parameters", parameters}, {"nominal_stable", s.nominal_stable}};
   if (const auto& st = s.stability) {
     const RobustStabilityMargin& m = st->margin;
     r["lower"] = json_number(m.lower);

@@ -1,7 +1,7 @@
 // The Monte-Carlo check of an uncertain loop: usample's seeded values (MATLAB usample), scaled
-// about the ranges' centres, each plant Fu(P, Δ) closed with −K (Zhou, Doyle & Glover 1996,
-// §10.1–10.2) and judged by its poles (quell::stability) and its channel's norms (quell::norm_hinf,
-// quell::norm_h2).
+// about the nominals (robstab's boxes), each plant Fu(P, Δ) closed with −K (Zhou, Doyle & Glover
+// 1996, §10.1–10.2) and judged by its poles (quell::stability) and its channel's norms
+// (quell::norm_hinf, quell::norm_h2).
 #include "quell/robust/monte_carlo.hpp"
 
 #include <algorithm>
@@ -59,7 +59,7 @@ MonteCarloResult monte_carlo(const UncertainModel& plant, const StateSpace& K,
   for (std::vector<double> values : usample(plant, options.samples, options.seed)) {
     for (std::size_t i = 0; i < values.size(); ++i) {
       const UncertainParameter& p = plant.parameters[i];
-      values[i] = p.center() + options.scale * (values[i] - p.center());
+      values[i] = p.nominal + options.scale * (values[i] - p.nominal);
     }
     const Eigen::Index k = Eigen::Index(r.values.size());
     bool stable = false;

@@ -2,12 +2,32 @@
 // Zhou, Doyle & Glover, "Robust and Optimal Control", 1996, Theorem 11.8: M–Δ is stable for all
 // stable Δ with ‖Δ‖∞ < 1/β iff sup_ω μ(M(jω)) ≤ β), and their check by the poles of the loop
 // closed with the destabilizing perturbation found by the lower bound.
+//
+// The ranges of an uncertain model grow about the nominals (MATLAB robstab: "the factor by which
+// the uncertainty ranges can grow"): level k is the box pᵢ ∈ [nᵢ − k(nᵢ − lᵢ), nᵢ + k(uᵢ − nᵢ)],
+// in the LFT's δ (about the centres, δₙ the nominal's) δᵢ ∈ (1 − k)δₙᵢ + k·[−1, 1], i.e.
+// Δ = (1 − k)Δₙ + Δ'' with ‖Δ''‖ ≤ k. When every δₙ is 0 this is M–Δ scaled by k: one sweep,
+// margin 1/μ-peak. Otherwise the loop is re-centred exactly at the box's centre,
+// M_k = M closed by w = (1 − k)Δₙ z + v (a star product of M with [[(1 − k)Δₙ, I], [I, 0]]), and
+// the box is robustly stable iff M_k is stable and sup_ω μ(M_k) ≤ 1/k (the theorem above for
+// M_k–Δ''). Each sweep of an M_k (one loop of M's size) certifies the box of radius
+// robstab(M_k).lower about its centre, so every level whose box lies inside it: the lower bound
+// is the largest level so certified, found by trying each next level just above the last one
+// certified (one step where that level does not depend on k, as for one parameter) or the
+// bracket's midpoint where that does not halve it; the upper bound is the least level of the
+// destabilizing Δ = (1 − k)Δₙ + Δ'' the sweeps found (else a bisection on
+// "robstab(M_k).upper ≤ k", whose Δ'' lies inside the box). MATLAB instead normalizes a skewed
+// range by a nonlinear map valid only within limits (its getLimits: "the smallest destabilizing
+// perturbation ... may be out of the reach of the specified ureal model"), which has no room on
+// the side of a nominal at the range's end; the boxes here are affine in p at any nominal.
 #include "quell/robust/robstab.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <optional>
+#include <utility>
 #include <vector>
 
 #include "quell/analysis/freqresp.hpp"
@@ -21,6 +41,204 @@ namespace quell {
 namespace {
 
 constexpr Eigen::Index kDefaultPoints = 200;
+
+// |δ| of every nominal at most this: the nominals are the ranges' centres (to the rounding of
+// uncertain_percent's ends), and the ranges grow about them as about the centres.
+constexpr double kCentred = 1e-12;
+// The searches on the level k stop at this relative width of their bracket, or after
+// kBisections sweeps (a threshold at k = 0: the nominal loop on the stability boundary; a margin
+// that grows without bound).
+constexpr double kLevelTolerance = 1e-4;
+constexpr int kBisections = 60;
+// The largest level tried (doubling from 1): a margin certified there is reported as the level
+// that sweep certifies (≥ 4: four times the ranges), not searched further.
+constexpr double kMaxLevel = 4.0;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Δₙ = diag(δᵢ I_rᵢ) of the nominal values.
+Matrix nominal_perturbation(const UncertainModel& plant) {
+  std::vector<double> values;
+  for (const UncertainParameter& p : plant.parameters) values.push_back(p.nominal);
+  return perturbation(plant, values);
+}
+
+// M re-centred at Δ = A: the loop of Δ'' for Δ = A + Δ'' (w = A z + v, v = Δ'' z).
+StateSpace recentred(const StateSpace& M, const Matrix& A) {
+  return feedback(M, StateSpace::gain(A), +1);
+}
+
+// The box at level k, Δ = (1 − k)Δₙ + Δ'' with ‖Δ''‖ ≤ k, and the margin of the loop re-centred
+// at its centre (none when that loop is unstable).
+struct Level {
+  double k = 0.0;
+  std::optional<RobustStabilityMargin> margin;
+};
+
+// The largest level whose box lies in the box certified by the sweep at level l (radius
+// margin.lower about (1 − k)Δₙ): for each δᵢ, δₙ − c(1 + δₙ) ≥ (1 − k)δₙ − m and
+// δₙ + c(1 − δₙ) ≤ (1 − k)δₙ + m. 0 when unstable; k itself when m = k.
+double certified_level(const Level& l, const Matrix& nominal) {
+  if (!l.margin) return 0.0;
+  const double m = l.margin->lower;
+  double c = m;
+  for (Eigen::Index i = 0; i < nominal.rows(); ++i) {
+    const double d = nominal(i, i);
+    // A side of no room (1 ± δₙ = 0) stays at δₙ: it lies inside iff m ± k·δₙ ≥ 0.
+    c = std::min(c, d > -1.0 ? (m + l.k * d) / (1.0 + d) : m + l.k * d >= 0.0 ? kInf : 0.0);
+    c = std::min(c, d < 1.0 ? (m - l.k * d) / (1.0 - d) : m - l.k * d >= 0.0 ? kInf : 0.0);
+  }
+  return std::max(c, 0.0);
+}
+
+// The level of a point δ (Δ's diagonal) about the nominals δₙ: the least k whose box holds it
+// (inf beyond a side of no room).
+double level_of(const Matrix& point, const Matrix& nominal) {
+  double k = 0.0;
+  for (Eigen::Index i = 0; i < point.rows(); ++i) {
+    const double d = point(i, i) - nominal(i, i);
+    const double room = d > 0.0 ? 1.0 - nominal(i, i) : 1.0 + nominal(i, i);
+    if (d != 0.0) k = std::max(k, room > 0.0 ? std::abs(d) / room : kInf);
+  }
+  return k;
+}
+
+// What the sweeps found: the largest certified level with the sweep that implies it, the least
+// level of a destabilizing Δ of a sweep's lower bound (a pole on the axis) and that Δ, and the
+// least level whose box's centre is unstable (a Δ off the axis, reported only when the lower
+// bounds found none in reach).
+struct Destabilizing {
+  double level = kInf;
+  Matrix point;
+  double critical_frequency = 0.0;
+};
+
+struct Search {
+  double certified = 0.0;
+  Level certifying;
+  Destabilizing axis, centre;
+};
+
+void record(Search& s, const Level& l, const Matrix& nominal) {
+  const double c = certified_level(l, nominal);
+  if (l.margin && c >= s.certified) {
+    s.certified = c;
+    s.certifying = l;
+  }
+  if (l.margin && l.margin->Delta.size() == 0) return;  // no destabilizing Δ found
+  Destabilizing d{.point = (1.0 - l.k) * nominal};
+  if (l.margin) {
+    d.point += l.margin->Delta;
+    d.critical_frequency = l.margin->critical_frequency;
+  }
+  d.level = level_of(d.point, nominal);
+  Destabilizing& best = l.margin ? s.axis : s.centre;
+  if (d.level < best.level) best = std::move(d);
+}
+
+// The least level where `holds`, above `good` (where it does not): doubling from 1 (up to
+// kMaxLevel), then bisection to kLevelTolerance (kBisections steps at most). The levels tried are
+// recorded by `at`.
+template <class Holds, class At>
+void least_level(double good, const Holds& holds, const At& at) {
+  double bad = kInf;
+  for (int i = 0; i < kBisections && !(bad - good <= kLevelTolerance * bad); ++i) {
+    const double k = std::isfinite(bad) ? 0.5 * (good + bad) : std::max(1.0, 2.0 * good);
+    if (k > kMaxLevel) return;
+    (holds(at(k)) ? bad : good) = k;
+  }
+}
+
+struct Growth {
+  RobustStabilityMargin margin;
+  Matrix point;         // the destabilizing Δ (δ about the centres), empty if none was found
+  StateSpace nominal;   // the loop M at the nominal values
+  bool on_axis = true;  // point puts a pole on the axis (else: an unstable box centre)
+};
+
+// The margin of ranges whose nominals are their centres: one μ sweep of M.
+Growth centred_margin(const StateSpace& M, const UncertainModel& plant,
+                      const RobstabOptions& options) {
+  RobustStabilityMargin margin = robstab(M, plant.blocks(), options);
+  Matrix point = margin.Delta;
+  return {.margin = std::move(margin), .point = std::move(point), .nominal = M};
+}
+
+// The margin of ranges that grow about nominals off their centres. The lower bound: levels
+// tried from 1, each next one just above the level the last sweep certifies (exact in one step
+// where the certified box does not depend on k, as for centred nominals), the midpoint of the
+// bracket [certified, least uncertified level] where that does not narrow it. The upper bound:
+// the least level of the destabilizing Δs found by those sweeps; if none lies in reach (a side of
+// no room), a bisection on "robstab(M_k).upper ≤ k" (its Δ'' inside the box).
+Growth grown_margin(const StateSpace& M, const UncertainModel& plant, const Matrix& nominal,
+                    const RobstabOptions& options) {
+  Growth g{.nominal = recentred(M, nominal)};
+  require(stability(g.nominal) == Stability::stable,
+          "robstab: the loop at the nominal values is {} (expected stable: the ranges grow about "
+          "it)",
+          to_string(stability(g.nominal)));
+  const BlockStructure blocks = plant.blocks();
+  Search search;
+  // The search's sweeps need μ's lower bound at its peaks only; the certifying one is redone
+  // with the options as given (below).
+  RobstabOptions searching = options;
+  searching.mussv.lower_everywhere = false;
+  const auto sweep = [&](double k, const RobstabOptions& o) {
+    const StateSpace Mk = recentred(M, (1.0 - k) * nominal);
+    Level l{.k = k};
+    if (stability(Mk) == Stability::stable) l.margin = robstab(Mk, blocks, o);
+    record(search, l, nominal);
+    return l;
+  };
+  const auto at = [&](double k) { return sweep(k, searching); };
+  // g(k) = robstab(M_k).lower − k: ≥ 0 certifies level k; `pass` the largest level with
+  // g ≥ 0 and `fail` the smallest with g < 0 (stable centres), for the secant.
+  std::optional<std::pair<double, double>> pass, fail;
+  double uncertified = kInf, k = 1.0, width = kInf;
+  for (int i = 0; i < kBisections; ++i) {
+    const Level l = at(k);
+    if (certified_level(l, nominal) < k) uncertified = std::min(uncertified, k);
+    if (l.margin) {
+      const double gk = l.margin->lower - k;
+      auto& side = gk >= 0.0 ? pass : fail;
+      if (!side || (gk >= 0.0 ? k > side->first : k < side->first)) side = std::pair{k, gk};
+    }
+    const double lo = search.certified, w = uncertified - lo;
+    if (!std::isfinite(lo) || (std::isfinite(w) && w <= kLevelTolerance * uncertified)) break;
+    const double above = lo * (1.0 + 0.5 * kLevelTolerance);
+    if (!std::isfinite(uncertified)) {
+      k = std::max(above, 2.0 * k);
+      if (k > kMaxLevel) break;
+      continue;
+    }
+    // The secant of g through pass and fail (else just above the certified level), kept inside
+    // the bracket; the midpoint where two steps did not halve it.
+    double next = above;
+    if (pass && fail)
+      next =
+          pass->first + pass->second * (fail->first - pass->first) / (pass->second - fail->second);
+    next = std::max(next, above);
+    k = w > 0.5 * width || lo == 0.0 || !(next < uncertified) ? 0.5 * (lo + uncertified) : next;
+    if (i % 2 == 1) width = w;
+  }
+  if (!std::isfinite(search.axis.level) && std::isfinite(uncertified))
+    least_level(
+        search.certified, [](const Level& l) { return !l.margin || l.margin->upper <= l.k; }, at);
+  // μ of the loop re-centred at the certified level itself (its peak 1/lower there).
+  if (search.certifying.margin && std::isfinite(search.certified) &&
+      (options.mussv.lower_everywhere ||
+       std::abs(search.certifying.k - search.certified) > kLevelTolerance * search.certified))
+    sweep(search.certified, options);
+  if (search.certifying.margin) g.margin.mu = search.certifying.margin->mu;
+  const Destabilizing& found = std::isfinite(search.axis.level) ? search.axis : search.centre;
+  g.margin.upper = found.level;
+  // A destabilizing Δ at a lower level than the grid's certificate (a real parameter's μ spike
+  // between grid points, docs/robust.md) bounds the certificate too.
+  g.margin.lower = std::min(search.certified, found.level);
+  g.margin.critical_frequency = found.critical_frequency;
+  g.margin.Delta = g.point = found.point;
+  g.on_axis = &found == &search.axis;
+  return g;
+}
 
 }  // namespace
 
@@ -61,20 +279,29 @@ PhysicalRobustStability robstab(const UncertainModel& plant, const StateSpace& K
   std::vector<Eigen::Index> delta(static_cast<std::size_t>(R));
   std::iota(delta.begin(), delta.end(), Eigen::Index(0));
   const StateSpace M = subsystem(robust_detail::negative_feedback_loop(plant.P, K), delta, delta);
-  PhysicalRobustStability result{.margin = robstab(M, plant.blocks(), options)};
-  if (result.margin.Delta.size() == 0) return result;
+  const Matrix nominal = nominal_perturbation(plant);
+  const Growth growth = nominal.cwiseAbs().maxCoeff() <= kCentred
+                            ? centred_margin(M, plant, options)
+                            : grown_margin(M, plant, nominal, options);
+  PhysicalRobustStability result{.margin = growth.margin};
+  if (growth.point.size() == 0) return result;
   Eigen::Index at = 0;
   for (std::size_t i = 0; i < plant.parameters.size(); ++i) {
-    result.destabilizing.push_back(plant.parameters[i].value(result.margin.Delta(at, at)));
+    result.destabilizing.push_back(plant.parameters[i].value(growth.point(at, at)));
     at += plant.repetitions[i];
   }
-  result.poles =
-      poles(robust_detail::negative_feedback_loop(upper_lft(plant.P, result.margin.Delta), K));
-  const Complex critical(0.0, result.margin.critical_frequency);
+  result.poles = poles(robust_detail::negative_feedback_loop(upper_lft(plant.P, growth.point), K));
+  // An unstable box centre: its rightmost pole, at the frequency of its imaginary part.
   Eigen::Index nearest = 0;
-  (result.poles.array() - critical).abs().minCoeff(&nearest);
+  if (!growth.on_axis) {
+    result.poles.real().maxCoeff(&nearest);
+    result.margin.critical_frequency = std::abs(result.poles(nearest).imag());
+  }
+  const Complex critical(0.0, result.margin.critical_frequency);
+  if (growth.on_axis) (result.poles.array() - critical).abs().minCoeff(&nearest);
   result.critical_pole = result.poles(nearest);
-  const double scale = std::max(result.margin.critical_frequency, poles(M).cwiseAbs().minCoeff());
+  const double scale =
+      std::max(result.margin.critical_frequency, poles(growth.nominal).cwiseAbs().minCoeff());
   result.axis_distance = std::abs(result.critical_pole - critical) / scale;
   return result;
 }

@@ -649,9 +649,7 @@ StudySpec parse_case(std::string_view text, const std::string& source_name) {
   if (root["identify"]) c.identify = read_identify(r, root["identify"], base, c);
   if (root["uncertainty"]) {
     c.uncertainty = read_uncertainty(r, root["uncertainty"], c);
-    if (!c.controller || !c.controller->relative_to.empty())
-      r.fail(root["uncertainty"], "uncertainty",
-             "needs a controller that measures the model's outputs (not relative_to)");
+    if (!c.controller) r.fail(root["uncertainty"], "uncertainty", "needs a controller");
   }
   if (c.controller && !c.disturbance && !c.excitation)
     r.fail(root["controller"], "controller",

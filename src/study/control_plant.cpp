@@ -44,6 +44,19 @@ StateSpace without_unseen_modes(const StateSpace& sys, Index modes) {
   return unseen.empty() ? sys : modred(sys, unseen, ModredMethod::truncate);
 }
 
+std::vector<OutputSpec> performance_output_specs(const PlantSpecs& specs, const std::string& output,
+                                                 const std::string& relative_to) {
+  const OutputSpec& out = output_spec(specs, output);
+  std::vector<OutputSpec> outputs{out};
+  if (!relative_to.empty()) {
+    OutputSpec base = out;
+    base.name = out.name + "_base";
+    base.dof = relative_to;
+    outputs.push_back(base);
+  }
+  return outputs;
+}
+
 StateSpace control_plant(const ModelSpec& model, const ModalModel& modes, const PlantSpecs& specs,
                          const StateSpace& full, const std::string& output,
                          const std::string& relative_to, const std::vector<OutputSpec>& extra) {
@@ -53,15 +66,9 @@ StateSpace control_plant(const ModelSpec& model, const ModalModel& modes, const 
     return subsystem(full, {full.output_index(output)}, inputs)
         .with_input_groups(full.input_groups());
   }
-  const OutputSpec& out = output_spec(specs, output);
-  std::vector<OutputSpec> outputs{out};
+  std::vector<OutputSpec> outputs = performance_output_specs(specs, output, relative_to);
+  const OutputSpec out = outputs.front();
   const bool relative = !relative_to.empty();
-  if (relative) {
-    OutputSpec base = out;
-    base.name = out.name + "_base";
-    base.dof = relative_to;
-    outputs.push_back(base);
-  }
   outputs.insert(outputs.end(), extra.begin(), extra.end());
   const StateSpace all = modal_state_space(modes, specs.inputs, outputs, modal_damping(model)).sys;
   // [output − base; extra] (or [output; extra]).

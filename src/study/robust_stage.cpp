@@ -10,7 +10,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <optional>
 
 #include "quell/analysis/poles.hpp"
 #include "quell/base/error.hpp"
@@ -18,6 +17,7 @@
 #include "quell/modal/second_order_model.hpp"
 #include "quell/signal/rms.hpp"
 #include "quell/simulation/time_response.hpp"
+#include "quell/study/control_plant.hpp"
 
 namespace quell::study {
 namespace {
@@ -78,49 +78,83 @@ Matrix selection(const std::vector<Index>& picked, Index count) {
   return S;
 }
 
-// The disturbance input and the performance output of the loop, in the second-order model's
-// signals; none when either is not one of them (a relative output of the control plant).
-struct Channel {
-  Index input = 0, output = 0;
+// The second-order model's outputs: the case's, then for a relative performance output its
+// reference (performance_output_specs' OUTPUT_base), and the row over them of each output of
+// the control plant: a model output, or the relative one (OUTPUT_rel = OUTPUT − OUTPUT_base).
+struct ModelOutputs {
+  std::vector<OutputSpec> specs;
+  std::string relative;  // the control plant's name of the relative output; "" for none
 };
 
-std::optional<Channel> channel(const SecondOrderSystem& s, const StudyController& k) {
-  const std::string& d = k.plant.input_names()[std::size_t(k.signals.disturbances.front())];
-  const std::string& e = k.plant.output_names()[std::size_t(k.signals.performance.front())];
-  const auto input = std::find(s.input_names.begin(), s.input_names.end(), d);
-  const auto output = std::find(s.output_names.begin(), s.output_names.end(), e);
-  if (input == s.input_names.end() || output == s.output_names.end()) return std::nullopt;
-  return Channel{Index(input - s.input_names.begin()), Index(output - s.output_names.begin())};
+ModelOutputs model_outputs(const StudyModel& model, const ControllerSpec& k) {
+  ModelOutputs o{.specs = model.specs.outputs};
+  if (k.relative_to.empty()) return o;
+  const std::vector<OutputSpec> pair =
+      performance_output_specs(model.specs, k.output, k.relative_to);
+  o.specs.push_back(pair.back());
+  o.relative = pair.front().name + "_rel";
+  return o;
 }
 
-// The LFT with only the loop's signals: inputs [w; d; u], outputs [z; e; y] ([w; u], [z; y]
-// without a channel).
+Vector output_row(const SecondOrderSystem& s, const ModelOutputs& o, const std::string& name) {
+  if (name != o.relative) return Vector::Unit(s.ny(), position(s.output_names, name));
+  const std::string output = name.substr(0, name.size() - 4);  // OUTPUT_rel
+  return Vector::Unit(s.ny(), position(s.output_names, output)) -
+         Vector::Unit(s.ny(), position(s.output_names, output + "_base"));
+}
+
+// The LFT with only the loop's signals: inputs [w; d; u], outputs [z; e; y], e and y as rows over
+// the model's outputs (output_row).
 UncertainModel loop_plant(const UncertainModel& all, const SecondOrderSystem& s,
-                          const StudyController& k, const std::optional<Channel>& d_to_e) {
+                          const ModelOutputs& o, const StudyController& k) {
   const Index R = all.perturbation_size();
-  std::vector<Index> in, out;
-  for (Index i = 0; i < R; ++i) {
-    in.push_back(i);
-    out.push_back(i);
-  }
-  if (d_to_e) {
-    in.push_back(R + d_to_e->input);
-    out.push_back(R + d_to_e->output);
-  }
+  std::vector<Index> in;
+  for (Index i = 0; i < R; ++i) in.push_back(i);
+  in.push_back(R + position(s.input_names,
+                            k.plant.input_names()[std::size_t(k.signals.disturbances.front())]));
   for (const Index c : k.signals.controls)
     in.push_back(R + position(s.input_names, k.plant.input_names()[std::size_t(c)]));
-  for (const Index m : k.signals.measured)
-    out.push_back(R + position(s.output_names, k.plant.output_names()[std::size_t(m)]));
+  std::vector<Index> loop_outputs{k.signals.performance.front()};
+  loop_outputs.insert(loop_outputs.end(), k.signals.measured.begin(), k.signals.measured.end());
+  Matrix out = Matrix::Zero(R + Index(loop_outputs.size()), all.P.ny());
+  out.topLeftCorner(R, R).setIdentity();
+  for (std::size_t j = 0; j < loop_outputs.size(); ++j)
+    out.row(R + Index(j)).tail(s.ny()) =
+        output_row(s, o, k.plant.output_names()[std::size_t(loop_outputs[j])]).transpose();
   return {.P = series(series(StateSpace::gain(selection(in, all.P.nu()).transpose()), all.P),
-                      StateSpace::gain(selection(out, all.P.ny()))),
+                      StateSpace::gain(out)),
           .parameters = all.parameters,
           .repetitions = all.repetitions};
 }
 
-bool centre_stable(const UncertainModel& plant, const StateSpace& K) {
-  std::vector<double> centres;
-  for (const UncertainParameter& p : plant.parameters) centres.push_back(p.center());
-  const StateSpace G = instantiate(plant, centres);  // [d; u] → [e; y]
+// The LFT's states [q; q̇] without the modes k whose q_k, q̇_k feed no other state and no output
+// (exactly: the rest of the model does not see them). The relative output's rigid translation is
+// one: K and C have zero columns for it (ω = 0), so no other state depends on it, a payload's z is
+// a row of q̈ (which does not depend on q_k, q̇_k either), and its relative row is zero.
+UncertainModel without_unseen_modes(UncertainModel plant) {
+  const StateSpace& P = plant.P;
+  const Index n = P.nx() / 2;
+  std::vector<Index> keep;
+  for (Index k = 0; k < n; ++k) {
+    const std::vector<Index> pair{k, n + k};
+    Matrix feeds = P.A()(Eigen::all, pair);
+    feeds.row(k).setZero();  // q_k' = q̇_k: within the pair
+    if (!(feeds.isZero(0.0) && P.C()(Eigen::all, pair).isZero(0.0))) keep.push_back(k);
+  }
+  if (Index(keep.size()) == n) return plant;
+  for (Index k = 0, m = Index(keep.size()); k < m; ++k) keep.push_back(n + keep[std::size_t(k)]);
+  plant.P = StateSpace(P.A()(keep, keep), P.B()(keep, Eigen::all), P.C()(Eigen::all, keep), P.D());
+  return plant;
+}
+
+std::vector<double> nominal_values(const UncertainModel& plant) {
+  std::vector<double> values;
+  for (const UncertainParameter& p : plant.parameters) values.push_back(p.nominal);
+  return values;
+}
+
+bool nominal_stable(const UncertainModel& plant, const StateSpace& K) {
+  const StateSpace G = instantiate(plant, nominal_values(plant));  // [d; u] → [e; y]
   std::vector<Index> y(std::size_t(K.nu())), u(std::size_t(K.ny()));
   for (Index i = 0; i < K.nu(); ++i) y[std::size_t(i)] = G.ny() - K.nu() + i;
   for (Index i = 0; i < K.ny(); ++i) u[std::size_t(i)] = G.nu() - K.ny() + i;
@@ -137,36 +171,30 @@ double performance_rms(const UncertainModel& plant, const StateSpace& K,
 }
 
 StudyRobust robust_stage(const UncertaintySpec& spec, const ModelSpec& model_spec,
-                         const StudyModel& model, const StudyController& controller) {
-  const SecondOrderSystem s = second_order_model(model.modes, model.specs.inputs,
-                                                 model.specs.outputs, modal_damping(model_spec));
+                         const StudyModel& model, const ControllerSpec& controller_spec,
+                         const StudyController& controller) {
+  const ModelOutputs outputs = model_outputs(model, controller_spec);
+  const SecondOrderSystem s =
+      second_order_model(model.modes, model.specs.inputs, outputs.specs, modal_damping(model_spec));
   std::vector<AffineParameter> parameters;
   for (const UncertainParameterSpec& p : spec.parameters) parameters.push_back(affine(p, s));
-  const std::optional<Channel> d_to_e = channel(s, controller);
-  StudyRobust r{.plant = loop_plant(uncertain_second_order(s, parameters), s, controller, d_to_e)};
+  StudyRobust r{.plant = without_unseen_modes(
+                    loop_plant(uncertain_second_order(s, parameters), s, outputs, controller))};
   const StateSpace& K = controller.K;  // u = K y; robstab, wcgain and monte_carlo take u = −K y
   const StateSpace negative(K.A(), K.B(), -K.C(), -K.D());
-  r.centre_stable = centre_stable(r.plant, K);
-  if (!d_to_e)
-    r.warnings.push_back(fmt::format(
-        "no worst-case gain or RMS distribution: the disturbance '{}' or the output '{}' is not a "
-        "signal of the modal model (a relative output)",
-        controller.input, controller.output));
+  r.nominal_stable = nominal_stable(r.plant, K);
   // One seed for the lower bound's restarts and the samples, as `quell robstab --seed`.
-  if (r.centre_stable) {
+  if (r.nominal_stable) {
     // The lower bound at every frequency for the report's μ figure.
     r.stability = robstab(r.plant, negative,
                           {.mussv = {.mussv = {.seed = spec.seed}, .lower_everywhere = true}});
-    if (d_to_e) {
-      try {
-        r.worst_case = wcgain(r.plant, negative, {.mussv = {.seed = spec.seed}});
-      } catch (const Error& e) {
-        r.warnings.push_back(fmt::format("no worst-case gain: {}", e.what()));
-      }
+    try {
+      r.worst_case = wcgain(r.plant, negative, {.mussv = {.seed = spec.seed}});
+    } catch (const Error& e) {
+      r.warnings.push_back(fmt::format("no worst-case gain: {}", e.what()));
     }
   }
   r.monte_carlo = monte_carlo(r.plant, negative, {.samples = spec.samples, .seed = spec.seed});
-  if (!d_to_e) return r;
   r.performance_rms = Vector::Constant(Index(r.monte_carlo.values.size()),
                                        std::numeric_limits<double>::quiet_NaN());
   std::vector<double> stable;

@@ -67,7 +67,8 @@ StudyResult run_stages(const StudySpec& spec, StageCounter& stages) {
   }
   if (spec.uncertainty) {
     stages.start("robust stability over the uncertain parameters (mu, Monte Carlo)");
-    r.robust = robust_stage(*spec.uncertainty, spec.model, r.model, *r.controller);
+    r.robust =
+        robust_stage(*spec.uncertainty, spec.model, r.model, *spec.controller, *r.controller);
   }
   return r;
 }

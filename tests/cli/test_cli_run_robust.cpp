@@ -35,7 +35,7 @@ TEST_F(CliTest, RunUncertaintyMarginEqualsRobstabOfTheSamePlant) {
   ASSERT_EQ(run.status, 0) << run.err;
   std::ifstream in(dir_ / "out" / "results.json");
   const nlohmann::json r = nlohmann::json::parse(in)["robust"];
-  ASSERT_TRUE(r["centre_stable"].get<bool>()) << r.dump();
+  ASSERT_TRUE(r["nominal_stable"].get<bool>()) << r.dump();
   std::cout << "case_robust: margin [" << r["lower"] << ", " << r["upper"] << "], destabilizing "
             << r["destabilizing"] << ", Monte Carlo " << r["monte_carlo"]["stable"] << "/"
             << r["monte_carlo"]["samples"] << "\n";

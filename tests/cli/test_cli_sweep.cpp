@@ -520,7 +520,7 @@ TEST_F(CliSweepTest, RobustMarginsPerPointAreTheRunsOnes) {
   ASSERT_EQ(run.status, 0) << run.err;
   const nlohmann::json robust =
       nlohmann::json::parse(file_bytes(dir_ / "out" / "results.json"))["robust"];
-  ASSERT_TRUE(robust["centre_stable"].get<bool>());
+  ASSERT_TRUE(robust["nominal_stable"].get<bool>());
   const auto& row = rows[1];  // samples = 200, as the case
   EXPECT_EQ(row.at("error"), "");
   EXPECT_NEAR(std::stod(row.at("robust_margin_lower")), robust["lower"].get<double>(),

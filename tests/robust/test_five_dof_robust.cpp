@@ -210,27 +210,30 @@ TEST(FiveDofRobust, FullPlantDesignIsNotRobustToAnyParameter) {
 }
 
 // Mode 4's frequency ±5 % alone, the parameter that destabilizes the roll-off design inside its
-// range (the centre, +0.125 %, is stable). Its true margin is the bisection of the loop's poles
-// on each side (δ normalized about the centre); Monte Carlo agrees with it: no sample inside
-// 0.99× the margin destabilizes, and the stable fraction over the range is the length of the
-// stable interval, within 4 standard deviations of a binomial. robstab on a grid overestimates
-// this margin (printed, docs/robust.md): μ of one real parameter is nonzero only at the
-// frequency where the pole crosses the axis, a spike that a grid of ω steps over.
+// range (the nominal is stable). Its true margin is the bisection of the loop's poles on each
+// side of the nominal n, as a level of the ranges grown about it: (p⁺ − n)/(u − n) and
+// (n − p⁻)/(n − l); Monte Carlo agrees with it: no sample inside 0.99× the margin (the ranges
+// grown about the nominal) destabilizes, and the stable fraction over the range is the length
+// of the stable interval, within 4 standard deviations of a binomial. robstab on a grid
+// overestimates this margin (printed, docs/robust.md): μ of one real parameter is nonzero only
+// at the frequency where the pole crosses the axis, a spike that a grid of ω steps over.
 TEST(FiveDofRobust, RollOffMarginOfModeFourByPolesAgreesWithMonteCarlo) {
   const UncertainModel arm = control_channels(testing::uncertain_five_dof(
       testing::kFiveDofAllModes, {.payload = false, .frequency_modes = {4}}));
   const StateSpace& K = testing::five_dof_hinf(false).controller;
   const UncertainParameter& w4 = arm.parameters[0];
   const auto loop = [&](double v) { return testing::loop_at(arm, K, {v}); };
-  ASSERT_EQ(stability(loop(w4.center())), Stability::stable);
-  const double up = w4.normalized(testing::destabilizing_value(loop, w4.center(), w4.upper));
-  const double down = w4.normalized(testing::destabilizing_value(loop, w4.center(), w4.lower));
-  const double margin = std::min(up, -down);
+  ASSERT_EQ(stability(loop(w4.nominal)), Stability::stable);
+  const double above = testing::destabilizing_value(loop, w4.nominal, w4.upper);
+  const double below = testing::destabilizing_value(loop, w4.nominal, w4.lower);
+  const double up = (above - w4.nominal) / (w4.upper - w4.nominal);
+  const double down = (w4.nominal - below) / (w4.nominal - w4.lower);
+  const double margin = std::min(up, down);
   const PhysicalRobustStability r =
-      robstab(arm, negated(K), {.frequencies = testing::modal_grid(loop(w4.center()))});
+      robstab(arm, negated(K), {.frequencies = testing::modal_grid(loop(w4.nominal))});
   const PhysicalRobustStability coarse = robstab(arm, negated(K));
-  std::cout << "roll-off, w4 +-5 %: unstable from delta " << up << " (w4^2 " << w4.value(up)
-            << ") and below " << down << " (w4^2 " << w4.value(down) << "): margin " << margin
+  std::cout << "roll-off, w4 +-5 %: unstable from w4^2 " << above << " (level " << up
+            << ") and below " << below << " (level " << down << "): margin " << margin
             << "; robstab [" << r.margin.lower << ", " << r.margin.upper << "] on the modal grid, ["
             << coarse.margin.lower << ", " << coarse.margin.upper << "] on its default grid\n";
   const MonteCarloResult inside =
@@ -241,7 +244,7 @@ TEST(FiveDofRobust, RollOffMarginOfModeFourByPolesAgreesWithMonteCarlo) {
             << " inside 0.99 x the margin, " << ranges.stable_count << "/" << kSamples
             << " over +-5 %\n";
   EXPECT_EQ(inside.stable_count, kSamples);
-  const double p = (up - down) / 2.0;  // the stable interval's share of δ ∈ [−1, 1]
+  const double p = (above - below) / (w4.upper - w4.lower);  // the stable interval's share
   EXPECT_NEAR(ranges.stable_fraction(), p, 4.0 * std::sqrt(p * (1 - p) / kSamples));
 }
 

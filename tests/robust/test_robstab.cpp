@@ -5,6 +5,9 @@
 // ω = 0. Second oracle: seeded samples inside the ranges are all stable.
 #include <gtest/gtest.h>
 
+#include <iostream>
+#include <limits>
+
 #include "quell/analysis/poles.hpp"
 #include "quell/base/error.hpp"
 #include "quell/lti/interconnect.hpp"
@@ -71,6 +74,55 @@ TEST(Robstab, ControllerOnASubsetEqualsTheZeroPaddedController) {
   EXPECT_LE(subset.axis_distance, kOnAxis);
 }
 
+// The ranges grow about the nominal: k₀ ∈ [−50, 100] with the nominal at its upper end, the
+// centre 25 below k₀* = 26.087 (unstable). Level k is k₀ ∈ [100 − 150k, 100], so the margin is
+// (n − k₀*)/(n − l) = 0.49275, lost at ω = 0; the destabilizing k₀ is k₀*. With the nominal at
+// the lower end, k₀ ∈ [30, 200] only grows upward, away from k₀*: no level destabilizes.
+TEST(Robstab, RangesGrowAboutANominalAtTheEndOfTheRange) {
+  const UncertainParameter k0 = uncertain_range("k0", 100.0, -50.0, 100.0);
+  const UncertainModel plant =
+      uncertain_second_order(testing::series_spring_chain(k0.nominal), {spring(k0, 0, -1, 3)});
+  const StateSpace K = StateSpace::gain(Matrix::Constant(1, 1, -kGain));  // u = g y
+  const double critical = testing::series_spring_critical_k0(kGain);
+  const double exact = (k0.nominal - critical) / (k0.nominal - k0.lower);  // 0.49275
+  const PhysicalRobustStability r = robstab(plant, K);
+  std::cout << "k0 in [-50, 100], nominal 100: margin [" << r.margin.lower << ", " << r.margin.upper
+            << "], closed form " << exact << "\n";
+  EXPECT_NEAR(r.margin.lower / exact, 1.0, 1e-3);
+  EXPECT_LE(r.margin.lower, exact * (1 + kMarginTolerance));
+  EXPECT_NEAR(r.margin.upper / exact, 1.0, 1e-3);
+  EXPECT_EQ(r.margin.critical_frequency, 0.0);
+  ASSERT_EQ(r.destabilizing.size(), 1u);
+  EXPECT_NEAR(r.destabilizing[0] / critical, 1.0, 1e-3);
+  EXPECT_LE(r.axis_distance, kOnAxis);
+  // The peak of μ at that level is 1/margin (the loop re-centred at the box's centre).
+  EXPECT_NEAR(r.margin.mu.peak_upper * r.margin.lower, 1.0, 1e-3);
+
+  const UncertainParameter up = uncertain_range("k0", 30.0, 30.0, 200.0);
+  const PhysicalRobustStability away = robstab(
+      uncertain_second_order(testing::series_spring_chain(up.nominal), {spring(up, 0, -1, 3)}), K);
+  EXPECT_GE(away.margin.lower, 1.0);  // the whole range certified
+  EXPECT_EQ(away.margin.upper, std::numeric_limits<double>::infinity());
+  EXPECT_TRUE(away.destabilizing.empty());
+}
+
+// A nominal at its range's centre to rounding (uncertain_percent's ends) is the centred case:
+// the same single sweep as the exact range, the same numbers.
+TEST(Robstab, PercentRangeIsTheCentredRange) {
+  const UncertainParameter exact = uncertain_range("k0", 100.0, 50.0, 150.0);
+  const UncertainParameter percent = uncertain_percent("k0", 100.0, 50.0);
+  const StateSpace K = StateSpace::gain(Matrix::Constant(1, 1, -kGain));
+  const auto margin = [&](const UncertainParameter& k0) {
+    return robstab(
+        uncertain_second_order(testing::series_spring_chain(k0.nominal), {spring(k0, 0, -1, 3)}),
+        K);
+  };
+  const PhysicalRobustStability a = margin(exact), b = margin(percent);
+  EXPECT_NEAR(a.margin.lower, b.margin.lower, 1e-12 * a.margin.lower);
+  EXPECT_NEAR(a.margin.upper, b.margin.upper, 1e-12 * a.margin.upper);
+  EXPECT_EQ(a.margin.mu.frequency.size(), b.margin.mu.frequency.size());
+}
+
 TEST(Robstab, BadInputIsOneClearMessage) {
   const UncertainModel plant =
       uncertain_second_order(testing::series_spring_chain(100.0),
@@ -83,6 +135,15 @@ TEST(Robstab, BadInputIsOneClearMessage) {
   EXPECT_EQ(testing::thrown_message<InvalidArgument>(
                 [&] { robstab(plant, StateSpace::gain(Matrix::Constant(1, 1, -1000.0))); }),
             "robstab: the nominal loop M is unstable (expected stable: Δ = 0 must be stable)");
+  // A nominal below k₀* = 26.087 is unstable, whatever the range's centre.
+  const UncertainParameter k0 = uncertain_range("k0", 20.0, -50.0, 100.0);
+  EXPECT_EQ(testing::thrown_message<InvalidArgument>([&] {
+              robstab(uncertain_second_order(testing::series_spring_chain(k0.nominal),
+                                             {spring(k0, 0, -1, 3)}),
+                      StateSpace::gain(Matrix::Constant(1, 1, -kGain)));
+            }),
+            "robstab: the loop at the nominal values is unstable (expected stable: the ranges "
+            "grow about it)");
 }
 
 }  // namespace

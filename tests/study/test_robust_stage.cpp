@@ -12,8 +12,11 @@
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <iostream>
+#include <iterator>
 
+#include "quell/analysis/freqresp.hpp"
 #include "quell/analysis/poles.hpp"
 #include "quell/lti/interconnect.hpp"
 #include "quell/modal/second_order_model.hpp"
@@ -69,7 +72,7 @@ TEST(RobustStage, SampleRmsEqualsTheRebuiltPlantSimulated) {
   const StudyResult r = run_study(spec);
   ASSERT_TRUE(r.robust && r.controller);
   const StudyRobust& s = *r.robust;
-  ASSERT_TRUE(s.centre_stable);
+  ASSERT_TRUE(s.nominal_stable);
   ASSERT_GT(s.monte_carlo.stable_count, 0);
   ASSERT_EQ(s.performance_rms.size(), 20);
   const auto first = std::find(s.monte_carlo.stable.begin(), s.monte_carlo.stable.end(), true);
@@ -115,7 +118,7 @@ TEST(RobustStage, DampingMarginEqualsRobstabOfTheDirectModel) {
       path);
   const StudyResult r = run_study(spec);
   ASSERT_TRUE(r.robust && r.controller);
-  ASSERT_TRUE(r.robust->centre_stable && r.robust->stability);
+  ASSERT_TRUE(r.robust->nominal_stable && r.robust->stability);
   EXPECT_NEAR(r.robust->plant.parameters[1].nominal, 0.02, 1e-15);
 
   const SecondOrderSystem arm = second_order_model(
@@ -137,11 +140,63 @@ TEST(RobustStage, DampingMarginEqualsRobstabOfTheDirectModel) {
             << stage.critical_frequency << " rad/s; direct " << direct.margin.lower << " .. "
             << direct.margin.upper << "\n";
   EXPECT_NEAR(stage.lower, direct.margin.lower, 1e-6 * direct.margin.lower);
-  EXPECT_NEAR(stage.upper, direct.margin.upper, 1e-6 * direct.margin.upper);
+  if (std::isfinite(direct.margin.upper))
+    EXPECT_NEAR(stage.upper, direct.margin.upper, 1e-6 * direct.margin.upper);
+  else
+    EXPECT_EQ(stage.upper, direct.margin.upper);  // no destabilizing Δ found
   // μ's upper bound at every frequency, mode 1's (where ζ₁ acts) among them.
   ASSERT_EQ(stage.mu.frequency.size(), direct.margin.mu.frequency.size());
   EXPECT_LE((stage.mu.upper - direct.margin.mu.upper).cwiseAbs().maxCoeff(),
             1e-6 * direct.margin.mu.peak_upper);
+}
+
+// The 5-DOF arm's robust case (examples/five_dof/case_robust.yaml, 8 samples): its controller
+// measures the tip relative to the base, dof3 − dof1. Oracle: the stage's LFT at sampled
+// parameters (and both corners) against the arm rebuilt directly, (dof3 − dof1 row)
+// (K(p) − ω²M(p) + jωC(p))⁻¹F over the 30 modes with M = I + m φφᵀ (mode 1 kept: no state
+// space, no LFT), to 1e-9; the LFT has 58 states (mode 1 removed exactly, with the payload).
+TEST(RobustStage, RelativeOutputLftEqualsTheRebuiltArm) {
+  const std::string path = testing::example("five_dof/case_robust.yaml").string();
+  std::ifstream in(path);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  text.replace(text.find("samples: 200"), 12, "samples: 8");
+  const StudyResult r = run_study(parse_case(text, path));
+  ASSERT_TRUE(r.robust && r.controller);
+  const UncertainModel& plant = r.robust->plant;
+  EXPECT_EQ(plant.P.nx(), 58);
+  ASSERT_EQ(plant.parameters.size(), 5u);
+
+  const SecondOrderSystem arm = second_order_model(
+      r.model.modes, r.model.specs.inputs, {parse_output_spec("dof3"), parse_output_spec("dof1")},
+      ModalDamping::uniform(5e-5));
+  const Matrix phi = arm.Cd.row(0), relative = arm.Cd.row(0) - arm.Cd.row(1);
+  std::vector<std::vector<double>> samples = usample(plant, 3, 11);
+  std::vector<double> lower, upper;
+  for (const UncertainParameter& p : plant.parameters) lower.push_back(p.lower);
+  for (const UncertainParameter& p : plant.parameters) upper.push_back(p.upper);
+  samples.push_back(lower);
+  samples.push_back(upper);
+  const Vector w = logspace_frequencies(0.1, 1e4, 40);
+  for (const std::vector<double>& p : samples) {
+    Matrix M = Matrix(arm.M) + p[0] * phi.transpose() * phi, K = Matrix(arm.K), C = Matrix(arm.C);
+    K(2, 2) = p[1];
+    K(3, 3) = p[2];
+    C(2, 2) = 2.0 * p[3] * std::sqrt(arm.K.coeff(2, 2));
+    C(3, 3) = 2.0 * p[4] * std::sqrt(arm.K.coeff(3, 3));
+    const FrequencyResponse lft_response = freqresp(instantiate(plant, p), w);  // [d; u] → [e; y]
+    for (Eigen::Index k = 0; k < w.size(); ++k) {
+      const Complex jw(0.0, w(k));
+      const ComplexMatrix dynamic =
+          K.cast<Complex>() + jw * C.cast<Complex>() + (jw * jw) * M.cast<Complex>();
+      const ComplexMatrix direct =
+          relative.cast<Complex>() * dynamic.partialPivLu().solve(arm.F.cast<Complex>());
+      const ComplexMatrix& g = lft_response.response[std::size_t(k)];
+      ASSERT_EQ(g.rows(), 2);
+      for (Eigen::Index row = 0; row < 2; ++row)  // e and y: both the relative tip
+        EXPECT_LE((g.row(row) - direct).norm(), 1e-9 * direct.norm())
+            << "payload " << p[0] << " kg, " << w(k) << " rad/s";
+    }
+  }
 }
 
 // The reader's error names the field and what is wrong.

@@ -18,8 +18,8 @@ namespace quell {
 struct MonteCarloOptions {
   int samples = 1000;      // ≥ 1
   std::uint64_t seed = 1;  // of usample's generator: the same seed, the same samples
-  // Each parameter drawn uniformly in centre ± scale·half range (1: its range; robstab's margin
-  // k: the box it certifies). > 0.
+  // Each parameter drawn uniformly in [n − scale·(n − l), n + scale·(u − n)] about its nominal n
+  // (1: its range [l, u]; robstab's margin k: the box it certifies). > 0.
   double scale = 1.0;
 };
 

@@ -40,7 +40,9 @@ struct PhysicalRobustStability {
   std::vector<double> destabilizing;  // the parameter values of margin.Delta (empty if none)
   ComplexVector poles;                // of the closed loop with the plant at those values
   // The pole nearest j·critical_frequency and its distance relative to max(ω, the smallest
-  // nominal closed-loop pole magnitude): ≤ 0.01 is "on the axis within 1 %".
+  // nominal closed-loop pole magnitude): ≤ 0.01 is "on the axis within 1 %". (For skewed ranges
+  // whose only destabilizing Δ found is an unstable box centre: its rightmost pole, and
+  // critical_frequency its |imaginary part|.)
   Complex critical_pole;
   double axis_distance = 0.0;
 };
@@ -49,9 +51,14 @@ struct PhysicalRobustStability {
 // with the worst parameter values in physical units and the verification by poles. K maps the
 // last K.nu() outputs to the last K.ny() inputs (as monte_carlo and wcgain): a controller that
 // uses a subset of the measurements and commands, the same as K padded with zeros to every
-// input and output; the signals it leaves (a channel d → e) play no part. The ranges scale about
-// their centres: a margin k means stability for every pᵢ in cᵢ ± k·hᵢ. Throws InvalidArgument if
-// K has no input or output, more than the plant, or the loop at the centres is unstable.
+// input and output; the signals it leaves (a channel d → e) play no part. The ranges grow about
+// the nominals (MATLAB robstab: "the factor by which the uncertainty ranges can grow"): a margin
+// k means stability for every pᵢ in [nᵢ − k(nᵢ − lᵢ), nᵢ + k(uᵢ − nᵢ)], and `destabilizing` lies
+// in the box of level margin.upper. With every nominal at its range's centre that is cᵢ ± k·hᵢ,
+// one μ sweep of the loop; otherwise a bisection on k of sweeps of the loop re-centred at the
+// box's centre (robstab.cpp), margin.mu the sweep at level margin.lower (its peak ≈ 1/lower),
+// margin.Delta the destabilizing Δ of the LFT (δ about the centres). Throws InvalidArgument if K
+// has no input or output, more than the plant, or the loop at the nominal values is unstable.
 PhysicalRobustStability robstab(const UncertainModel& plant, const StateSpace& K,
                                 const RobstabOptions& options = {});
 

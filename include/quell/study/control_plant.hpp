@@ -27,6 +27,12 @@ StateSpace control_plant(const ModelSpec& model, const ModalModel& modes, const 
                          const StateSpace& full, const std::string& output,
                          const std::string& relative_to, const std::vector<OutputSpec>& extra);
 
+// The output of `specs` named `output` and, for a non-empty `relative_to`, the same quantity at
+// that DOF (named OUTPUT_base): control_plant's first output is the first, or the first minus the
+// second (OUTPUT_rel). Throws InvalidArgument naming controller.output for an unknown `output`.
+std::vector<OutputSpec> performance_output_specs(const PlantSpecs& specs, const std::string& output,
+                                                 const std::string& relative_to);
+
 // The output specs (of `specs`) named `names`, in that order: the controller's more measured
 // outputs. Throws InvalidArgument naming controller.measured for a name `specs` does not have.
 std::vector<OutputSpec> measured_output_specs(const PlantSpecs& specs,

@@ -24,14 +24,19 @@ namespace quell::study {
 
 struct StudyRobust {
   // Inputs [w; d; controls], outputs [z; e; measured outputs], d the controller's disturbance
-  // input and e its performance output: the plant `quell wcgain PLANT --controller K` takes
-  // (and `quell robstab`, for which K on the last inputs and outputs leaves d → e aside).
+  // input and e its performance output (a relative one, OUTPUT_rel, as the difference of the two
+  // model outputs' rows): the plant `quell wcgain PLANT --controller K` takes (and `quell
+  // robstab`, for which K on the last inputs and outputs leaves d → e aside). The modes whose
+  // states feed no other state and no output are removed exactly (the free translation of a
+  // base-relative output, as control_plant; with a payload too).
   UncertainModel plant;
-  bool centre_stable = false;  // the loop with every parameter at its range's centre
-  // robstab of the loop (u = −(−K) y: the study's K, u = K y); none when the centre is unstable.
+  bool nominal_stable = false;  // the loop with every parameter at its nominal value
+  // robstab of the loop (u = −(−K) y: the study's K, u = K y), the ranges growing about the
+  // nominals; none when the nominal loop is unstable.
   std::optional<PhysicalRobustStability> stability;
   // wcgain of d → e (MATLAB wcgain): the worst parameter values and the Bode magnitudes of the
-  // nominal and the worst loop; none when the centre is unstable or wcgain failed (`warnings`).
+  // nominal and the worst loop; none when the nominal loop is unstable or wcgain failed
+  // (`warnings`: wcgain needs the loop at the ranges' centres stable).
   std::optional<WorstCaseGain> worst_case;
   // spec.samples plants in the ranges, seeded: stability and the H∞/H2 norms of d → e.
   MonteCarloResult monte_carlo;
@@ -47,7 +52,8 @@ struct StudyRobust {
 // displacement, a mode the model does not have, a range that does not hold its nominal; as
 // uncertain_second_order, robstab and monte_carlo. A failure of wcgain is a warning.
 StudyRobust robust_stage(const UncertaintySpec& spec, const ModelSpec& model_spec,
-                         const StudyModel& model, const StudyController& controller);
+                         const StudyModel& model, const ControllerSpec& controller_spec,
+                         const StudyController& controller);
 
 // The RMS of e (the plant's first output after Δ's) under the disturbance d on its first input
 // after Δ's, for the plant at `values` (instantiate) closed with u = K y on its last inputs and
