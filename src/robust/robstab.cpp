@@ -50,9 +50,10 @@ constexpr double kCentred = 1e-12;
 // that grows without bound).
 constexpr double kLevelTolerance = 1e-4;
 constexpr int kBisections = 60;
-// The largest level tried (doubling from 1): a margin certified there is reported as the level
-// that sweep certifies (≥ 4: four times the ranges), not searched further.
-constexpr double kMaxLevel = 4.0;
+// The largest level tried (doubling from 1): a margin certified beyond it is reported as the
+// level the last sweep certifies (≥ 2: twice the ranges), not searched further (each level is a
+// sweep, and a sweep of a far re-centred loop can take seconds: bench BM_RobstabChainSkewed).
+constexpr double kMaxLevel = 2.0;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // Δₙ = diag(δᵢ I_rᵢ) of the nominal values.

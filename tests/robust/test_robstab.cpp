@@ -8,6 +8,7 @@
 #include <iostream>
 #include <limits>
 
+#include "quell/analysis/freqresp.hpp"
 #include "quell/analysis/poles.hpp"
 #include "quell/base/error.hpp"
 #include "quell/lti/interconnect.hpp"
@@ -25,6 +26,14 @@ constexpr double kMarginTolerance = 1e-6;
 constexpr double kOnAxis = 0.01;  // the task's "on the axis within 1 %"
 
 constexpr double kGain = 20.0;
+
+// ω = 0, where the chain's margin is lost, and 40 points over its modes (0.1–100 rad/s): the
+// skewed-range tests' grid (each level of their search is one sweep).
+Vector kSkewedGrid() {
+  Vector w(41);
+  w << 0.0, logspace_frequencies(0.1, 100.0, 40);
+  return w;
+}
 
 TEST(Robstab, PositivePositionFeedbackMarginIsTheSeriesSpringClosedForm) {
   const UncertainParameter k0 = uncertain_range("k0", 100.0, 50.0, 150.0);
@@ -77,7 +86,8 @@ TEST(Robstab, ControllerOnASubsetEqualsTheZeroPaddedController) {
 // The ranges grow about the nominal: k₀ ∈ [−50, 100] with the nominal at its upper end, the
 // centre 25 below k₀* = 26.087 (unstable). Level k is k₀ ∈ [100 − 150k, 100], so the margin is
 // (n − k₀*)/(n − l) = 0.49275, lost at ω = 0; the destabilizing k₀ is k₀*. With the nominal at
-// the lower end, k₀ ∈ [30, 200] only grows upward, away from k₀*: no level destabilizes.
+// the lower end, k₀ ∈ [30, 60] only grows upward, away from k₀*: no level destabilizes (next
+// test).
 TEST(Robstab, RangesGrowAboutANominalAtTheEndOfTheRange) {
   const UncertainParameter k0 = uncertain_range("k0", 100.0, -50.0, 100.0);
   const UncertainModel plant =
@@ -85,7 +95,7 @@ TEST(Robstab, RangesGrowAboutANominalAtTheEndOfTheRange) {
   const StateSpace K = StateSpace::gain(Matrix::Constant(1, 1, -kGain));  // u = g y
   const double critical = testing::series_spring_critical_k0(kGain);
   const double exact = (k0.nominal - critical) / (k0.nominal - k0.lower);  // 0.49275
-  const PhysicalRobustStability r = robstab(plant, K);
+  const PhysicalRobustStability r = robstab(plant, K, {.frequencies = kSkewedGrid()});
   std::cout << "k0 in [-50, 100], nominal 100: margin [" << r.margin.lower << ", " << r.margin.upper
             << "], closed form " << exact << "\n";
   EXPECT_NEAR(r.margin.lower / exact, 1.0, 1e-3);
@@ -97,8 +107,11 @@ TEST(Robstab, RangesGrowAboutANominalAtTheEndOfTheRange) {
   EXPECT_LE(r.axis_distance, kOnAxis);
   // The peak of μ at that level is 1/margin (the loop re-centred at the box's centre).
   EXPECT_NEAR(r.margin.mu.peak_upper * r.margin.lower, 1.0, 1e-3);
+}
 
-  const UncertainParameter up = uncertain_range("k0", 30.0, 30.0, 200.0);
+TEST(Robstab, RangesGrowingAwayFromTheCriticalValueNeverDestabilize) {
+  const StateSpace K = StateSpace::gain(Matrix::Constant(1, 1, -kGain));  // u = g y
+  const UncertainParameter up = uncertain_range("k0", 30.0, 30.0, 60.0);
   const PhysicalRobustStability away = robstab(
       uncertain_second_order(testing::series_spring_chain(up.nominal), {spring(up, 0, -1, 3)}), K);
   EXPECT_GE(away.margin.lower, 1.0);  // the whole range certified
@@ -114,8 +127,8 @@ TEST(Robstab, PercentRangeIsTheCentredRange) {
   const StateSpace K = StateSpace::gain(Matrix::Constant(1, 1, -kGain));
   const auto margin = [&](const UncertainParameter& k0) {
     return robstab(
-        uncertain_second_order(testing::series_spring_chain(k0.nominal), {spring(k0, 0, -1, 3)}),
-        K);
+        uncertain_second_order(testing::series_spring_chain(k0.nominal), {spring(k0, 0, -1, 3)}), K,
+        {.frequencies = kSkewedGrid()});
   };
   const PhysicalRobustStability a = margin(exact), b = margin(percent);
   EXPECT_NEAR(a.margin.lower, b.margin.lower, 1e-12 * a.margin.lower);

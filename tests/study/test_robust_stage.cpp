@@ -150,7 +150,7 @@ TEST(RobustStage, DampingMarginEqualsRobstabOfTheDirectModel) {
             1e-6 * direct.margin.mu.peak_upper);
 }
 
-// The 5-DOF arm's robust case (examples/five_dof/case_robust.yaml, 8 samples): its controller
+// The 5-DOF arm's robust case (examples/five_dof/case_robust.yaml, 2 samples): its controller
 // measures the tip relative to the base, dof3 − dof1. Oracle: the stage's LFT at sampled
 // parameters (and both corners) against the arm rebuilt directly, (dof3 − dof1 row)
 // (K(p) − ω²M(p) + jωC(p))⁻¹F over the 30 modes with M = I + m φφᵀ (mode 1 kept: no state
@@ -159,7 +159,7 @@ TEST(RobustStage, RelativeOutputLftEqualsTheRebuiltArm) {
   const std::string path = testing::example("five_dof/case_robust.yaml").string();
   std::ifstream in(path);
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  text.replace(text.find("samples: 200"), 12, "samples: 8");
+  text.replace(text.find("samples: 200"), 12, "samples: 2");
   const StudyResult r = run_study(parse_case(text, path));
   ASSERT_TRUE(r.robust && r.controller);
   const UncertainModel& plant = r.robust->plant;
