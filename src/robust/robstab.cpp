@@ -48,7 +48,7 @@ constexpr double kCentred = 1e-12;
 // The searches on the level k stop at this relative width of their bracket, or after
 // kBisections sweeps (a threshold at k = 0: the nominal loop on the stability boundary; a margin
 // that grows without bound).
-constexpr double kLevelTolerance = 1e-4;
+constexpr double kLevelTolerance = 1e-3;
 constexpr int kBisections = 60;
 // The largest level tried (doubling from 1): a margin certified beyond it is reported as the
 // level the last sweep certifies (≥ 2: twice the ranges), not searched further (each level is a
@@ -164,12 +164,15 @@ Growth centred_margin(const StateSpace& M, const UncertainModel& plant,
   return {.margin = std::move(margin), .point = std::move(point), .nominal = M};
 }
 
-// The margin of ranges that grow about nominals off their centres. The lower bound: levels
-// tried from 1, each next one just above the level the last sweep certifies (exact in one step
-// where the certified box does not depend on k, as for centred nominals), the midpoint of the
-// bracket [certified, least uncertified level] where that does not narrow it. The upper bound:
-// the least level of the destabilizing Δs found by those sweeps; if none lies in reach (a side of
-// no room), a bisection on "robstab(M_k).upper ≤ k" (its Δ'' inside the box).
+// The margin of ranges that grow about nominals off their centres. The lower bound: the largest
+// level the sweeps certify (certified_level), levels tried from 1 (doubling up to kMaxLevel while
+// every one is certified), then within the bracket [certified, least uncertified level] the
+// secant of robstab(M_k).lower − k (its margin after failing levels only; or just above the
+// certified level: one step where the
+// certified level does not depend on k, as for one parameter), the midpoint where two steps did
+// not halve the bracket. The upper bound: the least level of the destabilizing Δs the sweeps
+// found; if none lies in reach (a side of no room), a bisection on "robstab(M_k).upper ≤ k" (its
+// Δ'' inside the box).
 Growth grown_margin(const StateSpace& M, const UncertainModel& plant, const Matrix& nominal,
                     const RobstabOptions& options) {
   Growth g{.nominal = recentred(M, nominal)};
@@ -211,14 +214,19 @@ Growth grown_margin(const StateSpace& M, const UncertainModel& plant, const Matr
       if (k > kMaxLevel) break;
       continue;
     }
-    // The secant of g through pass and fail (else just above the certified level), kept inside
-    // the bracket; the midpoint where two steps did not halve it.
+    // The secant of g through pass and fail (with fail alone its margin, g's fixed-point step;
+    // else just above the certified level), inside the bracket; the midpoint where two steps
+    // did not halve it. (Near the root a sweep can take seconds: 5.9 s of the 2L2JM case's
+    // 7.3 s at 10⁻⁶ of it with a tolerance of 10⁻⁴.)
     double next = above;
     if (pass && fail)
       next =
           pass->first + pass->second * (fail->first - pass->first) / (pass->second - fail->second);
-    next = std::max(next, above);
-    k = w > 0.5 * width || lo == 0.0 || !(next < uncertified) ? 0.5 * (lo + uncertified) : next;
+    else if (fail)
+      next = fail->first + fail->second;
+    // Aimed just below the root: a level certified there closes the bracket.
+    next = std::max(next * (1.0 - 0.5 * kLevelTolerance), above);
+    k = w > 0.5 * width || !(next > lo && next < uncertified) ? 0.5 * (lo + uncertified) : next;
     if (i % 2 == 1) width = w;
   }
   if (!std::isfinite(search.axis.level) && std::isfinite(uncertified))

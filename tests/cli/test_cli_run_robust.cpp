@@ -29,6 +29,10 @@ namespace {
 // they differ by the rounding of the two realizations, which the peak μ ≈ 3.5e3 (on a closed-loop
 // pole 1.5e-9 from the axis) amplifies: measured 1.04e-6 relative.
 constexpr double kSamePlant = 1e-5;
+// The payload's range is skewed (nominal 0): robstab's margin is a search over the levels that
+// stops at a relative width of 1e-3 (robstab.cpp), and the two coordinate systems take it
+// through different levels.
+constexpr double kSameLevelSearch = 1e-3;
 
 TEST_F(CliTest, RunUncertaintyMarginEqualsRobstabOfTheSamePlant) {
   const CliResult run = quell("run '" + kSource + "/examples/two_link/case_robust.yaml' -o out");
@@ -58,7 +62,7 @@ TEST_F(CliTest, RunUncertaintyMarginEqualsRobstabOfTheSamePlant) {
       "--param spring,k2,1,0.5,1.5,1,-1 --seed 2026 --samples 200 --json");
   ASSERT_EQ(robstab.status, 0) << robstab.err;
   const nlohmann::json s = nlohmann::json::parse(robstab.out);
-  EXPECT_NEAR(r["lower"].get<double>() / s["lower"].get<double>(), 1.0, kSamePlant);
+  EXPECT_NEAR(r["lower"].get<double>() / s["lower"].get<double>(), 1.0, kSameLevelSearch);
   EXPECT_NEAR(
       r["peak_mu_upper_frequency"].get<double>() / s["peak_mu_upper_frequency"].get<double>(), 1.0,
       kSamePlant);
