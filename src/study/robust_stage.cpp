@@ -131,7 +131,7 @@ UncertainModel loop_plant(const UncertainModel& all, const SecondOrderSystem& s,
 // (exactly: the rest of the model does not see them). The relative output's rigid translation is
 // one: K and C have zero columns for it (ω = 0), so no other state depends on it, a payload's z is
 // a row of q̈ (which does not depend on q_k, q̇_k either), and its relative row is zero.
-UncertainModel without_unseen_modes(UncertainModel plant) {
+UncertainModel without_unseen_lft_modes(UncertainModel plant) {
   const StateSpace& P = plant.P;
   const Index n = P.nx() / 2;
   std::vector<Index> keep;
@@ -178,7 +178,7 @@ StudyRobust robust_stage(const UncertaintySpec& spec, const ModelSpec& model_spe
       second_order_model(model.modes, model.specs.inputs, outputs.specs, modal_damping(model_spec));
   std::vector<AffineParameter> parameters;
   for (const UncertainParameterSpec& p : spec.parameters) parameters.push_back(affine(p, s));
-  StudyRobust r{.plant = without_unseen_modes(
+  StudyRobust r{.plant = without_unseen_lft_modes(
                     loop_plant(uncertain_second_order(s, parameters), s, outputs, controller))};
   const StateSpace& K = controller.K;  // u = K y; robstab, wcgain and monte_carlo take u = −K y
   const StateSpace negative(K.A(), K.B(), -K.C(), -K.D());
