@@ -156,7 +156,7 @@ json robust_json(const study::StudyRobust& s) {
                           {"kind", "delay"},
                           {"max", json_number(d.max_delay)},
                           {"inputs", d.inputs}});
-  json r{{"parameters", parameters}, {"centre_stable", s.centre_stable}};
+  json r{{"parameters", parameters}, {"nominal_stable", s.nominal_stable}};
   if (const auto& st = s.stability) {
     const RobustStabilityMargin& m = st->margin;
     r["lower"] = json_number(m.lower);

@@ -37,16 +37,18 @@ RobustStabilityMargin robstab(const StateSpace& M, const BlockStructure& blocks,
 
 struct PhysicalRobustStability {
   RobustStabilityMargin margin;  // for δ normalized to [−1, 1] over each parameter's range
-  // The values of margin.mu.worst.Delta (empty if none), as value_names lists them: the
+  // The values of the destabilizing Δ (empty if none), as value_names lists them: the
   // parameters, then per delay channel the delay equivalent to its complex Δ at the critical
   // frequency (equivalent_delay).
   std::vector<double> destabilizing;
-  ComplexVector delay_Delta;  // per delay channel, its Δ (normalized: |Δ| = margin.upper)
+  ComplexVector delay_Delta;  // per delay channel, its Δ (normalized: |Δ| ≤ margin.upper)
   // Of the closed loop with the plant at those values, its delays as Padé approximants of order
   // kDelayPadeOrder (quell::evaluate).
   ComplexVector poles;
   // The pole nearest j·critical_frequency and its distance relative to max(ω, the smallest
-  // nominal closed-loop pole magnitude): ≤ 0.01 is "on the axis within 1 %".
+  // nominal closed-loop pole magnitude): ≤ 0.01 is "on the axis within 1 %". (For skewed ranges
+  // whose only destabilizing Δ found is an unstable box centre: its rightmost pole, and
+  // critical_frequency its |imaginary part|.)
   Complex critical_pole;
   double axis_distance = 0.0;
 };
@@ -55,15 +57,19 @@ struct PhysicalRobustStability {
 // with the worst parameter values in physical units and the verification by poles. K maps the
 // last K.nu() outputs to the last K.ny() inputs (as monte_carlo and wcgain): a controller that
 // uses a subset of the measurements and commands, the same as K padded with zeros to every
-// input and output; the signals it leaves (a channel d → e) play no part. The ranges scale about
-// their centres: a margin k means stability for every pᵢ in cᵢ ± k·hᵢ. A delay's block scales its
+// input and output; the signals it leaves (a channel d → e) play no part. The ranges grow about
+// the nominals (MATLAB robstab: "the factor by which the uncertainty ranges can grow"): a margin
+// k means stability for every pᵢ in [nᵢ − k(nᵢ − lᵢ), nᵢ + k(uᵢ − nᵢ)], and `destabilizing` lies
+// in the box of level margin.upper. With every nominal at its range's centre that is cᵢ ± k·hᵢ,
+// one μ sweep of the loop; otherwise a bisection on k of sweeps of the loop re-centred at the
+// box's centre (robstab.cpp), margin.mu the sweep at level margin.lower (its peak ≈ 1/lower),
+// margin.Delta the destabilizing Δ of the LFT (δ about the centres). A delay's block scales its
 // cover: k·W(s) with W = delay_cover(τ) (as MATLAB scales an ultidyn's bound); for k ≥ 1,
 // k·|W_τ(jω)| ≥ |W_kτ(jω)| at every ω, so the margin certifies every delay up to k·τ (together
-// with the ranges c ± k·h); for k < 1 it certifies less than k·τ, and no delay at all when
+// with the ranges' boxes); for k < 1 it certifies less than k·τ, and no delay at all when
 // k < 1/kDelayCoverGain (|e^{−jωθ} − 1| reaches 2 at high ω, k·|W| does not): rerun with a
-// smaller τ. Throws
-// InvalidArgument if
-// K has no input or output, more than the plant, or the loop at the centres is unstable.
+// smaller τ. Throws InvalidArgument if K has no input or output, more than the plant, or the
+// loop at the nominal values is unstable.
 PhysicalRobustStability robstab(const UncertainModel& plant, const StateSpace& K,
                                 const RobstabOptions& options = {});
 
