@@ -19,4 +19,6 @@ quell_module(robust
     monte_carlo.cpp
     affine_parameter_text.cpp
     delay_cover.cpp
-  DEPENDS quell::analysis quell::control)
+    mu_interval_bound.cpp
+  DEPENDS quell::analysis quell::control
+  PRIVATE Boost::headers)

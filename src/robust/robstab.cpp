@@ -1,10 +1,12 @@
 // Robust stability margins from μ over frequency (Packard & Doyle, Automatica 29, 1993, §10;
 // Zhou, Doyle & Glover, "Robust and Optimal Control", 1996, Theorem 11.8: M–Δ is stable for all
 // stable Δ with ‖Δ‖∞ < 1/β iff sup_ω μ(M(jω)) ≤ β), and their check by the poles of the loop
-// closed with the destabilizing perturbation found by the lower bound.
+// closed with the destabilizing perturbation found by the lower bound. The peak over all
+// frequencies is certified by mu_interval_bound (Ferreres & Biannic, Int. J. Control 74, 2001).
 #include "quell/robust/robstab.hpp"
 
 #include <algorithm>
+#include <boost/math/tools/roots.hpp>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -21,6 +23,71 @@ namespace quell {
 namespace {
 
 constexpr Eigen::Index kDefaultPoints = 200;
+// The crossing of one real scalar is looked for this many widths of the failing interval on
+// each side of it (the interval that failed at its tight width may end just short of it).
+constexpr double kCrossingReach = 4.0;
+constexpr int kCrossingIterations = 100;
+
+Complex response_at(const StateSpace& M, double w) {
+  return freqresp(M, Vector::Constant(1, w)).response[0](0, 0);
+}
+
+// A destabilizing Δ of norm 1/mu at ω, kept if it is smaller than the one the margin has.
+void keep_if_smaller(double mu, double w, Matrix Delta, RobustStabilityMargin& margin) {
+  if (mu <= 0.0 || 1.0 / mu >= margin.upper) return;
+  margin.upper = 1.0 / mu;
+  margin.critical_frequency = w;
+  margin.Delta = std::move(Delta);
+}
+
+// One real scalar δ (1×1): I − M(jω)δ is singular iff M(jω) is real, at δ = 1/M(jω). The
+// crossing is a sign change of Im M(jω) near [from, to], solved by TOMS 748 (Alefeld, Potra &
+// Shi, ACM TOMS 21, 1995); μ there is |M(jω)| exactly. False if Im M keeps its sign.
+bool real_scalar_crossing(const StateSpace& M, double from, double to,
+                          RobustStabilityMargin& margin) {
+  const double width = to - from;
+  const double a = std::max(0.0, from - kCrossingReach * width), b = to + kCrossingReach * width;
+  const auto imag = [&](double w) { return response_at(M, w).imag(); };
+  const double fa = imag(a), fb = imag(b);
+  if (!(fa * fb <= 0.0)) return false;
+  std::uintmax_t iterations = kCrossingIterations;
+  const auto [lo, hi] = boost::math::tools::toms748_solve(
+      imag, a, b, fa, fb, boost::math::tools::eps_tolerance<double>(52), iterations);
+  const double w = 0.5 * (lo + hi);
+  const double m = response_at(M, w).real();
+  if (m != 0.0) keep_if_smaller(std::abs(m), w, Matrix::Constant(1, 1, 1.0 / m), margin);
+  return true;
+}
+
+// The lower bound where the certificate failed hardest (the spike of a real parameter that the
+// grid steps over): the crossing for one real scalar, else the power iteration at the centre.
+void lower_bound_at_the_failure(const StateSpace& M, const BlockStructure& blocks,
+                                const RobstabOptions& options, RobustStabilityMargin& margin) {
+  const CertifiedMargin& c = *margin.certified;
+  if (c.worst_to <= 0.0 || !std::isfinite(c.worst_to)) return;
+  const bool real_scalar =
+      blocks.size() == 1 && blocks[0].kind == BlockKind::repeated_real && blocks[0].rows == 1;
+  if (real_scalar && real_scalar_crossing(M, c.worst_from, c.worst_to, margin)) return;
+  const double w = 0.5 * (c.worst_from + c.worst_to);
+  const MussvResult at =
+      mussv(freqresp(M, Vector::Constant(1, w)).response[0], blocks, options.mussv.mussv);
+  keep_if_smaller(at.lower, w, at.Delta.real(), margin);
+}
+
+CertifiedMargin certified_margin(const StateSpace& M, const BlockStructure& blocks,
+                                 const RobstabOptions& options, double grid_peak) {
+  MuIntervalOptions interval = options.interval;
+  interval.start = grid_peak;
+  const MuIntervalCertificate c = mu_interval_bound(M, blocks, interval);
+  const double inf = std::numeric_limits<double>::infinity();
+  return {.lower = !c.complete()   ? 0.0
+                   : c.bound > 0.0 ? 1.0 / c.bound
+                                   : inf,
+          .intervals = c.intervals,
+          .frequency_covered = c.certified_to,
+          .worst_from = c.worst_from,
+          .worst_to = c.worst_to};
+}
 
 }  // namespace
 
@@ -44,6 +111,10 @@ RobustStabilityMargin robstab(const StateSpace& M, const BlockStructure& blocks,
   if (margin.mu.peak_lower > 0.0) {
     margin.critical_frequency = margin.mu.peak_lower_frequency;
     margin.Delta = margin.mu.worst.Delta.real();
+  }
+  if (options.certify) {
+    margin.certified = certified_margin(M, blocks, options, margin.mu.peak_upper);
+    lower_bound_at_the_failure(M, blocks, options, margin);
   }
   return margin;
 }

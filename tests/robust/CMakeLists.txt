@@ -11,6 +11,7 @@ quell_test(test_robust
     test_two_link_robust.cpp
     test_two_link_mu_design.cpp
     test_roll_off_plant_pbh.cpp
+    test_mu_interval_bound.cpp
   DEPENDS quell::robust quell::signal quell_test_support)
 
 # The 5-DOF arm under uncertainty (issue 19): its own binary, the analyses of the full 58-state

@@ -10,6 +10,7 @@
 
 #include <Eigen/LU>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <iostream>
 #include <limits>
@@ -109,6 +110,8 @@ TEST(FiveDofRobust, LftEqualsTheRebuiltModalModel) {
 }
 
 constexpr int kSamples = 200;
+// The certified margin of mode 4's frequency against the poles' (docs/robust.md).
+constexpr double kCertifiedShare = 0.9;
 constexpr std::uint64_t kSeed = 2026;
 constexpr int kPade = 6;  // order of the Padé factor of a delay in the loops checked by poles
 
@@ -228,11 +231,23 @@ TEST(FiveDofRobust, RollOffMarginOfModeFourByPolesAgreesWithMonteCarlo) {
   const double margin = std::min(up, -down);
   const PhysicalRobustStability r =
       robstab(arm, negated(K), {.frequencies = testing::modal_grid(loop(w4.center()))});
-  const PhysicalRobustStability coarse = robstab(arm, negated(K));
+  const auto start = std::chrono::steady_clock::now();
+  const PhysicalRobustStability coarse = robstab(arm, negated(K), {.certify = true});
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::cout << "roll-off, w4 +-5 %: unstable from delta " << up << " (w4^2 " << w4.value(up)
             << ") and below " << down << " (w4^2 " << w4.value(down) << "): margin " << margin
             << "; robstab [" << r.margin.lower << ", " << r.margin.upper << "] on the modal grid, ["
             << coarse.margin.lower << ", " << coarse.margin.upper << "] on its default grid\n";
+  // Beside the grid: the margin certified over every frequency, below the poles' margin.
+  ASSERT_TRUE(coarse.margin.certified.has_value());
+  const CertifiedMargin& c = *coarse.margin.certified;
+  std::cout << "  certified over all frequencies: " << c.lower << " (" << c.intervals
+            << " intervals, worst [" << c.worst_from << ", " << c.worst_to << "] rad/s), robstab "
+            << seconds << " s\n";
+  EXPECT_TRUE(std::isinf(c.frequency_covered));
+  EXPECT_LE(c.lower, margin);
+  EXPECT_GE(c.lower, kCertifiedShare * margin);
   const MonteCarloResult inside =
       monte_carlo(arm, negated(K), {.samples = kSamples, .seed = kSeed, .scale = 0.99 * margin});
   const MonteCarloResult ranges =

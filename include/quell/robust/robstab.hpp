@@ -5,11 +5,13 @@
 // physical units, checked by the poles of the loop built with them.
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include "quell/linalg/types.hpp"
 #include "quell/lti/state_space.hpp"
 #include "quell/robust/block_structure.hpp"
+#include "quell/robust/mu_interval_bound.hpp"
 #include "quell/robust/mussv_frequency.hpp"
 #include "quell/robust/uncertain_model.hpp"
 
@@ -19,19 +21,43 @@ struct RobstabOptions {
   MussvFrequencyOptions mussv;
   // The frequencies (rad/s, ascending); empty: ω = 0 and the default grid of M (200 points).
   Vector frequencies;
+  // Also the margin certified over every frequency (mu_interval_bound, started from the grid's
+  // peak; its `start` is ignored). Opt-in: 0.2 s on the 5-DOF arm's 73-state loop of one real
+  // parameter, but 4–23 s on the robust-performance loops of the musyn tests (a 4×3 full block).
+  bool certify = false;
+  MuIntervalOptions interval;
+};
+
+// The lower margin certified over every ω ∈ [0, ∞), not only on the grid.
+struct CertifiedMargin {
+  // 1 / the certified bound: stable for every ‖Δ‖ < lower at every frequency; 0 if the cover
+  // stopped short of ∞ (max_evaluations) and nothing is claimed.
+  double lower = 0.0;
+  int intervals = 0;
+  // rad/s: the cover reached [0, frequency_covered] (inf: the whole axis).
+  double frequency_covered = 0.0;
+  // rad/s: the interval where the certificate failed hardest (worst_to inf: the tail ω ≥
+  // worst_from); both 0 if the grid's peak was certified everywhere.
+  double worst_from = 0.0, worst_to = 0.0;
 };
 
 struct RobustStabilityMargin {
-  double lower = 0.0;  // 1 / peak μ upper bound: stable for every ‖Δ‖ < lower (on the grid)
+  // 1 / peak μ upper bound on the grid: stable for every ‖Δ‖ < lower at the grid's frequencies
+  // (between them μ may be larger: see `certified`).
+  double lower = 0.0;
   double upper = 0.0;  // 1 / peak μ lower bound: a Δ of norm `upper` destabilizes (inf: none found)
   double critical_frequency = 0.0;  // rad/s where that Δ puts a pole of the loop
   Matrix Delta;  // that Δ (normalized, real on real blocks), empty if none was found
   MussvFrequencyResult mu;
+  std::optional<CertifiedMargin> certified;  // when RobstabOptions::certify
 };
 
 // The margin of the stable loop M–Δ (M(s) from Δ's outputs to its inputs, Σc outputs and Σr
-// inputs for the structure). Throws InvalidArgument if M does not fit the structure or is
-// unstable (Δ = 0 is then already unstable); as mussv_frequency otherwise.
+// inputs for the structure). The upper margin is the better of the power iteration on the grid
+// and, when certified, at the interval where the certificate failed hardest (for one real
+// scalar δ: the exact crossing near it, M(jω) real, δ = 1/M(jω)). Throws InvalidArgument if M
+// does not fit the structure or is unstable (Δ = 0 is then already unstable); as
+// mussv_frequency and mu_interval_bound otherwise.
 RobustStabilityMargin robstab(const StateSpace& M, const BlockStructure& blocks,
                               const RobstabOptions& options = {});
 
