@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "commands.hpp"
@@ -42,6 +43,7 @@ struct MussvCliOptions {
   // robstab's Monte-Carlo check: samples (0: none) in the ranges scaled by sample_scale.
   int samples = 0;
   double sample_scale = 1.0;
+  bool certify = false;  // robstab: also the margin certified over every frequency
 };
 
 // M from "re" and the optional "im" of a .json or .mat file, of one size.
@@ -125,7 +127,14 @@ nlohmann::json json_parameters(const UncertainModel& plant, const std::vector<do
 
 RobstabOptions robstab_settings(const MussvCliOptions& options) {
   return {.mussv = {.mussv = {.restarts = options.restarts, .seed = options.seed}},
-          .frequencies = model_frequencies(options)};
+          .frequencies = model_frequencies(options),
+          .certify = options.certify};
+}
+
+// A field of the certified margin (none if it was not computed).
+std::optional<double> certified(const RobustStabilityMargin& m, double CertifiedMargin::*field) {
+  if (!m.certified) return std::nullopt;
+  return (*m.certified).*field;
 }
 
 // The margin as `quell robstab --json` prints it (without --controller), or printed as text.
@@ -136,11 +145,21 @@ nlohmann::json json_margin(const RobustStabilityMargin& m, const BlockStructure&
           {"peak_mu_upper", json_number(m.mu.peak_upper)},
           {"peak_mu_upper_frequency", json_number(m.mu.peak_upper_frequency)},
           {"blocks", to_string(blocks)},
-          {"delta", json_matrix(m.Delta)}};
+          {"delta", json_matrix(m.Delta)},
+          {"certified_lower", json_number(certified(m, &CertifiedMargin::lower))},
+          {"certified_intervals",
+           m.certified ? nlohmann::json(m.certified->intervals) : nlohmann::json(nullptr)},
+          {"certified_frequency_covered",
+           json_number(certified(m, &CertifiedMargin::frequency_covered))}};
 }
 void print_margin(const RobustStabilityMargin& m) {
   fmt::print("stability margin: {:.10g} <= k <= {:.10g}, destabilized at {:.10g} rad/s\n", m.lower,
              m.upper, m.critical_frequency);
+  if (m.certified)
+    fmt::print(
+        "certified over all frequencies: k >= {:.10g} ({} intervals, covered to {:.6g} "
+        "rad/s)\n",
+        m.certified->lower, m.certified->intervals, m.certified->frequency_covered);
 }
 
 nlohmann::json json_distribution(const GainDistribution& d) {
@@ -334,7 +353,8 @@ void add_robust_commands(CLI::App& app) {
        .input_description = "the loop M (a model file) with --blocks, or a second-order plant (M, "
                             "C, K, F, Cd, Cv, Ca) with --controller and --param",
        .json = "print {\"lower\": k1, \"upper\": k2, \"critical_frequency\": w, "
-               "\"peak_mu_upper\", \"peak_mu_upper_frequency\", \"blocks\", \"delta\"}; with "
+               "\"peak_mu_upper\", \"peak_mu_upper_frequency\", \"blocks\", \"delta\", "
+               "\"certified_lower\" (null without --certify), ...}; with "
                "--controller also \"destabilizing\", \"critical_pole\", \"axis_distance\"; "
                "with --samples \"monte_carlo\": {\"samples\", \"seed\", \"scale\", "
                "\"stable\", \"stable_fraction\", \"first_unstable\", \"hinf\", \"h2\"}",
@@ -351,6 +371,10 @@ void add_robust_commands(CLI::App& app) {
       ->add_option("--sample-scale", robstab_options->sample_scale,
                    "draw the samples in centre ± scale·half range (default 1: the ranges)")
       ->check(CLI::PositiveNumber);
+  robstab->add_flag("--certify", robstab_options->certify,
+                    "also the lower margin certified over every frequency, not only the grid "
+                    "(\"certified_lower\", \"certified_intervals\", "
+                    "\"certified_frequency_covered\")");
 
   auto wcgain_options = std::make_shared<MussvCliOptions>();
   CLI::App* wcgain = add_robust_command(

@@ -401,9 +401,12 @@ std::string robust_section(const StudyResult& r) {
   } else {
     const PhysicalRobustStability& st = *s.stability;
     html += fmt::format(
-        "<p>Robust stability margin {} to {} (stable for every parameter within its centre ± "
-        "margin × half range; ≥ 1: the whole ranges)",
+        "<p>Robust stability margin {} to {} on the frequency grid (stable for every parameter "
+        "within its centre ± margin × half range; ≥ 1: the whole ranges)",
         number(st.margin.lower), number(st.margin.upper));
+    if (const auto& c = st.margin.certified)
+      html += fmt::format(", {} certified over every frequency ({} intervals)", number(c->lower),
+                          c->intervals);
     if (!st.destabilizing.empty()) {
       std::vector<std::string> values;
       for (std::size_t i = 0; i < st.destabilizing.size(); ++i)

@@ -159,6 +159,8 @@ json robust_json(const study::StudyRobust& s) {
     r["critical_frequency"] = json_number(m.critical_frequency);
     r["peak_mu_upper"] = json_number(m.mu.peak_upper);
     r["peak_mu_upper_frequency"] = json_number(m.mu.peak_upper_frequency);
+    // Beside the grid's `lower`: certified over every frequency (null if not computed).
+    r["certified_lower"] = m.certified ? json_number(m.certified->lower) : json(nullptr);
     r["destabilizing"] = parameter_values(s.plant, st->destabilizing);
     r["critical_pole"] = {json_number(st->critical_pole.real()),
                           json_number(st->critical_pole.imag())};

@@ -154,9 +154,11 @@ StudyRobust robust_stage(const UncertaintySpec& spec, const ModelSpec& model_spe
         controller.input, controller.output));
   // One seed for the lower bound's restarts and the samples, as `quell robstab --seed`.
   if (r.centre_stable) {
-    // The lower bound at every frequency for the report's μ figure.
-    r.stability = robstab(r.plant, negative,
-                          {.mussv = {.mussv = {.seed = spec.seed}, .lower_everywhere = true}});
+    // The lower bound at every frequency for the report's μ figure; the margin certified over
+    // every frequency beside the grid's.
+    r.stability = robstab(
+        r.plant, negative,
+        {.mussv = {.mussv = {.seed = spec.seed}, .lower_everywhere = true}, .certify = true});
     if (d_to_e) {
       try {
         r.worst_case = wcgain(r.plant, negative, {.mussv = {.seed = spec.seed}});

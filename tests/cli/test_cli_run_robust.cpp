@@ -29,6 +29,7 @@ namespace {
 // they differ by the rounding of the two realizations, which the peak μ ≈ 3.5e3 (on a closed-loop
 // pole 1.5e-9 from the axis) amplifies: measured 1.04e-6 relative.
 constexpr double kSamePlant = 1e-5;
+constexpr double kCertifiedShare = 0.8;
 
 TEST_F(CliTest, RunUncertaintyMarginEqualsRobstabOfTheSamePlant) {
   const CliResult run = quell("run '" + kSource + "/examples/two_link/case_robust.yaml' -o out");
@@ -55,10 +56,18 @@ TEST_F(CliTest, RunUncertaintyMarginEqualsRobstabOfTheSamePlant) {
   write_model(StateSpace(K.A(), K.B(), -K.C(), -K.D()), dir_ / "K.mat");        // u = −K y
   const CliResult robstab = quell(
       "robstab arm.json --controller K.mat --param mass,payload,0,0,0.2,0 "
-      "--param spring,k2,1,0.5,1.5,1,-1 --seed 2026 --samples 200 --json");
+      "--param spring,k2,1,0.5,1.5,1,-1 --seed 2026 --samples 200 --certify --json");
   ASSERT_EQ(robstab.status, 0) << robstab.err;
   const nlohmann::json s = nlohmann::json::parse(robstab.out);
   EXPECT_NEAR(r["lower"].get<double>() / s["lower"].get<double>(), 1.0, kSamePlant);
+  // Beside the grid's margin, the one certified over every frequency: below the destabilizing
+  // perturbation's size (the true margin is between) and within kCertifiedShare of the grid's.
+  // The cover is path dependent: the two realizations of the same plant (equal to 1e-6) are
+  // certified at 0.854 and 0.994 of the grid's margin (docs/robust.md).
+  for (const nlohmann::json* j : {&r, &s}) {
+    EXPECT_LE((*j)["certified_lower"].get<double>(), s["upper"].get<double>());
+    EXPECT_GE((*j)["certified_lower"].get<double>(), kCertifiedShare * s["lower"].get<double>());
+  }
   EXPECT_NEAR(
       r["peak_mu_upper_frequency"].get<double>() / s["peak_mu_upper_frequency"].get<double>(), 1.0,
       kSamePlant);

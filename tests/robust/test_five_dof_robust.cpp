@@ -111,7 +111,7 @@ TEST(FiveDofRobust, LftEqualsTheRebuiltModalModel) {
 
 constexpr int kSamples = 200;
 // The certified margin of mode 4's frequency against the poles' (docs/robust.md).
-constexpr double kCertifiedShare = 0.9;
+constexpr double kCertifiedShare = 0.99;
 constexpr std::uint64_t kSeed = 2026;
 constexpr int kPade = 6;  // order of the Padé factor of a delay in the loops checked by poles
 

@@ -131,13 +131,20 @@ TEST(RobustStage, DampingMarginEqualsRobstabOfTheDirectModel) {
   const StateSpace& K = r.controller->K;  // u = K y
   const PhysicalRobustStability direct =
       robstab(uncertain_second_order(arm, parameters), StateSpace(K.A(), K.B(), -K.C(), -K.D()),
-              {.mussv = {.mussv = {.seed = spec.uncertainty->seed}, .lower_everywhere = true}});
+              {.mussv = {.mussv = {.seed = spec.uncertainty->seed}, .lower_everywhere = true},
+               .certify = true});
   const RobustStabilityMargin& stage = r.robust->stability->margin;
   std::cout << "margin " << stage.lower << " .. " << stage.upper << " at "
             << stage.critical_frequency << " rad/s; direct " << direct.margin.lower << " .. "
             << direct.margin.upper << "\n";
   EXPECT_NEAR(stage.lower, direct.margin.lower, 1e-6 * direct.margin.lower);
   EXPECT_NEAR(stage.upper, direct.margin.upper, 1e-6 * direct.margin.upper);
+  // The margin certified over every frequency, beside the grid's and below the destabilizing
+  // perturbation's size.
+  ASSERT_TRUE(stage.certified && direct.margin.certified);
+  EXPECT_NEAR(stage.certified->lower, direct.margin.certified->lower,
+              1e-6 * direct.margin.certified->lower);
+  EXPECT_LE(stage.certified->lower, stage.upper);
   // μ's upper bound at every frequency, mode 1's (where ζ₁ acts) among them.
   ASSERT_EQ(stage.mu.frequency.size(), direct.margin.mu.frequency.size());
   EXPECT_LE((stage.mu.upper - direct.margin.mu.upper).cwiseAbs().maxCoeff(),
