@@ -86,14 +86,25 @@ void bind_mussv(nb::module_& m) {
 }
 
 void bind_robstab(nb::module_& m) {
+  nb::class_<CertifiedMargin>(m, "CertifiedMargin",
+                              "The lower margin certified over every frequency, not a grid.")
+      .def_ro("lower", &CertifiedMargin::lower,
+              "stable for every ||Delta|| < lower at every frequency (0: the cover stopped short)")
+      .def_ro("intervals", &CertifiedMargin::intervals)
+      .def_ro("frequency_covered", &CertifiedMargin::frequency_covered,
+              "rad/s: the cover reached [0, frequency_covered] (inf: the whole axis)")
+      .def_ro("worst_from", &CertifiedMargin::worst_from, "rad/s")
+      .def_ro("worst_to", &CertifiedMargin::worst_to, "rad/s");
   nb::class_<RobustStabilityMargin>(
       m, "RobustStabilityMargin",
       "MATLAB robstab: stable for every ||Delta|| < lower; a Delta of norm upper destabilizes.")
-      .def_ro("lower", &RobustStabilityMargin::lower)
+      .def_ro("lower", &RobustStabilityMargin::lower, "on the grid of frequencies")
       .def_ro("upper", &RobustStabilityMargin::upper, "inf if no destabilizing Delta was found")
       .def_ro("critical_frequency", &RobustStabilityMargin::critical_frequency, "rad/s")
       .def_ro("Delta", &RobustStabilityMargin::Delta)
-      .def_ro("mu", &RobustStabilityMargin::mu);
+      .def_ro("mu", &RobustStabilityMargin::mu)
+      .def_ro("certified", &RobustStabilityMargin::certified,
+              "the margin certified over all frequencies (None if not computed)");
   nb::class_<PhysicalRobustStability>(
       m, "PhysicalRobustStability",
       "robstab of an uncertain plant under a controller, the worst case in physical values.")
@@ -107,13 +118,14 @@ void bind_robstab(nb::module_& m) {
       .def_ro("axis_distance", &PhysicalRobustStability::axis_distance);
   m.def(
       "robstab",
-      [](const StateSpace& M, std::string_view blocks) {
+      [](const StateSpace& M, std::string_view blocks, bool certify) {
         const BlockStructure structure = parse_block_structure(blocks);
-        return without_gil([&] { return robstab(M, structure); });
+        return without_gil([&] { return robstab(M, structure, {.certify = certify}); });
       },
-      "M"_a, "blocks"_a,
+      "M"_a, "blocks"_a, "certify"_a = false,
       "Robust stability margin of the loop M - Delta (M stable, Delta in the block structure, "
-      "mussv notation): 1 / peak mu over frequency, lower and upper bound.");
+      "mussv notation): 1 / peak mu over frequency, lower and upper bound; certify: also the "
+      "lower margin certified over every frequency (certified).");
 }
 
 void bind_uncertain_models(nb::module_& m) {

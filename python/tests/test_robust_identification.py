@@ -50,6 +50,12 @@ def test_robstab_of_a_real_scalar_loop_is_one_over_its_dc_gain():
     assert r.lower == pytest.approx(0.5, rel=kMu)
     assert r.upper == pytest.approx(0.5, rel=kMu)
     assert r.critical_frequency == pytest.approx(0.0, abs=1e-9)
+    assert r.certified is None
+    # Certified over every frequency too: M(jw) is real at w = 0 only, the same margin from below.
+    r = quell.robstab(M, "-1,0", certify=True)
+    assert r.certified is not None
+    assert r.certified.frequency_covered == float("inf")
+    assert 0.98 * 0.5 <= r.certified.lower <= 0.5
 
 
 def two_resonators():
