@@ -5,10 +5,12 @@
 // guaranteed stability domain for a high-order parametric system", ACC 2010, for the modal split
 // into the few modes near the interval and the rest).
 //
-// The modal form. A = V Λ V⁻¹ (eigenvectors V, scaled so that each mode's ‖cₖ‖ = ‖bₖ‖), so
+// The modal form. A balanced (D⁻¹AD, D of powers of two: the same M exactly, LAPACK DGEBAL),
+// then A = V Λ V⁻¹ (eigenvectors V, scaled so that each mode's ‖cₖ‖ = ‖bₖ‖), so
 //   M(s) = D + Σₖ cₖ bₖᵀ / (s − λₖ) + (the error of the computed V),
 // cₖ the columns of C V, bₖᵀ the rows of V⁻¹B. The computed V is exact for Λ + Γ, Γ = V⁻¹(AV − VΛ)
-// (formed once, γ = ‖Γ‖_F: the eigenvectors' condition shows up there); with R = (sI − Λ)⁻¹
+// (formed once, to its own rounding; γ = ‖Γ‖_F: the eigenvectors' condition shows up there,
+// 1.8e-6 on the 5-DOF arm's 73-state loop, cond(V) 5e3); with R = (sI − Λ)⁻¹
 // diagonal, (sI − Λ − Γ)⁻¹ − R = R Γ (I − R Γ)⁻¹ R, so the error is at most
 //   ‖Ĉ R‖ γ ‖R B̂‖ / (1 − γ ‖R‖),
 // with |Rₖₖ| ≤ 1/distₖ over an interval (distₖ the distance from λₖ to the segment jω ∈ [ω₀ − r,
@@ -22,12 +24,12 @@
 // ε ≤ r‖C R₀‖‖R₀ B‖ / (1 − r‖R₀‖), but mode by mode and without the condition r‖R₀‖ < 1.)
 // E is a full complex block of norm ≤ ε: M₀ + E = Fu([0, √ε I; √ε I, M₀], Δ_E), ‖Δ_E‖ ≤ 1.
 //
-// The near modes, exactly. The q modes with the largest eₖ (distₖ small against r: the interval
-// reaches their resonance) keep their exact dependence on ω = ω₀ + r δ, δ ∈ [−1, 1] real: with
-// ρ = 1/(jω₀ − λ), 1/(jω − λ) = ρ/(1 + j r δ ρ) = ρ + (−j r ρ) δ (1 + j r δ ρ)⁻¹ ρ, the upper
-// LFT of [−j r ρ, ρ bₖᵀ; −j r ρ cₖ, ρ cₖbₖᵀ] in δ (Ferreres & Biannic's M̃ =
-// [−j r R₀, R₀B; −j r C R₀, M(jω₀)] restricted to one mode). The common δ of the near modes is
-// relaxed to one real scalar per mode (a larger set: the bound stays valid).
+// The near modes, exactly. The q ≤ near_modes modes of largest eₖ‖cₖ‖‖bₖ‖ among those with
+// r ≥ 0.1·distₖ (the interval reaches their resonance) keep their exact dependence on ω = ω₀ + r δ,
+// δ ∈ [−1, 1] real: with ρ = 1/(jω₀ − λ), 1/(jω − λ) = ρ/(1 + j r δ ρ) = ρ + (−j r ρ) δ (1 + j r δ
+// ρ)⁻¹ ρ, the upper LFT of [−j r ρ, ρ bₖᵀ; −j r ρ cₖ, ρ cₖbₖᵀ] in δ (Ferreres & Biannic's M̃ = [−j r
+// R₀, R₀B; −j r C R₀, M(jω₀)] restricted to one mode). The common δ of the near modes is relaxed to
+// one real scalar per mode (a larger set: the bound stays valid).
 //
 // The test. With M₀ = M(jω₀) (every mode), one matrix N (q + Σr + Σc square-ish):
 //   rows [near q; E Σr; Δ's Σc], columns [near q; E Σc; Δ's Σr],
@@ -44,8 +46,8 @@
 // The cover. [0, Ω] by intervals left to right (an interval that certifies β doubles the next
 // one's width, one that fails is halved, until the interval is tight and its own least β is
 // taken); ω ≥ Ω by one tail, M(jω) = D + E with ‖E‖ ≤ the ε above over the ray, Ω grown until
-// the tail certifies. Two passes as the previous cover: raises of 2× first, then from the
-// largest own β found with raises of the tolerance.
+// the tail certifies. Two passes: raises of at least 2× first, then from the largest own β found
+// with raises of the tolerance; the lower complete bound of the two is returned.
 #pragma once
 
 #include "quell/linalg/types.hpp"
