@@ -112,6 +112,8 @@ TEST(FiveDofRobust, LftEqualsTheRebuiltModalModel) {
 constexpr int kSamples = 200;
 // The certified margin of mode 4's frequency against the poles' (docs/robust.md).
 constexpr double kCertifiedShare = 0.99;
+// The destabilizing size found at the crossing against the poles' bisection (measured 4e-5).
+constexpr double kCrossingShare = 1e-3;
 constexpr std::uint64_t kSeed = 2026;
 constexpr int kPade = 6;  // order of the Padé factor of a delay in the loops checked by poles
 
@@ -218,7 +220,9 @@ TEST(FiveDofRobust, FullPlantDesignIsNotRobustToAnyParameter) {
 // 0.99× the margin destabilizes, and the stable fraction over the range is the length of the
 // stable interval, within 4 standard deviations of a binomial. robstab on a grid overestimates
 // this margin (printed, docs/robust.md): μ of one real parameter is nonzero only at the
-// frequency where the pole crosses the axis, a spike that a grid of ω steps over.
+// frequency where the pole crosses the axis, a spike that a grid of ω steps over. The margin
+// certified over every frequency (RobstabOptions::certify) is at most the poles' and within 1 %
+// of it, and the upper margin searched where the certificate failed hardest is the crossing's.
 TEST(FiveDofRobust, RollOffMarginOfModeFourByPolesAgreesWithMonteCarlo) {
   const UncertainModel arm = control_channels(testing::uncertain_five_dof(
       testing::kFiveDofAllModes, {.payload = false, .frequency_modes = {4}}));
@@ -248,6 +252,7 @@ TEST(FiveDofRobust, RollOffMarginOfModeFourByPolesAgreesWithMonteCarlo) {
   EXPECT_TRUE(std::isinf(c.frequency_covered));
   EXPECT_LE(c.lower, margin);
   EXPECT_GE(c.lower, kCertifiedShare * margin);
+  EXPECT_NEAR(coarse.margin.upper / margin, 1.0, kCrossingShare);
   const MonteCarloResult inside =
       monte_carlo(arm, negated(K), {.samples = kSamples, .seed = kSeed, .scale = 0.99 * margin});
   const MonteCarloResult ranges =
