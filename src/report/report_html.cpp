@@ -404,9 +404,12 @@ std::string robust_section(const StudyResult& r) {
   } else {
     const PhysicalRobustStability& st = *s.stability;
     html += fmt::format(
-        "<p>Robust stability margin {} to {} (stable for every parameter within its range grown "
-        "by the margin about its nominal; ≥ 1: the whole ranges)",
+        "<p>Robust stability margin {} to {} on the frequency grid (stable for every parameter "
+        "within its range grown by the margin about its nominal; ≥ 1: the whole ranges)",
         number(st.margin.lower), number(st.margin.upper));
+    if (const auto& c = st.margin.certified)
+      html += fmt::format(", {} certified over every frequency ({} intervals)", number(c->lower),
+                          c->intervals);
     if (!s.plant.delays.empty())
       html +=
           "; the delays' covers scale with it: a margin k ≥ 1 holds for every delay up to k × "

@@ -23,4 +23,6 @@ quell_module(robust
     equivalent_delay.cpp
     destabilizing_values.cpp
     worst_delays.cpp
-  DEPENDS quell::analysis quell::control)
+    mu_interval_bound.cpp
+  DEPENDS quell::analysis quell::control
+  PRIVATE Boost::headers)

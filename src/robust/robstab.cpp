@@ -1,7 +1,8 @@
 // Robust stability margins from μ over frequency (Packard & Doyle, Automatica 29, 1993, §10;
 // Zhou, Doyle & Glover, "Robust and Optimal Control", 1996, Theorem 11.8: M–Δ is stable for all
 // stable Δ with ‖Δ‖∞ < 1/β iff sup_ω μ(M(jω)) ≤ β), and their check by the poles of the loop
-// closed with the destabilizing perturbation found by the lower bound.
+// closed with the destabilizing perturbation found by the lower bound. The peak over all
+// frequencies is certified by mu_interval_bound (Ferreres & Biannic, Int. J. Control 74, 2001).
 //
 // The ranges of an uncertain model grow about the nominals (MATLAB robstab: "the factor by which
 // the uncertainty ranges can grow"): level k is the box pᵢ ∈ [nᵢ − k(nᵢ − lᵢ), nᵢ + k(uᵢ − nᵢ)],
@@ -25,6 +26,7 @@
 #include "quell/robust/robstab.hpp"
 
 #include <algorithm>
+#include <boost/math/tools/roots.hpp>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -43,6 +45,80 @@ namespace quell {
 namespace {
 
 constexpr Eigen::Index kDefaultPoints = 200;
+// The crossing of one real scalar is looked for this many widths of the failing interval on
+// each side of it (the interval that failed at its tight width may end just short of it).
+constexpr double kCrossingReach = 4.0;
+constexpr int kCrossingIterations = 100;
+
+Complex response_at(const StateSpace& M, double w) {
+  return freqresp(M, Vector::Constant(1, w)).response[0](0, 0);
+}
+
+// A destabilizing Δ of norm 1/mu at ω, kept if it is smaller than the one the margin has.
+void keep_if_smaller(double mu, double w, Matrix Delta, RobustStabilityMargin& margin) {
+  if (mu <= 0.0 || 1.0 / mu >= margin.upper) return;
+  margin.upper = 1.0 / mu;
+  margin.critical_frequency = w;
+  margin.Delta = std::move(Delta);
+}
+
+// One real scalar δ (1×1): I − M(jω)δ is singular iff M(jω) is real, at δ = 1/M(jω). The
+// crossing is a sign change of Im M(jω) near [from, to], solved by TOMS 748 (Alefeld, Potra &
+// Shi, ACM TOMS 21, 1995); μ there is |M(jω)| exactly. False if Im M keeps its sign.
+bool real_scalar_crossing(const StateSpace& M, double from, double to,
+                          RobustStabilityMargin& margin) {
+  const double width = to - from;
+  const double a = std::max(0.0, from - kCrossingReach * width), b = to + kCrossingReach * width;
+  const auto imag = [&](double w) { return response_at(M, w).imag(); };
+  const double fa = imag(a), fb = imag(b);
+  if (!(fa * fb <= 0.0)) return false;
+  std::uintmax_t iterations = kCrossingIterations;
+  const auto [lo, hi] = boost::math::tools::toms748_solve(
+      imag, a, b, fa, fb, boost::math::tools::eps_tolerance<double>(52), iterations);
+  const double w = 0.5 * (lo + hi);
+  const double m = response_at(M, w).real();
+  if (m != 0.0) keep_if_smaller(std::abs(m), w, Matrix::Constant(1, 1, 1.0 / m), margin);
+  return true;
+}
+
+// The lower bound where the certificate failed hardest (the spike of a real parameter that the
+// grid steps over): the crossing for one real scalar, else the power iteration at the centre.
+void lower_bound_at_the_failure(const StateSpace& M, const BlockStructure& blocks,
+                                const RobstabOptions& options, RobustStabilityMargin& margin) {
+  const CertifiedMargin& c = *margin.certified;
+  if (c.worst_to <= 0.0 || !std::isfinite(c.worst_to)) return;
+  const bool real_scalar =
+      blocks.size() == 1 && blocks[0].kind == BlockKind::repeated_real && blocks[0].rows == 1;
+  if (real_scalar && real_scalar_crossing(M, c.worst_from, c.worst_to, margin)) return;
+  const double w = 0.5 * (c.worst_from + c.worst_to);
+  const MussvResult at =
+      mussv(freqresp(M, Vector::Constant(1, w)).response[0], blocks, options.mussv.mussv);
+  keep_if_smaller(at.lower, w, at.Delta.real(), margin);
+}
+
+// The destabilizing Δ of a margin, complex on complex blocks (a delay's): the grid's worst Δ where
+// the margin's is that one, else the margin's own (real: from the certificate's crossing).
+ComplexMatrix destabilizing_delta(const RobustStabilityMargin& m) {
+  if (m.Delta.size() == 0) return {};
+  const bool grid = m.mu.peak_lower > 0.0 && m.critical_frequency == m.mu.peak_lower_frequency &&
+                    m.upper == 1.0 / m.mu.peak_lower;
+  return grid ? m.mu.worst.Delta : ComplexMatrix(m.Delta.cast<Complex>());
+}
+
+CertifiedMargin certified_margin(const StateSpace& M, const BlockStructure& blocks,
+                                 const RobstabOptions& options, double grid_peak) {
+  MuIntervalOptions interval = options.interval;
+  interval.start = grid_peak;
+  const MuIntervalCertificate c = mu_interval_bound(M, blocks, interval);
+  const double inf = std::numeric_limits<double>::infinity();
+  return {.lower = !c.complete()   ? 0.0
+                   : c.bound > 0.0 ? 1.0 / c.bound
+                                   : inf,
+          .intervals = c.intervals,
+          .frequency_covered = c.certified_to,
+          .worst_from = c.worst_from,
+          .worst_to = c.worst_to};
+}
 
 // |δ| of every nominal at most this: the nominals are the ranges' centres (to the rounding of
 // uncertain_percent's ends), and the ranges grow about them as about the centres.
@@ -131,7 +207,7 @@ void record(Search& s, const Level& l, const Matrix& nominal) {
   if (l.margin && l.margin->Delta.size() == 0) return;  // no destabilizing Δ found
   Destabilizing d{.point = ((1.0 - l.k) * nominal).cast<Complex>()};
   if (l.margin) {
-    d.point += l.margin->mu.worst.Delta;
+    d.point += destabilizing_delta(*l.margin);
     d.critical_frequency = l.margin->critical_frequency;
   }
   d.level = level_of(d.point, nominal);
@@ -163,7 +239,7 @@ struct Growth {
 Growth centred_margin(const StateSpace& M, const UncertainModel& plant,
                       const RobstabOptions& options) {
   RobustStabilityMargin margin = robstab(M, plant.blocks(), options);
-  ComplexMatrix point = margin.Delta.size() == 0 ? ComplexMatrix() : margin.mu.worst.Delta;
+  ComplexMatrix point = destabilizing_delta(margin);
   return {.margin = std::move(margin), .point = std::move(point), .nominal = M};
 }
 
@@ -177,7 +253,7 @@ Growth centred_margin(const StateSpace& M, const UncertainModel& plant,
 // found; if none lies in reach (a side of no room), a bisection on "robstab(M_k).upper ≤ k" (its
 // Δ'' inside the box).
 Growth grown_margin(const StateSpace& M, const UncertainModel& plant, const Matrix& nominal,
-                    const RobstabOptions& options) {
+                    const RobstabOptions& options, bool certified) {
   Growth g{.nominal = recentred(M, nominal)};
   require(stability(g.nominal) == Stability::stable,
           "robstab: the loop at the nominal values is {} (expected stable: the ranges grow about "
@@ -189,10 +265,15 @@ Growth grown_margin(const StateSpace& M, const UncertainModel& plant, const Matr
   // with the options as given (below).
   RobstabOptions searching = options;
   searching.mussv.lower_everywhere = false;
+  searching.certify = certified;
   const auto sweep = [&](double k, const RobstabOptions& o) {
     const StateSpace Mk = recentred(M, (1.0 - k) * nominal);
     Level l{.k = k};
-    if (stability(Mk) == Stability::stable) l.margin = robstab(Mk, blocks, o);
+    if (stability(Mk) == Stability::stable) {
+      l.margin = robstab(Mk, blocks, o);
+      // The certified search: each box certified over every frequency, not on the grid.
+      if (certified && l.margin->certified) l.margin->lower = l.margin->certified->lower;
+    }
     record(search, l, nominal);
     return l;
   };
@@ -240,7 +321,10 @@ Growth grown_margin(const StateSpace& M, const UncertainModel& plant, const Matr
       (options.mussv.lower_everywhere ||
        std::abs(search.certifying.k - search.certified) > kLevelTolerance * search.certified))
     sweep(search.certified, options);
-  if (search.certifying.margin) g.margin.mu = search.certifying.margin->mu;
+  if (search.certifying.margin) {
+    g.margin.mu = search.certifying.margin->mu;
+    g.margin.certified = search.certifying.margin->certified;  // its cover (lower: the caller's)
+  }
   const Destabilizing& found = std::isfinite(search.axis.level) ? search.axis : search.centre;
   g.margin.upper = found.level;
   // A destabilizing Δ at a lower level than the grid's certificate (a real parameter's μ spike
@@ -251,6 +335,26 @@ Growth grown_margin(const StateSpace& M, const UncertainModel& plant, const Matr
   g.margin.Delta = found.point.real();
   g.on_axis = &found == &search.axis;
   return g;
+}
+
+// The certificate of ranges that grow about nominals off their centres: the same level search
+// with each box certified over every frequency; its lower margin is the certified one, and its
+// destabilizing Δ (found where a certificate failed hardest) replaces the grid search's when it
+// lies at a lower level.
+void certify_growth(const StateSpace& M, const UncertainModel& plant, const Matrix& nominal,
+                    const RobstabOptions& options, Growth& growth) {
+  Growth c = grown_margin(M, plant, nominal, options, true);
+  CertifiedMargin certificate = c.margin.certified.value_or(CertifiedMargin{});
+  certificate.lower = c.margin.certified ? c.margin.lower : 0.0;
+  if (c.margin.upper < growth.margin.upper) {
+    growth.margin.upper = c.margin.upper;
+    growth.margin.critical_frequency = c.margin.critical_frequency;
+    growth.margin.Delta = c.margin.Delta;
+    growth.point = c.point;
+    growth.on_axis = c.on_axis;
+    growth.margin.lower = std::min(growth.margin.lower, growth.margin.upper);
+  }
+  growth.margin.certified = certificate;
 }
 
 }  // namespace
@@ -276,6 +380,10 @@ RobustStabilityMargin robstab(const StateSpace& M, const BlockStructure& blocks,
     margin.critical_frequency = margin.mu.peak_lower_frequency;
     margin.Delta = margin.mu.worst.Delta.real();
   }
+  if (options.certify) {
+    margin.certified = certified_margin(M, blocks, options, margin.mu.peak_upper);
+    lower_bound_at_the_failure(M, blocks, options, margin);
+  }
   return margin;
 }
 
@@ -293,9 +401,12 @@ PhysicalRobustStability robstab(const UncertainModel& plant, const StateSpace& K
   std::iota(delta.begin(), delta.end(), Eigen::Index(0));
   const StateSpace M = subsystem(robust_detail::negative_feedback_loop(plant.P, K), delta, delta);
   const Matrix nominal = nominal_perturbation(plant);
-  const Growth growth = nominal.cwiseAbs().maxCoeff() <= kCentred
-                            ? centred_margin(M, plant, options)
-                            : grown_margin(M, plant, nominal, options);
+  const bool centred = nominal.cwiseAbs().maxCoeff() <= kCentred;
+  RobstabOptions grid = options;
+  grid.certify = false;
+  Growth growth =
+      centred ? centred_margin(M, plant, options) : grown_margin(M, plant, nominal, grid, false);
+  if (!centred && options.certify) certify_growth(M, plant, nominal, options, growth);
   PhysicalRobustStability result{.margin = growth.margin};
   if (growth.point.size() == 0) return result;
   robust_detail::DestabilizingValues found =

@@ -23,6 +23,9 @@
 namespace quell::study {
 namespace {
 
+// A nominal this close to its range's centre (relative to the half range) is the centre.
+constexpr double kCentredNominal = 1e-12;
+
 using Index = Eigen::Index;
 
 Index position(const std::vector<std::string>& names, const std::string& name) {
@@ -208,9 +211,21 @@ StudyRobust robust_stage(const UncertaintySpec& spec, const ModelSpec& model_spe
   r.nominal_stable = nominal_stable(r.plant, K);
   // One seed for the lower bound's restarts and the samples, as `quell robstab --seed`.
   if (r.nominal_stable) {
-    // The lower bound at every frequency for the report's μ figure.
-    r.stability = robstab(r.plant, negative,
-                          {.mussv = {.mussv = {.seed = spec.seed}, .lower_everywhere = true}});
+    // The lower bound at every frequency for the report's μ figure; the margin certified over
+    // every frequency beside the grid's where that is one more sweep (ranges about their
+    // centres; about nominals off them it is a certified level search, 5–20 s on the 2L2JM).
+    const bool centred = std::all_of(
+        r.plant.parameters.begin(), r.plant.parameters.end(), [](const UncertainParameter& p) {
+          return std::abs(p.nominal - p.center()) <= kCentredNominal * p.half_range();
+        });
+    if (!centred)
+      r.warnings.push_back(
+          "no margin certified over every frequency: the ranges grow about nominals off their "
+          "centres (quell robstab --certify searches the certified level; the margin here holds "
+          "on robstab's frequency grid)");
+    r.stability = robstab(
+        r.plant, negative,
+        {.mussv = {.mussv = {.seed = spec.seed}, .lower_everywhere = true}, .certify = centred});
     try {
       r.worst_case = wcgain(r.plant, negative, {.mussv = {.seed = spec.seed}});
     } catch (const Error& e) {

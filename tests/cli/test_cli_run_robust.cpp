@@ -63,6 +63,11 @@ TEST_F(CliTest, RunUncertaintyMarginEqualsRobstabOfTheSamePlant) {
   ASSERT_EQ(robstab.status, 0) << robstab.err;
   const nlohmann::json s = nlohmann::json::parse(robstab.out);
   EXPECT_NEAR(r["lower"].get<double>() / s["lower"].get<double>(), 1.0, kSameLevelSearch);
+  // The payload's nominal is its range's end: the stage certifies no margin over every frequency
+  // (a certified level search, which quell robstab --certify runs) and says so.
+  EXPECT_TRUE(r["certified_lower"].is_null());
+  EXPECT_NE(r["warnings"].dump().find("no margin certified over every frequency"),
+            std::string::npos);
   EXPECT_NEAR(
       r["peak_mu_upper_frequency"].get<double>() / s["peak_mu_upper_frequency"].get<double>(), 1.0,
       kSamePlant);

@@ -10,6 +10,7 @@
 
 #include <Eigen/LU>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <iostream>
 #include <limits>
@@ -109,6 +110,10 @@ TEST(FiveDofRobust, LftEqualsTheRebuiltModalModel) {
 }
 
 constexpr int kSamples = 200;
+// The certified margin of mode 4's frequency against the poles' (docs/robust.md).
+constexpr double kCertifiedShare = 0.99;
+// The destabilizing size found at the crossing against the poles' bisection (measured 4e-5).
+constexpr double kCrossingShare = 1e-3;
 constexpr std::uint64_t kSeed = 2026;
 constexpr int kPade = 6;  // order of the Padé factor of a delay in the loops checked by poles
 
@@ -217,6 +222,9 @@ TEST(FiveDofRobust, FullPlantDesignIsNotRobustToAnyParameter) {
 // of the stable interval, within 4 standard deviations of a binomial. robstab on a grid
 // overestimates this margin (printed, docs/robust.md): μ of one real parameter is nonzero only
 // at the frequency where the pole crosses the axis, a spike that a grid of ω steps over.
+// The margin certified over every frequency (RobstabOptions::certify) is at most the poles' and
+// within 1 % of it, and the upper margin searched where the certificate failed hardest is the
+// crossing's.
 TEST(FiveDofRobust, RollOffMarginOfModeFourByPolesAgreesWithMonteCarlo) {
   const UncertainModel arm = control_channels(testing::uncertain_five_dof(
       testing::kFiveDofAllModes, {.payload = false, .frequency_modes = {4}}));
@@ -231,11 +239,24 @@ TEST(FiveDofRobust, RollOffMarginOfModeFourByPolesAgreesWithMonteCarlo) {
   const double margin = std::min(up, down);
   const PhysicalRobustStability r =
       robstab(arm, negated(K), {.frequencies = testing::modal_grid(loop(w4.nominal))});
-  const PhysicalRobustStability coarse = robstab(arm, negated(K));
+  const auto start = std::chrono::steady_clock::now();
+  const PhysicalRobustStability coarse = robstab(arm, negated(K), {.certify = true});
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::cout << "roll-off, w4 +-5 %: unstable from w4^2 " << above << " (level " << up
             << ") and below " << below << " (level " << down << "): margin " << margin
             << "; robstab [" << r.margin.lower << ", " << r.margin.upper << "] on the modal grid, ["
             << coarse.margin.lower << ", " << coarse.margin.upper << "] on its default grid\n";
+  // Beside the grid: the margin certified over every frequency, below the poles' margin.
+  ASSERT_TRUE(coarse.margin.certified.has_value());
+  const CertifiedMargin& c = *coarse.margin.certified;
+  std::cout << "  certified over all frequencies: " << c.lower << " (" << c.intervals
+            << " intervals, worst [" << c.worst_from << ", " << c.worst_to << "] rad/s), robstab "
+            << seconds << " s\n";
+  EXPECT_TRUE(std::isinf(c.frequency_covered));
+  EXPECT_LE(c.lower, margin);
+  EXPECT_GE(c.lower, kCertifiedShare * margin);
+  EXPECT_NEAR(coarse.margin.upper / margin, 1.0, kCrossingShare);
   const MonteCarloResult inside =
       monte_carlo(arm, negated(K), {.samples = kSamples, .seed = kSeed, .scale = 0.99 * margin});
   const MonteCarloResult ranges =

@@ -145,6 +145,14 @@ TEST(RobustStage, DampingMarginEqualsRobstabOfTheDirectModel) {
     EXPECT_NEAR(stage.upper, direct.margin.upper, 1e-6 * direct.margin.upper);
   else
     EXPECT_EQ(stage.upper, direct.margin.upper);  // no destabilizing Δ found
+  // Skewed ranges (the mass's nominal 0 is its range's end): no certificate in the stage (a
+  // certified level search), and a warning that says so.
+  EXPECT_FALSE(stage.certified.has_value());
+  EXPECT_NE(std::find_if(r.robust->warnings.begin(), r.robust->warnings.end(),
+                         [](const std::string& w) {
+                           return w.rfind("no margin certified over every frequency", 0) == 0;
+                         }),
+            r.robust->warnings.end());
   // μ's upper bound at every frequency, mode 1's (where ζ₁ acts) among them.
   ASSERT_EQ(stage.mu.frequency.size(), direct.margin.mu.frequency.size());
   EXPECT_LE((stage.mu.upper - direct.margin.mu.upper).cwiseAbs().maxCoeff(),
