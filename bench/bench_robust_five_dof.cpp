@@ -22,10 +22,9 @@ void BM_MussvFrequencyFiveDof200(benchmark::State& state) {
       quell::testing::control_channels(quell::testing::uncertain_five_dof(
           quell::testing::kFiveDofAllModes,
           {.payload = false, .frequency_modes = {3, 8}, .damping_modes = {3}}));
-  const quell::StateSpace M = quell::lft(
-      quell::testing::with_delay_cover(arm.P, arm.perturbation_size(), 2,
-                                       quell::delay_cover(quell::testing::kFiveDofMaxDelay)),
-      quell::testing::five_dof_hinf(false).controller);
+  const quell::StateSpace M =
+      quell::lft(quell::testing::with_moment_delay(arm, quell::testing::kFiveDofMaxDelay).P,
+                 quell::testing::five_dof_hinf(false).controller);
   quell::BlockStructure blocks = arm.blocks();
   blocks.push_back({.kind = quell::BlockKind::repeated_complex, .rows = 2, .cols = 2});
   const quell::Vector w = quell::logspace_frequencies(1.0, 1e4, 200);

@@ -2,12 +2,17 @@
 // "Multivariable Feedback Control", 2nd ed. 2005, §7.4 and §8.2.1, the multiplicative input
 // form u_plant = (I + W_I Δ_I) u pulled out as a channel; Zhou, Doyle & Glover 1996, §10.1).
 // With P = [A, [B_w B_u]; [C; ·], D] and E the columns of the delayed inputs, each channel j
-// gets W's state x_j (ẋ_j = a_W x_j + b_W w_j) and the plant sees u + E(c_W x + d_W w_d):
-//   A' = [A, B_u E c_W; 0, a_W I],  B' = [B_w, B_u E d_W, B_u; 0, b_W I, 0],
-//   the old outputs read u + E(c_W x + d_W w_d) through D_u, and z_d = Eᵀ u.
+// gets W's state x_j driven by its input (ẋ_j = a_W x_j + b_W (Eᵀu)_j) and the plant sees
+// u + E w_d:
+//   A' = [A, 0; 0, a_W I],  B' = [B_w, B_u E, B_u; 0, 0, b_W Eᵀ],
+//   the old outputs read u + E w_d through D_u, and z_d = c_W x + d_W Eᵀ u.
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <utility>
+#include <vector>
 
 #include "quell/base/error.hpp"
 #include "quell/robust/delay_cover.hpp"
@@ -37,6 +42,27 @@ void check_delay(const UncertainModel& model, const LoopDelay& delay, Eigen::Ind
   }
 }
 
+// `names` with "{channel}1" … "{channel}c" inserted after the first R.
+std::vector<std::string> inserted(const std::vector<std::string>& names, Eigen::Index R,
+                                  const std::string& channel, Eigen::Index c) {
+  std::vector<std::string> out(names.begin(), names.begin() + R);
+  for (Eigen::Index j = 1; j <= c; ++j) out.push_back(fmt::format("{}{}", channel, j));
+  out.insert(out.end(), names.begin() + R, names.end());
+  return out;
+}
+
+// `out` with the names of P's signals, when P has its own (not the default u1…, y1…), and the
+// delay's c channels after P's R named "{delay}:w{j}" and "{delay}:z{j}"; a side with default
+// names keeps out's defaults.
+StateSpace with_channel_names(StateSpace out, const StateSpace& P, const std::string& delay,
+                              Eigen::Index R, Eigen::Index c) {
+  if (P.input_names() != numbered_names("u", P.nu()))
+    out = std::move(out).with_input_names(inserted(P.input_names(), R, delay + ":w", c));
+  if (P.output_names() != numbered_names("y", P.ny()))
+    out = std::move(out).with_output_names(inserted(P.output_names(), R, delay + ":z", c));
+  return out;
+}
+
 }  // namespace
 
 UncertainModel add_loop_delay(const UncertainModel& model, LoopDelay delay) {
@@ -53,25 +79,24 @@ UncertainModel add_loop_delay(const UncertainModel& model, LoopDelay delay) {
 
   Matrix A = Matrix::Zero(n + c, n + c), B = Matrix::Zero(n + c, R + c + nu);
   A.topLeftCorner(n, n) = model.P.A();
-  A.topRightCorner(n, c) = cW * Bu * E;
   A.bottomRightCorner(c, c) = aW * Matrix::Identity(c, c);
   B.topLeftCorner(n, R) = model.P.B().leftCols(R);
-  B.block(0, R, n, c) = dW * Bu * E;
+  B.block(0, R, n, c) = Bu * E;
   B.topRightCorner(n, nu) = Bu;
-  B.block(n, R, c, c) = bW * Matrix::Identity(c, c);
-  // Rows of P's outputs, with the new z_d rows inserted after P's R channels.
-  Matrix Cold(no, n + c), Dold(no, R + c + nu);
-  Cold << model.P.C(), cW * Du * E;
-  Dold << model.P.D().leftCols(R), dW * Du * E, Du;
+  B.bottomRightCorner(c, nu) = bW * E.transpose();
+  // P's output rows, with the new z_d rows inserted after P's R channels.
   Matrix C = Matrix::Zero(no + c, n + c), D = Matrix::Zero(no + c, R + c + nu);
-  C.topRows(R) = Cold.topRows(R);
-  C.bottomRows(ny) = Cold.bottomRows(ny);
+  C.topLeftCorner(R, n) = model.P.C().topRows(R);
+  C.bottomLeftCorner(ny, n) = model.P.C().bottomRows(ny);
+  C.block(R, n, c, c) = cW * Matrix::Identity(c, c);
+  Matrix Dold(no, R + c + nu);
+  Dold << model.P.D().leftCols(R), Du * E, Du;
   D.topRows(R) = Dold.topRows(R);
   D.bottomRows(ny) = Dold.bottomRows(ny);
-  D.block(R, R + c, c, nu) = E.transpose();
+  D.block(R, R + c, c, nu) = dW * E.transpose();
 
   UncertainModel out = model;
-  out.P = StateSpace(A, B, C, D, model.P.Ts());
+  out.P = with_channel_names(StateSpace(A, B, C, D, model.P.Ts()), model.P, delay.name, R, c);
   out.delays.push_back(std::move(delay));
   return out;
 }

@@ -5,7 +5,9 @@
 
 #include <cmath>
 #include <random>
+#include <string>
 #include <utility>
+#include <vector>
 
 #include "quell/base/error.hpp"
 #include "quell/lti/delay.hpp"
@@ -41,9 +43,15 @@ StateSpace delayed_input(const StateSpace& G, Eigen::Index input, double theta) 
 std::vector<std::string> value_names(const UncertainModel& model) {
   std::vector<std::string> names;
   for (const UncertainParameter& p : model.parameters) names.push_back(p.name);
+  // A delayed input is named by the plant's name for it, when P has its own (not u1…).
+  const std::vector<std::string>& inputs = model.P.input_names();
+  const bool named = inputs != numbered_names("u", model.P.nu());
+  const Eigen::Index R = model.perturbation_size();
   for (const LoopDelay& d : model.delays)
-    for (const Eigen::Index i : d.inputs)
-      names.push_back(d.inputs.size() == 1 ? d.name : fmt::format("{}[{}]", d.name, i));
+    for (const Eigen::Index i : d.inputs) {
+      const std::string input = named ? inputs[std::size_t(R + i)] : fmt::format("{}", i);
+      names.push_back(d.inputs.size() == 1 ? d.name : fmt::format("{}[{}]", d.name, input));
+    }
   return names;
 }
 

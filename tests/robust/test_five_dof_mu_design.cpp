@@ -11,6 +11,7 @@
 #include <iostream>
 
 #include "quell/analysis/poles.hpp"
+#include "quell/control/augw.hpp"
 #include "quell/control/makeweight.hpp"
 #include "quell/lti/interconnect.hpp"
 #include "quell/robust/monte_carlo.hpp"
@@ -50,7 +51,7 @@ StateSpace design_plant() {
   const UncertainModel arm =
       testing::uncertain_five_dof(kDesignModes, testing::kFiveDofUncertainty);
   const Index R = arm.perturbation_size();
-  const StateSpace P = testing::with_delay_cover(arm.P, R, 2, delay_cover(kTau));
+  const StateSpace P = testing::with_moment_delay(arm, kTau).P;
   const StateSpace Wu =
       testing::unit_input_realization(makeweight_geometric_mean(0.01, kWuCrossover, 1000.0, 2));
   return testing::robust_performance_plant(P, R + 2, 1, 1,
@@ -72,8 +73,7 @@ BlockStructure blocks_of(const UncertainModel& arm, bool performance) {
 // The robust stability margin of K (u = K y) around `arm` (control channels) with the delay
 // cover, on the log grid and the loop's own damped frequencies (testing::modal_grid).
 RobustStabilityMargin mixed_margin(const UncertainModel& arm, const StateSpace& K) {
-  const StateSpace M =
-      lft(testing::with_delay_cover(arm.P, arm.perturbation_size(), 2, delay_cover(kTau)), K);
+  const StateSpace M = lft(testing::with_moment_delay(arm, kTau).P, K);
   return robstab(M, blocks_of(arm, false), {.frequencies = testing::modal_grid(M)});
 }
 

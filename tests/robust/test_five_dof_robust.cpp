@@ -19,6 +19,7 @@
 #include "quell/base/error.hpp"
 #include "quell/lti/delay.hpp"
 #include "quell/lti/interconnect.hpp"
+#include "quell/robust/delay_cover.hpp"
 #include "quell/robust/monte_carlo.hpp"
 #include "quell/robust/robstab.hpp"
 #include "quell/robust/upper_lft.hpp"
@@ -158,8 +159,7 @@ double mu_delay_margin(const StateSpace& G, const StateSpace& K) {
   // full-plant design's loop) certifies nothing.
   const auto certified = [&](double tau) {
     try {
-      return robstab(lft(testing::with_delay_cover(G, 0, 2, delay_cover(tau)), K), blocks).lower >=
-             1.0;
+      return robstab(lft(testing::with_moment_delay({.P = G}, tau).P, K), blocks).lower >= 1.0;
     } catch (const Error&) {
       return false;
     }

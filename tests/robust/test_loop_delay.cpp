@@ -11,6 +11,8 @@
 #include <cmath>
 #include <functional>
 #include <numbers>
+#include <string>
+#include <vector>
 
 #include "quell/analysis/freqresp.hpp"
 #include "quell/analysis/norms.hpp"
@@ -234,6 +236,29 @@ TEST(LoopDelay, BadDelaysAreNamed) {
             "add_loop_delay: 'delay' already names a delay");
   EXPECT_EQ(testing::thrown_message<InvalidArgument>([&] { instantiate(once, {2e-3}); }),
             "instantiate: delay 'delay' = 0.002 s is outside [0, 0.001]");
+}
+
+// The values of a delay on two inputs are named by the plant's input names, or by the inputs'
+// positions when the plant has the default names; the delay's channels get their own names
+// and the plant's signals keep theirs (oracle: the names given).
+TEST(LoopDelay, ValuesOfADelayOnTwoInputsAreNamedByTheInputs) {
+  const StateSpace G = StateSpace::gain(Matrix::Ones(1, 3));
+  const LoopDelay delay{.name = "delay", .max_delay = 1e-3, .inputs = {1, 2}};
+  const UncertainModel numbered = add_loop_delay({.P = G}, delay);
+  EXPECT_EQ(value_names(numbered), (std::vector<std::string>{"delay[1]", "delay[2]"}));
+  EXPECT_EQ(numbered.P.input_names(), numbered_names("u", 5));
+
+  const UncertainModel named = add_loop_delay(
+      {.P = G.with_input_names({"d", "tau1", "tau2"}).with_output_names({"tip"})}, delay);
+  EXPECT_EQ(value_names(named), (std::vector<std::string>{"delay[tau1]", "delay[tau2]"}));
+  EXPECT_EQ(named.P.input_names(),
+            (std::vector<std::string>{"delay:w1", "delay:w2", "d", "tau1", "tau2"}));
+  EXPECT_EQ(named.P.output_names(), (std::vector<std::string>{"delay:z1", "delay:z2", "tip"}));
+  // A second delay sees the first one's channels before the plant's inputs.
+  const UncertainModel twice =
+      add_loop_delay(named, {.name = "lag", .max_delay = 2e-3, .inputs = {0, 2}});
+  EXPECT_EQ(value_names(twice),
+            (std::vector<std::string>{"delay[tau1]", "delay[tau2]", "lag[d]", "lag[tau2]"}));
 }
 
 }  // namespace

@@ -54,16 +54,18 @@ struct UncertainModel {
 
 // The values of instantiate, usample and the analyses' worst cases: one per parameter (physical
 // units), then one delay θ (s) per delay channel, in the order of the model's channels.
-// value_names gives their names: the parameter's, then the delay's name, followed by "[k]" (its
-// 0-based plant input) when that delay has more than one input.
+// value_names gives their names: the parameter's, then the delay's name, followed by "[name]"
+// (P's name for the input, e.g. "delay[tau1]") when that delay has more than one input, or
+// "[k]" (its 0-based plant input) when P's inputs have the default names u1….
 std::vector<std::string> value_names(const UncertainModel& model);
 
 // The model with the delay's channels added to P (after its existing channels): the inputs
 // `delay.inputs` of the plant become (1 + W(s)·Δⱼ)·uᵢ, W = delay_cover(delay.max_delay), a new
-// channel zⱼ = uᵢ, wⱼ = Δⱼ zⱼ each, and one state of W each. Any model, also one without real
-// parameters (UncertainModel{.P = G}). Throws InvalidArgument naming the delay for an empty name
-// or one already used, a max_delay not finite and > 0, no inputs, an input twice or one that is
-// not a plant input.
+// channel zⱼ = W uᵢ, wⱼ = Δⱼ zⱼ added to uᵢ each, and one state of W each. P's signal names, if
+// it has its own, are kept (the channels named "{name}:w{j}", "{name}:z{j}"). Any model, also one
+// without real parameters (UncertainModel{.P = G}). Throws InvalidArgument naming the delay for an
+// empty name or one already used, a max_delay not finite and > 0, no inputs, an input twice or one
+// that is not a plant input.
 UncertainModel add_loop_delay(const UncertainModel& model, LoopDelay delay);
 
 // The LFT of M q̈ + C q̇ + K q = F u, y = Cd q + Cv q̇ + Ca q̈ (the system's M, C and K at the

@@ -22,9 +22,6 @@
 #include <vector>
 
 #include "quell/base/error.hpp"
-#include "quell/control/augw.hpp"
-#include "quell/lti/interconnect.hpp"
-#include "quell/robust/delay_cover.hpp"
 #include "quell/robust/uncertain_model.hpp"
 #include "quell_test/thesis_models.hpp"
 
@@ -118,28 +115,13 @@ inline UncertainModel uncertain_five_dof(Eigen::Index modes, const FiveDofUncert
   return model;
 }
 
-// The loop delay on the last `controls` inputs of `plant` (inputs [w; d; u], outputs [z; e; y])
-// as the multiplicative cover u_plant = u + w_τ, z_τ = W u, one W per control: inputs
-// [w; w_τ; d; u], outputs [z; z_τ; e; y]; Δ = diag(Δ_params, δ_τ I) with the block "c,0" last
-// among Δ's (a repeated complex scalar: the one delay of the loop on every control).
-inline StateSpace with_delay_cover(const StateSpace& P, Eigen::Index R, Eigen::Index controls,
-                                   const StateSpace& W) {
-  const Eigen::Index nin = P.nu(), nout = P.ny(), c = controls;
-  Matrix in = Matrix::Zero(nin, nin + c);  // [w; w_τ; d; u] → [w; d; u]
-  in.topLeftCorner(R, R).setIdentity();
-  in.bottomRightCorner(nin - R, nin - R).setIdentity();
-  in.block(nin - c, R, c, c).setIdentity();
-  Matrix place = Matrix::Zero(nout + c, nout);  // [z; e; y] → [z; 0; e; y]
-  place.topLeftCorner(R, R).setIdentity();
-  place.bottomRightCorner(nout - R, nout - R).setIdentity();
-  Matrix pick = Matrix::Zero(c, nin + c);  // [w; w_τ; d; u] → u
-  pick.rightCols(c).setIdentity();
-  Matrix put = Matrix::Zero(nout + c, c);  // z_τ → [0; z_τ; 0; 0]
-  put.middleRows(R, c).setIdentity();
-  std::vector<StateSpace> weights(std::size_t(c), W);
-  return parallel(
-      series(series(StateSpace::gain(in), P), StateSpace::gain(place)),
-      series(series(StateSpace::gain(pick), diagonal_weight(weights)), StateSpace::gain(put)));
+// The loop delay of at most τ on both joint moments, the last two plant inputs of `arm`
+// (quell::add_loop_delay): inputs [w; w_τ; d; u], outputs [z; z_τ; e; y]. The analyses take
+// its Δ as one repeated complex scalar "2,0" after the parameters' blocks (the one delay of the
+// loop on both moments) rather than add_loop_delay's "1,1;1,1".
+inline UncertainModel with_moment_delay(const UncertainModel& arm, double tau) {
+  const Eigen::Index nu = arm.P.nu() - arm.perturbation_size();
+  return add_loop_delay(arm, {.name = "delay", .max_delay = tau, .inputs = {nu - 2, nu - 1}});
 }
 
 }  // namespace quell::testing
