@@ -60,7 +60,10 @@ SANITIZE_LONG_TESTS := \
   Threads.ConcurrentNewModulesGiveTheirSingleThreadedResults \
   TwoLinkRobust.MusynLowersPeakMuOfTheDesignModel \
   PoseSweep.EachPointIsTheStructurePlacedAtItsPose \
-  FrozenPoseStability.TheScheduleKeepsTheTwoLinkStableBetweenItsPoints
+  FrozenPoseStability.TheScheduleKeepsTheTwoLinkStableBetweenItsPoints \
+  FiveDofMuDesign.LighterMomentWeightKeepsRobustnessWithMoreReduction \
+  FiveDofRobust.RollOffMarginOfModeFourByPolesAgreesWithMonteCarlo \
+  CliSweepTest.RobustMarginsPerPointAreTheRunsOnes
 empty :=
 space := $(empty) $(empty)
 SANITIZE_LONG := ^($(subst $(space),|,$(strip $(SANITIZE_LONG_TESTS))))

@@ -127,7 +127,10 @@ UncertainModel uncertain_second_order(const SecondOrderSystem& system,
   // q̈ = Ax·[q; q̇] + Ain·[w; u].
   Matrix Ax(n, 2 * n), Ain(n, R + m);
   Ax << -mass.solve(K), -mass.solve(damping);
-  Ain << -mass.solve(U), mass.solve(system.F);
+  // (No w channels without parameters, as for a loop delay alone: Eigen's triangular solve takes
+  // the first entry of its right-hand side, which an n×0 matrix does not have.)
+  if (R > 0) Ain.leftCols(R) = -mass.solve(U);
+  Ain.rightCols(m) = mass.solve(system.F);
   Matrix A = Matrix::Zero(2 * n, 2 * n), B = Matrix::Zero(2 * n, R + m);
   A.topRightCorner(n, n).setIdentity();
   A.bottomRows(n) = Ax;
