@@ -25,8 +25,8 @@ struct RobstabOptions {
   // peak; its `start` is ignored). Opt-in: 0.2 s on the 5-DOF arm's 73-state loop of one real
   // parameter, but 4–23 s on the robust-performance loops of the musyn tests (a 4×3 full block).
   // For an uncertain model whose nominals are off their ranges' centres, the level search again
-  // with each box certified (one certificate per level tried: 1.07 s on that 5-DOF loop, 19 s on
-  // the 2L2JM case file's).
+  // with each box certified (one certificate per level tried: 1.07 s on that 5-DOF loop; 38.9 s
+  // for the two such runs of the 2L2JM case file's CLI test).
   bool certify = false;
   MuIntervalOptions interval;
 };
