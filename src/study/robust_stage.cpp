@@ -213,7 +213,7 @@ StudyRobust robust_stage(const UncertaintySpec& spec, const ModelSpec& model_spe
   if (r.nominal_stable) {
     // The lower bound at every frequency for the report's μ figure; the margin certified over
     // every frequency beside the grid's where that is one more sweep (ranges about their
-    // centres; about nominals off them it is a certified level search, 5–20 s on the 2L2JM).
+    // centres; about nominals off them it is a certified level search, ≈ 19 s on the 2L2JM case).
     const bool centred = std::all_of(
         r.plant.parameters.begin(), r.plant.parameters.end(), [](const UncertainParameter& p) {
           return std::abs(p.nominal - p.center()) <= kCentredNominal * p.half_range();
