@@ -120,9 +120,6 @@ CertifiedMargin certified_margin(const StateSpace& M, const BlockStructure& bloc
           .worst_to = c.worst_to};
 }
 
-// |δ| of every nominal at most this: the nominals are the ranges' centres (to the rounding of
-// uncertain_percent's ends), and the ranges grow about them as about the centres.
-constexpr double kCentred = 1e-12;
 // The searches on the level k stop at this relative width of their bracket, or after
 // kBisections sweeps (a threshold at k = 0: the nominal loop on the stability boundary; a margin
 // that grows without bound).
@@ -401,7 +398,7 @@ PhysicalRobustStability robstab(const UncertainModel& plant, const StateSpace& K
   std::iota(delta.begin(), delta.end(), Eigen::Index(0));
   const StateSpace M = subsystem(robust_detail::negative_feedback_loop(plant.P, K), delta, delta);
   const Matrix nominal = nominal_perturbation(plant);
-  const bool centred = nominal.cwiseAbs().maxCoeff() <= kCentred;
+  const bool centred = nominals_centred(plant);
   RobstabOptions grid = options;
   grid.certify = false;
   Growth growth =

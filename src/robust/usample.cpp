@@ -3,6 +3,7 @@
 // approximant on its input (Golub & Van Loan, "Matrix Computations", 4th ed., §9.3; MATLAB pade).
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <string>
@@ -67,6 +68,13 @@ Matrix perturbation(const UncertainModel& model, const std::vector<double>& valu
     at += model.repetitions[i];
   }
   return Delta;
+}
+
+bool nominals_centred(const UncertainModel& model) {
+  constexpr double kCentred = 1e-12;
+  return std::all_of(
+      model.parameters.begin(), model.parameters.end(),
+      [](const UncertainParameter& p) { return std::abs(p.normalized(p.nominal)) <= kCentred; });
 }
 
 StateSpace evaluate(const UncertainModel& model, const std::vector<double>& values) {

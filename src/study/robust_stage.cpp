@@ -23,9 +23,6 @@
 namespace quell::study {
 namespace {
 
-// A nominal this close to its range's centre (relative to the half range) is the centre.
-constexpr double kCentredNominal = 1e-12;
-
 using Index = Eigen::Index;
 
 Index position(const std::vector<std::string>& names, const std::string& name) {
@@ -214,10 +211,7 @@ StudyRobust robust_stage(const UncertaintySpec& spec, const ModelSpec& model_spe
     // The lower bound at every frequency for the report's μ figure; the margin certified over
     // every frequency beside the grid's where that is one more sweep (ranges about their
     // centres; about nominals off them it is a certified level search, ≈ 19 s on the 2L2JM case).
-    const bool centred = std::all_of(
-        r.plant.parameters.begin(), r.plant.parameters.end(), [](const UncertainParameter& p) {
-          return std::abs(p.nominal - p.center()) <= kCentredNominal * p.half_range();
-        });
+    const bool centred = nominals_centred(r.plant);
     if (!centred)
       r.warnings.push_back(
           "no margin certified over every frequency: the ranges grow about nominals off their "

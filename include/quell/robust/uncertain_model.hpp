@@ -97,6 +97,11 @@ StateSpace evaluate(const UncertainModel& model, const std::vector<double>& valu
 // parameter values without delay. Throws InvalidArgument for a wrong count.
 Matrix perturbation(const UncertainModel& model, const std::vector<double>& values);
 
+// True when every parameter's nominal is its range's centre (|δ| of the nominal ≤ 1e-12, the
+// rounding of uncertain_percent's ends): the ranges then grow about the nominals as about the
+// centres (robstab's one-sweep case).
+bool nominals_centred(const UncertainModel& model);
+
 // `count` sets of values drawn from a generator seeded with `seed` (MATLAB usample): each
 // parameter uniformly in its range, then one delay per LoopDelay uniformly in [0, max_delay]
 // (the same at each of its inputs: one loop delay). instantiate() of each is a plant of the
