@@ -63,7 +63,8 @@ SANITIZE_LONG_TESTS := \
   FrozenPoseStability.TheScheduleKeepsTheTwoLinkStableBetweenItsPoints \
   FiveDofMuDesign.LighterMomentWeightKeepsRobustnessWithMoreReduction \
   FiveDofRobust.RollOffMarginOfModeFourByPolesAgreesWithMonteCarlo \
-  CliSweepTest.RobustMarginsPerPointAreTheRunsOnes
+  CliSweepTest.RobustMarginsPerPointAreTheRunsOnes \
+  CliTest.RunPosesAreTheModelRebuiltAtEachPose
 empty :=
 space := $(empty) $(empty)
 SANITIZE_LONG := ^($(subst $(space),|,$(strip $(SANITIZE_LONG_TESTS))))

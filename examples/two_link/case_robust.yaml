@@ -44,3 +44,6 @@ uncertainty:
     - {name: k2, stiffness: 2, percent: 50}            # mode 2's ω² (nominal from the table: 1)
   samples: 200
   seed: 2026
+  # The payload's nominal is its range's end: the margin holds on robstab's frequency grid
+  # (3.758e-4). `certify: true` certifies it over every frequency, 3.054e-4 (upper bound
+  # 3.7587e-4), by a level search of certified sweeps: 20-39 s against 2.6 s for the whole run.

@@ -116,6 +116,12 @@ std::vector<Figure> figure_list(const study::StudyResult& r) {
                      s.monte_carlo.stable.size()),
          "robust"});
   }
+  if (!r.robust_poses.empty())
+    figures.push_back({"robust_poses.svg",
+                       fmt::format("robust stability margin of the controller at each of the {} "
+                                   "poses (the table's order): lower and upper bounds",
+                                   r.robust_poses.size()),
+                       "robust"});
   return figures;
 }
 

@@ -386,6 +386,58 @@ std::string hardware_section(const StudyResult& r) {
   return html;
 }
 
+// "NAME = value, ..." of an uncertain model's values (value_names).
+std::string values_text(const UncertainModel& plant, const std::vector<double>& values) {
+  std::vector<std::string> items;
+  const std::vector<std::string> names = value_names(plant);
+  for (std::size_t i = 0; i < values.size(); ++i)
+    items.push_back(fmt::format("{} = {}", names[i], number(values[i])));
+  return joined(items);
+}
+
+// One row of the model array over the pose: its analyses in a line.
+std::string robust_pose_row(std::size_t index, const study::RobustAtPose& p) {
+  const study::StudyRobust& s = p.robust;
+  std::string margin = "none", destabilizing, worst = "none";
+  if (const auto& st = s.stability) {
+    margin = fmt::format("[{}, {}]", number(st->margin.lower), number(st->margin.upper));
+    if (st->margin.certified)
+      margin += fmt::format(" ({} certified)", number(st->margin.certified->lower));
+    destabilizing = values_text(s.plant, st->destabilizing);
+  }
+  if (const auto& w = s.worst_case)
+    worst = fmt::format("{} (nominal {})", number(w->lower), number(w->nominal));
+  const MonteCarloResult& mc = s.monte_carlo;
+  const std::string rms = s.performance_rms_histogram.counts.size() > 0
+                              ? number(s.performance_rms_distribution.p95)
+                              : "none";
+  return fmt::format(
+      "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{} of {}</td>"
+      "<td>{}</td></tr>\n",
+      index + 1, html_escape(p.pose),
+      fmt::format("{}{} (pole {} ± {}j){}", s.nominal_stable ? "" : "<b>",
+                  s.nominal_stable ? "stable" : "unstable", number(s.nominal_pole.real()),
+                  number(std::abs(s.nominal_pole.imag())), s.nominal_stable ? "" : "</b>"),
+      margin, destabilizing, worst, mc.stable_count, mc.stable.size(), rms);
+}
+
+// The model array over the pose: the same analyses of the same controller at each pose.
+std::string robust_poses_section(const StudyResult& r) {
+  const std::size_t worst = study::worst_pose(r.robust_poses);
+  std::string html = fmt::format(
+      "<h3>The controller at {} poses (the model array over the pose)</h3>\n<p>The model rebuilt "
+      "at each pose (its modes and the LFT of the parameters), closed with the controller "
+      "designed at the case's pose. The worst is pose {}, {}.</p>\n<table><tr><th></th>"
+      "<th>pose</th><th>nominal loop</th><th>margin</th><th>destabilizing</th><th>worst-case "
+      "gain of {} → {}</th><th>Monte Carlo stable</th><th>RMS of {}, 95th percentile</th></tr>\n",
+      r.robust_poses.size(), worst + 1, html_escape(r.robust_poses[worst].pose),
+      html_escape(r.controller->input), html_escape(r.controller->output),
+      html_escape(r.controller->output));
+  for (std::size_t i = 0; i < r.robust_poses.size(); ++i)
+    html += robust_pose_row(i, r.robust_poses[i]);
+  return html + "</table>\n";
+}
+
 }  // namespace
 
 std::string robust_section(const StudyResult& r) {
@@ -415,28 +467,20 @@ std::string robust_section(const StudyResult& r) {
           "; the delays' covers scale with it: a margin k ≥ 1 holds for every delay up to k × "
           "its maximum";
     if (!st.destabilizing.empty()) {
-      std::vector<std::string> values;
-      const std::vector<std::string> names = value_names(s.plant);
-      for (std::size_t i = 0; i < st.destabilizing.size(); ++i)
-        values.push_back(fmt::format("{} = {}", names[i], number(st.destabilizing[i])));
       html += fmt::format("; unstable at {} (a pole at {} ± {}j, the critical {} rad/s)",
-                          joined(values), number(st.critical_pole.real()),
+                          values_text(s.plant, st.destabilizing), number(st.critical_pole.real()),
                           number(std::abs(st.critical_pole.imag())),
                           number(st.margin.critical_frequency));
     }
     html += ".</p>\n";
   }
   if (const auto& w = s.worst_case) {
-    std::vector<std::string> values;
-    const std::vector<std::string> names = value_names(s.plant);
-    for (std::size_t i = 0; i < w->worst.size(); ++i)
-      values.push_back(fmt::format("{} = {}", names[i], number(w->worst[i])));
     html += fmt::format(
         "<p>Worst-case gain of {} → {}: {} at {} rad/s with {} (upper bound {}); nominal {} at "
         "{} rad/s.</p>\n",
         html_escape(r.controller->input), html_escape(r.controller->output), number(w->lower),
-        number(w->lower_frequency), joined(values), number(w->upper), number(w->nominal),
-        number(w->nominal_frequency));
+        number(w->lower_frequency), values_text(s.plant, w->worst), number(w->upper),
+        number(w->nominal), number(w->nominal_frequency));
   }
   const MonteCarloResult& mc = s.monte_carlo;
   html += fmt::format("<p>Monte Carlo: {} of {} sampled plants stable ({})", mc.stable_count,
@@ -451,6 +495,7 @@ std::string robust_section(const StudyResult& r) {
   html += ".</p>\n";
   for (const std::string& w : s.warnings)
     html += fmt::format("<p class=\"warning\">{}</p>\n", html_escape(w));
+  if (!r.robust_poses.empty()) html += robust_poses_section(r);
   return html;
 }
 

@@ -156,7 +156,10 @@ json robust_json(const study::StudyRobust& s) {
                           {"kind", "delay"},
                           {"max", json_number(d.max_delay)},
                           {"inputs", d.inputs}});
-  json r{{"parameters", parameters}, {"nominal_stable", s.nominal_stable}};
+  json r{
+      {"parameters", parameters},
+      {"nominal_stable", s.nominal_stable},
+      {"nominal_pole", {json_number(s.nominal_pole.real()), json_number(s.nominal_pole.imag())}}};
   if (const auto& st = s.stability) {
     const RobustStabilityMargin& m = st->margin;
     r["lower"] = json_number(m.lower);
@@ -194,6 +197,17 @@ json robust_json(const study::StudyRobust& s) {
   return r;
 }
 
+// The robust stage at each pose of the model array over the pose, and the worst one.
+json robust_poses_json(const std::vector<study::RobustAtPose>& poses) {
+  json list = json::array();
+  for (const study::RobustAtPose& p : poses) {
+    json entry = robust_json(p.robust);
+    entry["pose"] = p.pose;
+    list.push_back(std::move(entry));
+  }
+  return {{"poses", list}, {"worst_pose", study::worst_pose(poses)}};
+}
+
 }  // namespace
 
 json results_json(const StudyResult& r) {
@@ -209,6 +223,7 @@ json results_json(const StudyResult& r) {
   if (r.vibration) results["vibration"] = vibration_json(*r.vibration);
   if (r.hardware) results["hardware"] = hardware_json(*r.hardware);
   if (r.robust) results["robust"] = robust_json(*r.robust);
+  if (!r.robust_poses.empty()) results["robust"].update(robust_poses_json(r.robust_poses));
   json list = json::array();
   for (const Figure& f : figure_list(r))
     list.push_back({{"file", f.file}, {"caption", f.caption}, {"section", f.section}});

@@ -245,6 +245,23 @@ void rms_histogram_figure(const StudyResult& r, const study::Histogram& h, const
               dir / "rms_histogram.csv", dir / "rms_histogram.svg");
 }
 
+// The margin's bounds at each pose of the model array over the pose (0 where the nominal loop is
+// unstable; an upper bound of inf, no destabilizing Δ found, is left out).
+void robust_poses_figure(const std::vector<study::RobustAtPose>& poses, const fs::path& dir) {
+  const Eigen::Index n = Eigen::Index(poses.size());
+  Vector lower = Vector::Zero(n), upper = Vector::Zero(n);
+  for (Eigen::Index i = 0; i < n; ++i)
+    if (const auto& st = poses[std::size_t(i)].robust.stability) {
+      lower(i) = st->margin.lower;
+      upper(i) = std::isfinite(st->margin.upper) ? st->margin.upper
+                                                 : std::numeric_limits<double>::quiet_NaN();
+    }
+  line_figure(
+      Vector::LinSpaced(n, 1.0, double(n)), {{"lower bound", lower}, {"upper bound", upper}},
+      {.x = "pose (as in the table)", .y = "robust stability margin", .style = "linespoints"},
+      dir / "robust_poses.csv", dir / "robust_poses.svg");
+}
+
 void robust_files(const StudyResult& r, const fs::path& dir) {
   const study::StudyRobust& s = *r.robust;
   if (s.stability) {
@@ -255,6 +272,7 @@ void robust_files(const StudyResult& r, const fs::path& dir) {
   if (s.worst_case) worst_case_figure(r, *s.worst_case, dir);
   if (s.performance_rms_histogram.counts.size() > 0)
     rms_histogram_figure(r, s.performance_rms_histogram, dir);
+  if (!r.robust_poses.empty()) robust_poses_figure(r.robust_poses, dir);
 }
 
 }  // namespace

@@ -62,16 +62,20 @@ void check_on_structure(const YamlReader& r, const YAML::Node& n, const std::str
   }
 }
 
-// `pose:` as {NAME: VALUE, ...} or "NAME=VALUE,..." (the text of quell ss --pose), checked
-// against the model's structure file (its joint variables and ranges).
-std::string pose_text(const YamlReader& r, const YAML::Node& n, const ModelSpec& model) {
+// A pose as {NAME: VALUE, ...} or "NAME=VALUE,..." (the text of quell ss --pose), as text.
+std::string joint_values_text(const YamlReader& r, const YAML::Node& n, const std::string& field) {
+  if (!n.IsMap()) return r.scalar(n, field);
   std::string text;
-  if (n.IsMap())
-    for (const auto& kv : n)
-      text += fmt::format("{}{}={}", text.empty() ? "" : ",", kv.first.Scalar(),
-                          r.scalar(kv.second, "model.pose." + kv.first.Scalar()));
-  else
-    text = r.scalar(n, "model.pose");
+  for (const auto& kv : n)
+    text += fmt::format("{}{}={}", text.empty() ? "" : ",", kv.first.Scalar(),
+                        r.scalar(kv.second, field + "." + kv.first.Scalar()));
+  return text;
+}
+
+// `pose:` (joint_values_text), checked against the model's structure file (its joint variables
+// and ranges).
+std::string pose_text(const YamlReader& r, const YAML::Node& n, const ModelSpec& model) {
+  const std::string text = joint_values_text(r, n, "model.pose");
   check_on_structure(r, n, "model.pose", model,
                      [&](const fem::Structure& s) { (void)fem::parse_pose(s, text); });
   return text;
@@ -611,8 +615,43 @@ DelaySpec read_delay(const YamlReader& r, const YAML::Node& n, const StudySpec& 
   return d;
 }
 
+// A pose as text that parse_pose reads back to the same values (radians and metres, fmt's
+// shortest round trip).
+std::string exact_pose_text(const fem::Pose& pose) {
+  std::vector<std::string> items;
+  for (const auto& [name, value] : pose.values) items.push_back(fmt::format("{}={}", name, value));
+  return fmt::format("{}", fmt::join(items, ","));
+}
+
+// One entry of `uncertainty.poses`: {NAME: VALUE, ...}, "NAME=VALUE,..." or the sweep of one joint
+// variable "NAME=START:STEP:STOP" (fem::parse_pose_sweep), over the model's pose `base`.
+std::vector<fem::Pose> entry_poses(const YamlReader& r, const YAML::Node& n,
+                                   const fem::Structure& s, const fem::Pose& base) {
+  const std::string text = joint_values_text(r, n, "uncertainty.poses");
+  if (text.find(':') != std::string::npos) return fem::parse_pose_sweep(s, text, base);
+  fem::Pose pose = base;
+  for (const auto& [name, value] : fem::parse_pose(s, text).values) pose.values[name] = value;
+  return {pose};
+}
+
+// `uncertainty.poses`: a list of poses and sweeps, checked against the model's structure file.
+std::vector<UncertainPose> read_poses(const YamlReader& r, const YAML::Node& n,
+                                      const StudySpec& c) {
+  if (!n.IsSequence() || n.size() == 0)
+    r.fail(n, "uncertainty.poses",
+           "expected a list of poses, e.g. [{q3: 30deg}, \"q3=-30:15:30deg\"]");
+  std::vector<UncertainPose> poses;
+  for (const auto& item : n)
+    check_on_structure(r, item, "uncertainty.poses", c.model, [&](const fem::Structure& s) {
+      const fem::Pose base = c.model.pose.empty() ? fem::Pose{} : fem::parse_pose(s, c.model.pose);
+      for (const fem::Pose& p : entry_poses(r, item, s, base))
+        poses.push_back({.pose = exact_pose_text(p), .label = fem::format_pose(s, p)});
+    });
+  return poses;
+}
+
 UncertaintySpec read_uncertainty(const YamlReader& r, const YAML::Node& n, const StudySpec& c) {
-  r.only_keys(n, "uncertainty", {"parameters", "samples", "seed"});
+  r.only_keys(n, "uncertainty", {"parameters", "samples", "seed", "certify", "poses"});
   const YAML::Node list = r.required(n, "parameters", "uncertainty");
   if (!list.IsSequence() || list.size() == 0)
     r.fail(list, "uncertainty.parameters", "expected a list of parameters");
@@ -631,6 +670,8 @@ UncertaintySpec read_uncertainty(const YamlReader& r, const YAML::Node& n, const
   }
   if (n["samples"]) u.samples = r.integer(n["samples"], "uncertainty.samples", 1, 1000000);
   if (n["seed"]) u.seed = std::uint64_t(r.integer(n["seed"], "uncertainty.seed", 0, 2147483647));
+  if (n["certify"]) u.certify = r.boolean(n["certify"], "uncertainty.certify");
+  if (n["poses"]) u.poses = read_poses(r, n["poses"], c);
   return u;
 }
 

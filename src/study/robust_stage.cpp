@@ -174,12 +174,20 @@ std::vector<double> nominal_values(const UncertainModel& plant) {
   return values;
 }
 
-bool nominal_stable(const UncertainModel& plant, const StateSpace& K) {
+// The loop at the nominal values (u = K y), with its delays at 0.
+StateSpace nominal_loop(const UncertainModel& plant, const StateSpace& K) {
   const StateSpace G = instantiate(plant, nominal_values(plant));  // [d; u] → [e; y]
   std::vector<Index> y(std::size_t(K.nu())), u(std::size_t(K.ny()));
   for (Index i = 0; i < K.nu(); ++i) y[std::size_t(i)] = G.ny() - K.nu() + i;
   for (Index i = 0; i < K.ny(); ++i) u[std::size_t(i)] = G.nu() - K.ny() + i;
-  return stability(lft(subsystem(G, y, u), K)) == Stability::stable;  // u = K y
+  return lft(subsystem(G, y, u), K);
+}
+
+Complex rightmost(const ComplexVector& p) {
+  Index k = 0;
+  for (Index i = 1; i < p.size(); ++i)
+    if (p(i).real() > p(k).real()) k = i;
+  return p.size() > 0 ? p(k) : Complex(-std::numeric_limits<double>::infinity(), 0.0);
 }
 
 }  // namespace
@@ -205,21 +213,27 @@ StudyRobust robust_stage(const UncertaintySpec& spec, const ModelSpec& model_spe
                                 spec.delays, controller)};
   const StateSpace& K = controller.K;  // u = K y; robstab, wcgain and monte_carlo take u = −K y
   const StateSpace negative(K.A(), K.B(), -K.C(), -K.D());
-  r.nominal_stable = nominal_stable(r.plant, K);
+  const StateSpace loop = nominal_loop(r.plant, K);
+  r.nominal_stable = stability(loop) == Stability::stable;
+  r.nominal_pole = rightmost(poles(loop));
   // One seed for the lower bound's restarts and the samples, as `quell robstab --seed`.
   if (r.nominal_stable) {
     // The lower bound at every frequency for the report's μ figure; the margin certified over
-    // every frequency beside the grid's where that is one more sweep (ranges about their
-    // centres; about nominals off them it is a certified level search, ≈ 19 s on the 2L2JM case).
-    const bool centred = nominals_centred(r.plant);
-    if (!centred)
+    // every frequency beside the grid's (spec.certify): a real parameter's μ is a spike that a
+    // grid can step over (quell's 5-DOF arm under a tip payload: grid 7.26, certified 0.1266).
+    const bool certify = spec.certify.value_or(nominals_centred(r.plant));
+    if (!certify)
       r.warnings.push_back(
-          "no margin certified over every frequency: the ranges grow about nominals off their "
-          "centres (quell robstab --certify searches the certified level; the margin here holds "
-          "on robstab's frequency grid)");
+          spec.certify ? "no margin certified over every frequency (uncertainty.certify: false): "
+                         "the margin holds on robstab's frequency grid, between whose points a "
+                         "real parameter's mu can peak"
+                       : "no margin certified over every frequency: the ranges grow about "
+                         "nominals off their centres (uncertainty.certify: true certifies them by "
+                         "a level search of certified sweeps, seconds to minutes); the margin "
+                         "holds on robstab's frequency grid");
     r.stability = robstab(
         r.plant, negative,
-        {.mussv = {.mussv = {.seed = spec.seed}, .lower_everywhere = true}, .certify = centred});
+        {.mussv = {.mussv = {.seed = spec.seed}, .lower_everywhere = true}, .certify = certify});
     try {
       r.worst_case = wcgain(r.plant, negative, {.mussv = {.seed = spec.seed}});
     } catch (const Error& e) {
@@ -239,6 +253,27 @@ StudyRobust robust_stage(const UncertaintySpec& spec, const ModelSpec& model_spe
   r.performance_rms_histogram = histogram(stable);
   r.performance_rms_distribution = gain_distribution(std::move(stable));
   return r;
+}
+
+RobustAtPose robust_at_pose(const UncertaintySpec& spec, const UncertainPose& pose,
+                            const ModelSpec& model_spec, const ControllerSpec& controller_spec,
+                            const StudyController& controller) {
+  ModelSpec at = model_spec;
+  at.pose = pose.pose;
+  return {.pose = pose.label,
+          .robust = robust_stage(spec, at, model_stage(at), controller_spec, controller)};
+}
+
+std::size_t worst_pose(const std::vector<RobustAtPose>& poses) {
+  require(!poses.empty(), "worst_pose: no poses");
+  const auto margin = [](const RobustAtPose& p) {
+    return p.robust.stability ? p.robust.stability->margin.lower : -1.0;  // unstable: first
+  };
+  return std::size_t(std::min_element(poses.begin(), poses.end(),
+                                      [&](const RobustAtPose& a, const RobustAtPose& b) {
+                                        return margin(a) < margin(b);
+                                      }) -
+                     poses.begin());
 }
 
 }  // namespace quell::study

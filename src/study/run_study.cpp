@@ -69,6 +69,11 @@ StudyResult run_stages(const StudySpec& spec, StageCounter& stages) {
     stages.start("robust stability over the uncertain parameters (mu, Monte Carlo)");
     r.robust =
         robust_stage(*spec.uncertainty, spec.model, r.model, *spec.controller, *r.controller);
+    for (const UncertainPose& pose : spec.uncertainty->poses) {
+      stages.start(fmt::format("robust stability at {} (model array over the pose)", pose.label));
+      r.robust_poses.push_back(
+          robust_at_pose(*spec.uncertainty, pose, spec.model, *spec.controller, *r.controller));
+    }
   }
   return r;
 }
@@ -78,7 +83,8 @@ StudyResult run_stages(const StudySpec& spec, StageCounter& stages) {
 int stage_count(const StudySpec& spec) {
   return 1 + int(spec.reduction.has_value()) + int(spec.excitation.has_value()) +
          2 * int(spec.controller.has_value()) + int(spec.hardware.has_value()) +
-         int(spec.identify.has_value()) + int(spec.uncertainty.has_value());
+         int(spec.identify.has_value()) + int(spec.uncertainty.has_value()) +
+         (spec.uncertainty ? int(spec.uncertainty->poses.size()) : 0);
 }
 
 StudyResult run_study(const StudySpec& spec, const Progress& progress) {

@@ -15,8 +15,10 @@
 
 #include "cli_fixture.hpp"
 #include "one_line_errors.hpp"
+#include "quell/analysis/poles.hpp"
 #include "quell/io/matrix_file.hpp"
 #include "quell/io/model_file.hpp"
+#include "quell/lti/interconnect.hpp"
 #include "quell/modal/modal_import.hpp"
 #include "quell/modal/second_order_model.hpp"
 #include "quell_test/spec_lists.hpp"
@@ -171,6 +173,80 @@ TEST_F(CliTest, RunUncertaintyBadInputIsOneLineAndExitTwo) {
     EXPECT_EQ(std::count(last.begin(), last.end(), '\n'), 1) << last;
   }
   EXPECT_FALSE(fs::exists(dir_ / "out"));
+}
+
+// The model array over the pose (examples/five_dof_arm/case_robust.yaml: case.yaml's LQG under a
+// payload of 0–0.5 kg), here at the design pose and q3 = 5°. Oracles: (1) each pose's nominal
+// loop, a second path: `quell ss arm.yaml --pose ...` (the modal state space, not the LFT) closed
+// with the run's controller.mat, its rightmost pole and its stability; (2) the entry at the case's
+// own pose is the case's robust result (same numbers); (3) the certified margin's destabilizing
+// payload puts a pole of the loop rebuilt with it on the axis (axis_distance ≤ 1 %), where the
+// grid's margin alone (uncertainty.certify: false) claims stability well beyond that payload.
+TEST_F(CliTest, RunPosesAreTheModelRebuiltAtEachPose) {
+  const std::string dir = kSource + "/examples/five_dof_arm/";
+  std::ifstream in(dir + "case_robust.yaml");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (const std::string name : {"arm.yaml", "terrain.csv"})
+    text.replace(text.find(name), name.size(), dir + name);
+  const std::string poses = R"(["q3=-10:5:10deg", {q4: -0.1}, {q4: 0.1}])";
+  text.replace(text.find(poses), poses.size(), R"(["q3=0:5:5deg"])");
+  text.replace(text.find("samples: 50"), std::string("samples: 50").size(), "samples: 10");
+  file("case.yaml", text);
+  const CliResult run = quell("run case.yaml -o out");
+  ASSERT_EQ(run.status, 0) << run.err;
+  std::ifstream results(dir_ / "out" / "results.json");
+  const nlohmann::json r = nlohmann::json::parse(results)["robust"];
+  ASSERT_EQ(r["poses"].size(), 2u) << r.dump();
+  std::cout << "five_dof_arm: margin [" << r["lower"] << ", " << r["upper"] << "], certified "
+            << r["certified_lower"] << ", destabilizing " << r["destabilizing"] << "\n";
+
+  const StateSpace K = read_model((dir_ / "out" / "controller.mat").string());  // m3 = K tip
+  const std::vector<std::string> pose_args{"q3=0deg,q4=0", "q3=5deg,q4=0"};
+  for (std::size_t k = 0; k < pose_args.size(); ++k) {
+    const nlohmann::json& p = r["poses"][k];
+    const CliResult ss =
+        quell("ss '" + dir + "arm.yaml' --pose " + pose_args[k] +
+              " --modes 20 --zeta 0.02 --inputs 'ab=base(uz):disturbance' 'm2=torque(swing@0:ry, "
+              "shoulder:ry)' 'm3=torque(elbow:ry, swing@L:ry)' --outputs 'tip=ee:uz:rel' -o g.mat");
+    ASSERT_EQ(ss.status, 0) << ss.err;
+    const ComplexVector loop = poles(lft(subsystem(read_model((dir_ / "g.mat").string()),
+                                                   std::vector<Index>{0}, std::vector<Index>{2}),
+                                         K));
+    const Index i =
+        Index(std::max_element(loop.begin(), loop.end(),
+                               [](Complex a, Complex b) { return a.real() < b.real(); }) -
+              loop.begin());
+    std::cout << p["pose"] << ": nominal pole " << p["nominal_pole"] << ", by quell ss " << loop(i)
+              << "\n";
+    EXPECT_EQ(p["nominal_stable"].get<bool>(), loop(i).real() < 0.0) << p["pose"];
+    EXPECT_NEAR(p["nominal_pole"][0].get<double>(), loop(i).real(), 1e-6 * std::abs(loop(i)));
+    EXPECT_NEAR(std::abs(p["nominal_pole"][1].get<double>()), std::abs(loop(i).imag()),
+                1e-6 * std::abs(loop(i)));
+  }
+  const nlohmann::json& own = r["poses"][0];
+  EXPECT_EQ(own["pose"], "q3=0 deg,q4=0 m");
+  for (const char* field : {"lower", "upper", "certified_lower", "destabilizing", "monte_carlo"})
+    EXPECT_EQ(own[field], r[field]) << field;
+  EXPECT_EQ(r["worst_pose"], r["poses"][1]["nominal_stable"].get<bool>() ? 0 : 1);
+  // (3) Certified: the grid alone (uncertainty.certify: false) stepped over this payload's spike.
+  EXPECT_LE(r["certified_lower"].get<double>(), r["lower"].get<double>());
+  EXPECT_LE(r["axis_distance"].get<double>(), 0.01);
+  EXPECT_NEAR(r["destabilizing"]["payload"].get<double>(), 0.5 * r["upper"].get<double>(), 1e-12);
+  EXPECT_TRUE(fs::exists(dir_ / "out" / "robust_poses.svg"));
+
+  for (const auto& [from, to] : std::vector<std::pair<std::string, std::string>>{
+           {"certify: true", "certify: false"}, {R"(poses: ["q3=0:5:5deg"])", ""}})
+    text.replace(text.find(from), from.size(), to);
+  file("grid.yaml", text);
+  const CliResult grid = quell("run grid.yaml -o grid");
+  ASSERT_EQ(grid.status, 0) << grid.err;
+  std::ifstream grid_results(dir_ / "grid" / "results.json");
+  const nlohmann::json g = nlohmann::json::parse(grid_results)["robust"];
+  std::cout << "five_dof_arm on the grid alone: margin [" << g["lower"] << ", " << g["upper"]
+            << "]\n";
+  EXPECT_GT(g["lower"].get<double>(), 2.0 * r["upper"].get<double>());
+  EXPECT_TRUE(g["certified_lower"].is_null());
+  EXPECT_NE(g["warnings"].dump().find("uncertainty.certify: false"), std::string::npos);
 }
 
 }  // namespace

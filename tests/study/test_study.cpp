@@ -19,6 +19,7 @@
 #include "quell/analysis/norms.hpp"
 #include "quell/base/error.hpp"
 #include "quell/control/lqg.hpp"
+#include "quell/fem/pose.hpp"
 #include "quell/fem/structure.hpp"
 #include "quell/io/csv.hpp"
 #include "quell/lti/c2d.hpp"
@@ -39,6 +40,7 @@
 namespace quell::study {
 namespace {
 
+using ::testing::AllOf;
 using ::testing::HasSubstr;
 
 // The message of the FileError `parse` throws.
@@ -187,6 +189,55 @@ TEST(CaseReader, UncertaintyParameters) {
                         "output), stiffness (a mode) and damping (a mode)"));
   EXPECT_THAT(file_error([&] { parse_case(text("{name: k1, stiffness: 2, percent: 5}"), file); }),
               HasSubstr("uncertainty.parameters: 'k1' is named twice"));
+}
+
+// `uncertainty.poses` over quell's 5-DOF arm at the case's pose {q3: 0deg, q4: 0}: a sweep of q3
+// and a pose naming q4 alone, each over the case's pose. Oracle: the poses read back by
+// fem::parse_pose to the values written (radians and metres), the labels as fem::format_pose
+// spells them, and the places of the faults: a modal table has no pose, an unknown joint, a value
+// outside its range.
+TEST(CaseReader, UncertaintyPosesAreTheCasePoseWithTheEntrysJoints) {
+  const std::string dir = testing::example("five_dof_arm").string();
+  const auto text = [](const std::string& source, const std::string& poses) {
+    return "model:\n  source: " + source +
+           "\n  pose: {q3: 0deg, q4: 0.0}\n  inputs: [\"ab=base(uz):disturbance\", "
+           "\"m3=torque(elbow:ry, swing@L:ry)\"]\n  outputs: [\"tip=ee:uz:rel\"]\n"
+           "controller: {type: lqg, control_input: m3}\n"
+           "disturbance: {input: ab, dt: 0.001, duration: 0.1}\n"
+           "uncertainty:\n  parameters:\n    - {name: m, mass: tip, range: [0, 1]}\n"
+           "  certify: false\n  poses: " +
+           poses + "\n";
+  };
+  const StudySpec spec =
+      parse_case(text("arm.yaml", "[\"q3=-10:10:10deg\", {q4: 0.25}]"), dir + "/p.yaml");
+  ASSERT_TRUE(spec.uncertainty.has_value());
+  EXPECT_EQ(spec.uncertainty->certify, std::optional<bool>(false));
+  const std::vector<UncertainPose>& poses = spec.uncertainty->poses;
+  ASSERT_EQ(poses.size(), 4u);
+  const fem::Structure arm = fem::read_structure(dir + "/arm.yaml");
+  const double degree = std::numbers::pi / 180.0;
+  const std::vector<std::pair<double, double>> expected{
+      {-10 * degree, 0.0}, {0.0, 0.0}, {10 * degree, 0.0}, {0.0, 0.25}};
+  for (std::size_t k = 0; k < poses.size(); ++k) {
+    const fem::Pose p = fem::parse_pose(arm, poses[k].pose);
+    EXPECT_NEAR(p.values.at("q3"), expected[k].first, 1e-15) << poses[k].pose;
+    EXPECT_EQ(p.values.at("q4"), expected[k].second) << poses[k].pose;
+  }
+  EXPECT_EQ(poses[0].label, "q3=-10 deg,q4=0 m");
+  EXPECT_EQ(poses[3].label, "q3=0 deg,q4=0.25 m");
+  EXPECT_THAT(file_error([&] { parse_case(text("arm.yaml", "[{q9: 1deg}]"), dir + "/p.yaml"); }),
+              AllOf(HasSubstr("p.yaml:12:11: uncertainty.poses:"), HasSubstr("'q9'")));
+  EXPECT_THAT(
+      file_error([&] { parse_case(text("arm.yaml", "[\"q3=0:10:900deg\"]"), dir + "/p.yaml"); }),
+      HasSubstr("uncertainty.poses"));
+  EXPECT_THAT(file_error([&] {
+                std::string table = text("../five_dof/fivedof_modes.csv", "[{q3: 1deg}]");
+                const std::string pose = "  pose: {q3: 0deg, q4: 0.0}\n";
+                parse_case(table.erase(table.find(pose), pose.size()), dir + "/p.yaml");
+              }),
+              HasSubstr("uncertainty.poses needs a structure file (.yaml) as the model's source"));
+  EXPECT_THAT(file_error([&] { parse_case(text("arm.yaml", "[]"), dir + "/p.yaml"); }),
+              HasSubstr("uncertainty.poses: expected a list of poses"));
 }
 
 // Oracle: the documented defaults (docs/case-file.md) and the resolution against the source

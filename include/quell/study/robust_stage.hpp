@@ -4,7 +4,8 @@
 // destabilizing physical values checked by the poles (MATLAB robstab; Packard & Doyle 1993), μ
 // over frequency, the worst-case gain of the disturbance → performance channel against the
 // nominal (MATLAB wcgain), and the Monte-Carlo check over the ranges (MATLAB usample), a second
-// oracle, with the distribution of the performance output's RMS under the case's disturbance.
+// oracle, with the distribution of the performance output's RMS under the case's disturbance;
+// and the same at each pose of the model array over the pose (robust_at_pose).
 #pragma once
 
 #include <optional>
@@ -31,6 +32,7 @@ struct StudyRobust {
   // base-relative output, as control_plant; with a payload too).
   UncertainModel plant;
   bool nominal_stable = false;  // the loop with every parameter at its nominal value
+  Complex nominal_pole;         // that loop's rightmost pole
   // robstab of the loop (u = −(−K) y: the study's K, u = K y), the ranges growing about the
   // nominals; none when the nominal loop is unstable.
   std::optional<PhysicalRobustStability> stability;
@@ -54,6 +56,24 @@ struct StudyRobust {
 StudyRobust robust_stage(const UncertaintySpec& spec, const ModelSpec& model_spec,
                          const StudyModel& model, const ControllerSpec& controller_spec,
                          const StudyController& controller);
+
+// The robust stage at one pose of the case's model array over the pose (UncertaintySpec::poses).
+struct RobustAtPose {
+  std::string pose;  // UncertainPose::label
+  StudyRobust robust;
+};
+
+// The case's model at `pose` (model_stage of model_spec with the pose's joint values) and the
+// robust stage of the same controller on it (designed at the case's own pose). Throws as
+// model_stage and robust_stage.
+RobustAtPose robust_at_pose(const UncertaintySpec& spec, const UncertainPose& pose,
+                            const ModelSpec& model_spec, const ControllerSpec& controller_spec,
+                            const StudyController& controller);
+
+// The index of the pose of least margin: a pose whose nominal loop is unstable first (the first
+// of them), then the least robstab margin (its lower bound on the grid). Throws InvalidArgument
+// for no poses.
+std::size_t worst_pose(const std::vector<RobustAtPose>& poses);
 
 // The RMS of e (the plant's first output after Δ's) under the disturbance d on its first input
 // after Δ's, for the plant at `values` (instantiate) closed with u = K y on its last inputs and

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <optional>
+#include <vector>
 
 #include "quell/study/comparison_stage.hpp"
 #include "quell/study/controller_stage.hpp"
@@ -27,6 +28,7 @@ struct StudyResult {
   std::optional<StudyHardware> hardware;              // spec.hardware
   std::optional<StudyIdentification> identification;  // spec.identify
   std::optional<StudyRobust> robust;                  // spec.uncertainty
+  std::vector<RobustAtPose> robust_poses;             // spec.uncertainty->poses, in order
 };
 
 }  // namespace quell::study

@@ -179,13 +179,29 @@ struct DelaySpec {
   std::vector<std::string> inputs;  // control inputs; empty: every control of the controller
 };
 
+// A pose of the structure at which the robust analysis is repeated (docs/case-file.md
+// `uncertainty.poses`): the model's pose with the joints the entry names at its values.
+struct UncertainPose {
+  std::string pose;   // every joint variable "NAME=VALUE,..." in rad or m (ModelSpec::pose)
+  std::string label;  // fem::format_pose: "q3=30 deg,q4=0 m"
+};
+
 // The robust analysis of the controller (MATLAB robstab, usample): the margin over the
 // parameters with the destabilizing physical values, μ over frequency, the Monte-Carlo check.
 struct UncertaintySpec {
   std::vector<UncertainParameterSpec> parameters;
   std::vector<DelaySpec> delays;  // after the parameters in the analyses' values
-  int samples = 200;              // Monte-Carlo plants
-  std::uint64_t seed = 1;         // of their generator and of μ's lower-bound restarts
+  // The model array over the structure's pose (MATLAB's uss array over a non-affine variable):
+  // the same analysis of the same controller at each of these poses (none: the model's pose).
+  std::vector<UncertainPose> poses;
+  int samples = 200;       // Monte-Carlo plants
+  std::uint64_t seed = 1;  // of their generator and of μ's lower-bound restarts
+  // robstab's margin also certified over every frequency (RobstabOptions::certify). None: where
+  // every range is about its nominal (one more sweep); a nominal off its range's centre needs a
+  // level search of certified sweeps, whose cost varies by orders (2.0 s for quell's 5-DOF arm
+  // under a payload, 20–39 s for examples/two_link/case_robust.yaml, 6 min for
+  // examples/five_dof/case_robust.yaml), so it is asked for with true.
+  std::optional<bool> certify;
 };
 
 struct StudySpec {
