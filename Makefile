@@ -37,9 +37,12 @@ bench: build
 # the public headers and runs nothing (~5 CPU-minutes, the same verdict as in `make test`).
 #
 # SANITIZE_LONG_TESTS: the tests over 20 s under the sanitizers (2026-12-24, a quiet 2-core
-# machine, where the median test takes 0.4 s): whole-system repeats — D–K and μ on the arm models,
-# pose sweeps, schedules and mode tracking of the arm, the identification and update examples, the
-# thread stress test (`make tsan` runs it) — of kernels that shorter tests run sanitized. `make
+# machine, where the median test takes 0.4 s), and the whole-system ones over 10 s (the CI run
+# took 2395 s of its 40 minutes): whole-system repeats — D–K and μ on the arm models, pose
+# sweeps, schedules and mode tracking of the arm, the moving loop, the fixed-point thesis designs,
+# the FE 2L2JM against ANSYS, the demo, whole robust cases through the CLI, the identification and
+# update examples, the thread stress test (`make tsan` runs it) — of kernels that shorter tests
+# run sanitized. `make
 # test` runs them in release, `make sanitize-long` sanitized (docs/architecture.md, "Sanitizers in
 # CI").
 SANITIZE_LONG_TESTS := \
@@ -64,7 +67,16 @@ SANITIZE_LONG_TESTS := \
   FiveDofMuDesign.LighterMomentWeightKeepsRobustnessWithMoreReduction \
   FiveDofRobust.RollOffMarginOfModeFourByPolesAgreesWithMonteCarlo \
   CliSweepTest.RobustMarginsPerPointAreTheRunsOnes \
-  CliTest.RunPosesAreTheModelRebuiltAtEachPose
+  CliTest.RunPosesAreTheModelRebuiltAtEachPose \
+  TwoLinkMuDesign.HoldsOnTheFullPlantWhereTheNominalDesignFails \
+  MovingLoop.TheScheduledControllerBeatsTheDesignAtTheStartAlongTheMove \
+  FixedPointThesis.DesignsOnTheMegaInFloatQ15AndQ31 \
+  AlignedModalPlants.KeepTheSignsOfTheRowsBetweenSmallSteps \
+  TwoLink.AgreesWithThesisAnsysColumn \
+  CliTest.DemoRunsWithRelativePaths \
+  FiveDofRobust.FullPlantDesignIsNotRobustToAnyParameter \
+  RobustStage.DampingMarginEqualsRobstabOfTheDirectModel \
+  CliTest.RunWorstCaseGainEqualsWcgainOfTheSamePlant
 empty :=
 space := $(empty) $(empty)
 SANITIZE_LONG := ^($(subst $(space),|,$(strip $(SANITIZE_LONG_TESTS))))
