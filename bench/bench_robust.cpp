@@ -14,11 +14,13 @@
 #include <utility>
 
 #include "quell/analysis/freqresp.hpp"
+#include "quell/reduction/modal_truncation.hpp"
 #include "quell/robust/monte_carlo.hpp"
 #include "quell/robust/mussv.hpp"
 #include "quell/robust/mussv_frequency.hpp"
 #include "quell/robust/musyn.hpp"
 #include "quell/robust/robstab.hpp"
+#include "quell/robust/ucover.hpp"
 #include "quell/robust/uncertain_model.hpp"
 #include "quell/robust/wcgain.hpp"
 #include "quell_test/modal_models.hpp"
@@ -179,5 +181,21 @@ void BM_MusynTwoLinkRollOff(benchmark::State& state) {
   state.counters["controller_states"] = double(r.K.nx());
 }
 BENCHMARK(BM_MusynTwoLinkRollOff)->Unit(benchmark::kSecond)->Iterations(1);
+
+// The additive cover of the neglected modes of a thesis-like model (ζ = 5e-5, 50–5e4 rad/s, one
+// input and output) truncated to its first quarter of modes: the default grid (200 points and
+// each resonance's half-power band) and W of order 4.
+void BM_UcoverNeglectedModes(benchmark::State& state) {
+  const quell::StateSpace full = quell::testing::thesis_like_model(state.range(0), 1, 1);
+  const quell::StateSpace reduced = quell::modal_truncation(full, state.range(0) / 8);
+  std::optional<quell::UncertaintyCover> c;
+  for (auto _ : state) {
+    c.emplace(quell::ucover(reduced, {full}, {.order = 4}));
+    benchmark::DoNotOptimize(std::as_const(c->min_ratio));
+  }
+  state.counters["frequencies"] = double(c->frequency.size());
+  state.counters["weight_peak_over_envelope_peak"] = c->weight.maxCoeff() / c->envelope.maxCoeff();
+}
+BENCHMARK(BM_UcoverNeglectedModes)->Arg(40)->Arg(160)->Unit(benchmark::kMillisecond);
 
 }  // namespace

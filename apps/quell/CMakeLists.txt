@@ -38,7 +38,8 @@ add_library(quell_cli OBJECT
   interrupt_cleanup.cpp
   cmd_schedule.cpp
   cmd_pil.cpp
-  work_directory.cpp)
+  work_directory.cpp
+  cmd_ucover.cpp)
 set(quell_cli_libraries quell::analysis quell::simulation quell::io quell::modal quell::reduction
     quell::control quell::vibration quell::hardware quell::codegen quell::yaml quell::signal
     quell::study quell::report quell::identification quell::robust quell::sweep quell::updating

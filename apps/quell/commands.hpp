@@ -48,6 +48,7 @@ void add_sweep_command(CLI::App& app);  // sweep (export, merge)
 void add_schedule_command(CLI::App& app);
 void add_pil_command(CLI::App& app);
 void add_musyn_command(CLI::App& app);
+void add_ucover_command(CLI::App& app);
 
 // Prints one JSON object on stdout (the --json result of a subcommand).
 void print_json(const nlohmann::json& result);

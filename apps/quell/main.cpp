@@ -76,6 +76,7 @@ constexpr std::array kFamilies{
     CommandFamily{"schedule", quell::cli::add_schedule_command},
     CommandFamily{"pil", quell::cli::add_pil_command},
     CommandFamily{"musyn", quell::cli::add_musyn_command},
+    CommandFamily{"ucover", quell::cli::add_ucover_command},
 };
 
 std::vector<std::string> split_names(std::string_view names) {

@@ -143,6 +143,7 @@ from ._quell import (
     wcgain,
 )
 from ._quell import LoopDelay, add_loop_delay
+from ._quell import CoverPlant, UncertaintyCover, cover_plant, ucover
 from . import fem, modal, study
 from . import codegen, hardware
 from . import schedule
@@ -178,6 +179,7 @@ __all__ += [
     "ureal_percent", "usample", "vector_fitting", "wcgain",
 ]
 __all__ += ["LoopDelay", "add_loop_delay"]
+__all__ += ["CoverPlant", "UncertaintyCover", "cover_plant", "ucover"]
 
 
 def vector_fitting(w, H, order: int, Ts: float = 0.0, feedthrough: bool = True,

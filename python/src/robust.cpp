@@ -28,6 +28,7 @@
 #include "quell/robust/mussv_frequency.hpp"
 #include "quell/robust/musyn.hpp"
 #include "quell/robust/robstab.hpp"
+#include "quell/robust/ucover.hpp"
 #include "quell/robust/uncertain_model.hpp"
 #include "quell/robust/uncertain_parameter.hpp"
 #include "quell/robust/wcgain.hpp"
@@ -322,6 +323,41 @@ void bind_musyn(nb::module_& m) {
       "notation, a full performance block last). w: the grid (empty: the default).");
 }
 
+void bind_ucover(nb::module_& m) {
+  nb::class_<UncertaintyCover>(
+      m, "UncertaintyCover",
+      "MATLAB ucover: |W(jw)| >= envelope (max over the members of the kind's error) on the grid.")
+      .def_prop_ro("kind", [](const UncertaintyCover& c) { return std::string(to_string(c.kind)); })
+      .def_ro("W", &UncertaintyCover::W, "SISO, stable, minimum phase")
+      .def_ro("frequency", &UncertaintyCover::frequency, "rad/s")
+      .def_ro("envelope", &UncertaintyCover::envelope)
+      .def_ro("weight", &UncertaintyCover::weight, "|W(jw)| on the grid")
+      .def_ro("min_ratio", &UncertaintyCover::min_ratio, "min of weight / envelope (>= 1)")
+      .def_ro("worst_member", &UncertaintyCover::worst_member, "0-based: where W touches")
+      .def_ro("worst_frequency", &UncertaintyCover::worst_frequency, "rad/s");
+  m.def(
+      "ucover",
+      [](const StateSpace& nominal, const std::vector<StateSpace>& members, std::string_view kind,
+         int order, const Vector& w) {
+        const UcoverOptions options{
+            .kind = parse_cover_kind(kind), .order = order, .frequencies = w};
+        return without_gil([&] { return ucover(nominal, members, options); });
+      },
+      "nominal"_a, "members"_a, "kind"_a = "additive", "order"_a = 2, "w"_a = Vector(),
+      "The cover of the members about the nominal (MATLAB ucover): kind 'additive' G = G0 + W "
+      "Delta, 'input' G = G0 (I + W Delta), 'output' G = (I + W Delta) G0; W of `order` fitted "
+      "to the envelope (SLICOT SB10YD) and scaled to cover it at every frequency of w (empty: "
+      "the plants' default grid with each resonance's half-power band). Raises InvalidArgument "
+      "naming a member of other sizes, a bad order or a nominal not invertible at a frequency.");
+  nb::class_<CoverPlant>(m, "CoverPlant", "The cover as the M-Delta plant [w; u] -> [z; y].")
+      .def_ro("P", &CoverPlant::P)
+      .def_prop_ro("blocks", [](const CoverPlant& c) { return to_string(c.blocks); });
+  m.def("cover_plant", &cover_plant, "nominal"_a, "cover"_a,
+        "The M-Delta plant of the cover: inputs [w; u], outputs [z; y], w = Delta z with Delta "
+        "one full complex block (blocks, mussv notation): Fu(P, Delta) is the covered plant. "
+        "lft(P, K) and robstab(M, blocks) take it.");
+}
+
 }  // namespace
 
 void bind_robust(nb::module_& m) {
@@ -331,6 +367,7 @@ void bind_robust(nb::module_& m) {
   bind_robstab(m);
   bind_uncertain_models(m);
   bind_wcgain(m);
+  bind_ucover(m);
 }
 
 }  // namespace quell::python

@@ -24,5 +24,6 @@ quell_module(robust
     destabilizing_values.cpp
     worst_delays.cpp
     mu_interval_bound.cpp
+    ucover.cpp
   DEPENDS quell::analysis quell::control
   PRIVATE Boost::headers)

@@ -65,3 +65,9 @@ quell_test(test_cli_schedule_codegen SOURCES test_cli_schedule_codegen.cpp
 target_compile_definitions(test_cli_schedule_codegen PRIVATE QUELL_EXE="$<TARGET_FILE:quell>"
                                                              QUELL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_cli_schedule_codegen quell)
+
+# quell ucover (issue 19): the cover of a set of plants.
+quell_test(test_cli_ucover SOURCES test_cli_ucover.cpp DEPENDS quell::io quell::analysis)
+target_compile_definitions(test_cli_ucover PRIVATE QUELL_EXE="$<TARGET_FILE:quell>"
+                                                  QUELL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(test_cli_ucover quell)
