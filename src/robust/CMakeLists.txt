@@ -25,5 +25,6 @@ quell_module(robust
     worst_delays.cpp
     mu_interval_bound.cpp
     ucover.cpp
+    robust_performance_plant.cpp
   DEPENDS quell::analysis quell::control
   PRIVATE Boost::headers)

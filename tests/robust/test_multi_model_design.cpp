@@ -12,14 +12,16 @@
 
 #include "quell/analysis/norms.hpp"
 #include "quell/analysis/poles.hpp"
+#include "quell/base/error.hpp"
 #include "quell/control/hinfsyn.hpp"
 #include "quell/lti/interconnect.hpp"
 #include "quell/robust/musyn.hpp"
 #include "quell/robust/robstab.hpp"
+#include "quell/robust/robust_performance_plant.hpp"
 #include "quell/robust/ucover.hpp"
 #include "quell/robust/uncertain_model.hpp"
-#include "quell_test/robust_performance_plant.hpp"
 #include "robust/series_spring_chain.hpp"
+#include "thrown_message.hpp"
 
 namespace quell {
 namespace {
@@ -28,7 +30,7 @@ using Index = Eigen::Index;
 
 const std::vector<double> kMasses = {0.5, 0.75, 1.25, 1.5};  // m₂ of the members, kg
 constexpr double kNominalMass = 1.0;
-// The performance weights (robust_performance_plant.hpp): x₂ of 1/kWe = 10 cm per unit force at
+// The performance weights (quell::robust_performance_plant): x₂ of 1/kWe = 10 cm per unit force at
 // m₀ (the open loop's peak is 0.52–0.65 m/N), 1/kWu = 10 units of force, 1 mm of noise.
 constexpr double kWe = 10.0, kWu = 0.1, kWn = 1e-3;
 
@@ -59,12 +61,11 @@ StateSpace with_input_disturbance(const StateSpace& P, Index R) {
   return series(series(StateSpace::gain(in), P), StateSpace::gain(out));
 }
 
+StateSpace gain(double g) { return StateSpace::gain(Matrix::Constant(1, 1, g)); }
+
 StateSpace performance_plant(const StateSpace& P, Index R) {
-  return testing::robust_performance_plant(
-      with_input_disturbance(P, R), R, 1, 1,
-      {.We = testing::diagonal_gain(Vector::Constant(1, kWe)),
-       .Wu = testing::diagonal_gain(Vector::Constant(1, kWu)),
-       .Wn = testing::diagonal_gain(Vector::Constant(1, kWn))});
+  return robust_performance_plant(with_input_disturbance(P, R), R, 1, 1,
+                                  {.We = gain(kWe), .Wu = gain(kWu), .Wn = gain(kWn)});
 }
 
 // The member's loop under K (u = K y, hinfsyn's sign): d → e, and its stability by its poles.
@@ -120,6 +121,15 @@ TEST(MultiModelDesign, MusynOnTheCoverHoldsOnEveryMemberWhereHinfsynFails) {
   std::cout << "nominal m2: open loop |d->e| " << norm_hinf(G0).value << ", mu design "
             << robust0.hinf << ", nominal design " << plain0.hinf << "\n";
   EXPECT_TRUE(robust0.stable && plain0.stable);
+}
+
+TEST(MultiModelDesign, PerformancePlantOfOtherSizesIsNamed) {
+  const CoverPlant m = cover_plant(chain(kNominalMass), ucover(chain(kNominalMass), members()));
+  EXPECT_EQ(testing::thrown_message<InvalidArgument>([&] {
+              robust_performance_plant(m.P, 1, 1, 1, {.We = gain(1), .Wu = gain(1), .Wn = gain(1)});
+            }),
+            "robust_performance_plant: P has 2 inputs and 2 outputs (expected R + nd + nu = 1 + 1 "
+            "+ 1 and R + ne + ny = 1 + 1 + 1, We of ne outputs)");
 }
 
 }  // namespace

@@ -145,6 +145,9 @@ TEST(Ucover, NeglectedModesOfABalancedTruncationBelowTheHankelBound) {
     ratio = std::min(ratio, std::abs(r.response[std::size_t(k)](0, 0)) / dense_error(0, k));
   std::cout << "neglected modes: dense-grid min ratio " << ratio << "\n";
   EXPECT_GE(ratio, 1.0 - kBetweenPoints);
+  // The constant cover (order 0) is the envelope's peak: |W| itself below the Hankel bound.
+  const UncertaintyCover constant = ucover(reduced.sys, {full}, {.order = 0});
+  EXPECT_LE(constant.weight.maxCoeff(), reduced.error_bound);
 }
 
 // A 2×2 nominal and a member for the M–Δ plant.
