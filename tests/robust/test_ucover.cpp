@@ -130,12 +130,18 @@ TEST(Ucover, NeglectedModesOfABalancedTruncationBelowTheHankelBound) {
   const Index points = c.frequency.size();
   // The envelope is σ̄(full − reduced): at its peak (a neglected resonance, in the grid by its
   // half-power band) below 2 Σ of the discarded Hankel singular values.
-  std::cout << "neglected modes: grid " << points << " points, envelope peak "
-            << c.envelope.maxCoeff() << " at " << c.worst_frequency << " rad/s, |W| peak "
-            << c.weight.maxCoeff() << ", Hankel bound " << reduced.error_bound << "\n";
+  Index peak = 0;
+  c.envelope.maxCoeff(&peak);
+  std::cout << "neglected modes: grid " << points << " points, envelope peak " << c.envelope(peak)
+            << " at " << c.frequency(peak) << " rad/s, |W| peak " << c.weight.maxCoeff()
+            << " touching at " << c.worst_frequency << " rad/s, Hankel bound "
+            << reduced.error_bound << "\n";
   EXPECT_LE(c.envelope.maxCoeff(), reduced.error_bound);
-  // The peak is at a discarded mode's resonance (77 or 160 rad/s, the two of least Hankel value),
-  // sampled within ζ² of its maximum: the dense grid finds no larger error.
+  // The peak is at a discarded mode's resonance, 77 rad/s, where that mode alone is b²/(2ζω²) =
+  // 0.607 (160 rad/s: 0.098; the other modes add < 1e-3 there), sampled within ζ² of its
+  // maximum: the dense grid finds no larger error.
+  EXPECT_NEAR(c.envelope(peak) / (0.36 / (2.0 * 5e-5 * 77.0 * 77.0)), 1.0, 1e-2);
+  EXPECT_NEAR(c.frequency(peak), 77.0, 2.0 * 5e-5 * 77.0);
   const Matrix dense_error = cover_errors(reduced.sys, {full}, c.kind, denser(c.frequency));
   EXPECT_LE(dense_error.maxCoeff(), c.envelope.maxCoeff() * (1.0 + kBetweenPoints));
   const Vector dense = denser(c.frequency);
