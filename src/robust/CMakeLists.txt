@@ -24,5 +24,7 @@ quell_module(robust
     destabilizing_values.cpp
     worst_delays.cpp
     mu_interval_bound.cpp
+    ucover.cpp
+    robust_performance_plant.cpp
   DEPENDS quell::analysis quell::control
   PRIVATE Boost::headers)
