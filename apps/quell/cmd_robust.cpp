@@ -6,12 +6,17 @@
 // second-order plant under K; `quell wcgain PLANT --controller K --param ...` the worst-case
 // gain of the loop's channel d → e over the parameters; `--delay TAU` adds a loop delay at K's
 // commands to either (quell::add_loop_delay); `--samples N` adds robstab's Monte-Carlo check
-// (quell::monte_carlo).
+// (quell::monte_carlo). Several plants make an uncertain model array (quell::UncertainModelArray:
+// each file with the same --param, or plain plants without): one result per member and the
+// worst.
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <memory>
 #include <optional>
+#include <string>
+#include <thread>
+#include <utility>
 #include <vector>
 
 #include "commands.hpp"
@@ -21,10 +26,14 @@
 #include "quell/io/matrix_file.hpp"
 #include "quell/io/model_file.hpp"
 #include "quell/robust/monte_carlo.hpp"
+#include "quell/robust/monte_carlo_array.hpp"
 #include "quell/robust/mussv.hpp"
 #include "quell/robust/mussv_frequency.hpp"
 #include "quell/robust/robstab.hpp"
+#include "quell/robust/robstab_array.hpp"
+#include "quell/robust/uncertain_model_array.hpp"
 #include "quell/robust/wcgain.hpp"
+#include "quell/robust/wcgain_array.hpp"
 #include "uncertain_plant_input.hpp"
 
 namespace quell::cli {
@@ -32,6 +41,9 @@ namespace {
 
 struct MussvCliOptions {
   std::string input;
+  // robstab and wcgain: the positional inputs; several plants make a model array.
+  std::vector<std::string> inputs;
+  std::vector<std::string> values;  // --values NAME=v1,v2,...: the members' labels
   std::string blocks;
   int restarts = MussvOptions{}.restarts;
   std::uint64_t seed = MussvOptions{}.seed;
@@ -212,20 +224,28 @@ MonteCarloResult run_monte_carlo(const UncertainModel& plant, const StateSpace& 
       plant, K, {.samples = options.samples, .seed = options.seed, .scale = options.sample_scale});
 }
 
+MonteCarloOptions monte_carlo_settings(const MussvCliOptions& options) {
+  return {.samples = options.samples, .seed = options.seed, .scale = options.sample_scale};
+}
+
+// The robstab of an uncertain plant as `quell robstab --controller --json` prints it.
+nlohmann::json json_physical(const UncertainModel& plant, const PhysicalRobustStability& r) {
+  nlohmann::json out = json_margin(r.margin, plant.blocks());
+  out["destabilizing"] = json_parameters(plant, r.destabilizing);
+  out["critical_pole"] = json_complex(ComplexVector::Constant(1, r.critical_pole));
+  out["axis_distance"] = json_number(r.axis_distance);
+  if (!plant.delays.empty()) out["delay_delta"] = json_complex(r.delay_Delta);
+  return out;
+}
+
 void run_physical_robstab(const MussvCliOptions& options) {
-  require(options.blocks.empty(),
-          "robstab: --blocks is for a loop M; with --controller the structure comes from --param");
   const StateSpace K = read_model(options.controller);
   const UncertainModel plant = uncertain_plant(options, K);
   const PhysicalRobustStability r = robstab(plant, K, robstab_settings(options));
   const MonteCarloResult samples =
       options.samples > 0 ? run_monte_carlo(plant, K, options) : MonteCarloResult{};
   if (options.json) {
-    nlohmann::json out = json_margin(r.margin, plant.blocks());
-    out["destabilizing"] = json_parameters(plant, r.destabilizing);
-    out["critical_pole"] = json_complex(ComplexVector::Constant(1, r.critical_pole));
-    out["axis_distance"] = json_number(r.axis_distance);
-    if (!plant.delays.empty()) out["delay_delta"] = json_complex(r.delay_Delta);
+    nlohmann::json out = json_physical(plant, r);
     if (options.samples > 0) out["monte_carlo"] = json_monte_carlo(plant, samples, options);
     return print_json(out);
   }
@@ -236,8 +256,158 @@ void run_physical_robstab(const MussvCliOptions& options) {
                samples.stable_count, options.samples, options.sample_scale);
 }
 
+// --values NAME=v1,v2,...: the variable's name and one value per plant.
+std::pair<std::string, std::vector<double>> parse_member_values(const std::string& text,
+                                                                std::size_t plants) {
+  const std::size_t eq = text.find('=');
+  require(eq != std::string::npos && eq > 0,
+          "--values '{}': expected NAME=v1,v2,... (one value per plant)", text);
+  std::pair<std::string, std::vector<double>> out{text.substr(0, eq), {}};
+  std::size_t from = eq + 1;
+  while (from <= text.size()) {
+    const std::size_t to = std::min(text.find(',', from), text.size());
+    const std::string item = text.substr(from, to - from);
+    std::size_t used = 0;
+    double v = 0.0;
+    try {
+      v = std::stod(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    require(used > 0 && used == item.size(), "--values '{}': '{}' is not a number", text, item);
+    out.second.push_back(v);
+    from = to + 1;
+  }
+  require(out.second.size() == plants,
+          "--values '{}': {} values for {} plants (expected one "
+          "per plant)",
+          text, out.second.size(), plants);
+  return out;
+}
+
+// The array of the input files, each with --param and --delay (no --param nor --delay: plain
+// plants), members in the order of the files, labelled by --values.
+UncertainModelArray plant_array_of(const MussvCliOptions& options, const StateSpace& K) {
+  UncertainModelArray array;
+  for (const std::string& path : options.inputs) {
+    const bool plain = options.params.empty() && !options.delay;
+    UncertainModel plant = plain ? uncertain_second_order(read_second_order_system(path), {})
+                                 : read_uncertain_plant(path, options.params, bool(options.delay));
+    if (options.delay) plant = with_control_delay(plant, *options.delay, K.ny());
+    array.members.push_back(std::move(plant));
+    array.values.emplace_back();
+  }
+  for (const std::string& text : options.values) {
+    auto [name, values] = parse_member_values(text, options.inputs.size());
+    array.variables.push_back(std::move(name));
+    for (std::size_t i = 0; i < values.size(); ++i) array.values[i].push_back(values[i]);
+  }
+  check(array);
+  return array;
+}
+
+// The members on the machine's cores (at most one each).
+int member_threads(const UncertainModelArray& array) {
+  return int(std::min<std::size_t>(array.members.size(),
+                                   std::max(1u, std::thread::hardware_concurrency())));
+}
+
+// {"NAME": value} of the member's variables (--values).
+nlohmann::json json_member_values(const UncertainModelArray& array, std::size_t i) {
+  nlohmann::json out = nlohmann::json::object();
+  for (std::size_t k = 0; k < array.variables.size(); ++k)
+    out[array.variables[k]] = json_number(array.values[i][k]);
+  return out;
+}
+
+// "member i (NAME = v, ...)" for the text output.
+std::string member_label(const UncertainModelArray& array, std::size_t i) {
+  std::string label = fmt::format("member {}", i);
+  for (std::size_t k = 0; k < array.variables.size(); ++k)
+    label +=
+        fmt::format("{}{} = {:.10g}", k == 0 ? " (" : ", ", array.variables[k], array.values[i][k]);
+  return array.variables.empty() ? label : label + ")";
+}
+
+// The pooled Monte-Carlo check of an array as `quell robstab --samples --json` prints it.
+nlohmann::json json_pooled_monte_carlo(const ArrayMonteCarloResult& r,
+                                       const MussvCliOptions& options) {
+  return {{"samples", r.samples},
+          {"samples_per_member", options.samples},
+          {"seed", options.seed},
+          {"scale", json_number(options.sample_scale)},
+          {"stable", r.stable_count},
+          {"stable_fraction", json_number(r.stable_fraction())},
+          {"worst", r.worst},
+          {"hinf", json_distribution(r.hinf_distribution)},
+          {"h2", json_distribution(r.h2_distribution)}};
+}
+
+void run_robstab_array(const MussvCliOptions& options) {
+  const StateSpace K = read_model(options.controller);
+  const UncertainModelArray array = plant_array_of(options, K);
+  const int threads = member_threads(array);
+  const ArrayRobustStability r = robstab(array, K, robstab_settings(options), threads);
+  const std::optional<ArrayMonteCarloResult> samples =
+      options.samples > 0
+          ? std::optional(monte_carlo(array, K, monte_carlo_settings(options), threads))
+          : std::nullopt;
+  if (options.json) {
+    nlohmann::json members = nlohmann::json::array();
+    for (std::size_t i = 0; i < r.members.size(); ++i) {
+      const MemberRobustStability& m = r.members[i];
+      nlohmann::json member =
+          m.robust ? json_physical(array.members[i], *m.robust) : nlohmann::json::object();
+      member["nominal_stable"] = m.robust.has_value();
+      member["rightmost_pole"] = json_complex(ComplexVector::Constant(1, m.rightmost_pole)).at(0);
+      if (!array.variables.empty()) member["values"] = json_member_values(array, i);
+      if (samples)
+        member["monte_carlo"] = json_monte_carlo(array.members[i], samples->members[i], options);
+      members.push_back(std::move(member));
+    }
+    nlohmann::json out = {{"members", std::move(members)},
+                          {"worst", r.worst},
+                          {"lower", json_number(r.lower)},
+                          {"upper", json_number(r.upper)}};
+    if (samples) out["monte_carlo"] = json_pooled_monte_carlo(*samples, options);
+    return print_json(out);
+  }
+  for (std::size_t i = 0; i < r.members.size(); ++i) {
+    const MemberRobustStability& m = r.members[i];
+    fmt::print("{}: ", member_label(array, i));
+    if (!m.robust) {
+      fmt::print("nominal loop unstable, rightmost pole {:.10g}{:+.10g}j\n",
+                 m.rightmost_pole.real(), m.rightmost_pole.imag());
+      continue;
+    }
+    print_margin(m.robust->margin);
+    print_values(array.members[i], m.robust->destabilizing);
+  }
+  fmt::print("worst: {}, margin {:.10g} <= k <= {:.10g}\n", member_label(array, r.worst), r.lower,
+             r.upper);
+  if (samples)
+    fmt::print("monte carlo: {} of {} samples stable over {} members (ranges scaled by {:.6g})\n",
+               samples->stable_count, samples->samples, array.members.size(), options.sample_scale);
+}
+
+// --values labels the members of several plants only.
+void check_values_option(const MussvCliOptions& options, const char* command) {
+  require(options.values.empty() || options.inputs.size() > 1,
+          "{}: --values labels the members of several plants (got one plant)", command);
+}
+
 void run_robstab(const MussvCliOptions& options) {
-  if (!options.controller.empty()) return run_physical_robstab(options);
+  check_values_option(options, "robstab");
+  const bool several = options.inputs.size() > 1;
+  if (!options.controller.empty()) {
+    require(
+        options.blocks.empty(),
+        "robstab: --blocks is for a loop M; with --controller the structure comes from --param");
+    return several ? run_robstab_array(options) : run_physical_robstab(options);
+  }
+  require(!several,
+          "robstab: several models need --controller K (one controller checked against a set of "
+          "plants), not --blocks");
   require(options.samples == 0,
           "robstab: --samples needs an uncertain plant (--controller K --param ...), not a loop M");
   require(!options.blocks.empty(),
@@ -251,25 +421,67 @@ void run_robstab(const MussvCliOptions& options) {
   print_margin(r);
 }
 
+WcgainOptions wcgain_settings(const MussvCliOptions& options) {
+  return {.mussv = {.restarts = options.restarts, .seed = options.seed},
+          .frequencies = model_frequencies(options)};
+}
+
+// The worst-case gain as `quell wcgain --json` prints it.
+nlohmann::json json_gain(const UncertainModel& plant, const WorstCaseGain& r) {
+  return {{"lower", json_number(r.lower)},
+          {"upper", json_number(r.upper)},
+          {"gap", json_number(r.gap())},
+          {"lower_frequency", json_number(r.lower_frequency)},
+          {"upper_frequency", json_number(r.upper_frequency)},
+          {"nominal", json_number(r.nominal)},
+          {"nominal_frequency", json_number(r.nominal_frequency)},
+          {"worst", json_parameters(plant, r.worst)},
+          {"w", json_vector(r.frequency)},
+          {"nominal_sigma", json_vector(r.nominal_sigma)},
+          {"worst_sigma", json_vector(r.worst_sigma)},
+          {"upper_sigma", json_vector(r.upper_sigma)}};
+}
+
+void run_wcgain_array(const MussvCliOptions& options) {
+  const StateSpace K = read_model(options.controller);
+  const UncertainModelArray array = plant_array_of(options, K);
+  const ArrayWorstCaseGain r = wcgain(array, K, wcgain_settings(options), member_threads(array));
+  if (options.json) {
+    nlohmann::json members = nlohmann::json::array();
+    for (std::size_t i = 0; i < r.members.size(); ++i) {
+      const MemberWorstCaseGain& m = r.members[i];
+      nlohmann::json member =
+          m.gain ? json_gain(array.members[i], *m.gain) : nlohmann::json{{"error", m.error}};
+      member["centre_stable"] = !m.centre_unstable;
+      if (!array.variables.empty()) member["values"] = json_member_values(array, i);
+      members.push_back(std::move(member));
+    }
+    return print_json({{"members", std::move(members)},
+                       {"worst", r.worst},
+                       {"lower", json_number(r.lower)},
+                       {"upper", json_number(r.upper)}});
+  }
+  for (std::size_t i = 0; i < r.members.size(); ++i) {
+    const MemberWorstCaseGain& m = r.members[i];
+    if (!m.gain) {
+      fmt::print("{}: not computed: {}\n", member_label(array, i), m.error);
+      continue;
+    }
+    fmt::print("{}: worst-case gain {:.10g} <= g <= {:.10g} (nominal {:.10g})\n",
+               member_label(array, i), m.gain->lower, m.gain->upper, m.gain->nominal);
+    print_values(array.members[i], m.gain->worst);
+  }
+  fmt::print("worst: {}, gain {:.10g} <= g <= {:.10g}\n", member_label(array, r.worst), r.lower,
+             r.upper);
+}
+
 void run_wcgain(const MussvCliOptions& options) {
+  check_values_option(options, "wcgain");
+  if (options.inputs.size() > 1) return run_wcgain_array(options);
   const StateSpace K = read_model(options.controller);
   const UncertainModel plant = uncertain_plant(options, K);
-  const WorstCaseGain r = wcgain(plant, K,
-                                 {.mussv = {.restarts = options.restarts, .seed = options.seed},
-                                  .frequencies = model_frequencies(options)});
-  if (options.json)
-    return print_json({{"lower", json_number(r.lower)},
-                       {"upper", json_number(r.upper)},
-                       {"gap", json_number(r.gap())},
-                       {"lower_frequency", json_number(r.lower_frequency)},
-                       {"upper_frequency", json_number(r.upper_frequency)},
-                       {"nominal", json_number(r.nominal)},
-                       {"nominal_frequency", json_number(r.nominal_frequency)},
-                       {"worst", json_parameters(plant, r.worst)},
-                       {"w", json_vector(r.frequency)},
-                       {"nominal_sigma", json_vector(r.nominal_sigma)},
-                       {"worst_sigma", json_vector(r.worst_sigma)},
-                       {"upper_sigma", json_vector(r.upper_sigma)}});
+  const WorstCaseGain r = wcgain(plant, K, wcgain_settings(options));
+  if (options.json) return print_json(json_gain(plant, r));
   fmt::print("worst-case gain: {:.10g} <= g <= {:.10g} (nominal {:.10g})\n", r.lower, r.upper,
              r.nominal);
   fmt::print("worst plant peaks at {:.10g} rad/s with\n", r.lower_frequency);
@@ -289,6 +501,9 @@ void add_plant_options(CLI::App& command, MussvCliOptions& options, bool require
                      "a loop delay of at most TAU s at the controller's commands (the plant's "
                      "last inputs), named 'delay': multiplicative input uncertainty, one 1,1 "
                      "complex block per command");
+  command.add_option("--values", options.values,
+                     "with several plants: NAME=v1,v2,... one value per plant, the members' "
+                     "labels (repeatable)");
   if (required) controller->required();
 }
 
@@ -324,15 +539,22 @@ struct RobustCommand {
   const char* input_description;
   const char* json;
   Run run;
+  bool several = false;  // one input or more (robstab, wcgain: a model array)
 };
 
 // The subcommand with its positional input, --json and its callback; the caller adds the rest.
 CLI::App* add_robust_command(CLI::App& app, const std::shared_ptr<MussvCliOptions>& options,
                              const RobustCommand& c) {
   CLI::App* command = app.add_subcommand(c.name, c.description);
-  command->add_option(c.input, options->input, c.input_description)->required();
+  if (c.several)
+    command->add_option(c.input, options->inputs, c.input_description)->required();
+  else
+    command->add_option(c.input, options->input, c.input_description)->required();
   command->add_flag("--json", options->json, c.json);
-  command->callback([options, run = c.run] { run(*options); });
+  command->callback([options, run = c.run] {
+    if (!options->inputs.empty()) options->input = options->inputs.front();
+    run(*options);
+  });
   return command;
 }
 
@@ -367,15 +589,20 @@ void add_robust_commands(CLI::App& app) {
                       "of an uncertain plant under a controller",
        .input = "SYS",
        .input_description = "the loop M (a model file) with --blocks, or a second-order plant (M, "
-                            "C, K, F, Cd, Cv, Ca) with --controller and --param",
+                            "C, K, F, Cd, Cv, Ca) with --controller and --param; several plants: "
+                            "a model array (members numbered from 0 in this order)",
        .json = "print {\"lower\": k1, \"upper\": k2, \"critical_frequency\": w, "
                "\"peak_mu_upper\", \"peak_mu_upper_frequency\", \"blocks\", \"delta\", "
                "\"certified_lower\" (null without --certify), ...}; with "
                "--controller also \"destabilizing\" (with --delay the equivalent delay), "
                "\"critical_pole\", \"axis_distance\", with --delay \"delay_delta\"; "
                "with --samples \"monte_carlo\": {\"samples\", \"seed\", \"scale\", "
-               "\"stable\", \"stable_fraction\", \"first_unstable\", \"hinf\", \"h2\"}",
-       .run = run_robstab});
+               "\"stable\", \"stable_fraction\", \"first_unstable\", \"hinf\", \"h2\"}; several "
+               "plants: {\"members\": [that object, or {\"nominal_stable\": false, "
+               "\"rightmost_pole\"}], \"worst\", \"lower\", \"upper\", \"monte_carlo\": "
+               "pooled}",
+       .run = run_robstab,
+       .several = true});
   add_blocks_option(*robstab, *robstab_options);
   add_plant_options(*robstab, *robstab_options, false);
   add_common_options(*robstab, *robstab_options);
@@ -403,12 +630,14 @@ void add_robust_commands(CLI::App& app) {
                       "(and --delay's loop delay)",
        .input = "PLANT",
        .input_description = "a second-order plant (M, C, K, F, Cd, Cv, Ca in a .json or .mat "
-                            "file); inputs [d; u], outputs [e; y]",
+                            "file); inputs [d; u], outputs [e; y]; several plants: a model array",
        .json = "print {\"lower\", \"upper\", \"gap\", \"lower_frequency\", \"upper_frequency\", "
                "\"nominal\", \"nominal_frequency\", \"worst\": {NAME: value} (with --delay also "
                "\"delay\": s), \"w\", "
-               "\"nominal_sigma\", \"worst_sigma\", \"upper_sigma\"}",
-       .run = run_wcgain});
+               "\"nominal_sigma\", \"worst_sigma\", \"upper_sigma\"}; several plants: "
+               "{\"members\": [that object, or {\"error\"}], \"worst\", \"lower\", \"upper\"}",
+       .run = run_wcgain,
+       .several = true});
   add_plant_options(*wcgain, *wcgain_options, true);
   add_common_options(*wcgain, *wcgain_options);
 }

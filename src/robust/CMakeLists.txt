@@ -24,5 +24,9 @@ quell_module(robust
     destabilizing_values.cpp
     worst_delays.cpp
     mu_interval_bound.cpp
+    uncertain_model_array.cpp
+    robstab_array.cpp
+    wcgain_array.cpp
+    monte_carlo_array.cpp
   DEPENDS quell::analysis quell::control
   PRIVATE Boost::headers)

@@ -12,6 +12,7 @@
 #include "quell/analysis/norms.hpp"
 #include "quell/analysis/poles.hpp"
 #include "quell/base/error.hpp"
+#include "robust/monte_carlo_samples.hpp"
 #include "robust/negative_feedback_loop.hpp"
 
 namespace quell {
@@ -39,11 +40,28 @@ double MonteCarloResult::stable_fraction() const {
   return stable.empty() ? 0.0 : double(stable_count) / double(stable.size());
 }
 
-MonteCarloResult monte_carlo(const UncertainModel& plant, const StateSpace& K,
-                             const MonteCarloOptions& options) {
+namespace robust_detail {
+
+std::vector<std::vector<double>> monte_carlo_samples(const UncertainModel& plant,
+                                                     const MonteCarloOptions& options) {
   require(options.samples >= 1, "monte_carlo: samples is {} (expected ≥ 1)", options.samples);
   require(std::isfinite(options.scale) && options.scale > 0.0,
           "monte_carlo: scale is {} (expected > 0)", options.scale);
+  std::vector<std::vector<double>> samples = usample(plant, options.samples, options.seed);
+  for (std::vector<double>& values : samples)
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      if (i >= plant.parameters.size()) {  // a delay, in [0, scale·τ]
+        values[i] *= options.scale;
+        continue;
+      }
+      const UncertainParameter& p = plant.parameters[i];
+      values[i] = p.nominal + options.scale * (values[i] - p.nominal);
+    }
+  return samples;
+}
+
+MonteCarloResult monte_carlo_at(const UncertainModel& plant, const StateSpace& K,
+                                std::vector<std::vector<double>> samples) {
   const Eigen::Index R = plant.perturbation_size();
   const Eigen::Index ny = plant.P.ny() - R, nu = plant.P.nu() - R;
   require(K.nu() <= ny && K.ny() <= nu,
@@ -53,21 +71,13 @@ MonteCarloResult monte_carlo(const UncertainModel& plant, const StateSpace& K,
   const bool channel = K.nu() < ny && K.ny() < nu;
   MonteCarloResult r;
   const double inf = std::numeric_limits<double>::infinity();
-  if (channel) r.hinf = r.h2 = Vector::Constant(options.samples, inf);
+  if (channel) r.hinf = r.h2 = Vector::Constant(Eigen::Index(samples.size()), inf);
   std::vector<double> hinf, h2;
-  for (std::vector<double> values : usample(plant, options.samples, options.seed)) {
-    for (std::size_t i = 0; i < values.size(); ++i) {
-      if (i >= plant.parameters.size()) {  // a delay, in [0, scale·τ]
-        values[i] *= options.scale;
-        continue;
-      }
-      const UncertainParameter& p = plant.parameters[i];
-      values[i] = p.nominal + options.scale * (values[i] - p.nominal);
-    }
+  for (std::vector<double>& values : samples) {
     const Eigen::Index k = Eigen::Index(r.values.size());
     bool stable = false;
     try {
-      const StateSpace loop = robust_detail::negative_feedback_loop(evaluate(plant, values), K);
+      const StateSpace loop = negative_feedback_loop(evaluate(plant, values), K);
       stable = stability(loop) == Stability::stable;
       if (stable && channel) {
         r.hinf(k) = norm_hinf(loop).value;
@@ -84,6 +94,14 @@ MonteCarloResult monte_carlo(const UncertainModel& plant, const StateSpace& K,
   r.hinf_distribution = gain_distribution(std::move(hinf));
   r.h2_distribution = gain_distribution(std::move(h2));
   return r;
+}
+
+}  // namespace robust_detail
+
+MonteCarloResult monte_carlo(const UncertainModel& plant, const StateSpace& K,
+                             const MonteCarloOptions& options) {
+  return robust_detail::monte_carlo_at(plant, K,
+                                       robust_detail::monte_carlo_samples(plant, options));
 }
 
 }  // namespace quell

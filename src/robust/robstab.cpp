@@ -133,10 +133,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // Δₙ = diag(δᵢ I_rᵢ) of the nominal values (0 on the delays' channels: no delay).
 Matrix nominal_perturbation(const UncertainModel& plant) {
-  std::vector<double> values;
-  for (const UncertainParameter& p : plant.parameters) values.push_back(p.nominal);
-  values.resize(values.size() + std::size_t(plant.delay_channels()), 0.0);
-  return perturbation(plant, values);
+  return perturbation(plant, nominal_values(plant));
 }
 
 // M re-centred at Δ = A: the loop of Δ'' for Δ = A + Δ'' (w = A z + v, v = Δ'' z).
@@ -354,6 +351,17 @@ void certify_growth(const StateSpace& M, const UncertainModel& plant, const Matr
   growth.margin.certified = certificate;
 }
 
+// A plant without Δ (no parameter, no delay): the stability of its loop alone, margin inf.
+PhysicalRobustStability without_uncertainty(const UncertainModel& plant, const StateSpace& K) {
+  const StateSpace loop = robust_detail::negative_feedback_loop(plant.P, K);
+  require(stability(loop) == Stability::stable,
+          "robstab: the loop of the plant without uncertainty is {} (expected stable)",
+          to_string(stability(loop)));
+  PhysicalRobustStability r;
+  r.margin.lower = r.margin.upper = kInf;
+  return r;
+}
+
 }  // namespace
 
 RobustStabilityMargin robstab(const StateSpace& M, const BlockStructure& blocks,
@@ -392,6 +400,7 @@ PhysicalRobustStability robstab(const UncertainModel& plant, const StateSpace& K
           "robstab: K has {} inputs and {} outputs, the plant {} outputs and {} inputs (expected "
           "K: y -> u, at most as many and at least one of each)",
           K.nu(), K.ny(), ny, nu);
+  if (R == 0) return without_uncertainty(plant, K);
   // Δ's channels of the loop: the plant's inputs and outputs that K leaves (a channel d → e)
   // play no part in its stability.
   std::vector<Eigen::Index> delta(static_cast<std::size_t>(R));

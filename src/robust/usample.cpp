@@ -70,6 +70,13 @@ Matrix perturbation(const UncertainModel& model, const std::vector<double>& valu
   return Delta;
 }
 
+std::vector<double> nominal_values(const UncertainModel& model) {
+  std::vector<double> values;
+  for (const UncertainParameter& p : model.parameters) values.push_back(p.nominal);
+  values.resize(values.size() + std::size_t(model.delay_channels()), 0.0);
+  return values;
+}
+
 bool nominals_centred(const UncertainModel& model) {
   constexpr double kCentred = 1e-12;
   return std::all_of(

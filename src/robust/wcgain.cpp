@@ -160,10 +160,7 @@ WorstCaseGain wcgain(const UncertainModel& plant, const StateSpace& K,
   const auto closed = [&](const std::vector<double>& values) {
     return robust_detail::negative_feedback_loop(instantiate(plant, values), K);
   };
-  std::vector<double> nominal_values;
-  for (const UncertainParameter& p : plant.parameters) nominal_values.push_back(p.nominal);
-  nominal_values.resize(nominal_values.size() + std::size_t(plant.delay_channels()), 0.0);
-  const StateSpace nominal_loop = closed(nominal_values);
+  const StateSpace nominal_loop = closed(nominal_values(plant));
 
   Vector w = options.frequencies;
   if (w.size() == 0) {

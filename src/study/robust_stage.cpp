@@ -167,13 +167,6 @@ UncertainModel without_unseen_lft_modes(UncertainModel plant) {
   return plant;
 }
 
-std::vector<double> nominal_values(const UncertainModel& plant) {
-  std::vector<double> values;
-  for (const UncertainParameter& p : plant.parameters) values.push_back(p.nominal);
-  values.resize(values.size() + std::size_t(plant.delay_channels()), 0.0);  // no delay
-  return values;
-}
-
 bool nominal_stable(const UncertainModel& plant, const StateSpace& K) {
   const StateSpace G = instantiate(plant, nominal_values(plant));  // [d; u] → [e; y]
   std::vector<Index> y(std::size_t(K.nu())), u(std::size_t(K.ny()));

@@ -11,7 +11,7 @@ target_compile_definitions(test_cli PRIVATE QUELL_EXE="$<TARGET_FILE:quell>"
                                            QUELL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_cli quell)
 
-quell_test(test_cli_robust SOURCES test_cli_mussv.cpp test_cli_wcgain.cpp test_cli_musyn.cpp test_cli_run_robust.cpp test_cli_robust_delay.cpp DEPENDS quell::io quell::robust quell_test_support)
+quell_test(test_cli_robust SOURCES test_cli_mussv.cpp test_cli_wcgain.cpp test_cli_musyn.cpp test_cli_run_robust.cpp test_cli_robust_delay.cpp test_cli_robust_array.cpp DEPENDS quell::io quell::robust quell_test_support)
 target_compile_definitions(test_cli_robust PRIVATE QUELL_EXE="$<TARGET_FILE:quell>"
                                                   QUELL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_cli_robust quell)

@@ -13,6 +13,7 @@ quell_test(test_robust
     test_roll_off_plant_pbh.cpp
     test_loop_delay.cpp
     test_mu_interval_bound.cpp
+    test_uncertain_model_array.cpp
   DEPENDS quell::robust quell::signal quell_test_support)
 
 # The 5-DOF arm under uncertainty (issue 19): its own binary, the analyses of the full 58-state

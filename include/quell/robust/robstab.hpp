@@ -97,8 +97,10 @@ struct PhysicalRobustStability {
 // k·|W_τ(jω)| ≥ |W_kτ(jω)| at every ω, so the margin certifies every delay up to k·τ (together
 // with the ranges' boxes); for k < 1 it certifies less than k·τ, and no delay at all when
 // k < 1/kDelayCoverGain (|e^{−jωθ} − 1| reaches 2 at high ω, k·|W| does not): rerun with a
-// smaller τ. Throws InvalidArgument if K has no input or output, more than the plant, or the
-// loop at the nominal values is unstable.
+// smaller τ. A plant without Δ (no parameter and no delay: UncertainModel{.P = G}) has the
+// margin of its loop's stability alone: lower = upper = inf, nothing destabilizing. Throws
+// InvalidArgument if K has no input or output, more than the plant, or the loop at the nominal
+// values is unstable.
 PhysicalRobustStability robstab(const UncertainModel& plant, const StateSpace& K,
                                 const RobstabOptions& options = {});
 

@@ -97,6 +97,10 @@ StateSpace evaluate(const UncertainModel& model, const std::vector<double>& valu
 // parameter values without delay. Throws InvalidArgument for a wrong count.
 Matrix perturbation(const UncertainModel& model, const std::vector<double>& values);
 
+// The values of the nominal plant, as value_names lists them: each parameter's nominal, then no
+// delay (θ = 0) on each delay channel.
+std::vector<double> nominal_values(const UncertainModel& model);
+
 // True when every parameter's nominal is its range's centre (|δ| of the nominal ≤ 1e-12, the
 // rounding of uncertain_percent's ends): the ranges then grow about the nominals as about the
 // centres (robstab's one-sweep case).
