@@ -6,6 +6,8 @@
 // feedback) on its default grid, and robstab of it with centred and skewed ranges. musyn (D–K
 // iteration) of the 2L2JM's first four modes with an uncertain tip payload (0–0.2 kg) and mode-2
 // (hinge-2) stiffness ±50 %, tip and joint angles measured: issue 19's target is under 60 s.
+// robstab and monte_carlo of a model array of 8 such chains (the last spring 60–200, not in the
+// LFT) on 1 and 2 threads.
 #include <benchmark/benchmark.h>
 
 #include <optional>
@@ -15,10 +17,12 @@
 
 #include "quell/analysis/freqresp.hpp"
 #include "quell/robust/monte_carlo.hpp"
+#include "quell/robust/monte_carlo_array.hpp"
 #include "quell/robust/mussv.hpp"
 #include "quell/robust/mussv_frequency.hpp"
 #include "quell/robust/musyn.hpp"
 #include "quell/robust/robstab.hpp"
+#include "quell/robust/robstab_array.hpp"
 #include "quell/robust/uncertain_model.hpp"
 #include "quell/robust/wcgain.hpp"
 #include "quell_test/modal_models.hpp"
@@ -121,6 +125,40 @@ void BM_RobstabChainWithDelay(benchmark::State& state) {
   state.counters["stable"] = stable;
 }
 BENCHMARK(BM_RobstabChainWithDelay)->Arg(3)->Arg(10)->Unit(benchmark::kMillisecond);
+
+// The array of 8 n-mass chains with k0 ∈ [50, 150] uncertain and the last spring (between the
+// last two masses) 60, 80, …, 200 (the array's variable), under u = −10 y.
+quell::UncertainModelArray chain_array(Eigen::Index n) {
+  quell::UncertainModelArray array{.variables = {"k_last"}};
+  for (int i = 0; i < 8; ++i) {
+    quell::SecondOrderSystem s = chain(n);
+    const double k = 60.0 + 20.0 * i, change = k - 100.0;
+    quell::Matrix K = quell::Matrix(s.K);
+    K.bottomRightCorner(2, 2) += change * (quell::Matrix(2, 2) << 1.0, -1.0, -1.0, 1.0).finished();
+    s.K = K.sparseView();
+    array.members.push_back(quell::uncertain_second_order(
+        s, {quell::spring(quell::uncertain_range("k0", 100.0, 50.0, 150.0), 0, -1, n)}));
+    array.values.push_back({k});
+  }
+  return array;
+}
+
+// Arg 0: robstab (the array's margin as counter), 1: monte_carlo of 200 samples per member (the
+// pooled stable count); arg 1 the threads.
+void BM_ModelArray8(benchmark::State& state) {
+  const quell::UncertainModelArray array = chain_array(10);
+  const quell::StateSpace K = quell::StateSpace::gain(quell::Matrix::Constant(1, 1, 10.0));
+  const int threads = int(state.range(1));
+  double figure = 0.0;
+  for (auto _ : state) {
+    figure = state.range(0) == 0
+                 ? quell::robstab(array, K, {}, threads).lower
+                 : quell::monte_carlo(array, K, {.samples = 200}, threads).stable_count;
+    benchmark::DoNotOptimize(figure);
+  }
+  state.counters[state.range(0) == 0 ? "margin" : "stable"] = figure;
+}
+BENCHMARK(BM_ModelArray8)->ArgsProduct({{0, 1}, {1, 2}})->Unit(benchmark::kMillisecond);
 
 // robstab of the same chain (K on the last output and input) with the ranges grown about nominals
 // off their centres (the level search, robstab.cpp) against the centred ranges (one sweep):

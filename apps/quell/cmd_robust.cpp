@@ -12,6 +12,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <charconv>
 #include <memory>
 #include <optional>
 #include <string>
@@ -22,6 +23,7 @@
 #include "commands.hpp"
 #include "quell/analysis/freqresp.hpp"
 #include "quell/base/error.hpp"
+#include "quell/base/text.hpp"
 #include "quell/io/json_value.hpp"
 #include "quell/io/matrix_file.hpp"
 #include "quell/io/model_file.hpp"
@@ -263,25 +265,16 @@ std::pair<std::string, std::vector<double>> parse_member_values(const std::strin
   require(eq != std::string::npos && eq > 0,
           "--values '{}': expected NAME=v1,v2,... (one value per plant)", text);
   std::pair<std::string, std::vector<double>> out{text.substr(0, eq), {}};
-  std::size_t from = eq + 1;
-  while (from <= text.size()) {
-    const std::size_t to = std::min(text.find(',', from), text.size());
-    const std::string item = text.substr(from, to - from);
-    std::size_t used = 0;
+  for (const std::string_view item : text::split(std::string_view(text).substr(eq + 1), ',')) {
     double v = 0.0;
-    try {
-      v = std::stod(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    require(used > 0 && used == item.size(), "--values '{}': '{}' is not a number", text, item);
+    const auto [end, error] = std::from_chars(item.data(), item.data() + item.size(), v);
+    require(!item.empty() && error == std::errc{} && end == item.data() + item.size(),
+            "--values '{}': '{}' is not a number", text, item);
     out.second.push_back(v);
-    from = to + 1;
   }
   require(out.second.size() == plants,
-          "--values '{}': {} values for {} plants (expected one "
-          "per plant)",
-          text, out.second.size(), plants);
+          "--values '{}': {} values for {} plants (expected one per plant)", text,
+          out.second.size(), plants);
   return out;
 }
 

@@ -143,6 +143,17 @@ from ._quell import (
     wcgain,
 )
 from ._quell import LoopDelay, add_loop_delay
+# Uncertain model arrays (issue 19): robstab_plant, wcgain and monte_carlo take them too.
+from ._quell import (
+    ArrayMonteCarloResult,
+    ArrayRobustStability,
+    ArrayWorstCaseGain,
+    MemberRobustStability,
+    MemberWorstCaseGain,
+    UncertainModelArray,
+    model_array,
+    plant_array,
+)
 from . import fem, modal, study
 from . import codegen, hardware
 from . import schedule
@@ -178,6 +189,10 @@ __all__ += [
     "ureal_percent", "usample", "vector_fitting", "wcgain",
 ]
 __all__ += ["LoopDelay", "add_loop_delay"]
+__all__ += [
+    "ArrayMonteCarloResult", "ArrayRobustStability", "ArrayWorstCaseGain", "MemberRobustStability",
+    "MemberWorstCaseGain", "UncertainModelArray", "model_array", "plant_array",
+]
 
 
 def vector_fitting(w, H, order: int, Ts: float = 0.0, feedthrough: bool = True,
