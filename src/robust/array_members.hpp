@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cstddef>
+#include <exception>
 #include <limits>
 #include <string_view>
 #include <vector>
@@ -27,10 +28,21 @@ std::vector<Result> analyse_members(std::string_view what, std::size_t members, 
                                     const Analyse& analyse) {
   require(threads >= 1, "{}: threads is {} (expected ≥ 1)", what, threads);
   std::vector<Result> results(members);
+  std::vector<std::exception_ptr> errors(members);
   std::atomic<std::size_t> next{0};
+  // Each member's exception kept: the one rethrown is the lowest member's, whatever the threads.
+  const auto run = [&](std::size_t i) {
+    try {
+      results[i] = analyse(i);
+    } catch (...) {
+      errors[i] = std::current_exception();
+    }
+  };
   run_tasks(int(std::min(std::size_t(threads), members)), [&](int) {
-    for (std::size_t i = next++; i < members; i = next++) results[i] = analyse(i);
+    for (std::size_t i = next++; i < members; i = next++) run(i);
   });
+  for (const std::exception_ptr& e : errors)
+    if (e) std::rethrow_exception(e);
   return results;
 }
 
