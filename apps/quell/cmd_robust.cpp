@@ -373,6 +373,11 @@ void run_robstab_array(const MussvCliOptions& options) {
                  m.rightmost_pole.real(), m.rightmost_pole.imag());
       continue;
     }
+    if (array.members[i].perturbation_size() == 0) {
+      fmt::print("loop stable (a plant without uncertainty), rightmost pole {:.10g}{:+.10g}j\n",
+                 m.rightmost_pole.real(), m.rightmost_pole.imag());
+      continue;
+    }
     print_margin(m.robust->margin);
     print_values(array.members[i], m.robust->destabilizing);
   }

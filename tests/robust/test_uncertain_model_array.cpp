@@ -173,6 +173,34 @@ TEST(UncertainModelArray, PlainPlantsAreCheckedByTheirPoles) {
             "robstab: the loop of the plant without uncertainty is unstable (expected stable)");
 }
 
+// The gain of plain plants: the chain with its channel d → e (both at m₂) under u = g x₂ has
+// T(jω) = e₂ᵀ(K − g e₂e₂ᵀ + jωC − ω²M)⁻¹e₂, whose peak on a 0.001 rad/s grid over [0, 50]
+// (the modes lie within 5–25 rad/s, half-power widths ≥ 0.1 rad/s) is the member's gain to 1e-4.
+TEST(UncertainModelArray, WcgainOfPlainPlantsIsTheirClosedLoopPeak) {
+  const std::vector<double> k0{100.0, 60.0, 20.0};
+  std::vector<StateSpace> plants;
+  for (const double k : k0)
+    plants.push_back(uncertain_second_order(testing::series_spring_chain_with_channel(k), {}).P);
+  const ArrayWorstCaseGain r = wcgain(plant_array(plants), kPositiveFeedback);
+  for (std::size_t i = 0; i < 2; ++i) {
+    const SecondOrderSystem s = testing::series_spring_chain(k0[i]);
+    Matrix Kcl = Matrix(s.K);
+    Kcl(2, 2) -= kGain;
+    double peak = 0.0;
+    for (int n = 0; n <= 50000; ++n) {
+      const double w = 1e-3 * n;
+      const ComplexMatrix D = Kcl.cast<Complex>() + Complex(0.0, w) * Matrix(s.C).cast<Complex>() -
+                              w * w * Matrix(s.M).cast<Complex>();
+      peak = std::max(peak, std::abs(D.partialPivLu().solve(ComplexVector::Unit(3, 2))(2)));
+    }
+    ASSERT_TRUE(r.members[i].gain) << r.members[i].error;
+    EXPECT_NEAR(r.members[i].gain->lower / peak, 1.0, 1e-4) << k0[i];
+    EXPECT_GE(r.members[i].gain->upper, r.members[i].gain->lower);
+  }
+  EXPECT_TRUE(r.members[2].centre_unstable);  // k₀ = 20 < k₀* = 26.087
+  EXPECT_EQ(r.worst, 2u);
+}
+
 TEST(UncertainModelArray, WcgainPerMemberIsTheSingleCallAndTheWorstTheLargest) {
   // ω = 0 and 20 points over the chain's modes, one peak refined: a member's wcgain ~0.1 s.
   Vector w(21);
