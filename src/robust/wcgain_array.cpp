@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <utility>
 
 #include "quell/analysis/poles.hpp"
 #include "quell/base/error.hpp"
