@@ -26,5 +26,9 @@ quell_module(robust
     mu_interval_bound.cpp
     ucover.cpp
     robust_performance_plant.cpp
+    uncertain_model_array.cpp
+    robstab_array.cpp
+    wcgain_array.cpp
+    monte_carlo_array.cpp
   DEPENDS quell::analysis quell::control
   PRIVATE Boost::headers)

@@ -167,13 +167,6 @@ UncertainModel without_unseen_lft_modes(UncertainModel plant) {
   return plant;
 }
 
-std::vector<double> nominal_values(const UncertainModel& plant) {
-  std::vector<double> values;
-  for (const UncertainParameter& p : plant.parameters) values.push_back(p.nominal);
-  values.resize(values.size() + std::size_t(plant.delay_channels()), 0.0);  // no delay
-  return values;
-}
-
 // The loop at the nominal values (u = K y), with its delays at 0.
 StateSpace nominal_loop(const UncertainModel& plant, const StateSpace& K) {
   const StateSpace G = instantiate(plant, nominal_values(plant));  // [d; u] → [e; y]

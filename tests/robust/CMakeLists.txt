@@ -15,6 +15,7 @@ quell_test(test_robust
     test_mu_interval_bound.cpp
     test_ucover.cpp
     test_multi_model_design.cpp
+    test_uncertain_model_array.cpp
   DEPENDS quell::robust quell::signal quell_test_support)
 
 # The 5-DOF arm under uncertainty (issue 19): its own binary, the analyses of the full 58-state
