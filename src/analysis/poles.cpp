@@ -4,6 +4,7 @@
 #include "quell/analysis/poles.hpp"
 
 #include <cmath>
+#include <limits>
 
 #include "least_stable_pole.hpp"
 #include "quell/base/error.hpp"
@@ -24,6 +25,14 @@ double boundary_margin(Complex pole, bool discrete) {
 ComplexVector poles(const StateSpace& sys) {
   if (sys.nx() == 0) return ComplexVector(0);
   return eigenvalues(sys.A(), "poles", "A");
+}
+
+Complex rightmost_pole(const StateSpace& sys) {
+  const ComplexVector p = poles(sys);
+  if (p.size() == 0) return {-std::numeric_limits<double>::infinity(), 0.0};
+  Eigen::Index k = 0;
+  p.real().maxCoeff(&k);
+  return p(k);
 }
 
 Stability stability(const StateSpace& sys, double tol) {

@@ -60,13 +60,4 @@ inline void check_array_controller(std::string_view what, const UncertainModelAr
           what, K.nu(), K.ny(), ny, nu);
 }
 
-// The rightmost pole of a loop (−inf for one without states).
-inline Complex rightmost_pole(const StateSpace& loop) {
-  const ComplexVector p = poles(loop);
-  if (p.size() == 0) return {-std::numeric_limits<double>::infinity(), 0.0};
-  Eigen::Index k = 0;
-  p.real().maxCoeff(&k);
-  return p(k);
-}
-
 }  // namespace quell::robust_detail

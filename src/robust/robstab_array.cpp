@@ -16,7 +16,7 @@ MemberRobustStability member_stability(const UncertainModel& plant, const StateS
                                        const RobstabOptions& options) {
   const StateSpace loop =
       robust_detail::negative_feedback_loop(evaluate(plant, nominal_values(plant)), K);
-  MemberRobustStability m{.rightmost_pole = robust_detail::rightmost_pole(loop)};
+  MemberRobustStability m{.rightmost_pole = rightmost_pole(loop)};
   if (stability(loop) == Stability::stable) m.robust = robstab(plant, K, options);
   return m;
 }

@@ -22,7 +22,7 @@ MemberWorstCaseGain member_gain(const UncertainModel& plant, const StateSpace& K
   const StateSpace loop = robust_detail::negative_feedback_loop(plant.P, K);  // Δ = 0
   const Stability s = stability(loop);
   if (s != Stability::stable) {
-    const Complex p = robust_detail::rightmost_pole(loop);
+    const Complex p = rightmost_pole(loop);
     return {.error = fmt::format("the loop at the centres of the ranges is {} (rightmost pole "
                                  "{:.6g}{:+.6g}j)",
                                  to_string(s), p.real(), p.imag()),

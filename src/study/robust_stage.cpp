@@ -176,13 +176,6 @@ StateSpace nominal_loop(const UncertainModel& plant, const StateSpace& K) {
   return lft(subsystem(G, y, u), K);
 }
 
-Complex rightmost(const ComplexVector& p) {
-  Index k = 0;
-  for (Index i = 1; i < p.size(); ++i)
-    if (p(i).real() > p(k).real()) k = i;
-  return p.size() > 0 ? p(k) : Complex(-std::numeric_limits<double>::infinity(), 0.0);
-}
-
 }  // namespace
 
 double performance_rms(const UncertainModel& plant, const StateSpace& K,
@@ -208,7 +201,7 @@ StudyRobust robust_stage(const UncertaintySpec& spec, const ModelSpec& model_spe
   const StateSpace negative(K.A(), K.B(), -K.C(), -K.D());
   const StateSpace loop = nominal_loop(r.plant, K);
   r.nominal_stable = stability(loop) == Stability::stable;
-  r.nominal_pole = rightmost(poles(loop));
+  r.nominal_pole = rightmost_pole(loop);
   // One seed for the lower bound's restarts and the samples, as `quell robstab --seed`.
   if (r.nominal_stable) {
     // The lower bound at every frequency for the report's μ figure; the margin certified over

@@ -9,6 +9,9 @@ namespace quell {
 // NumericalError if the QR algorithm does not converge.
 ComplexVector poles(const StateSpace& sys);
 
+// The pole of largest real part (continuous systems' stability), −∞ + 0j for a static gain.
+Complex rightmost_pole(const StateSpace& sys);
+
 enum class Stability { stable, marginal, unstable };
 
 // stable: all Re λ < −tol·max(1, |λ|) (continuous) or |λ| < 1 − tol (discrete); marginal: none
