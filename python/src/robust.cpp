@@ -362,93 +362,94 @@ void bind_ucover(nb::module_& m) {
         "The M-Delta plant of the cover: inputs [w; u], outputs [z; y], w = Delta z with Delta "
         "one full complex block (blocks, mussv notation): Fu(P, Delta) is the covered plant. "
         "lft(P, K) and robstab(M, blocks) take it.");
-  // The array overloads of robstab_plant, wcgain and monte_carlo (after the single ones).
-  void bind_model_arrays(nb::module_ & m) {
-    nb::class_<UncertainModelArray>(
-        m, "UncertainModelArray",
-        "Uncertain models of one family of Delta (a grid or sample of what does not enter "
-        "affinely): per member its model and its variables' values.")
-        .def_ro("variables", &UncertainModelArray::variables)
-        .def_ro("members", &UncertainModelArray::members)
-        .def_ro("values", &UncertainModelArray::values);
-    m.def(
-        "model_array",
-        [](std::vector<UncertainModel> members, std::vector<std::string> variables,
-           std::optional<std::vector<std::vector<double>>> values) {
-          const std::size_t count = members.size();
-          UncertainModelArray array{
-              .variables = std::move(variables),
-              .members = std::move(members),
-              .values = values.value_or(std::vector<std::vector<double>>(count))};
-          check(array);
-          return array;
-        },
-        "members"_a, "variables"_a = std::vector<std::string>(), "values"_a = nb::none(),
-        "The array of the uncertain models (the same inputs, outputs and uncertainty; states may "
-        "differ), values[i] the variables' values of member i (None: no variables). Raises "
-        "InvalidArgument naming the member and what differs.");
-    m.def("plant_array", &plant_array, "plants"_a,
-          "The array of plain plants (no uncertainty): one controller against a set of plants.");
+}
 
-    nb::class_<MemberRobustStability>(m, "MemberRobustStability", "robstab of one member.")
-        .def_ro("robust", &MemberRobustStability::robust,
-                "its PhysicalRobustStability, None when its nominal loop is unstable")
-        .def_ro("rightmost_pole", &MemberRobustStability::rightmost_pole,
-                "of its loop at the nominal values");
-    nb::class_<ArrayRobustStability>(m, "ArrayRobustStability", "robstab of a model array.")
-        .def_ro("members", &ArrayRobustStability::members)
-        .def_ro("worst", &ArrayRobustStability::worst, "the member of least margin")
-        .def_ro("lower", &ArrayRobustStability::lower, "min over the members (0: one unstable)")
-        .def_ro("upper", &ArrayRobustStability::upper);
-    m.def(
-        "robstab_plant",
-        [](const UncertainModelArray& array, const StateSpace& K, int threads) {
-          return without_gil([&] { return robstab(array, K, {}, threads); });
-        },
-        "plant"_a, "K"_a, "threads"_a = 1,
-        "Robust stability of each member of the array under K, on `threads` threads; a member "
-        "whose nominal loop is unstable is reported (robust None), not raised.");
+// The array overloads of robstab_plant, wcgain and monte_carlo (after the single ones).
+void bind_model_arrays(nb::module_& m) {
+  nb::class_<UncertainModelArray>(
+      m, "UncertainModelArray",
+      "Uncertain models of one family of Delta (a grid or sample of what does not enter "
+      "affinely): per member its model and its variables' values.")
+      .def_ro("variables", &UncertainModelArray::variables)
+      .def_ro("members", &UncertainModelArray::members)
+      .def_ro("values", &UncertainModelArray::values);
+  m.def(
+      "model_array",
+      [](std::vector<UncertainModel> members, std::vector<std::string> variables,
+         std::optional<std::vector<std::vector<double>>> values) {
+        const std::size_t count = members.size();
+        UncertainModelArray array{
+            .variables = std::move(variables),
+            .members = std::move(members),
+            .values = values.value_or(std::vector<std::vector<double>>(count))};
+        check(array);
+        return array;
+      },
+      "members"_a, "variables"_a = std::vector<std::string>(), "values"_a = nb::none(),
+      "The array of the uncertain models (the same inputs, outputs and uncertainty; states may "
+      "differ), values[i] the variables' values of member i (None: no variables). Raises "
+      "InvalidArgument naming the member and what differs.");
+  m.def("plant_array", &plant_array, "plants"_a,
+        "The array of plain plants (no uncertainty): one controller against a set of plants.");
 
-    nb::class_<MemberWorstCaseGain>(m, "MemberWorstCaseGain", "wcgain of one member.")
-        .def_ro("gain", &MemberWorstCaseGain::gain, "None when it could not be computed")
-        .def_ro("error", &MemberWorstCaseGain::error, "why not")
-        .def_ro("centre_unstable", &MemberWorstCaseGain::centre_unstable);
-    nb::class_<ArrayWorstCaseGain>(m, "ArrayWorstCaseGain", "wcgain of a model array.")
-        .def_ro("members", &ArrayWorstCaseGain::members)
-        .def_ro("worst", &ArrayWorstCaseGain::worst, "the member of the largest lower bound")
-        .def_ro("lower", &ArrayWorstCaseGain::lower)
-        .def_ro("upper", &ArrayWorstCaseGain::upper);
-    m.def(
-        "wcgain",
-        [](const UncertainModelArray& array, const StateSpace& K, int threads) {
-          return without_gil([&] { return wcgain(array, K, {}, threads); });
-        },
-        "plant"_a, "K"_a, "threads"_a = 1,
-        "Worst-case gain of each member of the array under K, the worst member and the largest "
-        "bounds.");
+  nb::class_<MemberRobustStability>(m, "MemberRobustStability", "robstab of one member.")
+      .def_ro("robust", &MemberRobustStability::robust,
+              "its PhysicalRobustStability, None when its nominal loop is unstable")
+      .def_ro("rightmost_pole", &MemberRobustStability::rightmost_pole,
+              "of its loop at the nominal values");
+  nb::class_<ArrayRobustStability>(m, "ArrayRobustStability", "robstab of a model array.")
+      .def_ro("members", &ArrayRobustStability::members)
+      .def_ro("worst", &ArrayRobustStability::worst, "the member of least margin")
+      .def_ro("lower", &ArrayRobustStability::lower, "min over the members (0: one unstable)")
+      .def_ro("upper", &ArrayRobustStability::upper);
+  m.def(
+      "robstab_plant",
+      [](const UncertainModelArray& array, const StateSpace& K, int threads) {
+        return without_gil([&] { return robstab(array, K, {}, threads); });
+      },
+      "plant"_a, "K"_a, "threads"_a = 1,
+      "Robust stability of each member of the array under K, on `threads` threads; a member "
+      "whose nominal loop is unstable is reported (robust None), not raised.");
 
-    nb::class_<ArrayMonteCarloResult>(m, "ArrayMonteCarloResult",
-                                      "The Monte-Carlo check of a model array: the same samples "
-                                      "in every member, the counts and gains pooled.")
-        .def_ro("members", &ArrayMonteCarloResult::members)
-        .def_ro("samples", &ArrayMonteCarloResult::samples)
-        .def_ro("stable_count", &ArrayMonteCarloResult::stable_count)
-        .def_ro("hinf_distribution", &ArrayMonteCarloResult::hinf_distribution)
-        .def_ro("h2_distribution", &ArrayMonteCarloResult::h2_distribution)
-        .def_ro("worst", &ArrayMonteCarloResult::worst, "the member of fewest stable samples")
-        .def_prop_ro("stable_fraction", &ArrayMonteCarloResult::stable_fraction);
-    m.def(
-        "monte_carlo",
-        [](const UncertainModelArray& array, const StateSpace& K, int samples, std::uint64_t seed,
-           double scale, int threads) {
-          return without_gil([&] {
-            return monte_carlo(array, K, {.samples = samples, .seed = seed, .scale = scale},
-                               threads);
-          });
-        },
-        "plant"_a, "K"_a, "samples"_a = 1000, "seed"_a = 1, "scale"_a = 1.0, "threads"_a = 1,
-        "monte_carlo of each member of the array at the same samples, pooled.");
-  }
+  nb::class_<MemberWorstCaseGain>(m, "MemberWorstCaseGain", "wcgain of one member.")
+      .def_ro("gain", &MemberWorstCaseGain::gain, "None when it could not be computed")
+      .def_ro("error", &MemberWorstCaseGain::error, "why not")
+      .def_ro("centre_unstable", &MemberWorstCaseGain::centre_unstable);
+  nb::class_<ArrayWorstCaseGain>(m, "ArrayWorstCaseGain", "wcgain of a model array.")
+      .def_ro("members", &ArrayWorstCaseGain::members)
+      .def_ro("worst", &ArrayWorstCaseGain::worst, "the member of the largest lower bound")
+      .def_ro("lower", &ArrayWorstCaseGain::lower)
+      .def_ro("upper", &ArrayWorstCaseGain::upper);
+  m.def(
+      "wcgain",
+      [](const UncertainModelArray& array, const StateSpace& K, int threads) {
+        return without_gil([&] { return wcgain(array, K, {}, threads); });
+      },
+      "plant"_a, "K"_a, "threads"_a = 1,
+      "Worst-case gain of each member of the array under K, the worst member and the largest "
+      "bounds.");
+
+  nb::class_<ArrayMonteCarloResult>(m, "ArrayMonteCarloResult",
+                                    "The Monte-Carlo check of a model array: the same samples "
+                                    "in every member, the counts and gains pooled.")
+      .def_ro("members", &ArrayMonteCarloResult::members)
+      .def_ro("samples", &ArrayMonteCarloResult::samples)
+      .def_ro("stable_count", &ArrayMonteCarloResult::stable_count)
+      .def_ro("hinf_distribution", &ArrayMonteCarloResult::hinf_distribution)
+      .def_ro("h2_distribution", &ArrayMonteCarloResult::h2_distribution)
+      .def_ro("worst", &ArrayMonteCarloResult::worst, "the member of fewest stable samples")
+      .def_prop_ro("stable_fraction", &ArrayMonteCarloResult::stable_fraction);
+  m.def(
+      "monte_carlo",
+      [](const UncertainModelArray& array, const StateSpace& K, int samples, std::uint64_t seed,
+         double scale, int threads) {
+        return without_gil([&] {
+          return monte_carlo(array, K, {.samples = samples, .seed = seed, .scale = scale}, threads);
+        });
+      },
+      "plant"_a, "K"_a, "samples"_a = 1000, "seed"_a = 1, "scale"_a = 1.0, "threads"_a = 1,
+      "monte_carlo of each member of the array at the same samples, pooled.");
+}
 
 }  // namespace
 
