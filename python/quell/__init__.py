@@ -122,6 +122,7 @@ from ._quell import (
     UncertainParameter,
     VectorFittingResult,
     WorstCaseGain,
+    actuator_gain,
     era,
     era_stabilization_diagram,
     instantiate,
@@ -189,7 +190,7 @@ __all__ += [
     "robstab_plant", "spring", "stabilization_diagram", "uncertain_second_order", "ureal",
     "ureal_percent", "usample", "vector_fitting", "wcgain",
 ]
-__all__ += ["LoopDelay", "add_loop_delay"]
+__all__ += ["LoopDelay", "actuator_gain", "add_loop_delay"]
 __all__ += ["CoverPlant", "UncertaintyCover", "cover_plant", "ucover"]
 __all__ += [
     "ArrayMonteCarloResult", "ArrayRobustStability", "ArrayWorstCaseGain", "MemberRobustStability",

@@ -159,6 +159,9 @@ void bind_uncertain_models(nb::module_& m) {
         "A lumped mass on the DOFs (0-based) of an n-DOF model: M + m * sum e_i e_i^T.");
   m.def("spring", &spring, "parameter"_a, "a"_a, "b"_a, "n"_a,
         "A spring between DOFs a and b (0-based; b = -1: to ground) of an n-DOF model.");
+  m.def("actuator_gain", &actuator_gain, "parameter"_a, "input"_a,
+        "The gain of plant input `input` (0-based) relative to the model's: its column of F "
+        "times p / nominal.");
 
   nb::class_<UncertainModel>(
       m, "UncertainModel",

@@ -388,6 +388,9 @@ RobustStabilityMargin robstab(const StateSpace& M, const BlockStructure& blocks,
   if (options.certify) {
     margin.certified = certified_margin(M, blocks, options, margin.mu.peak_upper);
     lower_bound_at_the_failure(M, blocks, options, margin);
+    // A Δ found there below the grid's bound: the grid stepped over the spike, so its bound
+    // holds (on the grid) for the smaller Δ's norm too.
+    margin.lower = std::min(margin.lower, margin.upper);
   }
   return margin;
 }

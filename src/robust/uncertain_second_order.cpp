@@ -3,7 +3,9 @@
 // Eᵢ = Uᵢ Wᵢᵀ (the eigen-decomposition of the symmetric pattern, rᵢ = its rank) and pᵢ = cᵢ + δᵢhᵢ,
 //   M_c q̈ + C_c q̇ + K_c q = F u − Σ Uᵢ wᵢ,  wᵢ = δᵢ zᵢ,
 //   zᵢ = hᵢ Wᵢᵀ q (stiffness), hᵢ Wᵢᵀ q̇ (damping) or hᵢ Wᵢᵀ q̈ (mass),
-// so closing w = Δ z gives (M_c + Σ δᵢhᵢEᵢ) q̈ + (C_c + …) q̇ + (K_c + …) q = F u exactly.
+// so closing w = Δ z gives (M_c + Σ δᵢhᵢEᵢ) q̈ + (C_c + …) q̇ + (K_c + …) q = F u exactly. An
+// actuator gain pᵢ of input j: F_c e_j = (cᵢ/pᵢ⁰) F e_j, Uᵢ = −F e_j, zᵢ = (hᵢ/pᵢ⁰) u_j (a
+// feedthrough), so that the input's column is (pᵢ/pᵢ⁰) F e_j.
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 #include <algorithm>
@@ -66,6 +68,10 @@ AffineParameter spring(UncertainParameter parameter, Eigen::Index a, Eigen::Inde
           .pattern = e * e.transpose()};
 }
 
+AffineParameter actuator_gain(UncertainParameter parameter, Eigen::Index input) {
+  return {.parameter = std::move(parameter), .target = AffineTarget::input, .input = input};
+}
+
 BlockStructure UncertainModel::blocks() const {
   BlockStructure blocks;
   for (const int r : repetitions)
@@ -95,7 +101,7 @@ UncertainModel uncertain_second_order(const SecondOrderSystem& system,
           "uncertain_second_order: base-motion outputs are not supported (expected zero "
           "base_displacement, base_velocity, base_acceleration)");
   const Eigen::Index n = system.n(), m = system.nu(), p = system.ny();
-  Matrix M = Matrix(system.M), damping = Matrix(system.C), K = Matrix(system.K);
+  Matrix M = Matrix(system.M), damping = Matrix(system.C), K = Matrix(system.K), F = system.F;
   const auto target = [&](AffineTarget t) -> Matrix& {
     return t == AffineTarget::mass ? M : t == AffineTarget::damping ? damping : K;
   };
@@ -104,6 +110,22 @@ UncertainModel uncertain_second_order(const SecondOrderSystem& system,
   std::vector<Factor> factors;
   Eigen::Index R = 0;
   for (const AffineParameter& a : parameters) {
+    if (a.target == AffineTarget::input) {
+      const UncertainParameter& g = a.parameter;
+      require(a.input >= 0 && a.input < m,
+              "uncertain_second_order: the actuator gain '{}' is of input {} (expected 0..{})",
+              g.name, a.input, m - 1);
+      require(g.nominal != 0.0,
+              "uncertain_second_order: the actuator gain '{}' has the nominal 0 (expected the "
+              "model's gain relative to it, e.g. 1)",
+              g.name);
+      factors.push_back({.U = -system.F.col(a.input), .W = Matrix()});
+      F.col(a.input) *= g.center() / g.nominal;  // the LFT at the centre of the range
+      uncertain.push_back(g);
+      repetitions.push_back(1);
+      R += 1;
+      continue;
+    }
     require(a.pattern.rows() == n && a.pattern.cols() == n,
             "uncertain_second_order: the pattern of '{}' is {}x{} (expected {}x{})",
             a.parameter.name, a.pattern.rows(), a.pattern.cols(), n, n);
@@ -130,7 +152,7 @@ UncertainModel uncertain_second_order(const SecondOrderSystem& system,
   // (No w channels without parameters, as for a loop delay alone: Eigen's triangular solve takes
   // the first entry of its right-hand side, which an n×0 matrix does not have.)
   if (R > 0) Ain.leftCols(R) = -mass.solve(U);
-  Ain.rightCols(m) = mass.solve(system.F);
+  Ain.rightCols(m) = mass.solve(F);
   Matrix A = Matrix::Zero(2 * n, 2 * n), B = Matrix::Zero(2 * n, R + m);
   A.topRightCorner(n, n).setIdentity();
   A.bottomRows(n) = Ax;
@@ -138,8 +160,13 @@ UncertainModel uncertain_second_order(const SecondOrderSystem& system,
   Matrix C = Matrix::Zero(R + p, 2 * n), D = Matrix::Zero(R + p, R + m);
   Eigen::Index row = 0;
   for (std::size_t i = 0; i < factors.size(); ++i) {
+    const UncertainParameter& pi = parameters[i].parameter;
+    if (parameters[i].target == AffineTarget::input) {
+      D(row++, R + parameters[i].input) = pi.half_range() / pi.nominal;
+      continue;
+    }
     const Eigen::Index r = factors[i].W.cols();
-    const Matrix hWt = parameters[i].parameter.half_range() * factors[i].W.transpose();
+    const Matrix hWt = pi.half_range() * factors[i].W.transpose();
     if (parameters[i].target == AffineTarget::stiffness) {
       C.block(row, 0, r, n) = hWt;
     } else if (parameters[i].target == AffineTarget::damping) {

@@ -555,15 +555,21 @@ IdentifySpec read_identify(const YamlReader& r, const YAML::Node& n, const fs::p
 UncertainParameterSpec read_parameter(const YamlReader& r, const YAML::Node& n,
                                       const StudySpec& c) {
   const std::string field = "uncertainty.parameters";
-  r.only_keys(n, field, {"name", "mass", "stiffness", "damping", "nominal", "range", "percent"});
+  r.only_keys(n, field,
+              {"name", "mass", "stiffness", "damping", "gain", "nominal", "range", "percent"});
   UncertainParameterSpec p{.name = r.scalar(r.required(n, "name", field), field + ".name")};
-  if (int(bool(n["mass"])) + int(bool(n["stiffness"])) + int(bool(n["damping"])) != 1)
+  if (int(bool(n["mass"])) + int(bool(n["stiffness"])) + int(bool(n["damping"])) +
+          int(bool(n["gain"])) !=
+      1)
     r.fail(n, field,
-           fmt::format("{}: give exactly one of mass (an output), stiffness (a mode) and damping "
-                       "(a mode)",
+           fmt::format("{}: give exactly one of mass (an output), stiffness (a mode), damping "
+                       "(a mode) and gain (an input)",
                        p.name));
   if (n["mass"]) {
     p.output = one_of(r, n["mass"], field + ".mass", output_names(c), "an output of the model");
+  } else if (n["gain"]) {
+    p.kind = UncertainParameterSpec::Kind::gain;
+    p.input = one_of(r, n["gain"], field + ".gain", input_names(c), "an input of the model");
   } else if (n["stiffness"]) {
     p.kind = UncertainParameterSpec::Kind::stiffness;
     p.mode = Eigen::Index(r.integer(n["stiffness"], field + ".stiffness", 1, 100000));

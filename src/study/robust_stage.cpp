@@ -45,7 +45,7 @@ Index mode_index(const UncertainParameterSpec& p, const SecondOrderSystem& s, co
 
 // A mass at a displacement output: E = cᵀc, c the output's row (the modal row at its DOF); a
 // mode's stiffness: E = e_k e_kᵀ on K = diag(ω²); a mode's damping ratio ζ: E = 2ω e_k e_kᵀ on
-// C = diag(2ζω).
+// C = diag(2ζω); an input's actuator gain (nominal 1: the model's).
 AffineParameter affine(const UncertainParameterSpec& p, const SecondOrderSystem& s) {
   using Kind = UncertainParameterSpec::Kind;
   if (p.kind == Kind::mass) {
@@ -55,6 +55,11 @@ AffineParameter affine(const UncertainParameterSpec& p, const SecondOrderSystem&
     const Matrix c = s.Cd.row(i);
     return {
         .parameter = parameter(p, 0.0), .target = AffineTarget::mass, .pattern = c.transpose() * c};
+  }
+  if (p.kind == Kind::gain) {
+    const UncertainParameter g = parameter(p, 1.0);
+    require(g.nominal != 0.0, "uncertainty: {}: an actuator gain of nominal 0", p.name);
+    return actuator_gain(g, position(s.input_names, p.input));
   }
   const Index k = mode_index(p, s, p.kind == Kind::stiffness ? "stiffness" : "damping");
   const Vector e = Vector::Unit(s.n(), k);

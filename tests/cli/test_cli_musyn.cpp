@@ -63,6 +63,30 @@ TEST_F(CliTest, RobstabSamplesMatchTheSeriesSpringClosedForm) {
   EXPECT_FALSE(mc.contains("hinf"));  // K uses the only input and output: no channel
 }
 
+// Oracle: the actuator gain a on the chain's force (k₀ = 100) under u = 20·x₂ keeps the loop
+// stable while 20·a < the series stiffness 1/(1/100 + 1/200 + 1/150) = 46.15 (a* = 2.3077): the
+// range [0.8, 1.2] grows about 1 by (a* − 1)/0.2 = 6.538, and a 2-input plant's gain of input 5
+// is refused.
+TEST_F(CliTest, RobstabActuatorGainMarginIsTheSeriesStiffnessOverTheGain) {
+  file("chain.json", R"({"M": [[1, 0, 0], [0, 1, 0], [0, 0, 1]],
+    "K": [[300, -200, 0], [-200, 350, -150], [0, -150, 150]],
+    "C": [[0.65, -0.4, 0], [-0.4, 0.75, -0.3], [0, -0.3, 0.35]],
+    "F": [[0], [0], [1]], "Cd": [[0, 0, 1]]})");
+  write_model(StateSpace::gain(Matrix::Constant(1, 1, -20.0)), dir_ / "K.mat");
+  const CliResult run =
+      quell("robstab chain.json --controller K.mat --param gain,a,1,0.8,1.2,0 --json");
+  ASSERT_EQ(run.status, 0) << run.err;
+  const auto r = nlohmann::json::parse(run.out);
+  const double critical = 1.0 / (1.0 / 100.0 + 1.0 / 200.0 + 1.0 / 150.0) / 20.0;
+  EXPECT_NEAR(r["upper"].get<double>(), (critical - 1.0) / 0.2, 1e-6 * critical);
+  EXPECT_NEAR(r["destabilizing"]["a"].get<double>(), critical, 1e-6 * critical);
+  const CliResult bad =
+      quell("robstab chain.json --controller K.mat --param gain,a,1,0.8,1.2,5 --json");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("the actuator gain 'a' is of input 5 (expected 0..0)"), std::string::npos)
+      << bad.err;
+}
+
 TEST_F(CliTest, MusynBadInputIsOneLineAndExitTwo) {
   write_model(testing::robust_performance_chain(), dir_ / "P.mat");
   file("chain.json", R"({"M": [[1]], "K": [[100]], "F": [[1]], "Cd": [[1]]})");

@@ -74,8 +74,10 @@ TEST(MuIntervalBound, OneRealParameterOnALightlyDampedModeIsCertifiedAtItsCrossi
   ASSERT_TRUE(std::isinf(c.frequency_covered));
   EXPECT_LE(c.lower, margin);
   EXPECT_GE(c.lower, kCertifiedShare * margin);
-  // The grid alone steps over the spike (the bug the certificate is beside).
-  EXPECT_GT(r.lower, margin / kCertifiedShare);
+  // The grid alone steps over the spike (the bug the certificate is beside); with the certificate
+  // the crossing found caps the grid's bound (lower ≤ upper).
+  EXPECT_GT(robstab(M, parse_block_structure("-1,0")).lower, margin / kCertifiedShare);
+  EXPECT_EQ(r.lower, r.upper);
   // The upper margin from the crossing: δ = 1/M(jω) at ω = ω_n, exactly the margin.
   EXPECT_NEAR(r.upper / margin, 1.0, kCrossingTolerance);
   EXPECT_NEAR(r.critical_frequency / omega, 1.0, kCrossingTolerance);

@@ -58,6 +58,26 @@ TEST(Robstab, PositivePositionFeedbackMarginIsTheSeriesSpringClosedForm) {
   }
 }
 
+// The actuator's gain a on the force under u = g·x₂ (positive feedback): the loop is stable while
+// a·g stays below the series stiffness of the three springs (Thomson–Tait), so the gain range
+// [0.8, 1.2] can grow about its centre 1 until a* = k_s/g: margin (a* − 1)/0.2, unstable at a*
+// (a real pole through 0); smaller gains never destabilize.
+TEST(Robstab, ActuatorGainMarginIsTheSeriesStiffnessOverTheGain) {
+  const UncertainParameter a = uncertain_range("a", 1.0, 0.8, 1.2);
+  const UncertainModel plant =
+      uncertain_second_order(testing::series_spring_chain(100.0), {actuator_gain(a, 0)});
+  const StateSpace K = StateSpace::gain(Matrix::Constant(1, 1, -kGain));  // u = −K y = g y
+  const PhysicalRobustStability r = robstab(plant, K);
+  const double series = 1.0 / (1.0 / 100.0 + 1.0 / testing::kChainK01 + 1.0 / testing::kChainK12);
+  const double critical = series / kGain;                         // 2.3077
+  const double exact = (critical - a.center()) / a.half_range();  // 6.538
+  EXPECT_LE(r.margin.lower, exact * (1 + kMarginTolerance));
+  EXPECT_NEAR(r.margin.upper / exact, 1.0, kMarginTolerance);
+  ASSERT_EQ(r.destabilizing.size(), 1u);
+  EXPECT_NEAR(r.destabilizing[0] / critical, 1.0, kMarginTolerance);
+  EXPECT_LE(r.axis_distance, kOnAxis);
+}
+
 // Oracle: K on the last output and input only (y → u of the chain with a channel d → e beside
 // it) is the zero-padded K on every output and input [e; y] → [d; u]: the loops are the same, so
 // the margins, the destabilizing value and the critical frequency agree (to rounding).

@@ -92,6 +92,45 @@ TEST(UncertainModel, LftAtSampledValuesEqualsTheRebuiltModel) {
   }
 }
 
+// An actuator gain (input 1, a force at DOF 0, its gain 0.5–1.6 about 1) beside a payload at
+// DOF 2, whose channel sees q̈ and so the gain's channel too; the acceleration output reaches the
+// feedthrough. Oracle: the chain rebuilt with that input's column of F scaled by the gain.
+TEST(UncertainModel, ActuatorGainIsTheInputsColumnScaled) {
+  Chain chain;
+  chain.F = Matrix::Zero(3, 2);
+  chain.F(2, 0) = 1.0;
+  chain.F(0, 1) = 1.0;
+  SecondOrderSystem system = chain.system();
+  system.base_displacement = system.base_velocity = system.base_acceleration = Matrix::Zero(3, 2);
+  system.input_names = {"f", "g"};
+  const std::vector<AffineParameter> parameters{
+      lumped_mass(uncertain_range("payload", 0.0, 0.0, 0.5), {2}, 3),
+      actuator_gain(uncertain_range("gain", 1.0, 0.5, 1.6), 1)};
+  const UncertainModel model = uncertain_second_order(system, parameters);
+  EXPECT_EQ(to_string(model.blocks()), "-1,0;-1,0");
+  std::vector<std::vector<double>> samples = usample(model, 5, 11);
+  samples.push_back({0.0, 1.0});
+  samples.push_back({0.5, 0.5});
+  samples.push_back({0.25, 1.6});
+  const Vector w = logspace_frequencies(0.5, 100.0, 40);
+  for (const std::vector<double>& values : samples) {
+    Chain rebuilt = chain;
+    rebuilt.M += values[0] * parameters[0].pattern;
+    rebuilt.F.col(1) *= values[1];
+    const FrequencyResponse lft = freqresp(instantiate(model, values), w);
+    for (Eigen::Index k = 0; k < w.size(); ++k) {
+      const ComplexMatrix exact = rebuilt.response(rebuilt.M, rebuilt.K, w(k));
+      EXPECT_LE((lft.response[k] - exact).norm(), kResponseTolerance * exact.norm())
+          << "at " << w(k) << " rad/s, payload " << values[0] << ", gain " << values[1];
+    }
+  }
+  EXPECT_EQ(testing::thrown_message<InvalidArgument>([&] {
+              uncertain_second_order(system,
+                                     {actuator_gain(uncertain_range("g3", 1.0, 0.5, 1.5), 2)});
+            }),
+            "uncertain_second_order: the actuator gain 'g3' is of input 2 (expected 0..1)");
+}
+
 // Oracle: Fu(P, Δ) = P₂₂ + P₂₁ Δ (I − P₁₁ Δ)⁻¹ P₁₂ for a static P (Zhou, Doyle & Glover §10.1).
 TEST(UncertainModel, UpperLftOfAGainIsTheFormula) {
   Matrix D(3, 3);

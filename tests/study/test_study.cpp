@@ -186,9 +186,15 @@ TEST(CaseReader, UncertaintyParameters) {
                         "model"));
   EXPECT_THAT(file_error([&] { parse_case(text("{name: m, mass: y, stiffness: 1}"), file); }),
               HasSubstr("u.yaml:9:7: uncertainty.parameters: m: give exactly one of mass (an "
-                        "output), stiffness (a mode) and damping (a mode)"));
+                        "output), stiffness (a mode), damping (a mode) and gain (an input)"));
   EXPECT_THAT(file_error([&] { parse_case(text("{name: k1, stiffness: 2, percent: 5}"), file); }),
               HasSubstr("uncertainty.parameters: 'k1' is named twice"));
+  const StudySpec gain = parse_case(text("{name: g, gain: u, percent: 20}"), file);
+  EXPECT_EQ(gain.uncertainty->parameters[0].kind, UncertainParameterSpec::Kind::gain);
+  EXPECT_EQ(gain.uncertainty->parameters[0].input, "u");
+  EXPECT_THAT(file_error([&] { parse_case(text("{name: g, gain: y, percent: 20}"), file); }),
+              HasSubstr("u.yaml:9:23: uncertainty.parameters.gain: 'y' is not an input of the "
+                        "model"));
 }
 
 // `uncertainty.poses` over quell's 5-DOF arm at the case's pose {q3: 0deg, q4: 0}: a sweep of q3

@@ -46,7 +46,8 @@ struct CertifiedMargin {
 
 struct RobustStabilityMargin {
   // 1 / peak μ upper bound on the grid: stable for every ‖Δ‖ < lower at the grid's frequencies
-  // (between them μ may be larger: see `certified`).
+  // (between them μ may be larger: see `certified`); at most `upper` (where the certificate's
+  // search found a destabilizing Δ below the grid's bound, lower is capped at its norm).
   double lower = 0.0;
   double upper = 0.0;  // 1 / peak μ lower bound: a Δ of norm `upper` destabilizes (inf: none found)
   double critical_frequency = 0.0;  // rad/s where that Δ puts a pole of the loop

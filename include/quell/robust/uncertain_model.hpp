@@ -18,14 +18,18 @@
 
 namespace quell {
 
-enum class AffineTarget { mass, damping, stiffness };
+// `input`: an actuator's gain, a factor on one input's column of F.
+enum class AffineTarget { mass, damping, stiffness, input };
 
 // A parameter and the pattern E (n×n, symmetric) of its entry: the matrix named by `target`
-// is its nominal plus (p − nominal)·E.
+// is its nominal plus (p − nominal)·E. For target `input` (no pattern) the plant input `input`
+// (0-based) has the gain p relative to the model's: F(p) = F + (p/p⁰ − 1)·F e_j e_jᵀ, p⁰ the
+// nominal (≠ 0), rank 1.
 struct AffineParameter {
   UncertainParameter parameter;
   AffineTarget target = AffineTarget::stiffness;
   Matrix pattern;
+  Eigen::Index input = -1;  // target input: the plant input j
 };
 
 // A lumped mass p on the DOFs (0-based; one per direction of a point): E = Σ eᵢ eᵢᵀ, rank the
@@ -36,6 +40,11 @@ AffineParameter lumped_mass(UncertainParameter parameter, const std::vector<Eige
 // rank 1.
 AffineParameter spring(UncertainParameter parameter, Eigen::Index a, Eigen::Index b,
                        Eigen::Index n);
+
+// The gain p of plant input `input` relative to the model's (an actuator's gain or torque
+// constant, nominal 1 for the model's own): the input's column of F times p/p⁰. Checked by
+// uncertain_second_order (the input in range, a nominal ≠ 0).
+AffineParameter actuator_gain(UncertainParameter parameter, Eigen::Index input);
 
 struct UncertainModel {
   // Inputs [w; u], outputs [z; y], states [q; q̇] (then one per delay channel); Δ = 0 is every
@@ -68,10 +77,11 @@ std::vector<std::string> value_names(const UncertainModel& model);
 // that is not a plant input.
 UncertainModel add_loop_delay(const UncertainModel& model, LoopDelay delay);
 
-// The LFT of M q̈ + C q̇ + K q = F u, y = Cd q + Cv q̇ + Ca q̈ (the system's M, C and K at the
+// The LFT of M q̈ + C q̇ + K q = F u, y = Cd q + Cv q̇ + Ca q̈ (the system's M, C, K and F at the
 // nominal values) for the parameters (none: P is the system itself, for add_loop_delay). Throws
 // InvalidArgument (check(system)) for a bad system, one with base-motion outputs, a pattern that
-// is not n×n symmetric or is zero, or a mass matrix singular at the centre of the ranges.
+// is not n×n symmetric or is zero, an actuator gain of an input the system does not have or of
+// nominal 0, or a mass matrix singular at the centre of the ranges.
 UncertainModel uncertain_second_order(const SecondOrderSystem& system,
                                       const std::vector<AffineParameter>& parameters);
 

@@ -158,14 +158,17 @@ struct IdentifySpec {
 // its mass, damping or stiffness matrix affinely (quell::uncertain_second_order, exact LFT): a
 // lumped mass at the DOF of a displacement output (the pattern φφᵀ of that output's modal row), a
 // mode's modal stiffness ω² (a joint or spring stiffness in a modal model whose mode is that
-// joint) or a mode's damping ratio ζ (the pattern 2ω e eᵀ on C = diag(2ζω)).
+// joint) or a mode's damping ratio ζ (the pattern 2ω e eᵀ on C = diag(2ζω)); or an input's
+// actuator gain relative to the model's (quell::actuator_gain).
 struct UncertainParameterSpec {
-  enum class Kind { mass, stiffness, damping };
+  enum class Kind { mass, stiffness, damping, gain };
   std::string name;
   Kind kind = Kind::mass;
-  std::string output;             // mass: the displacement output at the mass
-  Eigen::Index mode = 0;          // stiffness, damping: the mode (1-based)
-  std::optional<double> nominal;  // default 0 (mass), the mode's ω² (stiffness) or ζ (damping)
+  std::string output;     // mass: the displacement output at the mass
+  Eigen::Index mode = 0;  // stiffness, damping: the mode (1-based)
+  std::string input;      // gain: the model input
+  // default 0 (mass), the mode's ω² (stiffness) or ζ (damping), 1 (gain)
+  std::optional<double> nominal;
   std::optional<double> lower, upper;  // the range, or
   std::optional<double> percent;       // nominal ± percent %
 };
