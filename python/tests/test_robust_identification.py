@@ -312,3 +312,21 @@ def test_vector_fitting_recovers_the_poles_of_a_sampled_response():
     assert r.relative_error < 1e-10
     with pytest.raises(quell.InvalidArgument, match="weight"):
         quell.vector_fitting(w, quell.freqresp(sys, w), order=4, weight="log")
+
+
+def test_an_actuator_gain_margin_is_the_series_stiffness_over_the_feedback_gain():
+    # tests/robust/test_robstab.cpp: the chain ground-100-m-200-m-150-m, the force and the
+    # position at m2, u = 20 x2 (positive feedback): stable while 20 a < 1/(1/100 + 1/200 + 1/150),
+    # so the gain range [0.8, 1.2] grows about 1 by (a* - 1)/0.2.
+    Kc = np.array([[300.0, -200, 0], [-200, 350, -150], [0, -150, 150]])
+    M = sp.identity(3, format="csc")
+    C = sp.csc_matrix(0.05 * np.eye(3) + 2e-3 * Kc)
+    F = np.array([[0.0], [0.0], [1.0]])
+    Cd = np.array([[0.0, 0.0, 1.0]])
+    a = quell.actuator_gain(quell.ureal("a", 1.0, 0.8, 1.2), 0)
+    plant = quell.uncertain_second_order(M, C, sp.csc_matrix(Kc), F, Cd, [a])
+    assert plant.blocks == "-1,0"
+    critical = 1.0 / (1.0 / 100 + 1.0 / 200 + 1.0 / 150) / 20.0
+    r = quell.robstab_plant(plant, quell.gain(np.array([[-20.0]])))
+    assert r.margin.upper == pytest.approx((critical - 1.0) / 0.2, rel=1e-6)
+    assert r.destabilizing[0] == pytest.approx(critical, rel=1e-6)
