@@ -19,6 +19,12 @@ namespace {
 // musyn's grid (100 points of P's) against robstab's (200 of the loop's, refined peaks).
 constexpr double kOtherGrid = 0.05;
 
+// The series-spring chain (robust/series_spring_chain.hpp) at k₀ = 100 as quell robstab reads it.
+constexpr const char* kChainJson = R"({"M": [[1, 0, 0], [0, 1, 0], [0, 0, 1]],
+    "K": [[300, -200, 0], [-200, 350, -150], [0, -150, 150]],
+    "C": [[0.65, -0.4, 0], [-0.4, 0.75, -0.3], [0, -0.3, 0.35]],
+    "F": [[0], [0], [1]], "Cd": [[0, 0, 1]]})";
+
 TEST_F(CliTest, MusynControllerIsCheckedByRobstabOnItsLoop) {
   const StateSpace P = testing::robust_performance_chain();
   write_model(P, dir_ / "P.mat");
@@ -44,10 +50,7 @@ TEST_F(CliTest, MusynControllerIsCheckedByRobstabOnItsLoop) {
 // Oracle: the chain ground–k₀–m–200–m–150–m under u = 20·x₂ is stable iff k₀ > 26.087; with
 // k₀ ∈ 100 ± 2·50 = [0, 200] the stable fraction is (200 − 26.087)/200.
 TEST_F(CliTest, RobstabSamplesMatchTheSeriesSpringClosedForm) {
-  file("chain.json", R"({"M": [[1, 0, 0], [0, 1, 0], [0, 0, 1]],
-    "K": [[300, -200, 0], [-200, 350, -150], [0, -150, 150]],
-    "C": [[0.65, -0.4, 0], [-0.4, 0.75, -0.3], [0, -0.3, 0.35]],
-    "F": [[0], [0], [1]], "Cd": [[0, 0, 1]]})");
+  file("chain.json", kChainJson);
   write_model(StateSpace::gain(Matrix::Constant(1, 1, -20.0)), dir_ / "K.mat");
   constexpr int kSamples = 1000;
   const CliResult run = quell(
@@ -68,10 +71,7 @@ TEST_F(CliTest, RobstabSamplesMatchTheSeriesSpringClosedForm) {
 // range [0.8, 1.2] grows about 1 by (a* − 1)/0.2 = 6.538, and a 2-input plant's gain of input 5
 // is refused.
 TEST_F(CliTest, RobstabActuatorGainMarginIsTheSeriesStiffnessOverTheGain) {
-  file("chain.json", R"({"M": [[1, 0, 0], [0, 1, 0], [0, 0, 1]],
-    "K": [[300, -200, 0], [-200, 350, -150], [0, -150, 150]],
-    "C": [[0.65, -0.4, 0], [-0.4, 0.75, -0.3], [0, -0.3, 0.35]],
-    "F": [[0], [0], [1]], "Cd": [[0, 0, 1]]})");
+  file("chain.json", kChainJson);
   write_model(StateSpace::gain(Matrix::Constant(1, 1, -20.0)), dir_ / "K.mat");
   const CliResult run =
       quell("robstab chain.json --controller K.mat --param gain,a,1,0.8,1.2,0 --json");
