@@ -57,12 +57,13 @@ void require_plants(const StateSpace& nominal, const std::vector<StateSpace>& me
 
 void require_frequencies(const Vector& w) {
   require(w.size() >= 2, "ucover: {} frequencies (expected at least 2)", w.size());
-  for (Index k = 0; k < w.size(); ++k) {
+  for (Index k = 0; k < w.size(); ++k)
     require(std::isfinite(w(k)) && w(k) >= 0.0,
             "ucover: frequency {} is {} rad/s (expected finite and ≥ 0)", k, w(k));
-    require(k == 0 || w(k) > w(k - 1),
-            "ucover: frequency {} is {} rad/s after {} (expected ascending)", k, w(k), w(k - 1));
-  }
+  // (From k = 1: the message's w(k − 1) is evaluated before require tests the condition.)
+  for (Index k = 1; k < w.size(); ++k)
+    require(w(k) > w(k - 1), "ucover: frequency {} is {} rad/s after {} (expected ascending)", k,
+            w(k), w(k - 1));
 }
 
 // G₀⁺ for the kind's side, after checking that G₀(jω) has full rank on that side.
