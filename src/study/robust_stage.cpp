@@ -211,7 +211,8 @@ StudyRobust robust_stage(const UncertaintySpec& spec, const ModelSpec& model_spe
   if (r.nominal_stable) {
     // The lower bound at every frequency for the report's μ figure; the margin certified over
     // every frequency beside the grid's (spec.certify): a real parameter's μ is a spike that a
-    // grid can step over (quell's 5-DOF arm under a tip payload: grid 7.26, certified 0.1266).
+    // grid can step over (quell's 5-DOF arm under a 0–0.5 kg payload: grid 0.717, certified
+    // 0.01265).
     const bool certify = spec.certify.value_or(nominals_centred(r.plant));
     if (!certify)
       r.warnings.push_back(
